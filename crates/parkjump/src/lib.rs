@@ -1,0 +1,9 @@
+#![doc = "parkjump: the physics of snow-park jumps."]
+#![warn(missing_docs)]
+
+pub mod conditions;
+pub mod error;
+pub mod surfaces;
+
+pub use conditions::{air_density_kg_m3, Conditions};
+pub use error::{Error, Result};

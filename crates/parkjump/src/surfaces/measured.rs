@@ -1,0 +1,1 @@
+//! Measured profiles (to be written).

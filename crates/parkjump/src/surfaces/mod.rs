@@ -1,0 +1,121 @@
+//! Snow surfaces as functions y(x): the approach, transition, takeoff and
+//! landing, analytic or measured.
+//!
+//! Conventions (see `conventions.md`): x horizontal, positive downhill; y
+//! vertical, positive up; SI units. The tangent angle `atan(y')` is negative on
+//! a descending surface. Curvature κ = y''/(1+y'²)^{3/2} is positive where the
+//! surface is concave up (a transition), where it adds to the normal force.
+//!
+//! Every surface implements [`Profile`]. Where a flight first crosses a
+//! surface from above is found in [`crate::motion::flight`], which refines a
+//! sign change of `y_path − y_surface` on the integrator's dense output.
+
+mod gauss;
+pub mod measured;
+// mod piecewise;
+// pub mod standard;
+
+// measured exports
+
+
+
+/// Height, slope and curvature of a surface at one x.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfacePoint {
+    /// y(x), m.
+    pub y_m: f64,
+    /// dy/dx (dimensionless).
+    pub slope: f64,
+    /// κ = y''/(1+y'²)^{3/2}, 1/m; positive concave up.
+    pub curvature_per_m: f64,
+}
+
+impl SurfacePoint {
+    /// Tangent angle atan(y'), rad; negative on a descending surface.
+    pub fn angle_rad(&self) -> f64 {
+        self.slope.atan()
+    }
+}
+
+/// A snow surface given as y(x) over `[x_start_m, x_end_m]`.
+///
+/// Outside its extent a profile continues along the tangent line at the
+/// nearer end (so that root finders bracketing near the ends stay finite);
+/// callers that care check the extent.
+pub trait Profile: Send + Sync + std::fmt::Debug {
+    /// First x of the surface, m.
+    fn x_start_m(&self) -> f64;
+    /// Last x of the surface, m.
+    fn x_end_m(&self) -> f64;
+    /// Height, slope and curvature at `x_m`.
+    fn eval(&self, x_m: f64) -> SurfacePoint;
+
+    /// Height y(x), m.
+    fn height_m(&self, x_m: f64) -> f64 {
+        self.eval(x_m).y_m
+    }
+    /// Slope dy/dx.
+    fn slope(&self, x_m: f64) -> f64 {
+        self.eval(x_m).slope
+    }
+    /// Tangent angle atan(y'), rad (negative descending).
+    fn angle_rad(&self, x_m: f64) -> f64 {
+        self.eval(x_m).angle_rad()
+    }
+    /// Signed curvature, 1/m (positive concave up).
+    fn curvature_per_m(&self, x_m: f64) -> f64 {
+        self.eval(x_m).curvature_per_m
+    }
+    /// Interior x positions (ascending) where slope or curvature may jump:
+    /// joints between pieces. Integrators restart there.
+    fn breakpoints_m(&self) -> Vec<f64> {
+        Vec::new()
+    }
+    /// Arc length between `x0_m` and `x1_m` (x0 ≤ x1), m: ∫ sqrt(1+y'²) dx by
+    /// composite Gauss–Legendre quadrature split at the breakpoints.
+    fn arc_length_m(&self, x0_m: f64, x1_m: f64) -> f64 {
+        let mut knots = vec![x0_m];
+        knots.extend(self.breakpoints_m().into_iter().filter(|&b| b > x0_m && b < x1_m));
+        knots.push(x1_m);
+        knots
+            .windows(2)
+            .map(|w| gauss::integrate(|x| self.slope(x).hypot(1.0), w[0], w[1], 0.5))
+            .sum()
+    }
+}
+
+impl<P: Profile + ?Sized> Profile for &P {
+    fn x_start_m(&self) -> f64 {
+        (**self).x_start_m()
+    }
+    fn x_end_m(&self) -> f64 {
+        (**self).x_end_m()
+    }
+    fn eval(&self, x_m: f64) -> SurfacePoint {
+        (**self).eval(x_m)
+    }
+    fn breakpoints_m(&self) -> Vec<f64> {
+        (**self).breakpoints_m()
+    }
+    fn arc_length_m(&self, x0_m: f64, x1_m: f64) -> f64 {
+        (**self).arc_length_m(x0_m, x1_m)
+    }
+}
+
+impl<P: Profile + ?Sized> Profile for Box<P> {
+    fn x_start_m(&self) -> f64 {
+        (**self).x_start_m()
+    }
+    fn x_end_m(&self) -> f64 {
+        (**self).x_end_m()
+    }
+    fn eval(&self, x_m: f64) -> SurfacePoint {
+        (**self).eval(x_m)
+    }
+    fn breakpoints_m(&self) -> Vec<f64> {
+        (**self).breakpoints_m()
+    }
+    fn arc_length_m(&self, x0_m: f64, x1_m: f64) -> f64 {
+        (**self).arc_length_m(x0_m, x1_m)
+    }
+}
