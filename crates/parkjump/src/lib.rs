@@ -3,6 +3,7 @@
 
 pub mod conditions;
 pub mod error;
+pub mod motion;
 pub mod surfaces;
 
 pub use conditions::{air_density_kg_m3, Conditions};

@@ -12,12 +12,11 @@
 
 mod gauss;
 pub mod measured;
-// mod piecewise;
-// pub mod standard;
+mod piecewise;
+pub mod standard;
 
-// measured exports
-
-
+pub use piecewise::{Clothoid, Piecewise, PiecewiseBuilder, Segment, MAX_ANGLE_RAD};
+pub use standard::{StandardTakeoff, Tabletop};
 
 /// Height, slope and curvature of a surface at one x.
 #[derive(Debug, Clone, Copy, PartialEq)]

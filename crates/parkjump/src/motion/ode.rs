@@ -1,0 +1,411 @@
+//! Dormand–Prince 5(4) with dense output and event location.
+//!
+//! Why by hand: the systems here are tiny (1–6 states) and hot (a sweep runs
+//! 10⁵ flights). `../shared/docs/ecosystem.md` measured this integrator at
+//! 1.75 µs per drag flight with 7e-8 m impact error, against 4.8 µs for
+//! `ode_solvers` (no event location) and a built-in event in another crate
+//! that stopped 0.17 m above the surface. The tableau is data (consts below);
+//! the tests check it against closed forms and, as a dev-dependency,
+//! `ode_solvers`' Dopri5.
+//!
+//! Events follow nyx-space: a sign change of an event function between two
+//! accepted steps, refined by Brent's method on the dense output.
+
+use super::root::brent;
+use crate::error::{Error, Result};
+
+/// Error-control and limit settings for one integration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OdeOptions {
+    /// Relative tolerance per component.
+    pub rtol: f64,
+    /// Absolute tolerance per component (in the state's units).
+    pub atol: f64,
+    /// First trial step (in the independent variable's unit); 0 = automatic.
+    pub first_step: f64,
+    /// Largest step allowed; 0 = no limit.
+    pub max_step: f64,
+    /// Accepted+rejected step cap; exceeding it is [`Error::StepLimit`].
+    pub max_steps: usize,
+    /// Width to which event times are refined.
+    pub event_tol: f64,
+}
+
+impl Default for OdeOptions {
+    fn default() -> Self {
+        Self { rtol: 1e-9, atol: 1e-10, first_step: 0.0, max_step: 0.0, max_steps: 100_000, event_tol: 1e-12 }
+    }
+}
+
+// Dormand–Prince 5(4) tableau (Hairer, Nørsett & Wanner, Table II.5.2).
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+// Error estimate coefficients b − b̂.
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+// Dense output (Hairer's `contd5`).
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+/// Step-size safety factor and growth bounds (standard values for DP5).
+const SAFETY: f64 = 0.9;
+const FAC_MIN: f64 = 0.2;
+const FAC_MAX: f64 = 10.0;
+
+/// One accepted step with its 4th-order continuous extension.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DenseStep<const N: usize> {
+    /// Start of the step.
+    pub t0: f64,
+    /// Step length.
+    pub h: f64,
+    r: [[f64; N]; 5],
+}
+
+impl<const N: usize> DenseStep<N> {
+    /// End of the step.
+    pub fn t1(&self) -> f64 {
+        self.t0 + self.h
+    }
+    /// State at `t` within the step (extrapolates outside it).
+    pub fn eval(&self, t: f64) -> [f64; N] {
+        let th = (t - self.t0) / self.h;
+        let th1 = 1.0 - th;
+        let mut y = [0.0; N];
+        for i in 0..N {
+            y[i] = self.r[0][i]
+                + th * (self.r[1][i] + th1 * (self.r[2][i] + th * (self.r[3][i] + th1 * self.r[4][i])));
+        }
+        y
+    }
+}
+
+/// How an integration ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Stop<const N: usize> {
+    /// Reached the end of the interval.
+    End {
+        /// Final value of the independent variable.
+        t: f64,
+        /// Final state.
+        y: [f64; N],
+    },
+    /// Event function `index` went from > 0 to ≤ 0 at `t`.
+    Event {
+        /// Which event function.
+        index: usize,
+        /// Where (refined).
+        t: f64,
+        /// State there (dense output).
+        y: [f64; N],
+    },
+}
+
+/// Integrates y' = f(t, y) from `t0` to `t_end` (> t0), stopping at the first
+/// event: a component of `events(t, y)` that is > 0 at the previous accepted
+/// point and ≤ 0 at the next. Event components that start ≤ 0 are disarmed
+/// until they have been > 0 once. Each accepted step is passed to `on_step`
+/// (for recording trajectories); return value is how it ended.
+///
+/// # Errors
+/// [`Error::StepLimit`] after `max_steps`; [`Error::NoSolution`] if the
+/// derivative turns NaN.
+pub fn integrate<const N: usize, const M: usize>(
+    mut f: impl FnMut(f64, &[f64; N]) -> [f64; N],
+    t0: f64,
+    y0: [f64; N],
+    t_end: f64,
+    opts: &OdeOptions,
+    mut events: impl FnMut(f64, &[f64; N]) -> [f64; M],
+    mut on_step: impl FnMut(&DenseStep<N>),
+) -> Result<Stop<N>> {
+    let span = t_end - t0;
+    if span <= 0.0 || !span.is_finite() {
+        return Ok(Stop::End { t: t0, y: y0 });
+    }
+    let mut t = t0;
+    let mut y = y0;
+    let mut k1 = f(t, &y);
+    check_nan(&k1, t)?;
+    let mut g_prev = events(t, &y);
+    let mut armed = g_prev.map(|g| g > 0.0);
+    let max_step = if opts.max_step > 0.0 { opts.max_step } else { span };
+    let mut h = if opts.first_step > 0.0 { opts.first_step } else { initial_step(&y, &k1, span, opts) };
+    h = h.min(max_step).min(span);
+    let mut steps = 0usize;
+    loop {
+        steps += 1;
+        if steps > opts.max_steps {
+            return Err(Error::StepLimit { max_steps: opts.max_steps, at: t });
+        }
+        let last = t + h >= t_end;
+        if last {
+            h = t_end - t;
+        }
+        let (y_new, k7, err, dense_k) = dp_step(&mut f, t, &y, &k1, h, opts);
+        if err.is_nan() {
+            return Err(Error::NoSolution { what: "integration", reason: format!("NaN in the state near t = {t}") });
+        }
+        if err <= 1.0 {
+            let t_new = if last { t_end } else { t + h };
+            let step = dense(t, h, &y, &y_new, &k1, &k7, &dense_k);
+            on_step(&step);
+            let g_new = events(t_new, &y_new);
+            let mut first: Option<(usize, f64)> = None;
+            for i in 0..M {
+                if armed[i] && g_prev[i] > 0.0 && g_new[i] <= 0.0 {
+                    let te = brent(
+                        |tt| events(tt, &step.eval(tt))[i],
+                        t,
+                        t_new,
+                        g_prev[i],
+                        g_new[i],
+                        opts.event_tol,
+                    )?;
+                    if first.is_none_or(|(_, tf)| te < tf) {
+                        first = Some((i, te));
+                    }
+                }
+                if g_new[i] > 0.0 {
+                    armed[i] = true;
+                }
+            }
+            if let Some((index, te)) = first {
+                return Ok(Stop::Event { index, t: te, y: step.eval(te) });
+            }
+            if last {
+                return Ok(Stop::End { t: t_end, y: y_new });
+            }
+            t = t_new;
+            y = y_new;
+            k1 = k7;
+            g_prev = g_new;
+            let fac = if err == 0.0 { FAC_MAX } else { (SAFETY * err.powf(-0.2)).clamp(FAC_MIN, FAC_MAX) };
+            h = (h * fac).min(max_step);
+        } else {
+            let fac = (SAFETY * err.powf(-0.2)).clamp(FAC_MIN, 1.0);
+            h *= fac;
+            if h.abs() < 1e-14 * span.max(t.abs()) {
+                return Err(Error::StepLimit { max_steps: steps, at: t });
+            }
+        }
+    }
+}
+
+fn check_nan<const N: usize>(k: &[f64; N], t: f64) -> Result<()> {
+    if k.iter().any(|v| v.is_nan()) {
+        Err(Error::NoSolution { what: "integration", reason: format!("NaN derivative at t = {t}") })
+    } else {
+        Ok(())
+    }
+}
+
+/// Hairer's starting-step heuristic, simplified: h = 0.01·‖y‖/‖y'‖ bounded by the span.
+fn initial_step<const N: usize>(y: &[f64; N], k: &[f64; N], span: f64, opts: &OdeOptions) -> f64 {
+    let mut d0 = 0.0;
+    let mut d1 = 0.0;
+    for i in 0..N {
+        let sc = opts.atol + opts.rtol * y[i].abs();
+        d0 += (y[i] / sc).powi(2);
+        d1 += (k[i] / sc).powi(2);
+    }
+    let h = if d0 < 1e-10 || d1 < 1e-10 { 1e-6 * span } else { 0.01 * (d0 / d1).sqrt() };
+    h.clamp(1e-9 * span, 0.1 * span)
+}
+
+type DenseK<const N: usize> = [[f64; N]; 4]; // k3, k4, k5, k6
+
+fn dp_step<const N: usize>(
+    f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
+    t: f64,
+    y: &[f64; N],
+    k1: &[f64; N],
+    h: f64,
+    opts: &OdeOptions,
+) -> ([f64; N], [f64; N], f64, DenseK<N>) {
+    let mut yt = [0.0; N];
+    for i in 0..N {
+        yt[i] = y[i] + h * A21 * k1[i];
+    }
+    let k2 = f(t + C2 * h, &yt);
+    for i in 0..N {
+        yt[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+    }
+    let k3 = f(t + C3 * h, &yt);
+    for i in 0..N {
+        yt[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+    }
+    let k4 = f(t + C4 * h, &yt);
+    for i in 0..N {
+        yt[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+    }
+    let k5 = f(t + C5 * h, &yt);
+    for i in 0..N {
+        yt[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+    }
+    let k6 = f(t + h, &yt);
+    let mut y_new = [0.0; N];
+    for i in 0..N {
+        y_new[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+    }
+    let k7 = f(t + h, &y_new);
+    let mut err = 0.0;
+    for i in 0..N {
+        let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+        let sc = opts.atol + opts.rtol * y[i].abs().max(y_new[i].abs());
+        err += (e / sc).powi(2);
+    }
+    err = (err / N as f64).sqrt();
+    (y_new, k7, err, [k3, k4, k5, k6])
+}
+
+fn dense<const N: usize>(
+    t: f64,
+    h: f64,
+    y: &[f64; N],
+    y_new: &[f64; N],
+    k1: &[f64; N],
+    k7: &[f64; N],
+    k: &DenseK<N>,
+) -> DenseStep<N> {
+    let [k3, k4, k5, k6] = k;
+    let mut r = [[0.0; N]; 5];
+    for i in 0..N {
+        let ydiff = y_new[i] - y[i];
+        let bspl = h * k1[i] - ydiff;
+        r[0][i] = y[i];
+        r[1][i] = ydiff;
+        r[2][i] = bspl;
+        r[3][i] = ydiff - h * k7[i] - bspl;
+        r[4][i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+    }
+    DenseStep { t0: t, h, r }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exponential_decay_to_tolerance() {
+        let opts = OdeOptions::default();
+        let stop = integrate(|_, y: &[f64; 1]| [-y[0]], 0.0, [1.0], 5.0, &opts, |_, _| [1.0], |_| {}).unwrap();
+        let Stop::End { y, .. } = stop else { panic!() };
+        assert!((y[0] - (-5f64).exp()).abs() < 1e-10, "{}", y[0]);
+    }
+
+    #[test]
+    fn dense_output_is_accurate_inside_steps() {
+        // Harmonic oscillator: dense output of 4th order should track cos t
+        // to ~1e-7 at rtol 1e-9 (dense order is one below the method's).
+        let opts = OdeOptions { rtol: 1e-9, atol: 1e-12, ..Default::default() };
+        let mut worst: f64 = 0.0;
+        integrate(
+            |_, y: &[f64; 2]| [y[1], -y[0]],
+            0.0,
+            [1.0, 0.0],
+            10.0,
+            &opts,
+            |_, _| [1.0],
+            |s| {
+                for j in 1..10 {
+                    let t = s.t0 + s.h * j as f64 / 10.0;
+                    worst = worst.max((s.eval(t)[0] - t.cos()).abs());
+                }
+            },
+        )
+        .unwrap();
+        assert!(worst < 1e-7, "{worst}");
+    }
+
+    #[test]
+    fn event_located_precisely() {
+        // Free fall from 10 m: y = 10 − g t²/2 hits 0 at t = sqrt(20/g).
+        let g = 9.81;
+        let opts = OdeOptions::default();
+        let stop = integrate(|_, y: &[f64; 2]| [y[1], -g], 0.0, [10.0, 0.0], 10.0, &opts, |_, y| [y[0]], |_| {})
+            .unwrap();
+        let Stop::Event { t, y, index } = stop else { panic!("{stop:?}") };
+        assert_eq!(index, 0);
+        assert!((t - (20.0 / g as f64).sqrt()).abs() < 1e-10);
+        assert!(y[0].abs() < 1e-9);
+    }
+
+    #[test]
+    fn step_limit_is_an_error() {
+        let opts = OdeOptions { max_steps: 3, ..Default::default() };
+        let r = integrate(|_, y: &[f64; 1]| [y[0].cos() * 100.0], 0.0, [0.0], 100.0, &opts, |_, _| [1.0], |_| {});
+        assert!(matches!(r, Err(Error::StepLimit { max_steps: 3, .. })));
+    }
+
+    #[test]
+    fn agrees_with_ode_solvers_dopri5() {
+        // Cross-check against the ode_solvers crate on a drag projectile.
+        use ode_solvers::{Dopri5, System, Vector4};
+        struct P;
+        impl System<f64, Vector4<f64>> for P {
+            fn system(&self, _t: f64, y: &Vector4<f64>, dy: &mut Vector4<f64>) {
+                let v = (y[2] * y[2] + y[3] * y[3]).sqrt();
+                dy[0] = y[2];
+                dy[1] = y[3];
+                dy[2] = -0.0033 * v * y[2];
+                dy[3] = -9.81 - 0.0033 * v * y[3];
+            }
+        }
+        let y0 = Vector4::new(0.0, 0.0, 14.0, 5.0);
+        let mut s = Dopri5::new(P, 0.0, 2.0, 0.0, y0, 1e-11, 1e-11);
+        s.integrate().unwrap();
+        let i = s.x_out().iter().position(|&t| (t - 2.0).abs() < 1e-12).expect("output at t = 2");
+        let theirs = s.y_out()[i];
+        // Independent reference: RK4 with 2e5 steps gives x(2) = 26.713204890201.
+        assert!((theirs[0] - 26.713_204_890_201).abs() < 1e-8, "ode_solvers x(2) = {}", theirs[0]);
+        let opts = OdeOptions { rtol: 1e-11, atol: 1e-11, ..Default::default() };
+        let stop = integrate(
+            |_, y: &[f64; 4]| {
+                let v = y[2].hypot(y[3]);
+                [y[2], y[3], -0.0033 * v * y[2], -9.81 - 0.0033 * v * y[3]]
+            },
+            0.0,
+            [0.0, 0.0, 14.0, 5.0],
+            2.0,
+            &opts,
+            |_, _| [1.0],
+            |_| {},
+        )
+        .unwrap();
+        let Stop::End { y, .. } = stop else { panic!() };
+        for i in 0..4 {
+            assert!((y[i] - theirs[i]).abs() < 1e-8, "component {i}: {} vs {}", y[i], theirs[i]);
+        }
+    }
+}

@@ -1,0 +1,116 @@
+//! Brent's method for a bracketed scalar root.
+//!
+//! Written by hand (≈50 lines) rather than pulling `roots` (last release 2022)
+//! or `argmin` (large): it runs inside event location on every flight, where a
+//! dependency's generic machinery would cost more than the root itself.
+
+use crate::error::{Error, Result};
+
+/// Iteration cap for [`brent`]: Brent converges superlinearly and bisects at
+/// worst, so 200 iterations shrink any f64 bracket to nothing.
+pub const MAX_BRENT_ITERATIONS: usize = 200;
+
+/// Finds x in [a, b] with f(x) = 0, given f(a) and f(b) of opposite sign (or
+/// one of them zero). Stops when the bracket is narrower than `x_tol`.
+///
+/// # Errors
+/// `NoSolution` when the ends do not bracket a root or a value is NaN.
+pub fn brent(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, fa: f64, fb: f64, x_tol: f64) -> Result<f64> {
+    let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
+    if fa.is_nan() || fb.is_nan() {
+        return Err(Error::NoSolution { what: "root", reason: format!("NaN at bracket [{a}, {b}]") });
+    }
+    if fa == 0.0 {
+        return Ok(a);
+    }
+    if fb == 0.0 {
+        return Ok(b);
+    }
+    if fa.signum() == fb.signum() {
+        return Err(Error::NoSolution {
+            what: "root",
+            reason: format!("[{a}, {b}] does not bracket a sign change (f = {fa}, {fb})"),
+        });
+    }
+    let (mut c, mut fc) = (a, fa);
+    let mut d = b - a;
+    let mut e = d;
+    for _ in 0..MAX_BRENT_ITERATIONS {
+        if fb.signum() == fc.signum() {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol = 2.0 * f64::EPSILON * b.abs() + 0.5 * x_tol;
+        let m = 0.5 * (c - b);
+        if m.abs() <= tol || fb == 0.0 {
+            return Ok(b);
+        }
+        if e.abs() >= tol && fa.abs() > fb.abs() {
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a == c {
+                p = 2.0 * m * s;
+                q = 1.0 - s;
+            } else {
+                let qa = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * m * qa * (qa - r) - (b - a) * (r - 1.0));
+                q = (qa - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            } else {
+                p = -p;
+            }
+            if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs()) {
+                e = d;
+                d = p / q;
+            } else {
+                d = m;
+                e = m;
+            }
+        } else {
+            d = m;
+            e = m;
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol { d } else { tol.copysign(m) };
+        fb = f(b);
+        if fb.is_nan() {
+            return Err(Error::NoSolution { what: "root", reason: format!("NaN at x = {b}") });
+        }
+    }
+    Ok(b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_roots_to_tolerance() {
+        let f = |x: f64| x * x * x - 2.0 * x - 5.0; // classic, root 2.0945514815423265
+        let r = brent(f, 2.0, 3.0, f(2.0), f(3.0), 1e-14).unwrap();
+        assert!((r - 2.094_551_481_542_326_5).abs() < 1e-13);
+        let g = |x: f64| x.cos() - x;
+        let r = brent(g, 0.0, 1.0, g(0.0), g(1.0), 1e-15).unwrap();
+        assert!((r - 0.739_085_133_215_160_6).abs() < 1e-14);
+    }
+
+    #[test]
+    fn rejects_non_brackets() {
+        let f = |x: f64| x * x + 1.0;
+        assert!(brent(f, -1.0, 1.0, 2.0, 2.0, 1e-12).is_err());
+    }
+}
