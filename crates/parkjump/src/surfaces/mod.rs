@@ -16,6 +16,7 @@ pub mod measured;
 // pub mod standard;
 
 // measured exports
+pub use measured::{inclinometer_to_xy, MeasuredProfile, SmoothingOptions};
 
 
 
