@@ -12,8 +12,17 @@
 
 mod gauss;
 pub mod measured;
+<<<<<<< HEAD
 mod piecewise;
 pub mod standard;
+=======
+// mod piecewise;
+// pub mod standard;
+
+// measured exports
+pub use measured::{inclinometer_to_xy, MeasuredProfile, SmoothingOptions};
+
+>>>>>>> measured
 
 pub use piecewise::{Clothoid, Piecewise, PiecewiseBuilder, Segment, MAX_ANGLE_RAD};
 pub use standard::{StandardTakeoff, Tabletop};
