@@ -77,24 +77,11 @@ mod tests {
 
     #[test]
     fn messages_read_well() {
-        let e = ReadError::NotANumber {
-            row: 7,
-            column: 2,
-            text: "abc".into(),
-        };
+        let e = ReadError::NotANumber { row: 7, column: 2, text: "abc".into() };
         assert_eq!(e.to_string(), "row 7, column 2: 'abc' is not a number");
-        let e = ReadError::MissingColumn {
-            row: 3,
-            found_columns: 1,
-        };
-        assert_eq!(
-            e.to_string(),
-            "row 3 has 1 column(s); every data row needs two values"
-        );
-        let e = ReadError::Io {
-            path: PathBuf::from("survey.csv"),
-            message: "No such file".into(),
-        };
+        let e = ReadError::MissingColumn { row: 3, found_columns: 1 };
+        assert_eq!(e.to_string(), "row 3 has 1 column(s); every data row needs two values");
+        let e = ReadError::Io { path: PathBuf::from("survey.csv"), message: "No such file".into() };
         assert_eq!(e.to_string(), "cannot read 'survey.csv': No such file");
     }
 }

@@ -32,10 +32,7 @@ pub use write::write_csv;
 /// [`ReadError::Io`] if the file cannot be read, [`ReadError::Sheet`] if a
 /// spreadsheet cannot be opened, and otherwise the errors of [`parse_text`].
 pub fn read_file(path: &Path, layout: Layout, units: Units) -> Result<Rows, ReadError> {
-    let bytes = std::fs::read(path).map_err(|e| ReadError::Io {
-        path: path.to_owned(),
-        message: e.to_string(),
-    })?;
+    let bytes = std::fs::read(path).map_err(|e| ReadError::Io { path: path.to_owned(), message: e.to_string() })?;
     if sheet::is_spreadsheet(path) {
         sheet::parse_sheet(bytes, layout, units)
     } else {
@@ -51,19 +48,13 @@ mod tests {
     fn missing_file_is_an_io_error_naming_the_path() {
         let path = Path::new("/definitely/not/here/survey.csv");
         let err = read_file(path, Layout::Xy, Units::Metres).unwrap_err();
-        assert!(
-            matches!(&err, ReadError::Io { path: p, .. } if p == path),
-            "{err:?}"
-        );
-        assert!(err
-            .to_string()
-            .starts_with("cannot read '/definitely/not/here/survey.csv': "));
+        assert!(matches!(&err, ReadError::Io { path: p, .. } if p == path), "{err:?}");
+        assert!(err.to_string().starts_with("cannot read '/definitely/not/here/survey.csv': "));
     }
 
     #[test]
     fn text_file_in_latin1_with_crlf() {
-        let path =
-            std::env::temp_dir().join(format!("parkjump-io-{}-latin1.txt", std::process::id()));
+        let path = std::env::temp_dir().join(format!("parkjump-io-{}-latin1.txt", std::process::id()));
         std::fs::write(&path, b"distance;angle (\xB0)\r\n0;-10\r\n2,5;-9\r\n").unwrap();
         let rows = read_file(&path, Layout::DistanceAngle, Units::Metres);
         let _ = std::fs::remove_file(&path);

@@ -92,16 +92,8 @@ fn number(cell: &Cell, row: usize, column: usize, decimal_comma: bool) -> Result
     };
     match value {
         Some(v) if v.is_finite() => Ok(v),
-        Some(_) => Err(ReadError::NotFinite {
-            row,
-            column,
-            text: cell.display(),
-        }),
-        None => Err(ReadError::NotANumber {
-            row,
-            column,
-            text: cell.display(),
-        }),
+        Some(_) => Err(ReadError::NotFinite { row, column, text: cell.display() }),
+        None => Err(ReadError::NotANumber { row, column, text: cell.display() }),
     }
 }
 
@@ -122,11 +114,7 @@ pub(crate) fn rows_from_records(
     decimal_comma: bool,
 ) -> Result<Rows, ReadError> {
     let scale = units.metres_per_unit();
-    let second_scale = if layout.second_is_length() {
-        scale
-    } else {
-        1.0
-    };
+    let second_scale = if layout.second_is_length() { scale } else { 1.0 };
     let mut rows = Rows::default();
     let mut seen_first = false;
     for record in records {
@@ -138,18 +126,13 @@ pub(crate) fn rows_from_records(
         if !seen_first {
             seen_first = true;
             if !is_number(first, decimal_comma) && !is_number(second, decimal_comma) {
-                rows.header = Some((
-                    first.map(Cell::display).unwrap_or_default(),
-                    second.map(Cell::display).unwrap_or_default(),
-                ));
+                rows.header =
+                    Some((first.map(Cell::display).unwrap_or_default(), second.map(Cell::display).unwrap_or_default()));
                 continue;
             }
         }
         let (Some(first), Some(second)) = (first, second) else {
-            return Err(ReadError::MissingColumn {
-                row: record.row,
-                found_columns: record.cells.len(),
-            });
+            return Err(ReadError::MissingColumn { row: record.row, found_columns: record.cells.len() });
         };
         let a = number(first, record.row, record.first_column, decimal_comma)?;
         let b = number(second, record.row, record.first_column + 1, decimal_comma)?;
@@ -192,43 +175,17 @@ mod tests {
     #[test]
     fn typed_numbers_and_invalid_cells() {
         let records = vec![
-            Record {
-                row: 2,
-                first_column: 3,
-                cells: vec![Cell::Number(1.0), text("2")],
-            },
-            Record {
-                row: 3,
-                first_column: 3,
-                cells: vec![Cell::Number(1.0), Cell::Invalid("#DIV/0!".into())],
-            },
+            Record { row: 2, first_column: 3, cells: vec![Cell::Number(1.0), text("2")] },
+            Record { row: 3, first_column: 3, cells: vec![Cell::Number(1.0), Cell::Invalid("#DIV/0!".into())] },
         ];
         let err = rows_from_records(records, Layout::Xy, Units::Metres, false).unwrap_err();
-        assert_eq!(
-            err,
-            ReadError::NotANumber {
-                row: 3,
-                column: 4,
-                text: "#DIV/0!".into()
-            }
-        );
+        assert_eq!(err, ReadError::NotANumber { row: 3, column: 4, text: "#DIV/0!".into() });
     }
 
     #[test]
     fn mixed_first_row_is_data_not_header() {
-        let records = vec![Record {
-            row: 1,
-            first_column: 1,
-            cells: vec![text("1O"), text("2")],
-        }];
+        let records = vec![Record { row: 1, first_column: 1, cells: vec![text("1O"), text("2")] }];
         let err = rows_from_records(records, Layout::Xy, Units::Metres, false).unwrap_err();
-        assert_eq!(
-            err,
-            ReadError::NotANumber {
-                row: 1,
-                column: 1,
-                text: "1O".into()
-            }
-        );
+        assert_eq!(err, ReadError::NotANumber { row: 1, column: 1, text: "1O".into() });
     }
 }

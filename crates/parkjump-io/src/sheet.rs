@@ -18,29 +18,19 @@ use crate::{Layout, ReadError, Rows, Units};
 /// reported as [`ReadError::Sheet`], so no input can bring the caller down.
 pub(crate) fn parse_sheet(bytes: Vec<u8>, layout: Layout, units: Units) -> Result<Rows, ReadError> {
     std::panic::catch_unwind(move || parse_sheet_inner(bytes, layout, units)).unwrap_or_else(|_| {
-        Err(ReadError::Sheet {
-            message: "the file is malformed (the spreadsheet reader gave up)".into(),
-        })
+        Err(ReadError::Sheet { message: "the file is malformed (the spreadsheet reader gave up)".into() })
     })
 }
 
 fn parse_sheet_inner(bytes: Vec<u8>, layout: Layout, units: Units) -> Result<Rows, ReadError> {
-    let mut workbook =
-        open_workbook_auto_from_rs(Cursor::new(bytes)).map_err(|e| ReadError::Sheet {
-            message: format!("not a workbook calamine can read ({e})"),
-        })?;
+    let mut workbook = open_workbook_auto_from_rs(Cursor::new(bytes))
+        .map_err(|e| ReadError::Sheet { message: format!("not a workbook calamine can read ({e})") })?;
     let range = workbook
         .worksheet_range_at(0)
-        .ok_or_else(|| ReadError::Sheet {
-            message: "the workbook has no worksheet".into(),
-        })?
-        .map_err(|e| ReadError::Sheet {
-            message: format!("cannot read the first worksheet ({e})"),
-        })?;
+        .ok_or_else(|| ReadError::Sheet { message: "the workbook has no worksheet".into() })?
+        .map_err(|e| ReadError::Sheet { message: format!("cannot read the first worksheet ({e})") })?;
     let Some((first_row, first_column)) = range.start() else {
-        return Err(ReadError::Empty {
-            what: "the first worksheet is empty".into(),
-        });
+        return Err(ReadError::Empty { what: "the first worksheet is empty".into() });
     };
     let records = range.rows().enumerate().map(|(i, cells)| Record {
         row: first_row as usize + i + 1,
@@ -88,13 +78,8 @@ mod tests {
             use std::sync::atomic::{AtomicUsize, Ordering};
             static COUNTER: AtomicUsize = AtomicUsize::new(0);
             let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-            let nanos = std::time::SystemTime::now()
-                .duration_since(std::time::UNIX_EPOCH)
-                .map_or(0, |d| d.as_nanos());
-            TempFile(std::env::temp_dir().join(format!(
-                "parkjump-io-{}-{nanos}-{n}-{name}",
-                std::process::id()
-            )))
+            let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
+            TempFile(std::env::temp_dir().join(format!("parkjump-io-{}-{nanos}-{n}-{name}", std::process::id())))
         }
     }
 
@@ -105,17 +90,12 @@ mod tests {
     }
 
     /// Writes a workbook whose first sheet is filled by `fill`.
-    fn workbook(
-        name: &str,
-        fill: impl FnOnce(&mut rust_xlsxwriter::Worksheet) -> Result<(), XlsxError>,
-    ) -> TempFile {
+    fn workbook(name: &str, fill: impl FnOnce(&mut rust_xlsxwriter::Worksheet) -> Result<(), XlsxError>) -> TempFile {
         let file = TempFile::new(name);
         let mut wb = Workbook::new();
         fill(wb.add_worksheet()).expect("fill worksheet");
         // A second sheet that must be ignored.
-        wb.add_worksheet()
-            .write_string(0, 0, "not this one")
-            .expect("write second sheet");
+        wb.add_worksheet().write_string(0, 0, "not this one").expect("write second sheet");
         wb.save(&file.0).expect("save workbook");
         file
     }
@@ -156,14 +136,7 @@ mod tests {
             Ok(())
         });
         let err = read(&file, Layout::DistanceAngle, Units::Feet).unwrap_err();
-        assert_eq!(
-            err,
-            ReadError::NotANumber {
-                row: 7,
-                column: 4,
-                text: "steep".into()
-            }
-        );
+        assert_eq!(err, ReadError::NotANumber { row: 7, column: 4, text: "steep".into() });
         let file = workbook("offset-ok.xlsx", |ws| {
             ws.write_number(4, 2, 10.0)?;
             ws.write_number(4, 3, 30.0)?;
@@ -173,10 +146,7 @@ mod tests {
         });
         let rows = read(&file, Layout::DistanceAngle, Units::Feet).unwrap();
         assert_eq!(rows.header, None);
-        assert_eq!(
-            rows.values,
-            vec![(10.0 * 0.3048, 30.0), (20.0 * 0.3048, 25.0)]
-        );
+        assert_eq!(rows.values, vec![(10.0 * 0.3048, 30.0), (20.0 * 0.3048, 25.0)]);
         assert_eq!(rows.source_rows, vec![5, 8]);
     }
 
@@ -190,31 +160,14 @@ mod tests {
             Ok(())
         });
         let err = read(&file, Layout::Xy, Units::Metres).unwrap_err();
-        assert_eq!(
-            err,
-            ReadError::NotANumber {
-                row: 2,
-                column: 2,
-                text: "TRUE".into()
-            }
-        );
+        assert_eq!(err, ReadError::NotANumber { row: 2, column: 2, text: "TRUE".into() });
         let file = workbook("nan.xlsx", |ws| {
             ws.write_number(0, 0, 0.0)?;
             ws.write_string(0, 1, "NaN")?;
             Ok(())
         });
         let err = read(&file, Layout::Xy, Units::Metres).unwrap_err();
-        assert!(
-            matches!(
-                err,
-                ReadError::NotFinite {
-                    row: 1,
-                    column: 2,
-                    ..
-                }
-            ),
-            "{err:?}"
-        );
+        assert!(matches!(err, ReadError::NotFinite { row: 1, column: 2, .. }), "{err:?}");
         let file = workbook("missing.xlsx", |ws| {
             ws.write_number(0, 0, 0.0)?;
             ws.write_number(0, 1, 1.0)?;
@@ -233,41 +186,26 @@ mod tests {
             Ok(())
         });
         let err = read(&file, Layout::Xy, Units::Metres).unwrap_err();
-        assert_eq!(
-            err,
-            ReadError::MissingColumn {
-                row: 1,
-                found_columns: 1
-            }
-        );
+        assert_eq!(err, ReadError::MissingColumn { row: 1, found_columns: 1 });
     }
 
     #[test]
     fn empty_and_header_only_sheets() {
         let file = workbook("empty.xlsx", |_| Ok(()));
-        assert!(matches!(
-            read(&file, Layout::Xy, Units::Metres),
-            Err(ReadError::Empty { .. })
-        ));
+        assert!(matches!(read(&file, Layout::Xy, Units::Metres), Err(ReadError::Empty { .. })));
         let file = workbook("header-only.xlsx", |ws| {
             ws.write_string(0, 0, "x")?;
             ws.write_string(0, 1, "y")?;
             Ok(())
         });
-        assert!(matches!(
-            read(&file, Layout::Xy, Units::Metres),
-            Err(ReadError::Empty { .. })
-        ));
+        assert!(matches!(read(&file, Layout::Xy, Units::Metres), Err(ReadError::Empty { .. })));
     }
 
     #[test]
     fn not_a_workbook_is_a_sheet_error() {
         let file = TempFile::new("garbage.xlsx");
         std::fs::write(&file.0, b"x,y\n0,1\n").unwrap();
-        assert!(matches!(
-            read(&file, Layout::Xy, Units::Metres),
-            Err(ReadError::Sheet { .. })
-        ));
+        assert!(matches!(read(&file, Layout::Xy, Units::Metres), Err(ReadError::Sheet { .. })));
     }
 
     #[test]

@@ -91,10 +91,7 @@ pub fn parse_text(text: &str, layout: Layout, units: Units) -> Result<Rows, Read
     let records = lines.into_iter().map(|(row, line)| Record {
         row,
         first_column: 1,
-        cells: split_cells(line, delimiter)
-            .into_iter()
-            .map(Cell::Text)
-            .collect(),
+        cells: split_cells(line, delimiter).into_iter().map(Cell::Text).collect(),
     });
     rows_from_records(records, layout, units, delimiter.allows_decimal_comma())
 }
@@ -109,9 +106,7 @@ pub(crate) fn decode(bytes: &[u8]) -> String {
             // An odd trailing byte cannot be a code unit.
             _ => 0xFFFD,
         });
-        char::decode_utf16(units)
-            .map(|c| c.unwrap_or(char::REPLACEMENT_CHARACTER))
-            .collect()
+        char::decode_utf16(units).map(|c| c.unwrap_or(char::REPLACEMENT_CHARACTER)).collect()
     };
     match bytes {
         [0xFF, 0xFE, ..] => utf16(false),
@@ -185,10 +180,7 @@ fn detect_delimiter<'a>(lines: impl Iterator<Item = &'a str> + Clone) -> Delimit
 /// quotes is a literal quote).
 fn split_cells(line: &str, delimiter: Delimiter) -> Vec<String> {
     let Some(d) = delimiter.char() else {
-        return line
-            .split_whitespace()
-            .map(|cell| unquote(cell).to_owned())
-            .collect();
+        return line.split_whitespace().map(|cell| unquote(cell).to_owned()).collect();
     };
     let mut cells = Vec::new();
     let mut cell = String::new();
@@ -220,9 +212,7 @@ fn split_cells(line: &str, delimiter: Delimiter) -> Vec<String> {
 }
 
 fn unquote(cell: &str) -> &str {
-    cell.strip_prefix('"')
-        .and_then(|c| c.strip_suffix('"'))
-        .unwrap_or(cell)
+    cell.strip_prefix('"').and_then(|c| c.strip_suffix('"')).unwrap_or(cell)
 }
 
 #[cfg(test)]
@@ -259,14 +249,7 @@ mod tests {
         assert_eq!(rows.values, vec![(0.0, 1.0), (2.0, 3.0)]);
         assert_eq!(rows.source_rows, vec![5, 7]);
         let err = xy("x,y\r\n\r\n0,1\r\n\r\n2,oops\r\n").unwrap_err();
-        assert_eq!(
-            err,
-            ReadError::NotANumber {
-                row: 5,
-                column: 2,
-                text: "oops".into()
-            }
-        );
+        assert_eq!(err, ReadError::NotANumber { row: 5, column: 2, text: "oops".into() });
     }
 
     #[test]
@@ -307,30 +290,19 @@ mod tests {
         let rows = xy("0,1\n").unwrap();
         assert_eq!(rows.header, None);
         let rows = xy("distance (m),height (m)\n0,1\n").unwrap();
-        assert_eq!(
-            rows.header,
-            Some(("distance (m)".into(), "height (m)".into()))
-        );
+        assert_eq!(rows.header, Some(("distance (m)".into(), "height (m)".into())));
     }
 
     #[test]
     fn text_after_the_header_is_an_error_with_row_column_and_text() {
         let err = xy("x,y\n0,1\n1,2\nunits,m\n").unwrap_err();
-        assert_eq!(
-            err,
-            ReadError::NotANumber {
-                row: 4,
-                column: 1,
-                text: "units".into()
-            }
-        );
+        assert_eq!(err, ReadError::NotANumber { row: 4, column: 1, text: "units".into() });
         assert_eq!(err.to_string(), "row 4, column 1: 'units' is not a number");
     }
 
     #[test]
     fn comments_are_skipped() {
-        let rows =
-            xy("# survey 2024-02-01, crew B\nx,y\n# take-off\n0,1\n  # knuckle\n2,3\n").unwrap();
+        let rows = xy("# survey 2024-02-01, crew B\nx,y\n# take-off\n0,1\n  # knuckle\n2,3\n").unwrap();
         assert_eq!(rows.values, vec![(0.0, 1.0), (2.0, 3.0)]);
         assert_eq!(rows.source_rows, vec![4, 6]);
         assert_eq!(rows.header, Some(("x".into(), "y".into())));
@@ -341,13 +313,7 @@ mod tests {
         let rows = xy("x,y,note\n0,1,start\n2,3,,\n4,5,\n").unwrap();
         assert_eq!(rows.values, vec![(0.0, 1.0), (2.0, 3.0), (4.0, 5.0)]);
         let err = xy("x,y\n0,1\n2\n").unwrap_err();
-        assert_eq!(
-            err,
-            ReadError::MissingColumn {
-                row: 3,
-                found_columns: 1
-            }
-        );
+        assert_eq!(err, ReadError::MissingColumn { row: 3, found_columns: 1 });
         let err = xy("0,1\n2,,3\n").unwrap_err();
         assert_eq!(err, ReadError::EmptyCell { row: 2, column: 2 });
         let err = xy("0,1\n,2\n").unwrap_err();
@@ -373,21 +339,10 @@ mod tests {
             ("0,1\n1,1e999\n", "1e999"),
         ] {
             let err = xy(text).unwrap_err();
-            assert_eq!(
-                err,
-                ReadError::NotFinite {
-                    row: 2,
-                    column: 2,
-                    text: bad.into()
-                },
-                "{text:?}"
-            );
+            assert_eq!(err, ReadError::NotFinite { row: 2, column: 2, text: bad.into() }, "{text:?}");
         }
         // A first row of NaNs is not taken for a header.
-        assert!(matches!(
-            xy("nan,nan\n"),
-            Err(ReadError::NotFinite { row: 1, .. })
-        ));
+        assert!(matches!(xy("nan,nan\n"), Err(ReadError::NotFinite { row: 1, .. })));
     }
 
     #[test]
@@ -441,8 +396,8 @@ mod tests {
     fn never_panics_on_random_input() {
         // Pieces that exercise every rule, plus raw bytes.
         const PIECES: [&str; 24] = [
-            ",", ";", "\t", " ", "\n", "\r", "\r\n", "#", "\"", "1", "-", "+", "e", ".", "0,5",
-            "nan", "inf", "x", "\u{feff}", "\u{2212}", "é", "1e999", "", "9",
+            ",", ";", "\t", " ", "\n", "\r", "\r\n", "#", "\"", "1", "-", "+", "e", ".", "0,5", "nan", "inf", "x",
+            "\u{feff}", "\u{2212}", "é", "1e999", "", "9",
         ];
         let mut rng = XorShift(0x9E37_79B9_7F4A_7C15);
         for _ in 0..5_000 {

@@ -130,10 +130,7 @@ mod tests {
             assert_eq!(s.parse::<Units>(), Ok(Units::Feet), "{s:?}");
         }
         let err = "yd".parse::<Units>().unwrap_err();
-        assert_eq!(
-            err.to_string(),
-            "unknown length unit 'yd': use 'm' (metres) or 'ft' (feet)"
-        );
+        assert_eq!(err.to_string(), "unknown length unit 'yd': use 'm' (metres) or 'ft' (feet)");
     }
 
     #[test]

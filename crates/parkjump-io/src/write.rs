@@ -24,25 +24,14 @@ use std::io;
 /// assert_eq!(String::from_utf8(out).unwrap(), "x_m,y_m\n0,1.5\n2,-0.25\n");
 /// # Ok::<(), std::io::Error>(())
 /// ```
-pub fn write_csv<W: io::Write>(
-    writer: W,
-    header: &[&str],
-    rows: impl IntoIterator<Item = Vec<f64>>,
-) -> io::Result<()> {
-    let mut csv = csv::WriterBuilder::new()
-        .terminator(csv::Terminator::Any(b'\n'))
-        .from_writer(writer);
+pub fn write_csv<W: io::Write>(writer: W, header: &[&str], rows: impl IntoIterator<Item = Vec<f64>>) -> io::Result<()> {
+    let mut csv = csv::WriterBuilder::new().terminator(csv::Terminator::Any(b'\n')).from_writer(writer);
     csv.write_record(header)?;
     for (i, row) in rows.into_iter().enumerate() {
         if row.len() != header.len() {
             return Err(io::Error::new(
                 io::ErrorKind::InvalidInput,
-                format!(
-                    "output row {} has {} values but the header has {} columns",
-                    i + 1,
-                    row.len(),
-                    header.len()
-                ),
+                format!("output row {} has {} values but the header has {} columns", i + 1, row.len(), header.len()),
             ));
         }
         csv.write_record(row.iter().map(|v| v.to_string()))?;
@@ -59,12 +48,7 @@ mod tests {
     fn round_trips_through_parse_text() {
         let values = vec![(0.1, 1.0 / 3.0), (-0.0, 1e-300), (1e10, -2.5)];
         let mut out = Vec::new();
-        write_csv(
-            &mut out,
-            &["x_m", "y_m"],
-            values.iter().map(|&(a, b)| vec![a, b]),
-        )
-        .unwrap();
+        write_csv(&mut out, &["x_m", "y_m"], values.iter().map(|&(a, b)| vec![a, b])).unwrap();
         let text = String::from_utf8(out).unwrap();
         let rows = parse_text(&text, Layout::Xy, Units::Metres).unwrap();
         assert_eq!(rows.values, values);

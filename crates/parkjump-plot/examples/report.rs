@@ -6,9 +6,7 @@
 use parkjump_plot::{Chart, Color, Dash, Figure, HLine, Series, Style, PALETTE};
 
 fn main() -> std::io::Result<()> {
-    let path = std::env::args()
-        .nth(1)
-        .unwrap_or_else(|| "report.svg".into());
+    let path = std::env::args().nth(1).unwrap_or_else(|| "report.svg".into());
 
     // Landing surface: a table top then a 25 % slope, ground below it.
     let surface: Vec<(f64, f64)> = (0..=50)
@@ -38,39 +36,24 @@ fn main() -> std::io::Result<()> {
         .with(Series::line("rider, 12 m/s", flight, PALETTE[1]).dashed(Dash::Dashed))
         .with_equal_aspect();
 
-    let efh: Vec<(f64, f64)> = (1..=12)
-        .map(|i| (i as f64 * 3.0, 0.6 + 0.12 * i as f64))
-        .collect();
+    let efh: Vec<(f64, f64)> = (1..=12).map(|i| (i as f64 * 3.0, 0.6 + 0.12 * i as f64)).collect();
     let efh_chart = Chart::new("Equivalent fall height", "landing distance (m)", "EFH (m)")
         .bars("EFH", efh, PALETTE[0], 2.0)
         .hline(1.5, "1.5 m criterion", PALETTE[1]);
 
-    let speed: Vec<(f64, f64)> = (0..=40)
-        .map(|i| (i as f64, (2.0 * 9.81 * 0.3 * i as f64 + 4.0).sqrt()))
-        .collect();
-    let mut speed_chart = Chart::new(
-        "Approach speed",
-        "distance along approach (m)",
-        "speed (m/s)",
-    )
-    .with_y2_label("speed (km/h)")
-    .line("speed", speed.clone(), PALETTE[2])
-    .with(
-        Series::new(
-            "",
-            speed.iter().map(|&(x, v)| (x, v * 3.6)).collect(),
-            Style::Line {
-                color: PALETTE[2],
-                width: 0.0,
-                dash: Dash::Solid,
-            },
-        )
-        .on_right(),
-    );
-    speed_chart.hlines.push(HLine {
-        dash: Dash::Dotted,
-        ..HLine::new(10.0, "target 10 m/s", Color::GREY)
-    });
+    let speed: Vec<(f64, f64)> = (0..=40).map(|i| (i as f64, (2.0 * 9.81 * 0.3 * i as f64 + 4.0).sqrt())).collect();
+    let mut speed_chart = Chart::new("Approach speed", "distance along approach (m)", "speed (m/s)")
+        .with_y2_label("speed (km/h)")
+        .line("speed", speed.clone(), PALETTE[2])
+        .with(
+            Series::new(
+                "",
+                speed.iter().map(|&(x, v)| (x, v * 3.6)).collect(),
+                Style::Line { color: PALETTE[2], width: 0.0, dash: Dash::Solid },
+            )
+            .on_right(),
+        );
+    speed_chart.hlines.push(HLine { dash: Dash::Dotted, ..HLine::new(10.0, "target 10 m/s", Color::GREY) });
 
     let fig = Figure {
         width_px: 820.0,

@@ -144,15 +144,7 @@ pub struct Series {
 impl Series {
     /// A solid line, 1.5 px wide, on the left axis.
     pub fn line(label: impl Into<String>, points: Vec<(f64, f64)>, color: Color) -> Self {
-        Self::new(
-            label,
-            points,
-            Style::Line {
-                color,
-                width: 1.5,
-                dash: Dash::Solid,
-            },
-        )
+        Self::new(label, points, Style::Line { color, width: 1.5, dash: Dash::Solid })
     }
 
     /// Circles of radius 3 px, on the left axis.
@@ -161,23 +153,13 @@ impl Series {
     }
 
     /// Bars `width` data units of x wide, from y = 0, on the left axis.
-    pub fn bars(
-        label: impl Into<String>,
-        points: Vec<(f64, f64)>,
-        color: Color,
-        width: f64,
-    ) -> Self {
+    pub fn bars(label: impl Into<String>, points: Vec<(f64, f64)>, color: Color, width: f64) -> Self {
         Self::new(label, points, Style::Bars { color, width })
     }
 
     /// A series in any style on the left axis.
     pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>, style: Style) -> Self {
-        Series {
-            label: label.into(),
-            points,
-            style,
-            axis: Axis::Left,
-        }
+        Series { label: label.into(), points, style, axis: Axis::Left }
     }
 
     /// The same series measured against the right axis.
@@ -215,13 +197,7 @@ pub struct HLine {
 impl HLine {
     /// A dashed reference line on the left axis.
     pub fn new(y: f64, label: impl Into<String>, color: Color) -> Self {
-        HLine {
-            y,
-            label: label.into(),
-            color,
-            dash: Dash::Dashed,
-            axis: Axis::Left,
-        }
+        HLine { y, label: label.into(), color, dash: Dash::Dashed, axis: Axis::Left }
     }
 }
 
@@ -259,11 +235,7 @@ pub struct Chart {
 
 impl Chart {
     /// An empty chart with a title and axis labels (include units).
-    pub fn new(
-        title: impl Into<String>,
-        x_label: impl Into<String>,
-        y_label: impl Into<String>,
-    ) -> Self {
+    pub fn new(title: impl Into<String>, x_label: impl Into<String>, y_label: impl Into<String>) -> Self {
         Chart {
             title: title.into(),
             x_label: x_label.into(),
@@ -294,34 +266,14 @@ impl Chart {
     }
 
     /// Adds bars `width` data units of x wide on the left axis.
-    pub fn bars(
-        self,
-        label: impl Into<String>,
-        points: Vec<(f64, f64)>,
-        color: Color,
-        width: f64,
-    ) -> Self {
+    pub fn bars(self, label: impl Into<String>, points: Vec<(f64, f64)>, color: Color, width: f64) -> Self {
         self.with(Series::bars(label, points, color, width))
     }
 
     /// Adds a filled band between `upper` and `lower` (opacity 0.35) on the
     /// left axis, e.g. snow between a landing surface and the ground.
-    pub fn band(
-        self,
-        label: impl Into<String>,
-        upper: Vec<(f64, f64)>,
-        lower: Vec<(f64, f64)>,
-        color: Color,
-    ) -> Self {
-        self.with(Series::new(
-            label,
-            upper,
-            Style::Band {
-                color,
-                opacity: 0.35,
-                lower,
-            },
-        ))
+    pub fn band(self, label: impl Into<String>, upper: Vec<(f64, f64)>, lower: Vec<(f64, f64)>, color: Color) -> Self {
+        self.with(Series::new(label, upper, Style::Band { color, opacity: 0.35, lower }))
     }
 
     /// Adds a dashed horizontal reference line on the left axis.
@@ -376,39 +328,19 @@ impl Chart {
         let mut entries = Vec::new();
         for s in self.series.iter().filter(|s| !s.label.is_empty()) {
             let swatch = match &s.style {
-                Style::Line { color, width, dash } => Swatch::Line {
-                    color: *color,
-                    width: *width,
-                    dash: *dash,
-                },
-                Style::Markers { color, radius } => Swatch::Marker {
-                    color: *color,
-                    radius: *radius,
-                },
-                Style::Bars { color, .. } => Swatch::Rect {
-                    color: *color,
-                    opacity: 1.0,
-                },
+                Style::Line { color, width, dash } => Swatch::Line { color: *color, width: *width, dash: *dash },
+                Style::Markers { color, radius } => Swatch::Marker { color: *color, radius: *radius },
+                Style::Bars { color, .. } => Swatch::Rect { color: *color, opacity: 1.0 },
                 Style::Area { color, opacity } | Style::Band { color, opacity, .. } => {
-                    Swatch::Rect {
-                        color: *color,
-                        opacity: *opacity,
-                    }
+                    Swatch::Rect { color: *color, opacity: *opacity }
                 }
             };
-            entries.push(LegendEntry {
-                label: s.label.clone(),
-                swatch,
-            });
+            entries.push(LegendEntry { label: s.label.clone(), swatch });
         }
         for h in self.hlines.iter().filter(|h| !h.label.is_empty()) {
             entries.push(LegendEntry {
                 label: h.label.clone(),
-                swatch: Swatch::Line {
-                    color: h.color,
-                    width: 1.5,
-                    dash: h.dash,
-                },
+                swatch: Swatch::Line { color: h.color, width: 1.5, dash: h.dash },
             });
         }
         entries
@@ -416,8 +348,7 @@ impl Chart {
 
     /// Data extent of everything on the x axis, the left and the right axis.
     fn data_extents(&self) -> (Extent, Extent, Extent) {
-        let (mut x, mut left, mut right) =
-            (Extent::default(), Extent::default(), Extent::default());
+        let (mut x, mut left, mut right) = (Extent::default(), Extent::default(), Extent::default());
         for s in &self.series {
             let y = match s.axis {
                 Axis::Left => &mut left,
@@ -465,29 +396,18 @@ impl Chart {
     pub(crate) fn layout(&self, w: f64, h: f64) -> Layout {
         let entries = self.legend_entries();
         let (x_ext, left_ext, right_ext) = self.data_extents();
-        let no_data =
-            x_ext.range().is_none() && left_ext.range().is_none() && right_ext.range().is_none();
+        let no_data = x_ext.range().is_none() && left_ext.range().is_none() && right_ext.range().is_none();
 
         let x_base = resolve_range(self.x_range, &x_ext);
         let y_base = resolve_range(self.y_range, &left_ext);
         let right_axis = self.has_right_axis();
-        let y2_range = if right_ext.range().is_some() {
-            resolve_range(None, &right_ext)
-        } else {
-            y_base
-        };
+        let y2_range = if right_ext.range().is_some() { resolve_range(None, &right_ext) } else { y_base };
 
-        let top = if self.title.is_empty() {
-            PAD_PX + TICK_FONT_PX / 2.0
-        } else {
-            PAD_PX + TITLE_FONT_PX + 10.0
-        };
+        let top = if self.title.is_empty() { PAD_PX + TICK_FONT_PX / 2.0 } else { PAD_PX + TITLE_FONT_PX + 10.0 };
 
         // Legend: to the right if narrow and short enough, else below.
-        let entry_widths: Vec<f64> = entries
-            .iter()
-            .map(|e| SWATCH_PX + SWATCH_GAP_PX + text_width(&e.label, LEGEND_FONT_PX))
-            .collect();
+        let entry_widths: Vec<f64> =
+            entries.iter().map(|e| SWATCH_PX + SWATCH_GAP_PX + text_width(&e.label, LEGEND_FONT_PX)).collect();
         let right_legend_w = entry_widths.iter().cloned().fold(0.0, f64::max) + 2.0 * PAD_PX;
         let right_legend_h = entries.len() as f64 * LEGEND_ROW_PX + PAD_PX;
         let legend_at_right = !entries.is_empty()
@@ -505,11 +425,7 @@ impl Chart {
         let bottom = TICK_LEN_PX
             + TICK_FONT_PX
             + 6.0
-            + if self.x_label.is_empty() {
-                0.0
-            } else {
-                LABEL_FONT_PX + 4.0
-            }
+            + if self.x_label.is_empty() { 0.0 } else { LABEL_FONT_PX + 4.0 }
             + PAD_PX
             + legend_below_h;
 
@@ -524,11 +440,7 @@ impl Chart {
         for pass in 0..3 {
             let pw = (w - left - right).max(MIN_PLOT_PX);
             let ph = (h - top - bottom).max(MIN_PLOT_PX);
-            ranges = if self.equal_aspect {
-                equalize(x_base, y_base, pw, ph)
-            } else {
-                (x_base, y_base)
-            };
+            ranges = if self.equal_aspect { equalize(x_base, y_base, pw, ph) } else { (x_base, y_base) };
             let xt = x_ticks(ranges.0, pw);
             let yt = nice_ticks(ranges.1 .0, ranges.1 .1, y_tick_target(ph));
             let y2t = right_axis.then(|| nice_ticks(y2_range.0, y2_range.1, y_tick_target(ph)));
@@ -536,31 +448,15 @@ impl Chart {
                 ticks = (xt, yt, y2t);
                 break;
             }
-            let max_label = |t: &Ticks| {
-                t.labels()
-                    .iter()
-                    .map(|l| text_width(l, TICK_FONT_PX))
-                    .fold(0.0, f64::max)
-            };
-            let y_label_w = if self.y_label.is_empty() {
-                0.0
-            } else {
-                LABEL_FONT_PX + 6.0
-            };
+            let max_label = |t: &Ticks| t.labels().iter().map(|l| text_width(l, TICK_FONT_PX)).fold(0.0, f64::max);
+            let y_label_w = if self.y_label.is_empty() { 0.0 } else { LABEL_FONT_PX + 6.0 };
             left = PAD_PX + y_label_w + max_label(&yt) + TICK_LEN_PX + 4.0;
             // Half of the last x tick label may stick out right of the plot.
-            let x_overhang = xt
-                .labels()
-                .last()
-                .map(|l| text_width(l, TICK_FONT_PX) / 2.0)
-                .unwrap_or(0.0);
+            let x_overhang = xt.labels().last().map(|l| text_width(l, TICK_FONT_PX) / 2.0).unwrap_or(0.0);
             right = match &y2t {
                 Some(t) => {
-                    let y2_label_w = if self.y2_label.as_deref().unwrap_or("").is_empty() {
-                        0.0
-                    } else {
-                        LABEL_FONT_PX + 6.0
-                    };
+                    let y2_label_w =
+                        if self.y2_label.as_deref().unwrap_or("").is_empty() { 0.0 } else { LABEL_FONT_PX + 6.0 };
                     PAD_PX + y2_label_w + max_label(t) + TICK_LEN_PX + 4.0
                 }
                 None => PAD_PX + x_overhang,
@@ -569,12 +465,7 @@ impl Chart {
 
         let pw = (w - left - right).max(MIN_PLOT_PX);
         let ph = (h - top - bottom).max(MIN_PLOT_PX);
-        let frame = Rect {
-            x: left,
-            y: top,
-            w: pw,
-            h: ph,
-        };
+        let frame = Rect { x: left, y: top, w: pw, h: ph };
         let x = Scale::new(ranges.0, (left, left + pw));
         let y = Scale::new(ranges.1, (top + ph, top));
         let y2 = right_axis.then(|| Scale::new(y2_range, (top + ph, top)));
@@ -584,67 +475,27 @@ impl Chart {
         } else if legend_at_right {
             let bx = w - PAD_PX - right_legend_w;
             let positions = (0..entries.len())
-                .map(|i| {
-                    (
-                        bx + PAD_PX,
-                        top + PAD_PX / 2.0 + (i as f64 + 0.5) * LEGEND_ROW_PX,
-                    )
-                })
+                .map(|i| (bx + PAD_PX, top + PAD_PX / 2.0 + (i as f64 + 0.5) * LEGEND_ROW_PX))
                 .collect();
-            Some(Legend {
-                rect: Rect {
-                    x: bx,
-                    y: top,
-                    w: right_legend_w,
-                    h: right_legend_h,
-                },
-                entries,
-                positions,
-            })
+            Some(Legend { rect: Rect { x: bx, y: top, w: right_legend_w, h: right_legend_h }, entries, positions })
         } else {
             let by = h - PAD_PX - legend_below_h + 4.0;
             let mut positions = vec![(0.0, 0.0); entries.len()];
             let row_w: Vec<f64> = below_rows
                 .iter()
-                .map(|r: &Vec<(usize, f64)>| {
-                    r.last()
-                        .map(|&(i, off)| off + entry_widths[i])
-                        .unwrap_or(0.0)
-                })
+                .map(|r: &Vec<(usize, f64)>| r.last().map(|&(i, off)| off + entry_widths[i]).unwrap_or(0.0))
                 .collect();
             let box_w = row_w.iter().cloned().fold(0.0, f64::max) + 2.0 * PAD_PX;
             let bx = (w - box_w) / 2.0;
             for (r, row) in below_rows.iter().enumerate() {
                 for &(i, off) in row {
-                    positions[i] = (
-                        bx + PAD_PX + off,
-                        by + PAD_PX / 2.0 + (r as f64 + 0.5) * LEGEND_ROW_PX,
-                    );
+                    positions[i] = (bx + PAD_PX + off, by + PAD_PX / 2.0 + (r as f64 + 0.5) * LEGEND_ROW_PX);
                 }
             }
-            Some(Legend {
-                rect: Rect {
-                    x: bx,
-                    y: by,
-                    w: box_w,
-                    h: legend_below_h - 4.0,
-                },
-                entries,
-                positions,
-            })
+            Some(Legend { rect: Rect { x: bx, y: by, w: box_w, h: legend_below_h - 4.0 }, entries, positions })
         };
 
-        Layout {
-            frame,
-            x,
-            y,
-            y2,
-            x_ticks: ticks.0,
-            y_ticks: ticks.1,
-            y2_ticks: ticks.2,
-            legend,
-            no_data,
-        }
+        Layout { frame, x, y, y2, x_ticks: ticks.0, y_ticks: ticks.1, y2_ticks: ticks.2, legend, no_data }
     }
 
     /// Writes the chart's elements (no document wrapper) for a `w` × `h` px
@@ -732,28 +583,12 @@ impl Chart {
         for (v, label) in l.x_ticks.values.iter().zip(l.x_ticks.labels()) {
             let px = l.x.map(*v);
             tick_mark(out, px, bottom, px, bottom + TICK_LEN_PX);
-            text(
-                out,
-                px,
-                bottom + TICK_LEN_PX + TICK_FONT_PX,
-                TICK_FONT_PX,
-                Anchor::Middle,
-                "",
-                &label,
-            );
+            text(out, px, bottom + TICK_LEN_PX + TICK_FONT_PX, TICK_FONT_PX, Anchor::Middle, "", &label);
         }
         for (v, label) in l.y_ticks.values.iter().zip(l.y_ticks.labels()) {
             let py = l.y.map(*v);
             tick_mark(out, f.x - TICK_LEN_PX, py, f.x, py);
-            text(
-                out,
-                f.x - TICK_LEN_PX - 2.0,
-                py + TICK_FONT_PX * 0.35,
-                TICK_FONT_PX,
-                Anchor::End,
-                "",
-                &label,
-            );
+            text(out, f.x - TICK_LEN_PX - 2.0, py + TICK_FONT_PX * 0.35, TICK_FONT_PX, Anchor::End, "", &label);
         }
         let mut y2_labels_w = 0.0;
         if let (Some(t), Some(y2)) = (&l.y2_ticks, &l.y2) {
@@ -762,15 +597,7 @@ impl Chart {
                 let py = y2.map(*v);
                 tick_mark(out, right, py, right + TICK_LEN_PX, py);
                 y2_labels_w = text_width(&label, TICK_FONT_PX).max(y2_labels_w);
-                text(
-                    out,
-                    right + TICK_LEN_PX + 2.0,
-                    py + TICK_FONT_PX * 0.35,
-                    TICK_FONT_PX,
-                    Anchor::Start,
-                    "",
-                    &label,
-                );
+                text(out, right + TICK_LEN_PX + 2.0, py + TICK_FONT_PX * 0.35, TICK_FONT_PX, Anchor::Start, "", &label);
             }
         }
 
@@ -870,16 +697,8 @@ fn resolve_range(user: Option<(f64, f64)>, ext: &Extent) -> (f64, f64) {
         Some((lo, hi)) => {
             let (lo, hi) = widen_degenerate(lo, hi);
             let m = (hi - lo) * AUTOSCALE_MARGIN;
-            let lo = if ext.pinned_zero && lo == 0.0 {
-                lo
-            } else {
-                lo - m
-            };
-            let hi = if ext.pinned_zero && hi == 0.0 {
-                hi
-            } else {
-                hi + m
-            };
+            let lo = if ext.pinned_zero && lo == 0.0 { lo } else { lo - m };
+            let hi = if ext.pinned_zero && hi == 0.0 { hi } else { hi + m };
             (lo, hi)
         }
     }
@@ -910,11 +729,7 @@ fn x_ticks(range: (f64, f64), pw: f64) -> Ticks {
     let mut target = ((pw / X_TICK_SPACING_PX).floor() as usize).clamp(2, 10);
     loop {
         let t = nice_ticks(range.0, range.1, target);
-        let widest = t
-            .labels()
-            .iter()
-            .map(|l| text_width(l, TICK_FONT_PX))
-            .fold(0.0, f64::max);
+        let widest = t.labels().iter().map(|l| text_width(l, TICK_FONT_PX)).fold(0.0, f64::max);
         let spacing_px = t.step / (range.1 - range.0) * pw;
         if widest + 8.0 <= spacing_px || target <= 1 {
             return t;
@@ -971,12 +786,7 @@ pub(crate) struct Scale {
 
 impl Scale {
     fn new(data: (f64, f64), px: (f64, f64)) -> Self {
-        Scale {
-            lo: data.0,
-            hi: data.1,
-            px_lo: px.0,
-            px_hi: px.1,
-        }
+        Scale { lo: data.0, hi: data.1, px_lo: px.0, px_hi: px.1 }
     }
 
     /// Pixel position of the data value `v`.
@@ -992,19 +802,9 @@ impl Scale {
 
 #[derive(Debug, Clone)]
 enum Swatch {
-    Line {
-        color: Color,
-        width: f64,
-        dash: Dash,
-    },
-    Marker {
-        color: Color,
-        radius: f64,
-    },
-    Rect {
-        color: Color,
-        opacity: f64,
-    },
+    Line { color: Color, width: f64, dash: Dash },
+    Marker { color: Color, radius: f64 },
+    Rect { color: Color, opacity: f64 },
 }
 
 #[derive(Debug, Clone)]
@@ -1046,18 +846,11 @@ fn tick_mark(out: &mut String, x1: f64, y1: f64, x2: f64, y2: f64) {
 }
 
 fn dash_attrs(dash: Dash, width: f64) -> String {
-    let w = if width.is_finite() {
-        width.max(0.5)
-    } else {
-        1.0
-    };
+    let w = if width.is_finite() { width.max(0.5) } else { 1.0 };
     match dash {
         Dash::Solid => String::new(),
         Dash::Dashed => format!(" stroke-dasharray=\"{},{}\"", num(4.0 * w), num(3.0 * w)),
-        Dash::Dotted => format!(
-            " stroke-dasharray=\"0.01,{}\" stroke-linecap=\"round\"",
-            num(2.5 * w)
-        ),
+        Dash::Dotted => format!(" stroke-dasharray=\"0.01,{}\" stroke-linecap=\"round\"", num(2.5 * w)),
     }
 }
 
@@ -1087,20 +880,13 @@ fn segments(points: &[(f64, f64)], x: &Scale, y: &Scale) -> Vec<Vec<(f64, f64)>>
 }
 
 fn points_attr(pts: &[(f64, f64)]) -> String {
-    pts.iter()
-        .map(|&(x, y)| format!("{},{}", num(x), num(y)))
-        .collect::<Vec<_>>()
-        .join(" ")
+    pts.iter().map(|&(x, y)| format!("{},{}", num(x), num(y))).collect::<Vec<_>>().join(" ")
 }
 
 fn render_series(out: &mut String, s: &Series, x: &Scale, y: &Scale) {
     match &s.style {
         Style::Line { color, width, dash } => {
-            let width = if width.is_finite() {
-                width.max(0.0)
-            } else {
-                1.5
-            };
+            let width = if width.is_finite() { width.max(0.0) } else { 1.5 };
             out.push_str(&format!(
                 "<g class=\"series-line\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" stroke-linejoin=\"round\"{}>\n",
                 color.hex(),
@@ -1123,20 +909,9 @@ fn render_series(out: &mut String, s: &Series, x: &Scale, y: &Scale) {
             out.push_str("</g>\n");
         }
         Style::Markers { color, radius } => {
-            let r = if radius.is_finite() {
-                radius.max(0.0)
-            } else {
-                3.0
-            };
-            out.push_str(&format!(
-                "<g class=\"series-markers\" fill=\"{}\">\n",
-                color.hex()
-            ));
-            for &(px, py) in s
-                .points
-                .iter()
-                .filter(|p| p.0.is_finite() && p.1.is_finite())
-            {
+            let r = if radius.is_finite() { radius.max(0.0) } else { 3.0 };
+            out.push_str(&format!("<g class=\"series-markers\" fill=\"{}\">\n", color.hex()));
+            for &(px, py) in s.points.iter().filter(|p| p.0.is_finite() && p.1.is_finite()) {
                 out.push_str(&format!(
                     "<circle cx=\"{}\" cy=\"{}\" r=\"{}\"/>\n",
                     num(x.map(px)),
@@ -1147,21 +922,10 @@ fn render_series(out: &mut String, s: &Series, x: &Scale, y: &Scale) {
             out.push_str("</g>\n");
         }
         Style::Bars { color, width } => {
-            let half = if width.is_finite() {
-                width.abs() / 2.0
-            } else {
-                0.0
-            };
+            let half = if width.is_finite() { width.abs() / 2.0 } else { 0.0 };
             let base = y.map(y.clamp(0.0));
-            out.push_str(&format!(
-                "<g class=\"series-bars\" fill=\"{}\">\n",
-                color.hex()
-            ));
-            for &(px, py) in s
-                .points
-                .iter()
-                .filter(|p| p.0.is_finite() && p.1.is_finite())
-            {
+            out.push_str(&format!("<g class=\"series-bars\" fill=\"{}\">\n", color.hex()));
+            for &(px, py) in s.points.iter().filter(|p| p.0.is_finite() && p.1.is_finite()) {
                 let (x0, x1) = (x.map(px - half), x.map(px + half));
                 let top = y.map(py);
                 out.push_str(&format!(
@@ -1192,25 +956,11 @@ fn render_series(out: &mut String, s: &Series, x: &Scale, y: &Scale) {
             }
             out.push_str("</g>\n");
         }
-        Style::Band {
-            color,
-            opacity: o,
-            lower,
-        } => {
+        Style::Band { color, opacity: o, lower } => {
             let finite = |p: &&(f64, f64)| p.0.is_finite() && p.1.is_finite();
-            let mut pts: Vec<(f64, f64)> = s
-                .points
-                .iter()
-                .filter(finite)
-                .map(|&(px, py)| (x.map(px), y.map(py)))
-                .collect();
-            pts.extend(
-                lower
-                    .iter()
-                    .rev()
-                    .filter(finite)
-                    .map(|&(px, py)| (x.map(px), y.map(py))),
-            );
+            let mut pts: Vec<(f64, f64)> =
+                s.points.iter().filter(finite).map(|&(px, py)| (x.map(px), y.map(py))).collect();
+            pts.extend(lower.iter().rev().filter(finite).map(|&(px, py)| (x.map(px), y.map(py))));
             out.push_str(&format!(
                 "<g class=\"series-band\" fill=\"{}\" fill-opacity=\"{}\" stroke=\"none\">\n",
                 color.hex(),
@@ -1236,11 +986,7 @@ fn render_legend(out: &mut String, legend: &Legend) {
     for (e, &(sx, cy)) in legend.entries.iter().zip(&legend.positions) {
         match e.swatch {
             Swatch::Line { color, width, dash } => {
-                let width = if width.is_finite() {
-                    width.clamp(0.5, 4.0)
-                } else {
-                    1.5
-                };
+                let width = if width.is_finite() { width.clamp(0.5, 4.0) } else { 1.5 };
                 out.push_str(&format!(
                     "<line x1=\"{0}\" y1=\"{2}\" x2=\"{1}\" y2=\"{2}\" stroke=\"{3}\" stroke-width=\"{4}\"{5}/>\n",
                     num(sx),
@@ -1252,11 +998,7 @@ fn render_legend(out: &mut String, legend: &Legend) {
                 ));
             }
             Swatch::Marker { color, radius } => {
-                let radius = if radius.is_finite() {
-                    radius.clamp(1.5, 5.0)
-                } else {
-                    3.0
-                };
+                let radius = if radius.is_finite() { radius.clamp(1.5, 5.0) } else { 3.0 };
                 out.push_str(&format!(
                     "<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\"/>\n",
                     num(sx + SWATCH_PX / 2.0),

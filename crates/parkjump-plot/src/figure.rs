@@ -35,22 +35,14 @@ pub struct Figure {
 impl Figure {
     /// A figure 800 px wide with 320 px per chart.
     pub fn new(title: impl Into<String>, subtitle: impl Into<String>, charts: Vec<Chart>) -> Self {
-        Figure {
-            title: title.into(),
-            subtitle: subtitle.into(),
-            charts,
-            width_px: 800.0,
-            height_px_per_chart: 320.0,
-        }
+        Figure { title: title.into(), subtitle: subtitle.into(), charts, width_px: 800.0, height_px_per_chart: 320.0 }
     }
 
     /// A standalone SVG document of the whole figure.
     pub fn to_svg(&self) -> String {
         let w = size(self.width_px, MIN_WIDTH_PX);
         let ch = size(self.height_px_per_chart, MIN_CHART_HEIGHT_PX);
-        let max_chars = (((w - 2.0 * PAD_PX) / (SUBTITLE_FONT_PX * SUBTITLE_GLYPH_EM)).floor()
-            as usize)
-            .max(10);
+        let max_chars = (((w - 2.0 * PAD_PX) / (SUBTITLE_FONT_PX * SUBTITLE_GLYPH_EM)).floor() as usize).max(10);
         let lines = wrap(&self.subtitle, max_chars);
 
         let mut y = PAD_PX;
@@ -67,41 +59,17 @@ impl Figure {
             y += SUBTITLE_LINE_PX;
             line_ys.push(y - 4.0);
         }
-        let header = if title_y.is_none() && lines.is_empty() {
-            0.0
-        } else {
-            y + PAD_PX
-        };
-        let body = if self.charts.is_empty() {
-            EMPTY_BODY_PX
-        } else {
-            ch * self.charts.len() as f64
-        };
+        let header = if title_y.is_none() && lines.is_empty() { 0.0 } else { y + PAD_PX };
+        let body = if self.charts.is_empty() { EMPTY_BODY_PX } else { ch * self.charts.len() as f64 };
         let h = header + body;
 
         let mut out = String::new();
         svg::open_document(&mut out, w, h);
         if let Some(ty) = title_y {
-            text(
-                &mut out,
-                w / 2.0,
-                ty,
-                TITLE_FONT_PX,
-                Anchor::Middle,
-                "font-weight=\"bold\"",
-                &self.title,
-            );
+            text(&mut out, w / 2.0, ty, TITLE_FONT_PX, Anchor::Middle, "font-weight=\"bold\"", &self.title);
         }
         for (line, ly) in lines.iter().zip(line_ys) {
-            text(
-                &mut out,
-                w / 2.0,
-                ly,
-                SUBTITLE_FONT_PX,
-                Anchor::Middle,
-                "fill=\"#555555\"",
-                line,
-            );
+            text(&mut out, w / 2.0, ly, SUBTITLE_FONT_PX, Anchor::Middle, "fill=\"#555555\"", line);
         }
         if self.charts.is_empty() {
             text(
@@ -115,10 +83,7 @@ impl Figure {
             );
         }
         for (i, chart) in self.charts.iter().enumerate() {
-            out.push_str(&format!(
-                "<g transform=\"translate(0,{})\">\n",
-                svg::num(header + i as f64 * ch)
-            ));
+            out.push_str(&format!("<g transform=\"translate(0,{})\">\n", svg::num(header + i as f64 * ch)));
             chart.render_into(&mut out, w, ch, &format!("c{i}"));
             out.push_str("</g>\n");
         }
@@ -166,9 +131,6 @@ mod tests {
     fn wrap_breaks_at_words_and_newlines() {
         assert_eq!(wrap("a bb ccc\ndd", 4), ["a bb", "ccc", "dd"]);
         assert_eq!(wrap("", 10), Vec::<String>::new());
-        assert_eq!(
-            wrap("averyveryverylongword x", 5),
-            ["averyveryverylongword", "x"]
-        );
+        assert_eq!(wrap("averyveryverylongword x", 5), ["averyveryverylongword", "x"]);
     }
 }

@@ -38,10 +38,7 @@ mod tests {
         let doc = parse(svg);
         let root = doc.root_element();
         assert_eq!(root.tag_name().name(), "svg");
-        assert_eq!(
-            root.tag_name().namespace(),
-            Some("http://www.w3.org/2000/svg")
-        );
+        assert_eq!(root.tag_name().namespace(), Some("http://www.w3.org/2000/svg"));
         for a in ["width", "height", "viewBox", "font-family"] {
             assert!(root.attribute(a).is_some(), "missing {a}");
         }
@@ -53,10 +50,7 @@ mod tests {
     }
 
     fn texts(doc: &roxmltree::Document) -> Vec<String> {
-        doc.descendants()
-            .filter(|n| n.has_tag_name("text"))
-            .map(|n| n.text().unwrap_or("").to_string())
-            .collect()
+        doc.descendants().filter(|n| n.has_tag_name("text")).map(|n| n.text().unwrap_or("").to_string()).collect()
     }
 
     fn count(doc: &roxmltree::Document, tag: &str) -> usize {
@@ -64,19 +58,12 @@ mod tests {
     }
 
     fn f(n: roxmltree::Node, a: &str) -> f64 {
-        n.attribute(a)
-            .unwrap_or_else(|| panic!("missing {a}"))
-            .parse()
-            .expect("number")
+        n.attribute(a).unwrap_or_else(|| panic!("missing {a}")).parse().expect("number")
     }
 
     fn sample() -> Chart {
         Chart::new("Profile", "x (m)", "y (m)")
-            .line(
-                "surface",
-                vec![(0.0, 0.0), (10.0, -3.0), (20.0, -8.0)],
-                PALETTE[0],
-            )
+            .line("surface", vec![(0.0, 0.0), (10.0, -3.0), (20.0, -8.0)], PALETTE[0])
             .markers("samples", vec![(5.0, -1.0)], PALETTE[1])
             .hline(-2.0, "reference", Color::BLACK)
     }
@@ -86,14 +73,7 @@ mod tests {
         let svg = sample().to_svg(640.0, 360.0);
         let doc = check_svg(&svg);
         let t = texts(&doc);
-        for want in [
-            "Profile",
-            "x (m)",
-            "y (m)",
-            "surface",
-            "samples",
-            "reference",
-        ] {
+        for want in ["Profile", "x (m)", "y (m)", "surface", "samples", "reference"] {
             assert!(t.iter().any(|s| s == want), "{want:?} missing from {t:?}");
         }
         assert!(!t.iter().any(|s| s == "no data"));
@@ -133,14 +113,7 @@ mod tests {
     fn nan_in_the_middle_splits_a_line_in_two() {
         let chart = Chart::new("", "x (m)", "y (m)").line(
             "broken",
-            vec![
-                (0.0, 0.0),
-                (1.0, 1.0),
-                (f64::NAN, 2.0),
-                (3.0, f64::INFINITY),
-                (4.0, 1.0),
-                (5.0, 0.0),
-            ],
+            vec![(0.0, 0.0), (1.0, 1.0), (f64::NAN, 2.0), (3.0, f64::INFINITY), (4.0, 1.0), (5.0, 0.0)],
             PALETTE[0],
         );
         let svg = chart.to_svg(400.0, 300.0);
@@ -152,27 +125,14 @@ mod tests {
     #[test]
     fn nan_points_are_skipped_for_markers_and_bars() {
         let chart = Chart::new("", "x", "y")
-            .markers(
-                "m",
-                vec![(0.0, 1.0), (f64::NAN, 1.0), (2.0, 3.0)],
-                PALETTE[0],
-            )
-            .bars(
-                "b",
-                vec![(1.0, 2.0), (f64::NEG_INFINITY, 1.0)],
-                PALETTE[1],
-                0.5,
-            );
+            .markers("m", vec![(0.0, 1.0), (f64::NAN, 1.0), (2.0, 3.0)], PALETTE[0])
+            .bars("b", vec![(1.0, 2.0), (f64::NEG_INFINITY, 1.0)], PALETTE[1], 0.5);
         let svg = chart.to_svg(400.0, 300.0);
         let doc = check_svg(&svg);
         let in_group = |class: &str, tag: &str| {
             doc.descendants()
                 .filter(|n| n.attribute("class") == Some(class))
-                .flat_map(|g| {
-                    g.children()
-                        .filter(|c| c.has_tag_name(tag))
-                        .collect::<Vec<_>>()
-                })
+                .flat_map(|g| g.children().filter(|c| c.has_tag_name(tag)).collect::<Vec<_>>())
                 .count()
         };
         assert_eq!(in_group("series-markers", "circle"), 2);
@@ -185,15 +145,10 @@ mod tests {
         let doc_svg = line.to_svg(300.0, 200.0);
         let doc = check_svg(&doc_svg);
         assert_eq!(count(&doc, "polyline"), 0);
-        assert!(
-            doc.descendants().any(|n| n.has_tag_name("circle")),
-            "single point is a dot"
-        );
+        assert!(doc.descendants().any(|n| n.has_tag_name("circle")), "single point is a dot");
         let bars = Chart::new("", "x", "y").bars("b", vec![(0.0, 2.0)], PALETTE[0], 1.0);
         check_svg(&bars.to_svg(300.0, 200.0));
-        let eq = Chart::new("", "x", "y")
-            .markers("m", vec![(1.0, 1.0)], PALETTE[0])
-            .with_equal_aspect();
+        let eq = Chart::new("", "x", "y").markers("m", vec![(1.0, 1.0)], PALETTE[0]).with_equal_aspect();
         check_svg(&eq.to_svg(300.0, 200.0));
     }
 
@@ -206,10 +161,7 @@ mod tests {
             let l = chart.layout(w, h);
             let px_x = l.x.map(1.0) - l.x.map(0.0);
             let px_y = l.y.map(0.0) - l.y.map(1.0);
-            assert!(
-                (px_x - px_y).abs() < 1e-9 * px_x,
-                "{w}×{h}: 1 m is {px_x} px in x but {px_y} px in y"
-            );
+            assert!((px_x - px_y).abs() < 1e-9 * px_x, "{w}×{h}: 1 m is {px_x} px in x but {px_y} px in y");
             // The data still fits.
             assert!(l.x.lo <= 0.0 && l.x.hi >= 60.0 && l.y.lo <= -20.0 && l.y.hi >= 0.0);
         }
@@ -217,50 +169,30 @@ mod tests {
 
     #[test]
     fn bars_start_at_zero() {
-        let chart = Chart::new("EFH", "x (m)", "EFH (m)").bars(
-            "EFH",
-            vec![(1.0, 2.0), (2.0, 1.0)],
-            PALETTE[0],
-            0.5,
-        );
+        let chart = Chart::new("EFH", "x (m)", "EFH (m)").bars("EFH", vec![(1.0, 2.0), (2.0, 1.0)], PALETTE[0], 0.5);
         let l = chart.layout(400.0, 300.0);
-        assert_eq!(
-            l.y.lo, 0.0,
-            "autoscale includes 0 without a margin below it"
-        );
+        assert_eq!(l.y.lo, 0.0, "autoscale includes 0 without a margin below it");
         let zero_px = l.y.map(0.0);
         let svg = chart.to_svg(400.0, 300.0);
         let doc = check_svg(&svg);
         let bars: Vec<_> = doc
             .descendants()
             .filter(|n| n.attribute("class") == Some("series-bars"))
-            .flat_map(|g| {
-                g.children()
-                    .filter(|c| c.has_tag_name("rect"))
-                    .collect::<Vec<_>>()
-            })
+            .flat_map(|g| g.children().filter(|c| c.has_tag_name("rect")).collect::<Vec<_>>())
             .collect();
         assert_eq!(bars.len(), 2);
         for (bar, value) in bars.iter().zip([2.0, 1.0]) {
             let bottom = f(*bar, "y") + f(*bar, "height");
-            assert!(
-                (bottom - zero_px).abs() < 0.01,
-                "bar bottom {bottom} vs y=0 at {zero_px}"
-            );
+            assert!((bottom - zero_px).abs() < 0.01, "bar bottom {bottom} vs y=0 at {zero_px}");
             assert!((f(*bar, "y") - l.y.map(value)).abs() < 0.01);
             let w_px = f(*bar, "width");
-            assert!(
-                (w_px - (l.x.map(0.5) - l.x.map(0.0))).abs() < 0.02,
-                "width in x units"
-            );
+            assert!((w_px - (l.x.map(0.5) - l.x.map(0.0))).abs() < 0.02, "width in x units");
         }
     }
 
     #[test]
     fn bars_above_a_fixed_range_start_at_the_axis_bottom() {
-        let chart = Chart::new("", "x", "y")
-            .bars("b", vec![(1.0, 3.0)], PALETTE[0], 0.5)
-            .with_y_range(2.0, 4.0);
+        let chart = Chart::new("", "x", "y").bars("b", vec![(1.0, 3.0)], PALETTE[0], 0.5).with_y_range(2.0, 4.0);
         let l = chart.layout(400.0, 300.0);
         let doc_svg = chart.to_svg(400.0, 300.0);
         let doc = check_svg(&doc_svg);
@@ -276,11 +208,7 @@ mod tests {
     #[test]
     fn autoscale_covers_points_and_hlines() {
         let chart = Chart::new("", "x", "y")
-            .line(
-                "l",
-                vec![(-3.0, 1.0), (7.0, 2.0), (f64::NAN, 100.0)],
-                PALETTE[0],
-            )
+            .line("l", vec![(-3.0, 1.0), (7.0, 2.0), (f64::NAN, 100.0)], PALETTE[0])
             .hline(5.0, "h", Color::BLACK);
         let l = chart.layout(400.0, 300.0);
         assert!(l.x.lo < -3.0 && l.x.hi > 7.0);
@@ -294,14 +222,10 @@ mod tests {
             let l = chart.layout(500.0, 300.0);
             let g = l.legend.expect("legend");
             let p = l.frame;
-            let overlaps = g.rect.x < p.x + p.w
-                && p.x < g.rect.x + g.rect.w
-                && g.rect.y < p.y + p.h
-                && p.y < g.rect.y + g.rect.h;
+            let overlaps =
+                g.rect.x < p.x + p.w && p.x < g.rect.x + g.rect.w && g.rect.y < p.y + p.h && p.y < g.rect.y + g.rect.h;
             assert!(!overlaps, "legend {:?} overlaps plot {:?}", g.rect, p);
-            assert!(
-                g.rect.x >= 0.0 && g.rect.x + g.rect.w <= 500.0 && g.rect.y + g.rect.h <= 300.0
-            );
+            assert!(g.rect.x >= 0.0 && g.rect.x + g.rect.w <= 500.0 && g.rect.y + g.rect.h <= 300.0);
         }
     }
 
@@ -334,10 +258,7 @@ mod tests {
         assert!(t.iter().any(|s| s == "second line"));
         assert_eq!(t.iter().filter(|s| *s == "surface").count(), 2);
         // Clip-path ids are unique within the document.
-        let mut ids: Vec<_> = doc
-            .descendants()
-            .filter_map(|n| n.attribute("id"))
-            .collect();
+        let mut ids: Vec<_> = doc.descendants().filter_map(|n| n.attribute("id")).collect();
         let n = ids.len();
         ids.sort();
         ids.dedup();
@@ -350,11 +271,7 @@ mod tests {
         let fig = Figure::new("", "", vec![]);
         let svg = fig.to_svg();
         check_svg(&svg);
-        let bad = Figure {
-            width_px: f64::NAN,
-            height_px_per_chart: -5.0,
-            ..Figure::new("t", "s", vec![sample()])
-        };
+        let bad = Figure { width_px: f64::NAN, height_px_per_chart: -5.0, ..Figure::new("t", "s", vec![sample()]) };
         check_svg(&bad.to_svg());
     }
 
@@ -364,10 +281,7 @@ mod tests {
         let b = sample().to_svg(640.0, 360.0);
         assert_eq!(a, b);
         let doc = parse(&a);
-        let polyline = doc
-            .descendants()
-            .find(|n| n.has_tag_name("polyline"))
-            .expect("line");
+        let polyline = doc.descendants().find(|n| n.has_tag_name("polyline")).expect("line");
         for pair in polyline.attribute("points").expect("points").split(' ') {
             for coord in pair.split(',') {
                 let decimals = coord.split('.').nth(1).map(str::len);
@@ -381,24 +295,10 @@ mod tests {
         let chart = Chart::new("", "x (m)", "y (m)")
             .with(Series::new(
                 "area",
-                vec![
-                    (0.0, 1.0),
-                    (1.0, 2.0),
-                    (f64::NAN, 0.0),
-                    (2.0, 1.0),
-                    (3.0, 1.5),
-                ],
-                Style::Area {
-                    color: PALETTE[0],
-                    opacity: 0.3,
-                },
+                vec![(0.0, 1.0), (1.0, 2.0), (f64::NAN, 0.0), (2.0, 1.0), (3.0, 1.5)],
+                Style::Area { color: PALETTE[0], opacity: 0.3 },
             ))
-            .band(
-                "snow",
-                vec![(0.0, 3.0), (3.0, 2.0)],
-                vec![(0.0, 2.5), (3.0, 0.5)],
-                PALETTE[5],
-            );
+            .band("snow", vec![(0.0, 3.0), (3.0, 2.0)], vec![(0.0, 2.5), (3.0, 0.5)], PALETTE[5]);
         let svg = chart.to_svg(400.0, 300.0);
         let doc = check_svg(&svg);
         assert_eq!(count(&doc, "polygon"), 3, "two area pieces and one band");

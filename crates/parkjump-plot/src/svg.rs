@@ -36,11 +36,7 @@ pub(crate) fn esc(s: &str) -> String {
 /// Formats a pixel coordinate or length with a fixed number of decimals.
 /// Non-finite values print as `0.00`; `-0.00` prints as `0.00`.
 pub(crate) fn num(v: f64) -> String {
-    let v = if v.is_finite() {
-        v.clamp(-MAX_COORD_PX, MAX_COORD_PX)
-    } else {
-        0.0
-    };
+    let v = if v.is_finite() { v.clamp(-MAX_COORD_PX, MAX_COORD_PX) } else { 0.0 };
     let s = format!("{v:.DECIMALS$}");
     if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
         s[1..].to_string()
@@ -63,9 +59,7 @@ pub(crate) fn open_document(out: &mut String, width_px: f64, height_px: f64) {
         "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"{w}\" height=\"{h}\" \
          viewBox=\"0 0 {w} {h}\" font-family=\"sans-serif\">\n"
     ));
-    out.push_str(&format!(
-        "<rect x=\"0\" y=\"0\" width=\"{w}\" height=\"{h}\" fill=\"#ffffff\"/>\n"
-    ));
+    out.push_str(&format!("<rect x=\"0\" y=\"0\" width=\"{w}\" height=\"{h}\" fill=\"#ffffff\"/>\n"));
 }
 
 /// Closes the document opened by [`open_document`].
@@ -93,15 +87,7 @@ impl Anchor {
 
 /// Writes a `<text>` element. `extra` is inserted verbatim as additional
 /// attributes (it must already be valid XML, never user text).
-pub(crate) fn text(
-    out: &mut String,
-    x: f64,
-    y: f64,
-    font_px: f64,
-    anchor: Anchor,
-    extra: &str,
-    content: &str,
-) {
+pub(crate) fn text(out: &mut String, x: f64, y: f64, font_px: f64, anchor: Anchor, extra: &str, content: &str) {
     out.push_str(&format!(
         "<text x=\"{}\" y=\"{}\" font-size=\"{}\" text-anchor=\"{}\"{}{}>{}</text>\n",
         num(x),

@@ -22,10 +22,7 @@ pub struct Ticks {
 impl Ticks {
     /// The labels of [`Ticks::values`], e.g. `["0", "0.5", "1"]`.
     pub fn labels(&self) -> Vec<String> {
-        self.values
-            .iter()
-            .map(|&v| format_with_decimals(v, self.decimals))
-            .collect()
+        self.values.iter().map(|&v| format_with_decimals(v, self.decimals)).collect()
     }
 }
 
@@ -87,11 +84,7 @@ pub fn nice_ticks(lo: f64, hi: f64, target: usize) -> Ticks {
         i += 1.0;
     }
     let decimals = (-k).clamp(0, MAX_DECIMALS) as usize;
-    Ticks {
-        step,
-        values,
-        decimals,
-    }
+    Ticks { step, values, decimals }
 }
 
 /// Formats a tick value with exactly enough decimals for `step`
@@ -139,34 +132,14 @@ mod tests {
         let first = *t.values.first().expect("at least one tick");
         let last = *t.values.last().expect("at least one tick");
         let eps = t.step * 1e-6;
-        assert!(
-            first >= wlo - eps && last <= whi + eps,
-            "ticks {:?} leave [{wlo}, {whi}]",
-            t.values
-        );
-        assert!(
-            first - wlo < t.step + eps,
-            "gap below first tick in {:?}",
-            t.values
-        );
-        assert!(
-            whi - last < t.step + eps,
-            "gap above last tick in {:?}",
-            t.values
-        );
+        assert!(first >= wlo - eps && last <= whi + eps, "ticks {:?} leave [{wlo}, {whi}]", t.values);
+        assert!(first - wlo < t.step + eps, "gap below first tick in {:?}", t.values);
+        assert!(whi - last < t.step + eps, "gap above last tick in {:?}", t.values);
         assert!(t.values.len() >= 2, "too few ticks {:?}", t.values);
-        assert!(
-            t.values.len() <= target + 1,
-            "too many ticks {:?}",
-            t.values
-        );
+        assert!(t.values.len() <= target + 1, "too many ticks {:?}", t.values);
         for v in &t.values {
             let q = v / t.step;
-            assert!(
-                (q - q.round()).abs() < 1e-6,
-                "{v} is not a multiple of {}",
-                t.step
-            );
+            assert!((q - q.round()).abs() < 1e-6, "{v} is not a multiple of {}", t.step);
         }
         t
     }
@@ -190,10 +163,7 @@ mod tests {
     #[test]
     fn tiny_range() {
         let t = check_covering(1e-3, 2e-3, 5);
-        assert_eq!(
-            t.labels(),
-            ["0.0010", "0.0012", "0.0014", "0.0016", "0.0018", "0.0020"]
-        );
+        assert_eq!(t.labels(), ["0.0010", "0.0012", "0.0014", "0.0016", "0.0018", "0.0020"]);
     }
 
     #[test]

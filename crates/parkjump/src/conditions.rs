@@ -184,9 +184,8 @@ mod tests {
         // 25.0 m/s (the paper prints 24.5; conventions.md).
         let c = Conditions { air_density_kg_m3: 0.928, ..Conditions::default() };
         let v = c.terminal_speed_m_s(15f64.to_radians()).unwrap();
-        let by_hand = (2.0 * 75.0 * 9.81 * (15f64.to_radians().sin() - 0.04 * 15f64.to_radians().cos())
-            / (0.557 * 0.928))
-            .sqrt();
+        let by_hand =
+            (2.0 * 75.0 * 9.81 * (15f64.to_radians().sin() - 0.04 * 15f64.to_radians().cos()) / (0.557 * 0.928)).sqrt();
         assert!((v - by_hand).abs() < 1e-12);
         assert!((v - 25.0).abs() < 0.05, "{v}");
     }

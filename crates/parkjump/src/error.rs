@@ -113,7 +113,9 @@ pub enum Error {
         depth_m: f64,
     },
     /// An integration needed more steps than allowed.
-    #[error("integration did not finish within {max_steps} steps (at t = {at}); tighten the input or raise the step limit")]
+    #[error(
+        "integration did not finish within {max_steps} steps (at t = {at}); tighten the input or raise the step limit"
+    )]
     StepLimit {
         /// The limit.
         max_steps: usize,

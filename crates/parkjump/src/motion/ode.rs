@@ -103,8 +103,7 @@ impl<const N: usize> DenseStep<N> {
         let th1 = 1.0 - th;
         let mut y = [0.0; N];
         for i in 0..N {
-            y[i] = self.r[0][i]
-                + th * (self.r[1][i] + th1 * (self.r[2][i] + th * (self.r[3][i] + th1 * self.r[4][i])));
+            y[i] = self.r[0][i] + th * (self.r[1][i] + th1 * (self.r[2][i] + th * (self.r[3][i] + th1 * self.r[4][i])));
         }
         y
     }
@@ -184,14 +183,7 @@ pub fn integrate<const N: usize, const M: usize>(
             let mut first: Option<(usize, f64)> = None;
             for i in 0..M {
                 if armed[i] && g_prev[i] > 0.0 && g_new[i] <= 0.0 {
-                    let te = brent(
-                        |tt| events(tt, &step.eval(tt))[i],
-                        t,
-                        t_new,
-                        g_prev[i],
-                        g_new[i],
-                        opts.event_tol,
-                    )?;
+                    let te = brent(|tt| events(tt, &step.eval(tt))[i], t, t_new, g_prev[i], g_new[i], opts.event_tol)?;
                     if first.is_none_or(|(_, tf)| te < tf) {
                         first = Some((i, te));
                     }
@@ -353,8 +345,8 @@ mod tests {
         // Free fall from 10 m: y = 10 − g t²/2 hits 0 at t = sqrt(20/g).
         let g = 9.81;
         let opts = OdeOptions::default();
-        let stop = integrate(|_, y: &[f64; 2]| [y[1], -g], 0.0, [10.0, 0.0], 10.0, &opts, |_, y| [y[0]], |_| {})
-            .unwrap();
+        let stop =
+            integrate(|_, y: &[f64; 2]| [y[1], -g], 0.0, [10.0, 0.0], 10.0, &opts, |_, y| [y[0]], |_| {}).unwrap();
         let Stop::Event { t, y, index } = stop else { panic!("{stop:?}") };
         assert_eq!(index, 0);
         assert!((t - (20.0 / g as f64).sqrt()).abs() < 1e-10);
@@ -383,12 +375,15 @@ mod tests {
             }
         }
         let y0 = Vector4::new(0.0, 0.0, 14.0, 5.0);
-        let mut s = Dopri5::new(P, 0.0, 2.0, 0.0, y0, 1e-11, 1e-11);
+        let mut s = Dopri5::new(P, 0.0, 2.0, 0.5, y0, 1e-11, 1e-11);
         s.integrate().unwrap();
         let i = s.x_out().iter().position(|&t| (t - 2.0).abs() < 1e-12).expect("output at t = 2");
         let theirs = s.y_out()[i];
         // Independent reference: RK4 with 2e5 steps gives x(2) = 26.713204890201.
-        assert!((theirs[0] - 26.713_204_890_201).abs() < 1e-8, "ode_solvers x(2) = {}", theirs[0]);
+        // ode_solvers reports its output points by a low-order interpolation
+        // (seen: 6e-5 m off the reference at rtol 1e-11), so it is held to 1e-3 m
+        // and our own result to the RK4 reference at 1e-8 m.
+        assert!((theirs[0] - 26.713_204_890_201).abs() < 1e-3, "ode_solvers x(2) = {}", theirs[0]);
         let opts = OdeOptions { rtol: 1e-11, atol: 1e-11, ..Default::default() };
         let stop = integrate(
             |_, y: &[f64; 4]| {
@@ -404,8 +399,10 @@ mod tests {
         )
         .unwrap();
         let Stop::End { y, .. } = stop else { panic!() };
+        let rk4 = [26.713_204_890_201, -9.457_323_530_429, 12.669_279_083_779, -14.100_393_703_601];
         for i in 0..4 {
-            assert!((y[i] - theirs[i]).abs() < 1e-8, "component {i}: {} vs {}", y[i], theirs[i]);
+            assert!((y[i] - rk4[i]).abs() < 1e-8, "component {i}: {} vs RK4 {}", y[i], rk4[i]);
+            assert!((y[i] - theirs[i]).abs() < 1e-3, "component {i}: {} vs {}", y[i], theirs[i]);
         }
     }
 }

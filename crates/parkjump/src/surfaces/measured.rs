@@ -91,10 +91,7 @@ pub struct SmoothingOptions {
 impl Default for SmoothingOptions {
     /// ±2.5 m window, at least 7 stations per fit (see the type's docs).
     fn default() -> Self {
-        Self {
-            half_window_m: 2.5,
-            min_points: 7,
-        }
+        Self { half_window_m: 2.5, min_points: 7 }
     }
 }
 
@@ -190,20 +187,10 @@ impl MeasuredProfile {
         options.validate()?;
         let raw_m = merge_stations(points_m)?;
         if raw_m.len() < 3 {
-            return Err(Error::TooFewPoints {
-                needed: 3,
-                got: raw_m.len(),
-            });
+            return Err(Error::TooFewPoints { needed: 3, got: raw_m.len() });
         }
-        let jets = (0..raw_m.len())
-            .map(|i| local_quadratic(&raw_m, i, options))
-            .collect::<Result<Vec<_>>>()?;
-        Ok(Self {
-            stations_m: raw_m.iter().map(|p| p.0).collect(),
-            raw_m,
-            jets,
-            options: *options,
-        })
+        let jets = (0..raw_m.len()).map(|i| local_quadratic(&raw_m, i, options)).collect::<Result<Vec<_>>>()?;
+        Ok(Self { stations_m: raw_m.iter().map(|p| p.0).collect(), raw_m, jets, options: *options })
     }
 
     /// Distinct station x, ascending, m.
@@ -248,17 +235,9 @@ impl MeasuredProfile {
                 limit: format!("must be greater than x0_m = {x0_m} m"),
             });
         }
-        let pts: Vec<(f64, f64)> = self
-            .raw_m
-            .iter()
-            .copied()
-            .filter(|&(x, _)| x >= x0_m && x <= x1_m)
-            .collect();
+        let pts: Vec<(f64, f64)> = self.raw_m.iter().copied().filter(|&(x, _)| x >= x0_m && x <= x1_m).collect();
         if pts.len() < 3 {
-            return Err(Error::TooFewPoints {
-                needed: 3,
-                got: pts.len(),
-            });
+            return Err(Error::TooFewPoints { needed: 3, got: pts.len() });
         }
         kasa_signed_radius(&pts).ok_or_else(|| Error::InvalidProfile {
             reason: format!("the circle fit between x = {x0_m} m and {x1_m} m is degenerate"),
@@ -290,11 +269,7 @@ impl MeasuredProfile {
         let y_m = cubic_hermite(t, h, a.y_m, a.d1, b.y_m, b.d1);
         let slope = cubic_hermite(t, h, a.d1, a.d2_per_m, b.d1, b.d2_per_m);
         let d2 = a.d2_per_m + t * (b.d2_per_m - a.d2_per_m);
-        SurfacePoint {
-            y_m,
-            slope,
-            curvature_per_m: curvature(slope, d2),
-        }
+        SurfacePoint { y_m, slope, curvature_per_m: curvature(slope, d2) }
     }
 }
 
@@ -320,11 +295,7 @@ impl Profile for MeasuredProfile {
         let n = self.stations_m.len();
         let tangent = |i: usize| {
             let jet = self.jets[i];
-            SurfacePoint {
-                y_m: jet.y_m + jet.d1 * (x_m - self.stations_m[i]),
-                slope: jet.d1,
-                curvature_per_m: 0.0,
-            }
+            SurfacePoint { y_m: jet.y_m + jet.d1 * (x_m - self.stations_m[i]), slope: jet.d1, curvature_per_m: 0.0 }
         };
         if x_m < self.stations_m[0] {
             return tangent(0);
@@ -333,11 +304,7 @@ impl Profile for MeasuredProfile {
             return tangent(n - 1);
         }
         // First station > x, minus one; NaN gives 0 and evaluates to NaN.
-        let i = self
-            .stations_m
-            .partition_point(|&s| s <= x_m)
-            .saturating_sub(1)
-            .min(n - 2);
+        let i = self.stations_m.partition_point(|&s| s <= x_m).saturating_sub(1).min(n - 2);
         self.eval_piece(i, x_m)
     }
 }
@@ -369,11 +336,7 @@ fn merge_stations(points_m: &[(f64, f64)]) -> Result<Vec<(f64, f64)>> {
                 last.1 = acc.0 / acc.1 as f64;
             }
             Some(last) if x < last.0 => {
-                return Err(Error::XDecreasing {
-                    row,
-                    x_m: x,
-                    previous_x_m: previous_x.unwrap_or(last.0),
-                });
+                return Err(Error::XDecreasing { row, x_m: x, previous_x_m: previous_x.unwrap_or(last.0) });
             }
             _ => {
                 out.push((x, y));
@@ -457,9 +420,9 @@ fn local_quadratic(raw: &[(f64, f64)], i: usize, options: &SmoothingOptions) -> 
     });
     match jet {
         Some(j) if j.y_m.is_finite() && j.d1.is_finite() && j.d2_per_m.is_finite() => Ok(j),
-        _ => Err(Error::InvalidProfile {
-            reason: format!("the local fit around x = {xi} m failed (values too large?)"),
-        }),
+        _ => {
+            Err(Error::InvalidProfile { reason: format!("the local fit around x = {xi} m failed (values too large?)") })
+        }
     }
 }
 
@@ -511,26 +474,18 @@ fn kasa_signed_radius(pts: &[(f64, f64)]) -> Option<f64> {
     let n = pts.len() as f64;
     let mx = pts.iter().map(|p| p.0).sum::<f64>() / n;
     let my = pts.iter().map(|p| p.1).sum::<f64>() / n;
-    let scale = pts
-        .iter()
-        .fold(0.0_f64, |m, p| m.max((p.0 - mx).hypot(p.1 - my)));
+    let scale = pts.iter().fold(0.0_f64, |m, p| m.max((p.0 - mx).hypot(p.1 - my)));
     if !(scale.is_finite() && scale > 0.0) {
         return None;
     }
-    let uv: Vec<(f64, f64)> = pts
-        .iter()
-        .map(|p| ((p.0 - mx) / scale, (p.1 - my) / scale))
-        .collect();
-    let (cuu, cuv, cvv) = uv.iter().fold((0.0, 0.0, 0.0), |(a, b, c), &(u, v)| {
-        (a + u * u, b + u * v, c + v * v)
-    });
+    let uv: Vec<(f64, f64)> = pts.iter().map(|p| ((p.0 - mx) / scale, (p.1 - my) / scale)).collect();
+    let (cuu, cuv, cvv) = uv.iter().fold((0.0, 0.0, 0.0), |(a, b, c), &(u, v)| (a + u * u, b + u * v, c + v * v));
     // Principal axis; φ ∈ (−π/2, π/2] so the axis points toward +x and the
     // normal (−sin φ, cos φ) is on the left of travel in +x: a centre on the
     // positive-q side means the surface turns left, i.e. concave up.
     let phi = 0.5 * (2.0 * cuv).atan2(cuu - cvv);
     let (sin, cos) = phi.sin_cos();
-    let (mut spp, mut sqq, mut szp, mut szq, mut sz, mut max_q) =
-        (0.0, 0.0, 0.0, 0.0, 0.0, 0.0_f64);
+    let (mut spp, mut sqq, mut szp, mut szq, mut sz, mut max_q) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0_f64);
     for &(u, v) in &uv {
         let p = cos * u + sin * v;
         let q = -sin * u + cos * v;
@@ -579,18 +534,10 @@ fn kasa_signed_radius(pts: &[(f64, f64)]) -> Option<f64> {
 /// assert!((x - 10.0 * 20f64.to_radians().cos()).abs() < 1e-12);
 /// assert!((y + 10.0 * 20f64.to_radians().sin()).abs() < 1e-12);
 /// ```
-pub fn inclinometer_to_xy(
-    distance_m: &[f64],
-    angle_deg: &[f64],
-    start_m: (f64, f64),
-) -> Result<Vec<(f64, f64)>> {
+pub fn inclinometer_to_xy(distance_m: &[f64], angle_deg: &[f64], start_m: (f64, f64)) -> Result<Vec<(f64, f64)>> {
     if distance_m.len() != angle_deg.len() {
         return Err(Error::InvalidProfile {
-            reason: format!(
-                "the survey has {} distances but {} angles",
-                distance_m.len(),
-                angle_deg.len()
-            ),
+            reason: format!("the survey has {} distances but {} angles", distance_m.len(), angle_deg.len()),
         });
     }
     finite("start x", start_m.0)?;
@@ -602,9 +549,7 @@ pub fn inclinometer_to_xy(
         for (name, value, unit) in [("distance", s, " m"), ("angle", a, "°")] {
             if !value.is_finite() {
                 return Err(Error::InvalidProfile {
-                    reason: format!(
-                        "survey row {row}: {name} = {value}{unit} is not a finite number"
-                    ),
+                    reason: format!("survey row {row}: {name} = {value}{unit} is not a finite number"),
                 });
             }
         }
@@ -634,10 +579,7 @@ pub fn inclinometer_to_xy(
         }
     }
     if stations.len() < 2 {
-        return Err(Error::TooFewPoints {
-            needed: 2,
-            got: stations.len(),
-        });
+        return Err(Error::TooFewPoints { needed: 2, got: stations.len() });
     }
     let mut out = Vec::with_capacity(stations.len());
     let (mut x, mut y) = start_m;
@@ -750,10 +692,7 @@ mod tests {
         // the bottom (1.4 % measured in κ with h = 2.5 m), and a slope bias
         // of order h²y‴/10 where the circle steepens (0.3° measured).
         let (c, s) = circle_errors(&noisy_circle(1, 0.0), &SmoothingOptions::default());
-        println!(
-            "noise-free circle: κ bias {:.2} %, slope bias {s:.3}°",
-            100.0 * c
-        );
+        println!("noise-free circle: κ bias {:.2} %, slope bias {s:.3}°", 100.0 * c);
         assert!(c < 0.02, "curvature bias {:.3} %", 100.0 * c);
         assert!(s < 0.4, "slope bias {s}°");
     }
@@ -773,20 +712,14 @@ mod tests {
             let x = p.x_start_m() + (p.x_end_m() - p.x_start_m()) * k as f64 / 120.0;
             let e = p.eval(x);
             assert!((e.slope + 0.45).abs() < 1e-9, "slope {} at {x}", e.slope);
-            assert!(
-                e.curvature_per_m.abs() < 1e-9,
-                "curvature {} at {x}",
-                e.curvature_per_m
-            );
+            assert!(e.curvature_per_m.abs() < 1e-9, "curvature {} at {x}", e.curvature_per_m);
             assert!((e.y_m - (2.0 - 0.45 * x)).abs() < 1e-9);
         }
     }
 
     #[test]
     fn outside_extent_follows_the_end_tangents() {
-        let pts: Vec<(f64, f64)> = (0..=30)
-            .map(|i| (0.1 * i as f64, 0.5 * (0.1 * i as f64).powi(2)))
-            .collect();
+        let pts: Vec<(f64, f64)> = (0..=30).map(|i| (0.1 * i as f64, 0.5 * (0.1 * i as f64).powi(2))).collect();
         let p = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
         let end = p.eval(p.x_end_m());
         let beyond = p.eval(p.x_end_m() + 2.0);
@@ -803,34 +736,13 @@ mod tests {
 
     #[test]
     fn duplicates_are_merged_to_the_mean() {
-        let pts = [
-            (0.0, 0.0),
-            (1.0, 1.0),
-            (1.0, 3.0),
-            (1.0 + 1e-10, 2.0),
-            (2.0, 0.0),
-            (3.0, 1.0),
-        ];
+        let pts = [(0.0, 0.0), (1.0, 1.0), (1.0, 3.0), (1.0 + 1e-10, 2.0), (2.0, 0.0), (3.0, 1.0)];
         let p = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
         assert_eq!(p.stations_m(), &[0.0, 1.0, 2.0, 3.0]);
         assert_eq!(p.raw_points_m()[1], (1.0, 2.0));
         // A vertical step: finite, steep, no panic.
-        let step = [
-            (0.0, 0.0),
-            (1.0, 0.0),
-            (2.0, 0.0),
-            (2.0, -1.0),
-            (3.0, -1.0),
-            (4.0, -1.0),
-        ];
-        let p = MeasuredProfile::fit(
-            &step,
-            &SmoothingOptions {
-                half_window_m: 1.0,
-                min_points: 3,
-            },
-        )
-        .unwrap();
+        let step = [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0), (2.0, -1.0), (3.0, -1.0), (4.0, -1.0)];
+        let p = MeasuredProfile::fit(&step, &SmoothingOptions { half_window_m: 1.0, min_points: 3 }).unwrap();
         assert_eq!(p.raw_points_m()[2], (2.0, -0.5));
         let e = p.eval(2.0);
         assert!(e.slope < -0.3 && e.y_m.is_finite() && e.curvature_per_m.is_finite());
@@ -840,20 +752,14 @@ mod tests {
     fn uneven_spacing_on_a_parabola() {
         // y = x²/20 has y″ = 0.1 exactly; a local quadratic reproduces it
         // whatever the spacing, so only rounding remains (1e-9).
-        let xs = [
-            0.0, 0.05, 0.4, 0.45, 1.3, 2.0, 2.1, 2.15, 3.7, 4.0, 5.5, 5.6, 7.0, 8.8, 9.0,
-        ];
+        let xs = [0.0, 0.05, 0.4, 0.45, 1.3, 2.0, 2.1, 2.15, 3.7, 4.0, 5.5, 5.6, 7.0, 8.8, 9.0];
         let pts: Vec<(f64, f64)> = xs.iter().map(|&x| (x, x * x / 20.0)).collect();
         let p = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
         for k in 0..=90 {
             let x = 0.1 * k as f64;
             let e = p.eval(x);
             let exact = curvature(x / 10.0, 0.1);
-            assert!(
-                (e.curvature_per_m - exact).abs() < 1e-9,
-                "κ {} vs {exact} at {x}",
-                e.curvature_per_m
-            );
+            assert!((e.curvature_per_m - exact).abs() < 1e-9, "κ {} vs {exact} at {x}", e.curvature_per_m);
             assert!((e.slope - x / 10.0).abs() < 1e-9);
         }
     }
@@ -861,34 +767,16 @@ mod tests {
     #[test]
     fn bad_rows_are_named() {
         let o = SmoothingOptions::default();
-        let err = MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 0.0), (0.5, 0.0), (2.0, 0.0)], &o)
-            .unwrap_err();
-        assert_eq!(
-            err,
-            Error::XDecreasing {
-                row: 3,
-                x_m: 0.5,
-                previous_x_m: 1.0
-            }
-        );
+        let err = MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 0.0), (0.5, 0.0), (2.0, 0.0)], &o).unwrap_err();
+        assert_eq!(err, Error::XDecreasing { row: 3, x_m: 0.5, previous_x_m: 1.0 });
         let err = MeasuredProfile::fit(&[(0.0, 0.0), (1.0, f64::NAN), (2.0, 0.0)], &o).unwrap_err();
-        assert!(
-            matches!(&err, Error::InvalidProfile { reason } if reason.contains("row 2")),
-            "{err}"
-        );
-        let err =
-            MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 0.0), (f64::INFINITY, 0.0)], &o).unwrap_err();
-        assert!(
-            matches!(&err, Error::InvalidProfile { reason } if reason.contains("row 3")),
-            "{err}"
-        );
+        assert!(matches!(&err, Error::InvalidProfile { reason } if reason.contains("row 2")), "{err}");
+        let err = MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 0.0), (f64::INFINITY, 0.0)], &o).unwrap_err();
+        assert!(matches!(&err, Error::InvalidProfile { reason } if reason.contains("row 3")), "{err}");
         let err = MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 0.0), (1.0, 2.0)], &o).unwrap_err();
         assert_eq!(err, Error::TooFewPoints { needed: 3, got: 2 });
         assert!(MeasuredProfile::fit(&[], &o).is_err());
-        let bad = SmoothingOptions {
-            half_window_m: 0.0,
-            ..o
-        };
+        let bad = SmoothingOptions { half_window_m: 0.0, ..o };
         assert!(matches!(
             MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)], &bad),
             Err(Error::OutOfRange { .. })
@@ -898,10 +786,7 @@ mod tests {
             MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)], &bad),
             Err(Error::OutOfRange { .. })
         ));
-        let bad = SmoothingOptions {
-            half_window_m: f64::NAN,
-            ..o
-        };
+        let bad = SmoothingOptions { half_window_m: f64::NAN, ..o };
         assert!(matches!(
             MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)], &bad),
             Err(Error::NotFinite { .. })
@@ -920,10 +805,7 @@ mod tests {
             let (l, r) = (p.eval_piece(k - 1, x), p.eval_piece(k, x));
             assert!((l.y_m - r.y_m).abs() < 1e-9, "y jumps at {x}");
             assert!((l.slope - r.slope).abs() < 1e-9, "slope jumps at {x}");
-            assert!(
-                (l.curvature_per_m - r.curvature_per_m).abs() < 1e-8,
-                "κ jumps at {x}"
-            );
+            assert!((l.curvature_per_m - r.curvature_per_m).abs() < 1e-8, "κ jumps at {x}");
         }
         // And through the public eval just either side of a station.
         let x = p.stations_m()[60];
@@ -939,8 +821,7 @@ mod tests {
         let p = MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 1.0), (2.0, 0.0)], &o).unwrap();
         assert!((p.curvature_per_m(1.0) + 2.0).abs() < 1e-9); // y = 2x − x², y″ = −2 at the top
                                                               // Huge spacing.
-        let p =
-            MeasuredProfile::fit(&[(0.0, 0.0), (1e5, -3e4), (3e5, -5e4), (1e6, -1e5)], &o).unwrap();
+        let p = MeasuredProfile::fit(&[(0.0, 0.0), (1e5, -3e4), (3e5, -5e4), (1e6, -1e5)], &o).unwrap();
         for x in [-1e6, 0.0, 5e4, 2e5, 9e5, 2e6] {
             let e = p.eval(x);
             assert!(e.y_m.is_finite() && e.slope.is_finite() && e.curvature_per_m.is_finite());
@@ -948,14 +829,7 @@ mod tests {
         // All-equal y.
         let flat: Vec<(f64, f64)> = (0..10).map(|i| (i as f64, 1.5)).collect();
         let p = MeasuredProfile::fit(&flat, &o).unwrap();
-        assert_eq!(
-            p.eval(4.3),
-            SurfacePoint {
-                y_m: 1.5,
-                slope: 0.0,
-                curvature_per_m: 0.0
-            }
-        );
+        assert_eq!(p.eval(4.3), SurfacePoint { y_m: 1.5, slope: 0.0, curvature_per_m: 0.0 });
         // Nearly coincident stations (just above the merge tolerance).
         let p = MeasuredProfile::fit(&[(0.0, 0.0), (1e-8, 0.0), (1.0, 1.0), (2.0, 0.0)], &o);
         if let Ok(p) = p {
@@ -969,24 +843,14 @@ mod tests {
     }
 
     fn p_nan_free_eval() -> bool {
-        let p = MeasuredProfile::fit(
-            &[(0.0, 0.0), (1.0, 1.0), (2.0, 0.0)],
-            &SmoothingOptions::default(),
-        )
-        .unwrap();
+        let p = MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 1.0), (2.0, 0.0)], &SmoothingOptions::default()).unwrap();
         p.eval(f64::NAN).y_m.is_nan()
     }
 
     fn p_circle_fit_bad_range() -> bool {
-        let p = MeasuredProfile::fit(
-            &[(0.0, 0.0), (1.0, 1.0), (2.0, 0.0)],
-            &SmoothingOptions::default(),
-        )
-        .unwrap();
-        matches!(
-            p.fit_circle_radius_m(0.5, 1.5),
-            Err(Error::TooFewPoints { needed: 3, got: 1 })
-        ) && p.fit_circle_radius_m(1.0, 0.0).is_err()
+        let p = MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 1.0), (2.0, 0.0)], &SmoothingOptions::default()).unwrap();
+        matches!(p.fit_circle_radius_m(0.5, 1.5), Err(Error::TooFewPoints { needed: 3, got: 1 }))
+            && p.fit_circle_radius_m(1.0, 0.0).is_err()
             && p.fit_circle_radius_m(f64::NAN, 1.0).is_err()
     }
 
@@ -1013,20 +877,11 @@ mod tests {
             let flipped: Vec<(f64, f64)> = pts.iter().map(|&(x, y)| (x, -y)).collect();
             let q = MeasuredProfile::fit(&flipped, &SmoothingOptions::default()).unwrap();
             let fitted = q.fit_circle_radius_m(3.0, 6.0).unwrap();
-            assert!(
-                (fitted + r).abs() / r < 0.01,
-                "seed {seed}: concave down R = {fitted}"
-            );
+            assert!((fitted + r).abs() / r < 0.01, "seed {seed}: concave down R = {fitted}");
         }
         // Noise-free: exact to rounding.
-        let pts: Vec<(f64, f64)> = (0..=30)
-            .map(|i| {
-                (
-                    0.1 * i as f64,
-                    r - (r * r - (0.1 * i as f64).powi(2)).sqrt(),
-                )
-            })
-            .collect();
+        let pts: Vec<(f64, f64)> =
+            (0..=30).map(|i| (0.1 * i as f64, r - (r * r - (0.1 * i as f64).powi(2)).sqrt())).collect();
         let p = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
         assert!((p.fit_circle_radius_m(0.0, 3.0).unwrap() - r).abs() < 1e-9);
         // Collinear points: infinite radius.
@@ -1043,13 +898,8 @@ mod tests {
         let radius = 12.0;
         let th0 = (-30.0_f64).to_radians();
         let n = 40;
-        let s: Vec<f64> = (0..=n)
-            .map(|i| i as f64 * 50f64.to_radians() * radius / n as f64)
-            .collect();
-        let a: Vec<f64> = s
-            .iter()
-            .map(|&si| (th0 + si / radius).to_degrees())
-            .collect();
+        let s: Vec<f64> = (0..=n).map(|i| i as f64 * 50f64.to_radians() * radius / n as f64).collect();
+        let a: Vec<f64> = s.iter().map(|&si| (th0 + si / radius).to_degrees()).collect();
         let xy = inclinometer_to_xy(&s, &a, (1.0, 2.0)).unwrap();
         // Centre above the first point, on its left normal.
         let (cx, cy) = (1.0 - radius * th0.sin(), 2.0 + radius * th0.cos());
@@ -1059,12 +909,7 @@ mod tests {
             assert!((y - (cy - radius * th.cos())).abs() < 1e-9, "y at {k}");
         }
         // Straight line at −15° with a duplicated reading.
-        let xy = inclinometer_to_xy(
-            &[0.0, 2.0, 2.0, 5.0],
-            &[-15.0, -14.0, -16.0, -15.0],
-            (0.0, 0.0),
-        )
-        .unwrap();
+        let xy = inclinometer_to_xy(&[0.0, 2.0, 2.0, 5.0], &[-15.0, -14.0, -16.0, -15.0], (0.0, 0.0)).unwrap();
         assert_eq!(xy.len(), 3);
         let (c, sn) = ((-15f64).to_radians().cos(), (-15f64).to_radians().sin());
         assert!((xy[2].0 - 5.0 * c).abs() < 1e-12 && (xy[2].1 - 5.0 * sn).abs() < 1e-12);
@@ -1075,22 +920,11 @@ mod tests {
         let err = inclinometer_to_xy(&[0.0, 1.0], &[0.0], (0.0, 0.0)).unwrap_err();
         assert!(matches!(err, Error::InvalidProfile { .. }));
         let err = inclinometer_to_xy(&[0.0, 1.0, 0.5], &[0.0, 0.0, 0.0], (0.0, 0.0)).unwrap_err();
-        assert!(
-            matches!(&err, Error::InvalidProfile { reason } if reason.contains("row 3")),
-            "{err}"
-        );
-        let err =
-            inclinometer_to_xy(&[0.0, 1.0, 2.0], &[0.0, f64::NAN, 0.0], (0.0, 0.0)).unwrap_err();
-        assert!(
-            matches!(&err, Error::InvalidProfile { reason } if reason.contains("row 2")),
-            "{err}"
-        );
-        let err =
-            inclinometer_to_xy(&[0.0, 1.0, 2.0], &[0.0, 10.0, -89.0], (0.0, 0.0)).unwrap_err();
-        assert!(
-            matches!(&err, Error::OutOfRange { limit, .. } if limit.contains("row 3")),
-            "{err}"
-        );
+        assert!(matches!(&err, Error::InvalidProfile { reason } if reason.contains("row 3")), "{err}");
+        let err = inclinometer_to_xy(&[0.0, 1.0, 2.0], &[0.0, f64::NAN, 0.0], (0.0, 0.0)).unwrap_err();
+        assert!(matches!(&err, Error::InvalidProfile { reason } if reason.contains("row 2")), "{err}");
+        let err = inclinometer_to_xy(&[0.0, 1.0, 2.0], &[0.0, 10.0, -89.0], (0.0, 0.0)).unwrap_err();
+        assert!(matches!(&err, Error::OutOfRange { limit, .. } if limit.contains("row 3")), "{err}");
         let err = inclinometer_to_xy(&[1.0, 1.0], &[0.0, 0.0], (0.0, 0.0)).unwrap_err();
         assert_eq!(err, Error::TooFewPoints { needed: 2, got: 1 });
         assert!(inclinometer_to_xy(&[0.0, 1.0], &[0.0, 0.0], (f64::NAN, 0.0)).is_err());
@@ -1100,10 +934,7 @@ mod tests {
     #[ignore = "prints the accuracy of several windows; run with --ignored --nocapture"]
     fn window_study() {
         for h in [1.5, 2.0, 2.5, 3.0] {
-            let o = SmoothingOptions {
-                half_window_m: h,
-                min_points: 7,
-            };
+            let o = SmoothingOptions { half_window_m: h, min_points: 7 };
             let (mut c, mut s) = (0.0_f64, 0.0_f64);
             for seed in 1..=50 {
                 let (ci, si) = circle_errors(&noisy_circle(seed, 0.01), &o);

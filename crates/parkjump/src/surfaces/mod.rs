@@ -12,18 +12,10 @@
 
 mod gauss;
 pub mod measured;
-<<<<<<< HEAD
 mod piecewise;
 pub mod standard;
-=======
-// mod piecewise;
-// pub mod standard;
 
-// measured exports
 pub use measured::{inclinometer_to_xy, MeasuredProfile, SmoothingOptions};
-
->>>>>>> measured
-
 pub use piecewise::{Clothoid, Piecewise, PiecewiseBuilder, Segment, MAX_ANGLE_RAD};
 pub use standard::{StandardTakeoff, Tabletop};
 
@@ -85,10 +77,7 @@ pub trait Profile: Send + Sync + std::fmt::Debug {
         let mut knots = vec![x0_m];
         knots.extend(self.breakpoints_m().into_iter().filter(|&b| b > x0_m && b < x1_m));
         knots.push(x1_m);
-        knots
-            .windows(2)
-            .map(|w| gauss::integrate(|x| self.slope(x).hypot(1.0), w[0], w[1], 0.5))
-            .sum()
+        knots.windows(2).map(|w| gauss::integrate(|x| self.slope(x).hypot(1.0), w[0], w[1], 0.5)).sum()
     }
 }
 

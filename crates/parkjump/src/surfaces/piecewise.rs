@@ -202,7 +202,13 @@ impl Piecewise {
             let (a, b) = (&w[0], &w[1]);
             if (a.x1() - b.x0()).abs() > 1e-9 {
                 return Err(Error::InvalidProfile {
-                    reason: format!("segment {} ends at x = {} m but segment {} starts at x = {} m", i + 1, a.x1(), i + 2, b.x0()),
+                    reason: format!(
+                        "segment {} ends at x = {} m but segment {} starts at x = {} m",
+                        i + 1,
+                        a.x1(),
+                        i + 2,
+                        b.x0()
+                    ),
                 });
             }
             let (ya, yb) = (a.eval(a.x1()).y_m, b.eval(b.x0()).y_m);
@@ -281,11 +287,12 @@ pub struct PiecewiseBuilder {
 impl PiecewiseBuilder {
     /// Starts at (x, y) m heading at `angle_rad`.
     pub fn new(x_m: f64, y_m: f64, angle_rad: f64) -> Self {
-        let mut b =
-            Self { segments: Vec::new(), point: (x_m, y_m), angle_rad, curvature_per_m: 0.0, error: None };
+        let mut b = Self { segments: Vec::new(), point: (x_m, y_m), angle_rad, curvature_per_m: 0.0, error: None };
         b.check(finite("start x_m", x_m).and(finite("start y_m", y_m)).and(finite("start angle", angle_rad)));
         if angle_rad.abs() >= MAX_ANGLE_RAD {
-            b.fail(Error::InvalidProfile { reason: format!("start angle {:.1}° is too steep", angle_rad.to_degrees()) });
+            b.fail(Error::InvalidProfile {
+                reason: format!("start angle {:.1}° is too steep", angle_rad.to_degrees()),
+            });
         }
         b
     }
@@ -324,7 +331,9 @@ impl PiecewiseBuilder {
         let len = dx / self.angle_rad.cos();
         if !(dx > 0.0) {
             let mut s = self;
-            s.fail(Error::InvalidProfile { reason: format!("line_to_x: x = {x_end_m} m is not after {} m", s.point.0) });
+            s.fail(Error::InvalidProfile {
+                reason: format!("line_to_x: x = {x_end_m} m is not after {} m", s.point.0),
+            });
             return s;
         }
         self.line(len)
