@@ -3,6 +3,7 @@
 
 pub mod conditions;
 pub mod error;
+pub mod impact;
 pub mod motion;
 pub mod surfaces;
 

@@ -4,5 +4,6 @@
 //! are separate things: a run validates its inputs, integrates, and returns a
 //! typed result with samples and the event that ended it.
 
+pub mod flight;
 pub mod ode;
 pub mod root;

@@ -29,11 +29,23 @@ pub struct OdeOptions {
     pub max_steps: usize,
     /// Width to which event times are refined.
     pub event_tol: f64,
+    /// Extra points inside each accepted step, evenly spaced, at which the
+    /// event functions are also checked on the dense output, so that a
+    /// crossing that enters and leaves within one long step is not missed.
+    pub event_samples: usize,
 }
 
 impl Default for OdeOptions {
     fn default() -> Self {
-        Self { rtol: 1e-9, atol: 1e-10, first_step: 0.0, max_step: 0.0, max_steps: 100_000, event_tol: 1e-12 }
+        Self {
+            rtol: 1e-9,
+            atol: 1e-10,
+            first_step: 0.0,
+            max_step: 0.0,
+            max_steps: 100_000,
+            event_tol: 1e-12,
+            event_samples: 0,
+        }
     }
 }
 
@@ -181,16 +193,33 @@ pub fn integrate<const N: usize, const M: usize>(
             on_step(&step);
             let g_new = events(t_new, &y_new);
             let mut first: Option<(usize, f64)> = None;
-            for i in 0..M {
-                if armed[i] && g_prev[i] > 0.0 && g_new[i] <= 0.0 {
-                    let te = brent(|tt| events(tt, &step.eval(tt))[i], t, t_new, g_prev[i], g_new[i], opts.event_tol)?;
-                    if first.is_none_or(|(_, tf)| te < tf) {
-                        first = Some((i, te));
+            // Sub-intervals [ta, tb] of the step on which to look for sign changes.
+            let n_sub = opts.event_samples + 1;
+            let mut ga = g_prev;
+            let mut ta = t;
+            for j in 1..=n_sub {
+                let (tb, gb) = if j == n_sub {
+                    (t_new, g_new)
+                } else {
+                    let tb = t + h * j as f64 / n_sub as f64;
+                    (tb, events(tb, &step.eval(tb)))
+                };
+                for i in 0..M {
+                    if armed[i] && ga[i] > 0.0 && gb[i] <= 0.0 {
+                        let te = brent(|tt| events(tt, &step.eval(tt))[i], ta, tb, ga[i], gb[i], opts.event_tol)?;
+                        if first.is_none_or(|(_, tf)| te < tf) {
+                            first = Some((i, te));
+                        }
+                    }
+                    if gb[i] > 0.0 {
+                        armed[i] = true;
                     }
                 }
-                if g_new[i] > 0.0 {
-                    armed[i] = true;
+                if first.is_some() {
+                    break;
                 }
+                ta = tb;
+                ga = gb;
             }
             if let Some((index, te)) = first {
                 return Ok(Stop::Event { index, t: te, y: step.eval(te) });

@@ -1,0 +1,485 @@
+//! The rider in the air (Eqs. 9–13): quadratic drag on the air-relative
+//! velocity, lift, wind, pop, a sideways component; the landing on any
+//! surface located by a sign change of height above the snow, refined by
+//! Brent's method.
+
+use super::ode::{integrate, DenseStep, OdeOptions, Stop};
+use super::root::brent;
+use crate::conditions::Conditions;
+use crate::error::{finite, within, Error, Result};
+use crate::impact;
+use crate::surfaces::Profile;
+
+/// Horizontal scan step for the closed-form (drag-free) landing search, m:
+/// the path's height above the snow is checked this often before a sign
+/// change is refined; a surface feature narrower than this that pokes above
+/// the path between two checks could be missed (none of the paper's shapes,
+/// nor a groomed landing, has one).
+pub const DRAG_FREE_SCAN_STEP_M: f64 = 0.25;
+
+/// Settings for a flight.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlightOptions {
+    /// Integrator settings (the state is x, y, z in m and vx, vy, vz in m/s).
+    pub ode: OdeOptions,
+    /// No landing within this time is [`Error::NoLanding`], s.
+    pub max_flight_time_s: f64,
+}
+
+impl Default for FlightOptions {
+    fn default() -> Self {
+        Self {
+            // rtol 1e-8 and atol 1e-9 m: positions to well under a millimetre
+            // over a 30 m flight; event refined to 1e-12 s (≈ 1e-11 m).
+            // Four interior checks per step keep the landing search at
+            // sub-metre resolution even when steps grow long.
+            ode: OdeOptions { rtol: 1e-8, atol: 1e-9, event_samples: 4, max_step: 0.25, ..OdeOptions::default() },
+            max_flight_time_s: 30.0,
+        }
+    }
+}
+
+/// How the rider leaves the snow. Angles in radians; `takeoff_angle_rad` is
+/// the tangent angle of the ramp at the lip (positive rising).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Launch {
+    /// Lip x, m.
+    pub x_m: f64,
+    /// Lip y, m.
+    pub y_m: f64,
+    /// No-pop speed along the ramp, v0, m/s.
+    pub speed_m_s: f64,
+    /// Ramp angle at the lip θ_T, rad.
+    pub takeoff_angle_rad: f64,
+    /// Pop speed v_p normal to the ramp (Eq. 12), m/s; negative is a drop.
+    pub pop_m_s: f64,
+    /// Sideways takeoff velocity, m/s (perpendicular to the jump's plane).
+    pub lateral_m_s: f64,
+}
+
+impl Launch {
+    /// A no-pop takeoff from the origin.
+    pub fn from_lip(speed_m_s: f64, takeoff_angle_rad: f64) -> Self {
+        Self { x_m: 0.0, y_m: 0.0, speed_m_s, takeoff_angle_rad, pop_m_s: 0.0, lateral_m_s: 0.0 }
+    }
+    /// The same with pop `pop_m_s`.
+    pub fn with_pop(self, pop_m_s: f64) -> Self {
+        Self { pop_m_s, ..self }
+    }
+    /// Initial velocity (vx, vy, vz), m/s: v0(cos θ_T, sin θ_T) + v_p(−sin θ_T, cos θ_T), lateral.
+    pub fn velocity_m_s(&self) -> [f64; 3] {
+        let (s, c) = self.takeoff_angle_rad.sin_cos();
+        [self.speed_m_s * c - self.pop_m_s * s, self.speed_m_s * s + self.pop_m_s * c, self.lateral_m_s]
+    }
+    /// Eq. 12: speed and direction with pop, (v_{0+p}, θ_{T+p}).
+    pub fn with_pop_speed_angle(&self) -> (f64, f64) {
+        (self.speed_m_s.hypot(self.pop_m_s), self.takeoff_angle_rad + (self.pop_m_s / self.speed_m_s).atan())
+    }
+    fn validate(&self) -> Result<()> {
+        finite("lip x_m", self.x_m)?;
+        finite("lip y_m", self.y_m)?;
+        within("speed_m_s", self.speed_m_s, 0.0, 100.0, " m/s")?;
+        within("takeoff_deg", self.takeoff_angle_rad.to_degrees(), -80.0, 80.0, "°")?;
+        within("pop_m_s", self.pop_m_s, -20.0, 20.0, " m/s")?;
+        within("lateral_m_s", self.lateral_m_s, -50.0, 50.0, " m/s")?;
+        Ok(())
+    }
+}
+
+/// Where and how the rider meets the snow.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Landing {
+    /// Time since takeoff, s.
+    pub t_s: f64,
+    /// Landing x, m.
+    pub x_m: f64,
+    /// Landing y, m.
+    pub y_m: f64,
+    /// Sideways offset from the centre line, m.
+    pub z_m: f64,
+    /// Velocity at impact, m/s.
+    pub velocity_m_s: [f64; 3],
+    /// Tangent angle of the snow at the landing point, rad.
+    pub surface_angle_rad: f64,
+    /// g used, m/s².
+    gravity_m_s2: f64,
+}
+
+impl Landing {
+    /// Impact speed (all three components), m/s.
+    pub fn speed_m_s(&self) -> f64 {
+        let [a, b, c] = self.velocity_m_s;
+        (a * a + b * b + c * c).sqrt()
+    }
+    /// In-plane speed v_J, m/s.
+    pub fn in_plane_speed_m_s(&self) -> f64 {
+        self.velocity_m_s[0].hypot(self.velocity_m_s[1])
+    }
+    /// Flight-path angle θ_J at impact, rad (negative descending).
+    pub fn flight_angle_rad(&self) -> f64 {
+        self.velocity_m_s[1].atan2(self.velocity_m_s[0])
+    }
+    /// Angle between the path and the snow, θ_L − θ_J, rad (positive into the snow).
+    pub fn landing_angle_rad(&self) -> f64 {
+        self.surface_angle_rad - self.flight_angle_rad()
+    }
+    /// Velocity component into the snow, m/s.
+    pub fn normal_speed_m_s(&self) -> f64 {
+        impact::normal_speed_m_s(self.velocity_m_s[0], self.velocity_m_s[1], self.surface_angle_rad)
+    }
+    /// Equivalent fall height, Eq. 7, m.
+    pub fn efh_m(&self) -> f64 {
+        impact::efh_m(self.velocity_m_s[0], self.velocity_m_s[1], self.surface_angle_rad, self.gravity_m_s2)
+    }
+}
+
+/// One point of a flight path.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlightSample {
+    /// Time since takeoff, s.
+    pub t_s: f64,
+    /// Position (x, y, z), m.
+    pub position_m: [f64; 3],
+    /// Velocity, m/s.
+    pub velocity_m_s: [f64; 3],
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum Path {
+    Parabola { p0: [f64; 3], v0: [f64; 3], g: f64 },
+    Numeric { steps: Vec<DenseStep<6>> },
+}
+
+/// A flight from takeoff to landing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Flight {
+    /// How it started.
+    pub launch: Launch,
+    /// How it ended.
+    pub landing: Landing,
+    path: Path,
+}
+
+impl Flight {
+    /// Flight time, s.
+    pub fn flight_time_s(&self) -> f64 {
+        self.landing.t_s
+    }
+    /// True when the path is the closed-form parabola (no drag).
+    pub fn is_closed_form(&self) -> bool {
+        matches!(self.path, Path::Parabola { .. })
+    }
+    /// State at time `t_s` (clamped to the flight).
+    pub fn sample_at(&self, t_s: f64) -> FlightSample {
+        let t = t_s.clamp(0.0, self.landing.t_s);
+        match &self.path {
+            Path::Parabola { p0, v0, g } => FlightSample {
+                t_s: t,
+                position_m: [p0[0] + v0[0] * t, p0[1] + v0[1] * t - 0.5 * g * t * t, p0[2] + v0[2] * t],
+                velocity_m_s: [v0[0], v0[1] - g * t, v0[2]],
+            },
+            Path::Numeric { steps } => {
+                let i = steps.partition_point(|s| s.t1() < t).min(steps.len() - 1);
+                let y = steps[i].eval(t);
+                FlightSample { t_s: t, position_m: [y[0], y[1], y[2]], velocity_m_s: [y[3], y[4], y[5]] }
+            }
+        }
+    }
+    /// `n` (≥ 2) samples evenly spaced in time from takeoff to landing.
+    pub fn samples(&self, n: usize) -> Vec<FlightSample> {
+        let n = n.max(2);
+        (0..n).map(|i| self.sample_at(self.landing.t_s * i as f64 / (n - 1) as f64)).collect()
+    }
+    /// Highest point of the path: (t_s, x_m, y_m). At takeoff if the path
+    /// starts downward.
+    pub fn apex(&self) -> (f64, f64, f64) {
+        let vy = |t: f64| self.sample_at(t).velocity_m_s[1];
+        let t_end = self.landing.t_s;
+        let t_apex = if vy(0.0) <= 0.0 {
+            0.0
+        } else if vy(t_end) >= 0.0 {
+            t_end
+        } else {
+            match &self.path {
+                Path::Parabola { v0, g, .. } => v0[1] / g,
+                Path::Numeric { .. } => brent(vy, 0.0, t_end, vy(0.0), vy(t_end), 1e-12).unwrap_or(0.0),
+            }
+        };
+        let s = self.sample_at(t_apex);
+        (t_apex, s.position_m[0], s.position_m[1])
+    }
+    /// Air height (Sec. V): the largest vertical distance between the path and
+    /// `surface` during the flight, m, and the x where it occurs.
+    pub fn air_height_m(&self, surface: &impl Profile) -> (f64, f64) {
+        const N: usize = 200;
+        let gap = |t: f64| {
+            let p = self.sample_at(t).position_m;
+            p[1] - surface.height_m(p[0])
+        };
+        let t_end = self.landing.t_s;
+        let (mut best_t, mut best) = (0.0, gap(0.0));
+        for i in 1..=N {
+            let t = t_end * i as f64 / N as f64;
+            let g = gap(t);
+            if g > best {
+                best = g;
+                best_t = t;
+            }
+        }
+        // Golden-section refinement on the bracketing interval.
+        let h = t_end / N as f64;
+        let (mut a, mut b) = ((best_t - h).max(0.0), (best_t + h).min(t_end));
+        let r = 0.5 * (5f64.sqrt() - 1.0);
+        for _ in 0..40 {
+            let (c, d) = (b - r * (b - a), a + r * (b - a));
+            if gap(c) > gap(d) {
+                b = d;
+            } else {
+                a = c;
+            }
+        }
+        let t = 0.5 * (a + b);
+        let g = gap(t);
+        let (t, g) = if g > best { (t, g) } else { (best_t, best) };
+        (g, self.sample_at(t).position_m[0])
+    }
+}
+
+/// Flies `launch` under `conditions` until it lands on `surface`. Uses the
+/// closed-form parabola (Eqs. 10–11) when C_dA = 0 (then lift and wind have
+/// no effect either), the numerical solution of Eq. 9 otherwise.
+///
+/// # Errors
+/// Invalid conditions or launch; [`Error::StartsBelowSurface`];
+/// [`Error::FlewPastEnd`] if the path leaves the surface's extent still in the
+/// air; [`Error::NoLanding`] past `max_flight_time_s`.
+pub fn fly(launch: &Launch, conditions: &Conditions, surface: &impl Profile, opts: &FlightOptions) -> Result<Flight> {
+    if conditions.is_drag_free() {
+        conditions.validate()?;
+        fly_drag_free(launch, conditions.gravity_m_s2, surface, opts)
+    } else {
+        fly_numeric(launch, conditions, surface, opts)
+    }
+}
+
+fn check_start(launch: &Launch, surface: &impl Profile) -> Result<()> {
+    let depth = surface.height_m(launch.x_m) - launch.y_m;
+    if depth > 1e-9 {
+        return Err(Error::StartsBelowSurface { x_m: launch.x_m, depth_m: depth });
+    }
+    Ok(())
+}
+
+/// Numerical flight (Eq. 9) whatever the drag: with C_dA = 0 it reproduces the
+/// parabola, which the tests use as a check of the integrator.
+///
+/// # Errors
+/// As [`fly`].
+pub fn fly_numeric(launch: &Launch, c: &Conditions, surface: &impl Profile, opts: &FlightOptions) -> Result<Flight> {
+    c.validate()?;
+    launch.validate()?;
+    check_start(launch, surface)?;
+    let eta = c.eta_per_m();
+    let (g, ld, wx, wy) = (c.gravity_m_s2, c.lift_drag_ratio, c.wind_x_m_s, c.wind_y_m_s);
+    let v = launch.velocity_m_s();
+    let y0 = [launch.x_m, launch.y_m, 0.0, v[0], v[1], v[2]];
+    let x_end = surface.x_end_m();
+    let rhs = |_t: f64, s: &[f64; 6]| {
+        let (rx, ry, rz) = (s[3] - wx, s[4] - wy, s[5]);
+        let k = eta * (rx * rx + ry * ry + rz * rz).sqrt();
+        // −η|v−w|[(v−w) − ρ_ld ẑ×(v−w)], ẑ×(a, b, ·) = (−b, a, 0).
+        [s[3], s[4], s[5], -k * (rx + ld * ry), -g - k * (ry - ld * rx), -k * rz]
+    };
+    let events = |_t: f64, s: &[f64; 6]| [s[1] - surface.height_m(s[0]), x_end - s[0]];
+    let mut steps = Vec::with_capacity(32);
+    let stop = integrate(rhs, 0.0, y0, opts.max_flight_time_s, &opts.ode, events, |st| steps.push(*st))?;
+    match stop {
+        Stop::Event { index: 0, t, y } => {
+            // Drop steps past the landing so sampling never extrapolates.
+            steps.retain(|s| s.t0 < t);
+            let landing = Landing {
+                t_s: t,
+                x_m: y[0],
+                y_m: y[1],
+                z_m: y[2],
+                velocity_m_s: [y[3], y[4], y[5]],
+                surface_angle_rad: surface.angle_rad(y[0]),
+                gravity_m_s2: g,
+            };
+            Ok(Flight { launch: *launch, landing, path: Path::Numeric { steps } })
+        }
+        Stop::Event { y, .. } => {
+            Err(Error::FlewPastEnd { end_x_m: x_end, height_above_m: y[1] - surface.height_m(x_end) })
+        }
+        Stop::End { .. } => Err(Error::NoLanding { limit_s: opts.max_flight_time_s }),
+    }
+}
+
+/// Closed-form drag-free flight (Eqs. 10–11, with pop by Eq. 12) and its
+/// landing: the first downward crossing of the surface, found by scanning x
+/// every [`DRAG_FREE_SCAN_STEP_M`] and refining with Brent's method.
+///
+/// # Errors
+/// As [`fly`]; also a launch that does not move downhill (vx ≤ 0).
+pub fn fly_drag_free(launch: &Launch, g: f64, surface: &impl Profile, opts: &FlightOptions) -> Result<Flight> {
+    launch.validate()?;
+    check_start(launch, surface)?;
+    let v = launch.velocity_m_s();
+    if v[0] <= 0.0 {
+        return Err(Error::NoSolution {
+            what: "drag-free flight",
+            reason: format!("horizontal takeoff velocity {:.3} m/s does not carry the rider downhill", v[0]),
+        });
+    }
+    let (x0, y0) = (launch.x_m, launch.y_m);
+    let height = |x: f64| {
+        let t = (x - x0) / v[0];
+        y0 + v[1] * t - 0.5 * g * t * t
+    };
+    let gap = |x: f64| height(x) - surface.height_m(x);
+    let x_end = surface.x_end_m();
+    let x_limit = x0 + v[0] * opts.max_flight_time_s;
+    let mut xa = x0;
+    let mut ga = gap(x0);
+    let mut armed = ga > 0.0;
+    let mut x_land = None;
+    while xa < x_end.min(x_limit) {
+        let xb = (xa + DRAG_FREE_SCAN_STEP_M).min(x_end).min(x_limit);
+        let gb = gap(xb);
+        if armed && ga > 0.0 && gb <= 0.0 {
+            x_land = Some(brent(gap, xa, xb, ga, gb, 1e-12)?);
+            break;
+        }
+        armed |= gb > 0.0;
+        xa = xb;
+        ga = gb;
+    }
+    let Some(x) = x_land else {
+        return if x_limit < x_end {
+            Err(Error::NoLanding { limit_s: opts.max_flight_time_s })
+        } else {
+            Err(Error::FlewPastEnd { end_x_m: x_end, height_above_m: gap(x_end) })
+        };
+    };
+    let t = (x - x0) / v[0];
+    let landing = Landing {
+        t_s: t,
+        x_m: x,
+        y_m: height(x),
+        z_m: v[2] * t,
+        velocity_m_s: [v[0], v[1] - g * t, v[2]],
+        surface_angle_rad: surface.angle_rad(x),
+        gravity_m_s2: g,
+    };
+    Ok(Flight { launch: *launch, landing, path: Path::Parabola { p0: [x0, y0, 0.0], v0: v, g } })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::surfaces::{PiecewiseBuilder, Tabletop};
+
+    fn tabletop() -> crate::surfaces::Piecewise {
+        Tabletop { lip_height_m: 1.5, deck_m: 9.1, landing_pitch_rad: 30f64.to_radians(), landing_length_x_m: 80.0 }
+            .profile()
+            .unwrap()
+    }
+
+    #[test]
+    fn numeric_drag_free_matches_closed_form_to_a_micrometre() {
+        let s = tabletop();
+        let c = Conditions::drag_free();
+        let opts = FlightOptions::default();
+        for v0 in [6.0, 10.0, 14.0, 18.0] {
+            let l = Launch::from_lip(v0, 20f64.to_radians()).with_pop(0.7);
+            let a = fly_drag_free(&l, c.gravity_m_s2, &s, &opts).unwrap();
+            let b = fly_numeric(&l, &c, &s, &opts).unwrap();
+            assert!((a.landing.x_m - b.landing.x_m).abs() < 1e-6, "v0 {v0}");
+            assert!((a.landing.y_m - b.landing.y_m).abs() < 1e-6);
+            assert!((a.landing.efh_m() - b.landing.efh_m()).abs() < 1e-6);
+            // The landing point lies on the snow.
+            assert!((b.landing.y_m - s.height_m(b.landing.x_m)).abs() < 1e-9);
+            // Mid-flight positions agree too (dense output).
+            let t = 0.5 * a.flight_time_s();
+            let (pa, pb) = (a.sample_at(t).position_m, b.sample_at(t).position_m);
+            assert!((pa[0] - pb[0]).abs() < 1e-6 && (pa[1] - pb[1]).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn pop_is_a_rotated_launch() {
+        // Eq. 12: v0 → sqrt(v0² + vp²), θT → θT + atan(vp/v0). The popped
+        // flight equals a no-pop flight with those values, to rounding.
+        let s = tabletop();
+        let l = Launch::from_lip(12.0, 20f64.to_radians()).with_pop(1.2);
+        let (v, th) = l.with_pop_speed_angle();
+        let a = fly_drag_free(&l, 9.81, &s, &FlightOptions::default()).unwrap();
+        let b = fly_drag_free(&Launch::from_lip(v, th), 9.81, &s, &FlightOptions::default()).unwrap();
+        assert!((a.landing.x_m - b.landing.x_m).abs() < 1e-9);
+        assert!((a.landing.efh_m() - b.landing.efh_m()).abs() < 1e-9);
+        // Closed form of the rotated parabola: landing on flat ground at the lip
+        // height: x = v² sin 2θ / g.
+        let flat = PiecewiseBuilder::new(0.0, 0.0, 0.0).line(100.0).build().unwrap();
+        let f = fly_drag_free(&l, 9.81, &flat, &FlightOptions::default()).unwrap();
+        assert!((f.landing.x_m - v * v * (2.0 * th).sin() / 9.81).abs() < 1e-9);
+    }
+
+    #[test]
+    fn drag_shortens_the_jump_and_conserves_nothing_it_should_not() {
+        let s = tabletop();
+        let l = Launch::from_lip(15.0, 20f64.to_radians());
+        let free = fly(&l, &Conditions::drag_free(), &s, &FlightOptions::default()).unwrap();
+        let drag = fly(&l, &Conditions::default(), &s, &FlightOptions::default()).unwrap();
+        assert!(drag.landing.x_m < free.landing.x_m);
+        // Energy: with drag, kinetic + potential at landing is below the start.
+        let e = |v: f64, y: f64| 0.5 * v * v + 9.81 * y;
+        assert!(e(drag.landing.speed_m_s(), drag.landing.y_m) < e(15.0, 0.0));
+        assert!((e(free.landing.speed_m_s(), free.landing.y_m) - e(15.0, 0.0)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn tailwind_lengthens_lift_lengthens_lateral_offset() {
+        let s = tabletop();
+        let l = Launch { lateral_m_s: 1.0, ..Launch::from_lip(14.0, 20f64.to_radians()) };
+        let o = FlightOptions::default();
+        let base = fly(&l, &Conditions::default(), &s, &o).unwrap();
+        let tail = fly(&l, &Conditions { wind_x_m_s: 5.0, ..Default::default() }, &s, &o).unwrap();
+        let lift = fly(&l, &Conditions { lift_drag_ratio: 0.1, ..Default::default() }, &s, &o).unwrap();
+        assert!(tail.landing.x_m > base.landing.x_m);
+        assert!(lift.landing.x_m > base.landing.x_m);
+        // Drag-free sideways offset is exactly vz·t.
+        let free = fly(&l, &Conditions::drag_free(), &s, &o).unwrap();
+        assert!((free.landing.z_m - free.flight_time_s()).abs() < 1e-12);
+        assert!(base.landing.z_m > 0.0 && base.landing.z_m < base.flight_time_s());
+    }
+
+    #[test]
+    fn apex_and_air_height_closed_form() {
+        // Flat landing at the lip's height: apex at v²sin²θ/2g, air height equal.
+        let flat = PiecewiseBuilder::new(0.0, 0.0, 0.0).line(100.0).build().unwrap();
+        let l = Launch::from_lip(10.0, 30f64.to_radians());
+        let f = fly_drag_free(&l, 9.81, &flat, &FlightOptions::default()).unwrap();
+        let h = 100.0 * 0.25 / (2.0 * 9.81);
+        let (_, _, ya) = f.apex();
+        assert!((ya - h).abs() < 1e-12);
+        let (air, x_air) = f.air_height_m(&flat);
+        assert!((air - h).abs() < 1e-9, "{air} vs {h}");
+        assert!((x_air - 0.5 * f.landing.x_m).abs() < 1e-3);
+    }
+
+    #[test]
+    fn errors_name_limits() {
+        let short = PiecewiseBuilder::new(0.0, -1.0, 0.0).line(3.0).build().unwrap();
+        let l = Launch::from_lip(15.0, 20f64.to_radians());
+        let o = FlightOptions::default();
+        assert!(matches!(fly(&l, &Conditions::default(), &short, &o), Err(Error::FlewPastEnd { .. })));
+        assert!(matches!(fly(&l, &Conditions::drag_free(), &short, &o), Err(Error::FlewPastEnd { .. })));
+        let above = PiecewiseBuilder::new(0.0, 1.0, 0.0).line(30.0).build().unwrap();
+        assert!(matches!(fly(&l, &Conditions::default(), &above, &o), Err(Error::StartsBelowSurface { .. })));
+        let quick = FlightOptions { max_flight_time_s: 0.1, ..o };
+        let e = fly(&l, &Conditions::default(), &tabletop(), &quick).unwrap_err();
+        assert!(e.to_string().contains("0.1 s"), "{e}");
+        let bad = Launch { speed_m_s: f64::NAN, ..l };
+        assert!(fly(&bad, &Conditions::default(), &tabletop(), &o).unwrap_err().to_string().contains("speed_m_s"));
+    }
+}
