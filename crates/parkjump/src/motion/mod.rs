@@ -7,3 +7,4 @@
 pub mod flight;
 pub mod ode;
 pub mod root;
+pub mod slide;

@@ -1,9 +1,9 @@
 //! The paper's standard shapes: the approach–transition–takeoff geometry
 //! (Table II, Sec. III.B) and the tabletop landing (Eq. 15).
 
-use super::{Piecewise, PiecewiseBuilder};
 #[cfg(test)]
 use super::Profile;
+use super::{Piecewise, PiecewiseBuilder};
 use crate::error::{non_negative, positive, within, Error, Result};
 
 /// Approach, transition and takeoff of `conventions.md`: a straight approach

@@ -1,0 +1,489 @@
+//! The rider on the snow (Eqs. 1, 2, 4, 5): gravity, kinetic friction on the
+//! normal force including the curvature term, quadratic drag on the
+//! air-relative velocity. The motion is one-dimensional along the surface.
+//!
+//! State in time: x (m), speed v (m/s), arc length s (m):
+//! dx/dt = v cos α, ds/dt = v,
+//! dv/dt = −g sin α − μ N/m − η|v t̂ − w|(v − w·t̂),
+//! N/m = g cos α + κ v² − η|v t̂ − w| (w·n̂),
+//! with α = atan y'(x), t̂ = (cos α, sin α), n̂ = (−sin α, cos α) the outward
+//! normal. Integrating in time (not x) keeps the equations regular at a
+//! start from rest. The rider leaves the snow where N would turn negative;
+//! stopping before the end is an error that says where.
+
+use super::flight::{fly, FlightOptions, Launch};
+use super::ode::{integrate, DenseStep, OdeOptions, Stop};
+use super::root::brent;
+use crate::conditions::Conditions;
+use crate::error::{within, Error, Result};
+use crate::surfaces::Profile;
+
+/// Settings for a slide.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SlideOptions {
+    /// Integrator settings (state x in m, v in m/s, s in m; time in s).
+    pub ode: OdeOptions,
+    /// Longest time on the snow before giving up, s.
+    pub max_time_s: f64,
+    /// Most slide–flight–slide phases in [`ride`] (a bumpy profile taken fast).
+    pub max_phases: usize,
+}
+
+impl Default for SlideOptions {
+    fn default() -> Self {
+        Self {
+            // rtol 1e-10: speeds to ~1e-9 relative (the closed-form test asks 1e-6).
+            ode: OdeOptions { rtol: 1e-10, atol: 1e-10, event_samples: 2, ..OdeOptions::default() },
+            max_time_s: 600.0,
+            max_phases: 21,
+        }
+    }
+}
+
+/// One point of a slide.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct SlideSample {
+    /// Horizontal position, m.
+    pub x_m: f64,
+    /// Height, m.
+    pub y_m: f64,
+    /// Distance along the surface from the start, m.
+    pub s_m: f64,
+    /// Time from the start, s.
+    pub t_s: f64,
+    /// Speed, m/s.
+    pub speed_m_s: f64,
+    /// Radial (centripetal) acceleration v²κ, in g (signed: + in a transition).
+    pub radial_accel_g: f64,
+    /// Total normal acceleration N/(m g) = (g cos α + v²κ − wind term)/g, in g.
+    pub normal_accel_g: f64,
+}
+
+/// How a slide ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SlideEnd {
+    /// Reached the end of the profile.
+    ReachedEnd,
+    /// Left the snow where the normal force vanished (a convex knuckle taken fast).
+    LeftSnow,
+}
+
+/// A completed slide: dense in time, with the event that ended it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Slide {
+    steps: Vec<DenseStep<3>>,
+    /// Why it ended.
+    pub end: SlideEnd,
+    /// Final sample.
+    pub last: SlideSample,
+    conditions: Conditions,
+}
+
+impl Slide {
+    /// Speed at the end, m/s.
+    pub fn end_speed_m_s(&self) -> f64 {
+        self.last.speed_m_s
+    }
+    /// Time on the snow, s.
+    pub fn duration_s(&self) -> f64 {
+        self.last.t_s
+    }
+    /// Raw state (x, v, s) at time t (clamped).
+    fn state(&self, t: f64) -> [f64; 3] {
+        let t = t.clamp(0.0, self.last.t_s);
+        let i = self.steps.partition_point(|s| s.t1() < t).min(self.steps.len().saturating_sub(1));
+        match self.steps.get(i) {
+            Some(s) => s.eval(t),
+            None => [self.last.x_m, self.last.speed_m_s, self.last.s_m],
+        }
+    }
+    /// The sample at time `t_s`, evaluated on `profile` (the one slid on).
+    pub fn sample_at_time(&self, profile: &impl Profile, t_s: f64) -> SlideSample {
+        let [x, v, s] = self.state(t_s);
+        sample(profile, &self.conditions, t_s.clamp(0.0, self.last.t_s), x, v, s)
+    }
+    /// Time at which the rider passes `x_m` (clamped to the slide).
+    pub fn time_at_x(&self, x_m: f64) -> f64 {
+        let (t0, t1) = (0.0, self.last.t_s);
+        let f = |t: f64| self.state(t)[0] - x_m;
+        let (f0, f1) = (f(t0), f(t1));
+        if f0 >= 0.0 {
+            return t0;
+        }
+        if f1 <= 0.0 {
+            return t1;
+        }
+        brent(f, t0, t1, f0, f1, 1e-12).unwrap_or(t1)
+    }
+    /// Samples every `spacing_m` of distance along the surface, plus the end.
+    pub fn samples_every_m(&self, profile: &impl Profile, spacing_m: f64) -> Vec<SlideSample> {
+        let total = self.last.s_m;
+        let n = if spacing_m > 0.0 { (total / spacing_m).floor() as usize } else { 0 }.min(100_000);
+        let mut out = Vec::with_capacity(n + 2);
+        for i in 0..=n {
+            let target = i as f64 * spacing_m;
+            let f = |t: f64| self.state(t)[2] - target;
+            let t =
+                if i == 0 { 0.0 } else { brent(f, 0.0, self.last.t_s, f(0.0), f(self.last.t_s), 1e-12).unwrap_or(0.0) };
+            out.push(self.sample_at_time(profile, t));
+        }
+        if out.last().is_none_or(|s| s.s_m < total - 1e-9) {
+            out.push(self.last);
+        }
+        out
+    }
+    /// Largest value of `f(sample)` for x in [x0, x1], with the sample where it
+    /// occurs: 400 samples in time and a golden-section refinement.
+    pub fn peak_between(
+        &self,
+        profile: &impl Profile,
+        x0_m: f64,
+        x1_m: f64,
+        f: impl Fn(&SlideSample) -> f64,
+    ) -> Option<SlideSample> {
+        let (ta, tb) = (self.time_at_x(x0_m), self.time_at_x(x1_m));
+        if tb <= ta {
+            return None;
+        }
+        const N: usize = 400;
+        let val = |t: f64| f(&self.sample_at_time(profile, t));
+        let (mut best_t, mut best) = (ta, val(ta));
+        for i in 1..=N {
+            let t = ta + (tb - ta) * i as f64 / N as f64;
+            let v = val(t);
+            if v > best {
+                best = v;
+                best_t = t;
+            }
+        }
+        let h = (tb - ta) / N as f64;
+        let (mut a, mut b) = ((best_t - h).max(ta), (best_t + h).min(tb));
+        let r = 0.5 * (5f64.sqrt() - 1.0);
+        for _ in 0..40 {
+            let (c, d) = (b - r * (b - a), a + r * (b - a));
+            if val(c) > val(d) {
+                b = d;
+            } else {
+                a = c;
+            }
+        }
+        let t = if val(0.5 * (a + b)) > best { 0.5 * (a + b) } else { best_t };
+        Some(self.sample_at_time(profile, t))
+    }
+}
+
+fn sample(p: &impl Profile, c: &Conditions, t: f64, x: f64, v: f64, s: f64) -> SlideSample {
+    let sp = p.eval(x);
+    let (sin_a, cos_a) = sp.slope.atan().sin_cos();
+    let g = c.gravity_m_s2;
+    let n = normal_per_mass(c, sin_a, cos_a, sp.curvature_per_m, v);
+    SlideSample {
+        x_m: x,
+        y_m: sp.y_m,
+        s_m: s,
+        t_s: t,
+        speed_m_s: v,
+        radial_accel_g: v * v * sp.curvature_per_m / g,
+        normal_accel_g: n / g,
+    }
+}
+
+/// N/m, m/s² (Eq. 4 with the wind's normal drag component).
+fn normal_per_mass(c: &Conditions, sin_a: f64, cos_a: f64, kappa: f64, v: f64) -> f64 {
+    let eta = c.eta_per_m();
+    let (rx, ry) = (v * cos_a - c.wind_x_m_s, v * sin_a - c.wind_y_m_s);
+    let w_n = -c.wind_x_m_s * sin_a + c.wind_y_m_s * cos_a;
+    c.gravity_m_s2 * cos_a + kappa * v * v - eta * rx.hypot(ry) * w_n
+}
+
+/// Tangential acceleration dv/dt, m/s².
+fn tangential_accel(c: &Conditions, sin_a: f64, cos_a: f64, kappa: f64, v: f64) -> f64 {
+    let eta = c.eta_per_m();
+    let (rx, ry) = (v * cos_a - c.wind_x_m_s, v * sin_a - c.wind_y_m_s);
+    let w_t = c.wind_x_m_s * cos_a + c.wind_y_m_s * sin_a;
+    let n = normal_per_mass(c, sin_a, cos_a, kappa, v).max(0.0);
+    -c.gravity_m_s2 * sin_a - c.friction * n - eta * rx.hypot(ry) * (v - w_t)
+}
+
+enum Outcome {
+    Done(Slide),
+    Stopped { x_m: f64, s_m: f64 },
+}
+
+fn run(p: &impl Profile, x0: f64, v0: f64, c: &Conditions, opts: &SlideOptions) -> Result<Outcome> {
+    let x_end = p.x_end_m();
+    let mut knots: Vec<f64> = vec![x0];
+    knots.extend(p.breakpoints_m().into_iter().filter(|&b| b > x0 + 1e-12 && b < x_end - 1e-12));
+    knots.push(x_end);
+    let mut steps: Vec<DenseStep<3>> = Vec::with_capacity(64);
+    let (mut t, mut state) = (0.0, [x0, v0, 0.0]);
+    for w in knots.windows(2) {
+        let b = w[1];
+        let rhs = |_t: f64, y: &[f64; 3]| {
+            let sp = p.eval(y[0]);
+            let (sin_a, cos_a) = sp.slope.atan().sin_cos();
+            let v = y[1];
+            [v * cos_a, tangential_accel(c, sin_a, cos_a, sp.curvature_per_m, v), v]
+        };
+        let events = |_t: f64, y: &[f64; 3]| {
+            let sp = p.eval(y[0]);
+            let (sin_a, cos_a) = sp.slope.atan().sin_cos();
+            [b - y[0], y[1], normal_per_mass(c, sin_a, cos_a, sp.curvature_per_m, y[1])]
+        };
+        let remaining = opts.max_time_s - t;
+        if remaining <= 0.0 {
+            return Err(Error::StepLimit { max_steps: opts.ode.max_steps, at: t });
+        }
+        let stop = integrate(rhs, t, state, t + remaining, &opts.ode, events, |s| {
+            steps.push(*s);
+        })?;
+        match stop {
+            Stop::Event { index: 0, t: te, y } => {
+                t = te;
+                state = [b, y[1], y[2]];
+            }
+            Stop::Event { index: 1, y, .. } => return Ok(Outcome::Stopped { x_m: y[0], s_m: y[2] }),
+            Stop::Event { t: te, y, .. } => {
+                steps.retain(|s| s.t0 < te);
+                let last = sample(p, c, te, y[0], y[1], y[2]);
+                return Ok(Outcome::Done(Slide { steps, end: SlideEnd::LeftSnow, last, conditions: *c }));
+            }
+            Stop::End { .. } => {
+                return Err(Error::NoSolution {
+                    what: "slide",
+                    reason: format!("still on the snow after {} s (time limit)", opts.max_time_s),
+                })
+            }
+        }
+        steps.retain(|s| s.t0 < t);
+    }
+    let last = sample(p, c, t, state[0], state[1], state[2]);
+    Ok(Outcome::Done(Slide { steps, end: SlideEnd::ReachedEnd, last, conditions: *c }))
+}
+
+/// Slides from `start_x_m` at `start_speed_m_s` (0 = from rest) to the end of
+/// `profile`, or until the rider leaves the snow.
+///
+/// # Errors
+/// Invalid conditions; [`Error::CannotStart`] from rest on too shallow a
+/// slope; [`Error::RiderStops`] with where and how much start speed was
+/// missing; time or step limits.
+pub fn slide(
+    profile: &impl Profile,
+    start_x_m: f64,
+    start_speed_m_s: f64,
+    c: &Conditions,
+    opts: &SlideOptions,
+) -> Result<Slide> {
+    c.validate()?;
+    within("start_speed_m_s", start_speed_m_s, 0.0, 100.0, " m/s")?;
+    let (a, b) = (profile.x_start_m(), profile.x_end_m());
+    if !(a..b).contains(&start_x_m) {
+        return Err(Error::OutsideProfile { x_m: start_x_m, start_m: a, end_m: b });
+    }
+    if start_speed_m_s == 0.0 {
+        let sp = profile.eval(start_x_m);
+        let (sin_a, cos_a) = sp.slope.atan().sin_cos();
+        if tangential_accel(c, sin_a, cos_a, sp.curvature_per_m, 0.0) <= 0.0 {
+            return Err(Error::CannotStart {
+                x_m: start_x_m,
+                slope_deg: -sp.slope.atan().to_degrees(),
+                friction_angle_deg: c.friction.atan().to_degrees(),
+            });
+        }
+    }
+    match run(profile, start_x_m, start_speed_m_s, c, opts)? {
+        Outcome::Done(s) => Ok(s),
+        Outcome::Stopped { x_m, s_m } => {
+            // Bisect on the start speed (bounded: 40 halvings of 0…100 m/s ≈ 1e-10 m/s).
+            let reaches = |v: f64| matches!(run(profile, start_x_m, v, c, opts), Ok(Outcome::Done(_)));
+            let (mut lo, mut hi) = (start_speed_m_s, (start_speed_m_s * 2.0).max(1.0));
+            while !reaches(hi) && hi < 100.0 {
+                lo = hi;
+                hi *= 2.0;
+            }
+            for _ in 0..40 {
+                let mid = 0.5 * (lo + hi);
+                if reaches(mid) {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            Err(Error::RiderStops { x_m, distance_m: s_m, end_x_m: b, missing_speed_m_s: hi - start_speed_m_s })
+        }
+    }
+}
+
+/// One phase of a [`Ride`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum Phase {
+    /// On the snow.
+    Slide(Slide),
+    /// In the air after leaving the snow, until landing back on the same profile.
+    Flight(super::flight::Flight),
+}
+
+/// A run down a profile that may leave the snow over knuckles and land again.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ride {
+    /// The phases in order.
+    pub phases: Vec<Phase>,
+}
+
+/// Slides, and wherever the rider leaves the snow, flies and lands on the same
+/// profile (keeping the velocity component along the snow, losing the normal
+/// one: the landing's EFH is on the flight phase), up to `max_phases` phases.
+///
+/// # Errors
+/// As [`slide`] and [`fly`]; too many phases.
+pub fn ride(
+    profile: &impl Profile,
+    start_x_m: f64,
+    start_speed_m_s: f64,
+    c: &Conditions,
+    opts: &SlideOptions,
+    flight: &FlightOptions,
+) -> Result<Ride> {
+    let mut phases = Vec::new();
+    let (mut x, mut v) = (start_x_m, start_speed_m_s);
+    while phases.len() < opts.max_phases {
+        let s = slide(profile, x, v, c, opts)?;
+        let end = s.end;
+        let last = s.last;
+        phases.push(Phase::Slide(s));
+        if end == SlideEnd::ReachedEnd {
+            return Ok(Ride { phases });
+        }
+        let launch = Launch {
+            x_m: last.x_m,
+            y_m: last.y_m,
+            speed_m_s: last.speed_m_s,
+            takeoff_angle_rad: profile.angle_rad(last.x_m),
+            pop_m_s: 0.0,
+            lateral_m_s: 0.0,
+        };
+        let f = fly(&launch, c, profile, flight)?;
+        let l = f.landing;
+        let (sa, ca) = l.surface_angle_rad.sin_cos();
+        x = l.x_m;
+        v = (l.velocity_m_s[0] * ca + l.velocity_m_s[1] * sa).max(0.0);
+        phases.push(Phase::Flight(f));
+        if x >= profile.x_end_m() {
+            return Ok(Ride { phases });
+        }
+    }
+    Err(Error::NoSolution {
+        what: "ride",
+        reason: format!("more than {} slide/flight phases (a very bumpy profile)", opts.max_phases),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::surfaces::{PiecewiseBuilder, StandardTakeoff};
+
+    fn deg(d: f64) -> f64 {
+        d.to_radians()
+    }
+
+    #[test]
+    fn straight_slope_matches_closed_form() {
+        // v² = (a/η)(1 − e^{−2ηs}), relative 1e-6 (integrator runs at 1e-10).
+        for (pitch, mu) in [(15.0, 0.04), (15.0, 0.12), (25.0, 0.08)] {
+            let c = Conditions { friction: mu, ..Default::default() };
+            let p = PiecewiseBuilder::new(0.0, 0.0, -deg(pitch)).line(150.0).build().unwrap();
+            let s = slide(&p, 0.0, 0.0, &c, &SlideOptions::default()).unwrap();
+            let exact = c.straight_slope_speed_sq(deg(pitch), 0.0, 150.0).sqrt();
+            assert!((s.end_speed_m_s() / exact - 1.0).abs() < 1e-6, "{pitch} {mu}");
+            assert!((s.last.s_m - 150.0).abs() < 1e-6);
+            for smp in s.samples_every_m(&p, 10.0) {
+                let e = c.straight_slope_speed_sq(deg(pitch), 0.0, smp.s_m).sqrt();
+                assert!((smp.speed_m_s - e).abs() <= 1e-6 * e.max(1.0), "s={}", smp.s_m);
+            }
+        }
+    }
+
+    #[test]
+    fn energy_conserved_without_friction_and_drag() {
+        let c = Conditions { friction: 0.0, cda_m2: 0.0, ..Default::default() };
+        let p = PiecewiseBuilder::new(0.0, 0.0, -deg(25.0))
+            .line(20.0)
+            .clothoid(5.0, 1.0 / 12.0)
+            .arc_to_angle(12.0, deg(5.0))
+            .clothoid(5.0, 0.0)
+            .line(3.0)
+            .build()
+            .unwrap();
+        let s = slide(&p, 0.0, 0.0, &c, &SlideOptions::default()).unwrap();
+        for smp in s.samples_every_m(&p, 0.5) {
+            let e = 0.5 * smp.speed_m_s.powi(2) + 9.81 * smp.y_m;
+            assert!(e.abs() <= 1e-8 * 9.81 * 20.0, "energy drift {e} at x={}", smp.x_m);
+        }
+    }
+
+    #[test]
+    fn curvature_adds_to_normal_force_in_a_transition() {
+        // The classic sign bug: friction on a transition uses g cos α + κv².
+        let geo = StandardTakeoff {
+            approach_pitch_rad: deg(15.0),
+            approach_length_m: 60.0,
+            radius_m: 15.0,
+            takeoff_angle_rad: deg(20.0),
+            takeoff_length_m: 4.0,
+        };
+        let p = geo.profile().unwrap();
+        let c = Conditions::default();
+        let s = slide(&p, 0.0, 0.0, &c, &SlideOptions::default()).unwrap();
+        let (x0, x1) = geo.transition_x_range_m();
+        let mid = s.sample_at_time(&p, s.time_at_x(0.5 * (x0 + x1)));
+        let expected_normal = p.angle_rad(mid.x_m).cos() + mid.speed_m_s.powi(2) / 15.0 / 9.81;
+        assert!((mid.normal_accel_g - expected_normal).abs() < 1e-9);
+        assert!((mid.radial_accel_g - mid.speed_m_s.powi(2) / 15.0 / 9.81).abs() < 1e-9);
+        // Friction energy loss over the transition exceeds the κ = 0 estimate.
+        let flat_loss = c.friction * 9.81 * p.arc_length_m(x0, x1);
+        let before = s.sample_at_time(&p, s.time_at_x(x0));
+        let after = s.sample_at_time(&p, s.time_at_x(x1));
+        let drag_free_gain = 9.81 * (before.y_m - after.y_m);
+        let loss = drag_free_gain - 0.5 * (after.speed_m_s.powi(2) - before.speed_m_s.powi(2));
+        assert!(loss > flat_loss, "loss {loss} vs {flat_loss}");
+    }
+
+    #[test]
+    fn stops_with_missing_speed_and_cannot_start() {
+        let p = PiecewiseBuilder::new(0.0, 0.0, -deg(10.0))
+            .line(5.0)
+            .arc_to_angle(5.0, deg(30.0))
+            .line(30.0)
+            .build()
+            .unwrap();
+        let e = slide(&p, 0.0, 0.0, &Conditions::default(), &SlideOptions::default()).unwrap_err();
+        let Error::RiderStops { missing_speed_m_s, x_m, .. } = e else { panic!("{e}") };
+        assert!(missing_speed_m_s > 1.0 && x_m > 5.0);
+        // With exactly the missing speed, the rider makes it.
+        assert!(slide(&p, 0.0, missing_speed_m_s + 1e-6, &Conditions::default(), &SlideOptions::default()).is_ok());
+        let flat = PiecewiseBuilder::new(0.0, 0.0, -deg(1.0)).line(10.0).build().unwrap();
+        let e = slide(&flat, 0.0, 0.0, &Conditions { friction: 0.1, ..Default::default() }, &SlideOptions::default());
+        assert!(matches!(e, Err(Error::CannotStart { .. })));
+    }
+
+    #[test]
+    fn fast_knuckle_leaves_the_snow_where_closed_form_says_and_lands_again() {
+        // Frictionless, drag-free rider entering a convex arc of radius R at v0
+        // from a flat: v² = v0² + 2gR(1 − cos α), and N = 0 where
+        // g cos α = v²/R, i.e. cos α = (v0²/(gR) + 2)/3.
+        let (r, v0) = (10.0, 8.0);
+        let p = PiecewiseBuilder::new(0.0, 0.0, 0.0).line(5.0).arc_to_angle(r, deg(-60.0)).line(60.0).build().unwrap();
+        let c = Conditions { friction: 0.0, ..Conditions::drag_free() };
+        let s = slide(&p, 0.0, v0, &c, &SlideOptions::default()).unwrap();
+        assert_eq!(s.end, SlideEnd::LeftSnow);
+        let expect = ((v0 * v0 / (9.81 * r) + 2.0) / 3.0).acos();
+        assert!((p.angle_rad(s.last.x_m).abs() - expect).abs() < 1e-6);
+        assert!(s.last.normal_accel_g.abs() < 1e-8);
+        let r = ride(&p, 0.0, v0, &c, &SlideOptions::default(), &FlightOptions::default()).unwrap();
+        assert!(r.phases.len() >= 3);
+        let Phase::Flight(f) = &r.phases[1] else { panic!() };
+        assert!(f.landing.x_m > s.last.x_m);
+    }
+}
