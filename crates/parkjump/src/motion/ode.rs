@@ -11,6 +11,9 @@
 //! Events follow nyx-space: a sign change of an event function between two
 //! accepted steps, refined by Brent's method on the dense output.
 
+// Index loops over several same-length arrays read more clearly than zips here.
+#![allow(clippy::needless_range_loop)]
+
 use super::root::brent;
 use crate::error::{Error, Result};
 
@@ -378,7 +381,7 @@ mod tests {
             integrate(|_, y: &[f64; 2]| [y[1], -g], 0.0, [10.0, 0.0], 10.0, &opts, |_, y| [y[0]], |_| {}).unwrap();
         let Stop::Event { t, y, index } = stop else { panic!("{stop:?}") };
         assert_eq!(index, 0);
-        assert!((t - (20.0 / g as f64).sqrt()).abs() < 1e-10);
+        assert!((t - (20.0 / g).sqrt()).abs() < 1e-10);
         assert!(y[0].abs() < 1e-9);
     }
 

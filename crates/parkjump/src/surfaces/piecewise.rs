@@ -218,7 +218,7 @@ impl Piecewise {
                 });
             }
         }
-        if let Some(s) = segments.iter().find(|s| !(s.x1() > s.x0())) {
+        if let Some(s) = segments.iter().find(|s| s.x1().is_nan() || s.x1() <= s.x0()) {
             return Err(Error::InvalidProfile { reason: format!("a segment has no length ({s:?})") });
         }
         Ok(Self { segments })
@@ -329,7 +329,7 @@ impl PiecewiseBuilder {
     pub fn line_to_x(self, x_end_m: f64) -> Self {
         let dx = x_end_m - self.point.0;
         let len = dx / self.angle_rad.cos();
-        if !(dx > 0.0) {
+        if dx.is_nan() || dx <= 0.0 {
             let mut s = self;
             s.fail(Error::InvalidProfile {
                 reason: format!("line_to_x: x = {x_end_m} m is not after {} m", s.point.0),
