@@ -1,1 +1,61 @@
-fn main() {}
+//! The `parkjump` command line: a thin layer over the `parkjump` library.
+//! Errors go to stderr with exit code 2.
+
+mod cmd;
+mod input;
+mod output;
+mod rider;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Design snow-park jumps and check how safe they are: speeds on the snow,
+/// flights, equivalent fall height (EFH), inversion risk.
+///
+/// Conventions: x horizontal (downhill), y up, SI units; pitches and angles in
+/// degrees, positive for a descending slope (approach, landing) and for a
+/// ramp rising to the lip (takeoff). Flight and landing coordinates have
+/// their origin at the takeoff lip.
+#[derive(Debug, Parser)]
+#[command(name = "parkjump", version, about, long_about = None, allow_negative_numbers = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+    #[command(flatten)]
+    rider: rider::RiderArgs,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Speed down an approach: a straight slope or a measured profile (terminal speed, USTPC 80 % rule)
+    Approach(cmd::approach::ApproachArgs),
+    /// The standard approach–transition–takeoff: lip height (Table II), takeoff speed, accelerations
+    Takeoff(cmd::takeoff::TakeoffArgs),
+    /// One flight from the lip onto a tabletop or a measured landing: where, how hard (EFH), how long
+    Fly(cmd::fly::FlyArgs),
+    /// Reproduce the paper's tables and figures into a folder, with a report of agreement
+    Reproduce(cmd::reproduce::ReproduceArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() { ExitCode::from(2) } else { ExitCode::SUCCESS };
+        }
+    };
+    let result = match &cli.command {
+        Command::Approach(a) => cmd::approach::run(a, &cli.rider),
+        Command::Takeoff(a) => cmd::takeoff::run(a, &cli.rider),
+        Command::Fly(a) => cmd::fly::run(a, &cli.rider),
+        Command::Reproduce(a) => cmd::reproduce::run(a, &cli.rider),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}

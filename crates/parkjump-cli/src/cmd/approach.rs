@@ -1,0 +1,108 @@
+//! `parkjump approach`: speed down an approach (straight slope or measured profile).
+
+use crate::input::ProfileFormatArgs;
+use crate::output::{print_json, KeyValues, Table};
+use crate::rider::RiderArgs;
+use anyhow::bail;
+use clap::Args;
+use parkjump::motion::slide::{slide, SlideOptions};
+use parkjump::surfaces::{PiecewiseBuilder, Profile};
+use serde_json::json;
+use std::path::PathBuf;
+
+/// Fraction of terminal speed in the USTPC landing-length rule.
+pub const USTPC_TERMINAL_FRACTION: f64 = 0.8;
+
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct ApproachArgs {
+    /// Pitch of a straight approach, degrees (positive: descending)
+    #[arg(long, value_name = "DEG", required_unless_present = "profile")]
+    pub slope_deg: Option<f64>,
+    /// Length of the straight approach along the slope, m
+    #[arg(long, value_name = "M", required_unless_present = "profile")]
+    pub length_m: Option<f64>,
+    /// A measured approach profile instead (see --format, --units)
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["slope_deg", "length_m"])]
+    pub profile: Option<PathBuf>,
+    /// Speed at the start, m/s (0 = from rest)
+    #[arg(long, default_value_t = 0.0, value_name = "M_S")]
+    pub start_speed_m_s: f64,
+    /// Distance along the surface between printed samples, m
+    #[arg(long, default_value_t = 10.0, value_name = "M")]
+    pub sample_m: f64,
+    /// Print JSON instead of a table
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub format: ProfileFormatArgs,
+}
+
+pub fn run(a: &ApproachArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+    let c = rider.conditions()?;
+    if !(a.sample_m > 0.0) {
+        bail!("--sample-m must be > 0, got {}", a.sample_m);
+    }
+    let (profile, pitch): (Box<dyn Profile>, Option<f64>) = match (&a.profile, a.slope_deg, a.length_m) {
+        (Some(path), _, _) => (Box::new(a.format.load(path, (0.0, 0.0))?.profile), None),
+        (None, Some(deg), Some(len)) => {
+            if !(deg > 0.0 && deg < 80.0) {
+                bail!("--slope-deg must be between 0 and 80 degrees (a descending approach), got {deg}");
+            }
+            if !(len > 0.0 && len <= 10_000.0) {
+                bail!("--length-m must be between 0 and 10000 m, got {len}");
+            }
+            (Box::new(PiecewiseBuilder::new(0.0, 0.0, -deg.to_radians()).line(len).build()?), Some(deg.to_radians()))
+        }
+        _ => bail!("give --slope-deg and --length-m, or --profile FILE"),
+    };
+    let start_x = profile.x_start_m();
+    let s = slide(&profile, start_x, a.start_speed_m_s, &c, &SlideOptions::default())?;
+    let samples = s.samples_every_m(&profile, a.sample_m);
+    let terminal = pitch.and_then(|p| c.terminal_speed_m_s(p));
+    let d80 = pitch.and_then(|p| c.distance_to_terminal_fraction_m(p, USTPC_TERMINAL_FRACTION));
+    if a.json {
+        print_json(&json!({
+            "end_speed_m_s": s.end_speed_m_s(),
+            "terminal_speed_m_s": terminal,
+            "distance_to_80pct_terminal_m": d80,
+            "air_density_kg_m3": c.air_density_kg_m3,
+            "length_along_surface_m": s.last.s_m,
+            "time_s": s.duration_s(),
+            "left_snow": s.end == parkjump::motion::slide::SlideEnd::LeftSnow,
+            "conditions": c,
+            "samples": samples,
+        }));
+    } else {
+        let mut kv = KeyValues::new();
+        kv.num("speed at the end", s.end_speed_m_s(), 2, "m/s")
+            .num("distance along the surface", s.last.s_m, 1, "m")
+            .num("time", s.duration_s(), 2, "s")
+            .opt("terminal speed (Eq. 6)", terminal, 2, "m/s")
+            .opt("distance to 80 % of terminal (USTPC)", d80, 1, "m")
+            .num("air density", c.air_density_kg_m3, 3, "kg/m³")
+            .num("friction μ", c.friction, 3, "");
+        if s.end == parkjump::motion::slide::SlideEnd::LeftSnow {
+            kv.text("note", format!("the rider leaves the snow at x = {:.2} m", s.last.x_m));
+        }
+        println!(
+            "Approach{}\n{}",
+            pitch.map_or(String::new(), |p| format!(" ({:.1}° slope)", p.to_degrees())),
+            kv.render()
+        );
+        let mut t = Table::new(&["s (m)", "x (m)", "y (m)", "t (s)", "v (m/s)", "v²κ (g)", "normal (g)"]);
+        for p in &samples {
+            t.row(vec![
+                format!("{:.1}", p.s_m),
+                format!("{:.2}", p.x_m),
+                format!("{:.2}", p.y_m),
+                format!("{:.2}", p.t_s),
+                format!("{:.2}", p.speed_m_s),
+                format!("{:.2}", p.radial_accel_g),
+                format!("{:.2}", p.normal_accel_g),
+            ]);
+        }
+        print!("{}", t.render());
+    }
+    Ok(())
+}

@@ -1,0 +1,141 @@
+//! `parkjump fly`: one flight from the lip onto a tabletop or a measured landing.
+
+use crate::input::ProfileFormatArgs;
+use crate::output::{print_json, KeyValues};
+use crate::rider::RiderArgs;
+use anyhow::bail;
+use clap::Args;
+use parkjump::impact::energy_bound_height_m;
+use parkjump::motion::flight::{fly, FlightOptions, Launch};
+use parkjump::surfaces::{Profile, Tabletop};
+use serde_json::json;
+use std::path::PathBuf;
+
+/// The landing geometry flags shared with other commands.
+#[derive(Debug, Clone, Args)]
+pub struct TabletopArgs {
+    /// Height of the lip above the deck H, m (0 with --deck-m 0: a straight landing from the lip)
+    #[arg(long, default_value_t = 1.5, value_name = "M")]
+    pub lip_height_m: f64,
+    /// Deck length D, m
+    #[arg(long, default_value_t = 9.1, value_name = "M")]
+    pub deck_m: f64,
+    /// Landing pitch θ_L, degrees (positive: descending)
+    #[arg(long, default_value_t = 30.0, value_name = "DEG")]
+    pub landing_deg: f64,
+    /// Horizontal length of the landing slope after the knuckle, m
+    #[arg(long, default_value_t = 60.0, value_name = "M")]
+    pub landing_length_m: f64,
+}
+
+impl TabletopArgs {
+    pub fn tabletop(&self) -> Tabletop {
+        Tabletop {
+            lip_height_m: self.lip_height_m,
+            deck_m: self.deck_m,
+            landing_pitch_rad: self.landing_deg.to_radians(),
+            landing_length_x_m: self.landing_length_m,
+        }
+    }
+}
+
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct FlyArgs {
+    /// Takeoff speed v0 along the ramp at the lip, m/s
+    #[arg(long, value_name = "M_S")]
+    pub speed_m_s: f64,
+    /// Takeoff angle θ_T, degrees (positive: rising)
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
+    pub takeoff_deg: f64,
+    /// Pop: extra speed normal to the ramp, m/s (field range −2.6 to +1.2)
+    #[arg(long, default_value_t = 0.0, value_name = "M_S", allow_hyphen_values = true)]
+    pub pop_m_s: f64,
+    /// Sideways takeoff speed, m/s (gives the lateral landing offset)
+    #[arg(long, default_value_t = 0.0, value_name = "M_S", allow_hyphen_values = true)]
+    pub lateral_m_s: f64,
+    #[command(flatten)]
+    pub tabletop: TabletopArgs,
+    /// A measured landing (x,y with the lip at the origin) instead of a tabletop
+    #[arg(long, value_name = "FILE")]
+    pub landing_profile: Option<PathBuf>,
+    /// Maximum flight time before giving up, s
+    #[arg(long, default_value_t = 30.0, value_name = "S")]
+    pub max_flight_time_s: f64,
+    /// Print JSON instead of a table
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub format: ProfileFormatArgs,
+}
+
+pub fn run(a: &FlyArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+    let c = rider.conditions()?;
+    if !(a.max_flight_time_s > 0.0 && a.max_flight_time_s <= 600.0) {
+        bail!("--max-flight-time-s must be between 0 and 600 s, got {}", a.max_flight_time_s);
+    }
+    let surface: Box<dyn Profile> = match &a.landing_profile {
+        Some(p) => Box::new(a.format.load(p, (0.0, 0.0))?.profile),
+        None => Box::new(a.tabletop.tabletop().profile()?),
+    };
+    let launch = Launch {
+        pop_m_s: a.pop_m_s,
+        lateral_m_s: a.lateral_m_s,
+        ..Launch::from_lip(a.speed_m_s, a.takeoff_deg.to_radians())
+    };
+    let opts = FlightOptions { max_flight_time_s: a.max_flight_time_s, ..FlightOptions::default() };
+    let f = fly(&launch, &c, &surface, &opts)?;
+    let l = f.landing;
+    let (air, air_x) = f.air_height_m(&surface);
+    let (t_apex, x_apex, y_apex) = f.apex();
+    let efh = l.efh_m();
+    let path: Vec<_> = f
+        .samples(41)
+        .iter()
+        .map(|s| json!({"t_s": s.t_s, "x_m": s.position_m[0], "y_m": s.position_m[1], "z_m": s.position_m[2]}))
+        .collect();
+    if a.json {
+        print_json(&json!({
+            "landing_x_m": l.x_m,
+            "landing_y_m": l.y_m,
+            "lateral_offset_m": l.z_m,
+            "impact_speed_m_s": l.speed_m_s(),
+            "normal_speed_m_s": l.normal_speed_m_s(),
+            "landing_angle_deg": l.landing_angle_rad().to_degrees(),
+            "efh_m": efh,
+            "energy_bound_m": energy_bound_height_m(efh, c.friction),
+            "flight_time_s": f.flight_time_s(),
+            "air_height_m": air,
+            "air_height_x_m": air_x,
+            "apex_x_m": x_apex,
+            "apex_y_m": y_apex,
+            "apex_t_s": t_apex,
+            "closed_form": f.is_closed_form(),
+            "conditions": c,
+            "path": path,
+        }));
+    } else {
+        let mut kv = KeyValues::new();
+        kv.num("landing x", l.x_m, 2, "m")
+            .num("landing y", l.y_m, 2, "m")
+            .num("lateral offset", l.z_m, 2, "m")
+            .num("impact speed", l.speed_m_s(), 2, "m/s")
+            .num("angle between path and snow", l.landing_angle_rad().to_degrees(), 1, "°")
+            .num("equivalent fall height (EFH)", efh, 2, "m")
+            .num("energy bound (Eq. 8) as a height", energy_bound_height_m(efh, c.friction), 2, "m")
+            .num("flight time", f.flight_time_s(), 2, "s")
+            .num("air height", air, 2, "m")
+            .num("apex height above the lip", y_apex, 2, "m");
+        let verdict = if efh > 1.5 { "above the 1.5 m USTPC criterion" } else { "within the 1.5 m USTPC criterion" };
+        kv.text("verdict", verdict);
+        println!(
+            "Flight at {} m/s, takeoff {}°, pop {} m/s ({})\n{}",
+            a.speed_m_s,
+            a.takeoff_deg,
+            a.pop_m_s,
+            if f.is_closed_form() { "no drag: closed form" } else { "with drag" },
+            kv.render()
+        );
+    }
+    Ok(())
+}

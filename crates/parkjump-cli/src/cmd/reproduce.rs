@@ -1,0 +1,275 @@
+//! `parkjump reproduce --out DIR`: the paper's tables and figures, each as a
+//! CSV, an SVG and a line in `DIR/REPORT.md` saying whether parkjump agrees.
+
+use crate::rider::RiderArgs;
+use anyhow::Context;
+use clap::Args;
+use parkjump::motion::slide::{slide, SlideOptions};
+use parkjump::surfaces::{PiecewiseBuilder, StandardTakeoff};
+use parkjump::{air_density_kg_m3, Conditions};
+use parkjump_plot::{Chart, Color, Dash, Figure, HLine, Series};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct ReproduceArgs {
+    /// Folder to write the CSVs, SVGs and REPORT.md into (created if missing)
+    #[arg(long, value_name = "DIR", default_value = "reproduce-out")]
+    pub out: PathBuf,
+}
+
+/// One checked claim of the paper.
+pub struct Claim {
+    /// Table or figure, e.g. "Table II".
+    pub item: String,
+    /// What the paper says.
+    pub claim: String,
+    /// The paper's number, as printed.
+    pub paper: String,
+    /// parkjump's number.
+    pub ours: String,
+    /// Whether they agree within the stated tolerance.
+    pub agrees: bool,
+    /// Tolerance, or why they differ.
+    pub note: String,
+}
+
+fn claim(item: &str, claim: &str, paper: f64, ours: f64, tol: f64, unit: &str, note: &str) -> Claim {
+    let agrees = (paper - ours).abs() <= tol;
+    Claim {
+        item: item.into(),
+        claim: claim.into(),
+        paper: format!("{paper} {unit}"),
+        ours: format!("{ours:.3} {unit}"),
+        agrees,
+        note: if note.is_empty() { format!("tolerance ±{tol} {unit}") } else { note.into() },
+    }
+}
+
+/// Output folder helper.
+pub struct Out<'a> {
+    dir: &'a Path,
+}
+
+impl Out<'_> {
+    /// Writes a CSV file.
+    pub fn csv(&self, name: &str, header: &[&str], rows: Vec<Vec<f64>>) -> anyhow::Result<()> {
+        let path = self.dir.join(name);
+        let f = std::fs::File::create(&path).with_context(|| format!("cannot write {}", path.display()))?;
+        parkjump_io::write_csv(std::io::BufWriter::new(f), header, rows)?;
+        Ok(())
+    }
+    /// Writes an SVG file.
+    pub fn svg(&self, name: &str, svg: &str) -> anyhow::Result<()> {
+        let path = self.dir.join(name);
+        std::fs::write(&path, svg).with_context(|| format!("cannot write {}", path.display()))
+    }
+}
+
+type Item = fn(&Out, &Conditions) -> anyhow::Result<Vec<Claim>>;
+
+/// Every reproduced item, in paper order. Later capabilities append here.
+const ITEMS: &[(&str, Item)] = &[("Eq. 3", eq3), ("Eq. 6", eq6), ("Fig. 2", fig2), ("Table II", table2)];
+
+pub fn run(a: &ReproduceArgs, _rider: &RiderArgs) -> anyhow::Result<()> {
+    std::fs::create_dir_all(&a.out).with_context(|| format!("cannot create {}", a.out.display()))?;
+    let out = Out { dir: &a.out };
+    let base = Conditions::default();
+    let mut report = String::from(
+        "# parkjump reproduces the paper\n\nMcNeil, Hubbard & Swedberg, *Designing tomorrow's snow park jump*. \
+         Each row: the paper's claim, its number, parkjump's, and whether they agree. Where they do not, the note \
+         says why (see `conventions.md`: some printed numbers do not follow from the paper's own equations).\n\n\
+         | item | claim | paper | parkjump | agrees | note |\n|---|---|---|---|---|---|\n",
+    );
+    let mut n_ok = 0;
+    let mut n = 0;
+    for (name, f) in ITEMS {
+        let claims = f(&out, &base).with_context(|| format!("reproducing {name}"))?;
+        for c in claims {
+            n += 1;
+            n_ok += usize::from(c.agrees);
+            let _ = writeln!(
+                report,
+                "| {} | {} | {} | {} | {} | {} |",
+                c.item,
+                c.claim,
+                c.paper,
+                c.ours,
+                if c.agrees { "yes" } else { "no" },
+                c.note
+            );
+        }
+    }
+    let _ = writeln!(report, "\n{n_ok} of {n} claims agree; every disagreement is explained in its note.");
+    std::fs::write(a.out.join("REPORT.md"), &report)?;
+    println!("wrote {} ({n_ok}/{n} claims agree)", a.out.join("REPORT.md").display());
+    Ok(())
+}
+
+fn eq3(out: &Out, _c: &Conditions) -> anyhow::Result<Vec<Claim>> {
+    let temps = [-20.0, -10.0, 0.0];
+    let mut rows = Vec::new();
+    for i in 0..=40 {
+        let alt = i as f64 * 100.0;
+        let mut r = vec![alt];
+        for t in temps {
+            r.push(air_density_kg_m3(alt, t)?);
+        }
+        rows.push(r);
+    }
+    out.csv(
+        "eq3_air_density.csv",
+        &["altitude_m", "rho_minus20C_kg_m3", "rho_minus10C_kg_m3", "rho_0C_kg_m3"],
+        rows.clone(),
+    )?;
+    let mut chart = Chart::new("", "altitude (m)", "air density (kg/m³)");
+    for (j, t) in temps.iter().enumerate() {
+        chart = chart.line(format!("{t} °C"), rows.iter().map(|r| (r[0], r[j + 1])).collect(), Color::palette(j));
+    }
+    let fig = Figure::new(
+        "Eq. 3: air density vs altitude",
+        "ρ = ρ0 (T0/T) exp(−(T0/T) Y/Y0), ρ0 = 1.1839 kg/m³, T0 = 298.15 K, Y0 = 8772 m",
+        vec![chart],
+    );
+    out.svg("eq3_air_density.svg", &fig.to_svg())?;
+    let rho = air_density_kg_m3(3000.0, -10.0)?;
+    Ok(vec![claim(
+        "Eq. 3",
+        "air density at 3000 m and −10 °C",
+        0.928,
+        rho,
+        0.0005,
+        "kg/m³",
+        "the equation as printed gives 0.910; the quoted 0.928 does not follow from it (conventions.md). We implement the equation.",
+    )])
+}
+
+fn eq6(out: &Out, c: &Conditions) -> anyhow::Result<Vec<Claim>> {
+    let c928 = Conditions { air_density_kg_m3: 0.928, ..*c };
+    let mut rows = Vec::new();
+    for i in 0..=30 {
+        let deg = 5.0 + i as f64;
+        let mut r = vec![deg];
+        for mu in [0.04, 0.08, 0.12] {
+            r.push(Conditions { friction: mu, ..c928 }.terminal_speed_m_s(f64::to_radians(deg)).unwrap_or(f64::NAN));
+        }
+        rows.push(r);
+    }
+    out.csv("eq6_terminal_speed.csv", &["pitch_deg", "vt_mu004_m_s", "vt_mu008_m_s", "vt_mu012_m_s"], rows.clone())?;
+    let mut chart = Chart::new("", "approach pitch (°)", "terminal speed (m/s)");
+    for (j, mu) in [0.04, 0.08, 0.12].iter().enumerate() {
+        chart = chart.line(format!("μ = {mu}"), rows.iter().map(|r| (r[0], r[j + 1])).collect(), Color::palette(j));
+    }
+    let fig = Figure::new(
+        "Eq. 6: terminal speed on a straight slope",
+        "m = 75 kg, C_dA = 0.557 m², ρ = 0.928 kg/m³",
+        vec![chart],
+    );
+    out.svg("eq6_terminal_speed.svg", &fig.to_svg())?;
+    let v = c928.terminal_speed_m_s(15f64.to_radians()).unwrap_or(f64::NAN);
+    Ok(vec![claim(
+        "Eq. 6",
+        "terminal speed, 15°, μ = 0.04, ρ = 0.928, C_dA = 0.557, 75 kg",
+        24.5,
+        v,
+        0.05,
+        "m/s",
+        "Eq. 6 with the stated parameters gives 25.0 m/s; the printed 24.5 does not follow from it (conventions.md).",
+    )])
+}
+
+fn fig2(out: &Out, c: &Conditions) -> anyhow::Result<Vec<Claim>> {
+    let pitch = 15f64.to_radians();
+    let p = PiecewiseBuilder::new(0.0, 0.0, -pitch).line(300.0).build()?;
+    let mus = [0.04, 0.08, 0.12];
+    let mut series = Vec::new();
+    let mut chart = Chart::new("", "distance along the approach (m)", "speed (m/s)");
+    for (j, mu) in mus.iter().enumerate() {
+        let cm = Conditions { friction: *mu, ..*c };
+        let s = slide(&p, 0.0, 0.0, &cm, &SlideOptions::default())?;
+        let pts: Vec<(f64, f64)> = s.samples_every_m(&p, 2.0).iter().map(|s| (s.s_m, s.speed_m_s)).collect();
+        chart = chart.line(format!("μ = {mu}"), pts.clone(), Color::palette(j));
+        if let Some(vt) = cm.terminal_speed_m_s(pitch) {
+            chart
+                .hlines
+                .push(HLine {
+                    dash: Dash::Dashed, ..HLine::new(vt, format!("terminal, μ = {mu}"), Color::palette(j))
+                });
+        }
+        series.push(pts);
+    }
+    let rows =
+        (0..series[0].len()).map(|i| vec![series[0][i].0, series[0][i].1, series[1][i].1, series[2][i].1]).collect();
+    out.csv("fig2_approach_speed.csv", &["distance_m", "speed_mu004_m_s", "speed_mu008_m_s", "speed_mu012_m_s"], rows)?;
+    let fig = Figure::new(
+        "Fig. 2: approach to terminal speed on a 15° slope",
+        "m = 75 kg, C_dA = 0.557 m², ρ = 0.90 kg/m³, from rest; dashed: Eq. 6 terminal speeds",
+        vec![chart],
+    );
+    out.svg("fig2_approach_speed.svg", &fig.to_svg())?;
+    let low = Conditions { friction: 0.04, ..*c };
+    let vt = low.terminal_speed_m_s(pitch).unwrap_or(f64::NAN);
+    let d80 = low.distance_to_terminal_fraction_m(pitch, 0.8).unwrap_or(f64::NAN);
+    let s = slide(&p, 0.0, 0.0, &low, &SlideOptions::default())?;
+    let numeric80 = s.samples_every_m(&p, 0.1).iter().find(|x| x.speed_m_s >= 0.8 * vt).map_or(f64::NAN, |x| x.s_m);
+    Ok(vec![
+        claim("Fig. 2", "80 % of terminal speed, μ = 0.04", 20.3, 0.8 * vt, 0.05, "m/s", ""),
+        claim(
+            "Fig. 2",
+            "distance to reach 80 % of terminal speed, μ = 0.04 (closed form)",
+            150.0,
+            d80,
+            5.0,
+            "m",
+            "“approximately 150 m”, read off the figure (±5 m)",
+        ),
+        claim(
+            "Fig. 2",
+            "the same distance from the numerical slide (0.1 m resolution)",
+            150.0,
+            numeric80,
+            5.0,
+            "m",
+            "numerical Eq. 1 agrees with the closed form",
+        ),
+    ])
+}
+
+fn table2(out: &Out, _c: &Conditions) -> anyhow::Result<Vec<Claim>> {
+    let cases: [(f64, f64, f64); 4] =
+        [(10.0, 15.0, 3.205), (25.0, 15.0, 6.295), (10.0, 20.0, 3.690), (25.0, 20.0, 7.506)];
+    let mut claims = Vec::new();
+    let mut rows = Vec::new();
+    let mut chart = Chart::new("", "x (m)", "y (m)").with_equal_aspect();
+    for (j, (t, r, h)) in cases.iter().enumerate() {
+        let geo = StandardTakeoff {
+            approach_pitch_rad: 15f64.to_radians(),
+            approach_length_m: 10.0,
+            radius_m: *r,
+            takeoff_angle_rad: t.to_radians(),
+            takeoff_length_m: 4.0,
+        };
+        let ours = geo.lip_height_m();
+        rows.push(vec![*t, *r, *h, ours]);
+        claims.push(claim("Table II", &format!("height of takeoff, θT = {t}°, R = {r} m"), *h, ours, 0.0005, "m", ""));
+        let p = geo.profile()?;
+        use parkjump::surfaces::Profile;
+        let pts: Vec<(f64, f64)> = (0..=200)
+            .map(|i| p.x_start_m() + (p.x_end_m() - p.x_start_m()) * i as f64 / 200.0)
+            .map(|x| (x, p.height_m(x)))
+            .collect();
+        chart = chart.line(format!("θT = {t}°, R = {r} m: lip {ours:.3} m above the slope"), pts, Color::palette(j));
+    }
+    let parent: Vec<(f64, f64)> =
+        (0..=2).map(|i| i as f64 * 15.0).map(|x| (x, -x * 15f64.to_radians().tan())).collect();
+    chart = chart.with(Series::line("parent slope (15°)", parent, Color::GREY).dashed(Dash::Dashed));
+    out.csv("table2_lip_height.csv", &["takeoff_deg", "radius_m", "paper_height_m", "parkjump_height_m"], rows)?;
+    let fig = Figure::new(
+        "Table II: height of the takeoff above the parent slope",
+        "approach 15°, circular transition of radius R, straight takeoff 4 m",
+        vec![chart],
+    );
+    out.svg("table2_lip_height.svg", &fig.to_svg())?;
+    Ok(claims)
+}

@@ -1,0 +1,103 @@
+//! `parkjump takeoff`: the standard approach–transition–takeoff geometry.
+
+use crate::output::{print_json, KeyValues};
+use crate::rider::RiderArgs;
+use clap::Args;
+use parkjump::motion::slide::{slide, SlideOptions};
+use parkjump::surfaces::StandardTakeoff;
+use serde_json::json;
+
+/// USTPC: straight takeoff at least 0.3 s × design speed (1.5 reaction times).
+pub const USTPC_STRAIGHT_S: f64 = 0.3;
+
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct TakeoffArgs {
+    /// Approach pitch θ_A, degrees (positive: descending)
+    #[arg(long, value_name = "DEG")]
+    pub approach_deg: f64,
+    /// Takeoff angle θ_T, degrees (positive: rising to the lip)
+    #[arg(long, value_name = "DEG")]
+    pub takeoff_deg: f64,
+    /// Transition radius R, m
+    #[arg(long, value_name = "M")]
+    pub radius_m: f64,
+    /// Straight takeoff length L_TO along the ramp, m
+    #[arg(long, default_value_t = 4.0, value_name = "M")]
+    pub takeoff_length_m: f64,
+    /// Approach length L_A along the slope from a standing start, m: adds speeds and accelerations
+    #[arg(long, value_name = "M")]
+    pub approach_length_m: Option<f64>,
+    /// Print JSON instead of a table
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(a: &TakeoffArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+    let geo = StandardTakeoff {
+        approach_pitch_rad: a.approach_deg.to_radians(),
+        approach_length_m: a.approach_length_m.unwrap_or(0.0),
+        radius_m: a.radius_m,
+        takeoff_angle_rad: a.takeoff_deg.to_radians(),
+        takeoff_length_m: a.takeoff_length_m,
+    };
+    geo.validate()?;
+    let mut out = json!({
+        "lip_height_m": geo.lip_height_m(),
+        "approach_deg": a.approach_deg,
+        "takeoff_deg": a.takeoff_deg,
+        "radius_m": a.radius_m,
+        "takeoff_length_m": a.takeoff_length_m,
+    });
+    let mut kv = KeyValues::new();
+    kv.num("height of takeoff above the parent slope (Table II)", geo.lip_height_m(), 3, "m");
+    if let Some(len) = a.approach_length_m {
+        if !(len > 0.0) {
+            anyhow::bail!("--approach-length-m must be > 0, got {len}");
+        }
+        let c = rider.conditions()?;
+        let p = geo.profile()?;
+        let s = slide(&p, 0.0, 0.0, &c, &SlideOptions::default())?;
+        let (x0, x1) = geo.transition_x_range_m();
+        let radial = s.peak_between(&p, x0, x1, |s| s.radial_accel_g).map(|s| s.radial_accel_g).unwrap_or(0.0);
+        let normal = s.peak_between(&p, x0, x1, |s| s.normal_accel_g).map(|s| s.normal_accel_g).unwrap_or(0.0);
+        let v = s.end_speed_m_s();
+        let need = USTPC_STRAIGHT_S * v;
+        let (lx, ly) = geo.lip_m();
+        out["takeoff_speed_m_s"] = json!(v);
+        out["peak_radial_accel_g"] = json!(radial);
+        out["peak_normal_accel_g"] = json!(normal);
+        out["straight_takeoff_required_m"] = json!(need);
+        out["straight_takeoff_ok"] = json!(a.takeoff_length_m >= need);
+        out["lip_x_m"] = json!(lx);
+        out["lip_y_m"] = json!(ly);
+        out["start_height_above_lip_m"] = json!(-ly);
+        out["conditions"] = json!(c);
+        kv.num("takeoff speed", v, 2, "m/s")
+            .num("peak radial acceleration v²/R", radial, 2, "g")
+            .num("peak normal acceleration g cos α + v²/R", normal, 2, "g")
+            .num("straight takeoff needed (0.3 s × speed)", need, 2, "m")
+            .text(
+                "straight takeoff check",
+                if a.takeoff_length_m >= need {
+                    "ok".to_string()
+                } else {
+                    format!("too short: {:.2} m < {:.2} m", a.takeoff_length_m, need)
+                },
+            )
+            .num("start above the lip", -ly, 2, "m");
+    }
+    if a.json {
+        print_json(&out);
+    } else {
+        println!(
+            "Takeoff: approach {}°, transition R = {} m, takeoff {}° × {} m\n{}",
+            a.approach_deg,
+            a.radius_m,
+            a.takeoff_deg,
+            a.takeoff_length_m,
+            kv.render()
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,75 @@
+//! Reading a surveyed profile from a file into a smoothed [`MeasuredProfile`].
+
+use anyhow::{anyhow, Context};
+use clap::Args;
+use parkjump::surfaces::{inclinometer_to_xy, MeasuredProfile, SmoothingOptions};
+use parkjump::Error;
+use parkjump_io::{Layout, Units};
+use std::path::Path;
+
+/// How to read a profile file.
+#[derive(Debug, Clone, Args)]
+pub struct ProfileFormatArgs {
+    /// Length unit of the file: m or ft (angles are always degrees)
+    #[arg(long, default_value = "m", value_name = "UNIT", global = true)]
+    pub units: String,
+    /// Layout: xy (x, y columns) or distance-angle (distance along the surface, slope angle in degrees,
+    /// positive where the surface rises downhill-ward, i.e. a takeoff reads positive, a landing negative)
+    #[arg(long, default_value = "xy", value_name = "LAYOUT", global = true)]
+    pub format: String,
+    /// Half width of the local smoothing window for slope and curvature, m [default: 2.5]
+    #[arg(long, value_name = "M", global = true)]
+    pub smoothing_m: Option<f64>,
+}
+
+/// A profile read from a file, with the file's row numbers.
+pub struct LoadedProfile {
+    pub profile: MeasuredProfile,
+    /// Angle of the first inclinometer reading, rad (distance-angle files).
+    #[allow(dead_code)] // read by `analyze` (the takeoff angle of inclinometer data)
+    pub first_angle_rad: Option<f64>,
+}
+
+impl ProfileFormatArgs {
+    fn parsed(&self) -> anyhow::Result<(Layout, Units)> {
+        let units: Units = self.units.parse().map_err(|e| anyhow!("--units: {e}"))?;
+        let layout: Layout = self.format.parse().map_err(|e| anyhow!("--format: {e}"))?;
+        Ok((layout, units))
+    }
+
+    /// Reads `path`, shifting x,y data so that `origin_m` becomes (0, 0).
+    pub fn load(&self, path: &Path, origin_m: (f64, f64)) -> anyhow::Result<LoadedProfile> {
+        let (layout, units) = self.parsed()?;
+        let rows = parkjump_io::read_file(path, layout, units)?;
+        let mut options = SmoothingOptions::default();
+        if let Some(w) = self.smoothing_m {
+            options.half_window_m = w;
+        }
+        let (points, first_angle_rad) = match layout {
+            Layout::Xy => {
+                (rows.values.iter().map(|&(x, y)| (x - origin_m.0, y - origin_m.1)).collect::<Vec<_>>(), None)
+            }
+            Layout::DistanceAngle => {
+                let d: Vec<f64> = rows.values.iter().map(|r| r.0).collect();
+                let a: Vec<f64> = rows.values.iter().map(|r| r.1).collect();
+                let pts = inclinometer_to_xy(&d, &a, (0.0, 0.0)).map_err(|e| map_row(e, &rows.source_rows))?;
+                (pts, a.first().map(|a| a.to_radians()))
+            }
+        };
+        let profile = MeasuredProfile::fit(&points, &options)
+            .map_err(|e| map_row(e, &rows.source_rows))
+            .with_context(|| format!("in {}", path.display()))?;
+        Ok(LoadedProfile { profile, first_angle_rad })
+    }
+}
+
+/// Rewrites a library error's point index (1-based) into the file's row number.
+fn map_row(e: Error, source_rows: &[usize]) -> anyhow::Error {
+    match e {
+        Error::XDecreasing { row, x_m, previous_x_m } => {
+            let file_row = source_rows.get(row.saturating_sub(1)).copied().unwrap_or(row);
+            anyhow!("row {file_row}: x = {x_m} m is less than the previous x = {previous_x_m} m (x must not decrease)")
+        }
+        other => anyhow!(other),
+    }
+}

@@ -1,0 +1,60 @@
+//! Rider and condition flags shared by every command (Table I).
+
+use clap::Args;
+use parkjump::Conditions;
+
+/// Rider, snow and air. Defaults: the paper's Sec. III.B values.
+#[derive(Debug, Clone, Args)]
+pub struct RiderArgs {
+    /// Rider mass, kg [default: 75]
+    #[arg(long, value_name = "KG", global = true)]
+    pub mass_kg: Option<f64>,
+    /// Drag area C_dA, m² (0.279 tucked, 0.557 sideways, 0.836 standing forward) [default: 0.557]
+    #[arg(long, value_name = "M2", global = true)]
+    pub cda_m2: Option<f64>,
+    /// Air density, kg/m³ [default: 0.90]; or give --altitude-m and --temperature-c (Eq. 3)
+    #[arg(long, value_name = "KG_M3", global = true, conflicts_with = "altitude_m")]
+    pub air_density: Option<f64>,
+    /// Altitude above sea level, m, for the air density of Eq. 3 (needs --temperature-c)
+    #[arg(long, value_name = "M", global = true, requires = "temperature_c")]
+    pub altitude_m: Option<f64>,
+    /// Air temperature, °C, for the air density of Eq. 3 (needs --altitude-m)
+    #[arg(long, value_name = "C", global = true, requires = "altitude_m", allow_hyphen_values = true)]
+    pub temperature_c: Option<f64>,
+    /// Kinetic friction coefficient μ of snow on ski/board (0.04–0.12 typical) [default: 0.04]
+    #[arg(long, value_name = "MU", global = true)]
+    pub friction: Option<f64>,
+    /// Lift-to-drag ratio (0–0.1) [default: 0]
+    #[arg(long, value_name = "RATIO", global = true)]
+    pub lift_drag_ratio: Option<f64>,
+    /// Horizontal wind, m/s, positive blowing downhill (tailwind), negative a headwind [default: 0]
+    #[arg(long, value_name = "M_S", global = true, allow_hyphen_values = true)]
+    pub wind_m_s: Option<f64>,
+    /// No air drag (C_dA = 0): the paper's closed forms
+    #[arg(long, global = true)]
+    pub no_drag: bool,
+}
+
+impl RiderArgs {
+    /// The conditions these flags describe, validated.
+    pub fn conditions(&self) -> anyhow::Result<Conditions> {
+        let d = Conditions::default();
+        let air = match (self.air_density, self.altitude_m, self.temperature_c) {
+            (Some(rho), _, _) => rho,
+            (None, Some(alt), Some(t)) => parkjump::air_density_kg_m3(alt, t)?,
+            _ => d.air_density_kg_m3,
+        };
+        let c = Conditions {
+            mass_kg: self.mass_kg.unwrap_or(d.mass_kg),
+            cda_m2: if self.no_drag { 0.0 } else { self.cda_m2.unwrap_or(d.cda_m2) },
+            air_density_kg_m3: air,
+            friction: self.friction.unwrap_or(d.friction),
+            lift_drag_ratio: self.lift_drag_ratio.unwrap_or(d.lift_drag_ratio),
+            wind_x_m_s: self.wind_m_s.unwrap_or(0.0),
+            wind_y_m_s: 0.0,
+            gravity_m_s2: d.gravity_m_s2,
+        };
+        c.validate()?;
+        Ok(c)
+    }
+}
