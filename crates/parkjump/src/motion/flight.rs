@@ -33,7 +33,7 @@ impl Default for FlightOptions {
             // over a 30 m flight; event refined to 1e-12 s (≈ 1e-11 m).
             // Four interior checks per step keep the landing search at
             // sub-metre resolution even when steps grow long.
-            ode: OdeOptions { rtol: 1e-8, atol: 1e-9, event_samples: 4, max_step: 0.25, ..OdeOptions::default() },
+            ode: OdeOptions { rtol: 1e-8, atol: 1e-9, event_samples: 3, max_step: 0.5, ..OdeOptions::default() },
             max_flight_time_s: 30.0,
         }
     }

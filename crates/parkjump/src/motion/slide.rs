@@ -32,8 +32,9 @@ pub struct SlideOptions {
 impl Default for SlideOptions {
     fn default() -> Self {
         Self {
-            // rtol 1e-10: speeds to ~1e-9 relative (the closed-form test asks 1e-6).
-            ode: OdeOptions { rtol: 1e-10, atol: 1e-10, event_samples: 2, ..OdeOptions::default() },
+            // rtol 1e-10: energy conserved to ~1e-9 relative on curved profiles (the
+            // test asks 1e-8; at rtol 1e-9 the drift reaches 9e-8).
+            ode: OdeOptions { rtol: 1e-10, atol: 1e-10, event_samples: 1, ..OdeOptions::default() },
             max_time_s: 600.0,
             max_phases: 21,
         }

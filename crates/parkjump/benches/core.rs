@@ -1,0 +1,49 @@
+//! Core costs: one drag flight to impact, one slide down a 100 m approach with
+//! transition, one drag-free landing. Figures go in BENCHMARKS.md.
+
+use parkjump::motion::flight::{fly, FlightOptions, Launch};
+use parkjump::motion::slide::{slide, SlideOptions};
+use parkjump::surfaces::{StandardTakeoff, Tabletop};
+use parkjump::Conditions;
+
+fn main() {
+    divan::main();
+}
+
+fn tabletop() -> parkjump::surfaces::Piecewise {
+    Tabletop { lip_height_m: 1.5, deck_m: 9.1, landing_pitch_rad: 30f64.to_radians(), landing_length_x_m: 60.0 }
+        .profile()
+        .unwrap()
+}
+
+#[divan::bench]
+fn drag_flight_to_impact(b: divan::Bencher) {
+    let s = tabletop();
+    let c = Conditions::default();
+    let o = FlightOptions::default();
+    b.bench(|| fly(&Launch::from_lip(divan::black_box(15.0), 20f64.to_radians()), &c, &s, &o).unwrap().landing.x_m);
+}
+
+#[divan::bench]
+fn drag_free_landing(b: divan::Bencher) {
+    let s = tabletop();
+    let c = Conditions::drag_free();
+    let o = FlightOptions::default();
+    b.bench(|| fly(&Launch::from_lip(divan::black_box(15.0), 20f64.to_radians()), &c, &s, &o).unwrap().landing.x_m);
+}
+
+#[divan::bench]
+fn slide_100m_approach_with_transition(b: divan::Bencher) {
+    let p = StandardTakeoff {
+        approach_pitch_rad: 15f64.to_radians(),
+        approach_length_m: 100.0,
+        radius_m: 15.0,
+        takeoff_angle_rad: 20f64.to_radians(),
+        takeoff_length_m: 4.0,
+    }
+    .profile()
+    .unwrap();
+    let c = Conditions::default();
+    let o = SlideOptions::default();
+    b.bench(|| slide(&p, 0.0, divan::black_box(0.0), &c, &o).unwrap().end_speed_m_s());
+}
