@@ -1,4 +1,4 @@
-#![doc = "parkjump: the physics of snow-park jumps."]
+#![doc = include_str!("../README.md")]
 #![warn(missing_docs)]
 
 pub mod conditions;
