@@ -40,7 +40,7 @@ pub struct ApproachArgs {
 
 pub fn run(a: &ApproachArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     let c = rider.conditions()?;
-    if !(a.sample_m > 0.0) {
+    if a.sample_m.is_nan() || a.sample_m <= 0.0 {
         bail!("--sample-m must be > 0, got {}", a.sample_m);
     }
     let (profile, pitch): (Box<dyn Profile>, Option<f64>) = match (&a.profile, a.slope_deg, a.length_m) {

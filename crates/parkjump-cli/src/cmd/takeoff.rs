@@ -52,7 +52,7 @@ pub fn run(a: &TakeoffArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     let mut kv = KeyValues::new();
     kv.num("height of takeoff above the parent slope (Table II)", geo.lip_height_m(), 3, "m");
     if let Some(len) = a.approach_length_m {
-        if !(len > 0.0) {
+        if len.is_nan() || len <= 0.0 {
             anyhow::bail!("--approach-length-m must be > 0, got {len}");
         }
         let c = rider.conditions()?;
