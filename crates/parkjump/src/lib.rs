@@ -2,6 +2,7 @@
 #![warn(missing_docs)]
 
 pub mod conditions;
+pub mod design;
 pub mod error;
 pub mod motion;
 pub mod surfaces;

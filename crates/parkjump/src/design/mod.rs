@@ -1,0 +1,9 @@
+//! Designing jump components from a safety target: constant-EFH landing
+//! surfaces (Sec. V, Eq. 20) in [`efh_surface`].
+
+pub mod efh_surface;
+
+pub use efh_surface::{
+    constant_efh_surface, efh_drag_free_m, efh_surface_family, takeoff_speed_to_reach_m_s, EdgeReason, EfhSurface,
+    EfhSurfaceSpec, EfhTarget, ForwardEnd,
+};
