@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod approach;
+pub mod efh_surface;
 pub mod fly;
 pub mod reproduce;
 pub mod takeoff;

@@ -1,0 +1,141 @@
+//! `parkjump efh-surface`: a constant-EFH landing surface (Eq. 20).
+
+use crate::output::{print_json, KeyValues, Table};
+use crate::rider::RiderArgs;
+use anyhow::{bail, Context};
+use clap::Args;
+use parkjump::design::{constant_efh_surface, EfhSurfaceSpec, EfhTarget};
+use parkjump::motion::flight::{fly, FlightOptions, Launch};
+use parkjump::motion::ode::OdeOptions;
+use parkjump::surfaces::Profile;
+use parkjump_plot::{Chart, Color, Dash, Figure, Series};
+use serde_json::json;
+use std::path::PathBuf;
+
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct EfhSurfaceArgs {
+    /// Takeoff angle θ_T, degrees (positive: rising to the lip)
+    #[arg(long, value_name = "DEG")]
+    pub takeoff_deg: f64,
+    /// Equivalent fall height to hold at every landing, m
+    #[arg(long, value_name = "M")]
+    pub efh_m: f64,
+    /// Boundary condition x_F: the far end of the surface, m from the lip
+    #[arg(long, value_name = "M")]
+    pub end_x_m: f64,
+    /// Boundary condition y_L(x_F), m (negative: below the lip)
+    #[arg(long, value_name = "M")]
+    pub end_y_m: f64,
+    /// Continue the surface forward past x_F to this x, m (popped riders land there)
+    #[arg(long, value_name = "M")]
+    pub forward_to_x_m: Option<f64>,
+    /// Spacing of the printed points, m
+    #[arg(long, default_value_t = 0.5, value_name = "M")]
+    pub spacing_m: f64,
+    /// Buildable limit: pitch beyond which snowcats cannot groom, degrees
+    #[arg(long, default_value_t = 30.0, value_name = "DEG")]
+    pub buildable_deg: f64,
+    /// Write the points to a CSV file
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Write an SVG drawing with sample trajectories
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+    /// Print JSON instead of a table
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+    let c = rider.conditions()?;
+    if !c.is_drag_free() {
+        bail!(
+            "the constant-EFH surface with drag is not available yet; add --no-drag for the drag-free surface of Eq. 20 \
+             (the paper shows the drag effect on such a surface is small, Fig. 11b)"
+        );
+    }
+    if a.spacing_m.is_nan() || a.spacing_m <= 0.0 {
+        bail!("--spacing-m must be > 0, got {}", a.spacing_m);
+    }
+    let spec = EfhSurfaceSpec {
+        takeoff_angle_rad: a.takeoff_deg.to_radians(),
+        efh: EfhTarget::Constant(a.efh_m),
+        end_x_m: a.end_x_m,
+        end_y_m: a.end_y_m,
+        forward_to_x_m: a.forward_to_x_m,
+        gravity_m_s2: c.gravity_m_s2,
+    };
+    let s = constant_efh_surface(&spec, &OdeOptions { rtol: 1e-10, atol: 1e-12, ..OdeOptions::default() })?;
+    let pts = s.points(a.spacing_m);
+    let x30 = s.x_where_angle_reaches(a.buildable_deg.to_radians());
+    let points: Vec<_> = pts
+        .iter()
+        .map(|&(x, y)| {
+            json!({"x_m": x, "y_m": y, "pitch_deg": -s.angle_rad(x).to_degrees(), "takeoff_speed_m_s": s.takeoff_speed_m_s(x)})
+        })
+        .collect();
+    if let Some(path) = &a.csv {
+        let f = std::fs::File::create(path).with_context(|| format!("cannot write {}", path.display()))?;
+        let rows = pts.iter().map(|&(x, y)| vec![x, y, -s.angle_rad(x).to_degrees()]);
+        parkjump_io::write_csv(std::io::BufWriter::new(f), &["x_m", "y_m", "pitch_deg"], rows)?;
+    }
+    if let Some(path) = &a.svg {
+        let mut chart = Chart::new("", "x from the lip (m)", "y (m)").with_equal_aspect();
+        let fine = s.points(0.1);
+        let mut buildable: Vec<_> = fine.iter().copied().filter(|p| x30.is_none_or(|x| p.0 <= x)).collect();
+        let mut beyond: Vec<_> = fine.iter().copied().filter(|p| x30.is_some_and(|x| p.0 >= x)).collect();
+        if let Some(x) = x30 {
+            buildable.push((x, s.height_m(x)));
+            beyond.insert(0, (x, s.height_m(x)));
+        }
+        chart = chart.line(format!("constant EFH {} m surface", a.efh_m), buildable, Color::palette(0));
+        if !beyond.is_empty() {
+            chart = chart.with(
+                Series::line(format!("steeper than {}° (not buildable)", a.buildable_deg), beyond, Color::palette(0)).dashed(Dash::Dashed),
+            );
+        }
+        for (j, frac) in [0.25, 0.5, 0.75, 1.0].iter().enumerate() {
+            let x = s.edge_x_m() + frac * (s.end_x_m() - s.edge_x_m());
+            if let Some(v) = s.takeoff_speed_m_s(x) {
+                if let Ok(f) = fly(&Launch::from_lip(v, spec.takeoff_angle_rad), &c, &s, &FlightOptions::default()) {
+                    let path: Vec<_> = f.samples(60).iter().map(|p| (p.position_m[0], p.position_m[1])).collect();
+                    chart = chart.with(Series::line(format!("{v:.1} m/s"), path, Color::palette(j + 1)).dashed(Dash::Dotted));
+                }
+            }
+        }
+        let fig = Figure::new(
+            "Constant-EFH landing surface (Eq. 20)",
+            format!("θT = {}°, EFH = {} m, boundary ({} m, {} m), drag-free", a.takeoff_deg, a.efh_m, a.end_x_m, a.end_y_m),
+            vec![chart],
+        );
+        std::fs::write(path, fig.to_svg()).with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    if a.json {
+        print_json(&json!({
+            "takeoff_deg": a.takeoff_deg,
+            "efh_m": a.efh_m,
+            "edge_x_m": s.edge_x_m(),
+            "edge_y_m": s.edge_y_m(),
+            "buildable_limit_x_m": x30,
+            "points": points,
+        }));
+    } else {
+        let mut kv = KeyValues::new();
+        kv.num("surface starts at x", s.edge_x_m(), 3, "m")
+            .num("surface starts at y", s.edge_y_m(), 3, "m")
+            .opt(&format!("reaches the {}° buildable limit at x", a.buildable_deg), x30, 2, "m");
+        println!("Constant-EFH surface: θT {}°, EFH {} m (drag-free, Eq. 20)\n{}", a.takeoff_deg, a.efh_m, kv.render());
+        let mut t = Table::new(&["x (m)", "y (m)", "pitch (°)", "takeoff speed (m/s)"]);
+        for &(x, y) in &pts {
+            t.row(vec![
+                format!("{x:.2}"),
+                format!("{y:.3}"),
+                format!("{:.2}", -s.angle_rad(x).to_degrees()),
+                s.takeoff_speed_m_s(x).map_or("-".into(), |v| format!("{v:.2}")),
+            ]);
+        }
+        print!("{}", t.render());
+    }
+    Ok(())
+}
