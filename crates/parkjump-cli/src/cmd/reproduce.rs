@@ -70,7 +70,8 @@ impl Out<'_> {
 type Item = fn(&Out, &Conditions) -> anyhow::Result<Vec<Claim>>;
 
 /// Every reproduced item, in paper order. Later capabilities append here.
-const ITEMS: &[(&str, Item)] = &[("Eq. 3", eq3), ("Eq. 6", eq6), ("Fig. 2", fig2), ("Table II", table2)];
+const ITEMS: &[(&str, Item)] =
+    &[("Eq. 3", eq3), ("Eq. 6", eq6), ("Fig. 2", fig2), ("Table II", table2), ("Figs. 7-8", figs7_8), ("Fig. 9", fig9)];
 
 pub fn run(a: &ReproduceArgs, _rider: &RiderArgs) -> anyhow::Result<()> {
     std::fs::create_dir_all(&a.out).with_context(|| format!("cannot create {}", a.out.display()))?;
@@ -272,4 +273,153 @@ fn table2(out: &Out, _c: &Conditions) -> anyhow::Result<Vec<Claim>> {
     );
     out.svg("table2_lip_height.svg", &fig.to_svg())?;
     Ok(claims)
+}
+
+fn tight() -> parkjump::motion::ode::OdeOptions {
+    parkjump::motion::ode::OdeOptions { rtol: 1e-10, atol: 1e-12, ..Default::default() }
+}
+
+fn figs7_8(out: &Out, c: &Conditions) -> anyhow::Result<Vec<Claim>> {
+    use parkjump::design::{efh_surface_family, takeoff_speed_to_reach_m_s};
+    use parkjump::surfaces::Profile;
+    let mut claims = Vec::new();
+    for (fig, theta) in [("Fig. 7", 10.0f64), ("Fig. 8", 25.0f64)] {
+        let mut charts = Vec::new();
+        let mut rows = Vec::new();
+        for h in [1.0, 1.5] {
+            let fam = efh_surface_family(theta.to_radians(), h, 30.0, (-12.0, -6.0), 7, c.gravity_m_s2, &tight())?;
+            let mut chart = Chart::new(format!("h = {h} m"), "x from the lip (m)", "y (m)").with_equal_aspect();
+            for (j, s) in fam.iter().enumerate() {
+                let x30 = s.x_where_angle_reaches(30f64.to_radians());
+                let pts = s.points(0.25);
+                for &(x, y) in &pts {
+                    rows.push(vec![h, s.end_y_m(), x, y]);
+                }
+                let (a, b): (Vec<_>, Vec<_>) = pts.iter().partition(|p| x30.is_none_or(|x| p.0 <= x));
+                chart = chart.line(format!("y_F = {:.0} m", s.end_y_m()), a, Color::palette(j));
+                if !b.is_empty() {
+                    chart = chart.with(Series::line("", b, Color::palette(j)).dashed(Dash::Dashed));
+                }
+            }
+            charts.push(chart);
+        }
+        let name = format!("{}_efh_family", fig.replace(". ", "").to_lowercase());
+        out.csv(&format!("{name}.csv"), &["efh_m", "boundary_y_m", "x_m", "y_m"], rows)?;
+        let fig_svg = Figure::new(
+            format!("{fig}: constant-EFH landing surfaces, θT = {theta}°"),
+            "Eq. 20 integrated backward from x_F = 30 m, y_F from −12 to −6 m; dashed where steeper than 30°",
+            charts,
+        );
+        out.svg(&format!("{name}.svg"), &fig_svg.to_svg())?;
+        let (paper, label) = if theta < 20.0 { (18.9, "Fig. 7") } else { (15.35, "Fig. 8") };
+        let v = takeoff_speed_to_reach_m_s(26.0, -5.0, theta.to_radians(), c.gravity_m_s2).unwrap_or(f64::NAN);
+        claims.push(claim(
+            label,
+            &format!("takeoff speed of the uppermost path, a 26 m jump, θT = {theta}°"),
+            paper,
+            v,
+            0.05,
+            "m/s",
+            "Eq. 13 through (26 m, −5.0 m): the quoted speed is the path landing 5 m below the lip at 26 m, which lies \
+             between family members (it is not the y_F = −6 m member)",
+        ));
+    }
+    Ok(claims)
+}
+
+fn fig9(out: &Out, c: &Conditions) -> anyhow::Result<Vec<Claim>> {
+    use parkjump::design::{constant_efh_surface, EfhSurfaceSpec, EfhTarget};
+    use parkjump::motion::flight::{fly, FlightOptions, Launch};
+    let theta = 25f64.to_radians();
+    let spec = EfhSurfaceSpec {
+        takeoff_angle_rad: theta,
+        efh: EfhTarget::Constant(1.0),
+        end_x_m: 40.0,
+        end_y_m: -10.0,
+        forward_to_x_m: Some(80.0),
+        gravity_m_s2: c.gravity_m_s2,
+    };
+    let s = constant_efh_surface(&spec, &tight())?;
+    let free = Conditions::drag_free();
+    let pops = [-1.2, 0.0, 1.2];
+    let mut rows = Vec::new();
+    let mut extremes = [f64::INFINITY, 0.0, 0.0];
+    for i in 0..=40 {
+        let v = 8.0 + 0.25 * i as f64;
+        let mut r = vec![v];
+        for (k, pop) in pops.iter().enumerate() {
+            let f = fly(&Launch::from_lip(v, theta).with_pop(*pop), &free, &s, &FlightOptions::default())?;
+            let e = f.landing.efh_m();
+            r.push(f.landing.x_m);
+            r.push(e);
+            extremes[k] = if k == 0 { extremes[k].min(e) } else { extremes[k].max(e) };
+        }
+        rows.push(r);
+    }
+    out.csv(
+        "fig9_pop_efh.csv",
+        &[
+            "takeoff_speed_m_s",
+            "x_pop_m1p2_m",
+            "efh_pop_m1p2_m",
+            "x_pop0_m",
+            "efh_pop0_m",
+            "x_pop_p1p2_m",
+            "efh_pop_p1p2_m",
+        ],
+        rows.clone(),
+    )?;
+    let mut top = Chart::new("", "x from the lip (m)", "y (m)").with_equal_aspect();
+    top = top.line(
+        "constant EFH 1.0 m surface",
+        s.points(0.25).into_iter().filter(|p| p.0 <= 45.0).collect(),
+        Color::GREY,
+    );
+    for (k, pop) in pops.iter().enumerate() {
+        let f = fly(&Launch::from_lip(17.0, theta).with_pop(*pop), &free, &s, &FlightOptions::default())?;
+        let path = f.samples(80).iter().map(|q| (q.position_m[0], q.position_m[1])).collect();
+        top = top.line(format!("17 m/s, pop {pop} m/s: EFH {:.2} m", f.landing.efh_m()), path, Color::palette(k));
+    }
+    let f = fly(&Launch::from_lip(17.0, theta).with_pop(1.2), c, &s, &FlightOptions::default())?;
+    let path = f.samples(80).iter().map(|q| (q.position_m[0], q.position_m[1])).collect();
+    top = top.with(
+        Series::line(format!("pop +1.2 m/s with drag: EFH {:.2} m", f.landing.efh_m()), path, Color::palette(2))
+            .dashed(Dash::Dashed),
+    );
+    let mut bottom =
+        Chart::new("", "no-pop takeoff speed (m/s)", "EFH (m)").hline(1.5, "1.5 m criterion", Color::BLACK);
+    for (k, pop) in pops.iter().enumerate() {
+        bottom = bottom.line(
+            format!("pop {pop} m/s"),
+            rows.iter().map(|r| (r[0], r[2 + 2 * k])).collect(),
+            Color::palette(k),
+        );
+    }
+    let fig = Figure::new(
+        "Fig. 9: pop on a constant-EFH surface",
+        "θT = 25°, h = 1.0 m, boundary (40 m, −10 m); drag-free unless marked",
+        vec![top, bottom],
+    );
+    out.svg("fig9_pop_efh.svg", &fig.to_svg())?;
+    Ok(vec![
+        claim("Fig. 9", "EFH with pop −1.2 m/s (smallest over 8–18 m/s)", 0.639, extremes[0], 0.01, "m", ""),
+        claim(
+            "Fig. 9",
+            "EFH with no pop (every speed)",
+            1.00,
+            extremes[1],
+            1e-6,
+            "m",
+            "tolerance ±1e-6 m: the surface's design value",
+        ),
+        claim(
+            "Fig. 9",
+            "EFH with pop +1.2 m/s (largest over 8–18 m/s)",
+            1.44,
+            extremes[2],
+            0.02,
+            "m",
+            "the largest value over all speeds; at 17 m/s it is 1.447; below the 1.5 m criterion either way",
+        ),
+    ])
 }
