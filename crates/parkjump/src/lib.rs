@@ -1,6 +1,7 @@
 #![doc = "parkjump: the physics of snow-park jumps."]
 #![warn(missing_docs)]
 
+pub mod analysis;
 pub mod conditions;
 pub mod error;
 pub mod impact;
