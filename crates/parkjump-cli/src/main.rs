@@ -33,6 +33,8 @@ enum Command {
     Takeoff(cmd::takeoff::TakeoffArgs),
     /// One flight from the lip onto a tabletop or a measured landing: where, how hard (EFH), how long
     Fly(cmd::fly::FlyArgs),
+    /// Inversion hazard of a curved takeoff: rotation in the air and total backward angle (Sec. IV)
+    Inversion(cmd::inversion::InversionArgs),
     /// A constant-EFH landing surface (Eq. 20): the same EFH at every takeoff speed
     EfhSurface(cmd::efh_surface::EfhSurfaceArgs),
     /// Reproduce the paper's tables and figures into a folder, with a report of agreement
@@ -51,6 +53,7 @@ fn main() -> ExitCode {
         Command::Approach(a) => cmd::approach::run(a, &cli.rider),
         Command::Takeoff(a) => cmd::takeoff::run(a, &cli.rider),
         Command::Fly(a) => cmd::fly::run(a, &cli.rider),
+        Command::Inversion(a) => cmd::inversion::run(a, &cli.rider),
         Command::EfhSurface(a) => cmd::efh_surface::run(a, &cli.rider),
         Command::Reproduce(a) => cmd::reproduce::run(a, &cli.rider),
     };

@@ -3,5 +3,6 @@
 pub mod approach;
 pub mod efh_surface;
 pub mod fly;
+pub mod inversion;
 pub mod reproduce;
 pub mod takeoff;

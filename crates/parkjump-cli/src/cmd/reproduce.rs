@@ -281,7 +281,6 @@ fn tight() -> parkjump::motion::ode::OdeOptions {
 
 fn figs7_8(out: &Out, c: &Conditions) -> anyhow::Result<Vec<Claim>> {
     use parkjump::design::{efh_surface_family, takeoff_speed_to_reach_m_s};
-    use parkjump::surfaces::Profile;
     let mut claims = Vec::new();
     for (fig, theta) in [("Fig. 7", 10.0f64), ("Fig. 8", 25.0f64)] {
         let mut charts = Vec::new();

@@ -1,0 +1,137 @@
+//! `parkjump inversion`: how far a curved takeoff can rotate a rigid rider (Sec. IV).
+
+use crate::input::ProfileFormatArgs;
+use crate::output::{print_json, KeyValues};
+use crate::rider::RiderArgs;
+use anyhow::bail;
+use clap::Args;
+use parkjump::analysis::inversion::{
+    inversion, straight_length_before_lip_m, takeoff_radius_from_profile, InversionSpec, InversionThresholds,
+    DEFAULT_FIT_LENGTH_M, DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M,
+};
+use parkjump::surfaces::Profile;
+use serde_json::json;
+use std::path::PathBuf;
+
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct InversionArgs {
+    /// Takeoff speed v0 at the lip, m/s (the design speed)
+    #[arg(long, value_name = "M_S")]
+    pub takeoff_speed_m_s: f64,
+    /// Radius of concave curvature of the takeoff R_TO, m (omit for a straight takeoff, or give --profile)
+    #[arg(long, value_name = "M", conflicts_with = "profile")]
+    pub radius_m: Option<f64>,
+    /// A surveyed takeoff (x,y or distance-angle; lip at the origin unless --takeoff-x-m): the radius is fitted
+    #[arg(long, value_name = "FILE")]
+    pub profile: Option<PathBuf>,
+    /// Length of the last stretch before the lip over which the radius is fitted, m
+    #[arg(long, default_value_t = DEFAULT_FIT_LENGTH_M, value_name = "M")]
+    pub fit_length_m: f64,
+    /// x of the lip in the profile's coordinates, m
+    #[arg(long, default_value_t = 0.0, value_name = "M")]
+    pub takeoff_x_m: f64,
+    /// Takeoff angle θ_T at the lip, degrees (default with --profile: the surveyed slope at the lip)
+    #[arg(long, value_name = "DEG")]
+    pub takeoff_deg: Option<f64>,
+    /// Landing pitch θ_L at the landing point, degrees (positive: descending)
+    #[arg(long, value_name = "DEG")]
+    pub landing_deg: f64,
+    /// Horizontal jump distance x_L, m
+    #[arg(long, value_name = "M")]
+    pub jump_distance_m: f64,
+    /// Length of the straight part of the takeoff before the lip, m (measured from --profile if omitted)
+    #[arg(long, value_name = "M")]
+    pub straight_length_m: Option<f64>,
+    /// Total backward angle at which to warn, degrees
+    #[arg(long, default_value_t = InversionThresholds::default().warn_deg, value_name = "DEG")]
+    pub warn_deg: f64,
+    /// Total backward angle counted as dangerous, degrees
+    #[arg(long, default_value_t = InversionThresholds::default().danger_deg, value_name = "DEG")]
+    pub danger_deg: f64,
+    /// Print JSON instead of a table
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub format: ProfileFormatArgs,
+}
+
+pub fn run(a: &InversionArgs, _rider: &RiderArgs) -> anyhow::Result<()> {
+    let mut fitted = None;
+    let mut straight = a.straight_length_m;
+    let (radius, takeoff_rad) = match &a.profile {
+        Some(path) => {
+            let p = a.format.load(path, (a.takeoff_x_m, 0.0))?.profile;
+            if p.x_end_m() < -1e-6 || p.x_start_m() > -0.5 {
+                bail!("{}: the takeoff survey must end at the lip (x = 0) and reach back at least 0.5 m", path.display());
+            }
+            let lip = p.x_end_m().min(0.0);
+            let f = takeoff_radius_from_profile(&p, lip, a.fit_length_m)?;
+            if straight.is_none() {
+                straight = Some(straight_length_before_lip_m(&p, lip, DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M)?);
+            }
+            let angle = a.takeoff_deg.map_or(p.angle_rad(lip), f64::to_radians);
+            let r = f.takeoff_radius_m();
+            fitted = Some(f);
+            (r, angle)
+        }
+        None => {
+            let Some(t) = a.takeoff_deg else { bail!("give --takeoff-deg (or --profile FILE)") };
+            (a.radius_m.unwrap_or(f64::INFINITY), t.to_radians())
+        }
+    };
+    let spec = InversionSpec {
+        takeoff_speed_m_s: a.takeoff_speed_m_s,
+        takeoff_radius_m: radius,
+        takeoff_angle_rad: takeoff_rad,
+        landing_pitch_rad: a.landing_deg.to_radians(),
+        jump_distance_m: a.jump_distance_m,
+        straight_length_m: straight,
+        thresholds: InversionThresholds { warn_deg: a.warn_deg, danger_deg: a.danger_deg },
+    };
+    let inv = inversion(&spec)?;
+    if a.json {
+        let mut v = serde_json::to_value(&inv)?;
+        v["takeoff_radius_m"] = if radius.is_finite() { json!(radius) } else { json!(null) };
+        v["takeoff_deg"] = json!(takeoff_rad.to_degrees());
+        v["straight_length_m"] = json!(straight);
+        v["fitted_radius"] = serde_json::to_value(&fitted)?;
+        print_json(&v);
+        return Ok(());
+    }
+    let mut kv = KeyValues::new();
+    match &fitted {
+        Some(f) => kv.text(
+            "takeoff radius (fitted)",
+            format!("{} over x = {:.2} … {:.2} m ({:.2} m along the surface)", fmt_r(radius), f.from_x_m, f.to_x_m, f.fit_length_along_m),
+        ),
+        None => kv.text("takeoff radius", fmt_r(radius)),
+    };
+    kv.num("takeoff angle", takeoff_rad.to_degrees(), 1, "°")
+        .num("inverting angular speed v0/R", inv.omega_rad_s, 3, "rad/s")
+        .num("flight time (Eq. 17)", inv.flight_time_s, 2, "s")
+        .num("rotation in the air (Eq. 18)", inv.rotation_deg, 1, "°")
+        .num("total backward angle (Eq. 19)", inv.total_backward_angle_deg, 1, "°")
+        .text("risk (rigid-body bound)", format!("{:?}", inv.risk).to_lowercase());
+    for (name, c) in [("USTPC 0.3 s", &inv.ustpc_straight), ("Nordic 0.25 s", &inv.nordic_straight)] {
+        let verdict = match c.passes {
+            Some(true) => "ok",
+            Some(false) => "too short",
+            None => "straight length not given",
+        };
+        kv.text(&format!("straight takeoff ({name})"), format!("needs {:.2} m: {verdict}", c.required_m));
+    }
+    if let Some(s) = straight {
+        kv.num("straight takeoff length", s, 2, "m");
+    }
+    println!("Inversion hazard of the takeoff (Sec. IV)\n{}", kv.render());
+    Ok(())
+}
+
+fn fmt_r(r: f64) -> String {
+    if r.is_finite() {
+        format!("{r:.2} m")
+    } else {
+        "straight (no concave curvature)".into()
+    }
+}
