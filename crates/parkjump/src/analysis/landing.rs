@@ -1,0 +1,1200 @@
+//! Equivalent fall height along any landing surface (Sec. III.A).
+//!
+//! For each *station* x on a landing surface y_L(x) this finds the takeoff
+//! speed v0 whose flight (with the rider's pop, Eq. 12) first meets the snow
+//! at x, then reports the impact speed, the angle between the path and the
+//! snow, the EFH (Eq. 7) and the Eq. 8 bound expressed as a height.
+//!
+//! * Drag-free (`conditions.cda_m2 == 0`): v0 is the closed-form speed whose
+//!   parabola (Eqs. 10–12) passes through (x, y_L(x)); without pop this is
+//!   Eq. 13 inverted and the EFH equals Eq. 14. The parabola is then flown on
+//!   the real surface to check that it does not touch the snow earlier.
+//! * With drag, lift or wind: v0 is found by shooting on `x_land(v0) − x`.
+//!   Landing distance grows with v0 on a normal jump, so a secant step
+//!   converges fast. Each station starts from its neighbours: the drag-free
+//!   speed at x times the ratio v0/v_free extrapolated (quadratically, on the
+//!   same smooth piece of the surface) from the previous stations, with the
+//!   matching slope dv0/dx. The first flight then usually lands within a few
+//!   micrometres, and a linearised Newton step moves it onto the station
+//!   ([`LandingOptions::correction_window_m`]): most stations cost one
+//!   flight (the 45 m benchmark: 235 flights for 225 stations). When the
+//!   secant steps fail the solver brackets the root and falls back to Brent.
+//!
+//! A station that cannot be landed on is kept, with a [`StationIssue`] that
+//! says why, never dropped.
+//!
+//! Conventions (`conventions.md`): origin at the takeoff lip, x downhill, y
+//! up, SI units, angles in radians inside; degrees appear only in the
+//! reported `landing_angle_deg` and `takeoff_angle_deg` fields.
+
+use std::fmt;
+
+use serde::{Serialize, Serializer};
+
+use crate::conditions::Conditions;
+use crate::error::{finite, positive, within, Error, Result};
+use crate::impact;
+use crate::motion::flight::{fly, Flight, FlightOptions, Launch};
+use crate::motion::root::brent;
+use crate::surfaces::{PiecewiseBuilder, Profile, SurfacePoint};
+
+/// Most stations one profile may ask for; more is a spacing mistake.
+pub const MAX_STATIONS: usize = 100_000;
+
+/// The surface is extended this far (along its end tangent, as [`Profile`]
+/// does outside its extent) for the station flights, m, so that a trial
+/// speed that overshoots the last station still lands and gives the shooting
+/// a number instead of a "flew past the end" error.
+pub const END_MARGIN_M: f64 = 1.0;
+
+/// A miss larger than this, m, left when the speed bracket has collapsed to
+/// `speed_tol_m_s`, is a jump in x_land(v0) (paths that land upstream on one
+/// side, downstream on the other): the station is shadowed. Integrator noise
+/// is four orders of magnitude smaller.
+pub const SHADOW_JUMP_M: f64 = 1e-3;
+
+/// Lowest trial takeoff speed in the shooting, m/s (a rider who barely rolls
+/// off the lip).
+const MIN_SPEED_M_S: f64 = 1e-3;
+
+/// Factor by which a trial speed grows or shrinks per bracketing step; 1.15
+/// reaches 40 m/s from 1 m/s in 27 steps.
+const BRACKET_GROWTH: f64 = 1.15;
+
+/// Relative step for the backward difference of the drag-free speed, dvf/dx.
+const DERIVATIVE_STEP_M: f64 = 1e-6;
+
+/// Secant steps tried from the extrapolated guess before bracketing.
+const SECANT_STEPS: usize = 5;
+
+/// Depth of the floor used to measure the path height at a station without
+/// the surface in the way, m below the station.
+const FLOOR_DEPTH_M: f64 = 1000.0;
+
+/// Settings for an EFH profile. Every tolerance of the analysis lives here.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LandingOptions {
+    /// Horizontal distance between stations, m. Default 0.2.
+    pub spacing_m: f64,
+    /// EFH limit for a soft landing, m. Default 1.5 (the USTPC criterion, Sec. III.A).
+    pub criterion_m: f64,
+    /// Fastest takeoff considered, m/s; stations that need more are
+    /// [`StationIssue::NeedsTooMuchSpeed`]. Default 40 (well above any
+    /// terrain-park takeoff; at most 100, the flight model's limit).
+    pub max_takeoff_speed_m_s: f64,
+    /// The shooting stops when its speed bracket is narrower than this, m/s.
+    /// Default 1e-9.
+    pub speed_tol_m_s: f64,
+    /// A flight counts as landing at a station when it lands within this
+    /// horizontal distance of it, m. Default 1e-7 (integrator noise on the
+    /// landing point is about 1e-8 m with the default flight options).
+    pub landing_tol_m: f64,
+    /// A trial flight that lands within this distance of the station, m,
+    /// but outside `landing_tol_m`, is moved onto the station by one
+    /// linearised Newton step instead of another flight: the takeoff speed by
+    /// the extrapolated dv0/dx, the other values by their slope between the
+    /// previous station and this flight. The step's error is second order in
+    /// the miss: with the default 1e-5 m and 0.2 m spacing, below 1e-9 m in
+    /// where the reported takeoff speed lands and below 1e-7 m in EFH. It
+    /// saves about one flight per station; 0 disables it (every reported
+    /// station is then a flight landing within `landing_tol_m`). Default 1e-5.
+    pub correction_window_m: f64,
+    /// Most flights flown per station (secant, bracketing and Brent steps
+    /// together). Default 60.
+    pub max_iterations: usize,
+    /// Options for each flight.
+    pub flight: FlightOptions,
+}
+
+impl Default for LandingOptions {
+    fn default() -> Self {
+        Self {
+            spacing_m: 0.2,
+            criterion_m: 1.5,
+            max_takeoff_speed_m_s: 40.0,
+            speed_tol_m_s: 1e-9,
+            landing_tol_m: 1e-7,
+            correction_window_m: 1e-5,
+            max_iterations: 60,
+            flight: FlightOptions::default(),
+        }
+    }
+}
+
+impl LandingOptions {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] or [`Error::NotFinite`] naming the field: spacing
+    /// ≤ 0, criterion ≤ 0, maximum speed outside 0…100 m/s, tolerances ≤ 0,
+    /// correction window outside 0…1e-3 m,
+    /// fewer than 2 or more than 10 000 iterations, flight time limit ≤ 0.
+    pub fn validate(&self) -> Result<()> {
+        positive("spacing_m", self.spacing_m)?;
+        positive("criterion_m", self.criterion_m)?;
+        positive("max_takeoff_speed_m_s", self.max_takeoff_speed_m_s)?;
+        within("max_takeoff_speed_m_s", self.max_takeoff_speed_m_s, 0.0, 100.0, " m/s")?;
+        positive("speed_tol_m_s", self.speed_tol_m_s)?;
+        positive("landing_tol_m", self.landing_tol_m)?;
+        within("correction_window_m", self.correction_window_m, 0.0, 1e-3, " m")?;
+        within("max_iterations", self.max_iterations as f64, 2.0, 10_000.0, "")?;
+        positive("max_flight_time_s", self.flight.max_flight_time_s)?;
+        Ok(())
+    }
+}
+
+/// Why a station has no landing.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum StationIssue {
+    /// No takeoff speed sends a path through the point: it lies on or above
+    /// the line of the takeoff ramp through the lip (or at or behind the lip).
+    Unreachable,
+    /// Reaching the point needs a takeoff faster than the limit.
+    NeedsTooMuchSpeed {
+        /// The limit, m/s ([`LandingOptions::max_takeoff_speed_m_s`]).
+        limit_m_s: f64,
+    },
+    /// Paths that would reach the point meet the snow upstream of it first
+    /// (a bump or a rise in between).
+    ShadowedByUpstreamSurface,
+    /// The shooting stopped without a flight landing within
+    /// [`LandingOptions::landing_tol_m`] of the station.
+    NotConverged {
+        /// Flights flown.
+        flights: usize,
+        /// Closest landing, m from the station (signed, positive beyond it).
+        miss_m: f64,
+    },
+    /// A flight failed for a reason other than where it landed (e.g. the
+    /// integrator's step limit).
+    FlightFailed {
+        /// The flight's error message.
+        message: String,
+    },
+}
+
+impl StationIssue {
+    /// Short machine-readable name, snake_case; this is what the JSON holds.
+    pub fn code(&self) -> &'static str {
+        match self {
+            Self::Unreachable => "unreachable",
+            Self::NeedsTooMuchSpeed { .. } => "needs_too_much_speed",
+            Self::ShadowedByUpstreamSurface => "shadowed_by_upstream_surface",
+            Self::NotConverged { .. } => "not_converged",
+            Self::FlightFailed { .. } => "flight_failed",
+        }
+    }
+
+    /// A sentence for a park manager (same as `Display`).
+    pub fn message(&self) -> String {
+        self.to_string()
+    }
+}
+
+impl fmt::Display for StationIssue {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Unreachable => write!(
+                f,
+                "no takeoff can reach this point: it is on or above the line of the takeoff ramp (or behind the lip)"
+            ),
+            Self::NeedsTooMuchSpeed { limit_m_s } => {
+                write!(f, "landing here needs a takeoff faster than {limit_m_s:.1} m/s")
+            }
+            Self::ShadowedByUpstreamSurface => {
+                write!(f, "every path that would reach this point hits the snow earlier, upstream of it")
+            }
+            Self::NotConverged { flights, miss_m } => write!(
+                f,
+                "the takeoff-speed search stopped after {flights} flights; the closest landed {miss_m:.2e} m from here"
+            ),
+            Self::FlightFailed { message } => write!(f, "the flight could not be computed: {message}"),
+        }
+    }
+}
+
+impl Serialize for StationIssue {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.serialize_str(self.code())
+    }
+}
+
+/// The landing at one station x of the surface. Every `Option` is `None`
+/// (JSON `null`) exactly when `reason` is `Some`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Station {
+    /// Station x, m from the lip (downhill).
+    pub x_m: f64,
+    /// Surface height there, m (negative below the lip).
+    pub y_m: f64,
+    /// No-pop takeoff speed v0 that lands here, m/s (pop is added on top, Eq. 12).
+    pub takeoff_speed_m_s: Option<f64>,
+    /// Impact speed, m/s.
+    pub impact_speed_m_s: Option<f64>,
+    /// Angle between the path and the snow at impact, θ_L − θ_J, degrees
+    /// (positive into the snow).
+    pub landing_angle_deg: Option<f64>,
+    /// Equivalent fall height, Eq. 7, m.
+    pub efh_m: Option<f64>,
+    /// Eq. 8 bound on the absorbed energy, as a height ΔU/(m g), m.
+    pub energy_bound_m: Option<f64>,
+    /// Time in the air, s.
+    pub flight_time_s: Option<f64>,
+    /// Why there is no landing, if there is none.
+    pub reason: Option<StationIssue>,
+}
+
+impl Station {
+    fn landed(x_m: f64, y_m: f64, flight: &Flight, friction: f64) -> Self {
+        let l = &flight.landing;
+        let efh = l.efh_m();
+        Self {
+            x_m,
+            y_m,
+            takeoff_speed_m_s: Some(flight.launch.speed_m_s),
+            impact_speed_m_s: Some(l.speed_m_s()),
+            landing_angle_deg: Some(l.landing_angle_rad().to_degrees()),
+            efh_m: Some(efh),
+            energy_bound_m: Some(impact::energy_bound_height_m(efh, friction)),
+            flight_time_s: Some(flight.flight_time_s()),
+            reason: None,
+        }
+    }
+
+    /// The landing of `flight`, which missed station `x_m` by `miss_m`
+    /// (positive beyond), moved onto it to first order: v0 by `dv0_dx`, the
+    /// other values by their slope from neighbour `n` (same smooth piece).
+    fn corrected(x_m: f64, y_m: f64, flight: &Flight, friction: f64, miss_m: f64, dv0_dx: f64, n: &Station) -> Self {
+        let mut s = Self::landed(x_m, y_m, flight, friction);
+        let dx = flight.landing.x_m - n.x_m;
+        let step = |q: Option<f64>, qn: Option<f64>| match (q, qn) {
+            (Some(q), Some(qn)) if dx != 0.0 => Some(q - miss_m * (q - qn) / dx),
+            _ => q,
+        };
+        s.takeoff_speed_m_s = Some(flight.launch.speed_m_s - miss_m * dv0_dx);
+        s.impact_speed_m_s = step(s.impact_speed_m_s, n.impact_speed_m_s);
+        s.landing_angle_deg = step(s.landing_angle_deg, n.landing_angle_deg);
+        s.efh_m = step(s.efh_m, n.efh_m);
+        s.energy_bound_m = s.efh_m.map(|e| impact::energy_bound_height_m(e, friction));
+        s.flight_time_s = step(s.flight_time_s, n.flight_time_s);
+        s
+    }
+
+    fn failed(x_m: f64, y_m: f64, reason: StationIssue) -> Self {
+        Self {
+            x_m,
+            y_m,
+            takeoff_speed_m_s: None,
+            impact_speed_m_s: None,
+            landing_angle_deg: None,
+            efh_m: None,
+            energy_bound_m: None,
+            flight_time_s: None,
+            reason: Some(reason),
+        }
+    }
+}
+
+/// A stretch of the landing where the EFH stays at or below the criterion.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Zone {
+    /// Where it starts, m.
+    pub start_x_m: f64,
+    /// Where it ends, m.
+    pub end_x_m: f64,
+    /// `end_x_m − start_x_m`, horizontal, m.
+    pub length_m: f64,
+}
+
+/// EFH along a landing surface.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EfhProfile {
+    /// Every station, in increasing x, solved or not.
+    pub stations: Vec<Station>,
+    /// Soft-landing zones (EFH ≤ criterion), see [`soft_zones`].
+    pub soft_zones: Vec<Zone>,
+    /// Largest EFH over the solved stations, m; `None` if none was solved.
+    pub max_efh_m: Option<f64>,
+    /// The soft-landing criterion used, m.
+    pub criterion_m: f64,
+    /// Takeoff angle θ_T, degrees (positive rising).
+    pub takeoff_angle_deg: f64,
+    /// Pop speed, m/s.
+    pub pop_m_s: f64,
+    /// True when the flights were the closed-form parabola (no drag).
+    pub drag_free: bool,
+    /// Flights flown in total (a cost measure).
+    pub flights: usize,
+}
+
+/// EFH profile of `surface` between `x_from_m` and `x_to_m`, one station
+/// every `opts.spacing_m` starting at `x_from_m` (the last station is
+/// `x_to_m` itself when the spacing does not divide the range). The rider
+/// takes off from the lip at the origin at `takeoff_angle_rad` (positive
+/// rising) with pop `pop_m_s` (Eq. 12, m/s, negative for a drop) under
+/// `conditions`.
+///
+/// # Errors
+/// Invalid options, conditions, angle (outside ±80°) or pop (outside
+/// ±20 m/s); a range that is not finite, reversed or outside the surface;
+/// more than [`MAX_STATIONS`] stations; [`Error::Infeasible`] when the lip is
+/// below the surface. Stations that cannot be landed on are not errors: they
+/// carry a [`StationIssue`].
+///
+/// # Example
+/// ```
+/// use parkjump::analysis::landing::{efh_profile, LandingOptions};
+/// use parkjump::surfaces::Tabletop;
+/// use parkjump::Conditions;
+///
+/// let t = Tabletop { lip_height_m: 1.5, deck_m: 6.1, landing_pitch_rad: 30f64.to_radians(), landing_length_x_m: 20.0 };
+/// let p = efh_profile(&t.profile()?, 20f64.to_radians(), 0.0, &Conditions::drag_free(), 0.2, 26.1, &LandingOptions::default())?;
+/// // Landing just past the knuckle is soft, landing far down the slope is not (Fig. 4b).
+/// assert!(p.soft_zones[0].start_x_m > 6.0 && p.soft_zones[0].start_x_m < 6.2);
+/// assert!((p.soft_zones[0].end_x_m - 14.57).abs() < 0.01);
+/// # Ok::<(), parkjump::Error>(())
+/// ```
+pub fn efh_profile(
+    surface: &impl Profile,
+    takeoff_angle_rad: f64,
+    pop_m_s: f64,
+    conditions: &Conditions,
+    x_from_m: f64,
+    x_to_m: f64,
+    opts: &LandingOptions,
+) -> Result<EfhProfile> {
+    let xs = station_xs(surface, x_from_m, x_to_m, opts)?;
+    let mut solver = StationSolver::new(surface, takeoff_angle_rad, pop_m_s, conditions, opts)?;
+    let breaks = surface.breakpoints_m();
+    let piece = |x: f64| breaks.partition_point(|&b| b < x);
+    // Drag shooting starts from the drag-free speed vf(x) (closed form)
+    // times the ratio v0/vf extrapolated from the previous stations: vf
+    // carries the curvature of v0(x) and its kinks, the ratio is smooth and
+    // nearly constant, so the first flight usually lands within micrometres.
+    let g = conditions.gravity_m_s2;
+    let vf_at = |x: f64| drag_free_speeds_through(x, surface.height_m(x), takeoff_angle_rad, pop_m_s, g)[0];
+    let mut history: Vec<(f64, f64)> = Vec::with_capacity(3); // (x, v0 / vf)
+    let mut last_piece = usize::MAX;
+    let mut stations = Vec::with_capacity(xs.len());
+    for x in xs {
+        let p = piece(x);
+        if p != last_piece {
+            // The ratio's slope may change at a kink: keep only the last point.
+            let keep = history.len().min(1);
+            history.drain(..history.len() - keep);
+            last_piece = p;
+        }
+        let vf = if conditions.is_drag_free() { None } else { vf_at(x) };
+        let guess = vf.and_then(|vf| {
+            let (r, dr) = extrapolate(&history, x)?;
+            let dx = DERIVATIVE_STEP_M * x.max(1.0);
+            let dvf = vf_at(x - dx).map(|a| (vf - a) / dx);
+            Some((r * vf, dvf.map(|dvf| dr.unwrap_or(0.0) * vf + r * dvf)))
+        });
+        let neighbour = stations.last().filter(|n: &&Station| piece(n.x_m) == p);
+        let st = solver.solve(x, guess, neighbour);
+        match (st.takeoff_speed_m_s, vf) {
+            (Some(v), Some(vf)) if vf > 0.0 => {
+                if history.len() == 3 {
+                    history.remove(0);
+                }
+                history.push((x, v / vf));
+            }
+            _ => history.clear(),
+        }
+        stations.push(st);
+    }
+    let max_efh_m = stations.iter().filter_map(|s| s.efh_m).reduce(f64::max);
+    Ok(EfhProfile {
+        soft_zones: soft_zones(&stations, opts.criterion_m, &breaks),
+        stations,
+        max_efh_m,
+        criterion_m: opts.criterion_m,
+        takeoff_angle_deg: takeoff_angle_rad.to_degrees(),
+        pop_m_s,
+        drag_free: conditions.is_drag_free(),
+        flights: solver.flights,
+    })
+}
+
+/// The landing at a single station `x_m` (no neighbours to start from).
+///
+/// # Errors
+/// As [`efh_profile`] for the inputs; the station's own failure is its `reason`.
+pub fn efh_at(
+    surface: &impl Profile,
+    takeoff_angle_rad: f64,
+    pop_m_s: f64,
+    conditions: &Conditions,
+    x_m: f64,
+    opts: &LandingOptions,
+) -> Result<Station> {
+    station_xs(surface, x_m, x_m, opts)?;
+    let mut solver = StationSolver::new(surface, takeoff_angle_rad, pop_m_s, conditions, opts)?;
+    Ok(solver.solve(x_m, None, None))
+}
+
+fn station_xs(surface: &impl Profile, x_from_m: f64, x_to_m: f64, opts: &LandingOptions) -> Result<Vec<f64>> {
+    opts.validate()?;
+    finite("x_from_m", x_from_m)?;
+    finite("x_to_m", x_to_m)?;
+    let (a, b) = (surface.x_start_m(), surface.x_end_m());
+    within("x_from_m", x_from_m, a, b, " m (the surface's extent)")?;
+    within("x_to_m", x_to_m, x_from_m, b, " m (from x_from_m to the surface's end)")?;
+    let span = x_to_m - x_from_m;
+    // The 1e-9 keeps a station that rounding would put a hair past the end.
+    let steps = (span / opts.spacing_m + 1e-9).floor();
+    if steps >= MAX_STATIONS as f64 {
+        return Err(Error::OutOfRange {
+            field: "spacing_m",
+            value: opts.spacing_m,
+            limit: format!("gives more than {MAX_STATIONS} stations over {span} m"),
+        });
+    }
+    let n = steps as usize;
+    let mut xs: Vec<f64> = (0..=n).map(|i| x_from_m + i as f64 * opts.spacing_m).collect();
+    if x_to_m - xs[n] > 1e-9 * opts.spacing_m.max(1.0) {
+        xs.push(x_to_m);
+    } else {
+        xs[n] = xs[n].min(x_to_m);
+    }
+    Ok(xs)
+}
+
+/// Value and slope at `x` extrapolated from up to three previous (x, value)
+/// on the same smooth piece of the surface (quadratic through three).
+fn extrapolate(h: &[(f64, f64)], x: f64) -> Option<(f64, Option<f64>)> {
+    match *h {
+        [] => None,
+        [(_, v)] => Some((v, None)),
+        [(x0, v0), (x1, v1)] => {
+            let s = (v1 - v0) / (x1 - x0);
+            Some((v1 + s * (x - x1), Some(s)))
+        }
+        [(x0, v0), (x1, v1), (x2, v2)] => {
+            // Lagrange quadratic through the three points, and its derivative.
+            let l0 = (x - x1) * (x - x2) / ((x0 - x1) * (x0 - x2));
+            let l1 = (x - x0) * (x - x2) / ((x1 - x0) * (x1 - x2));
+            let l2 = (x - x0) * (x - x1) / ((x2 - x0) * (x2 - x1));
+            let d0 = (2.0 * x - x1 - x2) / ((x0 - x1) * (x0 - x2));
+            let d1 = (2.0 * x - x0 - x2) / ((x1 - x0) * (x1 - x2));
+            let d2 = (2.0 * x - x0 - x1) / ((x2 - x0) * (x2 - x1));
+            Some((v0 * l0 + v1 * l1 + v2 * l2, Some(v0 * d0 + v1 * d1 + v2 * d2)))
+        }
+        _ => None,
+    }
+}
+
+/// Soft-landing zones: maximal runs of consecutive stations whose EFH is at
+/// or below `criterion_m` (a station without a landing ends a run). Each end
+/// is refined between the last soft station and its hard neighbour: at a
+/// surface breakpoint that lies between them or on the hard one (EFH jumps
+/// at a kink such as a tabletop's knuckle, so interpolating across it would
+/// be wrong), otherwise
+/// where the straight line between their EFH values crosses the criterion.
+/// A run that ends at an unsolved station or the end of the list ends at its
+/// last soft station.
+pub fn soft_zones(stations: &[Station], criterion_m: f64, breakpoints_m: &[f64]) -> Vec<Zone> {
+    let soft = |s: &Station| s.efh_m.is_some_and(|e| e <= criterion_m);
+    let edge = |inside: &Station, outside: Option<&Station>| -> f64 {
+        let Some(out) = outside else { return inside.x_m };
+        let Some(e_out) = out.efh_m else { return inside.x_m };
+        // A kink strictly past the soft station and up to the hard one (a
+        // hard station placed on the kink itself, to rounding, counts).
+        let slack = 1e-9 * out.x_m.abs().max(1.0);
+        let (lo, hi) = if out.x_m > inside.x_m { (inside.x_m, out.x_m + slack) } else { (out.x_m - slack, inside.x_m) };
+        let kinks = breakpoints_m.iter().copied().filter(|&b| b > lo && b < hi);
+        // The kink nearest the soft station bounds the soft side.
+        let nearest = kinks.min_by(|a, b| (a - inside.x_m).abs().total_cmp(&(b - inside.x_m).abs()));
+        if let Some(b) = nearest {
+            return b;
+        }
+        let e_in = inside.efh_m.unwrap_or(criterion_m);
+        if e_out == e_in {
+            return inside.x_m;
+        }
+        let f = ((criterion_m - e_in) / (e_out - e_in)).clamp(0.0, 1.0);
+        inside.x_m + f * (out.x_m - inside.x_m)
+    };
+    let mut zones = Vec::new();
+    let mut i = 0;
+    while i < stations.len() {
+        if !soft(&stations[i]) {
+            i += 1;
+            continue;
+        }
+        let first = i;
+        while i + 1 < stations.len() && soft(&stations[i + 1]) {
+            i += 1;
+        }
+        let last = i;
+        let start = edge(&stations[first], first.checked_sub(1).map(|j| &stations[j]));
+        let end = edge(&stations[last], stations.get(last + 1));
+        zones.push(Zone { start_x_m: start, end_x_m: end, length_m: end - start });
+        i += 1;
+    }
+    zones
+}
+
+/// The surface, lengthened by [`END_MARGIN_M`] along its end tangent.
+#[derive(Debug)]
+struct Extended<'a, P: Profile> {
+    inner: &'a P,
+    end_m: f64,
+}
+
+impl<P: Profile> Profile for Extended<'_, P> {
+    fn x_start_m(&self) -> f64 {
+        self.inner.x_start_m()
+    }
+    fn x_end_m(&self) -> f64 {
+        self.end_m
+    }
+    fn eval(&self, x_m: f64) -> SurfacePoint {
+        self.inner.eval(x_m)
+    }
+    fn breakpoints_m(&self) -> Vec<f64> {
+        self.inner.breakpoints_m()
+    }
+}
+
+/// A solved station: a flight landing on it, or one landing within the
+/// correction window and the slope dv0/dx to step it onto the station.
+enum Solved {
+    Exact(Flight),
+    Near { flight: Flight, miss_m: f64, dv0_dx: f64 },
+}
+
+/// Result of one trial flight.
+enum Shot {
+    Landed(Flight),
+    /// Past the (extended) end of the surface or beyond the time limit.
+    Beyond,
+    Failed(Error),
+}
+
+/// Solves stations on one surface for one rider.
+pub(crate) struct StationSolver<'a, P: Profile> {
+    surface: Extended<'a, P>,
+    conditions: Conditions,
+    takeoff_angle_rad: f64,
+    pop_m_s: f64,
+    opts: LandingOptions,
+    /// Flights flown so far.
+    pub(crate) flights: usize,
+}
+
+impl<'a, P: Profile> StationSolver<'a, P> {
+    /// Validates the rider and the lip.
+    pub(crate) fn new(
+        surface: &'a P,
+        takeoff_angle_rad: f64,
+        pop_m_s: f64,
+        conditions: &Conditions,
+        opts: &LandingOptions,
+    ) -> Result<Self> {
+        opts.validate()?;
+        conditions.validate()?;
+        within("takeoff_deg", takeoff_angle_rad.to_degrees(), -80.0, 80.0, "°")?;
+        within("pop_m_s", pop_m_s, -20.0, 20.0, " m/s")?;
+        let y0 = surface.height_m(0.0);
+        if y0.is_nan() || y0 > 0.0 {
+            return Err(Error::Infeasible(format!(
+                "the landing surface at the lip (x = 0) is at y = {y0:.3} m, above the lip; the rider would start inside the snow"
+            )));
+        }
+        Ok(Self {
+            surface: Extended { inner: surface, end_m: surface.x_end_m() + END_MARGIN_M },
+            conditions: *conditions,
+            takeoff_angle_rad,
+            pop_m_s,
+            opts: *opts,
+            flights: 0,
+        })
+    }
+
+    fn launch(&self, v0: f64) -> Launch {
+        Launch::from_lip(v0, self.takeoff_angle_rad).with_pop(self.pop_m_s)
+    }
+
+    fn shot(&mut self, v0: f64) -> Shot {
+        self.flights += 1;
+        match fly(&self.launch(v0), &self.conditions, &self.surface, &self.opts.flight) {
+            Ok(f) => Shot::Landed(f),
+            Err(Error::FlewPastEnd { .. } | Error::NoLanding { .. }) => Shot::Beyond,
+            Err(e) => Shot::Failed(e),
+        }
+    }
+
+    /// True when (x, y) is on or above the ramp line y = x tan θ_T, or at or
+    /// behind the lip.
+    fn above_ramp_line(&self, x: f64, y: f64) -> bool {
+        x <= 0.0 || y >= x * self.takeoff_angle_rad.tan()
+    }
+
+    /// Solves station `x`, starting (with drag) from `guess` = (v0, dv0/dx);
+    /// `neighbour` is the previous solved station on the same smooth piece of
+    /// the surface, if any (it allows the linearised last step).
+    pub(crate) fn solve(&mut self, x: f64, guess: Option<(f64, Option<f64>)>, neighbour: Option<&Station>) -> Station {
+        let y = self.surface.height_m(x);
+        let friction = self.conditions.friction;
+        let neighbour = neighbour.filter(|n| n.efh_m.is_some() && n.x_m != x);
+        let r = if self.conditions.is_drag_free() {
+            self.solve_drag_free(x, y).map(Solved::Exact)
+        } else {
+            self.shoot(x, y, guess, neighbour.is_some())
+        };
+        match (r, neighbour) {
+            (Ok(Solved::Exact(f)), _) => Station::landed(x, y, &f, friction),
+            (Ok(Solved::Near { flight, miss_m, dv0_dx }), Some(n)) => {
+                Station::corrected(x, y, &flight, friction, miss_m, dv0_dx, n)
+            }
+            (Ok(Solved::Near { flight, .. }), None) => Station::landed(x, y, &flight, friction),
+            (Err(issue), _) => Station::failed(x, y, issue),
+        }
+    }
+
+    /// Drag-free: the parabola through (x, y) in closed form, then one flight
+    /// on the real surface to check that it lands there first.
+    fn solve_drag_free(&mut self, x: f64, y: f64) -> std::result::Result<Flight, StationIssue> {
+        if x <= 0.0 {
+            return Err(StationIssue::Unreachable);
+        }
+        let g = self.conditions.gravity_m_s2;
+        let speeds = drag_free_speeds_through(x, y, self.takeoff_angle_rad, self.pop_m_s, g);
+        let mut any = false;
+        for v0 in speeds.into_iter().flatten() {
+            any = true;
+            if v0 > self.opts.max_takeoff_speed_m_s {
+                return Err(StationIssue::NeedsTooMuchSpeed { limit_m_s: self.opts.max_takeoff_speed_m_s });
+            }
+            match self.shot(v0) {
+                Shot::Landed(f) if (f.landing.x_m - x).abs() <= self.opts.landing_tol_m => return Ok(f),
+                Shot::Landed(_) | Shot::Beyond => {}
+                Shot::Failed(e) => return Err(StationIssue::FlightFailed { message: e.to_string() }),
+            }
+        }
+        if any {
+            Err(StationIssue::ShadowedByUpstreamSurface)
+        } else {
+            Err(StationIssue::Unreachable)
+        }
+    }
+
+    /// With drag: shoot on m(v0) = x_land(v0) − x.
+    fn shoot(
+        &mut self,
+        x: f64,
+        y: f64,
+        guess: Option<(f64, Option<f64>)>,
+        can_correct: bool,
+    ) -> std::result::Result<Solved, StationIssue> {
+        if self.above_ramp_line(x, y) && self.pop_m_s <= 0.0 {
+            // Drag and gravity only bend a path down from the launch line,
+            // which without a positive pop is the ramp line or below it.
+            return Err(StationIssue::Unreachable);
+        }
+        let (v_max, tol) = (self.opts.max_takeoff_speed_m_s, self.opts.landing_tol_m);
+        let budget = self.opts.max_iterations;
+        let g = self.conditions.gravity_m_s2;
+        // Without neighbours, the drag-free speed is within a few per cent.
+        let (v_start, mut slope) = guess.unwrap_or_else(|| {
+            let v = drag_free_speeds_through(x, y, self.takeoff_angle_rad, self.pop_m_s, g)
+                .into_iter()
+                .flatten()
+                .next()
+                .unwrap_or_else(|| (g * x.abs()).sqrt().max(1.0));
+            (v, None)
+        });
+        let mut v = if v_start.is_finite() { v_start.clamp(MIN_SPEED_M_S, v_max) } else { v_max };
+        let mut lo: Option<(f64, f64)> = None; // (v0, miss < 0)
+        let mut hi: Option<(f64, f64)> = None; // (v0, miss > 0; +inf when beyond the end)
+        let mut prev: Option<(f64, f64)> = None;
+        let mut best: Option<(f64, Flight)> = None;
+        let mut used = 0usize;
+
+        // Phase 1: secant from the extrapolated guess.
+        for _ in 0..SECANT_STEPS.min(budget) {
+            used += 1;
+            let m = match self.shot(v) {
+                Shot::Landed(f) => {
+                    let m = f.landing.x_m - x;
+                    if m.abs() <= tol {
+                        return Ok(Solved::Exact(f));
+                    }
+                    if let (true, Some(s)) = (can_correct && m.abs() <= self.opts.correction_window_m, slope) {
+                        return Ok(Solved::Near { flight: f, miss_m: m, dv0_dx: s });
+                    }
+                    if best.as_ref().is_none_or(|(b, _)| m.abs() < b.abs()) {
+                        best = Some((m, f));
+                    }
+                    m
+                }
+                Shot::Beyond => {
+                    hi = Some((v, f64::INFINITY));
+                    break;
+                }
+                Shot::Failed(e) => return Err(StationIssue::FlightFailed { message: e.to_string() }),
+            };
+            if m < 0.0 {
+                lo = Some((v, m));
+            } else {
+                hi = Some((v, m));
+            }
+            let next = match prev {
+                Some((vp, mp)) if mp != m => {
+                    slope = Some((v - vp) / (m - mp));
+                    v - m * (v - vp) / (m - mp)
+                }
+                _ => match slope {
+                    Some(s) => v - m * s,
+                    // Landing distance grows roughly as v0²: aim by that.
+                    None => v * (x / (x + m).max(1e-3 * x)).sqrt(),
+                },
+            };
+            prev = Some((v, m));
+            let inside = |w: f64| {
+                lo.is_none_or(|(a, _)| w > a) && hi.is_none_or(|(b, _)| w < b) && w > MIN_SPEED_M_S && w <= v_max
+            };
+            if !next.is_finite() || !inside(next) || next == v {
+                break;
+            }
+            v = next;
+        }
+
+        // Phase 2: bracket the root.
+        while lo.is_none() || hi.is_none() {
+            if used >= budget {
+                return Err(not_converged(used, best.as_ref().map(|b| b.0)));
+            }
+            let w = match (lo, hi) {
+                (None, Some((b, _))) => {
+                    if b <= MIN_SPEED_M_S {
+                        // Even the slowest roll-off lands beyond the station.
+                        return Err(StationIssue::Unreachable);
+                    }
+                    (b / BRACKET_GROWTH).max(MIN_SPEED_M_S)
+                }
+                (Some((a, _)), None) => {
+                    if a >= v_max {
+                        return Err(self.classify_short(x, y));
+                    }
+                    (a * BRACKET_GROWTH).min(v_max)
+                }
+                _ => v,
+            };
+            used += 1;
+            match self.shot(w) {
+                Shot::Landed(f) => {
+                    let m = f.landing.x_m - x;
+                    if m.abs() <= tol {
+                        return Ok(Solved::Exact(f));
+                    }
+                    if m < 0.0 {
+                        lo = Some((w, m));
+                    } else {
+                        hi = Some((w, m));
+                    }
+                    if best.as_ref().is_none_or(|(b, _)| m.abs() < b.abs()) {
+                        best = Some((m, f));
+                    }
+                }
+                Shot::Beyond => hi = Some((w, f64::INFINITY)),
+                Shot::Failed(e) => return Err(StationIssue::FlightFailed { message: e.to_string() }),
+            }
+        }
+        let ((a, ma), (b, mb)) = (lo.unwrap_or_default(), hi.unwrap_or_default());
+
+        // Phase 3: Brent on the bracket; a flight past the end counts as a
+        // landing at the end of the extended surface.
+        let beyond_m = self.surface.x_end_m() - x;
+        let mut failure: Option<Error> = None;
+        let mut done: Option<Flight> = None;
+        let mb = if mb.is_finite() { mb } else { beyond_m };
+        let speed_tol = self.opts.speed_tol_m_s;
+        let root = brent(
+            |w| {
+                if used >= budget || done.is_some() || failure.is_some() {
+                    return f64::NAN;
+                }
+                used += 1;
+                match self.shot(w) {
+                    Shot::Landed(f) => {
+                        let m = f.landing.x_m - x;
+                        if m.abs() <= tol {
+                            done = Some(f);
+                            return 0.0;
+                        }
+                        if best.as_ref().is_none_or(|(bm, _)| m.abs() < bm.abs()) {
+                            best = Some((m, f));
+                        }
+                        m
+                    }
+                    Shot::Beyond => beyond_m,
+                    Shot::Failed(e) => {
+                        failure = Some(e);
+                        f64::NAN
+                    }
+                }
+            },
+            a,
+            b,
+            ma,
+            mb,
+            speed_tol,
+        );
+        if let Some(f) = done {
+            return Ok(Solved::Exact(f));
+        }
+        if let Some(e) = failure {
+            return Err(StationIssue::FlightFailed { message: e.to_string() });
+        }
+        let miss = best.as_ref().map(|b| b.0);
+        match root {
+            // The bracket collapsed onto a jump in x_land(v0).
+            Ok(_) if miss.is_none_or(|m| m.abs() > SHADOW_JUMP_M) => Err(StationIssue::ShadowedByUpstreamSurface),
+            _ => Err(not_converged(used, miss)),
+        }
+    }
+
+    /// Even the fastest takeoff lands short of (x, y): is the point out of
+    /// reach, too far, or hidden behind the surface upstream?
+    fn classify_short(&mut self, x: f64, y: f64) -> StationIssue {
+        let v_max = self.opts.max_takeoff_speed_m_s;
+        if self.above_ramp_line(x, y) {
+            return StationIssue::Unreachable;
+        }
+        // Fly the fastest takeoff over a deep floor ending at the station:
+        // the height where it leaves the floor's end is the free path's
+        // height at x.
+        let floor = PiecewiseBuilder::new(0.0, y - FLOOR_DEPTH_M, 0.0).line_to_x(x).build();
+        let Ok(floor) = floor else { return StationIssue::NeedsTooMuchSpeed { limit_m_s: v_max } };
+        self.flights += 1;
+        match fly(&self.launch(v_max), &self.conditions, &floor, &self.opts.flight) {
+            Err(Error::FlewPastEnd { height_above_m, .. }) if height_above_m > FLOOR_DEPTH_M => {
+                StationIssue::ShadowedByUpstreamSurface
+            }
+            _ => StationIssue::NeedsTooMuchSpeed { limit_m_s: v_max },
+        }
+    }
+}
+
+fn not_converged(flights: usize, miss: Option<f64>) -> StationIssue {
+    StationIssue::NotConverged { flights, miss_m: miss.unwrap_or(f64::NAN) }
+}
+
+/// Drag-free no-pop takeoff speeds, m/s, ascending, whose path from the lip
+/// (with pop `pop_m_s` added per Eq. 12) passes through (x, y) moving
+/// downhill. Without pop this is Eq. 13 inverted (one speed). With pop the
+/// launch velocity is (v0 c − vp s, v0 s + vp c); requiring the parabola
+/// through (x, y) gives A v0² + B v0 + C = 0 with A = c(y c − x s),
+/// B = −vp(y sin 2θ + x cos 2θ), C = vp² s (y s + x c) + g x²/2.
+pub fn drag_free_speeds_through(
+    x_m: f64,
+    y_m: f64,
+    takeoff_angle_rad: f64,
+    pop_m_s: f64,
+    g_m_s2: f64,
+) -> [Option<f64>; 2] {
+    if x_m.is_nan() || x_m <= 0.0 || !y_m.is_finite() {
+        return [None, None];
+    }
+    if pop_m_s == 0.0 {
+        return [impact::takeoff_speed_through_m_s(x_m, y_m, takeoff_angle_rad, g_m_s2), None];
+    }
+    let (s, c) = takeoff_angle_rad.sin_cos();
+    let vp = pop_m_s;
+    let a = c * (y_m * c - x_m * s);
+    let b = -vp * (y_m * (2.0 * takeoff_angle_rad).sin() + x_m * (2.0 * takeoff_angle_rad).cos());
+    let cc = vp * vp * s * (y_m * s + x_m * c) + 0.5 * g_m_s2 * x_m * x_m;
+    let mut roots = [None, None];
+    if a.abs() < 1e-12 * (x_m.abs() + y_m.abs()) {
+        if b != 0.0 {
+            roots[0] = Some(-cc / b);
+        }
+    } else {
+        let disc = b * b - 4.0 * a * cc;
+        if disc >= 0.0 {
+            // Stable quadratic roots.
+            let q = -0.5 * (b + b.signum() * disc.sqrt());
+            roots[0] = Some(q / a);
+            roots[1] = if q != 0.0 { Some(cc / q) } else { None };
+        }
+    }
+    let ok = |v: &f64| v.is_finite() && *v > 0.0 && v * c - vp * s > 0.0;
+    let mut r: Vec<f64> = roots.into_iter().flatten().filter(ok).collect();
+    r.sort_by(f64::total_cmp);
+    [r.first().copied(), r.get(1).copied()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::surfaces::{Piecewise, Tabletop};
+
+    fn tabletop(h: f64, d: f64, tl_deg: f64, len: f64) -> Piecewise {
+        Tabletop { lip_height_m: h, deck_m: d, landing_pitch_rad: tl_deg.to_radians(), landing_length_x_m: len }
+            .profile()
+            .unwrap()
+    }
+
+    fn st(x: f64, efh: Option<f64>) -> Station {
+        let mut s = Station::failed(x, 0.0, StationIssue::Unreachable);
+        if efh.is_some() {
+            s.efh_m = efh;
+            s.reason = None;
+        }
+        s
+    }
+
+    #[test]
+    fn drag_free_no_pop_equals_eq14() {
+        // Eq. 14 is the closed form of the same flight: agreement to 1e-9 m.
+        let p = tabletop(1.5, 6.1, 30.0, 30.0);
+        let tt = 20f64.to_radians();
+        let prof = efh_profile(&p, tt, 0.0, &Conditions::drag_free(), 0.2, 36.1, &LandingOptions::default()).unwrap();
+        // 0.2, 0.4, …, 36.0 and the end, 36.1.
+        assert_eq!(prof.stations.len(), 181);
+        for s in &prof.stations {
+            let e14 = impact::efh_eq14_m(s.x_m, p.height_m(s.x_m), p.slope(s.x_m), tt).unwrap();
+            let e = s.efh_m.unwrap_or_else(|| panic!("x = {}: {:?}", s.x_m, s.reason));
+            assert!((e - e14).abs() < 1e-9, "x = {}: flight {e}, Eq. 14 {e14}", s.x_m);
+            let v13 = impact::takeoff_speed_through_m_s(s.x_m, s.y_m, tt, 9.81).unwrap();
+            assert!((s.takeoff_speed_m_s.unwrap() - v13).abs() < 1e-12);
+            // Eq. 8 with μ = 0.04: factor 2 − 0.96² = 1.0784.
+            assert!((s.energy_bound_m.unwrap() - 1.0784 * e).abs() < 1e-12);
+        }
+        // One closed-form flight per station.
+        assert_eq!(prof.flights, 181);
+    }
+
+    #[test]
+    fn drag_free_pop_lands_at_each_station() {
+        let p = tabletop(1.5, 6.1, 30.0, 30.0);
+        for pop in [-0.8, 0.7, 2.0] {
+            let prof =
+                efh_profile(&p, 0.35, pop, &Conditions::drag_free(), 0.4, 36.0, &LandingOptions::default()).unwrap();
+            for s in &prof.stations {
+                let v = s.takeoff_speed_m_s.unwrap_or_else(|| panic!("pop {pop} x {}: {:?}", s.x_m, s.reason));
+                let f = fly(
+                    &Launch::from_lip(v, 0.35).with_pop(pop),
+                    &Conditions::drag_free(),
+                    &p,
+                    &FlightOptions::default(),
+                )
+                .unwrap();
+                assert!((f.landing.x_m - s.x_m).abs() < 1e-7, "pop {pop}: {} vs {}", f.landing.x_m, s.x_m);
+            }
+        }
+    }
+
+    #[test]
+    fn drag_lands_at_every_station_and_needs_more_speed() {
+        let p = tabletop(1.5, 9.1, 30.0, 35.9);
+        // Checks are flown over a longer landing, so the last station (45 m,
+        // the end of `p`) is not the end of the checking surface.
+        let long = tabletop(1.5, 9.1, 30.0, 40.0);
+        let tt = 20f64.to_radians();
+        let o = LandingOptions::default();
+        let drag = efh_profile(&p, tt, 0.0, &Conditions::default(), 0.2, 45.0, &o).unwrap();
+        let free = efh_profile(&p, tt, 0.0, &Conditions::drag_free(), 0.2, 45.0, &o).unwrap();
+        assert_eq!(drag.stations.len(), 225);
+        for (d, f) in drag.stations.iter().zip(&free.stations) {
+            let v = d.takeoff_speed_m_s.unwrap_or_else(|| panic!("x = {}: {:?}", d.x_m, d.reason));
+            let flight = fly(&Launch::from_lip(v, tt), &Conditions::default(), &long, &o.flight).unwrap();
+            assert!((flight.landing.x_m - d.x_m).abs() < 1e-6, "x = {}: lands at {}", d.x_m, flight.landing.x_m);
+            // Within the linearised step's error (LandingOptions::correction_window_m).
+            assert!((flight.landing.efh_m() - d.efh_m.unwrap()).abs() < 1e-7, "x = {}", d.x_m);
+            assert!(v > f.takeoff_speed_m_s.unwrap(), "x = {}: drag {v} vs free {:?}", d.x_m, f.takeoff_speed_m_s);
+        }
+        // Reusing neighbouring stations: most stations take a single flight.
+        let per = drag.flights as f64 / drag.stations.len() as f64;
+        assert!(per <= 1.5, "{per} flights per station");
+        // Without the linearised step every station is a flight within
+        // landing_tol_m, at about one more flight per station.
+        let exact = LandingOptions { correction_window_m: 0.0, ..o };
+        let strict = efh_profile(&p, tt, 0.0, &Conditions::default(), 0.2, 45.0, &exact).unwrap();
+        for (s, d) in strict.stations.iter().zip(&drag.stations) {
+            let v = s.takeoff_speed_m_s.unwrap();
+            let flight = fly(&Launch::from_lip(v, tt), &Conditions::default(), &long, &o.flight).unwrap();
+            assert!((flight.landing.x_m - s.x_m).abs() <= o.landing_tol_m, "x = {}", s.x_m);
+            assert!((flight.landing.efh_m() - s.efh_m.unwrap()).abs() < 1e-12);
+            assert!((s.efh_m.unwrap() - d.efh_m.unwrap()).abs() < 1e-7, "x = {}", s.x_m);
+        }
+        let per = strict.flights as f64 / strict.stations.len() as f64;
+        assert!(per <= 2.5, "{per} flights per station");
+    }
+
+    #[test]
+    fn drag_with_pop_and_wind_lands_at_every_station() {
+        let p = tabletop(1.5, 6.1, 30.0, 30.0);
+        let c = Conditions { wind_x_m_s: -4.0, lift_drag_ratio: 0.1, ..Conditions::default() };
+        let o = LandingOptions::default();
+        let prof = efh_profile(&p, 0.35, 1.0, &c, 0.5, 36.0, &o).unwrap();
+        for s in &prof.stations {
+            let v = s.takeoff_speed_m_s.unwrap_or_else(|| panic!("x = {}: {:?}", s.x_m, s.reason));
+            let f = fly(&Launch::from_lip(v, 0.35).with_pop(1.0), &c, &p, &o.flight).unwrap();
+            assert!((f.landing.x_m - s.x_m).abs() < 1e-6);
+        }
+    }
+
+    /// Lip at 0, a 5 m runway at y = −1, then a 60° wall up to y = 3.33 m at
+    /// x = 7.5, above the 20° ramp line (2.73 m there), down again, and a
+    /// 20° landing behind it.
+    fn hump() -> Piecewise {
+        PiecewiseBuilder::new(0.0, -1.0, 0.0)
+            .line(5.0)
+            .kink_to_angle(60f64.to_radians())
+            .line_to_x(7.5) // up to y = −1 + 2.5·tan 60° = 3.33, above the ramp line (2.73 at x = 7.5)
+            .kink_to_angle(-60f64.to_radians())
+            .line_to_x(10.0)
+            .kink_to_angle(-20f64.to_radians())
+            .line_to_x(30.0)
+            .build()
+            .unwrap()
+    }
+
+    #[test]
+    fn stations_above_paths_or_behind_a_hump_are_reported() {
+        let p = hump();
+        let tt = 20f64.to_radians();
+        for c in [Conditions::drag_free(), Conditions::default()] {
+            let o = LandingOptions { spacing_m: 0.5, ..LandingOptions::default() };
+            let prof = efh_profile(&p, tt, 0.0, &c, 0.5, 30.0, &o).unwrap();
+            assert_eq!(prof.stations.len(), 60, "every station is reported");
+            for s in &prof.stations {
+                let above = s.y_m >= s.x_m * tt.tan();
+                if s.x_m <= 5.0 {
+                    assert!(s.efh_m.is_some(), "runway x = {}: {:?}", s.x_m, s.reason);
+                } else if above {
+                    assert_eq!(s.reason, Some(StationIssue::Unreachable), "x = {}", s.x_m);
+                    assert!(s.efh_m.is_none() && s.takeoff_speed_m_s.is_none());
+                } else if s.x_m > 7.5 {
+                    // Behind the hump: every path hits its face first.
+                    assert_eq!(s.reason, Some(StationIssue::ShadowedByUpstreamSurface), "x = {}", s.x_m);
+                    assert!(s.efh_m.is_none());
+                }
+            }
+            let unreachable = prof.stations.iter().filter(|s| s.reason == Some(StationIssue::Unreachable)).count();
+            assert!(unreachable >= 1, "{unreachable}");
+            let msg = StationIssue::ShadowedByUpstreamSurface.to_string();
+            assert!(msg.contains("upstream"), "{msg}");
+        }
+    }
+
+    #[test]
+    fn shadow_behind_a_low_hump_is_a_gap_in_reach() {
+        // A hump below the ramp line: slow paths hit its face, fast ones clear
+        // it; the stations just behind it are shadowed, farther ones landable.
+        let p = PiecewiseBuilder::new(0.0, -2.0, 0.0)
+            .line(6.0)
+            .kink_to_angle(45f64.to_radians())
+            .line_to_x(7.0)
+            .kink_to_angle(-45f64.to_radians())
+            .line_to_x(8.0)
+            .kink_to_angle(-30f64.to_radians())
+            .line_to_x(30.0)
+            .build()
+            .unwrap();
+        for c in [Conditions::drag_free(), Conditions::default()] {
+            let o = LandingOptions { spacing_m: 0.25, ..LandingOptions::default() };
+            let prof = efh_profile(&p, 0.35, 0.0, &c, 0.25, 30.0, &o).unwrap();
+            let at = |x: f64| prof.stations.iter().find(|s| (s.x_m - x).abs() < 1e-9).unwrap();
+            assert_eq!(at(8.5).reason, Some(StationIssue::ShadowedByUpstreamSurface), "{:?}", c.cda_m2);
+            assert!(at(6.5).efh_m.is_some(), "{:?}", at(6.5).reason);
+            assert!(at(25.0).efh_m.is_some(), "{:?}", at(25.0).reason);
+        }
+    }
+
+    #[test]
+    fn beyond_the_speed_limit_is_reported() {
+        // A flat 150 m landing 1.5 m below the lip: 40 m/s carries a drag-free
+        // rider about 105 m.
+        let p = tabletop(1.5, 150.0, 0.0, 1.0);
+        let o = LandingOptions { spacing_m: 5.0, ..LandingOptions::default() };
+        for c in [Conditions::drag_free(), Conditions::default()] {
+            let prof = efh_profile(&p, 0.35, 0.0, &c, 5.0, 150.0, &o).unwrap();
+            let last = prof.stations.last().unwrap();
+            assert_eq!(last.reason, Some(StationIssue::NeedsTooMuchSpeed { limit_m_s: 40.0 }));
+            assert!(last.to_owned().reason.unwrap().to_string().contains("40.0 m/s"));
+            assert!(prof.stations[0].efh_m.is_some());
+            // Reachability is monotone: once too far, always too far.
+            let first_bad = prof.stations.iter().position(|s| s.efh_m.is_none()).unwrap();
+            assert!(prof.stations[first_bad..].iter().all(|s| s.efh_m.is_none()));
+            let x_bad = prof.stations[first_bad].x_m;
+            if c.is_drag_free() {
+                assert!((x_bad - 105.0).abs() <= 5.0, "{x_bad}");
+            } else {
+                assert!(x_bad < 105.0, "{x_bad}");
+            }
+        }
+    }
+
+    #[test]
+    fn soft_zones_on_a_hand_made_sequence() {
+        let e = [Some(2.0), Some(1.0), Some(1.2), Some(1.8), None, Some(1.0), Some(1.4), Some(1.5), Some(3.0)];
+        let stations: Vec<Station> = e.iter().enumerate().map(|(i, &v)| st(i as f64, v)).collect();
+        let z = soft_zones(&stations, 1.5, &[]);
+        assert_eq!(z.len(), 2);
+        // 2.0 → 1.0 crosses 1.5 half-way; 1.2 → 1.8 crosses at half-way.
+        assert!((z[0].start_x_m - 0.5).abs() < 1e-12 && (z[0].end_x_m - 2.5).abs() < 1e-12, "{z:?}");
+        assert!((z[0].length_m - 2.0).abs() < 1e-12);
+        // After an unsolved station the zone starts at the first soft station;
+        // 1.5 is soft (≤); 1.5 → 3.0 crosses at the soft end.
+        assert!((z[1].start_x_m - 5.0).abs() < 1e-12 && (z[1].end_x_m - 7.0).abs() < 1e-12, "{z:?}");
+        // A kink between a hard and a soft station bounds the zone there.
+        let z = soft_zones(&stations, 1.5, &[0.8, 2.2]);
+        assert!((z[0].start_x_m - 0.8).abs() < 1e-12 && (z[0].end_x_m - 2.2).abs() < 1e-12, "{z:?}");
+        // All soft: one zone over the whole range; none soft: no zone.
+        let all: Vec<Station> = (0..4).map(|i| st(i as f64, Some(0.5))).collect();
+        assert_eq!(soft_zones(&all, 1.5, &[]), vec![Zone { start_x_m: 0.0, end_x_m: 3.0, length_m: 3.0 }]);
+        assert!(soft_zones(&all, 0.4, &[]).is_empty());
+    }
+
+    #[test]
+    fn bad_input_is_an_error_not_a_panic() {
+        let p = tabletop(1.5, 6.1, 30.0, 30.0);
+        let c = Conditions::drag_free();
+        let o = LandingOptions::default();
+        let run = |tt: f64, pop: f64, a: f64, b: f64, o: &LandingOptions| efh_profile(&p, tt, pop, &c, a, b, o);
+        assert!(run(f64::NAN, 0.0, 0.2, 10.0, &o).is_err());
+        assert!(run(0.35, 50.0, 0.2, 10.0, &o).is_err());
+        assert!(run(0.35, 0.0, 10.0, 5.0, &o).is_err());
+        assert!(run(0.35, 0.0, 0.2, 1000.0, &o).is_err());
+        assert!(run(0.35, 0.0, f64::INFINITY, 10.0, &o).is_err());
+        assert!(run(0.35, 0.0, 0.2, 10.0, &LandingOptions { spacing_m: 0.0, ..o }).is_err());
+        assert!(run(0.35, 0.0, 0.2, 10.0, &LandingOptions { spacing_m: 1e-9, ..o }).is_err());
+        assert!(run(0.35, 0.0, 0.2, 10.0, &LandingOptions { max_iterations: 0, ..o }).is_err());
+        assert!(run(0.35, 0.0, 0.2, 10.0, &LandingOptions { max_takeoff_speed_m_s: f64::NAN, ..o }).is_err());
+        let e = efh_profile(&p, 0.35, 0.0, &Conditions { mass_kg: -1.0, ..c }, 0.2, 10.0, &o).unwrap_err();
+        assert!(e.to_string().contains("mass_kg"), "{e}");
+        // The lip inside the snow.
+        let high = PiecewiseBuilder::new(0.0, 1.0, 0.0).line(10.0).build().unwrap();
+        assert!(matches!(efh_profile(&high, 0.35, 0.0, &c, 0.2, 5.0, &o), Err(Error::Infeasible(_))));
+        // A single station at the lip itself is reported, not an error.
+        let s = efh_at(&p, 0.35, 0.0, &c, 0.0, &o).unwrap();
+        assert_eq!(s.reason, Some(StationIssue::Unreachable));
+    }
+
+    #[test]
+    fn issues_have_codes_and_messages() {
+        // The JSON holds the snake_case code (serde_json is not a dependency
+        // of this crate; the CLI's tests check the document itself).
+        let all = [
+            StationIssue::Unreachable,
+            StationIssue::NeedsTooMuchSpeed { limit_m_s: 40.0 },
+            StationIssue::ShadowedByUpstreamSurface,
+            StationIssue::NotConverged { flights: 60, miss_m: 0.01 },
+            StationIssue::FlightFailed { message: "step limit".into() },
+        ];
+        let codes: Vec<&str> = all.iter().map(StationIssue::code).collect();
+        assert_eq!(
+            codes,
+            ["unreachable", "needs_too_much_speed", "shadowed_by_upstream_surface", "not_converged", "flight_failed"]
+        );
+        assert!(StationIssue::Unreachable.message().contains("above the line of the takeoff ramp"));
+        assert!(all[3].message().contains("60 flights"));
+        assert!(all[4].message().contains("step limit"));
+    }
+}
