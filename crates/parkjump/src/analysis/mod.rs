@@ -1,4 +1,9 @@
-//! Design studies built on the motion models: approach coupling (Sec. III.B) and inversion hazard (Sec. IV).
+//! Analyses built on the motion models: the EFH along any landing ([`landing`]),
+//! the tabletop ([`tabletop`], Sec. III.A), the approach–speed–landing coupling
+//! ([`approach`], Sec. III.B) and the inversion hazard of a curved takeoff
+//! ([`inversion`], Sec. IV).
 
 pub mod approach;
 pub mod inversion;
+pub mod landing;
+pub mod tabletop;
