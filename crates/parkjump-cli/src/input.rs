@@ -25,8 +25,11 @@ pub struct ProfileFormatArgs {
 /// A profile read from a file, with the file's row numbers.
 pub struct LoadedProfile {
     pub profile: MeasuredProfile,
+    /// The points in metres, origin at the lip (x,y files shifted by the given origin).
+    pub points_m: Vec<(f64, f64)>,
+    /// The smoothing used.
+    pub smoothing: SmoothingOptions,
     /// Angle of the first inclinometer reading, rad (distance-angle files).
-    #[allow(dead_code)] // read by `analyze` (the takeoff angle of inclinometer data)
     pub first_angle_rad: Option<f64>,
 }
 
@@ -59,7 +62,7 @@ impl ProfileFormatArgs {
         let profile = MeasuredProfile::fit(&points, &options)
             .map_err(|e| map_row(e, &rows.source_rows))
             .with_context(|| format!("in {}", path.display()))?;
-        Ok(LoadedProfile { profile, first_angle_rad })
+        Ok(LoadedProfile { profile, points_m: points, smoothing: options, first_angle_rad })
     }
 }
 

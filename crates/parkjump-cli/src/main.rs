@@ -33,6 +33,10 @@ enum Command {
     Takeoff(cmd::takeoff::TakeoffArgs),
     /// One flight from the lip onto a tabletop or a measured landing: where, how hard (EFH), how long
     Fly(cmd::fly::FlyArgs),
+    /// EFH of every landing on a surveyed jump (x,y or distance-angle; CSV or XLSX; m or ft)
+    Analyze(cmd::analyze::AnalyzeArgs),
+    /// A tabletop: EFH along it, the knuckle, the soft-landing region; sweeps; the approach-length study
+    Tabletop(cmd::tabletop::TabletopCmdArgs),
     /// Inversion hazard of a curved takeoff: rotation in the air and total backward angle (Sec. IV)
     Inversion(cmd::inversion::InversionArgs),
     /// A constant-EFH landing surface (Eq. 20): the same EFH at every takeoff speed
@@ -53,6 +57,8 @@ fn main() -> ExitCode {
         Command::Approach(a) => cmd::approach::run(a, &cli.rider),
         Command::Takeoff(a) => cmd::takeoff::run(a, &cli.rider),
         Command::Fly(a) => cmd::fly::run(a, &cli.rider),
+        Command::Analyze(a) => cmd::analyze::run(a, &cli.rider),
+        Command::Tabletop(a) => cmd::tabletop::run(a, &cli.rider),
         Command::Inversion(a) => cmd::inversion::run(a, &cli.rider),
         Command::EfhSurface(a) => cmd::efh_surface::run(a, &cli.rider),
         Command::Reproduce(a) => cmd::reproduce::run(a, &cli.rider),

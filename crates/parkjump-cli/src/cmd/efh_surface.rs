@@ -92,7 +92,8 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         chart = chart.line(format!("constant EFH {} m surface", a.efh_m), buildable, Color::palette(0));
         if !beyond.is_empty() {
             chart = chart.with(
-                Series::line(format!("steeper than {}° (not buildable)", a.buildable_deg), beyond, Color::palette(0)).dashed(Dash::Dashed),
+                Series::line(format!("steeper than {}° (not buildable)", a.buildable_deg), beyond, Color::palette(0))
+                    .dashed(Dash::Dashed),
             );
         }
         for (j, frac) in [0.25, 0.5, 0.75, 1.0].iter().enumerate() {
@@ -100,13 +101,17 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
             if let Some(v) = s.takeoff_speed_m_s(x) {
                 if let Ok(f) = fly(&Launch::from_lip(v, spec.takeoff_angle_rad), &c, &s, &FlightOptions::default()) {
                     let path: Vec<_> = f.samples(60).iter().map(|p| (p.position_m[0], p.position_m[1])).collect();
-                    chart = chart.with(Series::line(format!("{v:.1} m/s"), path, Color::palette(j + 1)).dashed(Dash::Dotted));
+                    chart = chart
+                        .with(Series::line(format!("{v:.1} m/s"), path, Color::palette(j + 1)).dashed(Dash::Dotted));
                 }
             }
         }
         let fig = Figure::new(
             "Constant-EFH landing surface (Eq. 20)",
-            format!("θT = {}°, EFH = {} m, boundary ({} m, {} m), drag-free", a.takeoff_deg, a.efh_m, a.end_x_m, a.end_y_m),
+            format!(
+                "θT = {}°, EFH = {} m, boundary ({} m, {} m), drag-free",
+                a.takeoff_deg, a.efh_m, a.end_x_m, a.end_y_m
+            ),
             vec![chart],
         );
         std::fs::write(path, fig.to_svg()).with_context(|| format!("cannot write {}", path.display()))?;
@@ -122,9 +127,12 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         }));
     } else {
         let mut kv = KeyValues::new();
-        kv.num("surface starts at x", s.edge_x_m(), 3, "m")
-            .num("surface starts at y", s.edge_y_m(), 3, "m")
-            .opt(&format!("reaches the {}° buildable limit at x", a.buildable_deg), x30, 2, "m");
+        kv.num("surface starts at x", s.edge_x_m(), 3, "m").num("surface starts at y", s.edge_y_m(), 3, "m").opt(
+            &format!("reaches the {}° buildable limit at x", a.buildable_deg),
+            x30,
+            2,
+            "m",
+        );
         println!("Constant-EFH surface: θT {}°, EFH {} m (drag-free, Eq. 20)\n{}", a.takeoff_deg, a.efh_m, kv.render());
         let mut t = Table::new(&["x (m)", "y (m)", "pitch (°)", "takeoff speed (m/s)"]);
         for &(x, y) in &pts {

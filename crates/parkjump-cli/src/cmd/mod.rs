@@ -1,8 +1,10 @@
 //! One module per subcommand.
 
+pub mod analyze;
 pub mod approach;
 pub mod efh_surface;
 pub mod fly;
 pub mod inversion;
 pub mod reproduce;
+pub mod tabletop;
 pub mod takeoff;

@@ -1,0 +1,241 @@
+//! `parkjump analyze FILE`: the EFH of every landing on a surveyed jump.
+
+use crate::input::ProfileFormatArgs;
+use crate::output::{print_json, KeyValues, Table};
+use crate::rider::RiderArgs;
+use anyhow::{bail, Context};
+use clap::Args;
+use parkjump::analysis::landing::{efh_profile, EfhProfile, LandingOptions};
+use parkjump::motion::flight::{fly, FlightOptions, Launch};
+use parkjump::surfaces::{MeasuredProfile, Profile};
+use parkjump::Conditions;
+use parkjump_plot::{Chart, Color, Dash, Figure, Series};
+use serde_json::json;
+use std::path::{Path, PathBuf};
+
+/// Output flags shared by the analysis commands.
+#[derive(Debug, Clone, Args)]
+pub struct ReportArgs {
+    /// Spacing of the landing stations, m
+    #[arg(long, default_value_t = 0.2, value_name = "M")]
+    pub spacing_m: f64,
+    /// EFH limit of a soft landing, m (USTPC: 1.5)
+    #[arg(long, default_value_t = 1.5, value_name = "M")]
+    pub criterion_m: f64,
+    /// Pop speed normal to the ramp, m/s
+    #[arg(long, default_value_t = 0.0, value_name = "M_S")]
+    pub pop_m_s: f64,
+    /// Fastest takeoff to consider, m/s; stations needing more are reported as such
+    #[arg(long, default_value_t = 40.0, value_name = "M_S")]
+    pub max_takeoff_speed_m_s: f64,
+    /// Write the stations to a CSV file
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Write a figure (profile, trajectories, EFH bars) to an SVG file
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+    /// Print JSON instead of a table
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl ReportArgs {
+    pub fn options(&self) -> LandingOptions {
+        LandingOptions {
+            spacing_m: self.spacing_m,
+            criterion_m: self.criterion_m,
+            max_takeoff_speed_m_s: self.max_takeoff_speed_m_s,
+            ..LandingOptions::default()
+        }
+    }
+}
+
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct AnalyzeArgs {
+    /// Surveyed profile: x,y (takeoff lip at the origin, landing at x > 0) or distance,angle
+    pub file: PathBuf,
+    /// Takeoff angle at the lip, degrees (positive: rising). Default for distance-angle data: the first reading
+    #[arg(long, value_name = "DEG")]
+    pub takeoff_deg: Option<f64>,
+    /// x of the takeoff lip in the file's coordinates (x,y data), in the file's unit
+    #[arg(long, default_value_t = 0.0, value_name = "X")]
+    pub takeoff_x_m: f64,
+    /// y of the takeoff lip in the file's coordinates (x,y data), in the file's unit
+    #[arg(long, default_value_t = 0.0, value_name = "Y")]
+    pub takeoff_y_m: f64,
+    #[command(flatten)]
+    pub report: ReportArgs,
+    #[command(flatten)]
+    pub format: ProfileFormatArgs,
+}
+
+pub fn run(a: &AnalyzeArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+    let c = rider.conditions()?;
+    let unit = if a.format.units.trim().eq_ignore_ascii_case("ft") || a.format.units.trim().eq_ignore_ascii_case("feet") {
+        0.3048
+    } else {
+        1.0
+    };
+    let loaded = a.format.load(&a.file, (a.takeoff_x_m * unit, a.takeoff_y_m * unit))?;
+    let takeoff_rad = match (a.takeoff_deg, loaded.first_angle_rad) {
+        (Some(d), _) => d.to_radians(),
+        (None, Some(first)) => first,
+        (None, None) => bail!("give --takeoff-deg (the ramp angle at the lip, degrees)"),
+    };
+    // The landing is the part of the survey after the lip; where the survey has a
+    // vertical face at the lip (several points at x = 0) its foot is kept.
+    let mut landing: Vec<(f64, f64)> = loaded.points_m.iter().copied().filter(|p| p.0 > 1e-9).collect();
+    if let Some(foot) = loaded.points_m.iter().filter(|p| p.0.abs() <= 1e-9).map(|p| p.1).reduce(f64::min) {
+        landing.insert(0, (0.0, foot));
+    }
+    if landing.len() < 3 {
+        bail!("{}: fewer than 3 survey points after the lip (x > 0); is the lip at the origin? (see --takeoff-x-m)", a.file.display());
+    }
+    let surface = MeasuredProfile::fit(&landing, &loaded.smoothing)?;
+    let opts = a.report.options();
+    let x0 = surface.x_start_m().max(a.report.spacing_m.min(surface.x_end_m()));
+    let p = efh_profile(&surface, takeoff_rad, a.report.pop_m_s, &c, x0, surface.x_end_m(), &opts)?;
+    let title = format!("EFH along {}", a.file.file_name().map_or("the landing".into(), |n| n.to_string_lossy().into_owned()));
+    let mut extra = json!({ "takeoff_deg": takeoff_rad.to_degrees(), "smoothing_half_window_m": loaded.smoothing.half_window_m });
+    if let Some(first) = loaded.first_angle_rad {
+        extra["first_reading_angle_deg"] = json!(first.to_degrees());
+    }
+    emit(&p, &surface, Some(&landing), takeoff_rad, &c, &a.report, &title, extra)
+}
+
+/// Prints/writes an EFH profile in every requested form; `extra` JSON keys are merged in.
+#[allow(clippy::too_many_arguments)]
+pub fn emit(
+    p: &EfhProfile,
+    surface: &impl Profile,
+    survey: Option<&[(f64, f64)]>,
+    takeoff_rad: f64,
+    c: &Conditions,
+    r: &ReportArgs,
+    title: &str,
+    extra: serde_json::Value,
+) -> anyhow::Result<()> {
+    if let Some(path) = &r.csv {
+        write_csv(p, path)?;
+    }
+    if let Some(path) = &r.svg {
+        let svg = figure(p, surface, survey, takeoff_rad, c, title).to_svg();
+        std::fs::write(path, svg).with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    if r.json {
+        let mut v = serde_json::to_value(p)?;
+        if let (Some(o), Some(e)) = (v.as_object_mut(), extra.as_object()) {
+            for (k, val) in e {
+                o.insert(k.clone(), val.clone());
+            }
+            o.insert("conditions".into(), json!(c));
+        }
+        print_json(&v);
+        return Ok(());
+    }
+    let mut kv = KeyValues::new();
+    kv.num("takeoff angle", takeoff_rad.to_degrees(), 1, "°")
+        .num("pop", p.pop_m_s, 2, "m/s")
+        .text("model", if p.drag_free { "drag-free (Eq. 14)" } else { "with drag (numerical, Eq. 9)" })
+        .opt("largest EFH", p.max_efh_m, 2, "m")
+        .num("criterion", p.criterion_m, 2, "m");
+    if p.soft_zones.is_empty() {
+        kv.text("soft-landing zones", "none");
+    }
+    for z in &p.soft_zones {
+        kv.text("soft-landing zone", format!("{:.2} m to {:.2} m ({:.2} m long)", z.start_x_m, z.end_x_m, z.length_m));
+    }
+    if let Some(w) = extra["smoothing_half_window_m"].as_f64() {
+        kv.num("survey smoothing window (half width)", w, 2, "m");
+    }
+    println!("{title}\n{}", kv.render());
+    let mut t = Table::new(&["x (m)", "y (m)", "takeoff (m/s)", "impact (m/s)", "EFH (m)", "note"]);
+    let stride = (p.stations.len() / 60).max(1);
+    for s in p.stations.iter().step_by(stride) {
+        let f = |v: Option<f64>, d: usize| v.map_or("-".to_string(), |x| format!("{x:.d$}"));
+        t.row(vec![
+            format!("{:.2}", s.x_m),
+            format!("{:.2}", s.y_m),
+            f(s.takeoff_speed_m_s, 2),
+            f(s.impact_speed_m_s, 2),
+            f(s.efh_m, 2),
+            s.reason.as_ref().map_or(String::new(), |r| r.message()),
+        ]);
+    }
+    print!("{}", t.render());
+    if stride > 1 {
+        println!("  (one station in {stride} shown; --json or --csv for all)");
+    }
+    Ok(())
+}
+
+fn write_csv(p: &EfhProfile, path: &Path) -> anyhow::Result<()> {
+    let f = std::fs::File::create(path).with_context(|| format!("cannot write {}", path.display()))?;
+    let nan = |v: Option<f64>| v.unwrap_or(f64::NAN);
+    let rows = p.stations.iter().map(|s| {
+        vec![s.x_m, s.y_m, nan(s.takeoff_speed_m_s), nan(s.impact_speed_m_s), nan(s.landing_angle_deg), nan(s.efh_m), nan(s.energy_bound_m)]
+    });
+    parkjump_io::write_csv(
+        std::io::BufWriter::new(f),
+        &["x_m", "y_m", "takeoff_speed_m_s", "impact_speed_m_s", "landing_angle_deg", "efh_m", "energy_bound_m"],
+        rows,
+    )?;
+    Ok(())
+}
+
+/// Profile with a few trajectories, and EFH bars with the criterion line.
+pub fn figure(
+    p: &EfhProfile,
+    surface: &impl Profile,
+    survey: Option<&[(f64, f64)]>,
+    takeoff_rad: f64,
+    c: &Conditions,
+    title: &str,
+) -> Figure {
+    let (a, b) = (surface.x_start_m(), surface.x_end_m());
+    let pts: Vec<(f64, f64)> = (0..=400).map(|i| a + (b - a) * i as f64 / 400.0).map(|x| (x, surface.height_m(x))).collect();
+    let ramp: Vec<(f64, f64)> = (0..=10).map(|i| -3.0 + 0.3 * i as f64).map(|x| (x, x * takeoff_rad.tan())).collect();
+    let mut top = Chart::new("", "x from the lip (m)", "y (m)")
+        .line("landing surface", pts, Color::palette(0))
+        .with(Series::line("takeoff ramp (at θT)", ramp, Color::GREY));
+    if let Some(pts) = survey {
+        top = top.markers("survey points", pts.to_vec(), Color::BLACK);
+    }
+    let landed: Vec<_> = p.stations.iter().filter(|s| s.takeoff_speed_m_s.is_some()).collect();
+    for (j, k) in [0.2, 0.5, 0.8, 1.0].iter().enumerate() {
+        let Some(s) = landed.get(((landed.len() as f64 - 1.0) * k).round() as usize) else { continue };
+        let Some(v) = s.takeoff_speed_m_s else { continue };
+        let launch = Launch::from_lip(v, takeoff_rad).with_pop(p.pop_m_s);
+        if let Ok(f) = fly(&launch, c, surface, &FlightOptions::default()) {
+            let path = f.samples(80).iter().map(|q| (q.position_m[0], q.position_m[1])).collect();
+            let label = format!("{v:.1} m/s: EFH {:.2} m", s.efh_m.unwrap_or(f64::NAN));
+            top = top.with(Series::line(label, path, Color::palette(j + 1)).dashed(Dash::Dashed));
+        }
+    }
+    top = top.with_equal_aspect();
+    let spacing = if p.stations.len() > 1 { p.stations[1].x_m - p.stations[0].x_m } else { 0.2 };
+    let bar = |keep: &dyn Fn(f64) -> bool| -> Vec<(f64, f64)> {
+        p.stations.iter().map(|s| (s.x_m, s.efh_m.filter(|&e| keep(e)).unwrap_or(f64::NAN))).collect()
+    };
+    let crit = p.criterion_m;
+    let mut bottom = Chart::new("", "landing point x from the lip (m)", "equivalent fall height (m)")
+        .bars(format!("EFH ≤ {crit} m (soft)"), bar(&|e| e <= crit), Color::palette(2), spacing * 0.8)
+        .bars(format!("EFH > {crit} m"), bar(&|e| e > crit), Color::palette(1), spacing * 0.8)
+        .hline(crit, format!("{crit} m criterion (USTPC)"), Color::BLACK);
+    let unlandable: Vec<(f64, f64)> = p.stations.iter().filter(|s| s.efh_m.is_none()).map(|s| (s.x_m, 0.0)).collect();
+    if !unlandable.is_empty() {
+        bottom = bottom.markers("cannot be landed on (see CSV/JSON reason)", unlandable, Color::GREY);
+    }
+    let subtitle = format!(
+        "takeoff {:.1}°, pop {} m/s; {}; m = {} kg, C_dA = {} m², ρ = {:.3} kg/m³, μ = {}",
+        takeoff_rad.to_degrees(),
+        p.pop_m_s,
+        if p.drag_free { "no drag" } else { "with drag" },
+        c.mass_kg,
+        c.cda_m2,
+        c.air_density_kg_m3,
+        c.friction
+    );
+    Figure::new(title, subtitle, vec![top, bottom])
+}
