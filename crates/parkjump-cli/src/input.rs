@@ -13,8 +13,9 @@ pub struct ProfileFormatArgs {
     /// Length unit of the file: m or ft (angles are always degrees)
     #[arg(long, default_value = "m", value_name = "UNIT", global = true)]
     pub units: String,
-    /// Layout: xy (x, y columns) or distance-angle (distance along the surface, slope angle in degrees,
-    /// positive where the surface rises downhill-ward, i.e. a takeoff reads positive, a landing negative)
+    /// Layout: xy (x, y columns) or distance-angle (distance along the surface, surface angle in degrees
+    /// from the horizontal, positive where it rises in the direction of travel: a takeoff reads positive,
+    /// a landing negative; for `analyze` the first reading is the lip)
     #[arg(long, default_value = "xy", value_name = "LAYOUT", global = true)]
     pub format: String,
     /// Half width of the local smoothing window for slope and curvature, m [default: 2.5]
@@ -42,6 +43,15 @@ impl ProfileFormatArgs {
 
     /// Reads `path`, shifting x,y data so that `origin_m` becomes (0, 0).
     pub fn load(&self, path: &Path, origin_m: (f64, f64)) -> anyhow::Result<LoadedProfile> {
+        self.load_with(path, origin_m, false)
+    }
+
+    /// As [`Self::load`]; with `lip_first`, a distance-angle survey's first
+    /// reading is the takeoff lip: its angle is the ramp's (returned as
+    /// `first_angle_rad`), and the surface from the lip to the second reading
+    /// is taken at the second reading's angle, since the lip angle describes
+    /// the ramp behind the lip, not the landing after it.
+    pub fn load_with(&self, path: &Path, origin_m: (f64, f64), lip_first: bool) -> anyhow::Result<LoadedProfile> {
         let (layout, units) = self.parsed()?;
         let rows = parkjump_io::read_file(path, layout, units)?;
         let mut options = SmoothingOptions::default();
@@ -54,9 +64,13 @@ impl ProfileFormatArgs {
             }
             Layout::DistanceAngle => {
                 let d: Vec<f64> = rows.values.iter().map(|r| r.0).collect();
-                let a: Vec<f64> = rows.values.iter().map(|r| r.1).collect();
+                let mut a: Vec<f64> = rows.values.iter().map(|r| r.1).collect();
+                let first = a.first().copied();
+                if lip_first && a.len() > 1 {
+                    a[0] = a[1];
+                }
                 let pts = inclinometer_to_xy(&d, &a, (0.0, 0.0)).map_err(|e| map_row(e, &rows.source_rows))?;
-                (pts, a.first().map(|a| a.to_radians()))
+                (pts, first.map(f64::to_radians))
             }
         };
         let profile = MeasuredProfile::fit(&points, &options)

@@ -251,3 +251,245 @@ fn help_succeeds() {
     assert!(o.status.success());
     assert!(String::from_utf8_lossy(&o.stdout).contains("approach"));
 }
+
+/// A surveyed tabletop in the published convention (lip at the origin): ramp
+/// at 20°, a vertical face, a 6.1 m deck, a 30° landing, points every 0.1 m.
+fn tabletop_survey(header: &str, scale: f64) -> String {
+    let mut s = String::from(header);
+    let mut push = |x: f64, y: f64| s.push_str(&format!("{},{}\n", x * scale, y * scale));
+    for i in 0..=30 {
+        let x = -3.0 + 0.1 * i as f64;
+        push(x, x * 20f64.to_radians().tan());
+    }
+    for i in 0..=61 {
+        push(0.1 * i as f64, -1.5);
+    }
+    for i in 1..=300 {
+        let x = 6.1 + 0.1 * i as f64;
+        push(x, -1.5 - (x - 6.1) * 30f64.to_radians().tan());
+    }
+    s
+}
+
+#[test]
+fn analyze_a_surveyed_tabletop() {
+    let p = temp_file("tt.csv", &tabletop_survey("x_m,y_m\n", 1.0));
+    let v = json(&["analyze", p.to_str().unwrap(), "--takeoff-deg", "20", "--no-drag", "--spacing-m", "0.5", "--json"]);
+    let st = v["stations"].as_array().unwrap();
+    assert!(st.len() > 60);
+    for s in st {
+        for k in ["x_m", "y_m", "takeoff_speed_m_s", "impact_speed_m_s", "efh_m"] {
+            assert!(s.get(k).is_some(), "{k} missing");
+        }
+    }
+    // Far from the knuckle the smoothed survey gives Eq. 16 (the smoothing rounds
+    // the knuckle over ±2.5 m; well past it the surface is the exact line).
+    let s = st.iter().find(|s| s.x_m_is(20.0)).unwrap();
+    let e16 = parkjump::impact::tabletop_efh_eq16_m(20.0, 1.5, 6.1, 30f64.to_radians(), 20f64.to_radians());
+    assert!((s["efh_m"].as_f64().unwrap() - e16).abs() < 0.01, "{} vs {e16}", s["efh_m"]);
+    assert!(!v["soft_zones"].as_array().unwrap().is_empty());
+    // The same survey in feet gives the same answer.
+    let pf = temp_file("tt_ft.csv", &tabletop_survey("", 1.0 / 0.3048));
+    let w = json(&[
+        "analyze",
+        pf.to_str().unwrap(),
+        "--takeoff-deg",
+        "20",
+        "--no-drag",
+        "--spacing-m",
+        "0.5",
+        "--units",
+        "ft",
+        "--json",
+    ]);
+    let sf = w["stations"].as_array().unwrap().iter().find(|s| s.x_m_is(20.0)).unwrap();
+    assert!((sf["efh_m"].as_f64().unwrap() - s["efh_m"].as_f64().unwrap()).abs() < 1e-6);
+    // CSV and SVG outputs.
+    let dir = std::env::temp_dir().join(format!("parkjump-tests-{}", std::process::id()));
+    let (csv, svg) = (dir.join("an.csv"), dir.join("an.svg"));
+    let o = parkjump(&[
+        "analyze",
+        p.to_str().unwrap(),
+        "--takeoff-deg",
+        "20",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(std::fs::read_to_string(&csv).unwrap().starts_with("x_m,y_m,takeoff_speed_m_s"));
+    let svg = std::fs::read_to_string(&svg).unwrap();
+    assert!(svg.contains("criterion") && svg.contains("x from the lip (m)") && svg.contains("survey points"));
+}
+
+trait XIs {
+    fn x_m_is(&self, x: f64) -> bool;
+}
+impl XIs for Value {
+    fn x_m_is(&self, x: f64) -> bool {
+        (self["x_m"].as_f64().unwrap_or(f64::NAN) - x).abs() < 1e-6
+    }
+}
+
+#[test]
+fn analyze_inclinometer_and_messy_files() {
+    // Distance along the surface and angle: the first reading is the lip (20°),
+    // then a 30° landing, with a BOM, CRLF line ends, a repeated row and a trailing blank line.
+    let mut text = String::from("\u{feff}distance,angle\r\n0,20\r\n");
+    for i in 1..=200 {
+        text.push_str(&format!("{},{}\r\n", 1.0 + 0.2 * i as f64, -30.0));
+        if i == 50 {
+            text.push_str(&format!("{},{}\r\n", 1.0 + 0.2 * i as f64, -30.0));
+        }
+    }
+    text.push_str("\r\n");
+    let p = temp_file("incl.csv", &text);
+    let v = json(&["analyze", p.to_str().unwrap(), "--format", "distance-angle", "--no-drag", "--json"]);
+    assert!((v["takeoff_deg"].as_f64().unwrap() - 20.0).abs() < 1e-9, "takeoff angle from the first reading");
+    assert!(!v["stations"].as_array().unwrap().is_empty());
+    // Rows that cannot be read are named.
+    let bad = temp_file("bad.csv", "x,y\n0,0\n1,-1\n2,oops\n");
+    fails(&["analyze", bad.to_str().unwrap(), "--takeoff-deg", "20"], "row 4");
+    let back = temp_file("back.csv", "x,y\n0,0\n1,-1\n2,-2\n1.5,-3\n3,-4\n");
+    fails(&["analyze", back.to_str().unwrap(), "--takeoff-deg", "20"], "row 5");
+    fails(&["analyze", "/no/such/file.csv", "--takeoff-deg", "20"], "file.csv");
+    fails(&["analyze", p.to_str().unwrap()], "takeoff");
+}
+
+#[test]
+fn tabletop_contract_keys_and_paper_numbers() {
+    let v = json(&[
+        "tabletop",
+        "--takeoff-deg",
+        "20",
+        "--lip-height-m",
+        "1.5",
+        "--deck-m",
+        "9.1",
+        "--landing-deg",
+        "30",
+        "--no-drag",
+        "--json",
+    ]);
+    for k in ["knuckle_efh_deck_m", "knuckle_efh_landing_m", "soft_landing_end_x_m", "soft_landing_length_m"] {
+        f(&v, k);
+    }
+    assert!(v["stations"].as_array().unwrap().len() > 100);
+    // Fig. 4b, D = 9.1: the soft region ends at ≈ 19 m (Eq. 16: 19.43 m).
+    assert!((f(&v, "soft_landing_end_x_m") - 19.43).abs() < 0.01);
+    assert!(
+        (f(&v, "knuckle_efh_deck_m") - parkjump::impact::tabletop_efh_eq16_deck_m(9.1, 1.5, 20f64.to_radians())).abs()
+            < 1e-9
+    );
+    // With the approach flags: the Sec. III.B study.
+    let v = json(&[
+        "tabletop",
+        "--takeoff-deg",
+        "20",
+        "--lip-height-m",
+        "1.5",
+        "--deck-m",
+        "9.1",
+        "--landing-deg",
+        "30",
+        "--landing-length-m",
+        "60",
+        "--approach-deg",
+        "15",
+        "--radius-m",
+        "15",
+        "--takeoff-length-m",
+        "4",
+        "--json",
+    ]);
+    let clear = f(&v, "approach_to_clear_knuckle_m"); // highest friction
+    let radial = f(&v, "approach_radial_2g_m"); // lowest friction
+    assert!((radial - 90.0).abs() < 3.0, "Fig. 6a: 2 g at about 90 m, got {radial}");
+    assert!((clear - 95.0).abs() < 5.0, "Fig. 6b: about 95 m at μ = 0.12, got {clear}");
+    assert_eq!(v["dilemma"], Value::Bool(true));
+    assert!(v["acceptable_approach_m"].as_array().unwrap().is_empty());
+    // Sweeps.
+    let o = parkjump(&["tabletop", "--takeoff-deg", "20", "--sweep", "lip-height", "--values", "1,1.5,2", "--no-drag"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    fails(&["tabletop", "--takeoff-deg", "20", "--deck-m", "-1"], "deck_m");
+    fails(&["tabletop", "--takeoff-deg", "20", "--spacing-m", "0"], "spacing_m");
+}
+
+#[test]
+fn inversion_from_radius_and_from_a_survey() {
+    // Sec. IV: R = 8.1 m, 7.2 m/s; with θT = θL = 31.5° and x_L = 7.59 m, φ ≈ 63°, Φ ≈ 126°.
+    let v = json(&[
+        "inversion",
+        "--takeoff-speed-m-s",
+        "7.2",
+        "--radius-m",
+        "8.1",
+        "--takeoff-deg",
+        "31.5",
+        "--landing-deg",
+        "31.5",
+        "--jump-distance-m",
+        "7.59",
+        "--json",
+    ]);
+    assert!((f(&v, "rotation_deg") - 63.0).abs() < 0.5);
+    assert!((f(&v, "total_backward_angle_deg") - 126.0).abs() < 0.5);
+    assert_eq!(v["risk"], "danger");
+    // A survey of a ramp curved with R = 8.1 m over its last 3 m, ending at 20° at the lip.
+    let mut text = String::from("x,y\n");
+    let (r, a1) = (8.1f64, 20f64.to_radians());
+    for i in 0..=30 {
+        let a = a1 - 0.1 * (30 - i) as f64 / r; // arc length 0.1 m per point
+        let (x, y) = (r * (a.sin() - a1.sin()), -r * (a.cos() - a1.cos()));
+        text.push_str(&format!("{x},{y}\n"));
+    }
+    let p = temp_file("ramp.csv", &text);
+    let v = json(&[
+        "inversion",
+        "--takeoff-speed-m-s",
+        "7.2",
+        "--profile",
+        p.to_str().unwrap(),
+        "--landing-deg",
+        "30",
+        "--jump-distance-m",
+        "7",
+        "--smoothing-m",
+        "1",
+        "--json",
+    ]);
+    assert!((f(&v, "takeoff_radius_m") - 8.1).abs() < 0.2, "{}", v["takeoff_radius_m"]);
+    fails(
+        &[
+            "inversion",
+            "--takeoff-speed-m-s",
+            "0",
+            "--radius-m",
+            "8",
+            "--takeoff-deg",
+            "20",
+            "--landing-deg",
+            "30",
+            "--jump-distance-m",
+            "7",
+        ],
+        "speed",
+    );
+    fails(
+        &[
+            "inversion",
+            "--takeoff-speed-m-s",
+            "7",
+            "--radius-m",
+            "-8",
+            "--takeoff-deg",
+            "20",
+            "--landing-deg",
+            "30",
+            "--jump-distance-m",
+            "7",
+        ],
+        "radius",
+    );
+}

@@ -72,12 +72,13 @@ pub struct AnalyzeArgs {
 
 pub fn run(a: &AnalyzeArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     let c = rider.conditions()?;
-    let unit = if a.format.units.trim().eq_ignore_ascii_case("ft") || a.format.units.trim().eq_ignore_ascii_case("feet") {
+    let unit = if a.format.units.trim().eq_ignore_ascii_case("ft") || a.format.units.trim().eq_ignore_ascii_case("feet")
+    {
         0.3048
     } else {
         1.0
     };
-    let loaded = a.format.load(&a.file, (a.takeoff_x_m * unit, a.takeoff_y_m * unit))?;
+    let loaded = a.format.load_with(&a.file, (a.takeoff_x_m * unit, a.takeoff_y_m * unit), true)?;
     let takeoff_rad = match (a.takeoff_deg, loaded.first_angle_rad) {
         (Some(d), _) => d.to_radians(),
         (None, Some(first)) => first,
@@ -90,14 +91,19 @@ pub fn run(a: &AnalyzeArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         landing.insert(0, (0.0, foot));
     }
     if landing.len() < 3 {
-        bail!("{}: fewer than 3 survey points after the lip (x > 0); is the lip at the origin? (see --takeoff-x-m)", a.file.display());
+        bail!(
+            "{}: fewer than 3 survey points after the lip (x > 0); is the lip at the origin? (see --takeoff-x-m)",
+            a.file.display()
+        );
     }
     let surface = MeasuredProfile::fit(&landing, &loaded.smoothing)?;
     let opts = a.report.options();
     let x0 = surface.x_start_m().max(a.report.spacing_m.min(surface.x_end_m()));
     let p = efh_profile(&surface, takeoff_rad, a.report.pop_m_s, &c, x0, surface.x_end_m(), &opts)?;
-    let title = format!("EFH along {}", a.file.file_name().map_or("the landing".into(), |n| n.to_string_lossy().into_owned()));
-    let mut extra = json!({ "takeoff_deg": takeoff_rad.to_degrees(), "smoothing_half_window_m": loaded.smoothing.half_window_m });
+    let title =
+        format!("EFH along {}", a.file.file_name().map_or("the landing".into(), |n| n.to_string_lossy().into_owned()));
+    let mut extra =
+        json!({ "takeoff_deg": takeoff_rad.to_degrees(), "smoothing_half_window_m": loaded.smoothing.half_window_m });
     if let Some(first) = loaded.first_angle_rad {
         extra["first_reading_angle_deg"] = json!(first.to_degrees());
     }
@@ -174,7 +180,15 @@ fn write_csv(p: &EfhProfile, path: &Path) -> anyhow::Result<()> {
     let f = std::fs::File::create(path).with_context(|| format!("cannot write {}", path.display()))?;
     let nan = |v: Option<f64>| v.unwrap_or(f64::NAN);
     let rows = p.stations.iter().map(|s| {
-        vec![s.x_m, s.y_m, nan(s.takeoff_speed_m_s), nan(s.impact_speed_m_s), nan(s.landing_angle_deg), nan(s.efh_m), nan(s.energy_bound_m)]
+        vec![
+            s.x_m,
+            s.y_m,
+            nan(s.takeoff_speed_m_s),
+            nan(s.impact_speed_m_s),
+            nan(s.landing_angle_deg),
+            nan(s.efh_m),
+            nan(s.energy_bound_m),
+        ]
     });
     parkjump_io::write_csv(
         std::io::BufWriter::new(f),
@@ -194,7 +208,8 @@ pub fn figure(
     title: &str,
 ) -> Figure {
     let (a, b) = (surface.x_start_m(), surface.x_end_m());
-    let pts: Vec<(f64, f64)> = (0..=400).map(|i| a + (b - a) * i as f64 / 400.0).map(|x| (x, surface.height_m(x))).collect();
+    let pts: Vec<(f64, f64)> =
+        (0..=400).map(|i| a + (b - a) * i as f64 / 400.0).map(|x| (x, surface.height_m(x))).collect();
     let ramp: Vec<(f64, f64)> = (0..=10).map(|i| -3.0 + 0.3 * i as f64).map(|x| (x, x * takeoff_rad.tan())).collect();
     let mut top = Chart::new("", "x from the lip (m)", "y (m)")
         .line("landing surface", pts, Color::palette(0))

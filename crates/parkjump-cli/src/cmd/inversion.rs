@@ -63,10 +63,14 @@ pub fn run(a: &InversionArgs, _rider: &RiderArgs) -> anyhow::Result<()> {
         Some(path) => {
             let p = a.format.load(path, (a.takeoff_x_m, 0.0))?.profile;
             if p.x_end_m() < -1e-6 || p.x_start_m() > -0.5 {
-                bail!("{}: the takeoff survey must end at the lip (x = 0) and reach back at least 0.5 m", path.display());
+                bail!(
+                    "{}: the takeoff survey must end at the lip (x = 0) and reach back at least 0.5 m",
+                    path.display()
+                );
             }
             let lip = p.x_end_m().min(0.0);
-            let f = takeoff_radius_from_profile(&p, lip, a.fit_length_m)?;
+            // Fit over the requested stretch, or over the whole survey if it is shorter.
+            let f = takeoff_radius_from_profile(&p, lip, a.fit_length_m.min(lip - p.x_start_m()))?;
             if straight.is_none() {
                 straight = Some(straight_length_before_lip_m(&p, lip, DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M)?);
             }
@@ -103,7 +107,13 @@ pub fn run(a: &InversionArgs, _rider: &RiderArgs) -> anyhow::Result<()> {
     match &fitted {
         Some(f) => kv.text(
             "takeoff radius (fitted)",
-            format!("{} over x = {:.2} … {:.2} m ({:.2} m along the surface)", fmt_r(radius), f.from_x_m, f.to_x_m, f.fit_length_along_m),
+            format!(
+                "{} over x = {:.2} … {:.2} m ({:.2} m along the surface)",
+                fmt_r(radius),
+                f.from_x_m,
+                f.to_x_m,
+                f.fit_length_along_m
+            ),
         ),
         None => kv.text("takeoff radius", fmt_r(radius)),
     };

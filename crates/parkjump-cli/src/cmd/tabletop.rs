@@ -117,7 +117,13 @@ pub fn run(a: &TabletopCmdArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn study(a: &TabletopCmdArgs, approach_deg: f64, radius_m: f64, c: &parkjump::Conditions, friction: Option<f64>) -> anyhow::Result<ApproachStudy> {
+fn study(
+    a: &TabletopCmdArgs,
+    approach_deg: f64,
+    radius_m: f64,
+    c: &parkjump::Conditions,
+    friction: Option<f64>,
+) -> anyhow::Result<ApproachStudy> {
     let (range, count) = match friction {
         Some(mu) => ((mu, mu), 1),
         None => {
@@ -142,7 +148,11 @@ fn study(a: &TabletopCmdArgs, approach_deg: f64, radius_m: f64, c: &parkjump::Co
         friction_range: range,
         friction_count: count,
         // 10, 15, … below the maximum, then the maximum (bounded: max ≤ 2000 m).
-        approach_lengths_m: (2..).map(|i| 5.0 * i as f64).take_while(|&x| x < a.approach_max_m).chain([a.approach_max_m]).collect(),
+        approach_lengths_m: (2..)
+            .map(|i| 5.0 * i as f64)
+            .take_while(|&x| x < a.approach_max_m)
+            .chain([a.approach_max_m])
+            .collect(),
         conditions: *c,
         criterion_m: a.report.criterion_m,
         radial_limit_g: a.radial_limit_g,
@@ -187,7 +197,13 @@ fn approach_json(s: &ApproachStudy) -> serde_json::Value {
 
 fn print_study(s: &ApproachStudy) {
     println!("\nApproach length study (Sec. III.B)");
-    let mut t = Table::new(&["μ", "clears knuckle from (m)", "v²/R limit at (m)", "EFH ≤ criterion for L_A (m)", "proposed start (m)"]);
+    let mut t = Table::new(&[
+        "μ",
+        "clears knuckle from (m)",
+        "v²/R limit at (m)",
+        "EFH ≤ criterion for L_A (m)",
+        "proposed start (m)",
+    ]);
     let f = |c: &LengthCrossing| match c {
         LengthCrossing::At { approach_length_m } => format!("{approach_length_m:.1}"),
         LengthCrossing::AtShortest => "shortest".into(),
@@ -214,12 +230,20 @@ fn sweep(a: &TabletopCmdArgs, p: SweepParam, c: &parkjump::Conditions) -> anyhow
         SweepParam::Takeoff => TabletopParameter::TakeoffAngle,
         SweepParam::Landing => TabletopParameter::LandingAngle,
     };
-    let runs = sweep_tabletop(&a.table.tabletop(), a.takeoff_deg.to_radians(), param, &a.values, c, &a.report.options())?;
+    let runs =
+        sweep_tabletop(&a.table.tabletop(), a.takeoff_deg.to_radians(), param, &a.values, c, &a.report.options())?;
     if a.report.json {
         print_json(&json!({ "parameter": param, "values": a.values, "runs": runs }));
         return Ok(());
     }
-    let mut t = Table::new(&["value", "knuckle deck (m)", "knuckle landing (m)", "soft ends at (m)", "soft length (m)", "max EFH (m)"]);
+    let mut t = Table::new(&[
+        "value",
+        "knuckle deck (m)",
+        "knuckle landing (m)",
+        "soft ends at (m)",
+        "soft length (m)",
+        "max EFH (m)",
+    ]);
     for (v, r) in a.values.iter().zip(&runs) {
         let o = |x: Option<f64>| x.map_or("-".into(), |x| format!("{x:.2}"));
         t.row(vec![
