@@ -207,11 +207,36 @@ fn reproduce_writes_report_and_figures() {
     let o = parkjump(&["reproduce", "--out", dir.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let report = std::fs::read_to_string(dir.join("REPORT.md")).unwrap();
-    for item in ["Table II", "Eq. 3", "Eq. 6", "Fig. 2"] {
+    for item in [
+        "Table II",
+        "Eq. 3",
+        "Eq. 6",
+        "Fig. 2",
+        "Fig. 3(a)",
+        "Fig. 4(b)",
+        "Fig. 5",
+        "Fig. 6(a)",
+        "Sec. IV",
+        "Fig. 8",
+        "Fig. 9",
+    ] {
         assert!(report.contains(item), "{item} missing from the report");
     }
-    for f in ["table2_lip_height", "eq3_air_density", "eq6_terminal_speed", "fig2_approach_speed"] {
+    for f in [
+        "table2_lip_height",
+        "eq3_air_density",
+        "eq6_terminal_speed",
+        "fig2_approach_speed",
+        "fig3a_tabletop_efh",
+        "fig4b_tabletop_efh",
+        "sec4_inversion",
+        "fig9_pop_efh",
+    ] {
         assert!(dir.join(format!("{f}.csv")).exists() && dir.join(format!("{f}.svg")).exists(), "{f}");
+    }
+    // Every disagreement carries an explanation.
+    for line in report.lines().filter(|l| l.contains("| no |")) {
+        assert!(line.trim_end_matches('|').rsplit('|').next().unwrap().trim().len() > 20, "unexplained: {line}");
     }
     // Every Table II row agrees.
     assert_eq!(report.lines().filter(|l| l.starts_with("| Table II") && l.contains("| yes |")).count(), 4);
