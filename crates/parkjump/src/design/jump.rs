@@ -203,6 +203,9 @@ pub struct JumpSpec {
     pub station_spacing_m: f64,
     /// Which family member to build.
     pub landing_rule: LandingRule,
+    /// Use this design speed (m/s) instead of the slide's lip speed, e.g. the
+    /// paper's round 15.0 m/s (Fig. 11); `None` (default): computed.
+    pub design_speed_override_m_s: Option<f64>,
 }
 
 impl Default for JumpSpec {
@@ -226,6 +229,7 @@ impl Default for JumpSpec {
             pop_range_m_s: (-2.6, 1.2),
             station_spacing_m: 1.0,
             landing_rule: LandingRule::EfhToDesignPath,
+            design_speed_override_m_s: None,
         }
     }
 }
@@ -291,6 +295,9 @@ impl JumpSpec {
         }
         range("pop_range_m_s", self.pop_range_m_s, -5.0, 5.0, " m/s")?;
         within("station_spacing_m", self.station_spacing_m, 0.05, 50.0, " m")?;
+        if let Some(v) = self.design_speed_override_m_s {
+            within("design_speed_override_m_s", v, 1.0, 60.0, " m/s")?;
+        }
         Ok(())
     }
 
@@ -595,7 +602,7 @@ fn size_takeoff(spec: &JumpSpec, theta: f64) -> Result<(Takeoff, f64, f64)> {
             }
         }
         if done {
-            return Ok((t, v, peak));
+            return Ok((t, spec.design_speed_override_m_s.unwrap_or(v), peak));
         }
     }
     Err(Error::NoSolution {

@@ -7,4 +7,5 @@ pub use efh_surface::{
     constant_efh_surface, efh_drag_free_m, efh_surface_family, takeoff_speed_to_reach_m_s, EdgeReason, EfhSurface,
     EfhSurfaceSpec, EfhTarget, ForwardEnd,
 };
+pub mod compare;
 pub mod jump;
