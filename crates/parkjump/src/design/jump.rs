@@ -871,8 +871,20 @@ pub fn design_jump(spec: &JumpSpec) -> Result<JumpDesign> {
     spec.validate()?;
     let mut theta = spec.takeoff_angle_rad;
     let mut steps = 0;
+    let mut last_short: Option<String> = None;
     loop {
-        let d = design_at(spec, theta, steps)?;
+        let d = match (design_at(spec, theta, steps), &last_short) {
+            (Ok(d), _) => d,
+            (Err(e), Some(short)) => {
+                return Err(Error::Infeasible(format!(
+                    "{short}; lowering the takeoff angle to {:.1}° does not help ({e}): enlarge the space box or \
+                     shorten the approach (now {} m)",
+                    theta.to_degrees(),
+                    spec.approach_length_m
+                )))
+            }
+            (Err(e), None) => return Err(e),
+        };
         let Some(b) = spec.space_box else { return Ok(d) };
         let over_x = d.bucket_end_x_from_lip_m - b.max_x_m;
         let over_depth = b.max_snow_depth_m.map_or(0.0, |m| d.max_snow_depth_m - m);
@@ -904,6 +916,14 @@ pub fn design_jump(spec: &JumpSpec) -> Result<JumpDesign> {
                 d.design_speed_m_s
             )));
         }
+        last_short = Some(format!(
+            "at a takeoff angle of {:.1}° the landing needs x up to {:.2} m from the lip against the space box's \
+             max_x_m = {} m (snow depth {:.2} m)",
+            theta.to_degrees(),
+            d.bucket_end_x_from_lip_m,
+            b.max_x_m,
+            d.max_snow_depth_m
+        ));
         theta = next;
         steps += 1;
     }
@@ -1206,5 +1226,44 @@ mod tests {
         };
         let e = design_jump(&s).unwrap_err();
         assert!(matches!(e, Error::RiderStops { .. }), "{e}");
+    }
+
+    #[test]
+    fn fig_9_pop_efh_and_space_box() {
+        use crate::design::efh_surface::{constant_efh_surface, EfhSurfaceSpec, EfhTarget};
+        let spec = EfhSurfaceSpec {
+            takeoff_angle_rad: deg(25.0),
+            efh: EfhTarget::Constant(1.0),
+            end_x_m: 40.0,
+            end_y_m: -10.0,
+            forward_to_x_m: Some(80.0),
+            gravity_m_s2: 9.81,
+        };
+        let s = constant_efh_surface(&spec, &OdeOptions::default()).unwrap();
+        let v = s.takeoff_speed_m_s(40.0).unwrap();
+        let e: Vec<f64> = [-1.2, 0.0, 1.2]
+            .iter()
+            .map(|&p| {
+                let l = Launch::from_lip(v, deg(25.0)).with_pop(p);
+                fly(&l, &Conditions::drag_free(), &s, &FlightOptions::default()).unwrap().landing.efh_m()
+            })
+            .collect();
+        eprintln!("Fig 9 at v = {v:.3}: {e:?}");
+        // Paper: 0.639, 1.00, 1.44 (speed not stated; here the no-pop jump lands at x_F).
+        assert!((e[0] - 0.639).abs() < 0.03 && (e[1] - 1.0).abs() < 1e-6 && (e[2] - 1.44).abs() < 0.03);
+        // Space box: the default jump needs ≈ 61 m; allow 50 m from the lip.
+        let js =
+            JumpSpec { space_box: Some(SpaceBox { max_x_m: 50.0, max_snow_depth_m: None }), ..JumpSpec::default() };
+        let d = design_jump(&js).unwrap();
+        eprintln!(
+            "lowered {} steps to {:.1}°: bucket end {:.2}",
+            d.takeoff_angle_steps_lowered,
+            d.takeoff_angle_rad.to_degrees(),
+            d.bucket_end_x_from_lip_m
+        );
+        assert!(d.takeoff_angle_steps_lowered > 0 && d.bucket_end_x_from_lip_m <= 50.0);
+        let js = JumpSpec { space_box: Some(SpaceBox { max_x_m: 5.0, max_snow_depth_m: None }), ..JumpSpec::default() };
+        let e = design_jump(&js).unwrap_err().to_string();
+        assert!(e.contains("max_x_m = 5"), "{e}");
     }
 }
