@@ -39,6 +39,10 @@ enum Command {
     Tabletop(cmd::tabletop::TabletopCmdArgs),
     /// Inversion hazard of a curved takeoff: rotation in the air and total backward angle (Sec. IV)
     Inversion(cmd::inversion::InversionArgs),
+    /// Design a constant-EFH jump on a slope: design speed, lip height, snow, build sheet (Sec. V)
+    Design(cmd::design::DesignArgs),
+    /// A constant-EFH jump and a tabletop on the same slope and design speed (Fig. 11)
+    Compare(cmd::design::CompareArgs),
     /// A constant-EFH landing surface (Eq. 20): the same EFH at every takeoff speed
     EfhSurface(cmd::efh_surface::EfhSurfaceArgs),
     /// Reproduce the paper's tables and figures into a folder, with a report of agreement
@@ -67,6 +71,8 @@ fn main() -> ExitCode {
         Command::Analyze(a) => cmd::analyze::run(a, &cli.rider),
         Command::Tabletop(a) => cmd::tabletop::run(a, &cli.rider),
         Command::Inversion(a) => cmd::inversion::run(a, &cli.rider),
+        Command::Design(a) => cmd::design::run(a, &cli.rider),
+        Command::Compare(a) => cmd::design::run_compare(a, &cli.rider),
         Command::EfhSurface(a) => cmd::efh_surface::run(a, &cli.rider),
         Command::Reproduce(a) => cmd::reproduce::run(a, &cli.rider),
     };

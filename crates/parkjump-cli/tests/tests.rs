@@ -518,3 +518,190 @@ fn inversion_from_radius_and_from_a_survey() {
         "radius",
     );
 }
+
+#[test]
+fn design_contract_keys_build_sheet_and_spec_file() {
+    let args =
+        ["design", "--slope-deg", "15", "--approach-length-m", "40", "--takeoff-deg", "25", "--efh-m", "0.5", "--json"];
+    let v = json(&args);
+    for k in [
+        "design_speed_m_s",
+        "jump_length_m",
+        "lip_height_m",
+        "flight_time_s",
+        "air_height_m",
+        "snow_area_m2",
+        "snow_volume_m3",
+    ] {
+        assert!(f(&v, k) > 0.0, "{k}");
+    }
+    let sheet = v["build_sheet"].as_array().unwrap();
+    assert!(sheet.len() > 10);
+    for r in sheet {
+        let (g, s, d) = (
+            r["ground_y_m"].as_f64().unwrap(),
+            r["surface_y_m"].as_f64().unwrap(),
+            r["snow_depth_m"].as_f64().unwrap(),
+        );
+        assert!((s - g - d).abs() < 1e-9 && d > -1e-9, "{r}");
+        r["x_m"].as_f64().unwrap();
+    }
+    // Stations every metre.
+    let x: Vec<f64> = sheet.iter().map(|r| r["x_m"].as_f64().unwrap()).collect();
+    assert!(x.windows(2).all(|w| w[1] - w[0] <= 1.0 + 1e-9));
+    // The lip is Table II's height above the parent slope (θA 15°, R 15 m, θT 25°) plus the
+    // takeoff length's rise beyond 4 m: check against the library's standard geometry.
+    let geo = parkjump::surfaces::StandardTakeoff {
+        approach_pitch_rad: 15f64.to_radians(),
+        approach_length_m: 40.0,
+        radius_m: 15.0,
+        takeoff_angle_rad: 25f64.to_radians(),
+        takeoff_length_m: f(&v, "takeoff_length_m"),
+    };
+    assert!((f(&v, "lip_height_m") - geo.lip_height_m()).abs() < 1e-6);
+    // The same from a TOML spec file.
+    let spec = temp_file("jump.toml", "slope_deg = 15\napproach_length_m = 40\ntakeoff_deg = 25\nefh_m = 0.5\n");
+    let w = json(&["design", "--spec", spec.to_str().unwrap(), "--json"]);
+    assert_eq!(f(&w, "jump_length_m"), f(&v, "jump_length_m"));
+    // A flag overrides the file.
+    let w = json(&["design", "--spec", spec.to_str().unwrap(), "--efh-m", "0.8", "--json"]);
+    assert!((f(&w, "efh_m") - 0.8).abs() < 1e-12);
+    let bad = temp_file("bad.toml", "slope_deg = 15\nslope = 3\n");
+    fails(&["design", "--spec", bad.to_str().unwrap()], "slope");
+    // Feet: stations every foot, and a build sheet in feet.
+    let w = json(&[
+        "design",
+        "--slope-deg",
+        "15",
+        "--approach-length-m",
+        "40",
+        "--takeoff-deg",
+        "25",
+        "--efh-m",
+        "0.5",
+        "--units",
+        "ft",
+        "--json",
+    ]);
+    let ft = w["build_sheet_ft"].as_array().unwrap();
+    assert!((ft[1]["x_ft"].as_f64().unwrap() - ft[0]["x_ft"].as_f64().unwrap() - 1.0).abs() < 1e-6);
+    // Files.
+    let dir = std::env::temp_dir().join(format!("parkjump-tests-{}", std::process::id()));
+    let (csv, svg) = (dir.join("jump.csv"), dir.join("jump.svg"));
+    let o = parkjump(&["design", "--csv", csv.to_str().unwrap(), "--svg", svg.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(std::fs::read_to_string(&csv).unwrap().starts_with("x_m,ground_y_m,surface_y_m,snow_depth_m"));
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("parent ground"));
+}
+
+#[test]
+fn design_round_trip_through_analyze() {
+    // Design, export the landing as a survey, analyse it drag-free: EFH = h.
+    let dir = std::env::temp_dir().join(format!("parkjump-tests-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let v = json(&[
+        "efh-surface",
+        "--takeoff-deg",
+        "25",
+        "--efh-m",
+        "1.0",
+        "--end-x-m",
+        "40",
+        "--end-y-m",
+        "-10",
+        "--no-drag",
+        "--spacing-m",
+        "0.1",
+        "--json",
+    ]);
+    let pts = v["points"].as_array().unwrap();
+    let mut text = String::from("x,y\n");
+    for p in pts {
+        text.push_str(&format!("{},{}\n", p["x_m"].as_f64().unwrap(), p["y_m"].as_f64().unwrap()));
+    }
+    let file = temp_file("efh_surface.csv", &text);
+    let a = json(&[
+        "analyze",
+        file.to_str().unwrap(),
+        "--takeoff-deg",
+        "25",
+        "--no-drag",
+        "--spacing-m",
+        "1",
+        "--smoothing-m",
+        "0.5",
+        "--json",
+    ]);
+    let st = a["stations"].as_array().unwrap();
+    let mut checked = 0;
+    for s in st.iter().filter(|s| {
+        let x = s["x_m"].as_f64().unwrap();
+        (5.0..=37.0).contains(&x)
+    }) {
+        // A survey every 0.1 m smoothed over ±0.5 m reproduces the slope to ~1e-4, so EFH to ~1e-3 m.
+        let e = s["efh_m"].as_f64().unwrap();
+        assert!((e - 1.0).abs() < 5e-3, "EFH {e} at x = {}", s["x_m"]);
+        checked += 1;
+    }
+    assert!(checked > 25);
+}
+
+#[test]
+fn efh_surface_and_compare() {
+    let v = json(&[
+        "efh-surface",
+        "--takeoff-deg",
+        "25",
+        "--efh-m",
+        "1.0",
+        "--end-x-m",
+        "40",
+        "--end-y-m",
+        "-10",
+        "--no-drag",
+        "--json",
+    ]);
+    let pts = v["points"].as_array().unwrap();
+    assert!(pts.len() > 50);
+    let last = pts.last().unwrap();
+    assert!((last["x_m"].as_f64().unwrap() - 40.0).abs() < 1e-9 && (last["y_m"].as_f64().unwrap() + 10.0).abs() < 1e-9);
+    fails(
+        &["efh-surface", "--takeoff-deg", "25", "--efh-m", "-1", "--end-x-m", "40", "--end-y-m", "-10", "--no-drag"],
+        "h",
+    );
+    fails(
+        &["efh-surface", "--takeoff-deg", "25", "--efh-m", "1", "--end-x-m", "40", "--end-y-m", "30", "--no-drag"],
+        "ramp",
+    );
+    let c = json(&[
+        "compare",
+        "--slope-deg",
+        "15",
+        "--approach-length-m",
+        "100",
+        "--takeoff-deg",
+        "13",
+        "--efh-m",
+        "1",
+        "--design-speed-m-s",
+        "15",
+        "--takeoff-length-m",
+        "4",
+        "--buildable-line",
+        "--json",
+    ]);
+    // Fig. 11: the tabletop landing pitch that meets the design path at the ground is 27.6°.
+    assert!((f(&c, "tabletop_landing_deg") - 27.6).abs() < 0.1);
+    assert!(f(&c, "tabletop_snow_area_m2") > 0.0 && f(&c, "constant_snow_area_m2") > 0.0);
+}
+
+#[test]
+fn design_bad_input_fails_fast_with_the_value() {
+    fails(&["design", "--slope-deg", "15", "--approach-length-m", "40", "--takeoff-deg", "-20"], "takeoff");
+    fails(&["design", "--slope-deg", "15", "--approach-length-m", "5", "--takeoff-deg", "25"], "stops");
+    fails(&["design", "--efh-m", "0"], "efh_m");
+    fails(&["design", "--efh-m", "4.9", "--approach-length-m", "40"], "h = 4.9");
+    fails(&["design", "--space-x-m", "3"], "max_x_m = 3");
+    fails(&["design", "--friction-range", "0.1"], "friction-range");
+    fails(&["design", "--slope-deg", "NaN"], "pitch");
+}

@@ -95,11 +95,11 @@ pub fn run(a: &InversionArgs, _rider: &RiderArgs) -> anyhow::Result<()> {
     };
     let inv = inversion(&spec)?;
     if a.json {
-        let mut v = serde_json::to_value(&inv)?;
+        let mut v = serde_json::to_value(inv)?;
         v["takeoff_radius_m"] = if radius.is_finite() { json!(radius) } else { json!(null) };
         v["takeoff_deg"] = json!(takeoff_rad.to_degrees());
         v["straight_length_m"] = json!(straight);
-        v["fitted_radius"] = serde_json::to_value(&fitted)?;
+        v["fitted_radius"] = serde_json::to_value(fitted)?;
         print_json(&v);
         return Ok(());
     }

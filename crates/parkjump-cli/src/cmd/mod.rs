@@ -2,6 +2,7 @@
 
 pub mod analyze;
 pub mod approach;
+pub mod design;
 pub mod efh_surface;
 pub mod fly;
 pub mod inversion;

@@ -455,9 +455,12 @@ fn tabletop_case(
     )?)
 }
 
+/// (file stem, title, curves: (label, H, D, θL, θT)).
+type Panel = (&'static str, &'static str, Vec<(String, f64, f64, f64, f64)>);
+
 fn figs3_4(out: &Out, _c: &Conditions) -> anyhow::Result<Vec<Claim>> {
     // (figure, varied label, H, D, θL, θT) for each curve drawn.
-    let panels: [(&str, &str, Vec<(String, f64, f64, f64, f64)>); 4] = [
+    let panels: [Panel; 4] = [
         (
             "fig3a",
             "Fig. 3(a): varying the lip height H (θT = 20°, D = 6.1 m, θL = 30°)",

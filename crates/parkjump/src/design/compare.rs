@@ -190,28 +190,6 @@ mod tests {
         let spec_a = JumpSpec { landing_rule: LandingRule::EfhToDesignPath, ..spec.clone() };
         let da = design_jump(&spec_a).unwrap();
         let ca = compare_with_tabletop(&da, &TabletopSpec::default()).unwrap();
-        eprintln!(
-            "rule A: x30={:.3} exceed={:?} area {:.2} to ground {:.2}",
-            da.efh_end_x_from_lip_m,
-            ca.constant_exceeds_criterion_from_m,
-            ca.constant_snow_area_m2,
-            ca.constant_snow_area_to_ground_m2
-        );
-        eprintln!(
-            "v={:.3} x30={:.3} xL={:.3} corner={:.3} xg={:.3} pitch={:.3} exceed={:?} tt_under={:?} areas: const {:.2} \
-             (to ground {:.2}) tabletop {:.2}",
-            d.design_speed_m_s,
-            d.efh_end_x_from_lip_m,
-            d.jump_length_m,
-            d.bucket_corner_x_from_lip_m,
-            c.design_path_ground_x_m,
-            c.tabletop_landing_pitch_rad.to_degrees(),
-            c.constant_exceeds_criterion_from_m,
-            c.tabletop_under_criterion_m,
-            c.constant_snow_area_m2,
-            c.constant_snow_area_to_ground_m2,
-            c.tabletop_snow_area_m2
-        );
         // Fig. 11 caption: landing pitch 27.6° to meet the ground at the design path.
         assert!((c.tabletop_landing_pitch_rad.to_degrees() - 27.6).abs() < 0.1);
         // "The landing surfaces end … when intersecting with the parent slope at x ≈ 27 m".

@@ -733,9 +733,10 @@ fn choose_member(f: &LipFrame, rule: LandingRule, buildable: f64) -> Result<Choi
         }
         if a < 0.0 {
             return Err(Error::Infeasible(format!(
-                "the bucket does not fit even after a landing {lo} m from the lip: lower the takeoff angle \
+                "the bucket does not fit even after a landing {lo} m from the lip: the design EFH h = {} m puts the \
+                 landing too close to the ground below the lip at {:.2} m/s; lower h, lower the takeoff angle \
                  or raise landing_transition_max_normal_g ({} g)",
-                f.n_max
+                f.h, f.v, f.n_max
             )));
         }
         brent(room, lo, hi, a, b, X_TOL_M)
@@ -1098,30 +1099,6 @@ mod tests {
         d.to_radians()
     }
 
-    fn summary(d: &JumpDesign) -> String {
-        format!(
-            "v={:.3} L_TO={:.3} lipH={:.3} {:?} xL={:.3} edge={:.3} end={:.3} pitch={:.2} bucket {:.2}..{:.2} \
-             R={:.2} vB={:.2} tf={:.3} air={:.3} area={:.2} vol={:.1} maxdepth={:.2}",
-            d.design_speed_m_s,
-            d.takeoff_length_m,
-            d.lip_height_m,
-            d.surface_choice,
-            d.jump_length_m,
-            d.efh_edge_x_from_lip_m,
-            d.efh_end_x_from_lip_m,
-            d.continuation_pitch_rad.to_degrees(),
-            d.bucket_start_x_from_lip_m,
-            d.bucket_end_x_from_lip_m,
-            d.bucket_radius_m,
-            d.bucket_speed_m_s,
-            d.flight_time_s,
-            d.air_height_m,
-            d.snow_area_m2,
-            d.snow_volume_m3,
-            d.max_snow_depth_m
-        )
-    }
-
     /// The Fig. 2 / Sec. V.A conditions: μ = 0.04, C_dA = 0.557 m², ρ = 0.928 kg/m³,
     /// 4 m takeoff, R = 15 m.
     fn paper_spec(theta_deg: f64) -> JumpSpec {
@@ -1138,7 +1115,6 @@ mod tests {
     fn default_design_round_trip_and_build_sheet() {
         let spec = JumpSpec::default();
         let d = design_jump(&spec).unwrap();
-        eprintln!("{}", summary(&d));
         // Round trip: Eq. 14 on the built landing gives h from the edge to x_L.
         let n = 200;
         for i in 1..=n {
@@ -1189,7 +1165,6 @@ mod tests {
     #[test]
     fn paper_design_speed_for_a_100_m_approach() {
         let d = design_jump(&paper_spec(25.0)).unwrap();
-        eprintln!("{}", summary(&d));
         // Fig. 2 gives 15.0 m/s after 100 m of straight 15° slope; the transition
         // and the 4 m ramp at 25° cost some speed.
         assert!((d.design_speed_m_s - 15.0).abs() < 1.0, "{}", d.design_speed_m_s);
@@ -1248,19 +1223,12 @@ mod tests {
                 fly(&l, &Conditions::drag_free(), &s, &FlightOptions::default()).unwrap().landing.efh_m()
             })
             .collect();
-        eprintln!("Fig 9 at v = {v:.3}: {e:?}");
         // Paper: 0.639, 1.00, 1.44 (speed not stated; here the no-pop jump lands at x_F).
         assert!((e[0] - 0.639).abs() < 0.03 && (e[1] - 1.0).abs() < 1e-6 && (e[2] - 1.44).abs() < 0.03);
         // Space box: the default jump needs ≈ 61 m; allow 50 m from the lip.
         let js =
             JumpSpec { space_box: Some(SpaceBox { max_x_m: 50.0, max_snow_depth_m: None }), ..JumpSpec::default() };
         let d = design_jump(&js).unwrap();
-        eprintln!(
-            "lowered {} steps to {:.1}°: bucket end {:.2}",
-            d.takeoff_angle_steps_lowered,
-            d.takeoff_angle_rad.to_degrees(),
-            d.bucket_end_x_from_lip_m
-        );
         assert!(d.takeoff_angle_steps_lowered > 0 && d.bucket_end_x_from_lip_m <= 50.0);
         let js = JumpSpec { space_box: Some(SpaceBox { max_x_m: 5.0, max_snow_depth_m: None }), ..JumpSpec::default() };
         let e = design_jump(&js).unwrap_err().to_string();

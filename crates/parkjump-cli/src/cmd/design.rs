@@ -1,0 +1,459 @@
+//! `parkjump design` and `parkjump compare`: a constant-EFH jump on a real
+//! slope with its build sheet (Sec. V), and the same slope with a tabletop
+//! (Fig. 11).
+
+use crate::input::ProfileFormatArgs;
+use crate::output::{print_json, KeyValues, Table};
+use crate::rider::RiderArgs;
+use anyhow::{bail, Context};
+use clap::Args;
+use parkjump::design::compare::{compare_with_tabletop, TabletopSpec};
+use parkjump::design::jump::{design_jump, JumpDesign, JumpSpec, LandingRule, Parent, SpaceBox, TransitionSpec};
+use parkjump::motion::flight::{fly, FlightOptions, Launch};
+use parkjump::surfaces::Profile;
+use parkjump_plot::{Chart, Color, Dash, Figure, Series};
+use serde::Deserialize;
+use serde_json::json;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+const M_PER_FT: f64 = 0.3048;
+
+/// What the park wants. Every flag can also be given in a TOML file
+/// (`--spec`), with the flag's name in snake_case as the key
+/// (`slope_deg = 15`); flags given on the command line win.
+#[derive(Debug, Clone, Default, Args, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DesignInputs {
+    /// Pitch of a straight parent slope, degrees (positive: descending)
+    #[arg(long, value_name = "DEG")]
+    pub slope_deg: Option<f64>,
+    /// A measured parent slope instead: x,y of the ground with the start of the approach at x = 0 (see --units)
+    #[arg(long, value_name = "FILE")]
+    pub terrain: Option<PathBuf>,
+    /// Approach length along the slope from the start (rest) to the transition, m
+    #[arg(long, value_name = "M")]
+    pub approach_length_m: Option<f64>,
+    /// Takeoff angle θ_T, degrees (positive: rising)
+    #[arg(long, value_name = "DEG")]
+    pub takeoff_deg: Option<f64>,
+    /// Equivalent fall height the landing holds at every speed, m
+    #[arg(long, value_name = "M")]
+    pub efh_m: Option<f64>,
+    /// Circular transition radius, m [default: 15]
+    #[arg(long, value_name = "M", conflicts_with = "transition_max_g")]
+    pub radius_m: Option<f64>,
+    /// Clothoid–circle–clothoid transition sized so that the normal acceleration stays under this, g
+    #[arg(long, value_name = "G")]
+    pub transition_max_g: Option<f64>,
+    /// Straight takeoff length, m [default: 0.3 s × design speed, USTPC]
+    #[arg(long, value_name = "M")]
+    pub takeoff_length_m: Option<f64>,
+    /// Friction range LO,HI [default: 0.04,0.12]; the design speed uses LO
+    #[arg(long, value_delimiter = ',', value_name = "LO,HI")]
+    pub friction_range: Option<Vec<f64>>,
+    /// Drag-area range LO,HI, m² [default: 0.279,0.836]; the design speed uses LO
+    #[arg(long, value_delimiter = ',', value_name = "LO,HI")]
+    pub cda_range_m2: Option<Vec<f64>>,
+    /// Pop range LO,HI, m/s [default: -2.6,1.2]
+    #[arg(long, value_delimiter = ',', value_name = "LO,HI", allow_hyphen_values = true)]
+    pub pop_range_m_s: Option<Vec<f64>>,
+    /// Steepest pitch a snowcat can groom, degrees [default: 30]
+    #[arg(long, value_name = "DEG")]
+    pub buildable_deg: Option<f64>,
+    /// Limit on the normal acceleration in the landing transition (bucket), g [default: 3]
+    #[arg(long, value_name = "G")]
+    pub bucket_max_g: Option<f64>,
+    /// Takeoff width, m [default: 4]; the landing is 3× as wide at the design landing point
+    #[arg(long, value_name = "M")]
+    pub takeoff_width_m: Option<f64>,
+    /// Space box: the landing must rejoin the ground within this x from the lip, m
+    #[arg(long, value_name = "M")]
+    pub space_x_m: Option<f64>,
+    /// Space box: deepest snow allowed, m
+    #[arg(long, value_name = "M")]
+    pub max_snow_depth_m: Option<f64>,
+    /// Build-sheet station spacing, in the --units unit [default: 1]
+    #[arg(long, value_name = "STEP")]
+    pub station_step: Option<f64>,
+    /// Use this design speed instead of the computed lip speed, m/s
+    #[arg(long, value_name = "M_S")]
+    pub design_speed_m_s: Option<f64>,
+    /// Cheaper Fig. 11 rule: the buildable-limit line (not the EFH curve) catches the design path
+    #[arg(long)]
+    #[serde(default)]
+    pub buildable_line: bool,
+}
+
+impl DesignInputs {
+    /// Flags over file values.
+    fn merged(&self, file: &DesignInputs) -> DesignInputs {
+        macro_rules! pick {
+            ($($f:ident),*) => { DesignInputs { $($f: self.$f.clone().or_else(|| file.$f.clone()),)* buildable_line: self.buildable_line || file.buildable_line } };
+        }
+        pick!(
+            slope_deg,
+            terrain,
+            approach_length_m,
+            takeoff_deg,
+            efh_m,
+            radius_m,
+            transition_max_g,
+            takeoff_length_m,
+            friction_range,
+            cda_range_m2,
+            pop_range_m_s,
+            buildable_deg,
+            bucket_max_g,
+            takeoff_width_m,
+            space_x_m,
+            max_snow_depth_m,
+            station_step,
+            design_speed_m_s
+        )
+    }
+}
+
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct DesignArgs {
+    #[command(flatten)]
+    pub inputs: DesignInputs,
+    /// Read the inputs from a TOML file (keys: the flag names in snake_case)
+    #[arg(long, value_name = "FILE")]
+    pub spec: Option<PathBuf>,
+    /// Write the full jump profile (ground, surface, snow depth every 0.1 m) to a CSV file
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Write an SVG drawing of the jump with trajectories and the EFH along the landing
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+    /// Print JSON instead of a table
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub format: ProfileFormatArgs,
+}
+
+fn pair(name: &str, v: &Option<Vec<f64>>, default: (f64, f64)) -> anyhow::Result<(f64, f64)> {
+    match v {
+        None => Ok(default),
+        Some(v) if v.len() == 2 => Ok((v[0], v[1])),
+        Some(v) => bail!("--{name} takes two values LO,HI, got {v:?}"),
+    }
+}
+
+fn units_ft(format: &ProfileFormatArgs) -> anyhow::Result<bool> {
+    let u: parkjump_io::Units = format.units.parse().map_err(|e| anyhow::anyhow!("--units: {e}"))?;
+    Ok(u == parkjump_io::Units::Feet)
+}
+
+/// Builds the library spec from the flags (and the TOML file, if any).
+pub fn spec_from(
+    args: &DesignInputs,
+    spec_file: Option<&Path>,
+    format: &ProfileFormatArgs,
+    rider: &RiderArgs,
+) -> anyhow::Result<JumpSpec> {
+    let file = match spec_file {
+        Some(p) => {
+            let text = std::fs::read_to_string(p).with_context(|| format!("cannot read {}", p.display()))?;
+            toml::from_str::<DesignInputs>(&text).with_context(|| format!("in {}", p.display()))?
+        }
+        None => DesignInputs::default(),
+    };
+    let i = args.merged(&file);
+    let d = JumpSpec::default();
+    let ft = units_ft(format)?;
+    let parent = match (&i.terrain, i.slope_deg) {
+        (Some(path), _) => Parent::Terrain(Arc::new(format.load(path, (0.0, 0.0))?.profile)),
+        (None, Some(deg)) => Parent::Slope { pitch_rad: deg.to_radians() },
+        (None, None) => d.parent.clone(),
+    };
+    // Mass, air, lift and wind; a single --friction / --cda-m2 / --no-drag pins the range below.
+    let rider_c = rider.conditions()?;
+    let friction_range = if let Some(mu) = rider.friction {
+        (mu, mu)
+    } else {
+        pair("friction-range", &i.friction_range, d.friction_range)?
+    };
+    let cda_range = if rider.no_drag {
+        (0.0, 0.0)
+    } else if let Some(c) = rider.cda_m2 {
+        (c, c)
+    } else {
+        pair("cda-range-m2", &i.cda_range_m2, d.cda_range_m2)?
+    };
+    let station = i.station_step.map_or(if ft { M_PER_FT } else { 1.0 }, |s| if ft { s * M_PER_FT } else { s });
+    Ok(JumpSpec {
+        parent,
+        approach_length_m: i.approach_length_m.unwrap_or(d.approach_length_m),
+        transition: match (i.transition_max_g, i.radius_m) {
+            (Some(g), _) => TransitionSpec::ClothoidCircleClothoid { max_normal_accel_g: g },
+            (None, Some(r)) => TransitionSpec::Circular { radius_m: r },
+            (None, None) => d.transition,
+        },
+        takeoff_angle_rad: i.takeoff_deg.map_or(d.takeoff_angle_rad, f64::to_radians),
+        takeoff_length_m: i.takeoff_length_m,
+        efh_m: i.efh_m.unwrap_or(d.efh_m),
+        friction_range,
+        cda_range_m2: cda_range,
+        rider: rider_c,
+        buildable_pitch_rad: i.buildable_deg.map_or(d.buildable_pitch_rad, f64::to_radians),
+        landing_transition_max_normal_g: i.bucket_max_g.unwrap_or(d.landing_transition_max_normal_g),
+        takeoff_width_m: i.takeoff_width_m.unwrap_or(d.takeoff_width_m),
+        space_box: match (i.space_x_m, i.max_snow_depth_m) {
+            (None, None) => None,
+            (x, depth) => Some(SpaceBox {
+                max_x_m: x.unwrap_or(parkjump::design::jump::MAX_LANDING_X_M),
+                max_snow_depth_m: depth,
+            }),
+        },
+        pop_range_m_s: pair("pop-range-m-s", &i.pop_range_m_s, d.pop_range_m_s)?,
+        station_spacing_m: station,
+        landing_rule: if i.buildable_line {
+            LandingRule::BuildableLineToDesignPath
+        } else {
+            LandingRule::EfhToDesignPath
+        },
+        design_speed_override_m_s: i.design_speed_m_s,
+    })
+}
+
+pub fn run(a: &DesignArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+    let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
+    let d = design_jump(&spec)?;
+    let ft = units_ft(&a.format)?;
+    if let Some(path) = &a.csv {
+        write_profile_csv(&d, path)?;
+    }
+    if let Some(path) = &a.svg {
+        std::fs::write(path, drawing(&d).to_svg()).with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    if a.json {
+        let mut v = serde_json::to_value(&d)?;
+        v["takeoff_deg"] = json!(d.takeoff_angle_rad.to_degrees());
+        if ft {
+            v["build_sheet_ft"] = json!(d
+                .build_sheet
+                .iter()
+                .map(|r| json!({"x_ft": r.x_m / M_PER_FT, "ground_y_ft": r.ground_y_m / M_PER_FT, "surface_y_ft": r.surface_y_m / M_PER_FT, "snow_depth_ft": r.snow_depth_m / M_PER_FT}))
+                .collect::<Vec<_>>());
+        }
+        print_json(&v);
+        return Ok(());
+    }
+    let (u, k) = if ft { ("ft", 1.0 / M_PER_FT) } else { ("m", 1.0) };
+    let mut kv = KeyValues::new();
+    kv.num("design speed (fastest snow and air)", d.design_speed_m_s, 2, "m/s").num(
+        "takeoff angle built",
+        d.takeoff_angle_rad.to_degrees(),
+        1,
+        "°",
+    );
+    if d.takeoff_angle_steps_lowered > 0 {
+        kv.text("note", format!("takeoff angle lowered by {}° to fit the space box", d.takeoff_angle_steps_lowered));
+    }
+    kv.num("takeoff length (straight)", d.takeoff_length_m * k, 2, u)
+        .num("transition radius", d.transition_radius_m * k, 2, u)
+        .num("peak normal acceleration in the transition", d.transition_peak_normal_g, 2, "g")
+        .num("lip height above the ground", d.lip_height_m * k, 2, u)
+        .num("jump length at the design speed", d.jump_length_m * k, 2, u)
+        .num("flight time at the design speed", d.flight_time_s, 2, "s")
+        .num("air height at the design speed", d.air_height_m * k, 2, u)
+        .num("constant-EFH landing from", d.efh_edge_x_from_lip_m * k, 2, u)
+        .num("constant-EFH landing to", d.efh_end_x_from_lip_m * k, 2, u)
+        .num("bucket radius", d.bucket_radius_m * k, 2, u)
+        .num("landing rejoins the ground at", d.bucket_end_x_from_lip_m * k, 2, u)
+        .num("snow cross-section", d.snow_area_m2 * k * k, 1, &format!("{u}² per {u} of width"))
+        .num("snow volume", d.snow_volume_m3 * k * k * k, 0, &format!("{u}³"))
+        .num("deepest snow", d.max_snow_depth_m * k, 2, u);
+    let efh_max = d.efh_along_landing.iter().map(|s| s.efh_m).fold(0.0, f64::max);
+    kv.num("largest EFH over speeds and pops (drag-free)", efh_max, 2, "m");
+    println!(
+        "Constant-EFH jump, EFH {} m (x from the start of the approach; lip-frame distances from the lip)\n{}",
+        d.efh_m,
+        kv.render()
+    );
+    println!("Build sheet: height of snow above the ground at each station");
+    let mut t = Table::new(&[
+        &format!("x ({u})"),
+        &format!("ground ({u})"),
+        &format!("surface ({u})"),
+        &format!("snow depth ({u})"),
+        &format!("width ({u})"),
+    ]);
+    for r in &d.build_sheet {
+        t.row(vec![
+            format!("{:.1}", r.x_m * k),
+            format!("{:.2}", r.ground_y_m * k),
+            format!("{:.2}", r.surface_y_m * k),
+            format!("{:.2}", r.snow_depth_m * k),
+            format!("{:.1}", r.width_m * k),
+        ]);
+    }
+    print!("{}", t.render());
+    Ok(())
+}
+
+fn write_profile_csv(d: &JumpDesign, path: &Path) -> anyhow::Result<()> {
+    let f = std::fs::File::create(path).with_context(|| format!("cannot write {}", path.display()))?;
+    let (a, b) = (0.0, d.snow_end_x_m() + 10.0);
+    let n = ((b - a) / 0.1).ceil() as usize;
+    let rows = (0..=n).map(|i| a + (b - a) * i as f64 / n as f64).map(|x| {
+        let s = d.surface.height_m(x);
+        vec![x, d.ground_y_m(x), s, (s - d.ground_y_m(x)).max(0.0), -d.surface.angle_rad(x).to_degrees()]
+    });
+    parkjump_io::write_csv(
+        std::io::BufWriter::new(f),
+        &["x_m", "ground_y_m", "surface_y_m", "snow_depth_m", "pitch_deg"],
+        rows,
+    )?;
+    Ok(())
+}
+
+/// The jump drawn to scale with trajectories, and the EFH along the landing.
+fn drawing(d: &JumpDesign) -> Figure {
+    let (lx, ly) = d.lip_m;
+    let x0 = (d.transition_start_x_m - 10.0).max(0.0);
+    let x1 = d.snow_end_x_m() + 15.0;
+    let xs: Vec<f64> = (0..=600).map(|i| x0 + (x1 - x0) * i as f64 / 600.0).collect();
+    let surface: Vec<(f64, f64)> = xs.iter().map(|&x| (x, d.surface.height_m(x))).collect();
+    let ground: Vec<(f64, f64)> = xs.iter().map(|&x| (x, d.ground_y_m(x))).collect();
+    let mut top = Chart::new("", "x from the start of the approach (m)", "height (m)")
+        .band("snow", surface.clone(), ground.clone(), Color(120, 170, 230))
+        .with(Series::line("parent ground", ground, Color(140, 90, 40)))
+        .line("finished snow surface", surface, Color::palette(0));
+    let theta = d.takeoff_angle_rad;
+    for (j, (frac, pop)) in [(0.6, 0.0), (0.8, 0.0), (1.0, 0.0), (1.0, 1.2)].iter().enumerate() {
+        let v = d.design_speed_m_s * frac;
+        if let Ok(f) = fly(
+            &Launch::from_lip(v, theta).with_pop(*pop),
+            &parkjump::Conditions::drag_free(),
+            &d.landing_from_lip,
+            &FlightOptions::default(),
+        ) {
+            let path = f.samples(60).iter().map(|p| (p.position_m[0] + lx, p.position_m[1] + ly)).collect();
+            let label = if *pop == 0.0 {
+                format!("{v:.1} m/s: EFH {:.2} m", f.landing.efh_m())
+            } else {
+                format!("{v:.1} m/s, pop {pop}: EFH {:.2} m", f.landing.efh_m())
+            };
+            top = top.with(Series::line(label, path, Color::palette(j + 1)).dashed(Dash::Dashed));
+        }
+    }
+    top = top.with_equal_aspect();
+    let mut bottom = Chart::new("", "landing x from the lip (m)", "EFH (m)")
+        .hline(1.5, "1.5 m USTPC criterion", Color::BLACK)
+        .hline(d.efh_m, "design EFH", Color::GREY);
+    let mut pops: Vec<f64> = d.efh_along_landing.iter().map(|s| s.pop_m_s).collect();
+    pops.sort_by(f64::total_cmp);
+    pops.dedup();
+    for (j, p) in pops.iter().enumerate() {
+        let pts: Vec<(f64, f64)> =
+            d.efh_along_landing.iter().filter(|s| s.pop_m_s == *p).map(|s| (s.landing_x_m, s.efh_m)).collect();
+        bottom = bottom.with(Series::markers(format!("pop {p} m/s"), pts, Color::palette(j + 1)));
+    }
+    Figure::new(
+        format!("Constant-EFH jump: EFH {} m, takeoff {:.1}°, design speed {:.1} m/s", d.efh_m, theta.to_degrees(), d.design_speed_m_s),
+        format!(
+            "lip {:.2} m above the ground, jump {:.1} m, snow {:.1} m² per m of width, {:.0} m³; drag-free trajectories",
+            d.lip_height_m, d.jump_length_m, d.snow_area_m2, d.snow_volume_m3
+        ),
+        vec![top, bottom],
+    )
+}
+
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct CompareArgs {
+    #[command(flatten)]
+    pub inputs: DesignInputs,
+    /// Read the design inputs from a TOML file
+    #[arg(long, value_name = "FILE")]
+    pub spec: Option<PathBuf>,
+    /// Tabletop lip height above its deck, m
+    #[arg(long, default_value_t = 1.5, value_name = "M")]
+    pub lip_height_m: f64,
+    /// Tabletop deck length, m (Fig. 11: 30 ft)
+    #[arg(long, default_value_t = 9.144, value_name = "M")]
+    pub deck_m: f64,
+    /// EFH criterion, m
+    #[arg(long, default_value_t = 1.5, value_name = "M")]
+    pub criterion_m: f64,
+    /// Write an SVG of both EFH curves
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+    /// Print JSON instead of a table
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub format: ProfileFormatArgs,
+}
+
+pub fn run_compare(a: &CompareArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+    let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
+    let d = design_jump(&spec)?;
+    let c = compare_with_tabletop(
+        &d,
+        &TabletopSpec { lip_height_m: a.lip_height_m, deck_m: a.deck_m, criterion_m: a.criterion_m },
+    )?;
+    if let Some(path) = &a.svg {
+        let chart = Chart::new("", "landing x from the lip (m)", "EFH (m)")
+            .line(
+                "constant-EFH jump",
+                c.rows.iter().map(|r| (r.x_from_lip_m, r.efh_constant_m.unwrap_or(f64::NAN))).collect(),
+                Color::palette(0),
+            )
+            .line("tabletop", c.rows.iter().map(|r| (r.x_from_lip_m, r.efh_tabletop_m)).collect(), Color::palette(3))
+            .hline(a.criterion_m, format!("{} m criterion", a.criterion_m), Color::BLACK);
+        let fig = Figure::new(
+            "Constant-EFH jump vs tabletop on the same slope (Fig. 11)",
+            format!(
+                "design speed {:.1} m/s, takeoff {:.1}°; tabletop H {} m, D {} m, landing {:.1}°; snow {:.1} vs {:.1} m² per m",
+                d.design_speed_m_s,
+                d.takeoff_angle_rad.to_degrees(),
+                a.lip_height_m,
+                a.deck_m,
+                c.tabletop_landing_pitch_rad.to_degrees(),
+                c.constant_snow_area_m2,
+                c.tabletop_snow_area_m2
+            ),
+            vec![chart],
+        );
+        std::fs::write(path, fig.to_svg()).with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    if a.json {
+        let mut v = serde_json::to_value(&c)?;
+        v["tabletop_landing_deg"] = json!(c.tabletop_landing_pitch_rad.to_degrees());
+        v["design_speed_m_s"] = json!(d.design_speed_m_s);
+        v["jump_length_m"] = json!(d.jump_length_m);
+        print_json(&v);
+        return Ok(());
+    }
+    let mut kv = KeyValues::new();
+    kv.num("design speed", d.design_speed_m_s, 2, "m/s")
+        .num(
+            "tabletop landing pitch (meets the design path at the ground)",
+            c.tabletop_landing_pitch_rad.to_degrees(),
+            1,
+            "°",
+        )
+        .num("snow, constant-EFH jump", c.constant_snow_area_m2, 1, "m² per m of width")
+        .num("snow, constant-EFH jump without its bucket", c.constant_snow_area_to_ground_m2, 1, "m² per m of width")
+        .num("snow, tabletop", c.tabletop_snow_area_m2, 1, "m² per m of width")
+        .opt("constant-EFH jump exceeds the criterion from x", c.constant_exceeds_criterion_from_m, 2, "m");
+    let under: Vec<String> = c.tabletop_under_criterion_m.iter().map(|(a, b)| format!("{a:.1}–{b:.1} m")).collect();
+    kv.text("tabletop under the criterion", if under.is_empty() { "nowhere".into() } else { under.join(", ") });
+    println!("Constant-EFH jump vs tabletop (Fig. 11)\n{}", kv.render());
+    let mut t = Table::new(&["x from lip (m)", "EFH constant (m)", "EFH tabletop (m)"]);
+    for r in c.rows.iter().step_by(10) {
+        t.row(vec![
+            format!("{:.1}", r.x_from_lip_m),
+            r.efh_constant_m.map_or("-".into(), |e| format!("{e:.2}")),
+            format!("{:.2}", r.efh_tabletop_m),
+        ]);
+    }
+    print!("{}", t.render());
+    Ok(())
+}
