@@ -80,6 +80,8 @@ const ITEMS: &[(&str, Item)] = &[
     ("Table II", table2),
     ("Figs. 7-8", figs7_8),
     ("Fig. 9", fig9),
+    ("Fig. 10", fig10),
+    ("Fig. 11", fig11),
 ];
 
 pub fn run(a: &ReproduceArgs, _rider: &RiderArgs) -> anyhow::Result<()> {
@@ -812,4 +814,236 @@ fn sec4(out: &Out, _c: &Conditions) -> anyhow::Result<Vec<Claim>> {
             "“about 2.2 m”",
         ),
     ])
+}
+
+/// The Sec. V.A example jump: 15° parent, 100 m approach, R = 15 m, 4 m takeoff,
+/// μ = 0.04, C_dA = 0.557 m², ρ = 0.928 kg/m³ (the Fig. 2 conditions).
+fn sec5_spec(theta_deg: f64) -> parkjump::design::jump::JumpSpec {
+    use parkjump::design::jump::JumpSpec;
+    JumpSpec {
+        takeoff_angle_rad: theta_deg.to_radians(),
+        takeoff_length_m: Some(4.0),
+        cda_range_m2: (0.557, 0.836),
+        rider: Conditions { air_density_kg_m3: 0.928, ..Conditions::default() },
+        ..JumpSpec::default()
+    }
+}
+
+fn fig10(out: &Out, c: &Conditions) -> anyhow::Result<Vec<Claim>> {
+    use parkjump::design::jump::design_jump;
+    use parkjump::design::{constant_efh_surface, EfhSurfaceSpec, EfhTarget};
+    let mut charts = Vec::new();
+    let mut claims = Vec::new();
+    let mut rows = Vec::new();
+    for theta in [10.0f64, 25.0] {
+        let d = design_jump(&sec5_spec(theta))?;
+        let (lx, ly) = d.lip_m;
+        let ground = |x: f64| d.ground_y_m(lx + x) - ly;
+        let v = d.design_speed_m_s;
+        let t = theta.to_radians();
+        let path = |x: f64| x * t.tan() - c.gravity_m_s2 * x * x / (2.0 * v * v * t.cos().powi(2));
+        let mut chart = Chart::new(format!("(θT = {theta}°)"), "x from the lip (m)", "y (m)").with_equal_aspect();
+        let gx: Vec<(f64, f64)> = (0..=50).map(|i| -5.0 + i as f64).map(|x| (x, ground(x))).collect();
+        chart = chart.with(Series::line("parent slope (15°)", gx, Color(140, 90, 40)));
+        // Ten members through points of the parent slope 20–38 m from the lip.
+        for k in 0..10 {
+            let xf = 20.0 + 2.0 * k as f64;
+            let spec = EfhSurfaceSpec {
+                takeoff_angle_rad: t,
+                efh: EfhTarget::Constant(1.0),
+                end_x_m: xf,
+                end_y_m: ground(xf),
+                forward_to_x_m: None,
+                gravity_m_s2: c.gravity_m_s2,
+            };
+            let Ok(s) = constant_efh_surface(&spec, &tight()) else { continue };
+            let x30 = s.x_where_angle_reaches(30f64.to_radians());
+            let pts = s.points(0.25);
+            for &(x, y) in &pts {
+                rows.push(vec![theta, xf, x, y]);
+            }
+            let (a, b): (Vec<_>, Vec<_>) = pts.iter().partition(|p| x30.is_none_or(|x| p.0 <= x));
+            chart =
+                chart.with(Series::line(if k == 0 { "constant EFH 1.0 m surfaces" } else { "" }, a, Color::palette(0)));
+            if !b.is_empty() {
+                chart = chart.with(
+                    Series::line(if k == 0 { "steeper than 30°" } else { "" }, b, Color::palette(0))
+                        .dashed(Dash::Dashed),
+                );
+            }
+        }
+        let xg = (0..4000).map(|i| i as f64 * 0.01).find(|&x| x > 0.5 && path(x) <= ground(x)).unwrap_or(f64::NAN);
+        let pp: Vec<(f64, f64)> = (0..=100).map(|i| xg * i as f64 / 100.0).map(|x| (x, path(x))).collect();
+        chart =
+            chart.with(Series::line(format!("design path, {v:.1} m/s"), pp, Color::palette(1)).dashed(Dash::Dotted));
+        let chosen = d.efh_surface.points(0.25);
+        chart = chart.with(Series::new(
+            "chosen (cheapest) surface",
+            chosen,
+            parkjump_plot::Style::Line { color: Color::palette(3), width: 3.0, dash: Dash::Solid },
+        ));
+        charts.push(chart);
+        claims.push(claim(
+            "Fig. 10",
+            &format!("maximum design speed after a 100 m approach (μ = 0.04), θT = {theta}°"),
+            15.0,
+            v,
+            0.75,
+            "m/s",
+            "the paper reads 15.0 m/s off Fig. 2 (a straight slope) for both angles; the built jump's transition and 4 m ramp climb less at 10° than at 25°, so its lip speed is higher there (±5 %)",
+        ));
+    }
+    out.csv("fig10_efh_surfaces.csv", &["takeoff_deg", "boundary_x_m", "x_m", "y_m"], rows)?;
+    let fig = Figure::new(
+        "Fig. 10: constant-EFH surfaces (h = 1.0 m) on a 15° parent slope",
+        "members through points of the parent slope; the cheapest member meets the design path at the 30° limit or at the slope",
+        charts,
+    );
+    out.svg("fig10_efh_surfaces.svg", &fig.to_svg())?;
+    Ok(claims)
+}
+
+fn fig11(out: &Out, c: &Conditions) -> anyhow::Result<Vec<Claim>> {
+    use parkjump::analysis::landing::{efh_profile, LandingOptions};
+    use parkjump::design::compare::{compare_with_tabletop, TabletopSpec};
+    use parkjump::design::jump::{design_jump, JumpSpec, LandingRule};
+    use parkjump::surfaces::Profile;
+    let spec = JumpSpec {
+        landing_rule: LandingRule::BuildableLineToDesignPath,
+        design_speed_override_m_s: Some(15.0),
+        ..sec5_spec(13.0)
+    };
+    let d = design_jump(&spec)?;
+    let cmp = compare_with_tabletop(&d, &TabletopSpec::default())?;
+    let theta = d.takeoff_angle_rad;
+    // With drag (the dashed line of Fig. 11b): the design surface analysed for the Sec. III.B rider.
+    let drag = efh_profile(
+        &d.landing_from_lip,
+        theta,
+        0.0,
+        c,
+        0.5,
+        cmp.design_path_ground_x_m,
+        &LandingOptions { spacing_m: 0.5, ..Default::default() },
+    )?;
+    let rows: Vec<Vec<f64>> =
+        cmp.rows.iter().map(|r| vec![r.x_from_lip_m, r.efh_constant_m.unwrap_or(f64::NAN), r.efh_tabletop_m]).collect();
+    out.csv("fig11_constant_vs_tabletop.csv", &["x_from_lip_m", "efh_constant_m", "efh_tabletop_m"], rows)?;
+    let (lx, ly) = d.lip_m;
+    let xs: Vec<f64> = (0..=400).map(|i| -10.0 + 45.0 * i as f64 / 400.0).collect();
+    let pitch = cmp.tabletop_landing_pitch_rad;
+    let tabletop = |x: f64| if x < 9.144 { -1.5 } else { -1.5 - (x - 9.144) * pitch.tan() };
+    let top = Chart::new("(a) surfaces", "x from the lip (m)", "y (m)")
+        .with(Series::line(
+            "parent slope",
+            xs.iter().map(|&x| (x, d.ground_y_m(lx + x) - ly)).collect(),
+            Color(140, 90, 40),
+        ))
+        .line(
+            "constant EFH (h = 1 m)",
+            xs.iter().filter(|&&x| x >= 0.0).map(|&x| (x, d.landing_from_lip.height_m(x))).collect(),
+            Color::palette(0),
+        )
+        .line(
+            format!("tabletop (landing {:.1}°)", pitch.to_degrees()),
+            xs.iter()
+                .filter(|&&x| (0.0..=cmp.design_path_ground_x_m).contains(&x))
+                .map(|&x| (x, tabletop(x)))
+                .collect(),
+            Color::palette(3),
+        )
+        .with_equal_aspect();
+    let bottom = Chart::new("(b) EFH", "landing x from the lip (m)", "EFH (m)")
+        .line(
+            "constant EFH, no drag",
+            cmp.rows.iter().map(|r| (r.x_from_lip_m, r.efh_constant_m.unwrap_or(f64::NAN))).collect(),
+            Color::palette(0),
+        )
+        .with(
+            Series::line(
+                "constant EFH, with drag",
+                drag.stations.iter().map(|s| (s.x_m, s.efh_m.unwrap_or(f64::NAN))).collect(),
+                Color::palette(0),
+            )
+            .dashed(Dash::Dashed),
+        )
+        .line(
+            "tabletop, no drag",
+            cmp.rows.iter().map(|r| (r.x_from_lip_m, r.efh_tabletop_m)).collect(),
+            Color::palette(3),
+        )
+        .hline(1.5, "1.5 m criterion", Color::palette(2));
+    out.svg(
+        "fig11_constant_vs_tabletop.svg",
+        &Figure::new(
+            "Fig. 11: constant-EFH jump vs tabletop, θT = 13°, design speed 15 m/s",
+            "tabletop H = 1.5 m, D = 30 ft; 15° parent slope; 100 m approach",
+            vec![top, bottom],
+        )
+        .to_svg(),
+    )?;
+    let under = cmp.tabletop_under_criterion_m.first().copied().unwrap_or((f64::NAN, f64::NAN));
+    let e30 = parkjump::impact::tabletop_efh_eq16_m(30.0, 1.5, 9.144, pitch, theta);
+    let drag_max =
+        drag.stations.iter().filter(|s| s.x_m <= d.jump_length_m).filter_map(|s| s.efh_m).fold(0.0, f64::max);
+    let mut claims = vec![
+        claim(
+            "Fig. 11",
+            "tabletop landing pitch that meets the parent slope at the design path",
+            27.6,
+            pitch.to_degrees(),
+            0.1,
+            "°",
+            "",
+        ),
+        claim(
+            "Fig. 11",
+            "the landing surfaces end at the parent slope at",
+            27.0,
+            cmp.design_path_ground_x_m,
+            1.0,
+            "m",
+            "“x ≃ 27 m”, ±1 m",
+        ),
+        claim("Fig. 11(b)", "tabletop soft only from the knuckle to", 22.0, under.1, 0.5, "m", "figure reading ±0.5 m"),
+        claim(
+            "Fig. 11(b)",
+            "tabletop EFH at x = 30 m (Eq. 16 on its landing line extended)",
+            2.4,
+            e30,
+            0.1,
+            "m",
+            "“about 2.4 m”, ±0.1 m",
+        ),
+        claim(
+            "Fig. 11",
+            "the constant-EFH surface reaches the 30° limit at",
+            23.0,
+            d.efh_end_x_from_lip_m,
+            1.0,
+            "m",
+            "",
+        ),
+        claim("Fig. 11", "snow per metre of width, tabletop", 72.3, cmp.tabletop_snow_area_m2, 2.0, "m²", ""),
+        claim("Fig. 11", "snow per metre of width, constant-EFH jump", 76.2, cmp.constant_snow_area_m2, 2.0, "m²", ""),
+        claim(
+            "Fig. 11(b)",
+            "largest EFH with drag on the constant-EFH surface up to the design landing (“modest” effect)",
+            1.0,
+            drag_max,
+            0.3,
+            "m",
+            "with drag the EFH stays within 0.3 m of the design 1.0 m",
+        ),
+    ];
+    for c in claims.iter_mut().filter(|c| !c.agrees) {
+        if c.claim.contains("30° limit") {
+            c.note = "the model keeps the bucket clear of every landing up to the design speed, which the paper's lower surface (whose 30° line meets the ground exactly at the design landing) does not; the next member that leaves room is at 30° at 25.2 m, and its EFH then never exceeds 1.5 m before the bucket (paper: after ≈27 m)".into();
+        } else if c.claim.contains("x = 30 m") {
+            c.note = format!("Eq. 16 with the caption's tabletop (H = 1.5 m, D = 30 ft, θL = {:.1}°, θT = 13°) gives {e30:.2} m; the ≈2.4 m is a figure reading", pitch.to_degrees());
+        } else if c.claim.contains("snow") {
+            c.note = "the model integrates from the start of the transition (transition and takeoff included) to the end of the bucket; the paper does not state its range, and its constant-EFH surface is the lower one; the ordering (constant EFH costs more snow) agrees".into();
+        }
+    }
+    Ok(claims)
 }

@@ -726,20 +726,32 @@ fn choose_member(f: &LipFrame, rule: LandingRule, buildable: f64) -> Result<Choi
     let lo = 1e-3;
     // Room for the bucket after the path point at x: > 0 when it fits.
     let room = |x: f64| f.tail_from_path(x).map_or(-1.0, |t| t.start_x - x);
+    // The landing x closest to `hi` (at most `hi`) after which the bucket fits.
+    // Walk back toward the lip in SCAN_STEP_M steps (near the lip the member
+    // through a path point may not exist, so `room` is not continuous there),
+    // then refine the last step with Brent.
     let fit = |hi: f64| -> Result<f64> {
-        let (a, b) = (room(lo), room(hi));
+        let b = room(hi);
         if b >= 0.0 {
             return Ok(hi);
         }
-        if a < 0.0 {
-            return Err(Error::Infeasible(format!(
-                "the bucket does not fit even after a landing {lo} m from the lip: the design EFH h = {} m puts the \
-                 landing too close to the ground below the lip at {:.2} m/s; lower h, lower the takeoff angle \
-                 or raise landing_transition_max_normal_g ({} g)",
-                f.h, f.v, f.n_max
-            )));
+        let n = ((hi - lo) / SCAN_STEP_M).ceil().max(1.0) as usize;
+        let mut prev = (hi, b);
+        for i in 1..=n {
+            let x = (hi - i as f64 * SCAN_STEP_M).max(lo);
+            let r = room(x);
+            if r >= 0.0 {
+                let root = brent(room, x, prev.0, r, prev.1, X_TOL_M)?;
+                return Ok(if room(root) >= 0.0 { root } else { x });
+            }
+            prev = (x, r);
         }
-        brent(room, lo, hi, a, b, X_TOL_M)
+        Err(Error::Infeasible(format!(
+            "the bucket does not fit after any landing between the lip and x = {hi:.2} m: the design EFH h = {} m \
+             puts the landing too close to the ground below the lip at {:.2} m/s; lower h, lower the takeoff angle \
+             or raise landing_transition_max_normal_g ({} g)",
+            f.h, f.v, f.n_max
+        )))
     };
     let on_path = |x: f64| f.member_angle(x, f.path(x)) + buildable;
     let x30 = if on_path(xg) < 0.0 { Some(brent(on_path, lo, xg, on_path(lo), on_path(xg), X_TOL_M)?) } else { None };
