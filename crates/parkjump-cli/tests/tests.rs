@@ -700,7 +700,7 @@ fn design_bad_input_fails_fast_with_the_value() {
     fails(&["design", "--slope-deg", "15", "--approach-length-m", "40", "--takeoff-deg", "-20"], "takeoff");
     fails(&["design", "--slope-deg", "15", "--approach-length-m", "5", "--takeoff-deg", "25"], "stops");
     fails(&["design", "--efh-m", "0"], "efh_m");
-    fails(&["design", "--efh-m", "4.9", "--approach-length-m", "40"], "h = 4.9");
+    fails(&["design", "--efh-m", "4.9", "--approach-length-m", "40", "--takeoff-deg", "10"], "too large for the slope");
     fails(&["design", "--space-x-m", "3"], "max_x_m = 3");
     fails(&["design", "--friction-range", "0.1"], "friction-range");
     fails(&["design", "--slope-deg", "NaN"], "pitch");
