@@ -47,3 +47,27 @@ fn slide_100m_approach_with_transition(b: divan::Bencher) {
     let o = SlideOptions::default();
     b.bench(|| slide(&p, 0.0, divan::black_box(0.0), &c, &o).unwrap().end_speed_m_s());
 }
+
+#[divan::bench]
+fn full_design_sec5_default(b: divan::Bencher) {
+    let spec = parkjump::design::jump::JumpSpec::default();
+    b.bench(|| parkjump::design::jump::design_jump(divan::black_box(&spec)).unwrap().jump_length_m);
+}
+
+#[divan::bench]
+fn full_design_issue_example(b: divan::Bencher) {
+    // parkjump design --slope-deg 15 --approach-length-m 40 --takeoff-deg 25 --efh-m 0.5
+    let spec = parkjump::design::jump::JumpSpec {
+        approach_length_m: 40.0,
+        efh_m: 0.5,
+        ..parkjump::design::jump::JumpSpec::default()
+    };
+    b.bench(|| parkjump::design::jump::design_jump(divan::black_box(&spec)).unwrap().jump_length_m);
+}
+
+#[divan::bench]
+fn approach_study_sec3b(b: divan::Bencher) {
+    use parkjump::analysis::approach::{approach_study, ApproachOptions, ApproachStudySpec};
+    let spec = ApproachStudySpec::default();
+    b.bench(|| approach_study(divan::black_box(&spec), &ApproachOptions::default()).unwrap().dilemma);
+}
