@@ -18,10 +18,17 @@ pub struct ProfileFormatArgs {
     /// a landing negative; for `analyze` the first reading is the lip)
     #[arg(long, default_value = "xy", value_name = "LAYOUT", global = true)]
     pub format: String,
-    /// Half width of the local smoothing window for slope and curvature, m [default: 2.5]
+    /// Half width of the local smoothing window for slope and curvature, m [default: 2.5; 1.0 for `analyze`]
     #[arg(long, value_name = "M", global = true)]
     pub smoothing_m: Option<f64>,
 }
+
+/// Default smoothing half-window for a landing analysed by `analyze`, m: EFH
+/// depends on the slope, not the curvature, and a local quadratic over ±1 m of
+/// points every 0.1 m with ±1 cm noise gives the slope to about 0.2°, while
+/// rounding a knuckle over only ±1 m (the library default of ±2.5 m is sized
+/// for 5 % curvature, which sliding needs).
+pub const LANDING_SMOOTHING_M: f64 = 1.0;
 
 /// A profile read from a file, with the file's row numbers.
 pub struct LoadedProfile {
@@ -52,10 +59,21 @@ impl ProfileFormatArgs {
     /// is taken at the second reading's angle, since the lip angle describes
     /// the ramp behind the lip, not the landing after it.
     pub fn load_with(&self, path: &Path, origin_m: (f64, f64), lip_first: bool) -> anyhow::Result<LoadedProfile> {
+        self.load_full(path, origin_m, lip_first, None)
+    }
+
+    /// As [`Self::load_with`], with a command-specific default smoothing window.
+    pub fn load_full(
+        &self,
+        path: &Path,
+        origin_m: (f64, f64),
+        lip_first: bool,
+        default_window_m: Option<f64>,
+    ) -> anyhow::Result<LoadedProfile> {
         let (layout, units) = self.parsed()?;
         let rows = parkjump_io::read_file(path, layout, units)?;
         let mut options = SmoothingOptions::default();
-        if let Some(w) = self.smoothing_m {
+        if let Some(w) = self.smoothing_m.or(default_window_m) {
             options.half_window_m = w;
         }
         let (points, first_angle_rad) = match layout {

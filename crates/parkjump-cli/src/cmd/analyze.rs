@@ -78,7 +78,8 @@ pub fn run(a: &AnalyzeArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     } else {
         1.0
     };
-    let loaded = a.format.load_with(&a.file, (a.takeoff_x_m * unit, a.takeoff_y_m * unit), true)?;
+    let origin = (a.takeoff_x_m * unit, a.takeoff_y_m * unit);
+    let loaded = a.format.load_full(&a.file, origin, true, Some(crate::input::LANDING_SMOOTHING_M))?;
     let takeoff_rad = match (a.takeoff_deg, loaded.first_angle_rad) {
         (Some(d), _) => d.to_radians(),
         (None, Some(first)) => first,
