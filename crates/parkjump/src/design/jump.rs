@@ -984,11 +984,44 @@ fn design_at(spec: &JumpSpec, theta: f64, steps: usize) -> Result<JumpDesign> {
     landing.push(ex, c.member_end.0, 0.0, 0.0, Arc::new(member.clone()));
     let (qx, qy) = c.continuation_from;
     let slope = -c.pitch.tan();
-    landing.push(qx, t.start_x, 0.0, 0.0, Arc::new(Line { x0: qx, x1: t.start_x, y0: qy, slope }));
-    let y_start = qy + slope * (t.start_x - qx);
-    let arc = PiecewiseBuilder::new(t.start_x, y_start, -c.pitch).arc_to_angle(t.radius, -t.ground_pitch).build()?;
+    let mut t = t;
+    let (start_x, start_y, end_angle) = match &spec.parent {
+        Parent::Slope { .. } => (t.start_x, qy + slope * (t.start_x - qx), -t.ground_pitch),
+        Parent::Terrain(p) => {
+            // Join the bucket tangentially to the terrain itself (not to its tangent
+            // line at the corner): the end point P_e on the terrain is where the
+            // circle of radius R tangent to the terrain at P_e is also tangent to
+            // the straight landing line (bounded Brent around the straight-slope answer).
+            let a1 = -c.pitch;
+            let n1 = (-a1.sin(), a1.cos());
+            let ground = |x: f64| (x, p.height_m(x + lip.0) - lip.1, p.angle_rad(x + lip.0));
+            let centre = |x: f64| {
+                let (xe, ye, ae) = ground(x);
+                (xe - t.radius * ae.sin(), ye + t.radius * ae.cos())
+            };
+            let f = |x: f64| {
+                let (cx, cy) = centre(x);
+                (cx - qx) * n1.0 + (cy - qy) * n1.1 - t.radius
+            };
+            let bx0 = t.start_x + t.radius * (a1 + t.ground_pitch).abs().sin();
+            let (lo, hi) = ((bx0 - 10.0).max(qx), bx0 + 10.0);
+            let xe = brent(f, lo, hi, f(lo), f(hi), X_TOL_M).map_err(|_| {
+                Error::Infeasible(format!(
+                    "the landing transition cannot be joined tangentially to the terrain near x = {:.2} m from the lip \
+                     (the terrain curves too much there for a {:.1} m bucket radius)",
+                    bx0, t.radius
+                ))
+            })?;
+            let (cx, cy) = centre(xe);
+            let (sx, sy) = (cx - t.radius * n1.0, cy - t.radius * n1.1);
+            t.start_x = sx;
+            (sx, sy, ground(xe).2)
+        }
+    };
+    landing.push(qx, start_x, 0.0, 0.0, Arc::new(Line { x0: qx, x1: start_x, y0: qy, slope }));
+    let arc = PiecewiseBuilder::new(start_x, start_y, -c.pitch).arc_to_angle(t.radius, end_angle).build()?;
     let (bx, _) = arc.end_point_m();
-    landing.push(t.start_x, bx, 0.0, 0.0, Arc::new(arc));
+    landing.push(start_x, bx, 0.0, 0.0, Arc::new(arc));
     let run_out: Arc<dyn Profile> = match &spec.parent {
         Parent::Slope { pitch_rad } => Arc::new(Line {
             x0: bx + lip.0,
@@ -1245,5 +1278,79 @@ mod tests {
         let js = JumpSpec { space_box: Some(SpaceBox { max_x_m: 5.0, max_snow_depth_m: None }), ..JumpSpec::default() };
         let e = design_jump(&js).unwrap_err().to_string();
         assert!(e.contains("max_x_m = 5"), "{e}");
+    }
+
+    #[test]
+    fn analysing_the_design_returns_h_at_every_station() {
+        // The round trip through the landing analysis (not just Eq. 14): drag-free
+        // shooting onto the built landing gives h at every station up to x_L.
+        use crate::analysis::landing::{efh_profile, LandingOptions};
+        let d = design_jump(&JumpSpec::default()).unwrap();
+        let p = efh_profile(
+            &d.landing_from_lip,
+            d.takeoff_angle_rad,
+            0.0,
+            &Conditions::drag_free(),
+            d.efh_edge_x_from_lip_m + 0.2,
+            d.jump_length_m,
+            &LandingOptions { spacing_m: 0.2, ..Default::default() },
+        )
+        .unwrap();
+        assert!(p.stations.len() > 100);
+        for s in &p.stations {
+            let e = s.efh_m.unwrap_or_else(|| panic!("station {} not landable: {:?}", s.x_m, s.reason));
+            assert!((e - 1.0).abs() < 1e-3, "x = {}: EFH {e}", s.x_m);
+        }
+    }
+
+    #[test]
+    fn terrain_parent_equals_the_same_straight_slope() {
+        // A measured terrain that is the 15° line must give the straight-slope design.
+        use crate::surfaces::{MeasuredProfile, SmoothingOptions};
+        let pts: Vec<(f64, f64)> = (0..=2000).map(|i| i as f64 * 0.1).map(|x| (x, -x * deg(15.0).tan())).collect();
+        let terrain = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
+        let straight = design_jump(&JumpSpec::default()).unwrap();
+        let measured =
+            design_jump(&JumpSpec { parent: Parent::Terrain(Arc::new(terrain)), ..JumpSpec::default() }).unwrap();
+        // Same speed to 1e-6 relative (the terrain's slope is exact for noise-free points).
+        assert!((measured.design_speed_m_s / straight.design_speed_m_s - 1.0).abs() < 1e-6);
+        assert!((measured.jump_length_m - straight.jump_length_m).abs() < 1e-3);
+        assert!((measured.lip_height_m - straight.lip_height_m).abs() < 1e-3);
+        assert!((measured.snow_area_m2 / straight.snow_area_m2 - 1.0).abs() < 1e-3);
+    }
+
+    #[test]
+    fn terrain_with_a_bump_and_a_clothoid_transition() {
+        // A terrain that flattens below the takeoff (natural undulation): less snow
+        // than on the straight slope, and a clothoid–circle–clothoid transition whose
+        // peak normal acceleration is the limit asked for.
+        use crate::surfaces::{MeasuredProfile, SmoothingOptions};
+        let y = |x: f64| -x * deg(15.0).tan() + 4.0 * (-((x - 150.0) / 20.0).powi(2)).exp();
+        let pts: Vec<(f64, f64)> = (0..=3000).map(|i| i as f64 * 0.1).map(|x| (x, y(x))).collect();
+        let terrain = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
+        let spec = JumpSpec {
+            parent: Parent::Terrain(Arc::new(terrain)),
+            transition: TransitionSpec::ClothoidCircleClothoid { max_normal_accel_g: 2.5 },
+            ..JumpSpec::default()
+        };
+        let d = design_jump(&spec).unwrap();
+        assert!((d.transition_peak_normal_g - 2.5).abs() < 0.05, "{}", d.transition_peak_normal_g);
+        // Every landing up to the design speed is on the designed surface, and the
+        // bucket meets the terrain without a step or a kink.
+        assert!(d.bucket_start_x_from_lip_m >= d.jump_length_m - 1e-6);
+        let bx = d.lip_m.0 + d.bucket_end_x_from_lip_m;
+        let (l, r) = (d.surface.eval(bx - 1e-7), d.surface.eval(bx + 1e-7));
+        assert!((l.y_m - r.y_m).abs() < 1e-6 && (l.slope - r.slope).abs() < 1e-5, "{l:?} {r:?}");
+        for r in &d.build_sheet {
+            assert!(r.snow_depth_m > -1e-6, "{r:?}");
+            assert!((r.ground_y_m - y(r.x_m)).abs() < 1e-3, "the build sheet's ground is the terrain");
+        }
+        // Round trip on the designed landing, drag-free, by Eq. 14.
+        for i in 1..=100 {
+            let x = d.efh_edge_x_from_lip_m + (d.jump_length_m - d.efh_edge_x_from_lip_m) * i as f64 / 100.0;
+            let p = d.landing_from_lip.eval(x);
+            let e = efh_drag_free_m(x, p.y_m, p.slope, d.takeoff_angle_rad).unwrap();
+            assert!((e - spec.efh_m).abs() < 1e-3, "x = {x}: EFH {e}");
+        }
     }
 }
