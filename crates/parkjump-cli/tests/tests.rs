@@ -705,3 +705,35 @@ fn design_bad_input_fails_fast_with_the_value() {
     fails(&["design", "--friction-range", "0.1"], "friction-range");
     fails(&["design", "--slope-deg", "NaN"], "pitch");
 }
+
+#[test]
+fn analyze_an_xlsx_survey_and_design_on_a_terrain_file() {
+    // The surveyed tabletop as a spreadsheet (first sheet, header row).
+    let dir = std::env::temp_dir().join(format!("parkjump-tests-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("survey.xlsx");
+    let mut book = rust_xlsxwriter::Workbook::new();
+    let sheet = book.add_worksheet();
+    sheet.write_string(0, 0, "x (m)").unwrap();
+    sheet.write_string(0, 1, "y (m)").unwrap();
+    for (i, line) in tabletop_survey("", 1.0).lines().enumerate() {
+        let mut it = line.split(',').map(|v| v.parse::<f64>().unwrap());
+        sheet.write_number(i as u32 + 1, 0, it.next().unwrap()).unwrap();
+        sheet.write_number(i as u32 + 1, 1, it.next().unwrap()).unwrap();
+    }
+    book.save(&path).unwrap();
+    let x = json(&["analyze", path.to_str().unwrap(), "--takeoff-deg", "20", "--no-drag", "--spacing-m", "0.5", "--json"]);
+    let csv = temp_file("same.csv", &tabletop_survey("x,y\n", 1.0));
+    let c = json(&["analyze", csv.to_str().unwrap(), "--takeoff-deg", "20", "--no-drag", "--spacing-m", "0.5", "--json"]);
+    assert_eq!(x["stations"], c["stations"], "xlsx and csv of the same survey agree");
+    // A design on a measured terrain (the 15° line, every metre) equals the design on the slope.
+    let mut t = String::from("x,y\n");
+    for i in 0..=300 {
+        t.push_str(&format!("{i},{}\n", -(i as f64) * 15f64.to_radians().tan()));
+    }
+    let terrain = temp_file("terrain.csv", &t);
+    let a = json(&["design", "--terrain", terrain.to_str().unwrap(), "--json"]);
+    let b = json(&["design", "--slope-deg", "15", "--json"]);
+    assert!((f(&a, "jump_length_m") - f(&b, "jump_length_m")).abs() < 1e-3);
+    assert!((f(&a, "snow_area_m2") / f(&b, "snow_area_m2") - 1.0).abs() < 1e-3);
+}
