@@ -722,9 +722,11 @@ fn analyze_an_xlsx_survey_and_design_on_a_terrain_file() {
         sheet.write_number(i as u32 + 1, 1, it.next().unwrap()).unwrap();
     }
     book.save(&path).unwrap();
-    let x = json(&["analyze", path.to_str().unwrap(), "--takeoff-deg", "20", "--no-drag", "--spacing-m", "0.5", "--json"]);
+    let x =
+        json(&["analyze", path.to_str().unwrap(), "--takeoff-deg", "20", "--no-drag", "--spacing-m", "0.5", "--json"]);
     let csv = temp_file("same.csv", &tabletop_survey("x,y\n", 1.0));
-    let c = json(&["analyze", csv.to_str().unwrap(), "--takeoff-deg", "20", "--no-drag", "--spacing-m", "0.5", "--json"]);
+    let c =
+        json(&["analyze", csv.to_str().unwrap(), "--takeoff-deg", "20", "--no-drag", "--spacing-m", "0.5", "--json"]);
     assert_eq!(x["stations"], c["stations"], "xlsx and csv of the same survey agree");
     // A design on a measured terrain (the 15° line, every metre) equals the design on the slope.
     let mut t = String::from("x,y\n");

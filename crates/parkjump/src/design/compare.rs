@@ -8,7 +8,7 @@
 //! deck-side value, `conventions.md`).
 
 use crate::design::efh_surface::efh_drag_free_m;
-use crate::design::jump::{efh_at_m, JumpDesign};
+use crate::design::jump::{efh_at_m, simpson, JumpDesign};
 use crate::error::{positive, Error, Result};
 use crate::motion::root::brent;
 use crate::surfaces::Profile;
@@ -16,8 +16,6 @@ use serde::Serialize;
 
 /// Spacing of the EFH comparison stations, m.
 const STATION_M: f64 = 0.1;
-/// Simpson panels for the tabletop's snow (per metre).
-const PANELS_PER_M: f64 = 100.0;
 
 /// The tabletop to compare with.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -66,20 +64,6 @@ pub struct Comparison {
     pub constant_exceeds_criterion_from_m: Option<f64>,
     /// x-intervals (from the lip) where the tabletop's EFH is at most the criterion, m.
     pub tabletop_under_criterion_m: Vec<(f64, f64)>,
-}
-
-fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
-    if b <= a {
-        return 0.0;
-    }
-    let n = (((b - a) * PANELS_PER_M).ceil() as usize).clamp(2, 2_000_000);
-    let n = n + n % 2;
-    let h = (b - a) / n as f64;
-    let mut s = f(a) + f(b);
-    for i in 1..n {
-        s += f(a + h * i as f64) * if i % 2 == 1 { 4.0 } else { 2.0 };
-    }
-    s * h / 3.0
 }
 
 /// Compares `design` with a tabletop on its takeoff (Fig. 11).

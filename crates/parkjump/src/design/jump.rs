@@ -803,7 +803,7 @@ fn choose_member(f: &LipFrame, rule: LandingRule, buildable: f64) -> Result<Choi
 }
 
 /// Composite Simpson of `f` over [a, b] with 1 cm panels (at least 2).
-fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
+pub(crate) fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
     if b <= a {
         return 0.0;
     }

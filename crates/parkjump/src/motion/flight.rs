@@ -211,36 +211,11 @@ impl Flight {
     /// Air height (Sec. V): the largest vertical distance between the path and
     /// `surface` during the flight, m, and the x where it occurs.
     pub fn air_height_m(&self, surface: &impl Profile) -> (f64, f64) {
-        const N: usize = 200;
         let gap = |t: f64| {
             let p = self.sample_at(t).position_m;
             p[1] - surface.height_m(p[0])
         };
-        let t_end = self.landing.t_s;
-        let (mut best_t, mut best) = (0.0, gap(0.0));
-        for i in 1..=N {
-            let t = t_end * i as f64 / N as f64;
-            let g = gap(t);
-            if g > best {
-                best = g;
-                best_t = t;
-            }
-        }
-        // Golden-section refinement on the bracketing interval.
-        let h = t_end / N as f64;
-        let (mut a, mut b) = ((best_t - h).max(0.0), (best_t + h).min(t_end));
-        let r = 0.5 * (5f64.sqrt() - 1.0);
-        for _ in 0..40 {
-            let (c, d) = (b - r * (b - a), a + r * (b - a));
-            if gap(c) > gap(d) {
-                b = d;
-            } else {
-                a = c;
-            }
-        }
-        let t = 0.5 * (a + b);
-        let g = gap(t);
-        let (t, g) = if g > best { (t, g) } else { (best_t, best) };
+        let (t, g) = super::root::maximize(gap, 0.0, self.landing.t_s, 200);
         (g, self.sample_at(t).position_m[0])
     }
 }

@@ -94,6 +94,44 @@ pub fn brent(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, fa: f64, fb: f64, x_
     Ok(b)
 }
 
+/// Golden-section iterations in [`maximize`]: 0.618⁴⁰ ≈ 4e-9 of the sampling interval.
+const GOLDEN_ITERATIONS: usize = 40;
+
+/// Largest value of `f` on [a, b]: `samples` evenly spaced evaluations, then a
+/// golden-section refinement around the best one. Returns (x, f(x)). Finds the
+/// global maximum when no other peak is narrower than the sample spacing;
+/// exact for a maximum at an end or at a kink that falls on a sample.
+pub fn maximize(f: impl Fn(f64) -> f64, a: f64, b: f64, samples: usize) -> (f64, f64) {
+    let n = samples.max(2);
+    let (mut best_x, mut best) = (a, f(a));
+    for i in 1..=n {
+        let x = a + (b - a) * i as f64 / n as f64;
+        let v = f(x);
+        if v > best {
+            best = v;
+            best_x = x;
+        }
+    }
+    let h = (b - a) / n as f64;
+    let (mut lo, mut hi) = ((best_x - h).max(a), (best_x + h).min(b));
+    let r = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..GOLDEN_ITERATIONS {
+        let (c, d) = (hi - r * (hi - lo), lo + r * (hi - lo));
+        if f(c) > f(d) {
+            hi = d;
+        } else {
+            lo = c;
+        }
+    }
+    let x = 0.5 * (lo + hi);
+    let v = f(x);
+    if v > best {
+        (x, v)
+    } else {
+        (best_x, best)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -106,6 +144,14 @@ mod tests {
         let g = |x: f64| x.cos() - x;
         let r = brent(g, 0.0, 1.0, g(0.0), g(1.0), 1e-15).unwrap();
         assert!((r - 0.739_085_133_215_160_6).abs() < 1e-14);
+    }
+
+    #[test]
+    fn maximize_finds_interior_and_end_maxima() {
+        let (x, v) = maximize(|x| -(x - 0.3).powi(2) + 2.0, 0.0, 1.0, 20);
+        assert!((x - 0.3).abs() < 1e-6 && (v - 2.0).abs() < 1e-12);
+        let (x, _) = maximize(|x| x, 0.0, 1.0, 20);
+        assert_eq!(x, 1.0);
     }
 
     #[test]

@@ -146,29 +146,8 @@ impl Slide {
         if tb <= ta {
             return None;
         }
-        const N: usize = 400;
         let val = |t: f64| f(&self.sample_at_time(profile, t));
-        let (mut best_t, mut best) = (ta, val(ta));
-        for i in 1..=N {
-            let t = ta + (tb - ta) * i as f64 / N as f64;
-            let v = val(t);
-            if v > best {
-                best = v;
-                best_t = t;
-            }
-        }
-        let h = (tb - ta) / N as f64;
-        let (mut a, mut b) = ((best_t - h).max(ta), (best_t + h).min(tb));
-        let r = 0.5 * (5f64.sqrt() - 1.0);
-        for _ in 0..40 {
-            let (c, d) = (b - r * (b - a), a + r * (b - a));
-            if val(c) > val(d) {
-                b = d;
-            } else {
-                a = c;
-            }
-        }
-        let t = if val(0.5 * (a + b)) > best { 0.5 * (a + b) } else { best_t };
+        let (t, _) = super::root::maximize(val, ta, tb, 400);
         Some(self.sample_at_time(profile, t))
     }
 }
