@@ -19,8 +19,11 @@ pub struct EfhSurfaceArgs {
     #[arg(long, value_name = "DEG")]
     pub takeoff_deg: f64,
     /// Equivalent fall height to hold at every landing, m
-    #[arg(long, value_name = "M")]
-    pub efh_m: f64,
+    #[arg(long, value_name = "M", required_unless_present = "efh_table")]
+    pub efh_m: Option<f64>,
+    /// A varying EFH instead: x:h knots (m), e.g. 0:0.5,20:1.0,40:1.5 (linear between, constant beyond)
+    #[arg(long, value_delimiter = ',', value_name = "X:H,...", conflicts_with = "efh_m")]
+    pub efh_table: Vec<String>,
     /// Boundary condition x_F: the far end of the surface, m from the lip
     #[arg(long, value_name = "M")]
     pub end_x_m: f64,
@@ -58,9 +61,31 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     if a.spacing_m.is_nan() || a.spacing_m <= 0.0 {
         bail!("--spacing-m must be > 0, got {}", a.spacing_m);
     }
+    let efh = match a.efh_m {
+        Some(h) => EfhTarget::Constant(h),
+        None => {
+            let mut knots = Vec::new();
+            for k in &a.efh_table {
+                let parsed = k
+                    .split_once(':')
+                    .and_then(|(x, h)| Some((x.trim().parse::<f64>().ok()?, h.trim().parse::<f64>().ok()?)));
+                match parsed {
+                    Some(p) => knots.push(p),
+                    None => bail!("--efh-table: '{k}' is not x:h (two numbers in metres)"),
+                }
+            }
+            EfhTarget::Table(knots)
+        }
+    };
+    let efh_label = match &efh {
+        EfhTarget::Table(k) => {
+            format!("{}…{}", k.first().map_or(f64::NAN, |p| p.1), k.last().map_or(f64::NAN, |p| p.1))
+        }
+        _ => format!("{}", a.efh_m.unwrap_or(f64::NAN)),
+    };
     let spec = EfhSurfaceSpec {
         takeoff_angle_rad: a.takeoff_deg.to_radians(),
-        efh: EfhTarget::Constant(a.efh_m),
+        efh,
         end_x_m: a.end_x_m,
         end_y_m: a.end_y_m,
         forward_to_x_m: a.forward_to_x_m,
@@ -89,7 +114,7 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
             buildable.push((x, s.height_m(x)));
             beyond.insert(0, (x, s.height_m(x)));
         }
-        chart = chart.line(format!("constant EFH {} m surface", a.efh_m), buildable, Color::palette(0));
+        chart = chart.line(format!("EFH {efh_label} m surface"), buildable, Color::palette(0));
         if !beyond.is_empty() {
             chart = chart.with(
                 Series::line(format!("steeper than {}° (not buildable)", a.buildable_deg), beyond, Color::palette(0))
@@ -109,8 +134,8 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         let fig = Figure::new(
             "Constant-EFH landing surface (Eq. 20)",
             format!(
-                "θT = {}°, EFH = {} m, boundary ({} m, {} m), drag-free",
-                a.takeoff_deg, a.efh_m, a.end_x_m, a.end_y_m
+                "θT = {}°, EFH = {efh_label} m, boundary ({} m, {} m), drag-free",
+                a.takeoff_deg, a.end_x_m, a.end_y_m
             ),
             vec![chart],
         );
@@ -120,6 +145,7 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         print_json(&json!({
             "takeoff_deg": a.takeoff_deg,
             "efh_m": a.efh_m,
+            "efh_table": a.efh_table,
             "edge_x_m": s.edge_x_m(),
             "edge_y_m": s.edge_y_m(),
             "buildable_limit_x_m": x30,
@@ -133,7 +159,7 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
             2,
             "m",
         );
-        println!("Constant-EFH surface: θT {}°, EFH {} m (drag-free, Eq. 20)\n{}", a.takeoff_deg, a.efh_m, kv.render());
+        println!("Constant-EFH surface: θT {}°, EFH {efh_label} m (drag-free, Eq. 20)\n{}", a.takeoff_deg, kv.render());
         let mut t = Table::new(&["x (m)", "y (m)", "pitch (°)", "takeoff speed (m/s)"]);
         for &(x, y) in &pts {
             t.row(vec![
