@@ -8,4 +8,10 @@ pub use efh_surface::{
     EfhSurfaceSpec, EfhTarget, ForwardEnd,
 };
 pub mod compare;
+pub mod drag_surface;
 pub mod jump;
+
+pub use drag_surface::{
+    constant_efh_surface_with_drag, takeoff_through_with_drag, DragEfhSurface, DragEfhSurfaceSpec, DragSurfaceOptions,
+    PassThrough,
+};

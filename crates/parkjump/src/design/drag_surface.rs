@@ -1,0 +1,1351 @@
+//! Constant-EFH landing surfaces *with air drag* (Sec. V): the analogue of
+//! Eq. 20 when the flight obeys Eq. 9 (quadratic drag on the air-relative
+//! velocity, lift and wind from [`Conditions`], pop by Eq. 12).
+//!
+//! Conventions as in [`super::efh_surface`]: origin at the takeoff lip, x
+//! horizontal and positive downhill, y positive up (a landing below the lip
+//! has y < 0), SI units, angles in radians, θ_T positive for a ramp rising
+//! toward the lip.
+//!
+//! # The equation
+//! A rider landing at (x, y) with in-plane speed v_J and flight-path angle
+//! θ_J (negative descending) on a surface of angle θ_L has EFH
+//! v_J² sin²(θ_J − θ_L) / 2g. Asking for EFH = h(x) and taking the surface
+//! *less steep* than the path (the branch of Eq. 20's + asin) gives
+//!
+//! y' = tan θ_L(x, y),  θ_L = θ_J + asin √(2 g h / v_J²),
+//!
+//! which is Eq. 20 when there is no drag (then v_J²/2g = E(x, y)). With drag
+//! (θ_J, v_J) have no closed form: they belong to the drag flight from the lip
+//! whose takeoff speed v₀ makes it pass through (x, y), found by shooting
+//! ("these velocities must be calculated numerically with a shooting
+//! technique", Sec. V). As for Eq. 20 the surface is integrated *backward*
+//! from the boundary point (x_F, y_F) with the Dormand–Prince integrator of
+//! [`crate::motion::ode`], substituting t = −x.
+//!
+//! # The shooting
+//! A trial flight is Eq. 9 in the jump's plane (state x, y, vx, vy; the same
+//! right-hand side as [`crate::motion::flight::fly_numeric`], checked against
+//! it in the tests) integrated in time until the first of two events:
+//! the path reaches the *vertical line* x = x_P (x(t) is monotone), or it
+//! falls through the height y_P before getting there. The miss is then
+//! (y − y_P) + s (x_P − x), s = vy/vx: the height error at x_P in the first
+//! case, and its first-order extension in the second, so it is continuous
+//! (and C¹ at its zero) in v₀, and too-slow trial flights end early instead
+//! of flying on for the whole time limit. For points below the ramp line the
+//! miss increases with v₀.
+//!
+//! The root is found by a safeguarded secant: the first guess is the Eq. 13
+//! speed of the point times the ratio v₀ / v_Eq13 of the previous solve (the
+//! ratio is smooth and close to 1, so the backward integration's stage
+//! points, all near each other, start within micrometres), the first slope
+//! is the drag-free ∂y/∂v₀ = 2(x tanθ_T − y)/v₀ corrected by the previous
+//! solve's ratio of true to drag-free slope; steps that leave the bracket
+//! bisect, unbracketed steps at most double or halve v₀, and every solve is
+//! capped at [`DragSurfaceOptions::max_shots`] flights and
+//! [`DragSurfaceOptions::max_takeoff_speed_m_s`]. A typical solve costs two
+//! flights.
+//!
+//! # Where the surface starts
+//! As for Eq. 20, the family funnels into the neighbourhood of (0, −h): the
+//! backward integration ends where 2gh/v_J² reaches 1 − [`SINGULAR_MARGIN`]
+//! (a landing there has only h of energy height, [`EdgeReason::SingularPoint`]),
+//! where the surface would reach the ramp line or overturn, or at
+//! [`X_LIP_MIN_M`] ([`EdgeReason::NearLip`]).
+//!
+//! # What a [`Profile`] query costs
+//! Heights, slopes and curvatures come from the integrator's continuous
+//! extension (a quartic per step), refitted exactly onto each step's
+//! [x_lo, x_hi]. Its derivative equals the right-hand side (the shooting
+//! slope) *exactly* at every step end and is continuous across steps, and
+//! between step ends it agrees with the shooting slope to ~1e-7 (measured in
+//! the tests). The shooting slope itself is [`DragEfhSurface::slope_from_field`].
+//! The quartic is used for `Profile::eval` because
+//! [`crate::analysis::landing::efh_profile`] evaluates the surface tens of
+//! times per trial flight: a shooting per evaluation would make every
+//! analysis flight a hundred times dearer. The curvature is the quartic's
+//! second derivative, κ = y''/(1+y'²)^{3/2}, accurate to about the local
+//! error over the step length squared; it is checked in the tests against a
+//! central difference of the shooting slope along the surface's tangent
+//! (y'' = ∂f/∂x + f ∂f/∂y).
+
+use std::cell::{Cell, RefCell};
+use std::f64::consts::FRAC_PI_2;
+
+use super::efh_surface::{
+    EdgeReason, EfhSurface, EfhSurfaceSpec, EfhTarget, ForwardEnd, MAX_FORWARD_PITCH_RAD, MAX_POINTS,
+    MAX_TAKEOFF_ANGLE_RAD, SINGULAR_MARGIN,
+};
+use crate::conditions::Conditions;
+use crate::error::{finite, positive, within, Error, Result};
+use crate::motion::flight::FlightOptions;
+use crate::motion::ode::{integrate, DenseStep, OdeOptions, Stop};
+use crate::motion::root::brent;
+use crate::surfaces::{Profile, SurfacePoint};
+
+/// Closest approach to the lip, m: the backward integration ends here at the
+/// latest. Larger than Eq. 20's 1e-6 m because each step there needs a
+/// shooting for a takeoff of a few mm/s; 0.1 mm is far inside any groomable
+/// detail.
+pub const X_LIP_MIN_M: f64 = 1e-4;
+
+/// Slowest trial takeoff, m/s (above the pop's `v_p tanθ_T`, below which the
+/// popped rider would not move downhill). The points next to the lip need a
+/// few mm/s.
+const MIN_SPEED_M_S: f64 = 1e-7;
+
+/// An unbracketed secant step changes v₀ by at most this factor (up or down).
+const STEP_FACTOR: f64 = 2.0;
+
+/// A bracket narrower than this fraction of v₀ with the miss still above
+/// tolerance means the miss jumps (no smooth root): an error, not a loop.
+const SPEED_REL_TOL: f64 = 1e-14;
+
+/// As Eq. 20's: stop when the tangent argument comes within this of π/2, rad.
+const OVERTURN_MARGIN_RAD: f64 = 1e-6;
+
+/// As Eq. 20's: stop this close to the ramp line y = x tanθ_T, m.
+const RAMP_LINE_MARGIN_M: f64 = 1e-9;
+
+/// Samples of |Δy| over the common range in
+/// [`DragEfhSurface::max_difference_from_m`] before the largest is refined
+/// by golden section (heights are cheap, so be generous).
+const DIFFERENCE_SAMPLES: usize = 4000;
+
+/// Root-finding width for [`DragEfhSurface::x_where_angle_reaches`], m.
+const ANGLE_X_TOL_M: f64 = 1e-12;
+
+/// What to design: the drag-free specification (θ_T, h, boundary point,
+/// optional forward continuation, g) plus the rider and air, and the pop.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DragEfhSurfaceSpec {
+    /// θ_T (rad), h (m), (x_F, y_F) (m), `forward_to_x_m` and g (m/s²), as for
+    /// Eq. 20. `base.gravity_m_s2` must equal `conditions.gravity_m_s2`.
+    pub base: EfhSurfaceSpec,
+    /// Mass, C_dA, ρ, lift-to-drag ratio and wind of the design rider (friction
+    /// is not used: the rider is in the air).
+    pub conditions: Conditions,
+    /// Pop v_p of the design rider, m/s (Eq. 12; 0 for the paper's design
+    /// rider, negative for a drop), within ±20 m/s.
+    pub pop_m_s: f64,
+}
+
+impl DragEfhSurfaceSpec {
+    /// Checks the inputs that need no flight (the boundary point's
+    /// reachability and EFH are checked by [`constant_efh_surface_with_drag`]).
+    ///
+    /// # Errors
+    /// * [`Error::NotFinite`] for any NaN/infinite number;
+    /// * [`Error::OutOfRange`]: θ_T outside (0°, 60°], an invalid h or h(x)
+    ///   table, x_F ≤ 0, g ≤ 0 or different from the conditions' g,
+    ///   `forward_to_x_m` ≤ x_F, pop outside ±20 m/s, invalid conditions;
+    /// * [`Error::Infeasible`]: without pop, a boundary point on or above the
+    ///   ramp line (no takeoff speed reaches it, with or without drag).
+    pub fn validate(&self) -> Result<()> {
+        let b = &self.base;
+        let t = finite("takeoff_angle_rad", b.takeoff_angle_rad)?;
+        if !(t > 0.0 && t <= MAX_TAKEOFF_ANGLE_RAD) {
+            return Err(Error::OutOfRange {
+                field: "takeoff_angle_rad",
+                value: t,
+                limit: format!("the takeoff angle {:.3}° must be above 0° and at most 60°", t.to_degrees()),
+            });
+        }
+        b.efh.validate()?;
+        let x = positive("end_x_m", b.end_x_m)?;
+        let y = finite("end_y_m", b.end_y_m)?;
+        positive("gravity_m_s2", b.gravity_m_s2)?;
+        if let Some(xf) = b.forward_to_x_m {
+            finite("forward_to_x_m", xf)?;
+            if xf <= x {
+                return Err(Error::OutOfRange {
+                    field: "forward_to_x_m",
+                    value: xf,
+                    limit: format!("must be beyond the boundary point x_F = {x} m"),
+                });
+            }
+        }
+        self.conditions.validate()?;
+        if b.gravity_m_s2 != self.conditions.gravity_m_s2 {
+            return Err(Error::OutOfRange {
+                field: "gravity_m_s2",
+                value: b.gravity_m_s2,
+                limit: format!("must equal the conditions' g = {} m/s²", self.conditions.gravity_m_s2),
+            });
+        }
+        within("pop_m_s", self.pop_m_s, -20.0, 20.0, " m/s")?;
+        let ramp_y = x * t.tan();
+        if self.pop_m_s == 0.0 && ramp_y - y <= 0.0 {
+            return Err(Error::Infeasible(format!(
+                "the boundary point ({x} m, {y} m) is not below the line of the ramp (y = x tan θ_T = {ramp_y:.3} m \
+                 at θ_T = {:.2}°): no jump reaches it, with or without drag",
+                t.to_degrees()
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// Tolerances and limits of [`constant_efh_surface_with_drag`]; the one home
+/// of every number the design iterates on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DragSurfaceOptions {
+    /// The backward (and forward) integration of the surface, in x (m).
+    /// Default rtol 1e-8, atol 1e-9 m, events to 1e-10 m, at most 20 000
+    /// steps: the surface to ~1e-7 m, far below what snow can be shaped to.
+    pub ode: OdeOptions,
+    /// A shooting stops when the trial path passes within this height of the
+    /// point, m. Default 1e-9: the resulting error in v₀ (≲ 1e-9 m/s) and in
+    /// the slope field (≲ 1e-9) is below the surface integration's tolerance.
+    pub shooting_tol: f64,
+    /// Most trial flights per shooting. Default 40 (a warm-started solve
+    /// takes 2–3; from a cold start about 6).
+    pub max_shots: usize,
+    /// Fastest takeoff tried, m/s; a point that needs more is
+    /// [`Error::Infeasible`]. Default 40 (as
+    /// [`crate::analysis::landing::LandingOptions`]); at most 100.
+    pub max_takeoff_speed_m_s: f64,
+    /// Each trial flight (time integration, s). Default rtol 1e-10, atol
+    /// 1e-11, the crossing of x = x_P located to 1e-13 s, 30 s limit: the path
+    /// height at x_P to ~1e-10 m, below `shooting_tol`, so the secant sees a
+    /// smooth miss.
+    pub flight: FlightOptions,
+}
+
+impl Default for DragSurfaceOptions {
+    fn default() -> Self {
+        Self {
+            ode: OdeOptions { rtol: 1e-8, atol: 1e-9, event_tol: 1e-10, max_steps: 20_000, ..OdeOptions::default() },
+            shooting_tol: 1e-9,
+            max_shots: 40,
+            max_takeoff_speed_m_s: 40.0,
+            flight: FlightOptions {
+                ode: OdeOptions { rtol: 1e-10, atol: 1e-11, event_tol: 1e-13, ..OdeOptions::default() },
+                max_flight_time_s: 30.0,
+            },
+        }
+    }
+}
+
+impl DragSurfaceOptions {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] / [`Error::NotFinite`] naming the field: a
+    /// tolerance ≤ 0, fewer than 2 or more than 10 000 shots, a speed limit
+    /// outside (0, 100] m/s, a flight-time limit ≤ 0, no integration steps.
+    pub fn validate(&self) -> Result<()> {
+        positive("ode.rtol", self.ode.rtol)?;
+        positive("ode.atol", self.ode.atol)?;
+        positive("ode.event_tol", self.ode.event_tol)?;
+        within("ode.max_steps", self.ode.max_steps as f64, 1.0, 1e9, "")?;
+        positive("shooting_tol", self.shooting_tol)?;
+        within("max_shots", self.max_shots as f64, 2.0, 10_000.0, "")?;
+        positive("max_takeoff_speed_m_s", self.max_takeoff_speed_m_s)?;
+        within("max_takeoff_speed_m_s", self.max_takeoff_speed_m_s, 0.0, 100.0, " m/s")?;
+        positive("flight.ode.rtol", self.flight.ode.rtol)?;
+        positive("flight.ode.atol", self.flight.ode.atol)?;
+        positive("max_flight_time_s", self.flight.max_flight_time_s)?;
+        Ok(())
+    }
+}
+
+/// The drag flight through one point, from [`takeoff_through_with_drag`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PassThrough {
+    /// No-pop takeoff speed v₀ along the ramp, m/s (the pop is added on top).
+    pub takeoff_speed_m_s: f64,
+    /// In-plane speed v_J at the point, m/s.
+    pub speed_m_s: f64,
+    /// Flight-path angle θ_J at the point, rad (negative descending).
+    pub flight_angle_rad: f64,
+    /// Trial flights the shooting took.
+    pub shots: usize,
+}
+
+/// Warm start of a shooting: the previous solve's v₀, its ratio to the Eq. 13
+/// speed of its point, and the ratio of its miss slope ∂miss/∂v₀ to the
+/// drag-free one.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Warm {
+    v0: f64,
+    ratio: f64,
+    dratio: f64,
+}
+
+/// A solved shooting: v₀ and the velocity (vx, vy) at the point, m/s.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Shot {
+    v0: f64,
+    vx: f64,
+    vy: f64,
+}
+
+/// Everything a trial flight needs, copied out of the spec and options.
+#[derive(Debug, Clone, Copy)]
+struct Shooter {
+    sin_t: f64,
+    cos_t: f64,
+    tan_t: f64,
+    pop: f64,
+    eta: f64,
+    g: f64,
+    ld: f64,
+    wx: f64,
+    wy: f64,
+    flight: FlightOptions,
+    tol: f64,
+    max_shots: usize,
+    v_min: f64,
+    v_max: f64,
+}
+
+impl Shooter {
+    fn new(takeoff_angle_rad: f64, pop_m_s: f64, c: &Conditions, opts: &DragSurfaceOptions) -> Self {
+        let (sin_t, cos_t) = takeoff_angle_rad.sin_cos();
+        let tan_t = sin_t / cos_t;
+        // A popped rider slower than v_p tanθ_T leaves the lip moving uphill.
+        let v_min = if pop_m_s > 0.0 { pop_m_s * tan_t * (1.0 + 1e-9) + MIN_SPEED_M_S } else { MIN_SPEED_M_S };
+        Self {
+            sin_t,
+            cos_t,
+            tan_t,
+            pop: pop_m_s,
+            eta: c.eta_per_m(),
+            g: c.gravity_m_s2,
+            ld: c.lift_drag_ratio,
+            wx: c.wind_x_m_s,
+            wy: c.wind_y_m_s,
+            flight: opts.flight,
+            tol: opts.shooting_tol,
+            max_shots: opts.max_shots,
+            v_min,
+            v_max: opts.max_takeoff_speed_m_s,
+        }
+    }
+
+    /// Eq. 13 speed (no drag, no pop) through (x, y), m/s; `None` on or above
+    /// the ramp line.
+    fn v_eq13(&self, x: f64, y: f64) -> Option<f64> {
+        let d = x * self.tan_t - y;
+        (x > 0.0 && d > 0.0).then(|| (self.g * x * x / (2.0 * self.cos_t * self.cos_t * d)).sqrt())
+    }
+
+    /// Drag-free ∂y(x_P)/∂v₀ at the solution, m/(m/s): g x²/(v³cos²θ) =
+    /// 2(x tanθ − y)/v (floored for points above the ramp line, reachable
+    /// only with pop).
+    fn d_free(&self, x: f64, y: f64, v: f64) -> f64 {
+        (2.0 * (x * self.tan_t - y)).max(1e-3 * x) / v
+    }
+
+    /// One trial flight with takeoff speed `v0`: the miss at (x_p, y_p), m
+    /// (see the module docs), and the velocity where the flight stopped.
+    ///
+    /// The right-hand side is Eq. 9 in the plane, as in
+    /// [`crate::motion::flight::fly_numeric`]: −η|v−w|[(v−w) − ρ_ld ẑ×(v−w)].
+    fn miss(&self, v0: f64, x_p: f64, y_p: f64) -> Result<(f64, f64, f64)> {
+        let (eta, g, ld, wx, wy) = (self.eta, self.g, self.ld, self.wx, self.wy);
+        let vx0 = v0 * self.cos_t - self.pop * self.sin_t;
+        let vy0 = v0 * self.sin_t + self.pop * self.cos_t;
+        let rhs = |_t: f64, s: &[f64; 4]| {
+            let (rx, ry) = (s[2] - wx, s[3] - wy);
+            let k = eta * rx.hypot(ry);
+            [s[2], s[3], -k * (rx + ld * ry), -g - k * (ry - ld * rx)]
+        };
+        // Events fire on > 0 → ≤ 0: reaching the vertical line, falling through y_P.
+        let events = |_t: f64, s: &[f64; 4]| [x_p - s[0], s[1] - y_p];
+        let stop =
+            integrate(rhs, 0.0, [0.0, 0.0, vx0, vy0], self.flight.max_flight_time_s, &self.flight.ode, events, |_| {})?;
+        let s = match stop {
+            Stop::Event { y, .. } | Stop::End { y, .. } => y,
+        };
+        // At x = x_P the second term vanishes; otherwise it extends the path
+        // along its tangent to x_P (a rider still moving uphill in x at the
+        // time limit counts as far too slow).
+        let ext = if s[2] > 0.0 { s[3] / s[2] * (x_p - s[0]) } else { -1e6 };
+        Ok((s[1] - y_p + ext, s[2], s[3]))
+    }
+
+    /// The takeoff speed whose drag flight passes through (x, y), by
+    /// safeguarded secant from `warm`; returns the shot, the new warm start
+    /// and the number of flights.
+    fn solve(&self, x: f64, y: f64, warm: Warm) -> Result<(Shot, Warm, usize)> {
+        let vref = self.v_eq13(x, y);
+        let guess = match vref {
+            Some(vr) if warm.ratio.is_finite() => warm.ratio * vr,
+            _ => warm.v0,
+        };
+        let mut v = if guess.is_finite() { guess.clamp(self.v_min, self.v_max) } else { self.v_max.min(10.0) };
+        let (mut r, mut vx, mut vy) = self.miss(v, x, y)?;
+        let mut shots = 1;
+        let dr = if warm.dratio.is_finite() { warm.dratio.clamp(0.1, 10.0) } else { 1.0 };
+        let mut d = dr * self.d_free(x, y, v);
+        // Speeds known to pass below (lo) and above (hi) the point.
+        let (mut lo, mut hi): (Option<f64>, Option<f64>) = (None, None);
+        let note = |v: f64, r: f64, lo: &mut Option<f64>, hi: &mut Option<f64>| {
+            if r < 0.0 {
+                *lo = Some(lo.map_or(v, |l: f64| l.max(v)));
+            } else {
+                *hi = Some(hi.map_or(v, |h: f64| h.min(v)));
+            }
+        };
+        note(v, r, &mut lo, &mut hi);
+        while r.abs() > self.tol {
+            if shots >= self.max_shots {
+                return Err(Error::NoSolution {
+                    what: "takeoff speed with drag",
+                    reason: format!(
+                        "no path through ({x} m, {y} m) within {} trial flights; the last, at {v:.6} m/s, missed \
+                         by {r:.3e} m",
+                        self.max_shots
+                    ),
+                });
+            }
+            let (a, b) = (lo.unwrap_or(self.v_min), hi.unwrap_or(self.v_max));
+            let mut vn = v - r / d;
+            if !(d > 0.0 && vn.is_finite() && vn > a && vn < b) {
+                vn = match (lo, hi) {
+                    (Some(_), Some(_)) => 0.5 * (a + b),
+                    _ if r < 0.0 => v * STEP_FACTOR,
+                    _ => v / STEP_FACTOR,
+                };
+            }
+            if lo.is_none() || hi.is_none() {
+                vn = vn.clamp(v / STEP_FACTOR, v * STEP_FACTOR);
+            }
+            vn = vn.clamp(self.v_min, self.v_max);
+            if vn == v {
+                return Err(self.unreachable(x, y, r));
+            }
+            let (rn, vxn, vyn) = self.miss(vn, x, y)?;
+            shots += 1;
+            let dn = (rn - r) / (vn - v);
+            if dn.is_finite() && dn > 0.0 {
+                d = dn;
+            }
+            (v, r, vx, vy) = (vn, rn, vxn, vyn);
+            note(v, r, &mut lo, &mut hi);
+            if let (Some(a), Some(b)) = (lo, hi) {
+                if b - a <= SPEED_REL_TOL * v && r.abs() > self.tol {
+                    return Err(Error::NoSolution {
+                        what: "takeoff speed with drag",
+                        reason: format!(
+                            "the path height at x = {x} m jumps across y = {y} m near v0 = {v:.9} m/s (miss {r:.3e} m)"
+                        ),
+                    });
+                }
+            }
+        }
+        let warm = Warm { v0: v, ratio: vref.map_or(f64::NAN, |vr| v / vr), dratio: d / self.d_free(x, y, v) };
+        Ok((Shot { v0: v, vx, vy }, warm, shots))
+    }
+
+    fn unreachable(&self, x: f64, y: f64, r: f64) -> Error {
+        if r < 0.0 {
+            Error::Infeasible(format!(
+                "the point ({x} m, {y} m) cannot be reached with drag by a takeoff of at most {} m/s \
+                 (at that speed the path passes {:.3} m below it): lower the point or raise max_takeoff_speed_m_s",
+                self.v_max, -r
+            ))
+        } else {
+            Error::Infeasible(format!(
+                "the point ({x} m, {y} m) is above the path of even the slowest takeoff ({:.3e} m/s): \
+                 no jump from the lip passes through it",
+                self.v_min
+            ))
+        }
+    }
+}
+
+/// The drag flight from the lip at `takeoff_angle_rad` (rad, positive rising)
+/// with pop `pop_m_s` (m/s) under `conditions` that passes through
+/// (`x_m`, `y_m`) (m, from the lip): its takeoff speed and its speed and
+/// angle there, by the shooting of the module docs (cold start from the
+/// Eq. 13 speed). Tolerances from `opts`.
+///
+/// # Errors
+/// Invalid options or conditions; x ≤ 0 or a non-finite point
+/// ([`Error::OutOfRange`] / [`Error::NotFinite`]); [`Error::Infeasible`] if
+/// no takeoff up to `opts.max_takeoff_speed_m_s` reaches the point;
+/// [`Error::NoSolution`] if the shooting does not converge within
+/// `opts.max_shots` flights.
+pub fn takeoff_through_with_drag(
+    x_m: f64,
+    y_m: f64,
+    takeoff_angle_rad: f64,
+    pop_m_s: f64,
+    conditions: &Conditions,
+    opts: &DragSurfaceOptions,
+) -> Result<PassThrough> {
+    opts.validate()?;
+    conditions.validate()?;
+    positive("x_m", x_m)?;
+    finite("y_m", y_m)?;
+    within("takeoff_deg", finite("takeoff_angle_rad", takeoff_angle_rad)?.to_degrees(), -80.0, 80.0, "°")?;
+    within("pop_m_s", pop_m_s, -20.0, 20.0, " m/s")?;
+    let sh = Shooter::new(takeoff_angle_rad, pop_m_s, conditions, opts);
+    let (shot, _, shots) = sh.solve(x_m, y_m, cold_start(&sh, x_m, y_m))?;
+    Ok(PassThrough {
+        takeoff_speed_m_s: shot.v0,
+        speed_m_s: shot.vx.hypot(shot.vy),
+        flight_angle_rad: shot.vy.atan2(shot.vx),
+        shots,
+    })
+}
+
+fn cold_start(sh: &Shooter, x: f64, y: f64) -> Warm {
+    let v0 = sh.v_eq13(x, y).unwrap_or(10.0);
+    Warm { v0, ratio: 1.0, dratio: 1.0 }
+}
+
+/// The drag shooting at one point, with what the surface equation needs.
+#[derive(Debug, Clone, Copy)]
+struct Local {
+    shot: Shot,
+    /// 2 g h / v_J² (clamped to ≤ 1 in `arg`).
+    ratio: f64,
+    /// θ_J + asin √min(ratio, 1), rad: the surface tangent angle.
+    arg: f64,
+}
+
+/// The slope field y' = tan θ_L(x, y) during an integration: the warm start
+/// and a one-entry memo live in cells because the integrator's right-hand
+/// side, event function and step callback all read them; a shooting failure
+/// is parked in `error` and surfaces as NaN, which stops the integration.
+struct Field<'a> {
+    sh: Shooter,
+    efh: &'a EfhTarget,
+    tan_t: f64,
+    warm: Cell<Warm>,
+    memo: Cell<Option<(f64, f64, Local)>>,
+    shots: Cell<usize>,
+    error: RefCell<Option<Error>>,
+}
+
+impl Field<'_> {
+    fn at(&self, x: f64, y: f64) -> Result<Local> {
+        if let Some((mx, my, l)) = self.memo.get() {
+            if mx == x && my == y {
+                return Ok(l);
+            }
+        }
+        let (shot, warm, n) = self.sh.solve(x, y, self.warm.get())?;
+        self.warm.set(warm);
+        self.shots.set(self.shots.get() + n);
+        let l = local(shot, self.efh.at(x), self.sh.g);
+        self.memo.set(Some((x, y, l)));
+        Ok(l)
+    }
+
+    fn park<T>(&self, r: Result<T>) -> Option<T> {
+        r.map_err(|e| {
+            self.error.borrow_mut().get_or_insert(e);
+        })
+        .ok()
+    }
+
+    /// Surface slope at (x, y), NaN if the shooting failed.
+    fn slope(&self, x: f64, y: f64) -> f64 {
+        self.park(self.at(x, y)).map_or(f64::NAN, |l| slope_of(l.arg))
+    }
+
+    /// [singular point, ramp line, overturn], each > 0 on the usable side.
+    fn edges(&self, x: f64, y: f64) -> [f64; 3] {
+        match self.park(self.at(x, y)) {
+            Some(l) => [
+                1.0 - l.ratio - SINGULAR_MARGIN,
+                x * self.tan_t - y - RAMP_LINE_MARGIN_M,
+                FRAC_PI_2 - OVERTURN_MARGIN_RAD - l.arg,
+            ],
+            None => [f64::NAN; 3],
+        }
+    }
+
+    /// The parked shooting error if there is one, else `e`.
+    fn explain(&self, e: Error) -> Error {
+        self.error.borrow_mut().take().unwrap_or(e)
+    }
+}
+
+fn local(shot: Shot, h: f64, g: f64) -> Local {
+    let v2 = shot.vx * shot.vx + shot.vy * shot.vy;
+    let ratio = if v2 > 0.0 { 2.0 * g * h / v2 } else { f64::INFINITY };
+    let arg = shot.vy.atan2(shot.vx) + ratio.clamp(0.0, 1.0).sqrt().asin();
+    Local { shot, ratio, arg }
+}
+
+/// tan of the tangent argument, kept short of ±π/2 so trial stages stay finite.
+fn slope_of(arg: f64) -> f64 {
+    arg.clamp(-FRAC_PI_2 + OVERTURN_MARGIN_RAD, FRAC_PI_2 - OVERTURN_MARGIN_RAD).tan()
+}
+
+/// Nodes (in the step's unit interval) at which each step's quartic is sampled.
+const NODES: [f64; 5] = [0.0, 0.25, 0.5, 0.75, 1.0];
+
+/// One accepted step's continuous extension (a quartic in x), in Newton form
+/// on s = (x − x_lo)/(x_hi − x_lo) at [`NODES`], so that y, y' and y'' are
+/// exact polynomial evaluations.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Piece {
+    x_lo: f64,
+    x_hi: f64,
+    d: [f64; 5],
+}
+
+impl Piece {
+    /// Refits `step` (in t = ±x, `backward` for t = −x) onto [x_lo, x_hi].
+    fn fit(step: &DenseStep<1>, backward: bool, x_lo: f64, x_hi: f64) -> Self {
+        let w = x_hi - x_lo;
+        let mut d = NODES.map(|s| {
+            let x = x_lo + s * w;
+            step.eval(if backward { -x } else { x })[0]
+        });
+        for j in 1..5 {
+            for i in (j..5).rev() {
+                d[i] = (d[i] - d[i - 1]) / (NODES[i] - NODES[i - j]);
+            }
+        }
+        Self { x_lo, x_hi, d }
+    }
+
+    /// (y, y', y'') at x.
+    fn eval(&self, x: f64) -> (f64, f64, f64) {
+        let w = self.x_hi - self.x_lo;
+        let s = (x - self.x_lo) / w;
+        let (mut p, mut dp, mut ddp) = (self.d[4], 0.0, 0.0);
+        for k in (0..4).rev() {
+            let u = s - NODES[k];
+            ddp = ddp * u + 2.0 * dp;
+            dp = dp * u + p;
+            p = p * u + self.d[k];
+        }
+        (p, dp / w, ddp / (w * w))
+    }
+}
+
+/// A constant-EFH landing surface for a rider *with drag*, y_L(x) over
+/// [edge, end], m; implements [`Profile`]. Built by
+/// [`constant_efh_surface_with_drag`]. Heights, slopes and curvature come
+/// from the integrator's continuous extension (see the module docs); outside
+/// [edge, end] it continues along the end tangents, as every [`Profile`] does.
+#[derive(Debug, Clone)]
+pub struct DragEfhSurface {
+    spec: DragEfhSurfaceSpec,
+    opts: DragSurfaceOptions,
+    pieces: Vec<Piece>,
+    /// (x, warm start) at every step end, ascending x: queries that shoot
+    /// start from the nearest.
+    knots: Vec<(f64, Warm)>,
+    edge_x_m: f64,
+    edge_y_m: f64,
+    edge_reason: EdgeReason,
+    end_x_m: f64,
+    end_y_m: f64,
+    forward_end: Option<ForwardEnd>,
+    shots: usize,
+}
+
+/// Designs a constant-EFH landing surface for a rider with drag (and lift,
+/// wind and pop as given): integrates y' = tan(θ_J + asin √(2gh/v_J²))
+/// backward from (x_F, y_F) toward the lip, with (θ_J, v_J) of the drag
+/// flight through each point found by shooting, until the edge
+/// ([`EdgeReason`]); then, if `forward_to_x_m` is set, forward from x_F until
+/// there or until the surface is steeper than 89° ([`ForwardEnd`]).
+///
+/// # Example
+/// The Fig. 9 boundary (θ_T = 25°, h = 1 m, through (40 m, −10 m)) for the
+/// paper's Sec. III.B rider.
+/// ```
+/// use parkjump::design::drag_surface::*;
+/// use parkjump::design::efh_surface::{EdgeReason, EfhSurfaceSpec, EfhTarget};
+/// use parkjump::surfaces::Profile;
+/// use parkjump::Conditions;
+///
+/// let spec = DragEfhSurfaceSpec {
+///     base: EfhSurfaceSpec {
+///         takeoff_angle_rad: 25f64.to_radians(),
+///         efh: EfhTarget::Constant(1.0),
+///         end_x_m: 40.0,
+///         end_y_m: -10.0,
+///         forward_to_x_m: None,
+///         gravity_m_s2: 9.81,
+///     },
+///     conditions: Conditions::default(),
+///     pop_m_s: 0.0,
+/// };
+/// let surface = constant_efh_surface_with_drag(&spec, &DragSurfaceOptions::default())?;
+/// assert_eq!(surface.edge_reason(), EdgeReason::SingularPoint);
+/// // The drag flight that lands at x = 20 m meets the snow with EFH = 1 m.
+/// let x = 20.0;
+/// let p = takeoff_through_with_drag(x, surface.height_m(x), spec.base.takeoff_angle_rad, 0.0,
+///                                   &spec.conditions, &DragSurfaceOptions::default())?;
+/// let efh = p.speed_m_s.powi(2) * (p.flight_angle_rad - surface.angle_rad(x)).sin().powi(2) / (2.0 * 9.81);
+/// assert!((efh - 1.0).abs() < 1e-6);
+/// # Ok::<(), parkjump::Error>(())
+/// ```
+///
+/// # Errors
+/// As [`DragEfhSurfaceSpec::validate`] and [`DragSurfaceOptions::validate`];
+/// [`Error::Infeasible`] if no takeoff up to the speed limit reaches the
+/// boundary point, if h ≥ v_J²/2g there (no surface angle gives that much
+/// EFH) or if the surface would already be vertical there; any shooting
+/// failure during the integration (naming the point); [`Error::StepLimit`]
+/// past `opts.ode.max_steps`.
+pub fn constant_efh_surface_with_drag(spec: &DragEfhSurfaceSpec, opts: &DragSurfaceOptions) -> Result<DragEfhSurface> {
+    opts.validate()?;
+    spec.validate()?;
+    let b = &spec.base;
+    let sh = Shooter::new(b.takeoff_angle_rad, spec.pop_m_s, &spec.conditions, opts);
+    let (xf, yf) = (b.end_x_m, b.end_y_m);
+    let field = Field {
+        sh,
+        efh: &b.efh,
+        tan_t: sh.tan_t,
+        warm: Cell::new(cold_start(&sh, xf, yf)),
+        memo: Cell::new(None),
+        shots: Cell::new(0),
+        error: RefCell::new(None),
+    };
+
+    // The boundary point: reachable, EFH attainable, surface not vertical.
+    // Events that start ≤ 0 are disarmed by the integrator, so a point already
+    // at an edge must be refused here, not integrated through.
+    let l = field.at(xf, yf)?;
+    let h = b.efh.at(xf);
+    let v_j = l.shot.vx.hypot(l.shot.vy);
+    if l.ratio >= 1.0 - SINGULAR_MARGIN {
+        return Err(Error::Infeasible(format!(
+            "EFH h = {h} m is too large for the boundary point ({xf} m, {yf} m): the drag flight landing there \
+             (takeoff {:.3} m/s) arrives with v_J²/2g = {:.4} m to give, and h must be less than that \
+             (2gh/v_J² = {:.6}); lower h or the boundary point",
+            l.shot.v0,
+            v_j * v_j / (2.0 * sh.g),
+            l.ratio
+        )));
+    }
+    let [_, ramp, overturn] = field.edges(xf, yf);
+    if ramp <= 0.0 || overturn <= 0.0 {
+        return Err(Error::Infeasible(format!(
+            "the constant-EFH surface through ({xf} m, {yf} m) with h = {h} m would be vertical there, or the point \
+             is at the ramp line (tangent argument {:.4}°, {:.3e} m below the ramp line)",
+            l.arg.to_degrees(),
+            ramp + RAMP_LINE_MARGIN_M
+        )));
+    }
+    let boundary_warm = field.warm.get();
+
+    // Backward: t = −x from −x_F up to −X_LIP_MIN_M; dy/dt = −y'(x).
+    let mut back: Vec<(DenseStep<1>, f64, f64)> = Vec::new();
+    let mut knots: Vec<(f64, Warm)> = vec![(xf, boundary_warm)];
+    let stop = integrate::<1, 3>(
+        |t, y| [-field.slope(-t, y[0])],
+        -xf,
+        [yf],
+        -X_LIP_MIN_M,
+        &opts.ode,
+        |t, y| field.edges(-t, y[0]),
+        |s| {
+            // The last right-hand side of a DP5 step is at its end: the warm
+            // start now belongs to x = −t1.
+            back.push((*s, -s.t1(), -s.t0));
+            knots.push((-s.t1(), field.warm.get()));
+        },
+    )
+    .map_err(|e| field.explain(e))?;
+    let (edge_x, edge_y, edge_reason) = match stop {
+        Stop::End { t, y } => (-t, y[0], EdgeReason::NearLip),
+        Stop::Event { index, t, y } => {
+            let reason = match index {
+                0 => EdgeReason::SingularPoint,
+                1 => EdgeReason::RampLine,
+                _ => EdgeReason::Overturned,
+            };
+            (-t, y[0], reason)
+        }
+    };
+    // The last step was cut by the event: clip it at the edge.
+    let mut pieces: Vec<Piece> = back
+        .iter()
+        .rev()
+        .map(|(s, lo, hi)| (s, lo.max(edge_x), *hi))
+        .filter(|(_, lo, hi)| hi > lo)
+        .map(|(s, lo, hi)| Piece::fit(s, true, lo, hi))
+        .collect();
+    if pieces.is_empty() {
+        return Err(Error::NoSolution {
+            what: "constant-EFH surface with drag",
+            reason: format!(
+                "the backward integration from ({xf} m, {yf} m) stopped at once ({edge_reason:?} at x = {edge_x} m)"
+            ),
+        });
+    }
+    knots.retain(|k| k.0 >= edge_x);
+    knots.reverse();
+
+    let (mut end_x, mut end_y, mut forward_end) = (xf, yf, None);
+    let steep = -MAX_FORWARD_PITCH_RAD;
+    if let Some(x_to) = b.forward_to_x_m {
+        if l.arg <= steep {
+            // Already steeper than 89° at x_F: nothing to continue.
+            forward_end = Some(ForwardEnd::TooSteep);
+        } else {
+            field.warm.set(boundary_warm);
+            let mut fwd: Vec<(DenseStep<1>, f64, f64)> = Vec::new();
+            let stop = integrate::<1, 4>(
+                |x, y| [field.slope(x, y[0])],
+                xf,
+                [yf],
+                x_to,
+                &opts.ode,
+                |x, y| {
+                    let [s, r, o] = field.edges(x, y[0]);
+                    let a = field.park(field.at(x, y[0])).map_or(f64::NAN, |l| l.arg);
+                    [a - steep, s, r, o]
+                },
+                |s| {
+                    fwd.push((*s, s.t0, s.t1()));
+                    knots.push((s.t1(), field.warm.get()));
+                },
+            )
+            .map_err(|e| field.explain(e))?;
+            let (x, y, how) = match stop {
+                Stop::End { t, y } => (t, y[0], ForwardEnd::Reached),
+                Stop::Event { index, t, y } => {
+                    let how = match index {
+                        0 => ForwardEnd::TooSteep,
+                        1 => ForwardEnd::SingularPoint,
+                        2 => ForwardEnd::RampLine,
+                        _ => ForwardEnd::Overturned,
+                    };
+                    (t, y[0], how)
+                }
+            };
+            pieces.extend(
+                fwd.iter()
+                    .map(|(s, lo, hi)| (s, *lo, hi.min(x)))
+                    .filter(|(_, lo, hi)| hi > lo)
+                    .map(|(s, lo, hi)| Piece::fit(s, false, lo, hi)),
+            );
+            knots.retain(|k| k.0 <= x);
+            (end_x, end_y, forward_end) = (x, y, Some(how));
+        }
+    }
+
+    Ok(DragEfhSurface {
+        spec: spec.clone(),
+        opts: *opts,
+        pieces,
+        knots,
+        edge_x_m: edge_x,
+        edge_y_m: edge_y,
+        edge_reason,
+        end_x_m: end_x,
+        end_y_m: end_y,
+        forward_end,
+        shots: field.shots.get(),
+    })
+}
+
+impl DragEfhSurface {
+    /// The specification it was designed from.
+    pub fn spec(&self) -> &DragEfhSurfaceSpec {
+        &self.spec
+    }
+    /// The options it was designed with (queries that shoot use them too).
+    pub fn options(&self) -> &DragSurfaceOptions {
+        &self.opts
+    }
+    /// x where the backward integration stopped (the start of the surface), m.
+    pub fn edge_x_m(&self) -> f64 {
+        self.edge_x_m
+    }
+    /// y there, m (close to −h at the singular point).
+    pub fn edge_y_m(&self) -> f64 {
+        self.edge_y_m
+    }
+    /// Why the backward integration stopped there.
+    pub fn edge_reason(&self) -> EdgeReason {
+        self.edge_reason
+    }
+    /// Last x of the surface, m: x_F, or where the forward continuation ended.
+    pub fn end_x_m(&self) -> f64 {
+        self.end_x_m
+    }
+    /// y at [`Self::end_x_m`], m.
+    pub fn end_y_m(&self) -> f64 {
+        self.end_y_m
+    }
+    /// How the forward continuation ended (`None` if none was asked for).
+    pub fn forward_end(&self) -> Option<ForwardEnd> {
+        self.forward_end
+    }
+    /// Trial flights the design took (a cost measure).
+    pub fn shots(&self) -> usize {
+        self.shots
+    }
+
+    /// Warm start for a shooting at x: the ratios interpolated between the
+    /// neighbouring step ends.
+    fn warm_at(&self, x: f64) -> Warm {
+        let k = &self.knots;
+        let i = k.partition_point(|p| p.0 < x).clamp(1, k.len().max(2) - 1);
+        let (Some(a), Some(b)) = (k.get(i - 1), k.get(i)) else {
+            return k.first().map_or(Warm { v0: 10.0, ratio: 1.0, dratio: 1.0 }, |p| p.1);
+        };
+        let f = if b.0 > a.0 { ((x - a.0) / (b.0 - a.0)).clamp(0.0, 1.0) } else { 0.0 };
+        let mix = |p: f64, q: f64| p + f * (q - p);
+        Warm { v0: mix(a.1.v0, b.1.v0), ratio: mix(a.1.ratio, b.1.ratio), dratio: mix(a.1.dratio, b.1.dratio) }
+    }
+
+    fn shoot(&self, x: f64) -> Result<Local> {
+        let sh = Shooter::new(self.spec.base.takeoff_angle_rad, self.spec.pop_m_s, &self.spec.conditions, &self.opts);
+        let (shot, _, _) = sh.solve(x, self.height_m(x), self.warm_at(x))?;
+        Ok(local(shot, self.spec.base.efh.at(x), sh.g))
+    }
+
+    /// No-pop takeoff speed v₀ (the spec's pop is added on top, Eq. 12) whose
+    /// drag flight lands at `x_m` on this surface, m/s, by shooting; `None`
+    /// outside [edge, end] or if the shooting fails.
+    pub fn takeoff_speed_m_s(&self, x_m: f64) -> Option<f64> {
+        if !(self.edge_x_m..=self.end_x_m).contains(&x_m) {
+            return None;
+        }
+        self.shoot(x_m).ok().map(|l| l.shot.v0)
+    }
+
+    /// The surface equation's own slope at (x, y(x)): tan(θ_J + asin √(2gh/v_J²))
+    /// with the drag flight found by shooting (dimensionless). [`Profile::slope`]
+    /// (the continuous extension's derivative) equals it at every step end
+    /// and agrees with it to ~1e-7 in between (measured; largest near the edge).
+    ///
+    /// # Errors
+    /// [`Error::OutsideProfile`] outside [edge, end]; a shooting failure.
+    pub fn slope_from_field(&self, x_m: f64) -> Result<f64> {
+        if !(self.edge_x_m..=self.end_x_m).contains(&x_m) {
+            return Err(Error::OutsideProfile { x_m, start_m: self.edge_x_m, end_m: self.end_x_m });
+        }
+        Ok(slope_of(self.shoot(x_m)?.arg))
+    }
+
+    /// Points (x, y), m, at x = edge, edge + `spacing_m`, edge + 2·`spacing_m`, …
+    /// (all short of the end) and then the end itself. A non-positive or
+    /// non-finite spacing gives just the two ends; the spacing is widened if
+    /// it would give more than [`MAX_POINTS`] points.
+    pub fn points(&self, spacing_m: f64) -> Vec<(f64, f64)> {
+        let (a, b) = (self.edge_x_m, self.end_x_m);
+        let span = b - a;
+        let mut dx = if spacing_m.is_finite() && spacing_m > 0.0 { spacing_m } else { span };
+        let most = (MAX_POINTS - 1) as f64;
+        if span / dx > most {
+            dx = span / most;
+        }
+        // i·dx < span for i < ceil(span/dx), so every interior x is short of b;
+        // the cap guards against ceil rounding up past MAX_POINTS − 1.
+        let n = ((span / dx).ceil() as usize).min(MAX_POINTS - 1);
+        let mut out: Vec<(f64, f64)> = (0..n).map(|i| a + dx * i as f64).map(|x| (x, self.height_m(x))).collect();
+        out.push((b, self.height_m(b)));
+        out
+    }
+
+    /// First x, m, where the surface descends at pitch `pitch_rad` (rad,
+    /// positive downhill; e.g. 30° for the grooming limit), i.e. where the
+    /// slope equals −tan(pitch). Returns the edge if the surface is already
+    /// at least that steep there, and `None` if it never gets that steep
+    /// within its extent or the pitch is not in (−90°, 90°).
+    pub fn x_where_angle_reaches(&self, pitch_rad: f64) -> Option<f64> {
+        if !(pitch_rad.is_finite() && pitch_rad.abs() < FRAC_PI_2) {
+            return None;
+        }
+        let target = -pitch_rad.tan();
+        let g = |x: f64| self.slope(x) - target;
+        let g0 = g(self.edge_x_m);
+        if g0 <= 0.0 {
+            return Some(self.edge_x_m);
+        }
+        let mut lo = (self.edge_x_m, g0);
+        for p in &self.pieces {
+            let hi = (p.x_hi, g(p.x_hi));
+            if hi.1 <= 0.0 {
+                return brent(g, lo.0, hi.0, lo.1, hi.1, ANGLE_X_TOL_M).ok();
+            }
+            lo = hi;
+        }
+        None
+    }
+
+    /// Largest height difference |y_drag(x) − y_other(x)|, m, over the x-range
+    /// both surfaces cover, and the x where it occurs, m: sampled at
+    /// 4000 evenly spaced x and refined by golden section around the
+    /// largest sample. (NaN, NaN) if the ranges do not overlap.
+    pub fn max_difference_from_m(&self, other: &EfhSurface) -> (f64, f64) {
+        let a = self.edge_x_m.max(other.edge_x_m());
+        let b = self.end_x_m.min(other.end_x_m());
+        if a.is_nan() || b.is_nan() || b < a {
+            return (f64::NAN, f64::NAN);
+        }
+        let diff = |x: f64| (self.height_m(x) - other.height_m(x)).abs();
+        let n = DIFFERENCE_SAMPLES;
+        let dx = (b - a) / n as f64;
+        let (mut best_x, mut best) = (a, diff(a));
+        for i in 1..=n {
+            let x = if i == n { b } else { a + dx * i as f64 };
+            let d = diff(x);
+            if d > best {
+                (best_x, best) = (x, d);
+            }
+        }
+        let (mut lo, mut hi) = ((best_x - dx).max(a), (best_x + dx).min(b));
+        let r = 0.5 * (5f64.sqrt() - 1.0);
+        for _ in 0..60 {
+            let (c, d) = (hi - r * (hi - lo), lo + r * (hi - lo));
+            if diff(c) > diff(d) {
+                hi = d;
+            } else {
+                lo = c;
+            }
+        }
+        let x = 0.5 * (lo + hi);
+        if diff(x) > best {
+            (diff(x), x)
+        } else {
+            (best, best_x)
+        }
+    }
+
+    /// The piece covering `x` (clamped to the extent).
+    fn piece(&self, x: f64) -> &Piece {
+        let i = self.pieces.partition_point(|p| p.x_hi < x).min(self.pieces.len() - 1);
+        &self.pieces[i]
+    }
+
+    fn eval_inside(&self, x: f64) -> SurfacePoint {
+        let (y, dy, ddy) = self.piece(x).eval(x);
+        SurfacePoint { y_m: y, slope: dy, curvature_per_m: ddy / (1.0 + dy * dy).powf(1.5) }
+    }
+}
+
+impl Profile for DragEfhSurface {
+    fn x_start_m(&self) -> f64 {
+        self.edge_x_m
+    }
+    fn x_end_m(&self) -> f64 {
+        self.end_x_m
+    }
+    fn eval(&self, x_m: f64) -> SurfacePoint {
+        let (a, b) = (self.edge_x_m, self.end_x_m);
+        let end = if x_m < a {
+            a
+        } else if x_m > b {
+            b
+        } else {
+            return self.eval_inside(x_m);
+        };
+        let p = self.eval_inside(end);
+        SurfacePoint { y_m: p.y_m + p.slope * (x_m - end), slope: p.slope, curvature_per_m: 0.0 }
+    }
+    fn breakpoints_m(&self) -> Vec<f64> {
+        match &self.spec.base.efh {
+            EfhTarget::Constant(_) => Vec::new(),
+            EfhTarget::Table(k) => k.iter().map(|p| p.0).filter(|&x| x > self.edge_x_m && x < self.end_x_m).collect(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::landing::{efh_profile, LandingOptions};
+    use crate::conditions::G_M_S2;
+    use crate::design::efh_surface::constant_efh_surface;
+    use crate::motion::flight::Launch;
+
+    fn deg(d: f64) -> f64 {
+        d.to_radians()
+    }
+
+    fn base(theta_deg: f64, h: f64, x_f: f64, y_f: f64) -> EfhSurfaceSpec {
+        EfhSurfaceSpec {
+            takeoff_angle_rad: deg(theta_deg),
+            efh: EfhTarget::Constant(h),
+            end_x_m: x_f,
+            end_y_m: y_f,
+            forward_to_x_m: None,
+            gravity_m_s2: G_M_S2,
+        }
+    }
+
+    /// The Fig. 9 boundary with the paper's Sec. III.B rider (m 75 kg,
+    /// C_dA 0.557 m², ρ 0.90 kg/m³).
+    fn fig9_drag() -> DragEfhSurfaceSpec {
+        DragEfhSurfaceSpec { base: base(25.0, 1.0, 40.0, -10.0), conditions: Conditions::default(), pop_m_s: 0.0 }
+    }
+
+    fn designed(spec: &DragEfhSurfaceSpec) -> DragEfhSurface {
+        constant_efh_surface_with_drag(spec, &DragSurfaceOptions::default()).expect("design")
+    }
+
+    /// EFH along `s` by [`efh_profile`] (its own flights, with `c` and `pop`),
+    /// stations every `spacing` m from a metre past the edge to x_F.
+    fn efh_along(s: &impl Profile, edge_x: f64, pop: f64, c: &Conditions, spacing: f64) -> Vec<(f64, f64)> {
+        let lo = LandingOptions { spacing_m: spacing, ..LandingOptions::default() };
+        let p = efh_profile(s, deg(25.0), pop, c, edge_x + 1.0, 40.0, &lo).expect("profile");
+        p.stations
+            .iter()
+            .map(|st| (st.x_m, st.efh_m.unwrap_or_else(|| panic!("x = {}: {:?}", st.x_m, st.reason))))
+            .collect()
+    }
+
+    #[test]
+    fn without_drag_it_is_the_eq20_surface() {
+        // Same boundary, C_dA = 0: the shooting machinery must reproduce
+        // Eq. 20. Both integrations carry ~1e-8 relative error; the shooting
+        // adds ≲ 1e-9 to the slope field. Measured max |Δy| 3.7e-8 m (at the
+        // edge, where y'' is largest), held to the brief's 1e-6 m.
+        let spec = DragEfhSurfaceSpec { conditions: Conditions::drag_free(), ..fig9_drag() };
+        let s = designed(&spec);
+        let tight = OdeOptions { rtol: 1e-10, atol: 1e-12, ..OdeOptions::default() };
+        let free = constant_efh_surface(&spec.base, &tight).unwrap();
+        let (dy, at) = s.max_difference_from_m(&free);
+        assert!(dy < 1e-6, "max |Δy| = {dy} m at x = {at} m");
+        assert_eq!(s.edge_reason(), free.edge_reason());
+        assert!((s.edge_x_m() - free.edge_x_m()).abs() < 1e-4, "edges {} vs {}", s.edge_x_m(), free.edge_x_m());
+        // Takeoff speeds: Eq. 13 (closed form) vs the shooting, to 1e-7 m/s.
+        for x in [2.0, 10.0, 25.0, 40.0] {
+            let (a, b) = (s.takeoff_speed_m_s(x).unwrap(), free.takeoff_speed_m_s(x).unwrap());
+            assert!((a - b).abs() < 1e-7, "x = {x}: {a} vs {b} m/s");
+        }
+    }
+
+    #[test]
+    fn with_drag_the_design_efh_is_met_and_eq20_is_not() {
+        // Fig. 9 boundary, Sec. III.B rider. efh_profile flies its own drag
+        // flights (fly_numeric, time-parametrised, landing on the surface)
+        // and finds EFH = h to the surface's accuracy: the continuous
+        // extension's slope is within ~1e-7 of the field between step ends
+        // and ∂EFH/∂θ_L = v_J² sin 2(θ_J − θ_L)/2g ≲ 2√(h v_J²/2g) ≈ 10 m, so
+        // ≲ 1e-6 m; measured 2.3e-7 m. Held to the brief's 1e-3 m.
+        let spec = fig9_drag();
+        let s = designed(&spec);
+        assert_eq!(s.edge_reason(), EdgeReason::SingularPoint);
+        let c = spec.conditions;
+        for (x, e) in efh_along(&s, s.edge_x_m(), 0.0, &c, 1.0) {
+            assert!((e - 1.0).abs() < 1e-3, "drag surface, x = {x}: EFH {e} m");
+        }
+        // The drag-free Eq. 20 surface with the same boundary, flown with
+        // drag: drag slows and steepens the landing, so EFH drifts from
+        // 0.995 m (x ≈ 5 m) to 1.231 m at x_F — "modest" (Fig. 11b). Held
+        // to (0.1, 0.4) m for the largest departure.
+        let free = constant_efh_surface(&spec.base, &OdeOptions::default()).unwrap();
+        let along = efh_along(&free, s.edge_x_m(), 0.0, &c, 1.0);
+        let (x_worst, e_worst) =
+            along.iter().copied().max_by(|a, b| (a.1 - 1.0).abs().total_cmp(&(b.1 - 1.0).abs())).unwrap();
+        assert!(
+            (0.1..0.4).contains(&(e_worst - 1.0).abs()),
+            "Eq. 20 surface with drag: EFH {e_worst} at x = {x_worst}"
+        );
+        assert!((x_worst - 40.0).abs() < 1e-9, "largest departure at x = {x_worst}, expected at x_F");
+        // "These differ only marginally" (Sec. V): the drag surface sits
+        // 0.217 m above the Eq. 20 one at most, at x ≈ 25.5 m (both pass
+        // through (40, −10)). Held to (0.1, 0.4) m.
+        let (dy, at) = s.max_difference_from_m(&free);
+        assert!((0.1..0.4).contains(&dy) && at > 10.0 && at < 40.0, "max |Δy| = {dy} m at x = {at} m");
+        assert!(s.height_m(at) > free.height_m(at), "the drag surface is the higher one");
+    }
+
+    #[test]
+    fn pop_lift_and_headwind_round_trip() {
+        // A design rider with pop 1.2 m/s, lift-to-drag 0.1 and a 3 m/s
+        // headwind: checks that the shooting's Eq. 9 (lift, wind, pop signs)
+        // is fly_numeric's. Measured 2.1e-7 m; held to 1e-3 m.
+        let c = Conditions { lift_drag_ratio: 0.1, wind_x_m_s: -3.0, ..Conditions::default() };
+        let spec = DragEfhSurfaceSpec { conditions: c, pop_m_s: 1.2, ..fig9_drag() };
+        let s = designed(&spec);
+        for (x, e) in efh_along(&s, s.edge_x_m(), 1.2, &c, 2.0) {
+            assert!((e - 1.0).abs() < 1e-3, "x = {x}: EFH {e} m");
+        }
+    }
+
+    #[test]
+    fn slopes_curvature_and_speeds_are_consistent() {
+        let s = designed(&fig9_drag());
+        let opts = DragSurfaceOptions::default();
+        let c = Conditions::default();
+        let mut x = s.edge_x_m() + 0.01;
+        while x < 40.0 {
+            // Continuous extension vs the shooting slope: measured ≤ 1.2e-7
+            // (largest near the edge, where steps are short and y'' large).
+            let (sl, field) = (s.slope(x), s.slope_from_field(x).unwrap());
+            assert!((sl - field).abs() < 1e-6, "x = {x}: slope {sl} vs field {field}");
+            // Curvature vs a ±1 mm central difference of the field along the
+            // tangent: truncation ~1e-9, shooting noise ~1e-9/1e-3; the
+            // quartic's y'' error is the local error over h², measured
+            // ≤ 1.6e-5 1/m (on |κ| ≈ 0.01–0.04 1/m) from 0.1 m past the edge.
+            if x > s.edge_x_m() + 0.1 {
+                let d = 1e-3;
+                let y = s.height_m(x);
+                let f = |dx: f64| slope_of(field_arg(&s, x + dx, y + dx * sl));
+                let k_fd = (f(d) - f(-d)) / (2.0 * d) / (1.0 + sl * sl).powf(1.5);
+                let k = s.curvature_per_m(x);
+                assert!((k - k_fd).abs() < 1e-4, "x = {x}: κ {k} vs differenced {k_fd}");
+                assert!(k < 0.0, "x = {x}: κ {k} ≥ 0 (the surface should be convex)");
+            }
+            x += 0.37;
+        }
+        // The takeoff speed that lands at x, flown by fly() onto the surface,
+        // lands at x (independent integrator set-up and landing search):
+        // measured within 1e-8 m, held to 1e-6 m.
+        for x in [2.0, 10.0, 25.0, 39.0] {
+            let v0 = s.takeoff_speed_m_s(x).unwrap();
+            let p = takeoff_through_with_drag(x, s.height_m(x), deg(25.0), 0.0, &c, &opts).unwrap();
+            assert!((p.takeoff_speed_m_s - v0).abs() < 1e-8, "x = {x}: {v0} vs {}", p.takeoff_speed_m_s);
+            let f = crate::motion::flight::fly(&Launch::from_lip(v0, deg(25.0)), &c, &s, &FlightOptions::default())
+                .unwrap();
+            assert!((f.landing.x_m - x).abs() < 1e-6, "x = {x}: fly() lands at {}", f.landing.x_m);
+            let e = f.landing.efh_m();
+            assert!((e - 1.0).abs() < 1e-5, "x = {x}: EFH {e}");
+        }
+        assert_eq!(s.takeoff_speed_m_s(41.0), None);
+        assert!(matches!(s.slope_from_field(0.1), Err(Error::OutsideProfile { .. })));
+    }
+
+    #[test]
+    fn edges_like_eq20() {
+        // θ_T = 10°: one member meets the limit curve near the lip, one
+        // passes under (0, −h) and runs to X_LIP_MIN_M, as for Eq. 20.
+        let spec = DragEfhSurfaceSpec { base: base(10.0, 1.0, 30.0, -6.0), ..fig9_drag() };
+        let s = designed(&spec);
+        assert_eq!(s.edge_reason(), EdgeReason::SingularPoint);
+        assert!(s.edge_x_m() < 0.1 && (s.edge_y_m() + 1.0).abs() < 0.02, "({}, {})", s.edge_x_m(), s.edge_y_m());
+        let spec = DragEfhSurfaceSpec { base: base(10.0, 1.5, 30.0, -12.0), ..fig9_drag() };
+        let s = designed(&spec);
+        assert_eq!(s.edge_reason(), EdgeReason::NearLip);
+        assert_eq!(s.edge_x_m(), X_LIP_MIN_M);
+        // At the Fig. 9 edge, 2gh/v_J² sits at 1 − SINGULAR_MARGIN to the
+        // event tolerance (1e-10 m in x, where d(ratio)/dx is O(1)).
+        let s = designed(&fig9_drag());
+        let p = takeoff_through_with_drag(
+            s.edge_x_m(),
+            s.edge_y_m(),
+            deg(25.0),
+            0.0,
+            &Conditions::default(),
+            &DragSurfaceOptions::default(),
+        )
+        .unwrap();
+        let ratio = 2.0 * G_M_S2 * 1.0 / (p.speed_m_s * p.speed_m_s);
+        assert!((1.0 - ratio).abs() < 1e-6, "2gh/v_J² = {ratio} at the edge");
+    }
+
+    #[test]
+    fn forward_continuation_and_speed_limit() {
+        // 40 → 60 m is reached with EFH = h (measured 2e-7 m, held to 1e-5).
+        let mut spec = fig9_drag();
+        spec.base.forward_to_x_m = Some(60.0);
+        let s = designed(&spec);
+        assert_eq!((s.forward_end(), s.end_x_m()), (Some(ForwardEnd::Reached), 60.0));
+        let c = Conditions::default();
+        for x in [45.0, 59.0] {
+            let p = takeoff_through_with_drag(x, s.height_m(x), deg(25.0), 0.0, &c, &DragSurfaceOptions::default())
+                .unwrap();
+            let e = p.speed_m_s.powi(2) * (p.flight_angle_rad - s.angle_rad(x)).sin().powi(2) / (2.0 * G_M_S2);
+            assert!((e - 1.0).abs() < 1e-5, "x = {x}: EFH {e}");
+        }
+        // Far forward the surface needs more than 40 m/s: an error naming the
+        // limit, not a loop.
+        spec.base.forward_to_x_m = Some(1e4);
+        let e = constant_efh_surface_with_drag(&spec, &DragSurfaceOptions::default()).unwrap_err();
+        assert!(matches!(e, Error::Infeasible(ref m) if m.contains("at most 40 m/s")), "{e}");
+    }
+
+    fn err_of(spec: &DragEfhSurfaceSpec) -> Error {
+        constant_efh_surface_with_drag(spec, &DragSurfaceOptions::default()).expect_err("should fail")
+    }
+
+    #[test]
+    fn bad_input_is_an_error_naming_the_value() {
+        let with = |b: EfhSurfaceSpec| DragEfhSurfaceSpec { base: b, ..fig9_drag() };
+        let e = err_of(&with(base(25.0, 0.0, 40.0, -10.0)));
+        assert!(matches!(e, Error::OutOfRange { value, .. } if value == 0.0), "{e}");
+        let e = err_of(&with(base(25.0, -1.0, 40.0, -10.0)));
+        assert!(e.to_string().contains("-1"), "{e}");
+        let e = err_of(&with(base(25.0, f64::NAN, 40.0, -10.0)));
+        assert!(matches!(e, Error::NotFinite { .. }), "{e}");
+        let e = err_of(&with(base(25.0, 1.0, 40.0, f64::NAN)));
+        assert!(matches!(e, Error::NotFinite { field: "end_y_m", .. }), "{e}");
+        let e = err_of(&with(base(f64::NAN, 1.0, 40.0, -10.0)));
+        assert!(matches!(e, Error::NotFinite { field: "takeoff_angle_rad", .. }), "{e}");
+        let e = err_of(&with(base(70.0, 1.0, 40.0, -10.0)));
+        assert!(e.to_string().contains("70.000°"), "{e}");
+        // Above the ramp line (y = 30 tan 25° = 13.99 m).
+        let e = err_of(&with(base(25.0, 1.0, 30.0, 20.0)));
+        let m = e.to_string();
+        assert!(matches!(e, Error::Infeasible(_)) && m.contains("(30 m, 20 m)") && m.contains("13.989"), "{m}");
+        // h too large for the drag landing at (30, −6) (v_J²/2g ≈ 19 m).
+        let e = err_of(&with(base(25.0, 25.0, 30.0, -6.0)));
+        let m = e.to_string();
+        assert!(matches!(e, Error::Infeasible(_)) && m.contains("h = 25 m"), "{m}");
+        // Not reachable within the speed limit: (40, −10) needs ~19.3 m/s.
+        let slow = DragSurfaceOptions { max_takeoff_speed_m_s: 12.0, ..DragSurfaceOptions::default() };
+        let e = constant_efh_surface_with_drag(&fig9_drag(), &slow).unwrap_err();
+        let m = e.to_string();
+        assert!(matches!(e, Error::Infeasible(_)) && m.contains("(40 m, -10 m)") && m.contains("12 m/s"), "{m}");
+        // Inconsistent g, bad pop, bad rider, bad options.
+        let e = err_of(&with(EfhSurfaceSpec { gravity_m_s2: 9.8, ..fig9_drag().base }));
+        assert!(matches!(e, Error::OutOfRange { field: "gravity_m_s2", value, .. } if value == 9.8), "{e}");
+        let e = err_of(&DragEfhSurfaceSpec { pop_m_s: 30.0, ..fig9_drag() });
+        assert!(matches!(e, Error::OutOfRange { field: "pop_m_s", .. }), "{e}");
+        let e = err_of(&DragEfhSurfaceSpec {
+            conditions: Conditions { mass_kg: 0.0, ..Conditions::default() },
+            ..fig9_drag()
+        });
+        assert!(e.to_string().contains("mass_kg"), "{e}");
+        let bad = DragSurfaceOptions { shooting_tol: f64::NAN, ..DragSurfaceOptions::default() };
+        assert!(constant_efh_surface_with_drag(&fig9_drag(), &bad).unwrap_err().to_string().contains("shooting_tol"));
+        // Every loop is bounded: the step cap and the shot cap are errors.
+        let few = DragSurfaceOptions {
+            ode: OdeOptions { max_steps: 5, ..DragSurfaceOptions::default().ode },
+            ..DragSurfaceOptions::default()
+        };
+        let e = constant_efh_surface_with_drag(&fig9_drag(), &few).unwrap_err();
+        assert!(matches!(e, Error::StepLimit { max_steps: 5, .. }), "{e}");
+        let two = DragSurfaceOptions { max_shots: 2, ..DragSurfaceOptions::default() };
+        let e = takeoff_through_with_drag(40.0, -10.0, deg(25.0), 0.0, &Conditions::default(), &two).unwrap_err();
+        assert!(matches!(e, Error::NoSolution { ref reason, .. } if reason.contains("2 trial flights")), "{e}");
+        let o = DragSurfaceOptions::default();
+        let e = takeoff_through_with_drag(0.0, -1.0, deg(25.0), 0.0, &Conditions::default(), &o).unwrap_err();
+        assert!(matches!(e, Error::OutOfRange { field: "x_m", .. }), "{e}");
+    }
+
+    #[test]
+    fn profile_points_and_thirty_degrees() {
+        let s = designed(&fig9_drag());
+        assert_eq!((s.x_start_m(), s.x_end_m()), (s.edge_x_m(), 40.0));
+        assert!((s.height_m(40.0) + 10.0).abs() < 1e-12);
+        let pts = s.points(0.5);
+        assert_eq!(pts.first().unwrap().0, s.edge_x_m());
+        assert_eq!(*pts.last().unwrap(), (40.0, s.height_m(40.0)));
+        assert_eq!(pts.len(), ((40.0 - s.edge_x_m()) / 0.5).ceil() as usize + 1);
+        assert_eq!(s.points(f64::NAN).len(), 2);
+        assert!(s.points(1e-300).len() <= MAX_POINTS);
+        // Outside the extent: the end tangents.
+        let p = s.eval(45.0);
+        assert!((p.y_m - (-10.0 + 5.0 * s.slope(40.0))).abs() < 1e-12);
+        // Continuous across step ends (the extension is C¹ there).
+        for w in s.pieces.windows(2) {
+            let (a, b) = (w[0].eval(w[0].x_hi), w[1].eval(w[1].x_lo));
+            assert!((a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-9, "at x = {}: {a:?} vs {b:?}", w[0].x_hi);
+        }
+        let x30 = s.x_where_angle_reaches(deg(30.0)).expect("reaches 30°");
+        assert!((s.slope(x30) + deg(30.0).tan()).abs() < 1e-9 && x30 > 10.0 && x30 < 40.0, "{x30}");
+        assert_eq!(s.x_where_angle_reaches(deg(60.0)), None);
+        assert_eq!(s.x_where_angle_reaches(deg(-60.0)), Some(s.edge_x_m()));
+        assert_eq!(s.x_where_angle_reaches(f64::NAN), None);
+    }
+
+    /// The tangent argument of the field at an arbitrary (x, y), rad.
+    fn field_arg(s: &DragEfhSurface, x: f64, y: f64) -> f64 {
+        let sh = Shooter::new(s.spec.base.takeoff_angle_rad, s.spec.pop_m_s, &s.spec.conditions, &s.opts);
+        let (shot, _, _) = sh.solve(x, y, s.warm_at(x)).unwrap();
+        local(shot, s.spec.base.efh.at(x), sh.g).arg
+    }
+}
