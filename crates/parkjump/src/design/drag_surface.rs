@@ -35,16 +35,20 @@
 //! of flying on for the whole time limit. For points below the ramp line the
 //! miss increases with v₀.
 //!
-//! The root is found by a safeguarded secant: the first guess is the Eq. 13
-//! speed of the point times the ratio v₀ / v_Eq13 of the previous solve (the
-//! ratio is smooth and close to 1, so the backward integration's stage
-//! points, all near each other, start within micrometres), the first slope
-//! is the drag-free ∂y/∂v₀ = 2(x tanθ_T − y)/v₀ corrected by the previous
-//! solve's ratio of true to drag-free slope; steps that leave the bracket
-//! bisect, unbracketed steps at most double or halve v₀, and every solve is
-//! capped at [`DragSurfaceOptions::max_shots`] flights and
-//! [`DragSurfaceOptions::max_takeoff_speed_m_s`]. A typical solve costs two
-//! flights.
+//! The root is found by a safeguarded secant. The first guess is the Eq. 13
+//! speed of the point times the ratio v₀ / v_Eq13, extrapolated linearly in x
+//! from the last two solves: the ratio is smooth and close to 1 (drag adds a
+//! few per cent, growing with x), and the backward integration's stage
+//! points lie close together, so the first flight usually passes within
+//! micrometres. The first slope is the drag-free ∂y/∂v₀ = 2(x tanθ_T − y)/v₀
+//! corrected by the previous solve's ratio of true to drag-free slope. Steps
+//! that leave the bracket bisect, unbracketed steps at most double or halve
+//! v₀, and every solve is capped at [`DragSurfaceOptions::max_shots`] flights
+//! and [`DragSurfaceOptions::max_takeoff_speed_m_s`]. On the Fig. 9 surface
+//! 93 % of the solves take two flights (the guess and one secant step), and
+//! the design takes about 1 200 flights in all: 4.4 ms in release on a
+//! 2-core x86_64, against 76 µs for the Eq. 20 surface
+//! (`benches/design_surface.rs`).
 //!
 //! # Where the surface starts
 //! As for Eq. 20, the family funnels into the neighbourhood of (0, −h): the
@@ -100,6 +104,10 @@ const STEP_FACTOR: f64 = 2.0;
 /// A bracket narrower than this fraction of v₀ with the miss still above
 /// tolerance means the miss jumps (no smooth root): an error, not a loop.
 const SPEED_REL_TOL: f64 = 1e-14;
+
+/// Two solves closer than this in x, m, do not update the warm start's
+/// ratio rate (the difference quotient would be mostly shooting noise).
+const RATE_MIN_DX_M: f64 = 1e-4;
 
 /// As Eq. 20's: stop when the tangent argument comes within this of π/2, rad.
 const OVERTURN_MARGIN_RAD: f64 = 1e-6;
@@ -199,16 +207,18 @@ pub struct DragSurfaceOptions {
     /// the slope field (≲ 1e-9) is below the surface integration's tolerance.
     pub shooting_tol: f64,
     /// Most trial flights per shooting. Default 40 (a warm-started solve
-    /// takes 2–3; from a cold start about 6).
+    /// takes 2, rarely 3; from a cold start about 5).
     pub max_shots: usize,
     /// Fastest takeoff tried, m/s; a point that needs more is
     /// [`Error::Infeasible`]. Default 40 (as
     /// [`crate::analysis::landing::LandingOptions`]); at most 100.
     pub max_takeoff_speed_m_s: f64,
-    /// Each trial flight (time integration, s). Default rtol 1e-10, atol
-    /// 1e-11, the crossing of x = x_P located to 1e-13 s, 30 s limit: the path
-    /// height at x_P to ~1e-10 m, below `shooting_tol`, so the secant sees a
-    /// smooth miss.
+    /// Each trial flight (time integration, s). Default rtol 1e-9, atol
+    /// 1e-10, the crossing of x = x_P located to 1e-13 s, 30 s limit. The
+    /// flight is smooth and nearly a parabola (which DP5 integrates exactly),
+    /// so the actual error is far below the tolerance: tightening to 1e-10
+    /// moves the Fig. 9 drag surface by 1e-11 m (and costs 40 % more), so the
+    /// secant sees a miss that is smooth well below `shooting_tol`.
     pub flight: FlightOptions,
 }
 
@@ -220,7 +230,7 @@ impl Default for DragSurfaceOptions {
             max_shots: 40,
             max_takeoff_speed_m_s: 40.0,
             flight: FlightOptions {
-                ode: OdeOptions { rtol: 1e-10, atol: 1e-11, event_tol: 1e-13, ..OdeOptions::default() },
+                ode: OdeOptions { rtol: 1e-9, atol: 1e-10, event_tol: 1e-13, ..OdeOptions::default() },
                 max_flight_time_s: 30.0,
             },
         }
@@ -263,13 +273,15 @@ pub struct PassThrough {
     pub shots: usize,
 }
 
-/// Warm start of a shooting: the previous solve's v₀, its ratio to the Eq. 13
-/// speed of its point, and the ratio of its miss slope ∂miss/∂v₀ to the
-/// drag-free one.
+/// Warm start of a shooting: the previous solve's x and v₀, v₀'s ratio to
+/// the Eq. 13 speed of its point and that ratio's x-rate (from the last two
+/// solves), and the ratio of its miss slope ∂miss/∂v₀ to the drag-free one.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Warm {
+    x: f64,
     v0: f64,
     ratio: f64,
+    ratio_dx: f64,
     dratio: f64,
 }
 
@@ -372,7 +384,7 @@ impl Shooter {
     fn solve(&self, x: f64, y: f64, warm: Warm) -> Result<(Shot, Warm, usize)> {
         let vref = self.v_eq13(x, y);
         let guess = match vref {
-            Some(vr) if warm.ratio.is_finite() => warm.ratio * vr,
+            Some(vr) if warm.ratio.is_finite() => (warm.ratio + warm.ratio_dx * (x - warm.x)) * vr,
             _ => warm.v0,
         };
         let mut v = if guess.is_finite() { guess.clamp(self.v_min, self.v_max) } else { self.v_max.min(10.0) };
@@ -436,7 +448,15 @@ impl Shooter {
                 }
             }
         }
-        let warm = Warm { v0: v, ratio: vref.map_or(f64::NAN, |vr| v / vr), dratio: d / self.d_free(x, y, v) };
+        let ratio = vref.map_or(f64::NAN, |vr| v / vr);
+        // The ratio's x-rate from this solve and the previous one, if they are
+        // far enough apart in x for the difference to mean something.
+        let ratio_dx = if (x - warm.x).abs() > RATE_MIN_DX_M && (ratio - warm.ratio).is_finite() {
+            (ratio - warm.ratio) / (x - warm.x)
+        } else {
+            warm.ratio_dx
+        };
+        let warm = Warm { x, v0: v, ratio, ratio_dx, dratio: d / self.d_free(x, y, v) };
         Ok((Shot { v0: v, vx, vy }, warm, shots))
     }
 
@@ -495,7 +515,7 @@ pub fn takeoff_through_with_drag(
 
 fn cold_start(sh: &Shooter, x: f64, y: f64) -> Warm {
     let v0 = sh.v_eq13(x, y).unwrap_or(10.0);
-    Warm { v0, ratio: 1.0, dratio: 1.0 }
+    Warm { x, v0, ratio: 1.0, ratio_dx: 0.0, dratio: 1.0 }
 }
 
 /// The drag shooting at one point, with what the surface equation needs.
@@ -890,11 +910,18 @@ impl DragEfhSurface {
         let k = &self.knots;
         let i = k.partition_point(|p| p.0 < x).clamp(1, k.len().max(2) - 1);
         let (Some(a), Some(b)) = (k.get(i - 1), k.get(i)) else {
-            return k.first().map_or(Warm { v0: 10.0, ratio: 1.0, dratio: 1.0 }, |p| p.1);
+            return k.first().map_or(Warm { x, v0: 10.0, ratio: 1.0, ratio_dx: 0.0, dratio: 1.0 }, |p| p.1);
         };
         let f = if b.0 > a.0 { ((x - a.0) / (b.0 - a.0)).clamp(0.0, 1.0) } else { 0.0 };
         let mix = |p: f64, q: f64| p + f * (q - p);
-        Warm { v0: mix(a.1.v0, b.1.v0), ratio: mix(a.1.ratio, b.1.ratio), dratio: mix(a.1.dratio, b.1.dratio) }
+        // The interpolation already follows the ratio's x-dependence.
+        Warm {
+            x,
+            v0: mix(a.1.v0, b.1.v0),
+            ratio: mix(a.1.ratio, b.1.ratio),
+            ratio_dx: 0.0,
+            dratio: mix(a.1.dratio, b.1.dratio),
+        }
     }
 
     fn shoot(&self, x: f64) -> Result<Local> {
@@ -1099,8 +1126,8 @@ mod tests {
     fn without_drag_it_is_the_eq20_surface() {
         // Same boundary, C_dA = 0: the shooting machinery must reproduce
         // Eq. 20. Both integrations carry ~1e-8 relative error; the shooting
-        // adds ≲ 1e-9 to the slope field. Measured max |Δy| 3.7e-8 m (at the
-        // edge, where y'' is largest), held to the brief's 1e-6 m.
+        // adds ≲ 1e-9 to the slope field. Measured max |Δy| 1.7e-8 m, held
+        // to the brief's 1e-6 m.
         let spec = DragEfhSurfaceSpec { conditions: Conditions::drag_free(), ..fig9_drag() };
         let s = designed(&spec);
         let tight = OdeOptions { rtol: 1e-10, atol: 1e-12, ..OdeOptions::default() };
@@ -1123,7 +1150,7 @@ mod tests {
         // and finds EFH = h to the surface's accuracy: the continuous
         // extension's slope is within ~1e-7 of the field between step ends
         // and ∂EFH/∂θ_L = v_J² sin 2(θ_J − θ_L)/2g ≲ 2√(h v_J²/2g) ≈ 10 m, so
-        // ≲ 1e-6 m; measured 2.3e-7 m. Held to the brief's 1e-3 m.
+        // ≲ 1e-6 m; measured 2.2e-7 m. Held to the brief's 1e-3 m.
         let spec = fig9_drag();
         let s = designed(&spec);
         assert_eq!(s.edge_reason(), EdgeReason::SingularPoint);
@@ -1156,7 +1183,7 @@ mod tests {
     fn pop_lift_and_headwind_round_trip() {
         // A design rider with pop 1.2 m/s, lift-to-drag 0.1 and a 3 m/s
         // headwind: checks that the shooting's Eq. 9 (lift, wind, pop signs)
-        // is fly_numeric's. Measured 2.1e-7 m; held to 1e-3 m.
+        // is fly_numeric's. Measured 2.0e-7 m; held to 1e-3 m.
         let c = Conditions { lift_drag_ratio: 0.1, wind_x_m_s: -3.0, ..Conditions::default() };
         let spec = DragEfhSurfaceSpec { conditions: c, pop_m_s: 1.2, ..fig9_drag() };
         let s = designed(&spec);
@@ -1172,14 +1199,14 @@ mod tests {
         let c = Conditions::default();
         let mut x = s.edge_x_m() + 0.01;
         while x < 40.0 {
-            // Continuous extension vs the shooting slope: measured ≤ 1.2e-7
+            // Continuous extension vs the shooting slope: measured ≤ 6.4e-8
             // (largest near the edge, where steps are short and y'' large).
             let (sl, field) = (s.slope(x), s.slope_from_field(x).unwrap());
             assert!((sl - field).abs() < 1e-6, "x = {x}: slope {sl} vs field {field}");
             // Curvature vs a ±1 mm central difference of the field along the
             // tangent: truncation ~1e-9, shooting noise ~1e-9/1e-3; the
             // quartic's y'' error is the local error over h², measured
-            // ≤ 1.6e-5 1/m (on |κ| ≈ 0.01–0.04 1/m) from 0.1 m past the edge.
+            // ≤ 4.6e-6 1/m (on |κ| ≈ 0.01–0.04 1/m) from 0.1 m past the edge.
             if x > s.edge_x_m() + 0.1 {
                 let d = 1e-3;
                 let y = s.height_m(x);
@@ -1193,7 +1220,10 @@ mod tests {
         }
         // The takeoff speed that lands at x, flown by fly() onto the surface,
         // lands at x (independent integrator set-up and landing search):
-        // measured within 1e-8 m, held to 1e-6 m.
+        // measured within 2.4e-7 m (fly()'s default rtol 1e-8, stretched in x
+        // by the shallow angle between path and snow), held to 1e-6 m; EFH
+        // within 8e-8 m, held to 1e-5 m. The cold-start shooting agrees with
+        // the surface's warm-started one to 2e-10 m/s, held to 1e-8 m/s.
         for x in [2.0, 10.0, 25.0, 39.0] {
             let v0 = s.takeoff_speed_m_s(x).unwrap();
             let p = takeoff_through_with_drag(x, s.height_m(x), deg(25.0), 0.0, &c, &opts).unwrap();
