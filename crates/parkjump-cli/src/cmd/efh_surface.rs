@@ -4,7 +4,10 @@ use crate::output::{print_json, KeyValues, Table};
 use crate::rider::RiderArgs;
 use anyhow::{bail, Context};
 use clap::Args;
-use parkjump::design::{constant_efh_surface, EfhSurfaceSpec, EfhTarget};
+use parkjump::design::{
+    constant_efh_surface, constant_efh_surface_with_drag, DragEfhSurface, DragEfhSurfaceSpec, DragSurfaceOptions,
+    EfhSurface, EfhSurfaceSpec, EfhTarget,
+};
 use parkjump::motion::flight::{fly, FlightOptions, Launch};
 use parkjump::motion::ode::OdeOptions;
 use parkjump::surfaces::Profile;
@@ -33,6 +36,9 @@ pub struct EfhSurfaceArgs {
     /// Continue the surface forward past x_F to this x, m (popped riders land there)
     #[arg(long, value_name = "M")]
     pub forward_to_x_m: Option<f64>,
+    /// Pop speed the drag surface is designed for, m/s (with drag only; Eq. 20 assumes none)
+    #[arg(long, default_value_t = 0.0, value_name = "M_S")]
+    pub pop_m_s: f64,
     /// Spacing of the printed points, m
     #[arg(long, default_value_t = 0.5, value_name = "M")]
     pub spacing_m: f64,
@@ -52,12 +58,6 @@ pub struct EfhSurfaceArgs {
 
 pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     let c = rider.conditions()?;
-    if !c.is_drag_free() {
-        bail!(
-            "the constant-EFH surface with drag is not available yet; add --no-drag for the drag-free surface of Eq. 20 \
-             (the paper shows the drag effect on such a surface is small, Fig. 11b)"
-        );
-    }
     if a.spacing_m.is_nan() || a.spacing_m <= 0.0 {
         bail!("--spacing-m must be > 0, got {}", a.spacing_m);
     }
@@ -91,7 +91,18 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         forward_to_x_m: a.forward_to_x_m,
         gravity_m_s2: c.gravity_m_s2,
     };
-    let s = constant_efh_surface(&spec, &OdeOptions { rtol: 1e-10, atol: 1e-12, ..OdeOptions::default() })?;
+    let free = constant_efh_surface(&spec, &OdeOptions { rtol: 1e-10, atol: 1e-12, ..OdeOptions::default() })?;
+    let drag = if c.is_drag_free() {
+        None
+    } else {
+        let dspec = DragEfhSurfaceSpec { base: spec.clone(), conditions: c, pop_m_s: a.pop_m_s };
+        Some(constant_efh_surface_with_drag(&dspec, &DragSurfaceOptions::default())?)
+    };
+    let s: &dyn EfhLike = match &drag {
+        Some(d) => d,
+        None => &free,
+    };
+    let difference = drag.as_ref().map(|d| d.max_difference_from_m(&free));
     let pts = s.points(a.spacing_m);
     let x30 = s.x_where_angle_reaches(a.buildable_deg.to_radians());
     let points: Vec<_> = pts
@@ -122,7 +133,7 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
             );
         }
         for (j, frac) in [0.25, 0.5, 0.75, 1.0].iter().enumerate() {
-            let x = s.edge_x_m() + frac * (s.end_x_m() - s.edge_x_m());
+            let x = s.edge().0 + frac * (s.end_x_m() - s.edge().0);
             if let Some(v) = s.takeoff_speed_m_s(x) {
                 if let Ok(f) = fly(&Launch::from_lip(v, spec.takeoff_angle_rad), &c, &s, &FlightOptions::default()) {
                     let path: Vec<_> = f.samples(60).iter().map(|p| (p.position_m[0], p.position_m[1])).collect();
@@ -132,10 +143,13 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
             }
         }
         let fig = Figure::new(
-            "Constant-EFH landing surface (Eq. 20)",
+            "Constant-EFH landing surface",
             format!(
-                "θT = {}°, EFH = {efh_label} m, boundary ({} m, {} m), drag-free",
-                a.takeoff_deg, a.end_x_m, a.end_y_m
+                "θT = {}°, EFH = {efh_label} m, boundary ({} m, {} m), {}",
+                a.takeoff_deg,
+                a.end_x_m,
+                a.end_y_m,
+                if drag.is_some() { "with drag" } else { "drag-free" }
             ),
             vec![chart],
         );
@@ -146,20 +160,27 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
             "takeoff_deg": a.takeoff_deg,
             "efh_m": a.efh_m,
             "efh_table": a.efh_table,
-            "edge_x_m": s.edge_x_m(),
-            "edge_y_m": s.edge_y_m(),
+            "edge_x_m": s.edge().0,
+            "edge_y_m": s.edge().1,
+            "with_drag": drag.is_some(),
+            "max_difference_from_drag_free_m": difference.map(|d| d.0),
+            "max_difference_at_x_m": difference.map(|d| d.1),
             "buildable_limit_x_m": x30,
             "points": points,
         }));
     } else {
         let mut kv = KeyValues::new();
-        kv.num("surface starts at x", s.edge_x_m(), 3, "m").num("surface starts at y", s.edge_y_m(), 3, "m").opt(
+        kv.num("surface starts at x", s.edge().0, 3, "m").num("surface starts at y", s.edge().1, 3, "m").opt(
             &format!("reaches the {}° buildable limit at x", a.buildable_deg),
             x30,
             2,
             "m",
         );
-        println!("Constant-EFH surface: θT {}°, EFH {efh_label} m (drag-free, Eq. 20)\n{}", a.takeoff_deg, kv.render());
+        if let Some((d, x)) = difference {
+            kv.num("largest height difference from the drag-free Eq. 20 surface", d, 3, "m").num("  at x", x, 2, "m");
+        }
+        let model = if drag.is_some() { "with drag: shooting, Sec. V" } else { "drag-free, Eq. 20" };
+        println!("Constant-EFH surface: θT {}°, EFH {efh_label} m ({model})\n{}", a.takeoff_deg, kv.render());
         let mut t = Table::new(&["x (m)", "y (m)", "pitch (°)", "takeoff speed (m/s)"]);
         for &(x, y) in &pts {
             t.row(vec![
@@ -173,3 +194,36 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     }
     Ok(())
 }
+
+/// What the command needs of either surface (drag-free Eq. 20, or with drag).
+trait EfhLike: Profile {
+    fn points(&self, spacing_m: f64) -> Vec<(f64, f64)>;
+    fn x_where_angle_reaches(&self, pitch_rad: f64) -> Option<f64>;
+    fn takeoff_speed_m_s(&self, x_m: f64) -> Option<f64>;
+    fn edge(&self) -> (f64, f64);
+    fn end_x_m(&self) -> f64;
+}
+
+macro_rules! efh_like {
+    ($t:ty) => {
+        impl EfhLike for $t {
+            fn points(&self, spacing_m: f64) -> Vec<(f64, f64)> {
+                <$t>::points(self, spacing_m)
+            }
+            fn x_where_angle_reaches(&self, pitch_rad: f64) -> Option<f64> {
+                <$t>::x_where_angle_reaches(self, pitch_rad)
+            }
+            fn takeoff_speed_m_s(&self, x_m: f64) -> Option<f64> {
+                <$t>::takeoff_speed_m_s(self, x_m)
+            }
+            fn edge(&self) -> (f64, f64) {
+                (self.edge_x_m(), self.edge_y_m())
+            }
+            fn end_x_m(&self) -> f64 {
+                <$t>::end_x_m(self)
+            }
+        }
+    };
+}
+efh_like!(EfhSurface);
+efh_like!(DragEfhSurface);

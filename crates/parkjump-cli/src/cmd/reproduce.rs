@@ -411,7 +411,40 @@ fn fig9(out: &Out, c: &Conditions) -> anyhow::Result<Vec<Claim>> {
         vec![top, bottom],
     );
     out.svg("fig9_pop_efh.svg", &fig.to_svg())?;
+    // "the drag effect in this case nearly cancels the effect on range from the positive pop"
+    let x_free = fly(&Launch::from_lip(17.0, theta), &free, &s, &FlightOptions::default())?.landing.x_m;
+    let x_popped_drag =
+        fly(&Launch::from_lip(17.0, theta).with_pop(1.2), c, &s, &FlightOptions::default())?.landing.x_m;
+    let x_popped_free =
+        fly(&Launch::from_lip(17.0, theta).with_pop(1.2), &free, &s, &FlightOptions::default())?.landing.x_m;
+    // Sec. V: "similar safe surfaces incorporating air drag ... differ only marginally".
+    use parkjump::design::{constant_efh_surface_with_drag, DragEfhSurfaceSpec, DragSurfaceOptions};
+    let drag_surface = constant_efh_surface_with_drag(
+        &DragEfhSurfaceSpec {
+            base: EfhSurfaceSpec { forward_to_x_m: None, ..spec.clone() },
+            conditions: *c,
+            pop_m_s: 0.0,
+        },
+        &DragSurfaceOptions::default(),
+    )?;
+    let (dy, at_x) = drag_surface.max_difference_from_m(&s);
     Ok(vec![
+        Claim {
+            item: "Fig. 9".into(),
+            claim: "pop +1.2 m/s with drag lands close to the no-pop drag-free path (17 m/s)".into(),
+            paper: "nearly cancels".into(),
+            ours: format!("{x_popped_drag:.2} m vs {x_free:.2} m (pop without drag: {x_popped_free:.2} m)"),
+            agrees: (x_popped_drag - x_free).abs() < 0.25 * (x_popped_free - x_free).abs(),
+            note: "agrees when drag removes at least 75 % of the range the pop adds".into(),
+        },
+        Claim {
+            item: "Sec. V".into(),
+            claim: "the constant-EFH surface with drag differs only marginally from Eq. 20's (θT 25°, h 1 m, to (40, −10))".into(),
+            paper: "marginal".into(),
+            ours: format!("{dy:.3} m at x = {at_x:.1} m"),
+            agrees: dy < 0.5,
+            note: "largest height difference over a 40 m, 10 m-drop landing; taken as marginal below 0.5 m (1.25 % of the length)".into(),
+        },
         claim("Fig. 9", "EFH with pop −1.2 m/s (smallest over 8–18 m/s)", 0.639, extremes[0], 0.01, "m", ""),
         claim(
             "Fig. 9",

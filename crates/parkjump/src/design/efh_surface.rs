@@ -666,7 +666,8 @@ impl EfhSurface {
             dx = span / most;
         }
         // i·dx < span for i < ceil(span/dx), so every interior x is short of b.
-        let n = (span / dx).ceil() as usize;
+        // (capped: rounding in span/dx must not add a point past MAX_POINTS)
+        let n = ((span / dx).ceil() as usize).min(MAX_POINTS - 1);
         let mut out: Vec<(f64, f64)> = (0..n).map(|i| a + dx * i as f64).map(|x| (x, self.height_m(x))).collect();
         out.push((b, self.height_m(b)));
         out
