@@ -566,6 +566,20 @@ fn design_contract_keys_build_sheet_and_spec_file() {
     // A flag overrides the file.
     let w = json(&["design", "--spec", spec.to_str().unwrap(), "--efh-m", "0.8", "--json"]);
     assert!((f(&w, "efh_m") - 0.8).abs() < 1e-12);
+    // The start given by its height above the lip instead of the approach length.
+    let h = json(&[
+        "design",
+        "--slope-deg",
+        "15",
+        "--start-height-m",
+        &f(&v, "start_height_above_lip_m").to_string(),
+        "--takeoff-deg",
+        "25",
+        "--efh-m",
+        "0.5",
+        "--json",
+    ]);
+    assert!((f(&h, "approach_length_m") - 40.0).abs() < 1e-3);
     let bad = temp_file("bad.toml", "slope_deg = 15\nslope = 3\n");
     fails(&["design", "--spec", bad.to_str().unwrap()], "slope");
     // Feet: stations every foot, and a build sheet in feet.

@@ -34,6 +34,9 @@ pub struct DesignInputs {
     /// Approach length along the slope from the start (rest) to the transition, m
     #[arg(long, value_name = "M")]
     pub approach_length_m: Option<f64>,
+    /// Or: height of the start above the lip, m (the approach length is solved for)
+    #[arg(long, value_name = "M", conflicts_with = "approach_length_m")]
+    pub start_height_m: Option<f64>,
     /// Takeoff angle θ_T, degrees (positive: rising)
     #[arg(long, value_name = "DEG")]
     pub takeoff_deg: Option<f64>,
@@ -95,6 +98,7 @@ impl DesignInputs {
             slope_deg,
             terrain,
             approach_length_m,
+            start_height_m,
             takeoff_deg,
             efh_m,
             radius_m,
@@ -188,6 +192,7 @@ pub fn spec_from(
     Ok(JumpSpec {
         parent,
         approach_length_m: i.approach_length_m.unwrap_or(d.approach_length_m),
+        start_height_above_lip_m: i.start_height_m,
         transition: match (i.transition_max_g, i.radius_m) {
             (Some(g), _) => TransitionSpec::ClothoidCircleClothoid { max_normal_accel_g: g },
             (None, Some(r)) => TransitionSpec::Circular { radius_m: r },
@@ -245,12 +250,10 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     }
     let (u, k) = if ft { ("ft", 1.0 / M_PER_FT) } else { ("m", 1.0) };
     let mut kv = KeyValues::new();
-    kv.num("design speed (fastest snow and air)", d.design_speed_m_s, 2, "m/s").num(
-        "takeoff angle built",
-        d.takeoff_angle_rad.to_degrees(),
-        1,
-        "°",
-    );
+    kv.num("approach length", d.approach_length_m * k, 2, u)
+        .num("start above the lip", d.start_height_above_lip_m * k, 2, u)
+        .num("design speed (fastest snow and air)", d.design_speed_m_s, 2, "m/s")
+        .num("takeoff angle built", d.takeoff_angle_rad.to_degrees(), 1, "°");
     if d.takeoff_angle_steps_lowered > 0 {
         kv.text("note", format!("takeoff angle lowered by {}° to fit the space box", d.takeoff_angle_steps_lowered));
     }

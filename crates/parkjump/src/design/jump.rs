@@ -173,6 +173,9 @@ pub struct JumpSpec {
     pub parent: Parent,
     /// L_A, along the parent from the start (at rest) to the transition, m.
     pub approach_length_m: f64,
+    /// Give the start by its height above the lip instead, m: the approach
+    /// length is then solved for (bounded Brent) and `approach_length_m` ignored.
+    pub start_height_above_lip_m: Option<f64>,
     /// The transition.
     pub transition: TransitionSpec,
     /// θ_T, rad, positive rising, in (0, 60°].
@@ -215,6 +218,7 @@ impl Default for JumpSpec {
         Self {
             parent: Parent::Slope { pitch_rad: 15f64.to_radians() },
             approach_length_m: 100.0,
+            start_height_above_lip_m: None,
             transition: TransitionSpec::Circular { radius_m: 15.0 },
             takeoff_angle_rad: 25f64.to_radians(),
             takeoff_length_m: None,
@@ -258,6 +262,9 @@ impl JumpSpec {
             within("parent pitch_deg", pitch_rad.to_degrees(), 0.5, 45.0, "°")?;
         }
         positive("approach_length_m", self.approach_length_m)?;
+        if let Some(h) = self.start_height_above_lip_m {
+            within("start_height_above_lip_m", h, 0.1, 500.0, " m")?;
+        }
         match self.transition {
             TransitionSpec::Circular { radius_m } => within("transition radius_m", radius_m, 1.0, 200.0, " m")?,
             TransitionSpec::ClothoidCircleClothoid { max_normal_accel_g } => {
@@ -447,6 +454,10 @@ pub struct JumpDesign {
     pub gravity_m_s2: f64,
     /// Design (maximum) lip speed, m/s.
     pub design_speed_m_s: f64,
+    /// Approach length built (given, or solved from the start height), m.
+    pub approach_length_m: f64,
+    /// Height of the start above the lip, m.
+    pub start_height_above_lip_m: f64,
     /// Takeoff ramp length used, m.
     pub takeoff_length_m: f64,
     /// Transition (circle) radius used, m.
@@ -882,6 +893,10 @@ impl JumpDesign {
 /// angle down to [`MIN_TAKEOFF_ANGLE_RAD`] (naming the shortfall).
 pub fn design_jump(spec: &JumpSpec) -> Result<JumpDesign> {
     spec.validate()?;
+    if let Some(hs) = spec.start_height_above_lip_m {
+        let l = approach_length_for_start_height_m(spec, hs)?;
+        return design_jump(&JumpSpec { approach_length_m: l, start_height_above_lip_m: None, ..spec.clone() });
+    }
     let mut theta = spec.takeoff_angle_rad;
     let mut steps = 0;
     let mut last_short: Option<String> = None;
@@ -940,6 +955,57 @@ pub fn design_jump(spec: &JumpSpec) -> Result<JumpDesign> {
         theta = next;
         steps += 1;
     }
+}
+
+/// Longest approach the start-height search considers, m.
+const MAX_APPROACH_M: f64 = 3000.0;
+
+/// The approach length whose start stands `start_height_m` above the lip
+/// (at the spec's takeoff angle, with its takeoff length and transition
+/// sizing): Brent on the lip's drop below the start, bracketed from the
+/// straight-slope geometry. A start too low for the design rider to reach the
+/// lip reads as "too short" (the rider stops), which keeps the bracket's sign.
+///
+/// # Errors
+/// No approach up to [`MAX_APPROACH_M`] puts the start that high.
+pub fn approach_length_for_start_height_m(spec: &JumpSpec, start_height_m: f64) -> Result<f64> {
+    let theta = spec.takeoff_angle_rad;
+    let f = |l: f64| -> f64 {
+        let s = JumpSpec { approach_length_m: l, start_height_above_lip_m: None, ..spec.clone() };
+        match size_takeoff(&s, theta) {
+            Ok((t, _, _)) => -t.lip.1 - start_height_m,
+            Err(_) => -start_height_m,
+        }
+    };
+    // First guess from a straight slope and a 4 m ramp: drop = L sinθA − R(cosθA − cosθT) − L_TO sinθT.
+    let (pitch, r) = match (&spec.parent, spec.transition) {
+        (Parent::Slope { pitch_rad }, TransitionSpec::Circular { radius_m }) => (*pitch_rad, radius_m),
+        (Parent::Slope { pitch_rad }, _) => (*pitch_rad, 15.0),
+        (Parent::Terrain(p), _) => (-p.angle_rad(0.0), 15.0),
+    };
+    let rise = r * (pitch.cos() - theta.cos()) + spec.takeoff_length_m.unwrap_or(4.0) * theta.sin();
+    let guess = ((start_height_m + rise) / pitch.sin().max(0.01)).clamp(1.0, MAX_APPROACH_M);
+    let (mut lo, mut hi) = ((0.5 * guess).max(0.5), (2.0 * guess).min(MAX_APPROACH_M));
+    let (mut flo, mut fhi) = (f(lo), f(hi));
+    for _ in 0..20 {
+        if flo <= 0.0 && fhi >= 0.0 {
+            break;
+        }
+        if flo > 0.0 {
+            lo = (0.5 * lo).max(0.5);
+            flo = f(lo);
+        }
+        if fhi < 0.0 {
+            hi = (2.0 * hi).min(MAX_APPROACH_M);
+            fhi = f(hi);
+        }
+    }
+    if !(flo <= 0.0 && fhi >= 0.0) {
+        return Err(Error::Infeasible(format!(
+            "no approach length between {lo:.1} m and {hi:.1} m puts the start {start_height_m} m above the lip"
+        )));
+    }
+    brent(f, lo, hi, flo, fhi, 1e-4)
 }
 
 fn design_at(spec: &JumpSpec, theta: f64, steps: usize) -> Result<JumpDesign> {
@@ -1060,6 +1126,8 @@ fn design_at(spec: &JumpSpec, theta: f64, steps: usize) -> Result<JumpDesign> {
         efh_m: spec.efh_m,
         gravity_m_s2: g,
         design_speed_m_s: v,
+        approach_length_m: spec.approach_length_m,
+        start_height_above_lip_m: -lip.1,
         takeoff_length_m: takeoff.length,
         transition_radius_m: takeoff.radius,
         transition_peak_normal_g: peak,
@@ -1352,5 +1420,21 @@ mod tests {
             let e = efh_drag_free_m(x, p.y_m, p.slope, d.takeoff_angle_rad).unwrap();
             assert!((e - spec.efh_m).abs() < 1e-3, "x = {x}: EFH {e}");
         }
+    }
+
+    #[test]
+    fn start_height_gives_the_matching_approach_length() {
+        let by_length = design_jump(&JumpSpec::default()).unwrap();
+        let hs = by_length.start_height_above_lip_m;
+        let by_height = design_jump(&JumpSpec { start_height_above_lip_m: Some(hs), ..JumpSpec::default() }).unwrap();
+        assert!((by_height.approach_length_m - 100.0).abs() < 1e-3, "{}", by_height.approach_length_m);
+        assert!((by_height.start_height_above_lip_m - hs).abs() < 1e-4);
+        assert!((by_height.design_speed_m_s - by_length.design_speed_m_s).abs() < 1e-4);
+        // Closed form on the straight slope: L sinθA − R(cosθA − cosθT) − L_TO sinθT.
+        let (a, t) = (deg(15.0), deg(25.0));
+        let drop = 100.0 * a.sin() - 15.0 * (a.cos() - t.cos()) - by_length.takeoff_length_m * t.sin();
+        assert!((hs - drop).abs() < 1e-6, "{hs} vs {drop}");
+        let e = design_jump(&JumpSpec { start_height_above_lip_m: Some(-1.0), ..JumpSpec::default() }).unwrap_err();
+        assert!(e.to_string().contains("start_height_above_lip_m"), "{e}");
     }
 }
