@@ -313,6 +313,11 @@ fn analyze_a_surveyed_tabletop() {
     let e16 = parkjump::impact::tabletop_efh_eq16_m(20.0, 1.5, 6.1, 30f64.to_radians(), 20f64.to_radians());
     assert!((s["efh_m"].as_f64().unwrap() - e16).abs() < 0.01, "{} vs {e16}", s["efh_m"]);
     assert!(!v["soft_zones"].as_array().unwrap().is_empty());
+    // The surveyed 3 m of straight ramp: no inverting curvature, 3 m / cos 20° of straight takeoff.
+    let inv = &v["inversion"];
+    assert!((inv["straight_length_m"].as_f64().unwrap() - 3.0 / 20f64.to_radians().cos()).abs() < 0.1, "{inv}");
+    assert!(inv["rotation_deg"].as_f64().unwrap() < 2.0);
+    assert_eq!(inv["risk"], "ok");
     // The same survey in feet gives the same answer.
     let pf = temp_file("tt_ft.csv", &tabletop_survey("", 1.0 / 0.3048));
     let w = json(&[

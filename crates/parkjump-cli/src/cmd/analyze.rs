@@ -108,7 +108,63 @@ pub fn run(a: &AnalyzeArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     if let Some(first) = loaded.first_angle_rad {
         extra["first_reading_angle_deg"] = json!(first.to_degrees());
     }
+    // The survey's takeoff (x < 0), if it has one: the inversion risk at the lip for
+    // the fastest rider who still lands on the surveyed landing.
+    // At a vertical face (several points at x = 0) the ramp keeps its top, the lip.
+    let mut ramp: Vec<(f64, f64)> = loaded.points_m.iter().copied().filter(|p| p.0 < -1e-9).collect();
+    if let Some(top) = loaded.points_m.iter().filter(|p| p.0.abs() <= 1e-9).map(|p| p.1).reduce(f64::max) {
+        ramp.push((0.0, top));
+    }
+    if let Some(inv) = lip_inversion(&ramp, &p, &surface, takeoff_rad, &loaded.smoothing)? {
+        extra["inversion"] = inv;
+    }
     emit(&p, &surface, Some(&landing), takeoff_rad, &c, &a.report, &title, extra)
+}
+
+/// Inversion at the lip (Sec. IV) when the survey includes at least 1 m of the
+/// takeoff ramp: the concave radius fitted over the last 3 m (or all of the
+/// ramp surveyed), the straight length before the lip, for the fastest rider
+/// that lands on the surveyed landing (its takeoff speed and jump distance).
+fn lip_inversion(
+    ramp: &[(f64, f64)],
+    p: &EfhProfile,
+    landing: &impl Profile,
+    takeoff_rad: f64,
+    smoothing: &parkjump::surfaces::SmoothingOptions,
+) -> anyhow::Result<Option<serde_json::Value>> {
+    use parkjump::analysis::inversion::{
+        inversion, straight_length_before_lip_m, takeoff_radius_from_profile, InversionSpec, InversionThresholds,
+        DEFAULT_FIT_LENGTH_M, DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M,
+    };
+    let span = ramp.iter().map(|q| -q.0).fold(0.0, f64::max);
+    if ramp.len() < 5 || span < 1.0 {
+        return Ok(None);
+    }
+    let Some(fast) = p.stations.iter().filter(|s| s.takeoff_speed_m_s.is_some()).last() else { return Ok(None) };
+    let ramp_profile = MeasuredProfile::fit(ramp, smoothing)?;
+    let lip = ramp_profile.x_end_m();
+    let fit =
+        takeoff_radius_from_profile(&ramp_profile, lip, DEFAULT_FIT_LENGTH_M.min(lip - ramp_profile.x_start_m()))?;
+    let straight = straight_length_before_lip_m(&ramp_profile, lip, DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M)?;
+    let spec = InversionSpec {
+        takeoff_speed_m_s: fast.takeoff_speed_m_s.unwrap_or(0.0),
+        takeoff_radius_m: fit.takeoff_radius_m(),
+        takeoff_angle_rad: takeoff_rad,
+        landing_pitch_rad: (-landing.angle_rad(fast.x_m)).clamp(0.0, 80f64.to_radians()),
+        jump_distance_m: fast.x_m,
+        straight_length_m: Some(straight),
+        thresholds: InversionThresholds::default(),
+    };
+    let inv = inversion(&spec)?;
+    let mut v = serde_json::to_value(inv)?;
+    v["takeoff_radius_m"] =
+        if fit.takeoff_radius_m().is_finite() { json!(fit.takeoff_radius_m()) } else { json!(null) };
+    v["radius_fit_from_x_m"] = json!(fit.from_x_m);
+    v["radius_fit_to_x_m"] = json!(fit.to_x_m);
+    v["straight_length_m"] = json!(straight);
+    v["for_takeoff_speed_m_s"] = json!(spec.takeoff_speed_m_s);
+    v["for_jump_distance_m"] = json!(spec.jump_distance_m);
+    Ok(Some(v))
 }
 
 /// Prints/writes an EFH profile in every requested form; `extra` JSON keys are merged in.
@@ -155,6 +211,37 @@ pub fn emit(
     }
     if let Some(w) = extra["smoothing_half_window_m"].as_f64() {
         kv.num("survey smoothing window (half width)", w, 2, "m");
+    }
+    let inv = &extra["inversion"];
+    if inv.is_object() {
+        let r = inv["takeoff_radius_m"].as_f64().map_or("straight or convex".to_string(), |r| format!("{r:.2} m"));
+        kv.text(
+            "takeoff curvature at the lip",
+            format!(
+                "radius {r}, fitted over x = {:.2} … {:.2} m",
+                inv["radius_fit_from_x_m"].as_f64().unwrap_or(f64::NAN),
+                inv["radius_fit_to_x_m"].as_f64().unwrap_or(f64::NAN)
+            ),
+        )
+        .text(
+            "inversion (Sec. IV, rigid rider)",
+            format!(
+                "{:.0}° in the air, {:.0}° total backward angle: {} (fastest landing: {:.1} m/s to x = {:.1} m)",
+                inv["rotation_deg"].as_f64().unwrap_or(f64::NAN),
+                inv["total_backward_angle_deg"].as_f64().unwrap_or(f64::NAN),
+                inv["risk"].as_str().unwrap_or("?"),
+                inv["for_takeoff_speed_m_s"].as_f64().unwrap_or(f64::NAN),
+                inv["for_jump_distance_m"].as_f64().unwrap_or(f64::NAN)
+            ),
+        )
+        .text(
+            "straight takeoff before the lip",
+            format!(
+                "{:.2} m (USTPC asks {:.2} m at that speed)",
+                inv["straight_length_m"].as_f64().unwrap_or(f64::NAN),
+                inv["ustpc_straight"]["required_m"].as_f64().unwrap_or(f64::NAN)
+            ),
+        );
     }
     println!("{title}\n{}", kv.render());
     let mut t = Table::new(&["x (m)", "y (m)", "takeoff (m/s)", "impact (m/s)", "EFH (m)", "note"]);
