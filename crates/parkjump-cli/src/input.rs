@@ -9,6 +9,7 @@ use std::path::Path;
 
 /// How to read a profile file.
 #[derive(Debug, Clone, Args)]
+#[command(next_help_heading = "Reading profile files")]
 pub struct ProfileFormatArgs {
     /// Length unit of the file: m or ft (angles are always degrees)
     #[arg(long, default_value = "m", value_name = "UNIT", global = true)]

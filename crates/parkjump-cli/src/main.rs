@@ -17,7 +17,7 @@ use std::process::ExitCode;
 /// ramp rising to the lip (takeoff). Flight and landing coordinates have
 /// their origin at the takeoff lip.
 #[derive(Debug, Parser)]
-#[command(name = "parkjump", version, about, long_about = None, allow_negative_numbers = true)]
+#[command(name = "parkjump", version, allow_negative_numbers = true)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -5,6 +5,7 @@ use parkjump::Conditions;
 
 /// Rider, snow and air. Defaults: the paper's Sec. III.B values.
 #[derive(Debug, Clone, Args)]
+#[command(next_help_heading = "Rider, snow and air (every command)")]
 pub struct RiderArgs {
     /// Rider mass, kg [default: 75]
     #[arg(long, value_name = "KG", global = true)]

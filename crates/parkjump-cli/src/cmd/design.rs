@@ -52,10 +52,10 @@ pub struct DesignInputs {
     /// Straight takeoff length, m [default: 0.3 s × design speed, USTPC]
     #[arg(long, value_name = "M")]
     pub takeoff_length_m: Option<f64>,
-    /// Friction range LO,HI [default: 0.04,0.12]; the design speed uses LO
+    /// Friction range LO,HI [default: 0.04,0.12]; the design speed uses LO (a single --friction pins it)
     #[arg(long, value_delimiter = ',', value_name = "LO,HI")]
     pub friction_range: Option<Vec<f64>>,
-    /// Drag-area range LO,HI, m² [default: 0.279,0.836]; the design speed uses LO
+    /// Drag-area range LO,HI, m² [default: 0.279,0.836]; the design speed uses LO (--cda-m2 or --no-drag pins it)
     #[arg(long, value_delimiter = ',', value_name = "LO,HI")]
     pub cda_range_m2: Option<Vec<f64>>,
     /// Pop range LO,HI, m/s [default: -2.6,1.2]
