@@ -45,6 +45,8 @@ enum Command {
     Compare(cmd::design::CompareArgs),
     /// A constant-EFH landing surface (Eq. 20): the same EFH at every takeoff speed
     EfhSurface(cmd::efh_surface::EfhSurfaceArgs),
+    /// Every combination of rider, snow and air values on one jump: speeds, pops, drag, wind… (Sec. II.C)
+    Sweep(cmd::sweep::SweepArgs),
     /// Reproduce the paper's tables and figures into a folder, with a report of agreement
     Reproduce(cmd::reproduce::ReproduceArgs),
 }
@@ -74,6 +76,7 @@ fn main() -> ExitCode {
         Command::Design(a) => cmd::design::run(a, &cli.rider),
         Command::Compare(a) => cmd::design::run_compare(a, &cli.rider),
         Command::EfhSurface(a) => cmd::efh_surface::run(a, &cli.rider),
+        Command::Sweep(a) => cmd::sweep::run(a, &cli.rider),
         Command::Reproduce(a) => cmd::reproduce::run(a, &cli.rider),
     };
     match result {

@@ -758,3 +758,56 @@ fn analyze_an_xlsx_survey_and_design_on_a_terrain_file() {
     assert!((f(&a, "jump_length_m") - f(&b, "jump_length_m")).abs() < 1e-3);
     assert!((f(&a, "snow_area_m2") / f(&b, "snow_area_m2") - 1.0).abs() < 1e-3);
 }
+
+#[test]
+fn sweep_flights_and_whole_jumps() {
+    let v = json(&[
+        "sweep",
+        "--takeoff-deg",
+        "20",
+        "--speeds-m-s",
+        "8:16:5",
+        "--pops-m-s",
+        "-1:1:3",
+        "--cdas-m2",
+        "0.279:0.836:2",
+        "--json",
+    ]);
+    let s = &v["summary"];
+    assert_eq!(s["cases"], 30);
+    assert_eq!(v["cases"].as_array().unwrap().len(), 30);
+    // Drag-free, one speed: the sweep's EFH is Eq. 16 at its landing.
+    let v = json(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "12", "--no-drag", "--json"]);
+    let c = &v["cases"][0];
+    let e16 = parkjump::impact::tabletop_efh_eq16_m(
+        c["landing_x_m"].as_f64().unwrap(),
+        1.5,
+        9.1,
+        30f64.to_radians(),
+        20f64.to_radians(),
+    );
+    assert!((c["efh_m"].as_f64().unwrap() - e16).abs() < 1e-9);
+    // Whole jump: speeds from slides over the friction range; Sec. V.A: ≈15.2 m/s at μ 0.04.
+    let v = json(&[
+        "sweep",
+        "--takeoff-deg",
+        "20",
+        "--approach-deg",
+        "15",
+        "--approach-length-m",
+        "100",
+        "--radius-m",
+        "15",
+        "--frictions",
+        "0.04:0.12:3",
+        "--landing-length-m",
+        "80",
+        "--json",
+    ]);
+    let speeds: Vec<f64> =
+        v["cases"].as_array().unwrap().iter().map(|c| c["takeoff_speed_m_s"].as_f64().unwrap()).collect();
+    assert!((speeds[0] - 15.19).abs() < 0.05 && speeds[2] < speeds[0], "{speeds:?}");
+    fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "8:16"], "LO:HI:N");
+    fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "8:16:0"], "speed_m_s");
+    fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "10", "--masses-kg", "70:-1:3"], "mass_kg");
+}

@@ -71,3 +71,31 @@ fn approach_study_sec3b(b: divan::Bencher) {
     let spec = ApproachStudySpec::default();
     b.bench(|| approach_study(divan::black_box(&spec), &ApproachOptions::default()).unwrap().dilemma);
 }
+
+#[divan::bench(sample_count = 10)]
+fn sweep_100k_drag_flights(b: divan::Bencher) {
+    // 100 speeds × 10 pops × 10 drag areas × 10 air densities onto the tabletop, in parallel.
+    use parkjump::sweep::{sweep_flights, Axis, ConditionAxes};
+    let s =
+        Tabletop { lip_height_m: 1.5, deck_m: 9.1, landing_pitch_rad: 30f64.to_radians(), landing_length_x_m: 80.0 }
+            .profile()
+            .unwrap();
+    let mut axes = ConditionAxes::fixed(Conditions::default());
+    axes.cda_m2 = Axis { lo: 0.279, hi: 0.836, count: 10 };
+    axes.air_density_kg_m3 = Axis { lo: 0.85, hi: 1.2, count: 10 };
+    let o = FlightOptions::default();
+    b.bench(|| {
+        sweep_flights(
+            20f64.to_radians(),
+            Axis { lo: 6.0, hi: 18.0, count: 100 },
+            Axis { lo: -2.6, hi: 1.2, count: 10 },
+            &axes,
+            &s,
+            1.5,
+            &o,
+        )
+        .unwrap()
+        .summary
+        .landed
+    });
+}

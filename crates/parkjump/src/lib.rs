@@ -8,6 +8,7 @@ pub mod error;
 pub mod impact;
 pub mod motion;
 pub mod surfaces;
+pub mod sweep;
 
 pub use conditions::{air_density_kg_m3, Conditions};
 pub use error::{Error, Result};

@@ -7,5 +7,6 @@ pub mod efh_surface;
 pub mod fly;
 pub mod inversion;
 pub mod reproduce;
+pub mod sweep;
 pub mod tabletop;
 pub mod takeoff;

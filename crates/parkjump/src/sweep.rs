@@ -1,0 +1,481 @@
+//! Mapping the whole space of rider, snow and air parameters (Sec. II.C):
+//! every combination of the given values, each flown (and, for a whole jump,
+//! slid down the approach first), in parallel.
+//!
+//! Two entry points:
+//! * [`sweep_flights`]: takeoff speeds given directly, × pop, drag area, air
+//!   density, wind, lift, mass: one flight per case.
+//! * [`sweep_jump`]: a standard approach–transition–takeoff in front of the
+//!   landing: for each friction × drag area × air density × wind × mass the
+//!   lip speed comes from a slide (computed once per combination), then one
+//!   flight per pop.
+//!
+//! A case that fails (the rider stops on the approach, flies past the end of
+//! the landing, …) is a result with its reason, not an error of the sweep.
+
+use crate::conditions::Conditions;
+use crate::error::{finite, Error, Result};
+use crate::motion::flight::{fly, FlightOptions, Launch};
+use crate::motion::slide::{slide, SlideOptions};
+use crate::surfaces::{Profile, StandardTakeoff};
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// Most cases one sweep may have (each costs a few µs; 10⁷ is about a minute).
+pub const MAX_CASES: usize = 10_000_000;
+/// Most values on one axis.
+pub const MAX_AXIS_VALUES: usize = 100_000;
+
+/// Values of one parameter: `count` evenly spaced from `lo` to `hi` (both
+/// included; `count` = 1 gives `lo`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Axis {
+    /// First value.
+    pub lo: f64,
+    /// Last value.
+    pub hi: f64,
+    /// Number of values (≥ 1).
+    pub count: usize,
+}
+
+impl Axis {
+    /// A single value.
+    pub fn fixed(v: f64) -> Self {
+        Self { lo: v, hi: v, count: 1 }
+    }
+    /// The i-th value.
+    pub fn value(&self, i: usize) -> f64 {
+        if self.count <= 1 {
+            self.lo
+        } else if i + 1 >= self.count {
+            self.hi
+        } else {
+            self.lo + (self.hi - self.lo) * i as f64 / (self.count - 1) as f64
+        }
+    }
+    fn validate(&self, field: &'static str) -> Result<()> {
+        finite(field, self.lo)?;
+        finite(field, self.hi)?;
+        if self.count == 0 || self.count > MAX_AXIS_VALUES {
+            return Err(Error::OutOfRange {
+                field,
+                value: self.count as f64,
+                limit: format!("the number of values must be between 1 and {MAX_AXIS_VALUES}"),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// The rider, snow and air axes shared by both sweeps. Each value replaces
+/// the corresponding field of `base`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ConditionAxes {
+    /// Conditions for everything not swept (g, vertical wind, …).
+    pub base: Conditions,
+    /// Kinetic friction μ (only [`sweep_jump`] uses it: flights do not touch snow).
+    pub friction: Axis,
+    /// Drag area C_dA, m².
+    pub cda_m2: Axis,
+    /// Air density ρ, kg/m³.
+    pub air_density_kg_m3: Axis,
+    /// Horizontal wind, m/s (positive downhill).
+    pub wind_x_m_s: Axis,
+    /// Lift-to-drag ratio.
+    pub lift_drag_ratio: Axis,
+    /// Rider mass, kg.
+    pub mass_kg: Axis,
+}
+
+impl ConditionAxes {
+    /// Every axis fixed at the value in `base`.
+    pub fn fixed(base: Conditions) -> Self {
+        Self {
+            base,
+            friction: Axis::fixed(base.friction),
+            cda_m2: Axis::fixed(base.cda_m2),
+            air_density_kg_m3: Axis::fixed(base.air_density_kg_m3),
+            wind_x_m_s: Axis::fixed(base.wind_x_m_s),
+            lift_drag_ratio: Axis::fixed(base.lift_drag_ratio),
+            mass_kg: Axis::fixed(base.mass_kg),
+        }
+    }
+    fn axes(&self) -> [(&'static str, &Axis); 6] {
+        [
+            ("friction", &self.friction),
+            ("cda_m2", &self.cda_m2),
+            ("air_density_kg_m3", &self.air_density_kg_m3),
+            ("wind_x_m_s", &self.wind_x_m_s),
+            ("lift_drag_ratio", &self.lift_drag_ratio),
+            ("mass_kg", &self.mass_kg),
+        ]
+    }
+    fn count(&self) -> usize {
+        self.axes().iter().map(|(_, a)| a.count).product()
+    }
+    /// The conditions of combination `k` (mixed radix over the six axes).
+    fn at(&self, mut k: usize) -> Conditions {
+        let mut v = [0.0; 6];
+        for (slot, (_, a)) in v.iter_mut().zip(self.axes()) {
+            *slot = a.value(k % a.count);
+            k /= a.count;
+        }
+        Conditions {
+            friction: v[0],
+            cda_m2: v[1],
+            air_density_kg_m3: v[2],
+            wind_x_m_s: v[3],
+            lift_drag_ratio: v[4],
+            mass_kg: v[5],
+            ..self.base
+        }
+    }
+    fn validate(&self) -> Result<()> {
+        for (name, a) in self.axes() {
+            a.validate(name)?;
+        }
+        // Every combination's conditions are valid iff the corners are (each field is checked alone).
+        self.at(0).validate()?;
+        let last = self.axes().iter().fold((0usize, 1usize), |(k, m), (_, a)| (k + (a.count - 1) * m, m * a.count)).0;
+        self.at(last).validate()
+    }
+}
+
+/// One case of a sweep and what happened.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Case {
+    /// The conditions flown.
+    pub conditions: Conditions,
+    /// No-pop takeoff speed at the lip, m/s (`None` if the rider never got there).
+    pub takeoff_speed_m_s: Option<f64>,
+    /// Pop, m/s.
+    pub pop_m_s: f64,
+    /// Landing x from the lip, m.
+    pub landing_x_m: Option<f64>,
+    /// Equivalent fall height, m.
+    pub efh_m: Option<f64>,
+    /// Impact speed, m/s.
+    pub impact_speed_m_s: Option<f64>,
+    /// Flight time, s.
+    pub flight_time_s: Option<f64>,
+    /// Why there is no landing, if there is none.
+    pub failure: Option<String>,
+}
+
+/// What the whole space looks like.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    /// Cases run.
+    pub cases: usize,
+    /// Cases that landed.
+    pub landed: usize,
+    /// Cases with EFH above the criterion.
+    pub over_criterion: usize,
+    /// The criterion, m.
+    pub criterion_m: f64,
+    /// Largest EFH, m, and the index of its case.
+    pub max_efh_m: Option<f64>,
+    /// Index of the case with the largest EFH.
+    pub max_efh_case: Option<usize>,
+    /// Shortest and longest landing, m.
+    pub landing_x_range_m: Option<(f64, f64)>,
+    /// Slowest and fastest takeoff, m/s.
+    pub takeoff_speed_range_m_s: Option<(f64, f64)>,
+}
+
+/// A sweep's cases and their summary.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Sweep {
+    /// Every case, in axis order (speed or friction fastest-varying first).
+    pub cases: Vec<Case>,
+    /// The overview.
+    pub summary: Summary,
+}
+
+fn summarize(cases: Vec<Case>, criterion_m: f64) -> Sweep {
+    let mut s = Summary {
+        cases: cases.len(),
+        landed: 0,
+        over_criterion: 0,
+        criterion_m,
+        max_efh_m: None,
+        max_efh_case: None,
+        landing_x_range_m: None,
+        takeoff_speed_range_m_s: None,
+    };
+    let widen = |r: Option<(f64, f64)>, v: f64| Some(r.map_or((v, v), |(a, b)| (a.min(v), b.max(v))));
+    for (i, c) in cases.iter().enumerate() {
+        if let Some(v) = c.takeoff_speed_m_s {
+            s.takeoff_speed_range_m_s = widen(s.takeoff_speed_range_m_s, v);
+        }
+        if let (Some(x), Some(e)) = (c.landing_x_m, c.efh_m) {
+            s.landed += 1;
+            s.over_criterion += usize::from(e > criterion_m);
+            s.landing_x_range_m = widen(s.landing_x_range_m, x);
+            if s.max_efh_m.is_none_or(|m| e > m) {
+                s.max_efh_m = Some(e);
+                s.max_efh_case = Some(i);
+            }
+        }
+    }
+    Sweep { cases, summary: s }
+}
+
+fn fly_case(c: Conditions, v0: f64, theta: f64, pop: f64, surface: &(impl Profile + Sync), o: &FlightOptions) -> Case {
+    match fly(&Launch::from_lip(v0, theta).with_pop(pop), &c, surface, o) {
+        Ok(f) => Case {
+            conditions: c,
+            takeoff_speed_m_s: Some(v0),
+            pop_m_s: pop,
+            landing_x_m: Some(f.landing.x_m),
+            efh_m: Some(f.landing.efh_m()),
+            impact_speed_m_s: Some(f.landing.speed_m_s()),
+            flight_time_s: Some(f.flight_time_s()),
+            failure: None,
+        },
+        Err(e) => Case {
+            conditions: c,
+            takeoff_speed_m_s: Some(v0),
+            pop_m_s: pop,
+            landing_x_m: None,
+            efh_m: None,
+            impact_speed_m_s: None,
+            flight_time_s: None,
+            failure: Some(e.to_string()),
+        },
+    }
+}
+
+fn check_count(n: usize) -> Result<()> {
+    if n > MAX_CASES {
+        return Err(Error::OutOfRange {
+            field: "number of cases",
+            value: n as f64,
+            limit: format!("must be at most {MAX_CASES}; use fewer values per parameter"),
+        });
+    }
+    Ok(())
+}
+
+/// Flies every combination of takeoff speed × pop × conditions from the lip
+/// (origin) at `takeoff_angle_rad` onto `surface`, in parallel. Case order:
+/// speed varies fastest, then pop, then the condition axes.
+///
+/// # Errors
+/// An invalid axis or corner condition, or more than [`MAX_CASES`] cases.
+pub fn sweep_flights(
+    takeoff_angle_rad: f64,
+    speeds_m_s: Axis,
+    pops_m_s: Axis,
+    axes: &ConditionAxes,
+    surface: &(impl Profile + Sync),
+    criterion_m: f64,
+    opts: &FlightOptions,
+) -> Result<Sweep> {
+    speeds_m_s.validate("speed_m_s")?;
+    pops_m_s.validate("pop_m_s")?;
+    axes.validate()?;
+    finite("takeoff_angle_rad", takeoff_angle_rad)?;
+    let (ns, np) = (speeds_m_s.count, pops_m_s.count);
+    let n = ns.checked_mul(np).and_then(|m| m.checked_mul(axes.count())).unwrap_or(usize::MAX);
+    check_count(n)?;
+    let cases: Vec<Case> = (0..n)
+        .into_par_iter()
+        .map(|i| {
+            let (is, ip, ic) = (i % ns, (i / ns) % np, i / (ns * np));
+            fly_case(axes.at(ic), speeds_m_s.value(is), takeoff_angle_rad, pops_m_s.value(ip), surface, opts)
+        })
+        .collect();
+    Ok(summarize(cases, criterion_m))
+}
+
+/// The whole jump: for every friction × drag area × air density × wind ×
+/// mass combination, the rider slides from rest down `geometry` (its own
+/// start at (0, 0), lip at its end) to the lip, then one flight per pop onto
+/// `landing` (origin at the lip). Slides are computed once per combination.
+/// Case order: pop varies fastest.
+///
+/// # Errors
+/// An invalid geometry, axis or corner condition, or too many cases.
+pub fn sweep_jump(
+    geometry: &StandardTakeoff,
+    pops_m_s: Axis,
+    axes: &ConditionAxes,
+    landing: &(impl Profile + Sync),
+    criterion_m: f64,
+    slide_opts: &SlideOptions,
+    opts: &FlightOptions,
+) -> Result<Sweep> {
+    pops_m_s.validate("pop_m_s")?;
+    axes.validate()?;
+    let approach = geometry.profile()?;
+    let np = pops_m_s.count;
+    let n = axes.count().checked_mul(np).unwrap_or(usize::MAX);
+    check_count(n)?;
+    let theta = geometry.takeoff_angle_rad;
+    let cases: Vec<Case> = (0..axes.count())
+        .into_par_iter()
+        .flat_map_iter(|k| {
+            let c = axes.at(k);
+            let lip = slide(&approach, 0.0, 0.0, &c, slide_opts).map(|s| s.end_speed_m_s());
+            (0..np).map(move |ip| {
+                let pop = pops_m_s.value(ip);
+                match &lip {
+                    Ok(v) => fly_case(c, *v, theta, pop, landing, opts),
+                    Err(e) => Case {
+                        conditions: c,
+                        takeoff_speed_m_s: None,
+                        pop_m_s: pop,
+                        landing_x_m: None,
+                        efh_m: None,
+                        impact_speed_m_s: None,
+                        flight_time_s: None,
+                        failure: Some(e.to_string()),
+                    },
+                }
+            })
+        })
+        .collect();
+    Ok(summarize(cases, criterion_m))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::impact::tabletop_efh_eq16_m;
+    use crate::surfaces::Tabletop;
+
+    fn table() -> crate::surfaces::Piecewise {
+        Tabletop { lip_height_m: 1.5, deck_m: 9.1, landing_pitch_rad: 30f64.to_radians(), landing_length_x_m: 60.0 }
+            .profile()
+            .unwrap()
+    }
+
+    #[test]
+    fn drag_free_sweep_matches_eq16_case_by_case() {
+        let axes = ConditionAxes::fixed(Conditions::drag_free());
+        let s = sweep_flights(
+            20f64.to_radians(),
+            Axis { lo: 6.0, hi: 16.0, count: 21 },
+            Axis::fixed(0.0),
+            &axes,
+            &table(),
+            1.5,
+            &FlightOptions::default(),
+        )
+        .unwrap();
+        assert_eq!(s.summary.cases, 21);
+        assert_eq!(s.summary.landed, 21);
+        for c in &s.cases {
+            let x = c.landing_x_m.unwrap();
+            let e16 = tabletop_efh_eq16_m(x, 1.5, 9.1, 30f64.to_radians(), 20f64.to_radians());
+            assert!((c.efh_m.unwrap() - e16).abs() < 1e-9);
+        }
+        // Faster is farther: the order of the cases is the order of the speed axis.
+        assert!(s.cases.windows(2).all(|w| w[1].landing_x_m > w[0].landing_x_m));
+        let over = s.cases.iter().filter(|c| c.efh_m.unwrap() > 1.5).count();
+        assert_eq!(s.summary.over_criterion, over);
+    }
+
+    #[test]
+    fn mixed_radix_covers_every_combination_once() {
+        let mut axes = ConditionAxes::fixed(Conditions::default());
+        axes.cda_m2 = Axis { lo: 0.279, hi: 0.836, count: 3 };
+        axes.air_density_kg_m3 = Axis { lo: 0.85, hi: 1.2, count: 2 };
+        let s = sweep_flights(
+            20f64.to_radians(),
+            Axis { lo: 10.0, hi: 14.0, count: 2 },
+            Axis { lo: -1.0, hi: 1.0, count: 2 },
+            &axes,
+            &table(),
+            1.5,
+            &FlightOptions::default(),
+        )
+        .unwrap();
+        assert_eq!(s.cases.len(), 2 * 2 * 3 * 2);
+        let mut keys: Vec<(u64, u64, u64, u64)> = s
+            .cases
+            .iter()
+            .map(|c| {
+                let t = c.takeoff_speed_m_s.unwrap();
+                (
+                    t.to_bits(),
+                    c.pop_m_s.to_bits(),
+                    c.conditions.cda_m2.to_bits(),
+                    c.conditions.air_density_kg_m3.to_bits(),
+                )
+            })
+            .collect();
+        keys.sort();
+        keys.dedup();
+        assert_eq!(keys.len(), 24);
+        // More drag, shorter jump (same speed and pop).
+        let x = |cda: f64| {
+            s.cases
+                .iter()
+                .find(|c| {
+                    c.conditions.cda_m2 == cda
+                        && c.pop_m_s == -1.0
+                        && c.takeoff_speed_m_s == Some(14.0)
+                        && c.conditions.air_density_kg_m3 == 0.85
+                })
+                .and_then(|c| c.landing_x_m)
+                .unwrap()
+        };
+        assert!(x(0.836) < x(0.279));
+    }
+
+    #[test]
+    fn jump_sweep_uses_the_slide_and_reports_failures() {
+        // The Sec. III.B jump: at 100 m the low-friction rider takes off at ≈15.2 m/s.
+        let geo = StandardTakeoff {
+            approach_pitch_rad: 15f64.to_radians(),
+            approach_length_m: 100.0,
+            radius_m: 15.0,
+            takeoff_angle_rad: 20f64.to_radians(),
+            takeoff_length_m: 4.0,
+        };
+        let mut axes = ConditionAxes::fixed(Conditions::default());
+        axes.friction = Axis { lo: 0.04, hi: 0.12, count: 3 };
+        let s = sweep_jump(
+            &geo,
+            Axis::fixed(0.0),
+            &axes,
+            &table(),
+            1.5,
+            &SlideOptions::default(),
+            &FlightOptions::default(),
+        )
+        .unwrap();
+        let v: Vec<f64> = s.cases.iter().map(|c| c.takeoff_speed_m_s.unwrap()).collect();
+        assert!((v[0] - 15.19).abs() < 0.05 && v[0] > v[1] && v[1] > v[2], "{v:?}");
+        // A landing too short for the fast rider is a failed case, not an error.
+        let short =
+            Tabletop { lip_height_m: 1.5, deck_m: 9.1, landing_pitch_rad: 30f64.to_radians(), landing_length_x_m: 5.0 }
+                .profile()
+                .unwrap();
+        let s =
+            sweep_jump(&geo, Axis::fixed(0.0), &axes, &short, 1.5, &SlideOptions::default(), &FlightOptions::default())
+                .unwrap();
+        assert!(s.cases[0].failure.as_deref().unwrap_or("").contains("past the end"));
+    }
+
+    #[test]
+    fn bad_axes_are_errors() {
+        let axes = ConditionAxes::fixed(Conditions::default());
+        let f = |speeds: Axis| {
+            sweep_flights(0.3, speeds, Axis::fixed(0.0), &axes, &table(), 1.5, &FlightOptions::default())
+        };
+        assert!(f(Axis { lo: 1.0, hi: 2.0, count: 0 }).unwrap_err().to_string().contains("speed_m_s"));
+        assert!(f(Axis { lo: f64::NAN, hi: 2.0, count: 2 }).is_err());
+        let mut bad = axes.clone();
+        bad.mass_kg = Axis { lo: 75.0, hi: -1.0, count: 3 };
+        let e = sweep_flights(0.3, Axis::fixed(10.0), Axis::fixed(0.0), &bad, &table(), 1.5, &FlightOptions::default());
+        assert!(e.unwrap_err().to_string().contains("mass_kg"));
+        let big = Axis { lo: 1.0, hi: 2.0, count: 100_000 };
+        let mut many = axes.clone();
+        many.cda_m2 = big;
+        let e = sweep_flights(0.3, big, Axis::fixed(0.0), &many, &table(), 1.5, &FlightOptions::default());
+        assert!(e.unwrap_err().to_string().contains("number of cases"));
+    }
+}
