@@ -221,7 +221,7 @@ fn summarize(cases: Vec<Case>, criterion_m: f64) -> Sweep {
     Sweep { cases, summary: s }
 }
 
-fn fly_case(c: Conditions, v0: f64, theta: f64, pop: f64, surface: &(impl Profile + Sync), o: &FlightOptions) -> Case {
+fn fly_case(c: Conditions, v0: f64, theta: f64, pop: f64, surface: &impl Profile, o: &FlightOptions) -> Case {
     match fly(&Launch::from_lip(v0, theta).with_pop(pop), &c, surface, o) {
         Ok(f) => Case {
             conditions: c,
@@ -268,7 +268,7 @@ pub fn sweep_flights(
     speeds_m_s: Axis,
     pops_m_s: Axis,
     axes: &ConditionAxes,
-    surface: &(impl Profile + Sync),
+    surface: &impl Profile,
     criterion_m: f64,
     opts: &FlightOptions,
 ) -> Result<Sweep> {
@@ -301,7 +301,7 @@ pub fn sweep_jump(
     geometry: &StandardTakeoff,
     pops_m_s: Axis,
     axes: &ConditionAxes,
-    landing: &(impl Profile + Sync),
+    landing: &impl Profile,
     criterion_m: f64,
     slide_opts: &SlideOptions,
     opts: &FlightOptions,
