@@ -110,8 +110,9 @@ impl ConditionAxes {
             ("mass_kg", &self.mass_kg),
         ]
     }
+    /// Number of combinations (saturating: an absurd product is caught by [`MAX_CASES`]).
     fn count(&self) -> usize {
-        self.axes().iter().map(|(_, a)| a.count).product()
+        self.axes().iter().fold(1usize, |n, (_, a)| n.saturating_mul(a.count))
     }
     /// The conditions of combination `k` (mixed radix over the six axes).
     fn at(&self, mut k: usize) -> Conditions {
@@ -134,10 +135,19 @@ impl ConditionAxes {
         for (name, a) in self.axes() {
             a.validate(name)?;
         }
-        // Every combination's conditions are valid iff the corners are (each field is checked alone).
-        self.at(0).validate()?;
-        let last = self.axes().iter().fold((0usize, 1usize), |(k, m), (_, a)| (k + (a.count - 1) * m, m * a.count)).0;
-        self.at(last).validate()
+        // Every combination's conditions are valid iff the two corners (all low
+        // ends, all high ends) are: each field is checked alone against an interval.
+        let corner = |hi: bool| Conditions {
+            friction: if hi { self.friction.hi } else { self.friction.lo },
+            cda_m2: if hi { self.cda_m2.hi } else { self.cda_m2.lo },
+            air_density_kg_m3: if hi { self.air_density_kg_m3.hi } else { self.air_density_kg_m3.lo },
+            wind_x_m_s: if hi { self.wind_x_m_s.hi } else { self.wind_x_m_s.lo },
+            lift_drag_ratio: if hi { self.lift_drag_ratio.hi } else { self.lift_drag_ratio.lo },
+            mass_kg: if hi { self.mass_kg.hi } else { self.mass_kg.lo },
+            ..self.base
+        };
+        corner(false).validate()?;
+        corner(true).validate()
     }
 }
 
@@ -277,7 +287,7 @@ pub fn sweep_flights(
     axes.validate()?;
     finite("takeoff_angle_rad", takeoff_angle_rad)?;
     let (ns, np) = (speeds_m_s.count, pops_m_s.count);
-    let n = ns.checked_mul(np).and_then(|m| m.checked_mul(axes.count())).unwrap_or(usize::MAX);
+    let n = ns.saturating_mul(np).saturating_mul(axes.count());
     check_count(n)?;
     let cases: Vec<Case> = (0..n)
         .into_par_iter()
@@ -310,7 +320,7 @@ pub fn sweep_jump(
     axes.validate()?;
     let approach = geometry.profile()?;
     let np = pops_m_s.count;
-    let n = axes.count().checked_mul(np).unwrap_or(usize::MAX);
+    let n = axes.count().saturating_mul(np);
     check_count(n)?;
     let theta = geometry.takeoff_angle_rad;
     let cases: Vec<Case> = (0..axes.count())
@@ -476,6 +486,14 @@ mod tests {
         let mut many = axes.clone();
         many.cda_m2 = big;
         let e = sweep_flights(0.3, big, Axis::fixed(0.0), &many, &table(), 1.5, &FlightOptions::default());
+        assert!(e.unwrap_err().to_string().contains("number of cases"));
+        // A product that overflows usize is caught, not a panic.
+        let mut huge = many.clone();
+        huge.air_density_kg_m3 = Axis { lo: 0.9, hi: 1.0, count: 100_000 };
+        huge.mass_kg = Axis { lo: 70.0, hi: 80.0, count: 100_000 };
+        huge.wind_x_m_s = Axis { lo: 0.0, hi: 1.0, count: 100_000 };
+        huge.lift_drag_ratio = Axis { lo: 0.0, hi: 0.1, count: 100_000 };
+        let e = sweep_flights(0.3, big, big, &huge, &table(), 1.5, &FlightOptions::default());
         assert!(e.unwrap_err().to_string().contains("number of cases"));
     }
 }
