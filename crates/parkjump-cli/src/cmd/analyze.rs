@@ -140,7 +140,7 @@ fn lip_inversion(
     if ramp.len() < 5 || span < 1.0 {
         return Ok(None);
     }
-    let Some(fast) = p.stations.iter().filter(|s| s.takeoff_speed_m_s.is_some()).last() else { return Ok(None) };
+    let Some(fast) = p.stations.iter().rev().find(|s| s.takeoff_speed_m_s.is_some()) else { return Ok(None) };
     let ramp_profile = MeasuredProfile::fit(ramp, smoothing)?;
     let lip = ramp_profile.x_end_m();
     let fit =
