@@ -958,7 +958,7 @@ pub fn design_jump(spec: &JumpSpec) -> Result<JumpDesign> {
 }
 
 /// Longest approach the start-height search considers, m.
-const MAX_APPROACH_M: f64 = 3000.0;
+pub const MAX_APPROACH_M: f64 = 3000.0;
 
 /// The approach length whose start stands `start_height_m` above the lip
 /// (at the spec's takeoff angle, with its takeoff length and transition
