@@ -77,14 +77,13 @@ use std::cell::{Cell, RefCell};
 use std::f64::consts::FRAC_PI_2;
 
 use super::efh_surface::{
-    EdgeReason, EfhSurface, EfhSurfaceSpec, EfhTarget, ForwardEnd, MAX_FORWARD_PITCH_RAD, MAX_POINTS,
-    MAX_TAKEOFF_ANGLE_RAD, SINGULAR_MARGIN,
+    first_x_at_pitch, sample_points, EdgeReason, EfhSurface, EfhSurfaceSpec, EfhTarget, ForwardEnd,
+    MAX_FORWARD_PITCH_RAD, MAX_TAKEOFF_ANGLE_RAD, SINGULAR_MARGIN,
 };
 use crate::conditions::Conditions;
 use crate::error::{finite, positive, within, Error, Result};
 use crate::motion::flight::FlightOptions;
 use crate::motion::ode::{integrate, DenseStep, OdeOptions, Stop};
-use crate::motion::root::brent;
 use crate::surfaces::{Profile, SurfacePoint};
 
 /// Closest approach to the lip, m: the backward integration ends here at the
@@ -119,9 +118,6 @@ const RAMP_LINE_MARGIN_M: f64 = 1e-9;
 /// [`DragEfhSurface::max_difference_from_m`] before the largest is refined
 /// by golden section (heights are cheap, so be generous).
 const DIFFERENCE_SAMPLES: usize = 4000;
-
-/// Root-finding width for [`DragEfhSurface::x_where_angle_reaches`], m.
-const ANGLE_X_TOL_M: f64 = 1e-12;
 
 /// What to design: the drag-free specification (θ_T, h, boundary point,
 /// optional forward continuation, g) plus the rider and air, and the pop.
@@ -959,19 +955,7 @@ impl DragEfhSurface {
     /// non-finite spacing gives just the two ends; the spacing is widened if
     /// it would give more than [`MAX_POINTS`] points.
     pub fn points(&self, spacing_m: f64) -> Vec<(f64, f64)> {
-        let (a, b) = (self.edge_x_m, self.end_x_m);
-        let span = b - a;
-        let mut dx = if spacing_m.is_finite() && spacing_m > 0.0 { spacing_m } else { span };
-        let most = (MAX_POINTS - 1) as f64;
-        if span / dx > most {
-            dx = span / most;
-        }
-        // i·dx < span for i < ceil(span/dx), so every interior x is short of b;
-        // the cap guards against ceil rounding up past MAX_POINTS − 1.
-        let n = ((span / dx).ceil() as usize).min(MAX_POINTS - 1);
-        let mut out: Vec<(f64, f64)> = (0..n).map(|i| a + dx * i as f64).map(|x| (x, self.height_m(x))).collect();
-        out.push((b, self.height_m(b)));
-        out
+        sample_points(self.edge_x_m, self.end_x_m, spacing_m, |x| self.height_m(x))
     }
 
     /// First x, m, where the surface descends at pitch `pitch_rad` (rad,
@@ -980,24 +964,7 @@ impl DragEfhSurface {
     /// at least that steep there, and `None` if it never gets that steep
     /// within its extent or the pitch is not in (−90°, 90°).
     pub fn x_where_angle_reaches(&self, pitch_rad: f64) -> Option<f64> {
-        if !(pitch_rad.is_finite() && pitch_rad.abs() < FRAC_PI_2) {
-            return None;
-        }
-        let target = -pitch_rad.tan();
-        let g = |x: f64| self.slope(x) - target;
-        let g0 = g(self.edge_x_m);
-        if g0 <= 0.0 {
-            return Some(self.edge_x_m);
-        }
-        let mut lo = (self.edge_x_m, g0);
-        for p in &self.pieces {
-            let hi = (p.x_hi, g(p.x_hi));
-            if hi.1 <= 0.0 {
-                return brent(g, lo.0, hi.0, lo.1, hi.1, ANGLE_X_TOL_M).ok();
-            }
-            lo = hi;
-        }
-        None
+        first_x_at_pitch(self.edge_x_m, self.pieces.iter().map(|p| p.x_hi), |x| self.slope(x), pitch_rad)
     }
 
     /// Largest height difference |y_drag(x) − y_other(x)|, m, over the x-range

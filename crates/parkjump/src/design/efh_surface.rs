@@ -658,19 +658,7 @@ impl EfhSurface {
     /// non-finite spacing gives just the two ends; the spacing is widened if
     /// it would give more than [`MAX_POINTS`] points.
     pub fn points(&self, spacing_m: f64) -> Vec<(f64, f64)> {
-        let (a, b) = (self.edge_x_m, self.end_x_m);
-        let span = b - a;
-        let mut dx = if spacing_m.is_finite() && spacing_m > 0.0 { spacing_m } else { span };
-        let most = (MAX_POINTS - 1) as f64;
-        if span / dx > most {
-            dx = span / most;
-        }
-        // i·dx < span for i < ceil(span/dx), so every interior x is short of b.
-        // (capped: rounding in span/dx must not add a point past MAX_POINTS)
-        let n = ((span / dx).ceil() as usize).min(MAX_POINTS - 1);
-        let mut out: Vec<(f64, f64)> = (0..n).map(|i| a + dx * i as f64).map(|x| (x, self.height_m(x))).collect();
-        out.push((b, self.height_m(b)));
-        out
+        sample_points(self.edge_x_m, self.end_x_m, spacing_m, |x| self.height_m(x))
     }
 
     /// First x, m, where the surface descends at pitch `pitch_rad` (rad,
@@ -680,24 +668,7 @@ impl EfhSurface {
     /// surface is already at least that steep there, and `None` if it never
     /// gets that steep within its extent or the pitch is not in (−90°, 90°).
     pub fn x_where_angle_reaches(&self, pitch_rad: f64) -> Option<f64> {
-        if !(pitch_rad.is_finite() && pitch_rad.abs() < FRAC_PI_2) {
-            return None;
-        }
-        let target = -pitch_rad.tan();
-        let g = |x: f64| self.slope(x) - target;
-        let g0 = g(self.edge_x_m);
-        if g0 <= 0.0 {
-            return Some(self.edge_x_m);
-        }
-        let mut lo = (self.edge_x_m, g0);
-        for p in &self.pieces {
-            let hi = (p.x_hi, g(p.x_hi));
-            if hi.1 <= 0.0 {
-                return brent(g, lo.0, hi.0, lo.1, hi.1, ANGLE_X_TOL_M).ok();
-            }
-            lo = hi;
-        }
-        None
+        first_x_at_pitch(self.edge_x_m, self.pieces.iter().map(|p| p.x_hi), |x| self.slope(x), pitch_rad)
     }
 
     /// The piece covering `x` (clamped to the extent).
@@ -715,6 +686,55 @@ impl EfhSurface {
         let curvature = a.cos() * tangent_argument_rate(x, y, h, dh, self.tan_t, self.cos2_t);
         SurfacePoint { y_m: y, slope, curvature_per_m: curvature }
     }
+}
+
+/// Points (x, y(x)) at a, a + dx, a + 2dx, … (all short of b) and then b;
+/// a non-positive or non-finite spacing gives just the two ends, and the
+/// spacing is widened if it would give more than [`MAX_POINTS`] points.
+/// Shared by the drag-free and the drag surfaces.
+pub(crate) fn sample_points(a: f64, b: f64, spacing_m: f64, height: impl Fn(f64) -> f64) -> Vec<(f64, f64)> {
+    let span = b - a;
+    let mut dx = if spacing_m.is_finite() && spacing_m > 0.0 { spacing_m } else { span };
+    let most = (MAX_POINTS - 1) as f64;
+    if span / dx > most {
+        dx = span / most;
+    }
+    // i·dx < span for i < ceil(span/dx), so every interior x is short of b;
+    // the cap guards against ceil rounding up past MAX_POINTS − 1.
+    let n = ((span / dx).ceil() as usize).min(MAX_POINTS - 1);
+    let mut out: Vec<(f64, f64)> = (0..n).map(|i| a + dx * i as f64).map(|x| (x, height(x))).collect();
+    out.push((b, height(b)));
+    out
+}
+
+/// First x where `slope(x)` reaches −tan(pitch) on a surface that steepens
+/// with x: the edge if it is already that steep there, else Brent on the first
+/// piece (ends `piece_ends`, ascending) where the sign changes; `None` if it
+/// never gets that steep or the pitch is not in (−90°, 90°).
+pub(crate) fn first_x_at_pitch(
+    edge_x_m: f64,
+    piece_ends: impl Iterator<Item = f64>,
+    slope: impl Fn(f64) -> f64,
+    pitch_rad: f64,
+) -> Option<f64> {
+    if !(pitch_rad.is_finite() && pitch_rad.abs() < FRAC_PI_2) {
+        return None;
+    }
+    let target = -pitch_rad.tan();
+    let g = |x: f64| slope(x) - target;
+    let g0 = g(edge_x_m);
+    if g0 <= 0.0 {
+        return Some(edge_x_m);
+    }
+    let mut lo = (edge_x_m, g0);
+    for x_hi in piece_ends {
+        let hi = (x_hi, g(x_hi));
+        if hi.1 <= 0.0 {
+            return brent(g, lo.0, hi.0, lo.1, hi.1, ANGLE_X_TOL_M).ok();
+        }
+        lo = hi;
+    }
+    None
 }
 
 impl Profile for EfhSurface {
