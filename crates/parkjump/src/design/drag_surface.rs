@@ -1323,7 +1323,7 @@ mod tests {
         assert_eq!(*pts.last().unwrap(), (40.0, s.height_m(40.0)));
         assert_eq!(pts.len(), ((40.0 - s.edge_x_m()) / 0.5).ceil() as usize + 1);
         assert_eq!(s.points(f64::NAN).len(), 2);
-        assert!(s.points(1e-300).len() <= MAX_POINTS);
+        assert!(s.points(1e-300).len() <= super::super::efh_surface::MAX_POINTS);
         // Outside the extent: the end tangents.
         let p = s.eval(45.0);
         assert!((p.y_m - (-10.0 + 5.0 * s.slope(40.0))).abs() < 1e-12);
