@@ -551,7 +551,11 @@ fn design_contract_keys_build_sheet_and_spec_file() {
         assert!((s - g - d).abs() < 1e-9 && d > -1e-9, "{r}");
         r["x_m"].as_f64().unwrap();
     }
-    // Stations every metre.
+    // Landmarks are stations of their own, named.
+    for part in ["transition", "takeoff", "lip", "constant_efh_landing", "bucket", "run_out"] {
+        assert!(sheet.iter().any(|r| r["part"] == part), "no {part} in the build sheet");
+    }
+    // Stations every metre (or closer, at landmarks).
     let x: Vec<f64> = sheet.iter().map(|r| r["x_m"].as_f64().unwrap()).collect();
     assert!(x.windows(2).all(|w| w[1] - w[0] <= 1.0 + 1e-9));
     // The lip is Table II's height above the parent slope (θA 15°, R 15 m, θT 25°) plus the

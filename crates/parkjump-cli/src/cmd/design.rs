@@ -242,7 +242,7 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs) -> anyhow::Result<()> {
             v["build_sheet_ft"] = json!(d
                 .build_sheet
                 .iter()
-                .map(|r| json!({"x_ft": r.x_m / M_PER_FT, "ground_y_ft": r.ground_y_m / M_PER_FT, "surface_y_ft": r.surface_y_m / M_PER_FT, "snow_depth_ft": r.snow_depth_m / M_PER_FT}))
+                .map(|r| json!({"x_ft": r.x_m / M_PER_FT, "ground_y_ft": r.ground_y_m / M_PER_FT, "surface_y_ft": r.surface_y_m / M_PER_FT, "snow_depth_ft": r.snow_depth_m / M_PER_FT, "part": r.part}))
                 .collect::<Vec<_>>());
         }
         print_json(&v);
@@ -278,21 +278,26 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         d.efh_m,
         kv.render()
     );
-    println!("Build sheet: height of snow above the ground at each station");
+    println!(
+        "Build sheet: height of snow above the ground at each station (every {} {u}, plus each landmark)",
+        if ft { 1.0 } else { spec.station_spacing_m }
+    );
     let mut t = Table::new(&[
         &format!("x ({u})"),
         &format!("ground ({u})"),
         &format!("surface ({u})"),
         &format!("snow depth ({u})"),
         &format!("width ({u})"),
+        "part",
     ]);
     for r in &d.build_sheet {
         t.row(vec![
-            format!("{:.1}", r.x_m * k),
+            format!("{:.2}", r.x_m * k),
             format!("{:.2}", r.ground_y_m * k),
             format!("{:.2}", r.surface_y_m * k),
             format!("{:.2}", r.snow_depth_m * k),
             format!("{:.1}", r.width_m * k),
+            r.part.to_string(),
         ]);
     }
     print!("{}", t.render());

@@ -439,6 +439,42 @@ pub struct BuildRow {
     pub snow_depth_m: f64,
     /// Width of the snow there (see the module docs), m.
     pub width_m: f64,
+    /// Which part of the jump the station is on (the part that starts there, at a landmark).
+    pub part: JumpPart,
+}
+
+/// The parts of a jump along the build sheet, in order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum JumpPart {
+    /// The curved transition from the approach.
+    Transition,
+    /// The straight takeoff ramp (starts where the transition ends).
+    Takeoff,
+    /// The lip: the top of the takeoff, then the short drop to the landing.
+    Lip,
+    /// The constant-EFH landing surface.
+    ConstantEfhLanding,
+    /// The straight landing at (at most) the buildable pitch after it.
+    StraightLanding,
+    /// The landing transition back to the ground.
+    Bucket,
+    /// Where the bucket rejoins the ground.
+    RunOut,
+}
+
+impl std::fmt::Display for JumpPart {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::Transition => "transition",
+            Self::Takeoff => "takeoff",
+            Self::Lip => "lip",
+            Self::ConstantEfhLanding => "constant-EFH landing",
+            Self::StraightLanding => "straight landing",
+            Self::Bucket => "bucket",
+            Self::RunOut => "run-out",
+        })
+    }
 }
 
 /// A designed jump. Ground-frame x unless the name says `_from_lip`.
@@ -829,6 +865,19 @@ pub(crate) fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
 }
 
 impl JumpDesign {
+    /// Where each part of the jump starts, ground-frame x, m, in order.
+    pub fn landmarks_x_m(&self) -> Vec<(JumpPart, f64)> {
+        let lx = self.lip_m.0;
+        vec![
+            (JumpPart::Transition, self.transition_start_x_m),
+            (JumpPart::Takeoff, lx - self.takeoff_length_m * self.takeoff_angle_rad.cos()),
+            (JumpPart::Lip, lx),
+            (JumpPart::ConstantEfhLanding, lx + self.efh_edge_x_from_lip_m),
+            (JumpPart::StraightLanding, lx + self.efh_end_x_from_lip_m),
+            (JumpPart::Bucket, lx + self.bucket_start_x_from_lip_m),
+            (JumpPart::RunOut, lx + self.bucket_end_x_from_lip_m),
+        ]
+    }
     /// Parent ground height at ground-frame x, m.
     pub fn ground_y_m(&self, x_m: f64) -> f64 {
         self.parent.y(x_m)
@@ -1167,14 +1216,18 @@ fn design_at(spec: &JumpSpec, theta: f64, steps: usize) -> Result<JumpDesign> {
     let (a, b) = (d.transition_start_x_m, d.snow_end_x_m());
     let n = ((b - a) / spec.station_spacing_m).floor() as usize;
     let mut rows: Vec<f64> = (0..=n).map(|i| a + spec.station_spacing_m * i as f64).collect();
-    if rows.last().is_some_and(|&x| x < b - 1e-9) {
-        rows.push(b);
-    }
+    // The landmarks a groomer stakes out, as stations of their own.
+    let marks = d.landmarks_x_m();
+    rows.extend(marks.iter().map(|m| m.1).filter(|&x| x > a && x < b));
+    rows.push(b);
+    rows.sort_by(f64::total_cmp);
+    rows.dedup_by(|x, y| (*x - *y).abs() < 1e-6);
     d.build_sheet = rows
         .into_iter()
         .map(|x| {
             let (gy, sy) = (d.parent.y(x), d.surface.height_m(x));
-            BuildRow { x_m: x, ground_y_m: gy, surface_y_m: sy, snow_depth_m: sy - gy, width_m: d.width_m(x) }
+            let part = marks.iter().rev().find(|m| x >= m.1 - 1e-6).map_or(JumpPart::Transition, |m| m.0);
+            BuildRow { x_m: x, ground_y_m: gy, surface_y_m: sy, snow_depth_m: sy - gy, width_m: d.width_m(x), part }
         })
         .collect();
     d.max_snow_depth_m = knots
