@@ -154,7 +154,7 @@ impl Slide {
 
 fn sample(p: &impl Profile, c: &Conditions, t: f64, x: f64, v: f64, s: f64) -> SlideSample {
     let sp = p.eval(x);
-    let (sin_a, cos_a) = sp.slope.atan().sin_cos();
+    let (sin_a, cos_a) = sin_cos_of_slope(sp.slope);
     let g = c.gravity_m_s2;
     let n = normal_per_mass(c, sin_a, cos_a, sp.curvature_per_m, v);
     SlideSample {
@@ -168,12 +168,20 @@ fn sample(p: &impl Profile, c: &Conditions, t: f64, x: f64, v: f64, s: f64) -> S
     }
 }
 
+/// (sin α, cos α) of the tangent angle α = atan(slope), without the
+/// trigonometric calls (this sits in the slide's right-hand side).
+fn sin_cos_of_slope(slope: f64) -> (f64, f64) {
+    // No overflow: profiles are limited to 89° (slope < 58).
+    let c = 1.0 / (1.0 + slope * slope).sqrt();
+    (slope * c, c)
+}
+
 /// N/m, m/s² (Eq. 4 with the wind's normal drag component).
 fn normal_per_mass(c: &Conditions, sin_a: f64, cos_a: f64, kappa: f64, v: f64) -> f64 {
     let eta = c.eta_per_m();
     let (rx, ry) = (v * cos_a - c.wind_x_m_s, v * sin_a - c.wind_y_m_s);
     let w_n = -c.wind_x_m_s * sin_a + c.wind_y_m_s * cos_a;
-    c.gravity_m_s2 * cos_a + kappa * v * v - eta * rx.hypot(ry) * w_n
+    c.gravity_m_s2 * cos_a + kappa * v * v - eta * (rx * rx + ry * ry).sqrt() * w_n
 }
 
 /// Tangential acceleration dv/dt, m/s².
@@ -182,7 +190,7 @@ fn tangential_accel(c: &Conditions, sin_a: f64, cos_a: f64, kappa: f64, v: f64) 
     let (rx, ry) = (v * cos_a - c.wind_x_m_s, v * sin_a - c.wind_y_m_s);
     let w_t = c.wind_x_m_s * cos_a + c.wind_y_m_s * sin_a;
     let n = normal_per_mass(c, sin_a, cos_a, kappa, v).max(0.0);
-    -c.gravity_m_s2 * sin_a - c.friction * n - eta * rx.hypot(ry) * (v - w_t)
+    -c.gravity_m_s2 * sin_a - c.friction * n - eta * (rx * rx + ry * ry).sqrt() * (v - w_t)
 }
 
 enum Outcome {
@@ -201,13 +209,13 @@ fn run(p: &impl Profile, x0: f64, v0: f64, c: &Conditions, opts: &SlideOptions) 
         let b = w[1];
         let rhs = |_t: f64, y: &[f64; 3]| {
             let sp = p.eval(y[0]);
-            let (sin_a, cos_a) = sp.slope.atan().sin_cos();
+            let (sin_a, cos_a) = sin_cos_of_slope(sp.slope);
             let v = y[1];
             [v * cos_a, tangential_accel(c, sin_a, cos_a, sp.curvature_per_m, v), v]
         };
         let events = |_t: f64, y: &[f64; 3]| {
             let sp = p.eval(y[0]);
-            let (sin_a, cos_a) = sp.slope.atan().sin_cos();
+            let (sin_a, cos_a) = sin_cos_of_slope(sp.slope);
             [b - y[0], y[1], normal_per_mass(c, sin_a, cos_a, sp.curvature_per_m, y[1])]
         };
         let remaining = opts.max_time_s - t;
@@ -263,7 +271,7 @@ pub fn slide(
     }
     if start_speed_m_s == 0.0 {
         let sp = profile.eval(start_x_m);
-        let (sin_a, cos_a) = sp.slope.atan().sin_cos();
+        let (sin_a, cos_a) = sin_cos_of_slope(sp.slope);
         if tangential_accel(c, sin_a, cos_a, sp.curvature_per_m, 0.0) <= 0.0 {
             return Err(Error::CannotStart {
                 x_m: start_x_m,
