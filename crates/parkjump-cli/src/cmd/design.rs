@@ -450,6 +450,7 @@ pub fn run_compare(a: &CompareArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         .num("snow, constant-EFH jump", c.constant_snow_area_m2, 1, "m² per m of width")
         .num("snow, constant-EFH jump without its bucket", c.constant_snow_area_to_ground_m2, 1, "m² per m of width")
         .num("snow, tabletop", c.tabletop_snow_area_m2, 1, "m² per m of width")
+        .num("  of which the shared transition and takeoff", c.takeoff_snow_area_m2, 1, "m² per m of width")
         .opt("constant-EFH jump exceeds the criterion from x", c.constant_exceeds_criterion_from_m, 2, "m");
     let under: Vec<String> = c.tabletop_under_criterion_m.iter().map(|(a, b)| format!("{a:.1}–{b:.1} m")).collect();
     kv.text("tabletop under the criterion", if under.is_empty() { "nowhere".into() } else { under.join(", ") });

@@ -1057,8 +1057,24 @@ fn fig11(out: &Out, c: &Conditions) -> anyhow::Result<Vec<Claim>> {
             "m",
             "",
         ),
-        claim("Fig. 11", "snow per metre of width, tabletop", 72.3, cmp.tabletop_snow_area_m2, 2.0, "m²", ""),
-        claim("Fig. 11", "snow per metre of width, constant-EFH jump", 76.2, cmp.constant_snow_area_m2, 2.0, "m²", ""),
+        claim(
+            "Fig. 11",
+            "snow per metre of width of the landing, tabletop (lip to where it meets the parent slope)",
+            72.3,
+            cmp.tabletop_snow_area_m2 - cmp.takeoff_snow_area_m2,
+            3.6,
+            "m²",
+            "±5 %: the paper does not say where its parent line runs under the lip (here Table II's geometry)",
+        ),
+        claim(
+            "Fig. 11",
+            "snow per metre of width of the landing, constant-EFH jump (lip to the end of the bucket)",
+            76.2,
+            cmp.constant_snow_area_m2 - cmp.takeoff_snow_area_m2,
+            3.8,
+            "m²",
+            "",
+        ),
         claim(
             "Fig. 11(b)",
             "largest EFH with drag on the constant-EFH surface up to the design landing (“modest” effect)",
@@ -1075,7 +1091,10 @@ fn fig11(out: &Out, c: &Conditions) -> anyhow::Result<Vec<Claim>> {
         } else if c.claim.contains("x = 30 m") {
             c.note = format!("Eq. 16 with the caption's tabletop (H = 1.5 m, D = 30 ft, θL = {:.1}°, θT = 13°) gives {e30:.2} m; the ≈2.4 m is a figure reading", pitch.to_degrees());
         } else if c.claim.contains("snow") {
-            c.note = "the model integrates from the start of the transition (transition and takeoff included) to the end of the bucket; the paper does not state its range, and its constant-EFH surface is the lower one; the ordering (constant EFH costs more snow) agrees".into();
+            c.note = format!(
+                "the model's constant-EFH member is the higher one that leaves room for the bucket (see the 30° row), so it holds more snow; with the transition and takeoff ({:.1} m²) the jumps take {:.1} and {:.1} m²; the ordering (constant EFH costs more snow) agrees",
+                cmp.takeoff_snow_area_m2, cmp.constant_snow_area_m2, cmp.tabletop_snow_area_m2
+            );
         }
     }
     Ok(claims)

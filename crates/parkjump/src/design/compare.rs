@@ -60,6 +60,8 @@ pub struct Comparison {
     pub constant_snow_area_to_ground_m2: f64,
     /// Snow of the tabletop jump (same transition and takeoff) to where its landing meets the ground, m².
     pub tabletop_snow_area_m2: f64,
+    /// Snow under the transition and takeoff alone (shared by both jumps), m² per metre of width.
+    pub takeoff_snow_area_m2: f64,
     /// First x beyond the constant-EFH edge where its EFH exceeds the criterion, m (`None`: never).
     pub constant_exceeds_criterion_from_m: Option<f64>,
     /// x-intervals (from the lip) where the tabletop's EFH is at most the criterion, m.
@@ -147,6 +149,7 @@ pub fn compare_with_tabletop(design: &JumpDesign, tabletop: &TabletopSpec) -> Re
         constant_snow_area_m2: design.snow_area_m2,
         constant_snow_area_to_ground_m2: to_ground,
         tabletop_snow_area_m2: tabletop_area,
+        takeoff_snow_area_m2: takeoff,
         constant_exceeds_criterion_from_m: constant_exceeds,
         tabletop_under_criterion_m: under,
     })
