@@ -81,6 +81,9 @@ const X_TOL_M: f64 = 1e-10;
 const MAX_FIXED_POINT_ITERATIONS: usize = 30;
 /// Convergence of the takeoff length fixed point, m.
 const TAKEOFF_LENGTH_TOL_M: f64 = 1e-4;
+/// Deepest the designed surface may dip below the ground before the design is
+/// refused as needing a cut, m (1 cm: grooming tolerance, not excavation).
+const MAX_CUT_M: f64 = 0.01;
 /// USTPC: the takeoff should be at least this long in time at the design speed, s.
 pub const TAKEOFF_TIME_S: f64 = 0.3;
 /// Run-out drawn past the bucket in the landing profile, m (for flights of
@@ -1230,11 +1233,24 @@ fn design_at(spec: &JumpSpec, theta: f64, steps: usize) -> Result<JumpDesign> {
             BuildRow { x_m: x, ground_y_m: gy, surface_y_m: sy, snow_depth_m: sy - gy, width_m: d.width_m(x), part }
         })
         .collect();
-    d.max_snow_depth_m = knots
+    let depths: Vec<(f64, f64)> = knots
         .windows(2)
         .flat_map(|w| (0..=200).map(move |i| w[0] + (w[1] - w[0]) * i as f64 / 200.0))
-        .map(|x| d.snow_depth_m(x))
-        .fold(0.0, f64::max);
+        .map(|x| (x, d.snow_depth_m(x)))
+        .collect();
+    d.max_snow_depth_m = depths.iter().map(|p| p.1).fold(0.0, f64::max);
+    // A snow jump is built on the ground: a surface below it would be a cut.
+    if let Some(&(x, depth)) = depths.iter().min_by(|a, b| a.1.total_cmp(&b.1)).filter(|p| p.1 < -MAX_CUT_M) {
+        return Err(Error::Infeasible(format!(
+            "EFH h = {} m is too large for the slope at a {:.1}° takeoff: the landing would lie {:.2} m below the \
+             ground at x = {:.2} m from the lip (the lip stands {lip_height:.2} m above the ground); lower h, or \
+             raise the takeoff angle or the lip",
+            spec.efh_m,
+            theta.to_degrees(),
+            -depth,
+            x - d.lip_m.0
+        )));
+    }
     d.snow_area_m2 = area;
     d.snow_volume_m3 = volume;
     Ok(d)
@@ -1354,6 +1370,16 @@ mod tests {
             let e = design_jump(&s).unwrap_err().to_string();
             assert!(e.contains(needle), "{e}");
         }
+        // h small enough for the lip, but the landing would dip below the ground: a cut.
+        let s = JumpSpec {
+            parent: Parent::Slope { pitch_rad: deg(15.52) },
+            approach_length_m: 94.2,
+            takeoff_angle_rad: deg(3.2),
+            efh_m: 2.646,
+            ..JumpSpec::default()
+        };
+        let e = design_jump(&s).unwrap_err().to_string();
+        assert!(e.contains("below the ground") && e.contains("h = 2.646"), "{e}");
         // h too large for the lip height.
         let s = JumpSpec { efh_m: 4.9, transition: TransitionSpec::Circular { radius_m: 3.0 }, ..JumpSpec::default() };
         let e = design_jump(&s).unwrap_err().to_string();
