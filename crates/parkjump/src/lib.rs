@@ -3,6 +3,7 @@
 
 pub mod analysis;
 pub mod conditions;
+pub mod conventions;
 pub mod design;
 pub mod error;
 pub mod impact;
