@@ -953,7 +953,7 @@ impl DragEfhSurface {
     /// Points (x, y), m, at x = edge, edge + `spacing_m`, edge + 2·`spacing_m`, …
     /// (all short of the end) and then the end itself. A non-positive or
     /// non-finite spacing gives just the two ends; the spacing is widened if
-    /// it would give more than [`MAX_POINTS`] points.
+    /// it would give more than [`MAX_POINTS`](super::efh_surface::MAX_POINTS) points.
     pub fn points(&self, spacing_m: f64) -> Vec<(f64, f64)> {
         sample_points(self.edge_x_m, self.end_x_m, spacing_m, |x| self.height_m(x))
     }
