@@ -88,9 +88,10 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 16, ..ProptestConfig::default() })]
 
     #[test]
-    fn designs_never_panic(slope in num(2.0, 40.0), len in num(5.0, 150.0), t in num(0.0, 40.0), h in num(0.0, 3.0)) {
+    fn designs_never_panic(slope in num(2.0, 40.0), len in num(5.0, 150.0), t in num(0.0, 40.0), h in num(0.0, 3.0),
+                           pop in num(-2.6, 1.2)) {
         let spec = JumpSpec { parent: Parent::Slope { pitch_rad: slope.to_radians() }, approach_length_m: len,
-                              takeoff_angle_rad: t.to_radians(), efh_m: h, ..JumpSpec::default() };
+                              takeoff_angle_rad: t.to_radians(), efh_m: h, design_pop_m_s: pop, ..JumpSpec::default() };
         if let Ok(d) = design_jump(&spec) {
             prop_assert!(d.build_sheet.iter().all(|r| r.snow_depth_m > -1e-6));
         }

@@ -82,6 +82,10 @@ pub struct DesignInputs {
     /// Use this design speed instead of the computed lip speed, m/s
     #[arg(long, value_name = "M_S")]
     pub design_speed_m_s: Option<f64>,
+    /// Pop included in the design path, m/s: e.g. 1.2 keeps riders who pop at the design speed on the
+    /// constant-EFH landing [default: 0, the paper's rule]
+    #[arg(long, value_name = "M_S", allow_hyphen_values = true)]
+    pub design_pop_m_s: Option<f64>,
     /// Cheaper Fig. 11 rule: the buildable-limit line (not the EFH curve) catches the design path
     #[arg(long)]
     #[serde(default)]
@@ -113,7 +117,8 @@ impl DesignInputs {
             space_x_m,
             max_snow_depth_m,
             station_step,
-            design_speed_m_s
+            design_speed_m_s,
+            design_pop_m_s
         )
     }
 }
@@ -221,6 +226,7 @@ pub fn spec_from(
         } else {
             LandingRule::EfhToDesignPath
         },
+        design_pop_m_s: i.design_pop_m_s.unwrap_or(d.design_pop_m_s),
         design_speed_override_m_s: i.design_speed_m_s,
     })
 }
@@ -261,7 +267,16 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         .num("transition radius", d.transition_radius_m * k, 2, u)
         .num("peak normal acceleration in the transition", d.transition_peak_normal_g, 2, "g")
         .num("lip height above the ground", d.lip_height_m * k, 2, u)
-        .num("jump length at the design speed", d.jump_length_m * k, 2, u)
+        .num(
+            &if spec.design_pop_m_s == 0.0 {
+                "jump length at the design speed".to_string()
+            } else {
+                format!("jump length at the design speed with pop {} m/s", spec.design_pop_m_s)
+            },
+            d.jump_length_m * k,
+            2,
+            u,
+        )
         .num("flight time at the design speed", d.flight_time_s, 2, "s")
         .num("air height at the design speed", d.air_height_m * k, 2, u)
         .num("constant-EFH landing from", d.efh_edge_x_from_lip_m * k, 2, u)
@@ -273,6 +288,31 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         .num("deepest snow", d.max_snow_depth_m * k, 2, u);
     let efh_max = d.efh_along_landing.iter().map(|s| s.efh_m).fold(0.0, f64::max);
     kv.num("largest EFH over speeds and pops (drag-free)", efh_max, 2, "m");
+    if let Some(w) = d.efh_along_landing.iter().filter(|s| s.efh_m > 1.5).max_by(|a, b| a.efh_m.total_cmp(&b.efh_m)) {
+        kv.text(
+            "WARNING",
+            format!(
+                "a rider at {:.1} m/s with pop {} m/s lands at {:.1} m (the constant-EFH landing ends at {:.1} m) with EFH \
+                 {:.2} m, above the 1.5 m USTPC criterion: design for the pop (--design-pop-m-s {}) or limit the speed",
+                w.speed_m_s,
+                w.pop_m_s,
+                w.landing_x_m * k,
+                d.jump_length_m * k,
+                w.efh_m,
+                w.pop_m_s
+            ),
+        );
+    }
+    if d.transition_peak_normal_g > 3.0 {
+        kv.text(
+            "WARNING",
+            format!(
+                "the transition's normal acceleration peaks at {:.2} g, over 3 g (the USTPC 2 g radial limit plus \
+                 gravity): use a larger --radius-m or --transition-max-g",
+                d.transition_peak_normal_g
+            ),
+        );
+    }
     println!(
         "Constant-EFH jump, EFH {} m (x from the start of the approach; lip-frame distances from the lip)\n{}",
         d.efh_m,

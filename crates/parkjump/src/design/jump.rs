@@ -209,6 +209,11 @@ pub struct JumpSpec {
     pub station_spacing_m: f64,
     /// Which family member to build.
     pub landing_rule: LandingRule,
+    /// Pop included in the maximum-design-speed path, m/s (Eq. 12). 0 (default)
+    /// is the paper's rule; the top of the pop range (e.g. 1.2) extends the
+    /// constant-EFH landing so that a rider who pops at the design speed still
+    /// lands on it.
+    pub design_pop_m_s: f64,
     /// Use this design speed (m/s) instead of the slide's lip speed, e.g. the
     /// paper's round 15.0 m/s (Fig. 11); `None` (default): computed.
     pub design_speed_override_m_s: Option<f64>,
@@ -236,6 +241,7 @@ impl Default for JumpSpec {
             pop_range_m_s: (-2.6, 1.2),
             station_spacing_m: 1.0,
             landing_rule: LandingRule::EfhToDesignPath,
+            design_pop_m_s: 0.0,
             design_speed_override_m_s: None,
         }
     }
@@ -304,6 +310,7 @@ impl JumpSpec {
             }
         }
         range("pop_range_m_s", self.pop_range_m_s, -5.0, 5.0, " m/s")?;
+        within("design_pop_m_s", self.design_pop_m_s, -3.0, 3.0, " m/s")?;
         within("station_spacing_m", self.station_spacing_m, 0.05, 50.0, " m")?;
         if let Some(v) = self.design_speed_override_m_s {
             within("design_speed_override_m_s", v, 1.0, 60.0, " m/s")?;
@@ -511,7 +518,8 @@ pub struct JumpDesign {
     pub lip_height_m: f64,
     /// How the member was chosen.
     pub surface_choice: SurfaceChoice,
-    /// x_L: where the design path meets the surface, from the lip, m.
+    /// x_L: where the design path (the design speed, with [`JumpSpec::design_pop_m_s`])
+    /// meets the surface, from the lip, m.
     pub jump_length_m: f64,
     /// Where the constant-EFH part starts (its edge near the lip), from the lip, m.
     pub efh_edge_x_from_lip_m: f64,
@@ -671,6 +679,10 @@ struct LipFrame<'a> {
     v: f64,
     tan_t: f64,
     cos2_t: f64,
+    /// The design path's launch (with the design pop, Eq. 12): speed, tan and cos² of its angle.
+    path_v: f64,
+    path_tan: f64,
+    path_cos2: f64,
     h: f64,
     g: f64,
     n_max: f64,
@@ -695,7 +707,17 @@ impl LipFrame<'_> {
         self.parent.slope(self.lip.0 + x)
     }
     fn path(&self, x: f64) -> f64 {
-        x * self.tan_t - self.g * x * x / (2.0 * self.v * self.v * self.cos2_t)
+        x * self.path_tan - self.g * x * x / (2.0 * self.path_v * self.path_v * self.path_cos2)
+    }
+    /// Where the design path drops below the ramp line y = x tan θ_T, m (0
+    /// without pop; later with a positive pop, which launches above the ramp line).
+    fn path_above_ramp_until_x(&self) -> f64 {
+        let rise = self.path_tan - self.tan_t;
+        if rise <= 0.0 {
+            0.0
+        } else {
+            2.0 * self.path_v * self.path_v * self.path_cos2 * rise / self.g
+        }
     }
     /// Energy height E = v²/2g of the drag-free jump through (x, y), m.
     fn energy(&self, x: f64, y: f64) -> f64 {
@@ -727,8 +749,8 @@ impl LipFrame<'_> {
     /// just after landing at path point x, m/s: v_J cos(θ_J − θ_L).
     fn speed_after_landing(&self, x: f64, pitch: f64) -> f64 {
         let y = self.path(x);
-        let vj = (self.v * self.v - 2.0 * self.g * y).sqrt();
-        let theta_j = (2.0 * y / x - self.tan_t).atan();
+        let vj = (self.path_v * self.path_v - 2.0 * self.g * y).sqrt();
+        let theta_j = (2.0 * y / x - self.path_tan).atan();
         vj * (theta_j + pitch).cos().max(0.0)
     }
     /// The straight line from (x0, y0) at `pitch` to the ground and the
@@ -773,7 +795,9 @@ struct Choice {
 
 fn choose_member(f: &LipFrame, rule: LandingRule, buildable: f64) -> Result<Choice> {
     let xg = f.path_ground_x()?;
-    let lo = 1e-3;
+    // Members exist only through points below the ramp line: a popped design
+    // path starts above it and crosses it at x* (Eq. 13 against y = x tan θ_T).
+    let lo = 1e-3 + f.path_above_ramp_until_x();
     // Room for the bucket after the path point at x: > 0 when it fits.
     let room = |x: f64| f.tail_from_path(x).map_or(-1.0, |t| t.start_x - x);
     // The landing x closest to `hi` (at most `hi`) after which the bucket fits.
@@ -1078,6 +1102,9 @@ fn design_at(spec: &JumpSpec, theta: f64, steps: usize) -> Result<JumpDesign> {
         v,
         tan_t: theta.tan(),
         cos2_t: theta.cos().powi(2),
+        path_v: v.hypot(spec.design_pop_m_s),
+        path_tan: (theta + (spec.design_pop_m_s / v).atan()).tan(),
+        path_cos2: (theta + (spec.design_pop_m_s / v).atan()).cos().powi(2),
         h: spec.efh_m,
         g,
         n_max: spec.landing_transition_max_normal_g,
@@ -1515,5 +1542,23 @@ mod tests {
         assert!((hs - drop).abs() < 1e-6, "{hs} vs {drop}");
         let e = design_jump(&JumpSpec { start_height_above_lip_m: Some(-1.0), ..JumpSpec::default() }).unwrap_err();
         assert!(e.to_string().contains("start_height_above_lip_m"), "{e}");
+    }
+
+    #[test]
+    fn design_pop_keeps_popped_riders_on_the_constant_efh_landing() {
+        // Paper's rule: a rider popping +1.2 m/s at the design speed overshoots x_L onto
+        // the straight continuation, where the EFH is not controlled.
+        let plain = design_jump(&JumpSpec::default()).unwrap();
+        let worst = |d: &JumpDesign| d.efh_along_landing.iter().map(|s| s.efh_m).fold(0.0, f64::max);
+        assert!(worst(&plain) > 1.5, "{}", worst(&plain));
+        // Designing for the popped path extends the landing, and every landing up to the
+        // design speed with pop in the range stays under the 1.5 m criterion (Fig. 9: 1.44 m).
+        let popped = design_jump(&JumpSpec { design_pop_m_s: 1.2, ..JumpSpec::default() }).unwrap();
+        assert!(popped.jump_length_m > plain.jump_length_m + 1.0);
+        assert!(worst(&popped) < 1.5, "{}", worst(&popped));
+        // The popped design path (Eq. 12: a rotated launch) lands at x_L on the built surface.
+        let l = Launch::from_lip(popped.design_speed_m_s, popped.takeoff_angle_rad).with_pop(1.2);
+        let f = fly(&l, &Conditions::drag_free(), &popped.landing_from_lip, &FlightOptions::default()).unwrap();
+        assert!((f.landing.x_m - popped.jump_length_m).abs() < 1e-6);
     }
 }
