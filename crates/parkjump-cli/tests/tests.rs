@@ -334,6 +334,39 @@ fn analyze_a_surveyed_tabletop() {
     ]);
     let sf = w["stations"].as_array().unwrap().iter().find(|s| s.x_m_is(20.0)).unwrap();
     assert!((sf["efh_m"].as_f64().unwrap() - s["efh_m"].as_f64().unwrap()).abs() < 1e-6);
+    // A survey whose lip is not at the origin: --takeoff-x-m/--takeoff-y-m (metres, also for a
+    // file in feet) move it there.
+    let shifted: String = tabletop_survey("x,y\n", 1.0)
+        .lines()
+        .enumerate()
+        .map(|(i, l)| {
+            if i == 0 {
+                return format!("{l}\n");
+            }
+            let mut it = l.split(',').map(|v| v.parse::<f64>().unwrap());
+            let (x, y) = (it.next().unwrap(), it.next().unwrap());
+            format!("{},{}\n", (x + 100.0) / 0.3048, (y + 50.0) / 0.3048)
+        })
+        .collect();
+    let ps = temp_file("tt_shifted_ft.csv", &shifted);
+    let w = json(&[
+        "analyze",
+        ps.to_str().unwrap(),
+        "--takeoff-deg",
+        "20",
+        "--no-drag",
+        "--spacing-m",
+        "0.5",
+        "--units",
+        "ft",
+        "--takeoff-x-m",
+        "100",
+        "--takeoff-y-m",
+        "50",
+        "--json",
+    ]);
+    let sw = w["stations"].as_array().unwrap().iter().find(|s| s.x_m_is(20.0)).unwrap();
+    assert!((sw["efh_m"].as_f64().unwrap() - s["efh_m"].as_f64().unwrap()).abs() < 1e-6);
     // CSV and SVG outputs.
     let dir = std::env::temp_dir().join(format!("parkjump-tests-{}", std::process::id()));
     let (csv, svg) = (dir.join("an.csv"), dir.join("an.svg"));

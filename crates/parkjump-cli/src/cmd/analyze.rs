@@ -58,10 +58,10 @@ pub struct AnalyzeArgs {
     /// Takeoff angle at the lip, degrees (positive: rising). Default for distance-angle data: the first reading
     #[arg(long, value_name = "DEG")]
     pub takeoff_deg: Option<f64>,
-    /// x of the takeoff lip in the file's coordinates (x,y data), in the file's unit
+    /// x of the takeoff lip in the file's coordinates (x,y data), m (also for --units ft files)
     #[arg(long, default_value_t = 0.0, value_name = "X")]
     pub takeoff_x_m: f64,
-    /// y of the takeoff lip in the file's coordinates (x,y data), in the file's unit
+    /// y of the takeoff lip in the file's coordinates (x,y data), m (also for --units ft files)
     #[arg(long, default_value_t = 0.0, value_name = "Y")]
     pub takeoff_y_m: f64,
     #[command(flatten)]
@@ -72,13 +72,8 @@ pub struct AnalyzeArgs {
 
 pub fn run(a: &AnalyzeArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     let c = rider.conditions()?;
-    let unit = if a.format.units.trim().eq_ignore_ascii_case("ft") || a.format.units.trim().eq_ignore_ascii_case("feet")
-    {
-        0.3048
-    } else {
-        1.0
-    };
-    let origin = (a.takeoff_x_m * unit, a.takeoff_y_m * unit);
+    // In metres whatever the file's --units (the flag names say so).
+    let origin = (a.takeoff_x_m, a.takeoff_y_m);
     let loaded = a.format.load_full(&a.file, origin, true, Some(crate::input::LANDING_SMOOTHING_M))?;
     let takeoff_rad = match (a.takeoff_deg, loaded.first_angle_rad) {
         (Some(d), _) => d.to_radians(),
