@@ -172,6 +172,22 @@ pub struct Case {
     pub failure: Option<String>,
 }
 
+impl Case {
+    /// A case without a landing, and why.
+    fn failed(conditions: Conditions, takeoff_speed_m_s: Option<f64>, pop_m_s: f64, why: String) -> Self {
+        Self {
+            conditions,
+            takeoff_speed_m_s,
+            pop_m_s,
+            landing_x_m: None,
+            efh_m: None,
+            impact_speed_m_s: None,
+            flight_time_s: None,
+            failure: Some(why),
+        }
+    }
+}
+
 /// What the whole space looks like.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
@@ -243,16 +259,7 @@ fn fly_case(c: Conditions, v0: f64, theta: f64, pop: f64, surface: &impl Profile
             flight_time_s: Some(f.flight_time_s()),
             failure: None,
         },
-        Err(e) => Case {
-            conditions: c,
-            takeoff_speed_m_s: Some(v0),
-            pop_m_s: pop,
-            landing_x_m: None,
-            efh_m: None,
-            impact_speed_m_s: None,
-            flight_time_s: None,
-            failure: Some(e.to_string()),
-        },
+        Err(e) => Case::failed(c, Some(v0), pop, e.to_string()),
     }
 }
 
@@ -332,16 +339,7 @@ pub fn sweep_jump(
                 let pop = pops_m_s.value(ip);
                 match &lip {
                     Ok(v) => fly_case(c, *v, theta, pop, landing, opts),
-                    Err(e) => Case {
-                        conditions: c,
-                        takeoff_speed_m_s: None,
-                        pop_m_s: pop,
-                        landing_x_m: None,
-                        efh_m: None,
-                        impact_speed_m_s: None,
-                        flight_time_s: None,
-                        failure: Some(e.to_string()),
-                    },
+                    Err(e) => Case::failed(c, None, pop, e.to_string()),
                 }
             })
         })
