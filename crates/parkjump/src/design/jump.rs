@@ -1342,6 +1342,12 @@ mod tests {
         )
         .unwrap();
         assert!((f.landing.x_m - d.jump_length_m).abs() < 1e-6, "{} vs {}", f.landing.x_m, d.jump_length_m);
+        // The reported flight time and air height are the design flight's: Eq. 17,
+        // t_F = x_L / (v0 cos θ_T), and at least the apex height above the surface below it.
+        let t17 = d.jump_length_m / (d.design_speed_m_s * d.takeoff_angle_rad.cos());
+        assert!((d.flight_time_s - t17).abs() < 1e-9, "{} vs {t17}", d.flight_time_s);
+        let (_, xa, ya) = f.apex();
+        assert!(d.air_height_m >= ya - d.landing_from_lip.height_m(xa) - 1e-9);
         assert!((f.landing.efh_m() - spec.efh_m).abs() < 1e-6);
         // No landing at up to the design speed leaves the designed surface or exceeds h without pop.
         for s in d.efh_along_landing.iter().filter(|s| s.pop_m_s == 0.0) {

@@ -374,6 +374,13 @@ mod tests {
             assert!((a.landing.efh_m() - b.landing.efh_m()).abs() < 1e-6);
             // The landing point lies on the snow.
             assert!((b.landing.y_m - s.height_m(b.landing.x_m)).abs() < 1e-9);
+            // Eq. 7 three ways: the reported EFH, v_J² sin²(θ_J − θ_L)/2g from the
+            // reported landing angle, and the reported normal speed.
+            let l = b.landing;
+            let by_angle = (l.in_plane_speed_m_s() * l.landing_angle_rad().sin()).powi(2) / (2.0 * 9.81);
+            assert!((l.efh_m() - by_angle).abs() < 1e-12);
+            assert!((l.efh_m() - l.normal_speed_m_s().powi(2) / (2.0 * 9.81)).abs() < 1e-12);
+            assert!(l.normal_speed_m_s() > 0.0 && l.landing_angle_rad() > 0.0, "moving into the snow");
             // Mid-flight positions agree too (dense output).
             let t = 0.5 * a.flight_time_s();
             let (pa, pb) = (a.sample_at(t).position_m, b.sample_at(t).position_m);
