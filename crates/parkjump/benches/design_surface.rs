@@ -7,7 +7,7 @@
 
 use parkjump::design::drag_surface::{constant_efh_surface_with_drag, DragEfhSurfaceSpec, DragSurfaceOptions};
 use parkjump::design::efh_surface::{constant_efh_surface, EfhSurfaceSpec, EfhTarget};
-use parkjump::motion::ode::OdeOptions;
+use parkjump::numerics::ode::OdeOptions;
 use parkjump::Conditions;
 
 fn main() {

@@ -70,7 +70,7 @@
 //!
 //! # Numerics
 //! * Tolerances live in options structs with documented defaults
-//!   ([`crate::motion::ode::OdeOptions`], [`crate::motion::flight::FlightOptions`],
+//!   ([`crate::numerics::ode::OdeOptions`], [`crate::motion::flight::FlightOptions`],
 //!   [`crate::motion::slide::SlideOptions`], [`crate::analysis::landing::LandingOptions`]);
 //!   every internal threshold is a named constant with its reason.
 //! * Every integration, search and iteration is bounded; reaching a bound is

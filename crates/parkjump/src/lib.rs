@@ -8,6 +8,7 @@ pub mod design;
 pub mod error;
 pub mod impact;
 pub mod motion;
+pub mod numerics;
 pub mod surfaces;
 pub mod sweep;
 

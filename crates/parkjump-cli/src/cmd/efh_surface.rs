@@ -9,7 +9,7 @@ use parkjump::design::{
     EfhSurface, EfhSurfaceSpec, EfhTarget,
 };
 use parkjump::motion::flight::{fly, FlightOptions, Launch};
-use parkjump::motion::ode::OdeOptions;
+use parkjump::numerics::ode::OdeOptions;
 use parkjump::surfaces::Profile;
 use parkjump_plot::{Chart, Color, Dash, Figure, Series};
 use serde_json::json;

@@ -286,8 +286,8 @@ fn table2(out: &Out, _c: &Conditions) -> anyhow::Result<Vec<Claim>> {
     Ok(claims)
 }
 
-fn tight() -> parkjump::motion::ode::OdeOptions {
-    parkjump::motion::ode::OdeOptions { rtol: 1e-10, atol: 1e-12, ..Default::default() }
+fn tight() -> parkjump::numerics::ode::OdeOptions {
+    parkjump::numerics::ode::OdeOptions { rtol: 1e-10, atol: 1e-12, ..Default::default() }
 }
 
 fn figs7_8(out: &Out, c: &Conditions) -> anyhow::Result<Vec<Claim>> {

@@ -21,8 +21,8 @@ use serde::Serialize;
 use crate::conditions::Conditions;
 use crate::error::{positive, within, Error, Result};
 use crate::motion::flight::{fly, FlightOptions, Launch};
-use crate::motion::root::brent;
 use crate::motion::slide::{slide, SlideEnd, SlideOptions};
+use crate::numerics::root::brent;
 use crate::surfaces::{Piecewise, StandardTakeoff, Tabletop};
 
 /// Most friction coefficients in one study (bounds the work of a study).

@@ -35,7 +35,7 @@ use crate::conditions::Conditions;
 use crate::error::{finite, positive, within, Error, Result};
 use crate::impact;
 use crate::motion::flight::{fly, Flight, FlightOptions, Launch};
-use crate::motion::root::brent;
+use crate::numerics::root::brent;
 use crate::surfaces::{PiecewiseBuilder, Profile, SurfacePoint};
 
 /// Most stations one profile may ask for; more is a spacing mistake.

@@ -13,7 +13,7 @@ use super::landing::{efh_at, efh_profile, EfhProfile, LandingOptions};
 use crate::conditions::Conditions;
 use crate::error::{finite, Error, Result};
 use crate::impact;
-use crate::motion::root::brent;
+use crate::numerics::root::brent;
 use crate::surfaces::Tabletop;
 
 /// The knuckle's two sides are evaluated this far from it, m, when there is

@@ -8,9 +8,10 @@
 //! deck-side value, `conventions.md`).
 
 use crate::design::efh_surface::efh_drag_free_m;
-use crate::design::jump::{efh_at_m, simpson, JumpDesign};
+use crate::design::jump::{efh_at_m, JumpDesign};
 use crate::error::{positive, Error, Result};
-use crate::motion::root::brent;
+use crate::numerics::quadrature::simpson;
+use crate::numerics::root::brent;
 use crate::surfaces::Profile;
 use serde::Serialize;
 

@@ -21,7 +21,7 @@
 //! ("these velocities must be calculated numerically with a shooting
 //! technique", Sec. V). As for Eq. 20 the surface is integrated *backward*
 //! from the boundary point (x_F, y_F) with the Dormand–Prince integrator of
-//! [`crate::motion::ode`], substituting t = −x.
+//! [`crate::numerics::ode`], substituting t = −x.
 //!
 //! # The shooting
 //! A trial flight is Eq. 9 in the jump's plane (state x, y, vx, vy; the same
@@ -83,7 +83,7 @@ use super::efh_surface::{
 use crate::conditions::Conditions;
 use crate::error::{finite, positive, within, Error, Result};
 use crate::motion::flight::FlightOptions;
-use crate::motion::ode::{integrate, DenseStep, OdeOptions, Stop};
+use crate::numerics::ode::{integrate, DenseStep, OdeOptions, Stop};
 use crate::surfaces::{Profile, SurfacePoint};
 
 /// Closest approach to the lip, m: the backward integration ends here at the

@@ -45,8 +45,8 @@
 //! y'' grows like 1/√(1 − h/E), which a fixed difference step straddles.
 
 use crate::error::{finite, positive, Error, Result};
-use crate::motion::ode::{integrate, DenseStep, OdeOptions, Stop};
-use crate::motion::root::brent;
+use crate::numerics::ode::{integrate, DenseStep, OdeOptions, Stop};
+use crate::numerics::root::brent;
 use crate::surfaces::{Profile, SurfacePoint};
 use std::f64::consts::FRAC_PI_2;
 
@@ -423,7 +423,7 @@ pub fn takeoff_speed_to_reach_m_s(x_m: f64, y_m: f64, takeoff_angle_rad: f64, gr
 /// The Fig. 9 surface: θ_T = 25°, h = 1 m, through (40 m, −10 m).
 /// ```
 /// use parkjump::design::efh_surface::*;
-/// use parkjump::motion::ode::OdeOptions;
+/// use parkjump::numerics::ode::OdeOptions;
 /// use parkjump::surfaces::Profile;
 ///
 /// let spec = EfhSurfaceSpec {

@@ -58,9 +58,10 @@ use crate::conditions::Conditions;
 use crate::design::efh_surface::{constant_efh_surface, efh_drag_free_m, EfhSurface, EfhSurfaceSpec, EfhTarget};
 use crate::error::{finite, positive, within, Error, Result};
 use crate::motion::flight::{fly, FlightOptions, Launch};
-use crate::motion::ode::OdeOptions;
-use crate::motion::root::brent;
 use crate::motion::slide::{slide, SlideOptions};
+use crate::numerics::ode::OdeOptions;
+use crate::numerics::quadrature::simpson;
+use crate::numerics::root::brent;
 use crate::surfaces::{Piecewise, PiecewiseBuilder, Profile, SurfacePoint};
 use serde::Serialize;
 use std::sync::Arc;
@@ -89,8 +90,6 @@ pub const TAKEOFF_TIME_S: f64 = 0.3;
 /// Run-out drawn past the bucket in the landing profile, m (for flights of
 /// popped riders that overshoot).
 const RUN_OUT_M: f64 = 60.0;
-/// Simpson panels per metre for the snow integrals (1 cm panels).
-const PANELS_PER_M: f64 = 100.0;
 /// Guideline: landing width over takeoff width at the design landing point (Sec. II.B).
 pub const LANDING_WIDTH_FACTOR: f64 = 3.0;
 /// Guideline: outward taper of each side beyond the design landing point, rad (10°).
@@ -874,21 +873,6 @@ fn choose_member(f: &LipFrame, rule: LandingRule, buildable: f64) -> Result<Choi
         pitch: -f.member_angle(x, y),
         tail,
     })
-}
-
-/// Composite Simpson of `f` over [a, b] with 1 cm panels (at least 2).
-pub(crate) fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
-    if b <= a {
-        return 0.0;
-    }
-    let n = (((b - a) * PANELS_PER_M).ceil() as usize).clamp(2, 2_000_000);
-    let n = n + n % 2;
-    let h = (b - a) / n as f64;
-    let mut s = f(a) + f(b);
-    for i in 1..n {
-        s += f(a + h * i as f64) * if i % 2 == 1 { 4.0 } else { 2.0 };
-    }
-    s * h / 3.0
 }
 
 impl JumpDesign {

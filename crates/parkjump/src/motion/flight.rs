@@ -3,11 +3,11 @@
 //! surface located by a sign change of height above the snow, refined by
 //! Brent's method.
 
-use super::ode::{integrate, DenseStep, OdeOptions, Stop};
-use super::root::brent;
 use crate::conditions::Conditions;
 use crate::error::{finite, within, Error, Result};
 use crate::impact;
+use crate::numerics::ode::{integrate, DenseStep, OdeOptions, Stop};
+use crate::numerics::root::brent;
 use crate::surfaces::Profile;
 
 /// Horizontal scan step for the closed-form (drag-free) landing search, m:
@@ -215,7 +215,7 @@ impl Flight {
             let p = self.sample_at(t).position_m;
             p[1] - surface.height_m(p[0])
         };
-        let (t, g) = super::root::maximize(gap, 0.0, self.landing.t_s, 200);
+        let (t, g) = crate::numerics::root::maximize(gap, 0.0, self.landing.t_s, 200);
         (g, self.sample_at(t).position_m[0])
     }
 }

@@ -12,10 +12,10 @@
 //! stopping before the end is an error that says where.
 
 use super::flight::{fly, FlightOptions, Launch};
-use super::ode::{integrate, DenseStep, OdeOptions, Stop};
-use super::root::brent;
 use crate::conditions::Conditions;
 use crate::error::{within, Error, Result};
+use crate::numerics::ode::{integrate, DenseStep, OdeOptions, Stop};
+use crate::numerics::root::brent;
 use crate::surfaces::Profile;
 
 /// Settings for a slide.
@@ -147,7 +147,7 @@ impl Slide {
             return None;
         }
         let val = |t: f64| f(&self.sample_at_time(profile, t));
-        let (t, _) = super::root::maximize(val, ta, tb, 400);
+        let (t, _) = crate::numerics::root::maximize(val, ta, tb, 400);
         Some(self.sample_at_time(profile, t))
     }
 }

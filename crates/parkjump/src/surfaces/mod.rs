@@ -10,7 +10,8 @@
 //! surface from above is found in [`crate::motion::flight`], which refines a
 //! sign change of `y_path − y_surface` on the integrator's dense output.
 
-mod gauss;
+use crate::numerics::quadrature;
+
 pub mod measured;
 mod piecewise;
 pub mod standard;
@@ -77,7 +78,7 @@ pub trait Profile: Send + Sync + std::fmt::Debug {
         let mut knots = vec![x0_m];
         knots.extend(self.breakpoints_m().into_iter().filter(|&b| b > x0_m && b < x1_m));
         knots.push(x1_m);
-        knots.windows(2).map(|w| gauss::integrate(|x| self.slope(x).hypot(1.0), w[0], w[1], 0.5)).sum()
+        knots.windows(2).map(|w| quadrature::gauss_legendre(|x| self.slope(x).hypot(1.0), w[0], w[1], 0.5)).sum()
     }
 }
 

@@ -1,9 +1,9 @@
 //! Analytic profiles built from straight lines, circular arcs and clothoids
 //! joined end to end.
 
-use super::gauss;
 use super::{Profile, SurfacePoint};
 use crate::error::{finite, positive, Error, Result};
+use crate::numerics::quadrature;
 
 /// Steepest tangent angle a y(x) piece may reach, rad (89°): a y(x)
 /// description cannot represent a vertical wall.
@@ -85,8 +85,8 @@ impl Clothoid {
         c.knots.push((0.0, x, y));
         for i in 0..n {
             let (sa, sb) = (length_m * i as f64 / n as f64, length_m * (i + 1) as f64 / n as f64);
-            x += gauss::integrate(|s| c.angle(s).cos(), sa, sb, 1.0);
-            y += gauss::integrate(|s| c.angle(s).sin(), sa, sb, 1.0);
+            x += quadrature::gauss_legendre(|s| c.angle(s).cos(), sa, sb, 1.0);
+            y += quadrature::gauss_legendre(|s| c.angle(s).sin(), sa, sb, 1.0);
             c.knots.push((sb, x, y));
         }
         Ok(c)
@@ -117,7 +117,7 @@ impl Clothoid {
         let (si, xi, _) = self.knots[i];
         let mut s = si + (x - xi) / self.angle(si).cos();
         for _ in 0..CLOTHOID_NEWTON_MAX {
-            let fx = xi + gauss::integrate(|u| self.angle(u).cos(), si, s, 1.0) - x;
+            let fx = xi + quadrature::gauss_legendre(|u| self.angle(u).cos(), si, s, 1.0) - x;
             let ds = fx / self.angle(s).cos();
             s -= ds;
             if ds.abs() < 1e-13 {
@@ -158,7 +158,7 @@ impl Segment {
             Segment::Clothoid(c) => {
                 let (s, i) = c.s_at(x);
                 let (si, _, yi) = c.knots[i];
-                let y = yi + gauss::integrate(|u| c.angle(u).sin(), si, s, 1.0);
+                let y = yi + quadrature::gauss_legendre(|u| c.angle(u).sin(), si, s, 1.0);
                 SurfacePoint { y_m: y, slope: c.angle(s).tan(), curvature_per_m: c.curvature(s) }
             }
         }
@@ -437,7 +437,7 @@ mod tests {
         let expect = 24.0 + 15.0 * deg(35.0);
         assert!((total - expect).abs() < 1e-9, "{total} vs {expect}");
         // Same by quadrature through the trait default.
-        let q = super::super::gauss::integrate(|x| p.slope(x).hypot(1.0), 0.0, p.breakpoints_m()[0], 0.5);
+        let q = crate::numerics::quadrature::gauss_legendre(|x| p.slope(x).hypot(1.0), 0.0, p.breakpoints_m()[0], 0.5);
         assert!((q - 20.0).abs() < 1e-9);
     }
 

@@ -14,8 +14,8 @@
 // Index loops over several same-length arrays read more clearly than zips here.
 #![allow(clippy::needless_range_loop)]
 
-use super::root::brent;
 use crate::error::{Error, Result};
+use crate::numerics::root::brent;
 
 /// Error-control and limit settings for one integration.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,0 +1,9 @@
+//! Generic numerics, with no physics in them: the ODE integrator ([`ode`]),
+//! scalar roots and maximisation ([`root`]) and quadrature.
+//!
+//! The equations of motion live in [`crate::motion`]; these are the tools
+//! they and the design searches are solved with.
+
+pub mod ode;
+pub(crate) mod quadrature;
+pub mod root;

@@ -1,0 +1,75 @@
+//! Quadrature: composite Gauss–Legendre (5 points per panel) for smooth
+//! integrands, composite Simpson for integrands with kinks.
+//!
+//! Written by hand: 20 lines each. Gauss–Legendre is used for arc lengths and
+//! clothoid coordinates of smooth integrands, where 5 points on panels ≤ 0.5 m
+//! are exact to ~1e-13 relative; Simpson on fine fixed panels for snow depths,
+//! whose integrands have kinks where one surface meets another. No crate is
+//! worth a dependency for this.
+
+/// Nodes on [−1, 1].
+const NODES: [f64; 5] =
+    [-0.906_179_845_938_664, -0.538_469_310_105_683, 0.0, 0.538_469_310_105_683, 0.906_179_845_938_664];
+/// Weights matching [`NODES`].
+const WEIGHTS: [f64; 5] =
+    [0.236_926_885_056_189, 0.478_628_670_499_366, 0.568_888_888_888_889, 0.478_628_670_499_366, 0.236_926_885_056_189];
+
+/// ∫_a^b f, with panels no longer than `max_panel`.
+pub(crate) fn gauss_legendre(f: impl Fn(f64) -> f64, a: f64, b: f64, max_panel: f64) -> f64 {
+    if b <= a {
+        return 0.0;
+    }
+    let n = ((b - a) / max_panel).ceil().max(1.0) as usize;
+    let h = (b - a) / n as f64;
+    let mut sum = 0.0;
+    for i in 0..n {
+        let mid = a + (i as f64 + 0.5) * h;
+        for (t, w) in NODES.iter().zip(WEIGHTS) {
+            sum += w * f(mid + 0.5 * h * t);
+        }
+    }
+    sum * 0.5 * h
+}
+
+/// Simpson panels per unit of x: 1 cm panels resolve the kinks of snow-depth
+/// integrands (where one surface meets another) to well under a litre per metre.
+const SIMPSON_PANELS_PER_UNIT: f64 = 100.0;
+/// Cap on Simpson panels, so a huge span cannot allocate time without bound
+/// (2·10⁶ panels is 20 km at 1 cm).
+const SIMPSON_MAX_PANELS: usize = 2_000_000;
+
+/// Composite Simpson of `f` over [a, b] with 1 cm panels (at least 2, at most
+/// [`SIMPSON_MAX_PANELS`]); 0 when b ≤ a.
+pub(crate) fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
+    if b <= a {
+        return 0.0;
+    }
+    let n = (((b - a) * SIMPSON_PANELS_PER_UNIT).ceil() as usize).clamp(2, SIMPSON_MAX_PANELS);
+    let n = n + n % 2;
+    let h = (b - a) / n as f64;
+    let mut s = f(a) + f(b);
+    for i in 1..n {
+        s += f(a + h * i as f64) * if i % 2 == 1 { 4.0 } else { 2.0 };
+    }
+    s * h / 3.0
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn exact_for_polynomials_and_smooth() {
+        // 5-point GL is exact for degree 9.
+        let v = super::gauss_legendre(|x| x.powi(9) + 3.0 * x * x, 0.0, 2.0, 10.0);
+        assert!((v - (102.4 + 8.0)).abs() < 1e-11, "{v}");
+        let s = super::gauss_legendre(f64::sin, 0.0, std::f64::consts::PI, 0.5);
+        assert!((s - 2.0).abs() < 1e-13);
+    }
+
+    #[test]
+    fn simpson_exact_for_cubics() {
+        // Simpson's rule is exact for polynomials of degree ≤ 3.
+        let v = super::simpson(|x| x * x * x - x, 0.0, 2.0);
+        assert!((v - 2.0).abs() < 1e-12, "{v}");
+        assert_eq!(super::simpson(|x| x, 1.0, 1.0), 0.0);
+    }
+}
