@@ -1,7 +1,7 @@
 //! Dormand–Prince 5(4) with dense output and event location.
 //!
 //! Why by hand: the systems here are tiny (1–6 states) and hot (a sweep runs
-//! 10⁵ flights). `../shared/docs/ecosystem.md` measured this integrator at
+//! 10⁵ flights). A probe of ODE crates on a 2-core machine (December 2026) measured this integrator at
 //! 1.75 µs per drag flight with 7e-8 m impact error, against 4.8 µs for
 //! `ode_solvers` (no event location) and a built-in event in another crate
 //! that stopped 0.17 m above the surface. The tableau is data (consts below);
