@@ -8,7 +8,7 @@ use parkjump_io::{Layout, Units};
 use std::path::Path;
 
 /// How to read a profile file.
-#[derive(Debug, Clone, Args)]
+#[derive(Debug, Clone, Args, serde::Serialize)]
 #[command(next_help_heading = "Reading profile files")]
 pub struct ProfileFormatArgs {
     /// Length unit of the file: m or ft (angles are always degrees)

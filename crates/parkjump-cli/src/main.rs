@@ -66,19 +66,39 @@ fn main() -> ExitCode {
             return if e.use_stderr() { ExitCode::from(2) } else { ExitCode::SUCCESS };
         }
     };
-    let result = match &cli.command {
-        Command::Approach(a) => cmd::approach::run(a, &cli.rider),
-        Command::Takeoff(a) => cmd::takeoff::run(a, &cli.rider),
-        Command::Fly(a) => cmd::fly::run(a, &cli.rider),
-        Command::Analyze(a) => cmd::analyze::run(a, &cli.rider),
-        Command::Tabletop(a) => cmd::tabletop::run(a, &cli.rider),
-        Command::Inversion(a) => cmd::inversion::run(a, &cli.rider),
-        Command::Design(a) => cmd::design::run(a, &cli.rider),
-        Command::Compare(a) => cmd::design::run_compare(a, &cli.rider),
-        Command::EfhSurface(a) => cmd::efh_surface::run(a, &cli.rider),
-        Command::Sweep(a) => cmd::sweep::run(a, &cli.rider),
-        Command::Reproduce(a) => cmd::reproduce::run(a, &cli.rider),
+    let (name, inputs): (&str, serde_json::Value) = match &cli.command {
+        Command::Approach(a) => ("approach", serde_json::to_value(a).unwrap_or_default()),
+        Command::Takeoff(a) => ("takeoff", serde_json::to_value(a).unwrap_or_default()),
+        Command::Fly(a) => ("fly", serde_json::to_value(a).unwrap_or_default()),
+        Command::Analyze(a) => ("analyze", serde_json::to_value(a).unwrap_or_default()),
+        Command::Tabletop(a) => ("tabletop", serde_json::to_value(a).unwrap_or_default()),
+        Command::Inversion(a) => ("inversion", serde_json::to_value(a).unwrap_or_default()),
+        Command::Design(a) => ("design", serde_json::to_value(a).unwrap_or_default()),
+        Command::Compare(a) => ("compare", serde_json::to_value(a).unwrap_or_default()),
+        Command::EfhSurface(a) => ("efh-surface", serde_json::to_value(a).unwrap_or_default()),
+        Command::Sweep(a) => ("sweep", serde_json::to_value(a).unwrap_or_default()),
+        Command::Reproduce(a) => ("reproduce", serde_json::to_value(a).unwrap_or_default()),
     };
+    let mut run = output::Run::new(name, &inputs);
+    run.inputs_from(&cli.rider);
+    if let Ok(c) = cli.rider.conditions() {
+        run.input("conditions", c);
+    }
+    let r = &mut run;
+    let result = match &cli.command {
+        Command::Approach(a) => cmd::approach::run(a, &cli.rider, r),
+        Command::Takeoff(a) => cmd::takeoff::run(a, &cli.rider, r),
+        Command::Fly(a) => cmd::fly::run(a, &cli.rider, r),
+        Command::Analyze(a) => cmd::analyze::run(a, &cli.rider, r),
+        Command::Tabletop(a) => cmd::tabletop::run(a, &cli.rider, r),
+        Command::Inversion(a) => cmd::inversion::run(a, &cli.rider, r),
+        Command::Design(a) => cmd::design::run(a, &cli.rider, r),
+        Command::Compare(a) => cmd::design::run_compare(a, &cli.rider, r),
+        Command::EfhSurface(a) => cmd::efh_surface::run(a, &cli.rider, r),
+        Command::Sweep(a) => cmd::sweep::run(a, &cli.rider, r),
+        Command::Reproduce(a) => cmd::reproduce::run(a, &cli.rider, r),
+    }
+    .and_then(|()| run.finish());
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

@@ -1,11 +1,216 @@
-//! Readable tables and JSON for the terminal.
+//! What every command prints and writes: the common JSON envelope
+//! (`parkjump_version`, `inputs`, `warnings`), the `#` header of every CSV,
+//! the output files committed all at once, and readable tables.
+//!
+//! One [`Run`] per command invocation. A command records its effective
+//! inputs ([`Run::input`]) and warnings ([`Run::warn`]), stages its files
+//! ([`Run::csv`], [`Run::file`]) and prints its result ([`Run::print_json`]
+//! or its own table); `main` then prints the warnings under a text table and
+//! commits the files, only when the command succeeded.
 
-use serde_json::Value;
+use anyhow::Context as _;
+use parkjump_io::OutputSet;
+use serde::Serialize;
+use serde_json::{Map, Value};
 use std::fmt::Write as _;
+use std::path::Path;
+
+/// The version written into every output.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
 /// Prints `value` as pretty JSON.
 pub fn print_json(value: &Value) {
     println!("{}", serde_json::to_string_pretty(value).unwrap_or_else(|_| "null".into()));
+}
+
+/// A CSV staged until the command ends, so that its header holds every warning.
+struct PendingCsv {
+    path: std::path::PathBuf,
+    header: Vec<String>,
+    rows: Vec<Vec<String>>,
+}
+
+/// One command invocation: its inputs, warnings and output files.
+pub struct Run {
+    command: String,
+    inputs: Map<String, Value>,
+    warnings: Vec<String>,
+    json_printed: bool,
+    csvs: Vec<PendingCsv>,
+    /// The output files, renamed into place by [`Run::finish`].
+    pub files: OutputSet,
+}
+
+impl Run {
+    /// A run of `command` whose parsed flags are `args` (every flag, with
+    /// clap's defaults filled in, keyed by its snake_case name).
+    pub fn new(command: &str, args: &impl Serialize) -> Self {
+        let inputs = match serde_json::to_value(args) {
+            Ok(Value::Object(m)) => m,
+            _ => Map::new(),
+        };
+        Self {
+            command: command.into(),
+            inputs,
+            warnings: Vec::new(),
+            json_printed: false,
+            csvs: Vec::new(),
+            files: OutputSet::new(),
+        }
+    }
+
+    /// Adds every key of `value` (an object, e.g. the rider flags) to the inputs.
+    pub fn inputs_from(&mut self, value: &impl Serialize) {
+        if let Ok(Value::Object(m)) = serde_json::to_value(value) {
+            self.inputs.extend(m);
+        }
+    }
+
+    /// Records an effective input value (e.g. the rider's conditions after
+    /// defaults, or a default the library chose), under `key`.
+    pub fn input(&mut self, key: &str, value: impl Serialize) {
+        self.inputs.insert(key.into(), serde_json::to_value(value).unwrap_or(Value::Null));
+    }
+
+    /// Registers an input file: no output of this run may overwrite it.
+    pub fn input_file(&mut self, path: &Path) {
+        self.files.input(path);
+    }
+
+    /// Checks the output paths a command was given, before it does any work:
+    /// none may be an input file (register inputs first), a directory or a
+    /// special file, and no two may be the same file.
+    ///
+    /// # Errors
+    /// The first refused path.
+    pub fn check_outputs(&self, paths: &[Option<&Path>]) -> anyhow::Result<()> {
+        let given: Vec<&Path> = paths.iter().flatten().copied().collect();
+        for (i, p) in given.iter().enumerate() {
+            self.files.check(p)?;
+            if given[..i].iter().any(|q| q == p) {
+                anyhow::bail!("'{}' is given for two outputs of one command", p.display());
+            }
+        }
+        Ok(())
+    }
+
+    /// Adds a warning: it goes into `warnings` of the JSON, under the text
+    /// table, and into every CSV header.
+    pub fn warn(&mut self, text: impl Into<String>) {
+        let t = text.into();
+        if !self.warnings.contains(&t) {
+            self.warnings.push(t);
+        }
+    }
+
+    /// `body` with the common keys added: `parkjump_version`, `command`,
+    /// `inputs` and `warnings` (existing keys of `body` are kept).
+    pub fn envelope(&self, body: Value) -> Value {
+        let mut o = match body {
+            Value::Object(m) => m,
+            other => {
+                let mut m = Map::new();
+                m.insert("result".into(), other);
+                m
+            }
+        };
+        o.entry("parkjump_version").or_insert_with(|| Value::from(VERSION));
+        o.entry("command").or_insert_with(|| Value::from(self.command.clone()));
+        o.entry("inputs").or_insert_with(|| Value::Object(self.inputs.clone()));
+        o.insert("warnings".into(), Value::from(self.warnings.clone()));
+        Value::Object(o)
+    }
+
+    /// Prints `body` in the envelope as pretty JSON.
+    pub fn print_json(&mut self, body: Value) {
+        self.json_printed = true;
+        print_json(&self.envelope(body));
+    }
+
+    /// The `#` comment header of a CSV: version, command, inputs (one
+    /// compact JSON object) and warnings. Readers of parkjump's own files
+    /// skip `#` lines.
+    pub fn csv_header(&self) -> String {
+        let mut s = format!("# parkjump {VERSION} {}\n", self.command);
+        let _ = writeln!(s, "# inputs: {}", Value::Object(self.inputs.clone()));
+        for w in &self.warnings {
+            let _ = writeln!(s, "# warning: {}", w.replace('\n', " "));
+        }
+        s
+    }
+
+    /// Stages a CSV of text cells (use [`parkjump_io::csv_number`] for
+    /// numbers) at `path`; it is written, with its header, by [`Run::finish`].
+    ///
+    /// # Errors
+    /// The path is refused (an input file, given twice, not a regular file).
+    pub fn csv(&mut self, path: &Path, header: &[&str], rows: Vec<Vec<String>>) -> anyhow::Result<()> {
+        self.check_path(path)?;
+        self.csvs.push(PendingCsv { path: path.into(), header: header.iter().map(|h| h.to_string()).collect(), rows });
+        Ok(())
+    }
+
+    /// Stages a CSV of numbers (every value finite; a non-finite one is an
+    /// empty cell).
+    ///
+    /// # Errors
+    /// As [`Run::csv`].
+    pub fn csv_numbers(
+        &mut self,
+        path: &Path,
+        header: &[&str],
+        rows: impl IntoIterator<Item = Vec<f64>>,
+    ) -> anyhow::Result<()> {
+        let rows =
+            rows.into_iter().map(|r| r.into_iter().map(|v| parkjump_io::csv_number(Some(v))).collect()).collect();
+        self.csv(path, header, rows)
+    }
+
+    /// Stages a file with the given content (an SVG, a report).
+    ///
+    /// # Errors
+    /// As [`Run::csv`], or the temporary file cannot be written.
+    pub fn file(&mut self, path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
+        if self.csvs.iter().any(|c| c.path == path) {
+            anyhow::bail!("'{}' is given for two outputs of one command", path.display());
+        }
+        self.files.write(path, bytes)?;
+        Ok(())
+    }
+
+    fn check_path(&mut self, path: &Path) -> anyhow::Result<()> {
+        // Every check now, before the command does its work; again at the end.
+        if self.csvs.iter().any(|c| c.path == path) {
+            anyhow::bail!("'{}' is given for two outputs of one command", path.display());
+        }
+        self.files.check(path)?;
+        Ok(())
+    }
+
+    /// Ends a successful command: prints the warnings under a text table,
+    /// writes the staged CSVs, and renames every output into place.
+    ///
+    /// # Errors
+    /// An output that cannot be written; then no existing file is changed.
+    pub fn finish(mut self) -> anyhow::Result<()> {
+        if !self.json_printed && !self.warnings.is_empty() {
+            for w in &self.warnings {
+                println!("WARNING: {w}");
+            }
+        }
+        let header = self.csv_header();
+        for c in std::mem::take(&mut self.csvs) {
+            let mut w = self.files.create(&c.path)?;
+            use std::io::Write as _;
+            w.write_all(header.as_bytes()).with_context(|| format!("cannot write {}", c.path.display()))?;
+            let cols: Vec<&str> = c.header.iter().map(String::as_str).collect();
+            parkjump_io::write_csv_text(&mut w, &cols, c.rows)
+                .with_context(|| format!("cannot write {}", c.path.display()))?;
+            w.flush().with_context(|| format!("cannot write {}", c.path.display()))?;
+        }
+        self.files.commit()?;
+        Ok(())
+    }
 }
 
 /// A two-column "quantity  value" table.

@@ -4,7 +4,7 @@ use clap::Args;
 use parkjump::Conditions;
 
 /// Rider, snow and air. Defaults: the paper's Sec. III.B values.
-#[derive(Debug, Clone, Args)]
+#[derive(Debug, Clone, Args, serde::Serialize)]
 #[command(next_help_heading = "Rider, snow and air (every command)")]
 pub struct RiderArgs {
     /// Rider mass, kg [default: 75]

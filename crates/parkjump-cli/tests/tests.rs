@@ -28,6 +28,13 @@ fn f(v: &Value, key: &str) -> f64 {
     v[key].as_f64().unwrap_or_else(|| panic!("key {key} missing or not a number in {v}"))
 }
 
+/// A CSV written by parkjump without its `#` header (which must be there).
+fn csv_body(path: &std::path::Path) -> String {
+    let text = std::fs::read_to_string(path).unwrap();
+    assert!(text.starts_with("# parkjump "), "no provenance header in {}", path.display());
+    text.lines().filter(|l| !l.starts_with('#')).map(|l| format!("{l}\n")).collect()
+}
+
 fn temp_file(name: &str, text: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("parkjump-tests-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -381,7 +388,7 @@ fn analyze_a_surveyed_tabletop() {
         svg.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(std::fs::read_to_string(&csv).unwrap().starts_with("x_m,y_m,takeoff_speed_m_s"));
+    assert!(csv_body(&csv).starts_with("x_m,y_m,takeoff_speed_m_s"));
     let svg = std::fs::read_to_string(&svg).unwrap();
     assert!(svg.contains("criterion") && svg.contains("x from the lip (m)") && svg.contains("survey points"));
 }
@@ -646,7 +653,7 @@ fn design_contract_keys_build_sheet_and_spec_file() {
     let (csv, svg) = (dir.join("jump.csv"), dir.join("jump.svg"));
     let o = parkjump(&["design", "--csv", csv.to_str().unwrap(), "--svg", svg.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(std::fs::read_to_string(&csv).unwrap().starts_with("x_m,ground_y_m,surface_y_m,snow_depth_m"));
+    assert!(csv_body(&csv).starts_with("x_m,ground_y_m,surface_y_m,snow_depth_m"));
     assert!(std::fs::read_to_string(&svg).unwrap().contains("parent ground"));
 }
 
@@ -847,4 +854,204 @@ fn sweep_flights_and_whole_jumps() {
     fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "8:16"], "LO:HI:N");
     fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "8:16:0"], "speed_m_s");
     fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "10", "--masses-kg", "70:-1:3"], "mass_kg");
+}
+
+// ---- The common envelope, warnings as data, safe files (issue 8) ----
+
+/// A fresh empty directory for one test.
+fn fresh_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("parkjump-tests-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+const SURVEY: &str =
+    "x,y\n0,-1.5\n1,-1.55\n2,-1.6\n3,-1.65\n4,-1.7\n5,-1.75\n6,-1.8\n7,-2.3\n8,-2.9\n9,-3.5\n10,-4.1\n\
+                      11,-4.7\n12,-5.3\n13,-5.9\n14,-6.5\n15,-7.1\n16,-7.7\n17,-8.3\n18,-8.9\n19,-9.5\n20,-10.1\n";
+
+#[test]
+fn every_json_has_version_inputs_and_warnings() {
+    let d = fresh_dir("envelope");
+    let survey = d.join("survey.csv");
+    std::fs::write(&survey, SURVEY).unwrap();
+    let s = survey.to_str().unwrap();
+    let runs: Vec<Vec<&str>> = vec![
+        vec!["approach", "--slope-deg", "15", "--length-m", "50"],
+        vec!["takeoff", "--approach-deg", "15", "--takeoff-deg", "20", "--radius-m", "15"],
+        vec!["fly", "--speed-m-s", "12", "--takeoff-deg", "20"],
+        vec!["analyze", s, "--takeoff-deg", "20", "--no-drag"],
+        vec!["tabletop", "--takeoff-deg", "20", "--no-drag"],
+        vec!["tabletop", "--takeoff-deg", "20", "--no-drag", "--sweep", "deck", "--values", "5,9"],
+        vec![
+            "inversion",
+            "--takeoff-speed-m-s",
+            "12",
+            "--takeoff-deg",
+            "20",
+            "--landing-deg",
+            "30",
+            "--jump-distance-m",
+            "10",
+        ],
+        vec!["design", "--no-drag"],
+        vec!["compare", "--no-drag", "--design-speed-m-s", "15"],
+        vec!["efh-surface", "--takeoff-deg", "20", "--efh-m", "1", "--end-x-m", "20", "--end-y-m", "-8", "--no-drag"],
+        vec!["sweep", "--takeoff-deg", "20", "--speeds-m-s", "10:14:3", "--no-drag"],
+    ];
+    for mut args in runs {
+        if !args.contains(&"--no-drag") {
+            args.push("--no-drag");
+        }
+        args.push("--json");
+        let v = json(&args);
+        assert_eq!(v["parkjump_version"], env!("CARGO_PKG_VERSION"), "{args:?}");
+        assert_eq!(v["command"], args[0], "{args:?}");
+        assert!(v["warnings"].is_array(), "{args:?}: no warnings list");
+        let inputs = v["inputs"].as_object().unwrap_or_else(|| panic!("{args:?}: no inputs"));
+        // Every effective rider value, defaults included, and the command's own flags.
+        assert_eq!(inputs["conditions"]["mass_kg"], 75.0, "{args:?}");
+        assert_eq!(inputs["no_drag"], true, "{args:?}");
+        assert!(inputs.contains_key("json"), "{args:?}");
+    }
+    // The design records its effective spec under the flags' names.
+    let v = json(&["design", "--no-drag", "--json"]);
+    assert_eq!(v["inputs"]["effective"]["bucket_max_g"], 3.0);
+    assert!((v["inputs"]["effective"]["takeoff_deg"].as_f64().unwrap() - 25.0).abs() < 1e-9);
+}
+
+#[test]
+fn warnings_are_the_same_in_json_and_text() {
+    let args = [
+        "takeoff",
+        "--approach-deg",
+        "15",
+        "--takeoff-deg",
+        "20",
+        "--radius-m",
+        "10",
+        "--approach-length-m",
+        "60",
+        "--takeoff-length-m",
+        "1",
+    ];
+    let mut with_json = args.to_vec();
+    with_json.push("--json");
+    let v = json(&with_json);
+    let w = v["warnings"].as_array().unwrap();
+    assert!(!w.is_empty());
+    let text = String::from_utf8(parkjump(&args).stdout).unwrap();
+    for w in w {
+        let w = w.as_str().unwrap();
+        assert!(text.contains(&format!("WARNING: {w}")), "'{w}' not in the text output:\n{text}");
+    }
+    assert!(w[0].as_str().unwrap().contains("shorter than the USTPC"), "{w:?}");
+}
+
+#[test]
+fn csv_outputs_carry_version_inputs_and_warnings() {
+    let d = fresh_dir("csvheader");
+    let survey = d.join("survey.csv");
+    std::fs::write(&survey, SURVEY).unwrap();
+    let out = d.join("stations.csv");
+    let o = parkjump(&["analyze", survey.to_str().unwrap(), "--takeoff-deg", "20", "--csv", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next().unwrap(), format!("# parkjump {} analyze", env!("CARGO_PKG_VERSION")));
+    let inputs: Value = serde_json::from_str(lines.next().unwrap().strip_prefix("# inputs: ").unwrap()).unwrap();
+    assert_eq!(inputs["takeoff_deg"], 20.0);
+    assert_eq!(inputs["conditions"]["friction"], 0.04);
+    // The CSV reads back through parkjump's own reader (comments skipped), and
+    // no cell is NaN or inf.
+    assert!(!text.contains("NaN") && !text.contains("inf"), "{text}");
+    let body = csv_body(&out);
+    assert!(
+        body.starts_with("x_m,y_m,takeoff_speed_m_s,impact_speed_m_s,landing_angle_deg,efh_m,energy_bound_m,reason\n")
+    );
+}
+
+#[test]
+fn an_output_never_overwrites_an_input() {
+    let d = fresh_dir("samefile");
+    let survey = d.join("survey.csv");
+    std::fs::write(&survey, SURVEY).unwrap();
+    let s = survey.to_str().unwrap();
+    let other_spelling = d.join(".").join("survey.csv");
+    let o = other_spelling.to_str().unwrap();
+    for args in [
+        vec!["analyze", s, "--takeoff-deg", "20", "--csv", s],
+        vec!["analyze", s, "--takeoff-deg", "20", "--svg", o],
+        vec!["design", "--terrain", s, "--csv", o],
+    ] {
+        let r = parkjump(&args);
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains("survey.csv") && err.contains("input"), "{args:?}: {err}");
+        assert_eq!(std::fs::read_to_string(&survey).unwrap(), SURVEY, "{args:?} changed the input");
+    }
+}
+
+#[test]
+fn a_failed_command_leaves_every_existing_file_untouched() {
+    let d = fresh_dir("failed");
+    let survey = d.join("survey.csv");
+    std::fs::write(&survey, SURVEY).unwrap();
+    let csv = d.join("old.csv");
+    std::fs::write(&csv, "precious\n").unwrap();
+    // The second output cannot be written: the first must not have been replaced.
+    let bad_svg = d.join("no-such-dir").join("x.svg");
+    let r = parkjump(&[
+        "analyze",
+        survey.to_str().unwrap(),
+        "--takeoff-deg",
+        "20",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--svg",
+        bad_svg.to_str().unwrap(),
+    ]);
+    assert_eq!(r.status.code(), Some(2), "{}", String::from_utf8_lossy(&r.stderr));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("x.svg"));
+    assert_eq!(std::fs::read_to_string(&csv).unwrap(), "precious\n");
+    // A command that fails in its physics writes nothing either.
+    let r = parkjump(&["design", "--slope-deg", "15", "--efh-m", "-1", "--csv", csv.to_str().unwrap()]);
+    assert_eq!(r.status.code(), Some(2));
+    assert_eq!(std::fs::read_to_string(&csv).unwrap(), "precious\n");
+    // No temporary files are left behind.
+    let mut names: Vec<String> =
+        std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    names.sort();
+    assert_eq!(names, ["old.csv", "survey.csv"]);
+}
+
+#[test]
+fn reproduce_refuses_a_non_empty_folder_without_force() {
+    let d = fresh_dir("reproduce-full");
+    std::fs::write(d.join("REPORT.md"), "mine\n").unwrap();
+    fails(&["reproduce", "--out", d.to_str().unwrap()], "--force");
+    assert_eq!(std::fs::read_to_string(d.join("REPORT.md")).unwrap(), "mine\n");
+}
+
+#[test]
+fn special_and_missing_input_files_are_refused_without_blocking() {
+    let d = fresh_dir("special");
+    fails(&["analyze", d.to_str().unwrap(), "--takeoff-deg", "20"], "not a regular file (a directory)");
+    #[cfg(unix)]
+    fails(&["analyze", "/dev/zero", "--takeoff-deg", "20"], "not a regular file (a device)");
+    #[cfg(unix)]
+    {
+        let fifo = d.join("pipe.csv");
+        assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+        fails(&["analyze", fifo.to_str().unwrap(), "--takeoff-deg", "20"], "not a regular file (a FIFO)");
+        fails(&["design", "--spec", fifo.to_str().unwrap()], "not a regular file (a FIFO)");
+    }
+}
+
+#[test]
+fn sweep_with_no_landing_is_an_error() {
+    fails(
+        &["sweep", "--takeoff-deg", "20", "--speeds-m-s", "30", "--deck-m", "1", "--landing-length-m", "2"],
+        "none of the 1 cases lands",
+    );
 }

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use thiserror::Error;
 
 /// Everything that can go wrong while turning a survey file into rows.
-#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum ReadError {
     /// The file could not be opened or read.
@@ -19,6 +19,26 @@ pub enum ReadError {
         path: PathBuf,
         /// What the operating system said.
         message: String,
+    },
+    /// The path is not a regular file (a directory, a FIFO, a device such as
+    /// `/dev/zero`): refused without opening it, so nothing blocks or reads
+    /// forever.
+    #[error("cannot read '{}': it is not a regular file ({kind})", path.display())]
+    NotAFile {
+        /// The path given.
+        path: PathBuf,
+        /// What it is instead, in words.
+        kind: &'static str,
+    },
+    /// The file is larger than [`crate::MAX_INPUT_BYTES`].
+    #[error("cannot read '{}': it holds {size_mb:.1} MB, more than the {limit_mb} MB limit for an input file", path.display())]
+    TooLarge {
+        /// The path given.
+        path: PathBuf,
+        /// Its size, MB (10⁶ bytes).
+        size_mb: f64,
+        /// The limit, MB.
+        limit_mb: u64,
     },
     /// A cell in one of the two used columns is not a number.
     #[error("row {row}, column {column}: '{text}' is not a number")]

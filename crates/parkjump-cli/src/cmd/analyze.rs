@@ -1,9 +1,9 @@
 //! `parkjump analyze FILE`: the EFH of every landing on a surveyed jump.
 
 use crate::input::ProfileFormatArgs;
-use crate::output::{print_json, KeyValues, Table};
+use crate::output::{KeyValues, Run, Table};
 use crate::rider::RiderArgs;
-use anyhow::{bail, Context};
+use anyhow::bail;
 use clap::Args;
 use parkjump::analysis::landing::{efh_profile, EfhProfile, LandingOptions};
 use parkjump::motion::flight::{fly, FlightOptions, Launch};
@@ -14,7 +14,7 @@ use serde_json::json;
 use std::path::{Path, PathBuf};
 
 /// Output flags shared by the analysis commands.
-#[derive(Debug, Clone, Args)]
+#[derive(Debug, Clone, Args, serde::Serialize)]
 pub struct ReportArgs {
     /// Spacing of the landing stations, m
     #[arg(long, default_value_t = 0.2, value_name = "M")]
@@ -50,7 +50,7 @@ impl ReportArgs {
     }
 }
 
-#[derive(Debug, Args)]
+#[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct AnalyzeArgs {
     /// Surveyed profile: x,y (takeoff lip at the origin, landing at x > 0) or distance,angle
@@ -65,15 +65,19 @@ pub struct AnalyzeArgs {
     #[arg(long, default_value_t = 0.0, value_name = "Y")]
     pub takeoff_y_m: f64,
     #[command(flatten)]
+    #[serde(flatten)]
     pub report: ReportArgs,
     #[command(flatten)]
+    #[serde(flatten)]
     pub format: ProfileFormatArgs,
 }
 
-pub fn run(a: &AnalyzeArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+pub fn run(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let c = rider.conditions()?;
     // In metres whatever the file's --units (the flag names say so).
     let origin = (a.takeoff_x_m, a.takeoff_y_m);
+    run.input_file(&a.file);
+    run.check_outputs(&[a.report.csv.as_deref(), a.report.svg.as_deref()])?;
     let loaded = a.format.load_full(&a.file, origin, true, Some(crate::input::LANDING_SMOOTHING_M))?;
     let takeoff_rad = match (a.takeoff_deg, loaded.first_angle_rad) {
         (Some(d), _) => d.to_radians(),
@@ -113,7 +117,7 @@ pub fn run(a: &AnalyzeArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     if let Some(inv) = lip_inversion(&ramp, &p, &surface, takeoff_rad, &loaded.smoothing)? {
         extra["inversion"] = inv;
     }
-    emit(&p, &surface, Some(&landing), takeoff_rad, &c, &a.report, &title, extra)
+    emit(&p, &surface, Some(&landing), takeoff_rad, &c, &a.report, &title, extra, run)
 }
 
 /// Inversion at the lip (Sec. IV) when the survey includes at least 1 m of the
@@ -173,13 +177,26 @@ pub fn emit(
     r: &ReportArgs,
     title: &str,
     extra: serde_json::Value,
+    run: &mut Run,
 ) -> anyhow::Result<()> {
+    let over: Vec<_> = p.stations.iter().filter(|s| s.efh_m.is_some_and(|e| e > p.criterion_m)).collect();
+    if let (Some(first), Some(last)) = (over.first(), over.last()) {
+        run.warn(format!(
+            "{} of {} stations have an EFH above the {} m criterion (from x = {:.2} m to {:.2} m, largest {:.2} m)",
+            over.len(),
+            p.stations.len(),
+            p.criterion_m,
+            first.x_m,
+            last.x_m,
+            p.max_efh_m.unwrap_or(0.0)
+        ));
+    }
     if let Some(path) = &r.csv {
-        write_csv(p, path)?;
+        write_csv(p, path, run)?;
     }
     if let Some(path) = &r.svg {
         let svg = figure(p, surface, survey, takeoff_rad, c, title).to_svg();
-        std::fs::write(path, svg).with_context(|| format!("cannot write {}", path.display()))?;
+        run.file(path, svg.as_bytes())?;
     }
     if r.json {
         let mut v = serde_json::to_value(p)?;
@@ -189,7 +206,7 @@ pub fn emit(
             }
             o.insert("conditions".into(), json!(c));
         }
-        print_json(&v);
+        run.print_json(v);
         return Ok(());
     }
     let mut kv = KeyValues::new();
@@ -259,26 +276,40 @@ pub fn emit(
     Ok(())
 }
 
-fn write_csv(p: &EfhProfile, path: &Path) -> anyhow::Result<()> {
-    let f = std::fs::File::create(path).with_context(|| format!("cannot write {}", path.display()))?;
-    let nan = |v: Option<f64>| v.unwrap_or(f64::NAN);
-    let rows = p.stations.iter().map(|s| {
-        vec![
-            s.x_m,
-            s.y_m,
-            nan(s.takeoff_speed_m_s),
-            nan(s.impact_speed_m_s),
-            nan(s.landing_angle_deg),
-            nan(s.efh_m),
-            nan(s.energy_bound_m),
-        ]
-    });
-    parkjump_io::write_csv(
-        std::io::BufWriter::new(f),
-        &["x_m", "y_m", "takeoff_speed_m_s", "impact_speed_m_s", "landing_angle_deg", "efh_m", "energy_bound_m"],
+/// The stations as CSV; a station that cannot be landed on has empty number
+/// cells and says why in its `reason` column.
+fn write_csv(p: &EfhProfile, path: &Path, run: &mut Run) -> anyhow::Result<()> {
+    use parkjump_io::csv_number as n;
+    let rows = p
+        .stations
+        .iter()
+        .map(|s| {
+            vec![
+                n(Some(s.x_m)),
+                n(Some(s.y_m)),
+                n(s.takeoff_speed_m_s),
+                n(s.impact_speed_m_s),
+                n(s.landing_angle_deg),
+                n(s.efh_m),
+                n(s.energy_bound_m),
+                s.reason.as_ref().map_or(String::new(), |r| r.message()),
+            ]
+        })
+        .collect();
+    run.csv(
+        path,
+        &[
+            "x_m",
+            "y_m",
+            "takeoff_speed_m_s",
+            "impact_speed_m_s",
+            "landing_angle_deg",
+            "efh_m",
+            "energy_bound_m",
+            "reason",
+        ],
         rows,
-    )?;
-    Ok(())
+    )
 }
 
 /// Profile with a few trajectories, and EFH bars with the criterion line.

@@ -1,7 +1,7 @@
 //! `parkjump approach`: speed down an approach (straight slope or measured profile).
 
 use crate::input::ProfileFormatArgs;
-use crate::output::{print_json, KeyValues, Table};
+use crate::output::{KeyValues, Run, Table};
 use crate::rider::RiderArgs;
 use anyhow::bail;
 use clap::Args;
@@ -13,7 +13,7 @@ use std::path::PathBuf;
 /// Fraction of terminal speed in the USTPC landing-length rule.
 pub const USTPC_TERMINAL_FRACTION: f64 = 0.8;
 
-#[derive(Debug, Args)]
+#[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct ApproachArgs {
     /// Pitch of a straight approach, degrees (positive: descending)
@@ -35,10 +35,11 @@ pub struct ApproachArgs {
     #[arg(long)]
     pub json: bool,
     #[command(flatten)]
+    #[serde(flatten)]
     pub format: ProfileFormatArgs,
 }
 
-pub fn run(a: &ApproachArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+pub fn run(a: &ApproachArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let c = rider.conditions()?;
     if a.sample_m.is_nan() || a.sample_m <= 0.0 {
         bail!("--sample-m must be > 0, got {}", a.sample_m);
@@ -61,8 +62,17 @@ pub fn run(a: &ApproachArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     let samples = s.samples_every_m(&profile, a.sample_m);
     let terminal = pitch.and_then(|p| c.terminal_speed_m_s(p));
     let d80 = pitch.and_then(|p| c.distance_to_terminal_fraction_m(p, USTPC_TERMINAL_FRACTION));
+    if s.end == parkjump::motion::slide::SlideEnd::LeftSnow {
+        run.warn(format!(
+            "the rider leaves the snow at x = {:.2} m ({:.1} m along the surface) and flies from there",
+            s.last.x_m, s.last.s_m
+        ));
+    }
+    if let Some(p) = &a.profile {
+        run.input_file(p);
+    }
     if a.json {
-        print_json(&json!({
+        run.print_json(json!({
             "end_speed_m_s": s.end_speed_m_s(),
             "terminal_speed_m_s": terminal,
             "distance_to_80pct_terminal_m": d80,
@@ -82,9 +92,6 @@ pub fn run(a: &ApproachArgs, rider: &RiderArgs) -> anyhow::Result<()> {
             .opt("distance to 80 % of terminal (USTPC)", d80, 1, "m")
             .num("air density", c.air_density_kg_m3, 3, "kg/m³")
             .num("friction μ", c.friction, 3, "");
-        if s.end == parkjump::motion::slide::SlideEnd::LeftSnow {
-            kv.text("note", format!("the rider leaves the snow at x = {:.2} m", s.last.x_m));
-        }
         println!(
             "Approach{}\n{}",
             pitch.map_or(String::new(), |p| format!(" ({:.1}° slope)", p.to_degrees())),

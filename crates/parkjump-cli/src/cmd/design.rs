@@ -3,7 +3,7 @@
 //! (Fig. 11).
 
 use crate::input::ProfileFormatArgs;
-use crate::output::{print_json, KeyValues, Table};
+use crate::output::{KeyValues, Run, Table};
 use crate::rider::RiderArgs;
 use anyhow::{bail, Context};
 use clap::Args;
@@ -22,7 +22,7 @@ const M_PER_FT: f64 = 0.3048;
 /// What the park wants. Every flag can also be given in a TOML file
 /// (`--spec`), with the flag's name in snake_case as the key
 /// (`slope_deg = 15`); flags given on the command line win.
-#[derive(Debug, Clone, Default, Args, Deserialize)]
+#[derive(Debug, Clone, Default, Args, Deserialize, serde::Serialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct DesignInputs {
     /// Pitch of a straight parent slope, degrees (positive: descending)
@@ -123,10 +123,11 @@ impl DesignInputs {
     }
 }
 
-#[derive(Debug, Args)]
+#[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct DesignArgs {
     #[command(flatten)]
+    #[serde(flatten)]
     pub inputs: DesignInputs,
     /// Read the inputs from a TOML file (keys: the flag names in snake_case)
     #[arg(long, value_name = "FILE")]
@@ -141,6 +142,7 @@ pub struct DesignArgs {
     #[arg(long)]
     pub json: bool,
     #[command(flatten)]
+    #[serde(flatten)]
     pub format: ProfileFormatArgs,
 }
 
@@ -166,7 +168,7 @@ pub fn spec_from(
 ) -> anyhow::Result<JumpSpec> {
     let file = match spec_file {
         Some(p) => {
-            let text = std::fs::read_to_string(p).with_context(|| format!("cannot read {}", p.display()))?;
+            let text = parkjump_io::read_text(p)?;
             toml::from_str::<DesignInputs>(&text).with_context(|| format!("in {}", p.display()))?
         }
         None => DesignInputs::default(),
@@ -231,15 +233,19 @@ pub fn spec_from(
     })
 }
 
-pub fn run(a: &DesignArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
+    register_inputs(&a.inputs, a.spec.as_deref(), run);
+    run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref()])?;
     let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
+    run.input("effective", spec_inputs(&spec));
     let d = design_jump(&spec)?;
     let ft = units_ft(&a.format)?;
+    design_warnings(&d, &spec, run);
     if let Some(path) = &a.csv {
-        write_profile_csv(&d, path)?;
+        write_profile_csv(&d, path, run)?;
     }
     if let Some(path) = &a.svg {
-        std::fs::write(path, drawing(&d).to_svg()).with_context(|| format!("cannot write {}", path.display()))?;
+        run.file(path, drawing(&d).to_svg().as_bytes())?;
     }
     if a.json {
         let mut v = serde_json::to_value(&d)?;
@@ -251,7 +257,7 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs) -> anyhow::Result<()> {
                 .map(|r| json!({"x_ft": r.x_m / M_PER_FT, "ground_y_ft": r.ground_y_m / M_PER_FT, "surface_y_ft": r.surface_y_m / M_PER_FT, "snow_depth_ft": r.snow_depth_m / M_PER_FT, "part": r.part}))
                 .collect::<Vec<_>>());
         }
-        print_json(&v);
+        run.print_json(v);
         return Ok(());
     }
     let (u, k) = if ft { ("ft", 1.0 / M_PER_FT) } else { ("m", 1.0) };
@@ -288,31 +294,6 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         .num("deepest snow", d.max_snow_depth_m * k, 2, u);
     let efh_max = d.efh_along_landing.iter().map(|s| s.efh_m).fold(0.0, f64::max);
     kv.num("largest EFH over speeds and pops (drag-free)", efh_max, 2, "m");
-    if let Some(w) = d.efh_along_landing.iter().filter(|s| s.efh_m > 1.5).max_by(|a, b| a.efh_m.total_cmp(&b.efh_m)) {
-        kv.text(
-            "WARNING",
-            format!(
-                "a rider at {:.1} m/s with pop {} m/s lands at {:.1} m (the constant-EFH landing ends at {:.1} m) with EFH \
-                 {:.2} m, above the 1.5 m USTPC criterion: design for the pop (--design-pop-m-s {}) or limit the speed",
-                w.speed_m_s,
-                w.pop_m_s,
-                w.landing_x_m * k,
-                d.jump_length_m * k,
-                w.efh_m,
-                w.pop_m_s
-            ),
-        );
-    }
-    if d.transition_peak_normal_g > 3.0 {
-        kv.text(
-            "WARNING",
-            format!(
-                "the transition's normal acceleration peaks at {:.2} g, over 3 g (the USTPC 2 g radial limit plus \
-                 gravity): use a larger --radius-m or --transition-max-g",
-                d.transition_peak_normal_g
-            ),
-        );
-    }
     println!(
         "Constant-EFH jump, EFH {} m (x from the start of the approach; lip-frame distances from the lip)\n{}",
         d.efh_m,
@@ -344,20 +325,74 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn write_profile_csv(d: &JumpDesign, path: &Path) -> anyhow::Result<()> {
-    let f = std::fs::File::create(path).with_context(|| format!("cannot write {}", path.display()))?;
+/// Every effective value of a design spec, defaults included, under the
+/// flags' names (degrees for angles, SI otherwise).
+fn spec_inputs(s: &JumpSpec) -> serde_json::Value {
+    let mut v = json!({
+        "approach_length_m": s.approach_length_m,
+        "start_height_m": s.start_height_above_lip_m,
+        "transition": s.transition,
+        "takeoff_deg": s.takeoff_angle_rad.to_degrees(),
+        "takeoff_length_m": s.takeoff_length_m,
+        "efh_m": s.efh_m,
+        "friction_range": [s.friction_range.0, s.friction_range.1],
+        "cda_range_m2": [s.cda_range_m2.0, s.cda_range_m2.1],
+        "pop_range_m_s": [s.pop_range_m_s.0, s.pop_range_m_s.1],
+        "buildable_deg": s.buildable_pitch_rad.to_degrees(),
+        "bucket_max_g": s.landing_transition_max_normal_g,
+        "takeoff_width_m": s.takeoff_width_m,
+        "space_box": s.space_box,
+        "station_step_m": s.station_spacing_m,
+        "landing_rule": s.landing_rule,
+        "design_pop_m_s": s.design_pop_m_s,
+        "design_speed_m_s": s.design_speed_override_m_s,
+        "rider": s.rider,
+    });
+    match &s.parent {
+        Parent::Slope { pitch_rad } => v["slope_deg"] = json!(pitch_rad.to_degrees()),
+        Parent::Terrain(_) => v["parent"] = json!("terrain"),
+    }
+    v
+}
+
+/// Registers the design's input files (terrain, spec) so no output overwrites them.
+fn register_inputs(inputs: &DesignInputs, spec: Option<&Path>, run: &mut Run) {
+    if let Some(p) = &inputs.terrain {
+        run.input_file(p);
+    }
+    if let Some(p) = spec {
+        run.input_file(p);
+    }
+}
+
+/// The design's checks against the USTPC limits, as warnings (lengths in metres).
+fn design_warnings(d: &JumpDesign, spec: &JumpSpec, run: &mut Run) {
+    let _ = spec;
+    if let Some(w) = d.efh_along_landing.iter().filter(|s| s.efh_m > 1.5).max_by(|a, b| a.efh_m.total_cmp(&b.efh_m)) {
+        run.warn(format!(
+            "a rider at {:.1} m/s with pop {} m/s lands at {:.1} m from the lip (the constant-EFH landing ends at \
+             {:.1} m) with EFH {:.2} m, above the 1.5 m USTPC criterion: design for the pop (--design-pop-m-s {}) \
+             or limit the speed",
+            w.speed_m_s, w.pop_m_s, w.landing_x_m, d.jump_length_m, w.efh_m, w.pop_m_s
+        ));
+    }
+    if d.transition_peak_normal_g > 3.0 {
+        run.warn(format!(
+            "the transition's normal acceleration peaks at {:.2} g, over 3 g (the USTPC 2 g radial limit plus \
+             gravity): use a larger --radius-m or --transition-max-g",
+            d.transition_peak_normal_g
+        ));
+    }
+}
+
+fn write_profile_csv(d: &JumpDesign, path: &Path, run: &mut Run) -> anyhow::Result<()> {
     let (a, b) = (0.0, d.snow_end_x_m() + 10.0);
     let n = ((b - a) / 0.1).ceil() as usize;
     let rows = (0..=n).map(|i| a + (b - a) * i as f64 / n as f64).map(|x| {
         let s = d.surface.height_m(x);
         vec![x, d.ground_y_m(x), s, (s - d.ground_y_m(x)).max(0.0), -d.surface.angle_rad(x).to_degrees()]
     });
-    parkjump_io::write_csv(
-        std::io::BufWriter::new(f),
-        &["x_m", "ground_y_m", "surface_y_m", "snow_depth_m", "pitch_deg"],
-        rows,
-    )?;
-    Ok(())
+    run.csv_numbers(path, &["x_m", "ground_y_m", "surface_y_m", "snow_depth_m", "pitch_deg"], rows)
 }
 
 /// The jump drawn to scale with trajectories, and the EFH along the landing.
@@ -412,10 +447,11 @@ fn drawing(d: &JumpDesign) -> Figure {
     )
 }
 
-#[derive(Debug, Args)]
+#[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct CompareArgs {
     #[command(flatten)]
+    #[serde(flatten)]
     pub inputs: DesignInputs,
     /// Read the design inputs from a TOML file
     #[arg(long, value_name = "FILE")]
@@ -436,11 +472,15 @@ pub struct CompareArgs {
     #[arg(long)]
     pub json: bool,
     #[command(flatten)]
+    #[serde(flatten)]
     pub format: ProfileFormatArgs,
 }
 
-pub fn run_compare(a: &CompareArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+pub fn run_compare(a: &CompareArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
+    register_inputs(&a.inputs, a.spec.as_deref(), run);
+    run.check_outputs(&[a.svg.as_deref()])?;
     let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
+    run.input("effective", spec_inputs(&spec));
     let d = design_jump(&spec)?;
     let c = compare_with_tabletop(
         &d,
@@ -469,14 +509,14 @@ pub fn run_compare(a: &CompareArgs, rider: &RiderArgs) -> anyhow::Result<()> {
             ),
             vec![chart],
         );
-        std::fs::write(path, fig.to_svg()).with_context(|| format!("cannot write {}", path.display()))?;
+        run.file(path, fig.to_svg().as_bytes())?;
     }
     if a.json {
         let mut v = serde_json::to_value(&c)?;
         v["tabletop_landing_deg"] = json!(c.tabletop_landing_pitch_rad.to_degrees());
         v["design_speed_m_s"] = json!(d.design_speed_m_s);
         v["jump_length_m"] = json!(d.jump_length_m);
-        print_json(&v);
+        run.print_json(v);
         return Ok(());
     }
     let mut kv = KeyValues::new();

@@ -1,8 +1,8 @@
 //! `parkjump efh-surface`: a constant-EFH landing surface (Eq. 20).
 
-use crate::output::{print_json, KeyValues, Table};
+use crate::output::{KeyValues, Run, Table};
 use crate::rider::RiderArgs;
-use anyhow::{bail, Context};
+use anyhow::bail;
 use clap::Args;
 use parkjump::design::{
     constant_efh_surface, constant_efh_surface_with_drag, DragEfhSurface, DragEfhSurfaceSpec, DragSurfaceOptions,
@@ -15,7 +15,7 @@ use parkjump_plot::{Chart, Color, Dash, Figure, Series};
 use serde_json::json;
 use std::path::PathBuf;
 
-#[derive(Debug, Args)]
+#[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct EfhSurfaceArgs {
     /// Takeoff angle θ_T, degrees (positive: rising to the lip)
@@ -56,8 +56,9 @@ pub struct EfhSurfaceArgs {
     pub json: bool,
 }
 
-pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let c = rider.conditions()?;
+    run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref()])?;
     if a.spacing_m.is_nan() || a.spacing_m <= 0.0 {
         bail!("--spacing-m must be > 0, got {}", a.spacing_m);
     }
@@ -112,9 +113,8 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         })
         .collect();
     if let Some(path) = &a.csv {
-        let f = std::fs::File::create(path).with_context(|| format!("cannot write {}", path.display()))?;
         let rows = pts.iter().map(|&(x, y)| vec![x, y, -s.angle_rad(x).to_degrees()]);
-        parkjump_io::write_csv(std::io::BufWriter::new(f), &["x_m", "y_m", "pitch_deg"], rows)?;
+        run.csv_numbers(path, &["x_m", "y_m", "pitch_deg"], rows)?;
     }
     if let Some(path) = &a.svg {
         let mut chart = Chart::new("", "x from the lip (m)", "y (m)").with_equal_aspect();
@@ -153,10 +153,10 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs) -> anyhow::Result<()> {
             ),
             vec![chart],
         );
-        std::fs::write(path, fig.to_svg()).with_context(|| format!("cannot write {}", path.display()))?;
+        run.file(path, fig.to_svg().as_bytes())?;
     }
     if a.json {
-        print_json(&json!({
+        run.print_json(json!({
             "takeoff_deg": a.takeoff_deg,
             "efh_m": a.efh_m,
             "efh_table": a.efh_table,

@@ -1,7 +1,7 @@
 //! `parkjump fly`: one flight from the lip onto a tabletop or a measured landing.
 
 use crate::input::ProfileFormatArgs;
-use crate::output::{print_json, KeyValues};
+use crate::output::{KeyValues, Run};
 use crate::rider::RiderArgs;
 use anyhow::bail;
 use clap::Args;
@@ -12,7 +12,7 @@ use serde_json::json;
 use std::path::PathBuf;
 
 /// The landing geometry flags shared with other commands.
-#[derive(Debug, Clone, Args)]
+#[derive(Debug, Clone, Args, serde::Serialize)]
 pub struct TabletopArgs {
     /// Height of the lip above the deck H, m (0 with --deck-m 0: a straight landing from the lip)
     #[arg(long, default_value_t = 1.5, value_name = "M")]
@@ -39,7 +39,7 @@ impl TabletopArgs {
     }
 }
 
-#[derive(Debug, Args)]
+#[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct FlyArgs {
     /// Takeoff speed v0 along the ramp at the lip, m/s
@@ -55,6 +55,7 @@ pub struct FlyArgs {
     #[arg(long, default_value_t = 0.0, value_name = "M_S", allow_hyphen_values = true)]
     pub lateral_m_s: f64,
     #[command(flatten)]
+    #[serde(flatten)]
     pub tabletop: TabletopArgs,
     /// A measured landing (x,y with the lip at the origin) instead of a tabletop
     #[arg(long, value_name = "FILE")]
@@ -66,16 +67,20 @@ pub struct FlyArgs {
     #[arg(long)]
     pub json: bool,
     #[command(flatten)]
+    #[serde(flatten)]
     pub format: ProfileFormatArgs,
 }
 
-pub fn run(a: &FlyArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let c = rider.conditions()?;
     if !(a.max_flight_time_s > 0.0 && a.max_flight_time_s <= 600.0) {
         bail!("--max-flight-time-s must be between 0 and 600 s, got {}", a.max_flight_time_s);
     }
     let surface: Box<dyn Profile> = match &a.landing_profile {
-        Some(p) => Box::new(a.format.load(p, (0.0, 0.0))?.profile),
+        Some(p) => {
+            run.input_file(p);
+            Box::new(a.format.load(p, (0.0, 0.0))?.profile)
+        }
         None => Box::new(a.tabletop.tabletop().profile()?),
     };
     let launch = Launch {
@@ -95,7 +100,10 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         .map(|s| json!({"t_s": s.t_s, "x_m": s.position_m[0], "y_m": s.position_m[1], "z_m": s.position_m[2]}))
         .collect();
     if a.json {
-        print_json(&json!({
+        if efh > 1.5 {
+            run.warn(format!("the landing's EFH {efh:.2} m is above the 1.5 m USTPC criterion"));
+        }
+        run.print_json(json!({
             "landing_x_m": l.x_m,
             "landing_y_m": l.y_m,
             "lateral_offset_m": l.z_m,
@@ -128,6 +136,9 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs) -> anyhow::Result<()> {
             .num("apex height above the lip", y_apex, 2, "m");
         let verdict = if efh > 1.5 { "above the 1.5 m USTPC criterion" } else { "within the 1.5 m USTPC criterion" };
         kv.text("verdict", verdict);
+        if efh > 1.5 {
+            run.warn(format!("the landing's EFH {efh:.2} m is above the 1.5 m USTPC criterion"));
+        }
         println!(
             "Flight at {} m/s, takeoff {}°, pop {} m/s ({})\n{}",
             a.speed_m_s,

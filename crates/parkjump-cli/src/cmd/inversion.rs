@@ -1,7 +1,7 @@
 //! `parkjump inversion`: how far a curved takeoff can rotate a rigid rider (Sec. IV).
 
 use crate::input::ProfileFormatArgs;
-use crate::output::{print_json, KeyValues};
+use crate::output::{KeyValues, Run};
 use crate::rider::RiderArgs;
 use anyhow::bail;
 use clap::Args;
@@ -13,7 +13,7 @@ use parkjump::surfaces::Profile;
 use serde_json::json;
 use std::path::PathBuf;
 
-#[derive(Debug, Args)]
+#[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct InversionArgs {
     /// Takeoff speed v0 at the lip, m/s (the design speed)
@@ -53,14 +53,16 @@ pub struct InversionArgs {
     #[arg(long)]
     pub json: bool,
     #[command(flatten)]
+    #[serde(flatten)]
     pub format: ProfileFormatArgs,
 }
 
-pub fn run(a: &InversionArgs, _rider: &RiderArgs) -> anyhow::Result<()> {
+pub fn run(a: &InversionArgs, _rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let mut fitted = None;
     let mut straight = a.straight_length_m;
     let (radius, takeoff_rad) = match &a.profile {
         Some(path) => {
+            run.input_file(path);
             let p = a.format.load(path, (a.takeoff_x_m, 0.0))?.profile;
             if p.x_end_m() < -1e-6 || p.x_start_m() > -0.5 {
                 bail!(
@@ -94,13 +96,27 @@ pub fn run(a: &InversionArgs, _rider: &RiderArgs) -> anyhow::Result<()> {
         thresholds: InversionThresholds { warn_deg: a.warn_deg, danger_deg: a.danger_deg },
     };
     let inv = inversion(&spec)?;
+    if inv.risk != parkjump::analysis::inversion::InversionRisk::Ok {
+        run.warn(format!(
+            "inversion risk {}: a total backward angle of {:.0}° (warn at {}°, dangerous at {}°)",
+            format!("{:?}", inv.risk).to_lowercase(),
+            inv.total_backward_angle_deg,
+            a.warn_deg,
+            a.danger_deg
+        ));
+    }
+    for (name, ch) in [("USTPC 0.3 s", &inv.ustpc_straight), ("Nordic 0.25 s", &inv.nordic_straight)] {
+        if ch.passes == Some(false) {
+            run.warn(format!("the straight takeoff is shorter than the {name} rule asks ({:.2} m)", ch.required_m));
+        }
+    }
     if a.json {
         let mut v = serde_json::to_value(inv)?;
         v["takeoff_radius_m"] = if radius.is_finite() { json!(radius) } else { json!(null) };
         v["takeoff_deg"] = json!(takeoff_rad.to_degrees());
         v["straight_length_m"] = json!(straight);
         v["fitted_radius"] = serde_json::to_value(fitted)?;
-        print_json(&v);
+        run.print_json(v);
         return Ok(());
     }
     let mut kv = KeyValues::new();

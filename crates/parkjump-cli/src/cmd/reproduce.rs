@@ -1,6 +1,7 @@
 //! `parkjump reproduce --out DIR`: the paper's tables and figures, each as a
 //! CSV, an SVG and a line in `DIR/REPORT.md` saying whether parkjump agrees.
 
+use crate::output::Run;
 use crate::rider::RiderArgs;
 use anyhow::Context;
 use clap::Args;
@@ -11,12 +12,15 @@ use parkjump_plot::{Chart, Color, Dash, Figure, HLine, Series};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-#[derive(Debug, Args)]
+#[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct ReproduceArgs {
     /// Folder to write the CSVs, SVGs and REPORT.md into (created if missing)
     #[arg(long, value_name = "DIR", default_value = "reproduce-out")]
     pub out: PathBuf,
+    /// Write into --out even if it is not empty (files of the same names are replaced)
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// One checked claim of the paper.
@@ -47,23 +51,30 @@ fn claim(item: &str, claim: &str, paper: f64, ours: f64, tol: f64, unit: &str, n
     }
 }
 
-/// Output folder helper.
+/// A staged output of the folder.
+enum Staged {
+    Csv { header: Vec<String>, rows: Vec<Vec<f64>> },
+    Svg(String),
+}
+
+/// Output folder helper: files are collected, then written all at once
+/// when every item has been reproduced.
 pub struct Out<'a> {
     dir: &'a Path,
+    files: std::cell::RefCell<Vec<(PathBuf, Staged)>>,
 }
 
 impl Out<'_> {
-    /// Writes a CSV file.
+    /// Stages a CSV file.
     pub fn csv(&self, name: &str, header: &[&str], rows: Vec<Vec<f64>>) -> anyhow::Result<()> {
-        let path = self.dir.join(name);
-        let f = std::fs::File::create(&path).with_context(|| format!("cannot write {}", path.display()))?;
-        parkjump_io::write_csv(std::io::BufWriter::new(f), header, rows)?;
+        let header = header.iter().map(|h| h.to_string()).collect();
+        self.files.borrow_mut().push((self.dir.join(name), Staged::Csv { header, rows }));
         Ok(())
     }
-    /// Writes an SVG file.
+    /// Stages an SVG file.
     pub fn svg(&self, name: &str, svg: &str) -> anyhow::Result<()> {
-        let path = self.dir.join(name);
-        std::fs::write(&path, svg).with_context(|| format!("cannot write {}", path.display()))
+        self.files.borrow_mut().push((self.dir.join(name), Staged::Svg(svg.into())));
+        Ok(())
     }
 }
 
@@ -84,9 +95,23 @@ const ITEMS: &[(&str, Item)] = &[
     ("Fig. 11", fig11),
 ];
 
-pub fn run(a: &ReproduceArgs, _rider: &RiderArgs) -> anyhow::Result<()> {
+pub fn run(a: &ReproduceArgs, _rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
+    if a.out.exists() && !a.out.is_dir() {
+        anyhow::bail!("--out {}: exists and is not a directory", a.out.display());
+    }
+    if !a.force {
+        if let Ok(mut entries) = std::fs::read_dir(&a.out) {
+            if entries.next().is_some() {
+                anyhow::bail!(
+                    "--out {}: the directory is not empty; choose an empty or new one, or add --force to replace \
+                     the files parkjump writes there",
+                    a.out.display()
+                );
+            }
+        }
+    }
     std::fs::create_dir_all(&a.out).with_context(|| format!("cannot create {}", a.out.display()))?;
-    let out = Out { dir: &a.out };
+    let out = Out { dir: &a.out, files: Default::default() };
     let base = Conditions::default();
     let mut report = String::from(
         "# parkjump reproduces the paper\n\nMcNeil, Hubbard & Swedberg, *Designing tomorrow's snow park jump*. \
@@ -114,7 +139,16 @@ pub fn run(a: &ReproduceArgs, _rider: &RiderArgs) -> anyhow::Result<()> {
         }
     }
     let _ = writeln!(report, "\n{n_ok} of {n} claims agree; every disagreement is explained in its note.");
-    std::fs::write(a.out.join("REPORT.md"), &report)?;
+    for (path, f) in out.files.into_inner() {
+        match f {
+            Staged::Csv { header, rows } => {
+                let h: Vec<&str> = header.iter().map(String::as_str).collect();
+                run.csv_numbers(&path, &h, rows)?;
+            }
+            Staged::Svg(svg) => run.file(&path, svg.as_bytes())?,
+        }
+    }
+    run.file(&a.out.join("REPORT.md"), report.as_bytes())?;
     println!("wrote {} ({n_ok}/{n} claims agree)", a.out.join("REPORT.md").display());
     Ok(())
 }

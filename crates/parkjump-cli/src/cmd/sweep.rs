@@ -3,7 +3,7 @@
 
 use crate::cmd::fly::TabletopArgs;
 use crate::input::ProfileFormatArgs;
-use crate::output::{print_json, KeyValues};
+use crate::output::{KeyValues, Run};
 use crate::rider::RiderArgs;
 use anyhow::{bail, Context};
 use clap::Args;
@@ -30,7 +30,7 @@ fn axis(text: &str, flag: &str) -> anyhow::Result<Axis> {
     }
 }
 
-#[derive(Debug, Args)]
+#[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct SweepArgs {
     /// Takeoff angle θ_T, degrees (positive: rising)
@@ -73,6 +73,7 @@ pub struct SweepArgs {
     #[arg(long, default_value_t = 4.0, value_name = "M")]
     pub takeoff_length_m: f64,
     #[command(flatten)]
+    #[serde(flatten)]
     pub table: TabletopArgs,
     /// A measured landing (x,y with the lip at the origin) instead of a tabletop
     #[arg(long, value_name = "FILE")]
@@ -87,10 +88,11 @@ pub struct SweepArgs {
     #[arg(long)]
     pub json: bool,
     #[command(flatten)]
+    #[serde(flatten)]
     pub format: ProfileFormatArgs,
 }
 
-pub fn run(a: &SweepArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let c = rider.conditions()?;
     let mut axes = ConditionAxes::fixed(c);
     let set = |s: &Option<String>, flag: &str, into: &mut Axis| -> anyhow::Result<()> {
@@ -107,9 +109,13 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     set(&a.masses_kg, "masses-kg", &mut axes.mass_kg)?;
     let pops = axis(&a.pops_m_s, "pops-m-s")?;
     let surface: Box<dyn Profile> = match &a.landing_profile {
-        Some(p) => Box::new(a.format.load(p, (0.0, 0.0))?.profile),
+        Some(p) => {
+            run.input_file(p);
+            Box::new(a.format.load(p, (0.0, 0.0))?.profile)
+        }
         None => Box::new(a.table.tabletop().profile()?),
     };
+    run.check_outputs(&[a.csv.as_deref()])?;
     let theta = a.takeoff_deg.to_radians();
     let started = std::time::Instant::now();
     let s = match (a.approach_deg, &a.speeds_m_s) {
@@ -132,11 +138,28 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         }
     };
     let elapsed = started.elapsed().as_secs_f64();
+    if s.summary.landed == 0 {
+        let why = s.cases.iter().find_map(|c| c.failure.clone()).unwrap_or_default();
+        bail!("none of the {} cases lands on the landing surface (first failure: {why})", s.summary.cases);
+    }
+    if s.summary.landed < s.summary.cases {
+        run.warn(format!(
+            "{} of {} cases did not land (see each case's failure)",
+            s.summary.cases - s.summary.landed,
+            s.summary.cases
+        ));
+    }
+    if s.summary.over_criterion > 0 {
+        run.warn(format!(
+            "{} of {} landings have an EFH above {} m",
+            s.summary.over_criterion, s.summary.landed, s.summary.criterion_m
+        ));
+    }
     if let Some(path) = &a.csv {
-        write_csv(&s, path)?;
+        write_csv(&s, path, run)?;
     }
     if a.json {
-        print_json(&json!({ "summary": s.summary, "cases": s.cases }));
+        run.print_json(json!({ "summary": s.summary, "cases": s.cases }));
         return Ok(());
     }
     let m = &s.summary;
@@ -182,27 +205,30 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn write_csv(s: &Sweep, path: &std::path::Path) -> anyhow::Result<()> {
-    let f = std::fs::File::create(path).with_context(|| format!("cannot write {}", path.display()))?;
-    let nan = |v: Option<f64>| v.unwrap_or(f64::NAN);
+fn write_csv(s: &Sweep, path: &std::path::Path, run: &mut Run) -> anyhow::Result<()> {
+    use parkjump_io::csv_number as n;
+    let mut f = run.files.create(path)?;
+    std::io::Write::write_all(&mut f, run.csv_header().as_bytes())
+        .with_context(|| format!("cannot write {}", path.display()))?;
     let rows = s.cases.iter().map(|c| {
         vec![
-            nan(c.takeoff_speed_m_s),
-            c.pop_m_s,
-            c.conditions.friction,
-            c.conditions.cda_m2,
-            c.conditions.air_density_kg_m3,
-            c.conditions.wind_x_m_s,
-            c.conditions.lift_drag_ratio,
-            c.conditions.mass_kg,
-            nan(c.landing_x_m),
-            nan(c.efh_m),
-            nan(c.impact_speed_m_s),
-            nan(c.flight_time_s),
+            n(c.takeoff_speed_m_s),
+            n(Some(c.pop_m_s)),
+            n(Some(c.conditions.friction)),
+            n(Some(c.conditions.cda_m2)),
+            n(Some(c.conditions.air_density_kg_m3)),
+            n(Some(c.conditions.wind_x_m_s)),
+            n(Some(c.conditions.lift_drag_ratio)),
+            n(Some(c.conditions.mass_kg)),
+            n(c.landing_x_m),
+            n(c.efh_m),
+            n(c.impact_speed_m_s),
+            n(c.flight_time_s),
+            c.failure.clone().unwrap_or_default(),
         ]
     });
-    parkjump_io::write_csv(
-        std::io::BufWriter::new(f),
+    parkjump_io::write_csv_text(
+        &mut f,
         &[
             "takeoff_speed_m_s",
             "pop_m_s",
@@ -216,8 +242,10 @@ fn write_csv(s: &Sweep, path: &std::path::Path) -> anyhow::Result<()> {
             "efh_m",
             "impact_speed_m_s",
             "flight_time_s",
+            "reason",
         ],
         rows,
-    )?;
+    )
+    .with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
 }

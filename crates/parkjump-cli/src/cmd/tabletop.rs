@@ -4,7 +4,7 @@
 
 use crate::cmd::analyze::{emit, ReportArgs};
 use crate::cmd::fly::TabletopArgs;
-use crate::output::{print_json, KeyValues, Table};
+use crate::output::{KeyValues, Run, Table};
 use crate::rider::RiderArgs;
 use anyhow::bail;
 use clap::{Args, ValueEnum};
@@ -13,7 +13,8 @@ use parkjump::analysis::tabletop::{analyze_tabletop, sweep_tabletop, TabletopPar
 use parkjump::surfaces::StandardTakeoff;
 use serde_json::json;
 
-#[derive(Debug, Clone, Copy, ValueEnum)]
+#[derive(Debug, Clone, Copy, ValueEnum, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum SweepParam {
     /// Lip height H, m
     LipHeight,
@@ -25,15 +26,17 @@ pub enum SweepParam {
     Landing,
 }
 
-#[derive(Debug, Args)]
+#[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct TabletopCmdArgs {
     /// Takeoff angle θ_T, degrees (positive: rising)
     #[arg(long, value_name = "DEG")]
     pub takeoff_deg: f64,
     #[command(flatten)]
+    #[serde(flatten)]
     pub table: TabletopArgs,
     #[command(flatten)]
+    #[serde(flatten)]
     pub report: ReportArgs,
     /// Vary one dimension (Figs. 3–4): prints one summary row per value
     #[arg(long, value_enum, requires = "values")]
@@ -64,13 +67,14 @@ pub struct TabletopCmdArgs {
     pub radial_limit_g: f64,
 }
 
-pub fn run(a: &TabletopCmdArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+pub fn run(a: &TabletopCmdArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let c = rider.conditions()?;
+    run.check_outputs(&[a.report.csv.as_deref(), a.report.svg.as_deref()])?;
     let t = a.table.tabletop();
     let opts = a.report.options();
     let theta = a.takeoff_deg.to_radians();
     if let Some(p) = a.sweep {
-        return sweep(a, p, &c);
+        return sweep(a, p, &c, run);
     }
     let an = analyze_tabletop(&t, theta, a.report.pop_m_s, &c, &opts)?;
     let mut extra = json!({
@@ -101,9 +105,9 @@ pub fn run(a: &TabletopCmdArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         t.lip_height_m, t.deck_m, a.table.landing_deg, a.takeoff_deg
     );
     if a.report.json {
-        return emit(&an.profile, &t.profile()?, None, theta, &c, &a.report, &title, extra);
+        return emit(&an.profile, &t.profile()?, None, theta, &c, &a.report, &title, extra, run);
     }
-    emit(&an.profile, &t.profile()?, None, theta, &c, &a.report, &title, json!({}))?;
+    emit(&an.profile, &t.profile()?, None, theta, &c, &a.report, &title, json!({}), run)?;
     let mut kv = KeyValues::new();
     kv.num("EFH at the knuckle, deck side", an.knuckle_efh_deck_m, 2, "m")
         .num("EFH at the knuckle, landing side", an.knuckle_efh_landing_m, 2, "m")
@@ -223,7 +227,7 @@ fn print_study(s: &ApproachStudy) {
     println!("  {}", s.message);
 }
 
-fn sweep(a: &TabletopCmdArgs, p: SweepParam, c: &parkjump::Conditions) -> anyhow::Result<()> {
+fn sweep(a: &TabletopCmdArgs, p: SweepParam, c: &parkjump::Conditions, run: &mut Run) -> anyhow::Result<()> {
     let param = match p {
         SweepParam::LipHeight => TabletopParameter::LipHeight,
         SweepParam::Deck => TabletopParameter::Deck,
@@ -233,7 +237,7 @@ fn sweep(a: &TabletopCmdArgs, p: SweepParam, c: &parkjump::Conditions) -> anyhow
     let runs =
         sweep_tabletop(&a.table.tabletop(), a.takeoff_deg.to_radians(), param, &a.values, c, &a.report.options())?;
     if a.report.json {
-        print_json(&json!({ "parameter": param, "values": a.values, "runs": runs }));
+        run.print_json(json!({ "parameter": param, "values": a.values, "runs": runs }));
         return Ok(());
     }
     let mut t = Table::new(&[

@@ -1,6 +1,6 @@
 //! `parkjump takeoff`: the standard approach–transition–takeoff geometry.
 
-use crate::output::{print_json, KeyValues};
+use crate::output::{KeyValues, Run};
 use crate::rider::RiderArgs;
 use clap::Args;
 use parkjump::motion::slide::{slide, SlideOptions};
@@ -10,7 +10,7 @@ use serde_json::json;
 /// USTPC: straight takeoff at least 0.3 s × design speed (1.5 reaction times).
 pub const USTPC_STRAIGHT_S: f64 = 0.3;
 
-#[derive(Debug, Args)]
+#[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct TakeoffArgs {
     /// Approach pitch θ_A, degrees (positive: descending)
@@ -33,7 +33,7 @@ pub struct TakeoffArgs {
     pub json: bool,
 }
 
-pub fn run(a: &TakeoffArgs, rider: &RiderArgs) -> anyhow::Result<()> {
+pub fn run(a: &TakeoffArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let geo = StandardTakeoff {
         approach_pitch_rad: a.approach_deg.to_radians(),
         approach_length_m: a.approach_length_m.unwrap_or(0.0),
@@ -73,6 +73,12 @@ pub fn run(a: &TakeoffArgs, rider: &RiderArgs) -> anyhow::Result<()> {
         out["lip_y_m"] = json!(ly);
         out["start_height_above_lip_m"] = json!(-ly);
         out["conditions"] = json!(c);
+        if a.takeoff_length_m < need {
+            run.warn(format!(
+                "the straight takeoff {:.2} m is shorter than the USTPC 0.3 s × speed = {:.2} m",
+                a.takeoff_length_m, need
+            ));
+        }
         kv.num("takeoff speed", v, 2, "m/s")
             .num("peak radial acceleration v²/R", radial, 2, "g")
             .num("peak normal acceleration g cos α + v²/R", normal, 2, "g")
@@ -88,7 +94,7 @@ pub fn run(a: &TakeoffArgs, rider: &RiderArgs) -> anyhow::Result<()> {
             .num("start above the lip", -ly, 2, "m");
     }
     if a.json {
-        print_json(&out);
+        run.print_json(out);
     } else {
         println!(
             "Takeoff: approach {}°, transition R = {} m, takeoff {}° × {} m\n{}",
