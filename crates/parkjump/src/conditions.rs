@@ -89,6 +89,12 @@ impl Conditions {
         Self { cda_m2: 0.0, ..Self::default() }
     }
 
+    /// [`Self::drag_free`] with gravity `gravity_m_s2` (m/s²): the drag-free
+    /// rider of a design made for another g.
+    pub fn drag_free_with_g(gravity_m_s2: f64) -> Self {
+        Self { gravity_m_s2, ..Self::drag_free() }
+    }
+
     /// Checks every field; every solver calls this first.
     ///
     /// # Errors

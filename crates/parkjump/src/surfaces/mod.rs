@@ -12,10 +12,12 @@
 
 use crate::numerics::quadrature;
 
+mod joined;
 pub mod measured;
 mod piecewise;
 pub mod standard;
 
+pub use joined::{JoinedProfile, Line};
 pub use measured::{inclinometer_to_xy, MeasuredProfile, SmoothingOptions};
 pub use piecewise::{Clothoid, Piecewise, PiecewiseBuilder, Segment, MAX_ANGLE_RAD};
 pub use standard::{StandardTakeoff, Tabletop};

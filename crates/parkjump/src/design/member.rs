@@ -1,0 +1,262 @@
+//! Sec. V.A steps 2–4: the maximum-design-speed path (Eq. 13 from the lip,
+//! with the design pop of Eq. 12), the member of the constant-EFH family
+//! (Eq. 20) that the [`LandingRule`] picks on it, and the straight
+//! continuation and bucket after the design landing point.
+//!
+//! Each candidate member is found by a bounded Brent solve on Eq. 20
+//! evaluated *on the path* (closed form), so no ODE is integrated inside the
+//! search; the chosen member is integrated once by the caller.
+
+use super::spec::{JumpSpec, LandingRule, Parent};
+use super::{MAX_LANDING_X_M, SCAN_STEP_M, X_TOL_M};
+use crate::error::{Error, Result};
+use crate::numerics::root::brent;
+use serde::Serialize;
+
+/// Where the search for the design path's ground crossing starts, m from
+/// the lip (the path starts on the lip, where path − ground > 0 just after).
+const PATH_START_X_M: f64 = 1e-6;
+/// Nearest landing x to the lip (beyond where a popped path crosses the ramp
+/// line) at which members are searched, m: members through points closer
+/// than 1 mm to the lip are numerically degenerate (Eq. 20's x → 0).
+const MEMBER_SEARCH_START_X_M: f64 = 1e-3;
+
+/// Which boundary condition fixed the chosen member.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum SurfaceChoice {
+    /// The member reaches the buildable pitch exactly on the design path.
+    BuildableLimit,
+    /// The design path meets the ground (or the room the bucket needs) before
+    /// the member reaches the buildable pitch: the member that meets the path
+    /// where the bucket can just start.
+    ParentSlope,
+    /// [`LandingRule::BuildableLineToDesignPath`]: the member's buildable
+    /// tangent line carries the design landing.
+    BuildableLine,
+}
+
+/// The jump in the lip frame while the member is searched for.
+pub(crate) struct LipFrame<'a> {
+    pub parent: &'a Parent,
+    pub lip: (f64, f64),
+    pub v: f64,
+    pub tan_t: f64,
+    pub cos2_t: f64,
+    /// The design path's launch (with the design pop, Eq. 12): speed, tan and cos² of its angle.
+    pub path_v: f64,
+    pub path_tan: f64,
+    pub path_cos2: f64,
+    pub h: f64,
+    pub g: f64,
+    pub n_max: f64,
+}
+
+/// The straight continuation and the bucket from a point on the landing.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Tail {
+    /// Where the straight line meets the ground, m.
+    pub corner_x: f64,
+    pub radius: f64,
+    pub speed: f64,
+    pub start_x: f64,
+    pub ground_pitch: f64,
+}
+
+impl<'a> LipFrame<'a> {
+    /// The lip frame of a takeoff at `theta` (rad) whose lip is at `lip`
+    /// (ground frame, m), with the design path launched at `v` (m/s) plus the
+    /// spec's design pop (Eq. 12: the launch rotated by atan(v_p / v)).
+    pub(crate) fn new(spec: &'a JumpSpec, lip: (f64, f64), v: f64, theta: f64) -> Self {
+        let path_angle = theta + (spec.design_pop_m_s / v).atan();
+        Self {
+            parent: &spec.parent,
+            lip,
+            v,
+            tan_t: theta.tan(),
+            cos2_t: theta.cos().powi(2),
+            path_v: v.hypot(spec.design_pop_m_s),
+            path_tan: path_angle.tan(),
+            path_cos2: path_angle.cos().powi(2),
+            h: spec.efh_m,
+            g: spec.rider.gravity_m_s2,
+            n_max: spec.landing_transition_max_normal_g,
+        }
+    }
+}
+
+impl LipFrame<'_> {
+    pub(crate) fn ground(&self, x: f64) -> f64 {
+        self.parent.y(self.lip.0 + x) - self.lip.1
+    }
+    fn ground_slope(&self, x: f64) -> f64 {
+        self.parent.slope(self.lip.0 + x)
+    }
+    pub(crate) fn path(&self, x: f64) -> f64 {
+        x * self.path_tan - self.g * x * x / (2.0 * self.path_v * self.path_v * self.path_cos2)
+    }
+    /// Where the design path drops below the ramp line y = x tan θ_T, m (0
+    /// without pop; later with a positive pop, which launches above the ramp line).
+    fn path_above_ramp_until_x(&self) -> f64 {
+        let rise = self.path_tan - self.tan_t;
+        if rise <= 0.0 {
+            0.0
+        } else {
+            2.0 * self.path_v * self.path_v * self.path_cos2 * rise / self.g
+        }
+    }
+    /// Energy height E = v²/2g of the drag-free jump through (x, y), m.
+    fn energy(&self, x: f64, y: f64) -> f64 {
+        x * x / (4.0 * self.cos2_t * (x * self.tan_t - y)) - y
+    }
+    /// Eq. 20 tangent angle of the member through (x, y), rad (NaN if none).
+    pub(crate) fn member_angle(&self, x: f64, y: f64) -> f64 {
+        let e = self.energy(x, y);
+        (2.0 * y / x - self.tan_t).atan() + (self.h / e).sqrt().asin()
+    }
+    /// First x > x0 where `f` (positive at x0) turns ≤ 0, refined.
+    fn first_crossing(&self, x0: f64, f: impl Fn(f64) -> f64) -> Result<f64> {
+        let (mut a, mut fa) = (x0, f(x0));
+        while a < MAX_LANDING_X_M {
+            let b = a + SCAN_STEP_M;
+            let fb = f(b);
+            if fb <= 0.0 {
+                return brent(&f, a, b, fa, fb, X_TOL_M);
+            }
+            (a, fa) = (b, fb);
+        }
+        Err(Error::Infeasible(format!("no crossing of the parent ground within {MAX_LANDING_X_M} m of the lip")))
+    }
+    /// Where the design path meets the ground, m from the lip.
+    fn path_ground_x(&self) -> Result<f64> {
+        self.first_crossing(PATH_START_X_M, |x| self.path(x) - self.ground(x))
+    }
+    /// Drag-free speed of the design rider along a surface of pitch `pitch`
+    /// just after landing at path point x, m/s: v_J cos(θ_J − θ_L).
+    fn speed_after_landing(&self, x: f64, pitch: f64) -> f64 {
+        let y = self.path(x);
+        let vj = (self.path_v * self.path_v - 2.0 * self.g * y).sqrt();
+        let theta_j = (2.0 * y / x - self.path_tan).atan();
+        vj * (theta_j + pitch).cos().max(0.0)
+    }
+    /// The straight line from (x0, y0) at `pitch` to the ground and the
+    /// bucket fillet, sized at `speed0` (m/s) there.
+    fn tail(&self, x0: f64, y0: f64, pitch: f64, speed0: f64) -> Result<Tail> {
+        let line = |x: f64| y0 - pitch.tan() * (x - x0);
+        let corner_x =
+            if line(x0) <= self.ground(x0) { x0 } else { self.first_crossing(x0, |x| line(x) - self.ground(x))? };
+        let ground_pitch = -self.ground_slope(corner_x).atan();
+        let turn = pitch - ground_pitch;
+        if turn <= 0.0 {
+            return Err(Error::Infeasible(format!(
+                "the landing at x = {x0:.2} m from the lip descends at {:.2}°, no steeper than the parent \
+                 ({:.2}°): it would need a convex roll-over, not a bucket; use a steeper h or takeoff angle",
+                pitch.to_degrees(),
+                ground_pitch.to_degrees()
+            )));
+        }
+        let drop = (y0 - line(corner_x)).max(0.0);
+        let speed = (speed0 * speed0 + 2.0 * self.g * drop).sqrt();
+        let radius = speed * speed / (self.g * (self.n_max - ground_pitch.cos()));
+        let d = radius * (turn / 2.0).tan();
+        Ok(Tail { corner_x, radius, speed, start_x: corner_x - d * pitch.cos(), ground_pitch })
+    }
+    /// Tail after the member through the path point at x (tangent continuation).
+    fn tail_from_path(&self, x: f64) -> Result<Tail> {
+        let y = self.path(x);
+        let pitch = -self.member_angle(x, y);
+        self.tail(x, y, pitch, self.speed_after_landing(x, pitch))
+    }
+}
+
+/// The chosen member and its landing.
+pub(crate) struct Choice {
+    pub choice: SurfaceChoice,
+    pub jump_length: f64,
+    pub member_end: (f64, f64),
+    pub continuation_from: (f64, f64),
+    pub pitch: f64,
+    pub tail: Tail,
+}
+
+pub(crate) fn choose_member(f: &LipFrame, rule: LandingRule, buildable: f64) -> Result<Choice> {
+    let xg = f.path_ground_x()?;
+    // Members exist only through points below the ramp line: a popped design
+    // path starts above it and crosses it at x* (Eq. 13 against y = x tan θ_T).
+    let lo = MEMBER_SEARCH_START_X_M + f.path_above_ramp_until_x();
+    // Room for the bucket after the path point at x: > 0 when it fits.
+    let room = |x: f64| f.tail_from_path(x).map_or(-1.0, |t| t.start_x - x);
+    // The landing x closest to `hi` (at most `hi`) after which the bucket fits.
+    // Walk back toward the lip in SCAN_STEP_M steps (near the lip the member
+    // through a path point may not exist, so `room` is not continuous there),
+    // then refine the last step with Brent.
+    let fit = |hi: f64| -> Result<f64> {
+        let b = room(hi);
+        if b >= 0.0 {
+            return Ok(hi);
+        }
+        let n = ((hi - lo) / SCAN_STEP_M).ceil().max(1.0) as usize;
+        let mut prev = (hi, b);
+        for i in 1..=n {
+            let x = (hi - i as f64 * SCAN_STEP_M).max(lo);
+            let r = room(x);
+            if r >= 0.0 {
+                let root = brent(room, x, prev.0, r, prev.1, X_TOL_M)?;
+                return Ok(if room(root) >= 0.0 { root } else { x });
+            }
+            prev = (x, r);
+        }
+        Err(Error::Infeasible(format!(
+            "the bucket does not fit after any landing between the lip and x = {hi:.2} m: the design EFH h = {} m \
+             puts the landing too close to the ground below the lip at {:.2} m/s; lower h, lower the takeoff angle \
+             or raise landing_transition_max_normal_g ({} g)",
+            f.h, f.v, f.n_max
+        )))
+    };
+    let on_path = |x: f64| f.member_angle(x, f.path(x)) + buildable;
+    let x30 = if on_path(xg) < 0.0 { Some(brent(on_path, lo, xg, on_path(lo), on_path(xg), X_TOL_M)?) } else { None };
+    if rule == LandingRule::BuildableLineToDesignPath {
+        // The landing x_F on the buildable line with the bucket just fitting.
+        let room_line = |xf: f64| {
+            let y = f.path(xf);
+            f.tail(xf, y, buildable, f.speed_after_landing(xf, buildable)).map_or(-1.0, |t| t.start_x - xf)
+        };
+        let (a, b) = (room_line(lo), room_line(xg));
+        if a > 0.0 && b < 0.0 {
+            let xf = brent(room_line, lo, xg, a, b, X_TOL_M)?;
+            let yf = f.path(xf);
+            let t = buildable.tan();
+            // Point q on that line where the member through it is at the buildable pitch.
+            let g = |q: f64| f.member_angle(q, yf + t * (xf - q)) + buildable;
+            let (ga, gb) = (g(lo), g(xf));
+            if ga > 0.0 && gb < 0.0 {
+                let q = brent(g, lo, xf, ga, gb, X_TOL_M)?;
+                let yq = yf + t * (xf - q);
+                let tail = f.tail(xf, yf, buildable, f.speed_after_landing(xf, buildable))?;
+                return Ok(Choice {
+                    choice: SurfaceChoice::BuildableLine,
+                    jump_length: xf,
+                    member_end: (q, yq),
+                    continuation_from: (q, yq),
+                    pitch: buildable,
+                    tail,
+                });
+            }
+        }
+        // Otherwise the path already meets members below the limit: rule A.
+    }
+    let (x, choice) = match x30 {
+        Some(x30) if room(x30) >= 0.0 => (x30, SurfaceChoice::BuildableLimit),
+        Some(x30) => (fit(x30)?, SurfaceChoice::ParentSlope),
+        None => (fit(xg)?, SurfaceChoice::ParentSlope),
+    };
+    let y = f.path(x);
+    let tail = f.tail_from_path(x)?;
+    Ok(Choice {
+        choice,
+        jump_length: x,
+        member_end: (x, y),
+        continuation_from: (x, y),
+        pitch: -f.member_angle(x, y),
+        tail,
+    })
+}
