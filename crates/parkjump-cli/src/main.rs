@@ -1,6 +1,20 @@
 //! The `parkjump` command line: a thin layer over the `parkjump` library.
 //! Errors go to stderr with exit code 2.
 
+/// This binary's `print!`: std's, except that a reader who has gone away
+/// (`parkjump … | head`) ends the program quietly instead of a panic (see
+/// [`output::write_stdout`]). Defined before the modules so it shadows std's
+/// in all of them.
+macro_rules! print {
+    ($($arg:tt)*) => { $crate::output::write_stdout(format_args!($($arg)*)) };
+}
+
+/// This binary's `println!`: see [`print!`].
+macro_rules! println {
+    () => { $crate::output::write_stdout(format_args!("\n")) };
+    ($($arg:tt)*) => { $crate::output::write_stdout(format_args!("{}\n", format_args!($($arg)*))) };
+}
+
 mod cmd;
 mod input;
 mod output;
@@ -52,13 +66,6 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    // Like other Unix filters, end quietly when the reader of our output goes
-    // away (`parkjump … | head`) instead of panicking in println!.
-    #[cfg(unix)]
-    // SAFETY: restoring the default disposition of SIGPIPE before any thread starts.
-    unsafe {
-        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
-    }
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {

@@ -13,10 +13,27 @@ use parkjump_io::OutputSet;
 use serde::Serialize;
 use serde_json::{Map, Value};
 use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::Path;
 
 /// The version written into every output.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+
+/// Writes to standard output (what this binary's `print!`/`println!` call).
+///
+/// Like other Unix filters, the program ends quietly, with success, when the
+/// reader of its output has gone away (`parkjump … | head`: the write fails
+/// with a broken pipe, as Rust ignores SIGPIPE), instead of std's panic. Any
+/// other write failure (a full disk) is an error: message, exit code 2.
+pub fn write_stdout(args: std::fmt::Arguments<'_>) {
+    if let Err(e) = std::io::stdout().lock().write_fmt(args) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: writing to standard output: {e}");
+        std::process::exit(2);
+    }
+}
 
 /// Prints `value` as pretty JSON.
 pub fn print_json(value: &Value) {

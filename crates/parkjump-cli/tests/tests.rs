@@ -1054,4 +1054,24 @@ fn sweep_with_no_landing_is_an_error() {
         &["sweep", "--takeoff-deg", "20", "--speeds-m-s", "30", "--deck-m", "1", "--landing-length-m", "2"],
         "none of the 1 cases lands",
     );
+#[test]
+fn a_reader_that_goes_away_ends_the_program_quietly() {
+    // `parkjump sweep … --json | head -c 100`: the JSON (≈0.5 MB) is far more
+    // than a pipe holds (64 KiB), so writing it must meet the closed pipe.
+    use std::io::Read;
+    use std::process::Stdio;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_parkjump"))
+        .args(["sweep", "--takeoff-deg", "20", "--speeds-m-s", "6:18:100", "--pops-m-s", "-2.6:1.2:10", "--json"])
+        .env_remove("RUST_BACKTRACE")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("run parkjump");
+    let mut head = [0u8; 100];
+    child.stdout.take().expect("stdout").read_exact(&mut head).expect("first 100 bytes");
+    // The read end is dropped here, as `head` exits.
+    let o = child.wait_with_output().expect("wait for parkjump");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(0), "stderr: {err}");
+    assert!(err.is_empty(), "expected no message, got: {err}");
 }

@@ -1,6 +1,8 @@
 //! Mapping the whole space of rider, snow and air parameters (Sec. II.C):
 //! every combination of the given values, each flown (and, for a whole jump,
-//! slid down the approach first), in parallel.
+//! slid down the approach first): in parallel with the library's default
+//! `parallel` feature (rayon), in order on one thread without it. The cases,
+//! their order and their results are the same either way.
 //!
 //! Two entry points:
 //! * [`sweep_flights`]: takeoff speeds given directly, × pop, drag area, air
@@ -18,7 +20,6 @@ use crate::error::{finite, Error, Result};
 use crate::motion::flight::{fly, FlightOptions, Launch};
 use crate::motion::slide::{slide, SlideOptions};
 use crate::surfaces::{Profile, StandardTakeoff};
-use rayon::prelude::*;
 use serde::Serialize;
 
 /// Most cases one sweep may have (each costs a few µs; 10⁷ is about a minute).
@@ -275,7 +276,7 @@ fn check_count(n: usize) -> Result<()> {
 }
 
 /// Flies every combination of takeoff speed × pop × conditions from the lip
-/// (origin) at `takeoff_angle_rad` onto `surface`, in parallel. Case order:
+/// (origin) at `takeoff_angle_rad` onto `surface`, in parallel (see the module docs). Case order:
 /// speed varies fastest, then pop, then the condition axes.
 ///
 /// # Errors
@@ -296,13 +297,17 @@ pub fn sweep_flights(
     let (ns, np) = (speeds_m_s.count, pops_m_s.count);
     let n = ns.saturating_mul(np).saturating_mul(axes.count());
     check_count(n)?;
-    let cases: Vec<Case> = (0..n)
-        .into_par_iter()
-        .map(|i| {
-            let (is, ip, ic) = (i % ns, (i / ns) % np, i / (ns * np));
-            fly_case(axes.at(ic), speeds_m_s.value(is), takeoff_angle_rad, pops_m_s.value(ip), surface, opts)
-        })
-        .collect();
+    let cases = map_cases(n, |i| {
+        let (is, ip, ic) = (i % ns, (i / ns) % np, i / (ns * np));
+        std::iter::once(fly_case(
+            axes.at(ic),
+            speeds_m_s.value(is),
+            takeoff_angle_rad,
+            pops_m_s.value(ip),
+            surface,
+            opts,
+        ))
+    });
     Ok(summarize(cases, criterion_m))
 }
 
@@ -330,21 +335,33 @@ pub fn sweep_jump(
     let n = axes.count().saturating_mul(np);
     check_count(n)?;
     let theta = geometry.takeoff_angle_rad;
-    let cases: Vec<Case> = (0..axes.count())
-        .into_par_iter()
-        .flat_map_iter(|k| {
-            let c = axes.at(k);
-            let lip = slide(&approach, 0.0, 0.0, &c, slide_opts).map(|s| s.end_speed_m_s());
-            (0..np).map(move |ip| {
-                let pop = pops_m_s.value(ip);
-                match &lip {
-                    Ok(v) => fly_case(c, *v, theta, pop, landing, opts),
-                    Err(e) => Case::failed(c, None, pop, e.to_string()),
-                }
-            })
+    let cases = map_cases(axes.count(), |k| {
+        let c = axes.at(k);
+        let lip = slide(&approach, 0.0, 0.0, &c, slide_opts).map(|s| s.end_speed_m_s());
+        (0..np).map(move |ip| {
+            let pop = pops_m_s.value(ip);
+            match &lip {
+                Ok(v) => fly_case(c, *v, theta, pop, landing, opts),
+                Err(e) => Case::failed(c, None, pop, e.to_string()),
+            }
         })
-        .collect();
+    });
     Ok(summarize(cases, criterion_m))
+}
+
+/// `work(0) ++ work(1) ++ … ++ work(n − 1)`, in that order: on all cores
+/// with the `parallel` feature (rayon), on this thread without it.
+#[cfg(feature = "parallel")]
+fn map_cases<I: IntoIterator<Item = Case>>(n: usize, work: impl Fn(usize) -> I + Sync + Send) -> Vec<Case> {
+    use rayon::prelude::*;
+    (0..n).into_par_iter().flat_map_iter(work).collect()
+}
+
+/// `work(0) ++ work(1) ++ … ++ work(n − 1)`, in that order (the sequential
+/// build: the `parallel` feature is off).
+#[cfg(not(feature = "parallel"))]
+fn map_cases<I: IntoIterator<Item = Case>>(n: usize, work: impl Fn(usize) -> I) -> Vec<Case> {
+    (0..n).flat_map(work).collect()
 }
 
 #[cfg(test)]
