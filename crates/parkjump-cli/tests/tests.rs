@@ -1054,6 +1054,8 @@ fn sweep_with_no_landing_is_an_error() {
         &["sweep", "--takeoff-deg", "20", "--speeds-m-s", "30", "--deck-m", "1", "--landing-length-m", "2"],
         "none of the 1 cases lands",
     );
+}
+
 #[test]
 fn a_reader_that_goes_away_ends_the_program_quietly() {
     // `parkjump sweep … --json | head -c 100`: the JSON (≈0.5 MB) is far more

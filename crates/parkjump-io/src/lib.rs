@@ -129,19 +129,12 @@ mod tests {
             assert!(matches!(e, ReadError::NotAFile { kind: "a device", .. }), "{e}");
             let fifo = dir.join(format!("parkjump-io-{}-fifo", std::process::id()));
             let _ = std::fs::remove_file(&fifo);
-            let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
-            // SAFETY: a valid NUL-terminated path; mkfifo only creates a node.
-            assert_eq!(unsafe { libc_mkfifo(c.as_ptr(), 0o600) }, 0);
+            // The mkfifo(1) tool, not the C call: the workspace forbids `unsafe`.
+            assert!(std::process::Command::new("mkfifo").arg(&fifo).status().unwrap().success());
             let e = read_file(&fifo, Layout::Xy, Units::Metres).unwrap_err();
             let _ = std::fs::remove_file(&fifo);
             assert!(matches!(e, ReadError::NotAFile { kind: "a FIFO", .. }), "{e}");
         }
-    }
-
-    #[cfg(unix)]
-    extern "C" {
-        #[link_name = "mkfifo"]
-        fn libc_mkfifo(path: *const std::ffi::c_char, mode: u32) -> i32;
     }
 
     #[test]
