@@ -13,8 +13,9 @@ use super::landing::{efh_at, efh_profile, EfhProfile, LandingOptions};
 use crate::conditions::Conditions;
 use crate::error::{finite, Error, Result};
 use crate::impact;
+use crate::motion::flight::{fly, Launch};
 use crate::numerics::root::brent;
-use crate::surfaces::Tabletop;
+use crate::surfaces::{Line, Tabletop};
 
 /// The knuckle's two sides are evaluated this far from it, m, when there is
 /// no closed form (drag, or pop): close enough that the EFH differs from the
@@ -104,20 +105,13 @@ pub fn analyze_tabletop(
     let profile =
         efh_profile(&surface, takeoff_angle_rad, pop_m_s, conditions, opts.spacing_m.min(x_end), x_end, opts)?;
     let closed_form = conditions.is_drag_free() && pop_m_s == 0.0;
-    let side = |x: f64| -> Result<f64> {
-        let s = efh_at(&surface, takeoff_angle_rad, pop_m_s, conditions, x, opts)?;
-        s.efh_m.ok_or_else(|| Error::NoSolution {
-            what: "EFH at the knuckle",
-            reason: format!("landing at x = {x:.6} m: {}", s.reason.map(|r| r.message()).unwrap_or_default()),
-        })
-    };
     let (knuckle_deck, knuckle_landing) = if closed_form {
         (
             impact::tabletop_efh_eq16_deck_m(d, h, takeoff_angle_rad),
             impact::tabletop_efh_eq16_m(d, h, d, tl, takeoff_angle_rad),
         )
     } else {
-        (side(d - KNUCKLE_OFFSET_M)?, side(d + KNUCKLE_OFFSET_M)?)
+        knuckle_sides_m(t, takeoff_angle_rad, pop_m_s, conditions, opts)?
     };
     let crit = opts.criterion_m;
 
@@ -168,6 +162,70 @@ pub fn analyze_tabletop(
     })
 }
 
+/// Speeds tried, evenly from the slowest to the fastest takeoff, when
+/// bracketing the flight onto the knuckle: the deck landing x grows with the
+/// takeoff speed, so one sign change is expected; 64 steps put it in a
+/// bracket ≤ 0.7 m/s wide at the default 40 m/s limit before Brent refines.
+const KNUCKLE_SCAN_SPEEDS: usize = 64;
+/// Slowest takeoff the knuckle scan tries, m/s (a rider at rest does not fly).
+const KNUCKLE_SCAN_MIN_SPEED_M_S: f64 = 1e-3;
+/// Length of the flat deck line the knuckle flights land on, m: longer than
+/// any flight at the fastest takeoff speed (100 m/s for 30 s is 3 km).
+const KNUCKLE_DECK_LINE_M: f64 = 1e4;
+
+/// The knuckle's EFH on both sides, (deck, landing), m, from the flight that
+/// lands exactly on the knuckle corner (D, −H): its impact velocity against
+/// the deck (flat) and against the landing line (pitch `landing_pitch_rad`),
+/// Eq. 7 both. This is the limit x → D± wherever landings either side of the
+/// knuckle exist, and what Eq. 16 gives at x = D; it also exists where they
+/// do not — a path shallower than the landing line at the knuckle flies over
+/// a shadow of the slope, so no flight lands just after D (low takeoff
+/// angles, low lips), although one lands exactly on the knuckle.
+///
+/// The flight is found on the deck line y = −H continued past D (where the
+/// landing x grows continuously with the takeoff speed): a scan of
+/// [`KNUCKLE_SCAN_SPEEDS`] speeds brackets it, Brent refines it.
+fn knuckle_sides_m(
+    t: &Tabletop,
+    takeoff_angle_rad: f64,
+    pop_m_s: f64,
+    conditions: &Conditions,
+    opts: &LandingOptions,
+) -> Result<(f64, f64)> {
+    let (h, d) = (t.lip_height_m, t.deck_m);
+    let deck = Line { x0: 0.0, x1: KNUCKLE_DECK_LINE_M, y0: -h, slope: 0.0 };
+    let land = |v: f64| fly(&Launch::from_lip(v, takeoff_angle_rad).with_pop(pop_m_s), conditions, &deck, &opts.flight);
+    // Landing x − D; a flight that fails (e.g. runs out of time) reads as beyond.
+    let miss = |v: f64| land(v).map_or(f64::INFINITY, |f| f.landing.x_m - d);
+    let (lo, hi) = (KNUCKLE_SCAN_MIN_SPEED_M_S, opts.max_takeoff_speed_m_s);
+    let speeds = (0..=KNUCKLE_SCAN_SPEEDS).map(|i| lo + (hi - lo) * i as f64 / KNUCKLE_SCAN_SPEEDS as f64);
+    let mut prev: Option<(f64, f64)> = None;
+    let mut bracket = None;
+    for v in speeds {
+        let m = miss(v);
+        if let Some((pv, pm)) = prev.filter(|&(_, pm)| pm < 0.0 && m >= 0.0) {
+            bracket = Some((pv, pm, v, m.min(KNUCKLE_DECK_LINE_M)));
+            break;
+        }
+        prev = Some((v, m));
+    }
+    let Some((a, fa, b, fb)) = bracket else {
+        return Err(Error::NoSolution {
+            what: "EFH at the knuckle",
+            reason: format!(
+                "no takeoff speed between {lo} and {hi} m/s lands on the knuckle at x = {d} m; raise the \
+                 fastest takeoff speed"
+            ),
+        });
+    };
+    let capped = |v: f64| miss(v).min(KNUCKLE_DECK_LINE_M);
+    let v = brent(capped, a, b, fa, fb, opts.speed_tol_m_s)?;
+    let f = land(v)?;
+    let [vx, vy, _] = f.landing.velocity_m_s;
+    let g = conditions.gravity_m_s2;
+    Ok((impact::efh_m(vx, vy, 0.0, g), impact::efh_m(vx, vy, -t.landing_pitch_rad, g)))
+}
+
 /// Which tabletop dimension a sweep varies, and the unit of its values.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -216,7 +274,7 @@ pub fn sweep_tabletop(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::motion::flight::{fly_numeric, FlightOptions, Launch};
+    use crate::motion::flight::{fly_numeric, FlightOptions};
     use crate::surfaces::Profile;
 
     /// Figure-reading precision (conventions.md).
@@ -378,6 +436,36 @@ mod tests {
                 assert!((f.landing.x_m - s.x_m).abs() < 1e-6, "x = {}: numeric lands at {}", s.x_m, f.landing.x_m);
                 assert!((f.landing.efh_m() - e16).abs() < 1e-6, "x = {}", s.x_m);
             }
+        }
+    }
+
+    #[test]
+    fn the_knuckle_flight_gives_eq16_on_both_sides() {
+        // Drag-free, the flight found onto the knuckle corner gives Eq. 16's deck
+        // and landing values (1e-6 m: the integrator lands within 1e-8 m).
+        let o = LandingOptions::default();
+        for (h, tt) in [(1.5f64, 13.0f64), (1.5, 20.0), (1.0, 13.0), (1.5, 5.0)] {
+            let t = table(h, 9.1, 30.0);
+            let (deck, landing) = knuckle_sides_m(&t, tt.to_radians(), 0.0, &Conditions::drag_free(), &o).unwrap();
+            let deck16 = impact::tabletop_efh_eq16_deck_m(9.1, h, tt.to_radians());
+            let landing16 = impact::tabletop_efh_eq16_m(9.1, h, 9.1, 30f64.to_radians(), tt.to_radians());
+            assert!((deck - deck16).abs() < 1e-6 && (landing - landing16).abs() < 1e-6, "{h} {tt}: {deck} {landing}");
+        }
+    }
+
+    #[test]
+    fn low_takeoff_angles_and_low_lips_are_analysed_with_drag() {
+        // Issue 8: at θ_T ≤ 13° (or H = 1 m) the path onto the knuckle is shallower
+        // than the 30° landing, so no flight lands just past it; the knuckle values
+        // come from the flight that lands on it (as `fly` finds), and EFH is finite.
+        let o = LandingOptions::default();
+        for (h, tt) in [(1.5f64, 13.0f64), (1.5, 10.0), (1.5, 5.0), (1.0, 13.0), (1.0, 20.0)] {
+            let a = analyze_tabletop(&table(h, 9.1, 30.0), tt.to_radians(), 0.0, &Conditions::default(), &o)
+                .unwrap_or_else(|e| panic!("H = {h} m, θ_T = {tt}°: {e}"));
+            assert!(a.knuckle_efh_deck_m.is_finite() && a.knuckle_efh_landing_m.is_finite());
+            // Drag takes off less than the ~15 % of the drag-free value (Eq. 16) at the knuckle.
+            let free = impact::tabletop_efh_eq16_deck_m(9.1, h, tt.to_radians());
+            assert!((a.knuckle_efh_deck_m / free - 1.0).abs() < 0.15, "{h} {tt}: {} vs {free}", a.knuckle_efh_deck_m);
         }
     }
 
