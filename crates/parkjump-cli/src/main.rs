@@ -63,6 +63,8 @@ enum Command {
     Sweep(cmd::sweep::SweepArgs),
     /// Reproduce the paper's tables and figures into a folder, with a report of agreement
     Reproduce(cmd::reproduce::ReproduceArgs),
+    /// The design and analysis workbench in a browser: a local web server with pages and a JSON API
+    Serve(cmd::serve::ServeArgs),
 }
 
 fn main() -> ExitCode {
@@ -73,6 +75,17 @@ fn main() -> ExitCode {
             return if e.use_stderr() { ExitCode::from(2) } else { ExitCode::SUCCESS };
         }
     };
+    match run(&cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// Runs the parsed command (also in-process, for `parkjump serve`).
+fn run(cli: &Cli) -> anyhow::Result<()> {
     let (name, inputs): (&str, serde_json::Value) = match &cli.command {
         Command::Approach(a) => ("approach", serde_json::to_value(a).unwrap_or_default()),
         Command::Takeoff(a) => ("takeoff", serde_json::to_value(a).unwrap_or_default()),
@@ -85,6 +98,7 @@ fn main() -> ExitCode {
         Command::EfhSurface(a) => ("efh-surface", serde_json::to_value(a).unwrap_or_default()),
         Command::Sweep(a) => ("sweep", serde_json::to_value(a).unwrap_or_default()),
         Command::Reproduce(a) => ("reproduce", serde_json::to_value(a).unwrap_or_default()),
+        Command::Serve(a) => return cmd::serve::run(a),
     };
     let mut run = output::Run::new(name, &inputs);
     run.inputs_from(&cli.rider);
@@ -92,7 +106,7 @@ fn main() -> ExitCode {
         run.input("conditions", c);
     }
     let r = &mut run;
-    let result = match &cli.command {
+    match &cli.command {
         Command::Approach(a) => cmd::approach::run(a, &cli.rider, r),
         Command::Takeoff(a) => cmd::takeoff::run(a, &cli.rider, r),
         Command::Fly(a) => cmd::fly::run(a, &cli.rider, r),
@@ -104,13 +118,7 @@ fn main() -> ExitCode {
         Command::EfhSurface(a) => cmd::efh_surface::run(a, &cli.rider, r),
         Command::Sweep(a) => cmd::sweep::run(a, &cli.rider, r),
         Command::Reproduce(a) => cmd::reproduce::run(a, &cli.rider, r),
+        Command::Serve(a) => cmd::serve::run(a),
     }
-    .and_then(|()| run.finish());
-    match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
-        }
-    }
+    .and_then(|()| run.finish())
 }

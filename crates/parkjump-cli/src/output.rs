@@ -12,6 +12,7 @@ use anyhow::Context as _;
 use parkjump_io::OutputSet;
 use serde::Serialize;
 use serde_json::{Map, Value};
+use std::cell::RefCell;
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::Path;
@@ -35,9 +36,39 @@ pub fn write_stdout(args: std::fmt::Arguments<'_>) {
     }
 }
 
-/// Prints `value` as pretty JSON.
+thread_local! {
+    /// `Some` while [`capture_json`] runs on this thread: what `print_json` printed.
+    static CAPTURED: RefCell<Option<Option<Value>>> = const { RefCell::new(None) };
+}
+
+/// Prints `value` as pretty JSON (or hands it to [`capture_json`]).
 pub fn print_json(value: &Value) {
-    println!("{}", serde_json::to_string_pretty(value).unwrap_or_else(|_| "null".into()));
+    let captured = CAPTURED.with(|c| match c.borrow_mut().as_mut() {
+        Some(slot) => {
+            *slot = Some(value.clone());
+            true
+        }
+        None => false,
+    });
+    if !captured {
+        println!("{}", serde_json::to_string_pretty(value).unwrap_or_else(|_| "null".into()));
+    }
+}
+
+/// Runs `f` and returns, instead of printing, the JSON it printed with
+/// [`print_json`]: how `parkjump serve` answers exactly what `--json` prints.
+pub fn capture_json<T>(f: impl FnOnce() -> T) -> (T, Option<Value>) {
+    struct Reset;
+    impl Drop for Reset {
+        fn drop(&mut self) {
+            CAPTURED.with(|c| *c.borrow_mut() = None);
+        }
+    }
+    CAPTURED.with(|c| *c.borrow_mut() = Some(None));
+    let _reset = Reset;
+    let out = f();
+    let json = CAPTURED.with(|c| c.borrow_mut().take().flatten());
+    (out, json)
 }
 
 /// A CSV staged until the command ends, so that its header holds every warning.

@@ -5,6 +5,8 @@ use serde_json::Value;
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
+mod serve;
+
 fn parkjump(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_parkjump")).args(args).env_remove("RUST_BACKTRACE").output().expect("run parkjump")
 }

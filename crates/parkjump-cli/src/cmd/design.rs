@@ -250,6 +250,8 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
     if a.json {
         let mut v = serde_json::to_value(&d)?;
         v["takeoff_deg"] = json!(d.takeoff_angle_rad.to_degrees());
+        // The largest EFH over the speeds and pops of `efh_along_landing` (drag-free).
+        v["max_efh_m"] = json!(d.efh_along_landing.iter().map(|s| s.efh_m).fold(0.0, f64::max));
         if ft {
             v["build_sheet_ft"] = json!(d
                 .build_sheet

@@ -7,6 +7,7 @@ pub mod efh_surface;
 pub mod fly;
 pub mod inversion;
 pub mod reproduce;
+pub mod serve;
 pub mod sweep;
 pub mod tabletop;
 pub mod takeoff;

@@ -1,0 +1,143 @@
+//! The parkjump workbench in a browser: an HTTP server, its pages and its JSON API.
+//!
+//! This crate knows HTTP and nothing of physics or of the command line. It
+//! meets the rest of parkjump at one trait, [`Engine`]: "run the command
+//! `design` with these inputs and give me what `--json` prints (and the files
+//! its output flags would write)". The CLI implements it by parsing the inputs
+//! as its own flags, so the API answers exactly what the CLI prints.
+//!
+//! What the server guarantees:
+//! - every asset is compiled into the binary (no CDN, no network);
+//! - the engine runs on the blocking thread pool, at most
+//!   [`ServeOptions::max_concurrent`] at a time, each answer within
+//!   [`ServeOptions::compute_timeout`] (503 otherwise);
+//! - request bodies over [`ServeOptions::body_limit_bytes`] are refused (413),
+//!   a request that takes longer than [`ServeOptions::request_timeout`] in
+//!   total (a slow or abandoned client) gets 408;
+//! - a panic in the engine or a handler becomes a 500 and the server keeps serving;
+//! - malformed JSON is a 400, bad values a 422 `{"error": "..."}`.
+
+mod api;
+
+use axum::Router;
+use serde_json::{Map, Value};
+use std::net::SocketAddr;
+use std::sync::Arc;
+use std::time::Duration;
+
+pub use api::{router, API_COMMANDS};
+
+/// Inputs of one API call: keys are the CLI's flag names with underscores
+/// (`slope_deg` for `--slope-deg`), values JSON numbers, strings, booleans
+/// (a `true` switch flag) or lists (comma-separated flag values).
+pub type Inputs = Map<String, Value>;
+
+/// What a command produced.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outcome {
+    /// Exactly what the command's `--json` prints.
+    pub json: Value,
+    /// The file an output flag wrote, when one was asked for (e.g. the SVG of `--svg`).
+    pub file: Option<Vec<u8>>,
+}
+
+/// A file output of a command, requested as `POST /api/{command}/{name}`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Artifact {
+    /// URL segment and the CLI flag that writes it (`svg` for `--svg`).
+    pub name: &'static str,
+    /// The HTTP content type of the file.
+    pub content_type: &'static str,
+}
+
+/// The commands behind the API.
+pub trait Engine: Send + Sync + 'static {
+    /// The file outputs `command` can produce (empty for an unknown command).
+    fn artifacts(&self, command: &str) -> Vec<Artifact>;
+
+    /// Runs `command` with `inputs`; with `artifact`, also returns that file.
+    ///
+    /// # Errors
+    /// [`InputError`] when the inputs are refused or have no solution: its
+    /// message names the input key as the caller spelled it, the value and
+    /// the accepted range. Anything else is a bug, and may panic.
+    fn run(&self, command: &str, inputs: &Inputs, artifact: Option<&str>) -> Result<Outcome, InputError>;
+}
+
+/// Bad input, or no solution for it: a 422 with this message.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{message}")]
+pub struct InputError {
+    /// Names the key, the value and the accepted range.
+    pub message: String,
+}
+
+impl InputError {
+    /// An error with this message.
+    pub fn new(message: impl Into<String>) -> Self {
+        Self { message: message.into() }
+    }
+}
+
+/// Limits of the server.
+#[derive(Debug, Clone)]
+pub struct ServeOptions {
+    /// Largest request body accepted, bytes (413 above).
+    pub body_limit_bytes: usize,
+    /// Engine runs at once; further requests wait for a slot.
+    pub max_concurrent: usize,
+    /// Longest wait for a slot plus computation, after which the answer is 503.
+    pub compute_timeout: Duration,
+    /// Longest whole request, body upload included, after which the answer is 408.
+    pub request_timeout: Duration,
+}
+
+/// Largest request body by default: 10 MB, room for a survey of about 300 000 points.
+pub const DEFAULT_BODY_LIMIT_BYTES: usize = 10 * 1024 * 1024;
+
+impl Default for ServeOptions {
+    fn default() -> Self {
+        let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
+        Self {
+            body_limit_bytes: DEFAULT_BODY_LIMIT_BYTES,
+            // A design takes milliseconds: a few per core keeps every core busy
+            // without letting a burst of sweeps pile up unbounded work.
+            max_concurrent: 2 * cores,
+            compute_timeout: Duration::from_secs(20),
+            request_timeout: Duration::from_secs(30),
+        }
+    }
+}
+
+/// The whole application.
+pub fn app(engine: Arc<dyn Engine>, options: &ServeOptions) -> Router {
+    router(engine, options)
+}
+
+/// Binds `host:port` (port 0: a free one), prints `listening on http://HOST:PORT`
+/// on stdout and serves until Ctrl-C.
+///
+/// # Errors
+/// When the address cannot be bound or the runtime cannot start.
+pub fn serve_blocking(
+    engine: Arc<dyn Engine>,
+    host: &str,
+    port: u16,
+    options: &ServeOptions,
+    on_listening: impl FnOnce(&str),
+) -> std::io::Result<()> {
+    let runtime = tokio::runtime::Builder::new_multi_thread().enable_all().build()?;
+    runtime.block_on(async move {
+        let listener = tokio::net::TcpListener::bind((host, port)).await?;
+        let addr: SocketAddr = listener.local_addr()?;
+        let url = format!("http://{}", addr);
+        println!("listening on {url}");
+        on_listening(&url);
+        let app = app(engine, options);
+        axum::serve(listener, app)
+            .with_graceful_shutdown(async {
+                let _ = tokio::signal::ctrl_c().await;
+            })
+            .await
+    })
+}
