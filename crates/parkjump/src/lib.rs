@@ -5,6 +5,7 @@ pub mod analysis;
 pub mod conditions;
 pub mod conventions;
 pub mod design;
+pub mod envelope;
 pub mod error;
 pub mod impact;
 pub mod motion;

@@ -54,7 +54,11 @@ impl Axis {
             self.lo + (self.hi - self.lo) * i as f64 / (self.count - 1) as f64
         }
     }
-    fn validate(&self, field: &'static str) -> Result<()> {
+    /// Checks the ends are finite and the count is 1…[`MAX_AXIS_VALUES`].
+    ///
+    /// # Errors
+    /// [`Error::NotFinite`] / [`Error::OutOfRange`] naming `field`.
+    pub fn validate(&self, field: &'static str) -> Result<()> {
         finite(field, self.lo)?;
         finite(field, self.hi)?;
         if self.count == 0 || self.count > MAX_AXIS_VALUES {
@@ -112,11 +116,11 @@ impl ConditionAxes {
         ]
     }
     /// Number of combinations (saturating: an absurd product is caught by [`MAX_CASES`]).
-    fn count(&self) -> usize {
+    pub fn count(&self) -> usize {
         self.axes().iter().fold(1usize, |n, (_, a)| n.saturating_mul(a.count))
     }
-    /// The conditions of combination `k` (mixed radix over the six axes).
-    fn at(&self, mut k: usize) -> Conditions {
+    /// The conditions of combination `k` (mixed radix over the six axes, friction fastest).
+    pub fn at(&self, mut k: usize) -> Conditions {
         let mut v = [0.0; 6];
         for (slot, (_, a)) in v.iter_mut().zip(self.axes()) {
             *slot = a.value(k % a.count);
@@ -132,7 +136,11 @@ impl ConditionAxes {
             ..self.base
         }
     }
-    fn validate(&self) -> Result<()> {
+    /// Checks every axis and the two corner conditions.
+    ///
+    /// # Errors
+    /// The first invalid axis or corner value, by name.
+    pub fn validate(&self) -> Result<()> {
         for (name, a) in self.axes() {
             a.validate(name)?;
         }

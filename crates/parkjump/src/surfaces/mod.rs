@@ -14,11 +14,13 @@ use crate::numerics::quadrature;
 
 mod joined;
 pub mod measured;
+pub mod offset;
 mod piecewise;
 pub mod standard;
 
 pub use joined::{JoinedProfile, Line};
 pub use measured::{inclinometer_to_xy, MeasuredProfile, SmoothingOptions};
+pub use offset::{mass_centre_at_lip_m, OffsetProfile};
 pub use piecewise::{Clothoid, Piecewise, PiecewiseBuilder, Segment, MAX_ANGLE_RAD};
 pub use standard::{StandardTakeoff, Tabletop};
 

@@ -1,0 +1,215 @@
+//! The whole parameter space of a jump, mapped and designed for (Sec. II.C,
+//! V.A): "define a range for the physical parameters … a range for the
+//! rider's mass and height, and a range for rider actions … This represents
+//! the complete parameter space of interest", then compare every outcome
+//! with the criteria and change the design until it passes.
+//!
+//! * [`space`]: the parameters ([`Space`], with the paper's ranges) and the
+//!   criteria ([`Criteria`]).
+//! * [`jump`]: what is run — a tabletop behind the standard approach, a
+//!   designed jump, or a surveyed landing with given takeoff speeds.
+//! * [`run`]: [`run_envelope`], every case in parallel, folded as it goes
+//!   into pass fractions, worst cases, outcome ranges and EFH maps.
+//! * [`schedule`]: start points per snow condition when approach lengths are
+//!   swept (the Fig. 6 dilemma).
+//! * [`search`]: [`design_for_envelope`], the cheapest constant-EFH design
+//!   whose own envelope passes.
+//!
+//! Rider height enters through [`crate::surfaces::offset`] only.
+//! No I/O here: progress is reported through a callback.
+
+pub mod jump;
+pub mod run;
+pub mod schedule;
+pub mod search;
+pub mod space;
+
+pub use jump::{Approach, EnvelopeJump, LandingWidth, RunUp};
+pub use run::{
+    case_count, run_envelope, Criterion, CriterionResult, Envelope, EnvelopeOptions, Map, MapSpec, OutcomeRanges,
+    Range, Worst,
+};
+pub use schedule::{FrictionStarts, StartBand, StartSchedule};
+pub use search::{design_for_envelope, Binding, Candidate, DesignSearch, SearchOptions, SearchOutcome};
+pub use space::{Criteria, Parameter, Parameters, Space, DEFAULT_RIDER_HEIGHT_M};
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::approach::{approach_study, ApproachOptions, ApproachStudySpec};
+    use crate::conditions::Conditions;
+    use crate::design::jump::{design_jump, JumpSpec};
+    use crate::impact;
+    use crate::surfaces::{PiecewiseBuilder, StandardTakeoff, Tabletop};
+    use crate::sweep::Axis;
+    use std::sync::Arc;
+
+    fn quiet(_: usize) {}
+
+    fn paper_tabletop() -> (StandardTakeoff, Tabletop) {
+        let s = ApproachStudySpec::default();
+        (StandardTakeoff { approach_length_m: 100.0, ..s.geometry }, s.tabletop)
+    }
+
+    #[test]
+    fn tabletop_envelope_reproduces_figs_5_6_and_the_start_schedule() {
+        let (geo, table) = paper_tabletop();
+        let mut space = Space::single(Conditions::default(), 0.0);
+        space.conditions.friction = Axis { lo: 0.04, hi: 0.12, count: 2 };
+        // 1 m grid of start points from 30 m to 120 m.
+        space.approach_length_m = Some(Axis { lo: 30.0, hi: 120.0, count: 91 });
+        let jump = EnvelopeJump::tabletop(&geo, &table, 12.0, Some(120.0)).unwrap();
+        let env = run_envelope(&jump, &space, &Criteria::default(), &[], &EnvelopeOptions::default(), &quiet).unwrap();
+        assert_eq!(env.cases, 182);
+        let sched = env.start_schedule.as_ref().unwrap();
+        // The approach study (Brent-refined) gives the knuckle lengths: 43.3 m / 98.4 m.
+        let study = approach_study(
+            &ApproachStudySpec {
+                friction_count: 2,
+                approach_lengths_m: (1..=8).map(|i| 20.0 * i as f64).collect(),
+                ..ApproachStudySpec::default()
+            },
+            &ApproachOptions { length_tol_m: 0.05, ..ApproachOptions::default() },
+        )
+        .unwrap();
+        for (i, paper) in [(0, 43.0), (1, 98.0)] {
+            let knuckle = study.curves[i].approach_to_clear_knuckle.length_m().unwrap();
+            let first = sched.per_friction[i].approach_length_low_m.unwrap();
+            // The first passing grid length is the first one past the knuckle length.
+            assert!(first >= knuckle && first - knuckle <= 1.0 + 0.05, "μ {i}: {first} vs {knuckle}");
+            assert!((first - paper).abs() <= 1.5, "{first} vs the paper's ≈{paper} m");
+        }
+        // No single approach length passes both: two marked starts.
+        assert!(!sched.single_start, "{sched:?}");
+        assert_eq!(sched.bands.len(), 2);
+        assert!(
+            sched.per_friction[0].approach_length_high_m.unwrap()
+                < sched.per_friction[1].approach_length_low_m.unwrap()
+        );
+        // The marked start for the slow snow lies in its own range and is higher up.
+        let (b0, b1) = (&sched.bands[0], &sched.bands[1]);
+        assert!(b0.friction_high < b1.friction_low);
+        assert!(b1.marked_start_height_above_lip_m > b0.marked_start_height_above_lip_m);
+        // The landing-zone criterion's worst case is the shortest, slowest start.
+        let zone = env.criteria.iter().find(|c| c.name == Criterion::LandingZone).unwrap();
+        let w = zone.worst.as_ref().unwrap();
+        assert_eq!(w.parameters.approach_length_m, Some(30.0));
+        assert_eq!(w.parameters.friction, 0.12);
+    }
+
+    #[test]
+    fn constant_efh_design_passes_every_drag_free_no_pop_case() {
+        // Designed for drag-free riders: every one of them lands at the design EFH.
+        // A 25 m transition keeps the drag-free design rider (18.3 m/s) under 2 g.
+        let spec = JumpSpec {
+            cda_range_m2: (0.0, 0.0),
+            transition: crate::design::jump::TransitionSpec::Circular { radius_m: 25.0 },
+            ..JumpSpec::default()
+        };
+        let d = design_jump(&spec).unwrap();
+        let mut space = Space::single(Conditions::drag_free(), 0.0);
+        space.conditions.friction = Axis { lo: 0.04, hi: 0.12, count: 9 };
+        let jump = EnvelopeJump::design(&d, None).unwrap();
+        let env = run_envelope(&jump, &space, &Criteria::default(), &[], &EnvelopeOptions::default(), &quiet).unwrap();
+        assert_eq!(env.cases, 9);
+        assert_eq!(env.pass_fraction, 1.0, "{env:#?}");
+        let efh = env.ranges.efh_m.unwrap();
+        assert!((efh.max - spec.efh_m).abs() < 1e-3 && (efh.min - spec.efh_m).abs() < 1e-3, "{efh:?}");
+        // The fastest rider is the design rider: the design speed and the design landing.
+        let v = env.ranges.takeoff_speed_m_s.unwrap();
+        assert!((v.max - d.design_speed_m_s).abs() < 1e-6);
+        assert!((env.ranges.landing_x_m.unwrap().max - d.jump_length_m).abs() < 1e-3);
+    }
+
+    #[test]
+    fn rider_height_moves_takeoff_and_landing_points_closed_form() {
+        // Drag-free, a straight landing line y = −1 − x tanθ_L: the mass centre
+        // leaves from h·n̂(θ_T) and lands on the line raised by h / cos θ_L.
+        let (tl, tt, h, v, g) = (30f64.to_radians(), 20f64.to_radians(), 0.9, 12.0, 9.81);
+        let line = PiecewiseBuilder::new(0.0, -1.0, -tl).line(80.0).build().unwrap();
+        let jump = EnvelopeJump::landing_only(tt, Arc::new(line), Axis::fixed(v), 12.0).unwrap();
+        let run = |h: f64| {
+            let space = Space::single(Conditions::drag_free(), h);
+            run_envelope(&jump, &space, &Criteria::default(), &[], &EnvelopeOptions::default(), &quiet).unwrap()
+        };
+        let (x0, y0) = (-h * tt.sin(), h * tt.cos());
+        let (vx, vy) = (v * tt.cos(), v * tt.sin());
+        // y0 + vy t − g t²/2 = −1 + h/cosθ_L − tanθ_L (x0 + vx t)
+        let (a, b, c) = (0.5 * g, -(vy + tl.tan() * vx), -1.0 + h / tl.cos() - tl.tan() * x0 - y0);
+        let t = (-b + (b * b - 4.0 * a * c).sqrt()) / (2.0 * a);
+        let foot_x = x0 + vx * t - h * tl.sin();
+        let efh = impact::efh_m(vx, vy - g * t, -tl, g);
+        let e = run(h);
+        let (x, eh) = (e.ranges.landing_x_m.unwrap(), e.ranges.efh_m.unwrap());
+        assert!((x.min - foot_x).abs() < 1e-6, "{} vs {foot_x}", x.min);
+        assert!((eh.min - efh).abs() < 1e-6, "{} vs {efh}", eh.min);
+        // h = 0 is the point model: Eq. 14's EFH at the landing point.
+        let e0 = run(0.0);
+        let x0m = e0.ranges.landing_x_m.unwrap().min;
+        let e14 = impact::efh_eq14_m(x0m, -1.0 - tl.tan() * x0m, -tl.tan(), tt).unwrap();
+        assert!((e0.ranges.efh_m.unwrap().min - e14).abs() < 1e-6);
+        // Rider height is not a rounding error: it moves the landing.
+        assert!((x.min - x0m).abs() > 0.05, "{} vs {x0m}", x.min);
+    }
+
+    #[test]
+    fn counts_maps_and_worst_cases_agree_with_the_cases() {
+        let (geo, table) = paper_tabletop();
+        let mut space = Space::paper();
+        space.conditions.friction = Axis { lo: 0.04, hi: 0.12, count: 3 };
+        space.conditions.cda_m2 = Axis { lo: 0.279, hi: 0.836, count: 2 };
+        space.conditions.air_density_kg_m3 = Axis::fixed(0.9);
+        space.conditions.lift_drag_ratio = Axis::fixed(0.0);
+        space.pop_m_s = Axis { lo: -2.6, hi: 1.2, count: 3 };
+        let jump = EnvelopeJump::tabletop(&geo, &table, 12.0, None).unwrap();
+        let maps = [MapSpec { x: Parameter::PopMS, y: Parameter::Friction }];
+        let done = std::sync::atomic::AtomicUsize::new(0);
+        let progress = |n: usize| {
+            done.fetch_add(n, std::sync::atomic::Ordering::Relaxed);
+        };
+        let env =
+            run_envelope(&jump, &space, &Criteria::default(), &maps, &EnvelopeOptions::default(), &progress).unwrap();
+        assert_eq!(env.cases, 3 * 2 * 3 * 2);
+        assert_eq!(done.into_inner(), env.cases);
+        assert_eq!(case_count(&jump, &space).unwrap(), env.cases);
+        let m = &env.maps[0];
+        assert_eq!((m.x_values.len(), m.y_values.len()), (3, 3));
+        // The map's worst cell is the EFH criterion's worst case.
+        let efh = env.criteria.iter().find(|c| c.name == Criterion::Efh).unwrap();
+        let worst = efh.worst.as_ref().unwrap();
+        let cell_max = m.worst_efh_m.iter().flatten().filter_map(|v| *v).fold(f64::NEG_INFINITY, f64::max);
+        assert_eq!(Some(cell_max), worst.value);
+        assert_eq!(env.ranges.efh_m.unwrap().max, cell_max);
+        // Every criterion passes at least as often as all of them together.
+        assert!(env.criteria.iter().all(|c| c.passed >= env.passed));
+        // The pass fraction is the mean of the cells' (equal-sized cells).
+        let mean: f64 = m.pass_fraction.iter().flatten().sum::<f64>() / 9.0;
+        assert!((mean - env.pass_fraction).abs() < 1e-12);
+        // Same run, same answer (deterministic worst cases whatever the threads).
+        let again =
+            run_envelope(&jump, &space, &Criteria::default(), &maps, &EnvelopeOptions::default(), &quiet).unwrap();
+        assert_eq!(again, env);
+        assert!(env.binding().is_some());
+    }
+
+    #[test]
+    fn bad_spaces_are_errors_naming_the_parameter() {
+        let (geo, table) = paper_tabletop();
+        let jump = EnvelopeJump::tabletop(&geo, &table, 12.0, None).unwrap();
+        let run = |s: &Space, maps: &[MapSpec]| {
+            run_envelope(&jump, s, &Criteria::default(), maps, &EnvelopeOptions::default(), &quiet)
+        };
+        let mut s = Space::paper();
+        s.rider_height_m = Axis { lo: 0.5, hi: 4.0, count: 2 };
+        assert!(run(&s, &[]).unwrap_err().to_string().contains("rider_height_m"));
+        let mut s = Space::paper();
+        s.approach_length_m = Some(Axis { lo: 50.0, hi: 150.0, count: 3 });
+        // Longer than the approach modelled (the jump was built for 100 m).
+        assert!(run(&s, &[]).unwrap_err().to_string().contains("approach_length_m"));
+        let s = Space::paper();
+        let same = [MapSpec { x: Parameter::PopMS, y: Parameter::PopMS }];
+        assert!(run(&s, &same).is_err());
+        let not_swept = [MapSpec { x: Parameter::ApproachLengthM, y: Parameter::PopMS }];
+        assert!(run(&s, &not_swept).is_err());
+    }
+}

@@ -1,0 +1,731 @@
+//! Running an envelope: every case slid (once per friction × drag × air ×
+//! wind × mass × start point), flown (per lift × rider height × pop ×
+//! sideways speed) and held to every criterion, in parallel; results folded
+//! into counts, worst cases, ranges and maps as they come, so memory does
+//! not grow with the number of cases.
+
+use super::jump::{EnvelopeJump, RunUp};
+use super::schedule::{start_schedule, StartSchedule};
+use super::space::{check_cases, Criteria, Parameter, Parameters, Space};
+use crate::conditions::Conditions;
+use crate::error::{Error, Result};
+use crate::motion::flight::{fly, FlightOptions, Launch};
+use crate::motion::slide::{slide, SlideEnd, SlideOptions};
+use crate::surfaces::offset::{mass_centre_at_lip_m, OffsetProfile};
+use crate::surfaces::Profile;
+use crate::sweep::{Axis, ConditionAxes};
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// Slack on the straight-takeoff criterion, s: [`crate::design::jump`] sizes
+/// the takeoff to 0.3 s × the design speed by a fixed point that settles to
+/// 1e-4 m of length (≈1e-5 s); without slack the design rider could fail the
+/// design's own rule by that rounding.
+const STRAIGHT_TAKEOFF_TOL_S: f64 = 1e-4;
+
+/// Numerical settings of an envelope run.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EnvelopeOptions {
+    /// Slides down the approach.
+    pub slide: SlideOptions,
+    /// Flights.
+    pub flight: FlightOptions,
+}
+
+/// One criterion, named as in the JSON.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Criterion {
+    /// The rider reaches the lip on the snow (does not stop on the approach).
+    ReachesLip,
+    /// Peak radial acceleration v²/R in the transition ≤ the limit, g.
+    TransitionG,
+    /// The straight takeoff is at least the limit × the rider's lip speed
+    /// long (USTPC: 0.3 s × the takeoff speed): the value is length / lip speed, s.
+    StraightTakeoff,
+    /// The landing's foot point lies on the landing area (past a tabletop's
+    /// knuckle, before a design's bucket), m from the lip.
+    LandingZone,
+    /// EFH ≤ the limit, m.
+    Efh,
+    /// Sideways landing offset ≤ half the landing's width there, m.
+    LandingWidth,
+}
+
+impl Criterion {
+    /// The JSON name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::ReachesLip => "reaches_lip",
+            Self::TransitionG => "transition_g",
+            Self::StraightTakeoff => "straight_takeoff",
+            Self::LandingZone => "landing_zone",
+            Self::Efh => "efh",
+            Self::LandingWidth => "landing_width",
+        }
+    }
+    /// Unit of the criterion's value.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Self::ReachesLip => "m/s",
+            Self::TransitionG => "g",
+            Self::StraightTakeoff => "s",
+            Self::LandingZone | Self::Efh | Self::LandingWidth => "m",
+        }
+    }
+}
+
+const ALL_CRITERIA: [Criterion; 6] = [
+    Criterion::ReachesLip,
+    Criterion::TransitionG,
+    Criterion::StraightTakeoff,
+    Criterion::LandingZone,
+    Criterion::Efh,
+    Criterion::LandingWidth,
+];
+
+/// The worst case for one criterion.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Worst {
+    /// The criterion's quantity in that case (`None`: it could not be
+    /// measured, e.g. no landing), in the criterion's unit.
+    pub value: Option<f64>,
+    /// The limit it is held to there (for `landing_width` the half width at
+    /// the landing x; for `landing_zone` the nearer end of the area).
+    pub limit: Option<f64>,
+    /// How far inside the limit (positive) or outside (negative), in the
+    /// criterion's unit; `None` when the value could not be measured.
+    pub margin: Option<f64>,
+    /// The case.
+    pub parameters: Parameters,
+    /// Why the case has no value, if it has none.
+    pub failure: Option<String>,
+}
+
+/// One criterion over the whole space.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CriterionResult {
+    /// Which.
+    pub name: Criterion,
+    /// Unit of `worst.value`.
+    pub unit: &'static str,
+    /// Cases that meet it.
+    pub passed: usize,
+    /// `passed` / cases.
+    pub pass_fraction: f64,
+    /// The case with the least margin.
+    pub worst: Option<Worst>,
+}
+
+/// Smallest and largest value of an outcome.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Range {
+    /// Smallest.
+    pub min: f64,
+    /// Largest.
+    pub max: f64,
+}
+
+/// The ranges of the outcomes over every case that has them.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct OutcomeRanges {
+    /// No-pop takeoff speed, m/s.
+    pub takeoff_speed_m_s: Option<Range>,
+    /// Peak v²/R in the transition, g.
+    pub transition_g: Option<Range>,
+    /// Straight takeoff length over the lip speed, s.
+    pub straight_takeoff_s: Option<Range>,
+    /// Jump distance: landing foot point from the lip, m.
+    pub landing_x_m: Option<Range>,
+    /// EFH, m.
+    pub efh_m: Option<Range>,
+    /// Sideways landing offset, m.
+    pub lateral_offset_m: Option<Range>,
+    /// Flight time, s.
+    pub flight_time_s: Option<Range>,
+}
+
+/// EFH over two parameters (the others at their worst, and marginalised).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Map {
+    /// The horizontal axis.
+    pub x: Parameter,
+    /// The vertical axis.
+    pub y: Parameter,
+    /// Its values.
+    pub x_values: Vec<f64>,
+    /// Its values.
+    pub y_values: Vec<f64>,
+    /// Largest EFH over every other parameter, m, `[iy][ix]` (`None`: no case landed).
+    pub worst_efh_m: Vec<Vec<Option<f64>>>,
+    /// Fraction of the cell's cases that meet every criterion, `[iy][ix]`.
+    pub pass_fraction: Vec<Vec<f64>>,
+    /// The EFH criterion, m (the contour to draw).
+    pub criterion_m: f64,
+}
+
+/// The two axes of a map.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MapSpec {
+    /// Horizontal axis.
+    pub x: Parameter,
+    /// Vertical axis.
+    pub y: Parameter,
+}
+
+/// An envelope: how the jump does over the whole space.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Envelope {
+    /// Cases run.
+    pub cases: usize,
+    /// Cases meeting every criterion.
+    pub passed: usize,
+    /// `passed` / `cases`.
+    pub pass_fraction: f64,
+    /// The criteria that apply to this jump, in order.
+    pub criteria: Vec<CriterionResult>,
+    /// The limits used.
+    pub limits: Criteria,
+    /// Outcome ranges.
+    pub ranges: OutcomeRanges,
+    /// The maps asked for.
+    pub maps: Vec<Map>,
+    /// Start points per snow condition, when approach lengths were swept.
+    pub start_schedule: Option<StartSchedule>,
+}
+
+impl Envelope {
+    /// The criterion with the least margin relative to its limit (the one
+    /// that binds), with its result; `None` when there are no criteria.
+    pub fn binding(&self) -> Option<&CriterionResult> {
+        self.criteria.iter().min_by(|a, b| relative_margin(a).total_cmp(&relative_margin(b)))
+    }
+}
+
+/// Margin as a fraction of the limit (−∞ for an unmeasurable worst case).
+pub(crate) fn relative_margin(c: &CriterionResult) -> f64 {
+    match &c.worst {
+        Some(Worst { margin: Some(m), limit: Some(l), .. }) => m / l.abs().max(1.0),
+        Some(Worst { margin: Some(m), .. }) => *m,
+        Some(_) => f64::NEG_INFINITY,
+        None => f64::INFINITY,
+    }
+}
+
+/// What happened at the lip for one slide (or one given speed).
+struct Takeoff {
+    speed_m_s: Option<f64>,
+    peak_g: Option<f64>,
+    straight_s: Option<f64>,
+    failure: Option<Error>,
+}
+
+/// One case's criterion: Some((value, limit, margin)) or unmeasurable.
+type Check = Option<(f64, f64, f64)>;
+
+struct WorstAcc {
+    margin: f64,
+    case: u64,
+    value: Option<(f64, f64)>,
+    parameters: Parameters,
+    failure: Option<String>,
+}
+
+#[derive(Clone)]
+struct CellAcc {
+    max_efh: f64,
+    n: u32,
+    passed: u32,
+}
+
+struct Acc {
+    cases: usize,
+    passed: usize,
+    crit_passed: [usize; 6],
+    worst: [Option<WorstAcc>; 6],
+    ranges: [Option<Range>; 7],
+    maps: Vec<Vec<CellAcc>>,
+    schedule: Vec<(u32, u32)>,
+}
+
+fn widen(r: &mut Option<Range>, v: f64) {
+    *r = Some(r.map_or(Range { min: v, max: v }, |r| Range { min: r.min.min(v), max: r.max.max(v) }));
+}
+
+fn merge_range(a: &mut Option<Range>, b: Option<Range>) {
+    if let Some(b) = b {
+        widen(a, b.min);
+        widen(a, b.max);
+    }
+}
+
+impl Acc {
+    fn new(map_sizes: &[usize], schedule_size: usize) -> Self {
+        Self {
+            cases: 0,
+            passed: 0,
+            crit_passed: [0; 6],
+            worst: Default::default(),
+            ranges: [None; 7],
+            maps: map_sizes.iter().map(|&n| vec![CellAcc { max_efh: f64::NEG_INFINITY, n: 0, passed: 0 }; n]).collect(),
+            schedule: vec![(0, 0); schedule_size],
+        }
+    }
+    fn merge(mut self, mut o: Acc) -> Acc {
+        self.cases += o.cases;
+        self.passed += o.passed;
+        for i in 0..6 {
+            self.crit_passed[i] += o.crit_passed[i];
+            if let Some(w) = o.worst[i].as_ref() {
+                if self.worst[i].as_ref().is_none_or(|s| (w.margin, w.case) < (s.margin, s.case)) {
+                    self.worst[i] = o.worst[i].take();
+                }
+            }
+        }
+        for i in 0..7 {
+            merge_range(&mut self.ranges[i], o.ranges[i]);
+        }
+        for (a, b) in self.maps.iter_mut().zip(o.maps) {
+            for (x, y) in a.iter_mut().zip(b) {
+                x.max_efh = x.max_efh.max(y.max_efh);
+                x.n += y.n;
+                x.passed += y.passed;
+            }
+        }
+        for (x, y) in self.schedule.iter_mut().zip(o.schedule) {
+            x.0 += y.0;
+            x.1 += y.1;
+        }
+        self
+    }
+}
+
+/// Everything fixed for one run.
+struct Ctx<'a> {
+    jump: &'a EnvelopeJump,
+    space: &'a Space,
+    criteria: &'a Criteria,
+    opts: &'a EnvelopeOptions,
+    /// Friction, C_dA, ρ, wind, mass (lift fixed: it does not act on the snow).
+    slide_axes: ConditionAxes,
+    /// Approach lengths (start points) or takeoff speeds.
+    run_up: Axis,
+    run_up_is_length: bool,
+    starts_x_m: Vec<Result<f64>>,
+    landings: Vec<OffsetProfile<&'a dyn Profile>>,
+    applies: [bool; 6],
+    maps: &'a [MapSpec],
+    nf: usize,
+}
+
+/// Index of every parameter for a case (`ALL` order).
+type Indices = [usize; 11];
+
+fn idx(p: Parameter) -> usize {
+    Parameter::ALL.iter().position(|&q| q == p).unwrap_or(0)
+}
+
+impl Ctx<'_> {
+    fn takeoff(&self, c: &Conditions, r: usize) -> Takeoff {
+        match &self.jump.run_up {
+            RunUp::Speeds(_) => {
+                Takeoff { speed_m_s: Some(self.run_up.value(r)), peak_g: None, straight_s: None, failure: None }
+            }
+            RunUp::Approach(a) => {
+                let fail = |e: Error| Takeoff { speed_m_s: None, peak_g: None, straight_s: None, failure: Some(e) };
+                let x0 = match &self.starts_x_m[r] {
+                    Ok(x) => *x,
+                    Err(e) => return fail(e.clone()),
+                };
+                let s = match slide(&a.profile, x0, 0.0, c, &self.opts.slide) {
+                    Ok(s) => s,
+                    Err(e) => return fail(e),
+                };
+                if s.end == SlideEnd::LeftSnow {
+                    return fail(Error::NoSolution {
+                        what: "approach slide",
+                        reason: format!("the rider left the snow at x = {:.2} m, before the lip", s.last.x_m),
+                    });
+                }
+                let peak = s
+                    .peak_between(&a.profile, a.transition_start_x_m, a.straight_start_x_m, |p| p.radial_accel_g)
+                    .map_or(0.0, |p| p.radial_accel_g);
+                let straight = a.straight_length_m() / s.end_speed_m_s();
+                Takeoff {
+                    speed_m_s: Some(s.end_speed_m_s()),
+                    peak_g: Some(peak),
+                    straight_s: Some(straight),
+                    failure: None,
+                }
+            }
+        }
+    }
+
+    /// Evaluates the flights of slide group `g` into `acc`.
+    fn group(&self, g: usize, acc: &mut Acc) {
+        let nk = self.slide_axes.count();
+        let (k, r) = (g % nk, g / nk);
+        let c0 = self.slide_axes.at(k);
+        let mut ix: Indices = [0; 11];
+        {
+            let mut kk = k;
+            let ca = &self.slide_axes;
+            for (p, a) in [
+                (Parameter::Friction, ca.friction),
+                (Parameter::CdaM2, ca.cda_m2),
+                (Parameter::AirDensityKgM3, ca.air_density_kg_m3),
+                (Parameter::WindMS, ca.wind_x_m_s),
+                (Parameter::LiftDragRatio, ca.lift_drag_ratio),
+                (Parameter::MassKg, ca.mass_kg),
+            ] {
+                ix[idx(p)] = kk % a.count;
+                kk /= a.count;
+            }
+        }
+        ix[idx(if self.run_up_is_length { Parameter::ApproachLengthM } else { Parameter::TakeoffSpeedMS })] = r;
+        let t = self.takeoff(&c0, r);
+        let s = self.space;
+        let (nl, nh, np, nz) =
+            (s.conditions.lift_drag_ratio.count, s.rider_height_m.count, s.pop_m_s.count, s.lateral_speed_m_s.count);
+        let theta = self.jump.takeoff_angle_rad;
+        for f in 0..self.nf {
+            let (ip, iz, ih, il) = (f % np, (f / np) % nz, (f / (np * nz)) % nh, f / (np * nz * nh));
+            ix[idx(Parameter::PopMS)] = ip;
+            ix[idx(Parameter::LateralSpeedMS)] = iz;
+            ix[idx(Parameter::RiderHeightM)] = ih;
+            ix[idx(Parameter::LiftDragRatio)] = il;
+            let _ = nl;
+            let c = Conditions { lift_drag_ratio: s.conditions.lift_drag_ratio.value(il), ..c0 };
+            let h = s.rider_height_m.value(ih);
+            let params = Parameters {
+                friction: c.friction,
+                cda_m2: c.cda_m2,
+                air_density_kg_m3: c.air_density_kg_m3,
+                wind_m_s: c.wind_x_m_s,
+                lift_drag_ratio: c.lift_drag_ratio,
+                mass_kg: c.mass_kg,
+                rider_height_m: h,
+                pop_m_s: s.pop_m_s.value(ip),
+                lateral_speed_m_s: s.lateral_speed_m_s.value(iz),
+                approach_length_m: match &self.jump.run_up {
+                    RunUp::Approach(a) => {
+                        Some(if self.run_up_is_length { self.run_up.value(r) } else { a.own_length_m })
+                    }
+                    RunUp::Speeds(_) => None,
+                },
+                takeoff_speed_m_s: t.speed_m_s,
+            };
+            let case = (g * self.nf + f) as u64;
+            self.case(&t, &c, &params, &self.landings[ih], theta, case, &ix, acc);
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn case(
+        &self,
+        t: &Takeoff,
+        c: &Conditions,
+        p: &Parameters,
+        landing: &OffsetProfile<&dyn Profile>,
+        theta: f64,
+        case: u64,
+        ix: &Indices,
+        acc: &mut Acc,
+    ) {
+        let lim = self.criteria;
+        let mut checks: [Check; 6] = [None; 6];
+        let mut failure: Option<&Error> = t.failure.as_ref();
+        let flight_err;
+        let r = &mut acc.ranges;
+        let mut efh = None;
+        if let Some(v) = t.speed_m_s {
+            checks[0] = Some((v, 0.0, v));
+            widen(&mut r[0], v);
+            if let Some(g) = t.peak_g {
+                checks[1] = Some((g, lim.transition_radial_max_g, lim.transition_radial_max_g - g));
+                widen(&mut r[1], g);
+            }
+            if let Some(s) = t.straight_s {
+                checks[2] =
+                    Some((s, lim.straight_takeoff_min_s, s - lim.straight_takeoff_min_s + STRAIGHT_TAKEOFF_TOL_S));
+                widen(&mut r[2], s);
+            }
+            let (x0, y0) = mass_centre_at_lip_m(p.rider_height_m, theta);
+            let launch = Launch {
+                x_m: x0,
+                y_m: y0,
+                speed_m_s: v,
+                takeoff_angle_rad: theta,
+                pop_m_s: p.pop_m_s,
+                lateral_m_s: p.lateral_speed_m_s,
+            };
+            match fly(&launch, c, landing, &self.opts.flight) {
+                Ok(fl) => {
+                    let l = &fl.landing;
+                    let x = landing.foot_x_m(l.x_m);
+                    let (lo, hi) = self.jump.landing_zone_m;
+                    let zone_limit = if x - lo < hi - x { lo } else { hi };
+                    checks[3] = Some((x, zone_limit, (x - lo).min(hi - x)));
+                    let e = l.efh_m();
+                    efh = Some(e);
+                    checks[4] = Some((e, lim.efh_max_m, lim.efh_max_m - e));
+                    let half = 0.5 * self.jump.width.at(x);
+                    let z = l.z_m.abs();
+                    checks[5] = Some((z, half, half - z));
+                    widen(&mut r[3], x);
+                    widen(&mut r[4], e);
+                    widen(&mut r[5], z);
+                    widen(&mut r[6], fl.flight_time_s());
+                }
+                Err(e) => {
+                    flight_err = e;
+                    failure = Some(&flight_err);
+                }
+            }
+        }
+        let mut all = true;
+        for (i, ch) in checks.iter().enumerate() {
+            if !self.applies[i] {
+                continue;
+            }
+            let margin = ch.map_or(f64::NEG_INFINITY, |c| c.2);
+            let ok = margin >= 0.0;
+            all &= ok;
+            acc.crit_passed[i] += usize::from(ok);
+            if acc.worst[i].as_ref().is_none_or(|w| (margin, case) < (w.margin, w.case)) {
+                acc.worst[i] = Some(WorstAcc {
+                    margin,
+                    case,
+                    value: ch.map(|c| (c.0, c.1)),
+                    parameters: *p,
+                    failure: if ch.is_none() { failure.map(|e| e.to_string()) } else { None },
+                });
+            }
+        }
+        acc.cases += 1;
+        acc.passed += usize::from(all);
+        for (m, cells) in self.maps.iter().zip(acc.maps.iter_mut()) {
+            let nx = self.axis_count(m.x);
+            let cell = &mut cells[ix[idx(m.x)] + nx * ix[idx(m.y)]];
+            cell.n += 1;
+            cell.passed += u32::from(all);
+            if let Some(e) = efh {
+                cell.max_efh = cell.max_efh.max(e);
+            }
+        }
+        if !acc.schedule.is_empty() {
+            let nfr = self.slide_axes.friction.count;
+            let cell = &mut acc.schedule[ix[idx(Parameter::Friction)] + nfr * ix[idx(Parameter::ApproachLengthM)]];
+            cell.0 += 1;
+            cell.1 += u32::from(all);
+        }
+    }
+
+    fn axis(&self, p: Parameter) -> Axis {
+        match p {
+            Parameter::ApproachLengthM | Parameter::TakeoffSpeedMS => self.run_up,
+            _ => self.space.axis(p).unwrap_or(Axis::fixed(0.0)),
+        }
+    }
+    fn axis_count(&self, p: Parameter) -> usize {
+        self.axis(p).count
+    }
+}
+
+/// Runs `jump` over every case of `space` (see the module docs), calling
+/// `progress` with the number of cases finished after each slide's flights.
+///
+/// Criteria that apply: `reaches_lip`, `transition_g` and `straight_takeoff`
+/// when riders slide down an approach; `landing_zone`, `efh` and
+/// `landing_width` always. A case that cannot be measured for a criterion
+/// (the rider stopped, flew past the end of the surface) fails it.
+///
+/// # Errors
+/// An invalid space or criteria; too many cases; a map axis that is not a
+/// parameter of this jump (or the same axis twice); an approach-length axis
+/// for a jump without an approach.
+pub fn run_envelope(
+    jump: &EnvelopeJump,
+    space: &Space,
+    criteria: &Criteria,
+    maps: &[MapSpec],
+    opts: &EnvelopeOptions,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Envelope> {
+    space.validate()?;
+    criteria.validate()?;
+    let mut slide_axes = space.conditions.clone();
+    slide_axes.lift_drag_ratio = Axis::fixed(space.conditions.base.lift_drag_ratio);
+    let (run_up, run_up_is_length, starts_x_m) = match (&jump.run_up, space.approach_length_m) {
+        (RunUp::Speeds(s), None) => {
+            // Friction acts only on the snow: a jump given by its takeoff speeds has none.
+            slide_axes.friction = Axis::fixed(space.conditions.friction.lo);
+            (*s, false, Vec::new())
+        }
+        (RunUp::Speeds(_), Some(_)) => {
+            return Err(Error::Infeasible(
+                "approach lengths were given, but this jump has no approach (its takeoff speeds are given)".into(),
+            ))
+        }
+        (RunUp::Approach(a), lengths) => {
+            let axis = lengths.unwrap_or(Axis::fixed(a.own_length_m));
+            let starts = (0..axis.count).map(|i| a.start_x_m(axis.value(i))).collect::<Vec<_>>();
+            if let Some(Err(e)) = starts.iter().find(|s| s.is_err()) {
+                return Err(e.clone());
+            }
+            (axis, lengths.is_some(), starts)
+        }
+    };
+    let applies = match jump.run_up {
+        RunUp::Approach(_) => [true; 6],
+        RunUp::Speeds(_) => [false, false, false, true, true, true],
+    };
+    let nf = space.flights_per_takeoff();
+    let groups = slide_axes.count().saturating_mul(run_up.count);
+    check_cases(groups.saturating_mul(nf))?;
+    let base: &dyn Profile = jump.landing.as_ref();
+    let landings = (0..space.rider_height_m.count)
+        .map(|i| OffsetProfile::behind_lip(base, space.rider_height_m.value(i), jump.takeoff_angle_rad))
+        .collect::<Result<Vec<_>>>()?;
+    let ctx = Ctx {
+        jump,
+        space,
+        criteria,
+        opts,
+        slide_axes,
+        run_up,
+        run_up_is_length,
+        starts_x_m,
+        landings,
+        applies,
+        maps,
+        nf,
+    };
+    for m in maps {
+        let ok = |p: Parameter| match p {
+            Parameter::ApproachLengthM => run_up_is_length,
+            Parameter::TakeoffSpeedMS => matches!(jump.run_up, RunUp::Speeds(_)),
+            _ => true,
+        };
+        if m.x == m.y || !ok(m.x) || !ok(m.y) {
+            return Err(Error::Infeasible(format!(
+                "cannot map {} against {}: each map needs two different parameters of this jump's space",
+                m.x, m.y
+            )));
+        }
+    }
+    let sizes: Vec<usize> = maps.iter().map(|m| ctx.axis_count(m.x) * ctx.axis_count(m.y)).collect();
+    let schedule_size = if run_up_is_length { ctx.slide_axes.friction.count * run_up.count } else { 0 };
+    let acc = (0..groups)
+        .into_par_iter()
+        .fold(
+            || Acc::new(&sizes, schedule_size),
+            |mut acc, g| {
+                ctx.group(g, &mut acc);
+                progress(nf);
+                acc
+            },
+        )
+        .reduce(|| Acc::new(&sizes, schedule_size), Acc::merge);
+    let cases = acc.cases;
+    let frac = |n: usize| if cases == 0 { 0.0 } else { n as f64 / cases as f64 };
+    let criteria_out = ALL_CRITERIA
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| applies[*i])
+        .map(|(i, &name)| CriterionResult {
+            name,
+            unit: name.unit(),
+            passed: acc.crit_passed[i],
+            pass_fraction: frac(acc.crit_passed[i]),
+            worst: acc.worst[i].as_ref().map(|w| Worst {
+                value: w.value.map(|v| v.0),
+                limit: w.value.map(|v| v.1).filter(|_| name != Criterion::ReachesLip),
+                margin: w.value.map(|_| w.margin),
+                parameters: w.parameters,
+                failure: w.failure.clone(),
+            }),
+        })
+        .collect();
+    let r = acc.ranges;
+    let maps_out = maps
+        .iter()
+        .zip(&acc.maps)
+        .map(|(m, cells)| {
+            let (ax, ay) = (ctx.axis(m.x), ctx.axis(m.y));
+            let values = |a: Axis| (0..a.count).map(|i| a.value(i)).collect::<Vec<_>>();
+            let cell = |ix: usize, iy: usize| &cells[ix + ax.count * iy];
+            Map {
+                x: m.x,
+                y: m.y,
+                x_values: values(ax),
+                y_values: values(ay),
+                worst_efh_m: (0..ay.count)
+                    .map(|iy| (0..ax.count).map(|ix| Some(cell(ix, iy).max_efh).filter(|e| e.is_finite())).collect())
+                    .collect(),
+                pass_fraction: (0..ay.count)
+                    .map(|iy| {
+                        (0..ax.count)
+                            .map(|ix| {
+                                let c = cell(ix, iy);
+                                if c.n == 0 {
+                                    0.0
+                                } else {
+                                    f64::from(c.passed) / f64::from(c.n)
+                                }
+                            })
+                            .collect()
+                    })
+                    .collect(),
+                criterion_m: criteria.efh_max_m,
+            }
+        })
+        .collect();
+    let schedule = match (&jump.run_up, run_up_is_length) {
+        (RunUp::Approach(a), true) => Some(start_schedule(ctx.slide_axes.friction, run_up, &acc.schedule, a)?),
+        _ => None,
+    };
+    Ok(Envelope {
+        cases,
+        passed: acc.passed,
+        pass_fraction: frac(acc.passed),
+        criteria: criteria_out,
+        limits: *criteria,
+        ranges: OutcomeRanges {
+            takeoff_speed_m_s: r[0],
+            transition_g: r[1],
+            straight_takeoff_s: r[2],
+            landing_x_m: r[3],
+            efh_m: r[4],
+            lateral_offset_m: r[5],
+            flight_time_s: r[6],
+        },
+        maps: maps_out,
+        start_schedule: schedule,
+    })
+}
+
+/// Number of cases `space` gives on `jump` (for a progress bar), or an error
+/// as [`run_envelope`] would give for too many.
+///
+/// # Errors
+/// Too many cases, or approach lengths for a jump without an approach.
+pub fn case_count(jump: &EnvelopeJump, space: &Space) -> Result<usize> {
+    let mut axes = space.conditions.clone();
+    axes.lift_drag_ratio = Axis::fixed(0.0);
+    let run_up = match (&jump.run_up, space.approach_length_m) {
+        (RunUp::Speeds(s), None) => {
+            axes.friction = Axis::fixed(0.0);
+            s.count
+        }
+        (RunUp::Speeds(_), Some(_)) => {
+            return Err(Error::Infeasible(
+                "approach lengths were given, but this jump has no approach (its takeoff speeds are given)".into(),
+            ))
+        }
+        (RunUp::Approach(_), l) => l.map_or(1, |a| a.count),
+    };
+    let n = axes.count().saturating_mul(run_up).saturating_mul(space.flights_per_takeoff());
+    check_cases(n)?;
+    Ok(n)
+}

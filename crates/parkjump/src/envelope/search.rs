@@ -1,0 +1,452 @@
+//! Design for the envelope (Sec. V.A: "compare with the criteria, change the
+//! design and repeat"): search the design variables for the constant-EFH
+//! jump with the least snow whose own envelope passes in every case.
+//!
+//! The search is a grid over takeoff angle × design EFH × design pop ×
+//! transition radius × start (approach length), each candidate designed by
+//! [`design_jump`] (which keeps the space box) and then verified by a full
+//! [`run_envelope`] — never by the drag-free design rule alone. Grid, not a
+//! local optimiser: pass/fail over a space of cases is a step function of
+//! the design variables, which defeats gradient and bracketing methods, and
+//! the whole grid (≈100 designs) runs in about a second.
+
+use super::jump::EnvelopeJump;
+use super::run::{relative_margin, run_envelope, Criterion, Envelope, EnvelopeOptions};
+use super::space::{Criteria, Space};
+use crate::design::jump::{design_jump, JumpDesign, JumpSpec, TransitionSpec};
+use crate::error::{positive, Error, Result};
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// Most candidate designs in one search.
+pub const MAX_CANDIDATES: usize = 2000;
+/// Most designs in the runner-up (Pareto) table.
+pub const MAX_ALTERNATIVES: usize = 8;
+
+/// The design variables to try and the constraints. Empty lists mean "the
+/// spec's own value"; `design_pops_m_s` empty means {0, the space's top pop}.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SearchOptions {
+    /// Takeoff angles θ_T, rad.
+    pub takeoff_angles_rad: Vec<f64>,
+    /// Design EFH h, m.
+    pub efh_m: Vec<f64>,
+    /// Pop included in the design path, m/s.
+    pub design_pops_m_s: Vec<f64>,
+    /// Circular transition radii, m (a clothoid transition is sized by its g limit instead).
+    pub radii_m: Vec<f64>,
+    /// Approach lengths (the start within the site), as fractions of the spec's.
+    pub approach_fractions: Vec<f64>,
+    /// Most snow, m³ (`None`: no budget).
+    pub snow_budget_m3: Option<f64>,
+    /// The envelope's numerical settings.
+    pub envelope: EnvelopeOptions,
+}
+
+impl Default for SearchOptions {
+    /// θ_T 12.5°–32.5° every 5°, h 0.5, 0.75 and 1 m, transition radii of
+    /// 15, 22.5 and 30 m (the USTPC 2 g at 17, 21 and 24 m/s), the full
+    /// approach and three quarters of it: 180 designs.
+    fn default() -> Self {
+        Self {
+            takeoff_angles_rad: (0..5).map(|i| (12.5 + 5.0 * i as f64).to_radians()).collect(),
+            efh_m: vec![0.5, 0.75, 1.0],
+            design_pops_m_s: Vec::new(),
+            radii_m: vec![15.0, 22.5, 30.0],
+            approach_fractions: vec![1.0, 0.75],
+            snow_budget_m3: None,
+            envelope: EnvelopeOptions::default(),
+        }
+    }
+}
+
+/// One candidate design and how it did.
+#[derive(Debug, Clone, Serialize)]
+pub struct Candidate {
+    /// θ_T built, degrees.
+    pub takeoff_deg: f64,
+    /// Design EFH, m.
+    pub efh_m: f64,
+    /// Design pop, m/s.
+    pub design_pop_m_s: f64,
+    /// Transition radius, m.
+    pub transition_radius_m: f64,
+    /// Approach length, m.
+    pub approach_length_m: f64,
+    /// Snow, m³.
+    pub snow_volume_m3: f64,
+    /// Jump length at the design speed, m.
+    pub jump_length_m: f64,
+    /// Largest EFH over the envelope, m.
+    pub worst_efh_m: Option<f64>,
+    /// Fraction of the envelope's cases that pass every criterion.
+    pub pass_fraction: f64,
+    /// Each criterion's worst-case margin (positive: inside the limit), in its unit.
+    pub margins: Vec<(Criterion, Option<f64>)>,
+    /// The design.
+    #[serde(skip)]
+    pub design: JumpDesign,
+    /// Its envelope.
+    #[serde(skip)]
+    pub envelope: Envelope,
+}
+
+impl Candidate {
+    fn passes(&self) -> bool {
+        self.envelope.passed == self.envelope.cases
+    }
+    /// Smallest relative margin over the criteria (−∞ when a case has no value).
+    fn score(&self) -> f64 {
+        self.envelope.criteria.iter().map(relative_margin).fold(f64::INFINITY, f64::min)
+    }
+}
+
+/// Why no design passes, and what would.
+#[derive(Debug, Clone, Serialize)]
+pub struct Binding {
+    /// The criterion (`efh`, `landing_width`, …) or constraint (`snow_budget_m3`) that binds.
+    pub name: String,
+    /// By how much the best candidate misses it, in `unit` (`None`: some case
+    /// could not be measured at all, e.g. the rider stops).
+    pub shortfall: Option<f64>,
+    /// Unit of `shortfall`.
+    pub unit: &'static str,
+    /// The cheapest design that passes with the constraints (snow budget,
+    /// space box) relaxed, if one exists.
+    pub nearest: Option<Box<Candidate>>,
+    /// The answer in words.
+    pub message: String,
+}
+
+/// How the search ended.
+#[derive(Debug, Clone, Serialize)]
+#[serde(tag = "outcome", rename_all = "snake_case")]
+pub enum SearchOutcome {
+    /// `chosen` passes every case within the constraints.
+    Chosen,
+    /// Nothing passes: what binds.
+    NothingPasses(Binding),
+}
+
+/// Result of [`design_for_envelope`].
+#[derive(Debug, Clone, Serialize)]
+pub struct DesignSearch {
+    /// How it ended.
+    pub outcome: SearchOutcome,
+    /// The design with the least snow that passes (`None` when nothing does).
+    pub chosen: Option<Candidate>,
+    /// Runners-up: passing designs not beaten on snow, jump length and worst
+    /// EFH all at once (a Pareto table), cheapest first.
+    pub alternatives: Vec<Candidate>,
+    /// Designs tried.
+    pub tried: usize,
+    /// Designs that could be built (within the space box).
+    pub built: usize,
+}
+
+fn candidates(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<Vec<JumpSpec>> {
+    let or = |v: &[f64], d: f64| if v.is_empty() { vec![d] } else { v.to_vec() };
+    let pops = if o.design_pops_m_s.is_empty() {
+        let top = space.pop_m_s.lo.max(space.pop_m_s.hi);
+        if top > 0.0 {
+            vec![0.0, top]
+        } else {
+            vec![0.0]
+        }
+    } else {
+        o.design_pops_m_s.clone()
+    };
+    let radii = match spec.transition {
+        TransitionSpec::Circular { radius_m } => or(&o.radii_m, radius_m),
+        TransitionSpec::ClothoidCircleClothoid { .. } => vec![f64::NAN],
+    };
+    let angles = or(&o.takeoff_angles_rad, spec.takeoff_angle_rad);
+    let efhs = or(&o.efh_m, spec.efh_m);
+    let fractions = or(&o.approach_fractions, 1.0);
+    for &f in &fractions {
+        positive("approach fraction", f)?;
+    }
+    let n = angles.len() * efhs.len() * pops.len() * radii.len() * fractions.len();
+    if n > MAX_CANDIDATES {
+        return Err(Error::OutOfRange {
+            field: "number of candidate designs",
+            value: n as f64,
+            limit: format!("must be at most {MAX_CANDIDATES}; try fewer values per design variable"),
+        });
+    }
+    let c = &space.conditions;
+    let span = |a: crate::sweep::Axis| (a.lo.min(a.hi), a.lo.max(a.hi));
+    let mut out = Vec::with_capacity(n);
+    for &t in &angles {
+        for &h in &efhs {
+            for &p in &pops {
+                for &r in &radii {
+                    for &f in &fractions {
+                        out.push(JumpSpec {
+                            takeoff_angle_rad: t,
+                            efh_m: h,
+                            design_pop_m_s: p,
+                            transition: if r.is_nan() {
+                                spec.transition
+                            } else {
+                                TransitionSpec::Circular { radius_m: r }
+                            },
+                            approach_length_m: spec.approach_length_m * f,
+                            start_height_above_lip_m: spec.start_height_above_lip_m.map(|s| s * f),
+                            friction_range: span(c.friction),
+                            cda_range_m2: span(c.cda_m2),
+                            pop_range_m_s: span(space.pop_m_s),
+                            ..spec.clone()
+                        });
+                    }
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+fn evaluate(specs: &[JumpSpec], space: &Space, criteria: &Criteria, o: &SearchOptions) -> Result<Vec<Candidate>> {
+    let quiet = |_: usize| {};
+    let results: Vec<Option<Result<Candidate>>> = specs
+        .par_iter()
+        .map(|s| {
+            // A design that cannot be built (bucket does not fit, space box) is not a candidate.
+            let d = design_jump(s).ok()?;
+            let run = || -> Result<Candidate> {
+                let jump = EnvelopeJump::design(&d, None)?;
+                let envelope = run_envelope(&jump, space, criteria, &[], &o.envelope, &quiet)?;
+                Ok(Candidate {
+                    takeoff_deg: d.takeoff_angle_rad.to_degrees(),
+                    efh_m: d.efh_m,
+                    design_pop_m_s: s.design_pop_m_s,
+                    transition_radius_m: d.transition_radius_m,
+                    approach_length_m: d.approach_length_m,
+                    snow_volume_m3: d.snow_volume_m3,
+                    jump_length_m: d.jump_length_m,
+                    worst_efh_m: envelope.ranges.efh_m.map(|r| r.max),
+                    pass_fraction: envelope.pass_fraction,
+                    margins: envelope
+                        .criteria
+                        .iter()
+                        .map(|c| (c.name, c.worst.as_ref().and_then(|w| w.margin)))
+                        .collect(),
+                    design: d,
+                    envelope,
+                })
+            };
+            Some(run())
+        })
+        .collect();
+    results.into_iter().flatten().collect()
+}
+
+fn pareto(passing: &[&Candidate]) -> Vec<Candidate> {
+    let key = |c: &Candidate| (c.snow_volume_m3, -c.jump_length_m, c.worst_efh_m.unwrap_or(f64::INFINITY));
+    let dominates = |a: (f64, f64, f64), b: (f64, f64, f64)| {
+        a.0 <= b.0 && a.1 <= b.1 && a.2 <= b.2 && (a.0 < b.0 || a.1 < b.1 || a.2 < b.2)
+    };
+    let mut front: Vec<Candidate> =
+        passing.iter().filter(|c| !passing.iter().any(|o| dominates(key(o), key(c)))).map(|c| (*c).clone()).collect();
+    front.sort_by(|a, b| a.snow_volume_m3.total_cmp(&b.snow_volume_m3));
+    front.truncate(MAX_ALTERNATIVES);
+    front
+}
+
+fn cheapest<'a>(it: impl Iterator<Item = &'a Candidate>) -> Option<&'a Candidate> {
+    it.min_by(|a, b| a.snow_volume_m3.total_cmp(&b.snow_volume_m3))
+}
+
+/// Searches the design variables of `options` around `spec` for the jump
+/// with the least snow that meets every criterion in every case of `space`
+/// (see the module docs). The spec's friction, C_dA and pop ranges are
+/// replaced by the space's, so the design speed is the space's fastest rider.
+///
+/// # Errors
+/// An invalid spec, space, criteria or options; too many candidates. That
+/// nothing passes is not an error but [`SearchOutcome::NothingPasses`].
+pub fn design_for_envelope(
+    spec: &JumpSpec,
+    space: &Space,
+    criteria: &Criteria,
+    options: &SearchOptions,
+) -> Result<DesignSearch> {
+    spec.validate()?;
+    space.validate()?;
+    criteria.validate()?;
+    if let Some(b) = options.snow_budget_m3 {
+        positive("snow_budget_m3", b)?;
+    }
+    if space.approach_length_m.is_some() {
+        return Err(Error::Infeasible(
+            "a design search starts every rider at the top of each candidate's approach: give no approach lengths"
+                .into(),
+        ));
+    }
+    let specs = candidates(spec, space, options)?;
+    let all = evaluate(&specs, space, criteria, options)?;
+    let budget = options.snow_budget_m3.unwrap_or(f64::INFINITY);
+    let passing: Vec<&Candidate> = all.iter().filter(|c| c.passes() && c.snow_volume_m3 <= budget).collect();
+    let (tried, built) = (specs.len(), all.len());
+    if let Some(best) = cheapest(passing.iter().copied()) {
+        return Ok(DesignSearch {
+            outcome: SearchOutcome::Chosen,
+            chosen: Some(best.clone()),
+            alternatives: pareto(&passing),
+            tried,
+            built,
+        });
+    }
+    let binding = if let Some(p) = cheapest(all.iter().filter(|c| c.passes())) {
+        let over = p.snow_volume_m3 - budget;
+        Binding {
+            name: "snow_budget_m3".into(),
+            shortfall: Some(over),
+            unit: "m³",
+            message: format!(
+                "the snow budget binds: the cheapest design that passes every case needs {:.0} m³, {over:.0} m³ more \
+                 than the budget of {budget:.0} m³ (takeoff {:.1}°, EFH {} m)",
+                p.snow_volume_m3, p.takeoff_deg, p.efh_m
+            ),
+            nearest: Some(Box::new(p.clone())),
+        }
+    } else {
+        // The candidate closest to passing, and its weakest criterion.
+        let best = all.iter().max_by(|a, b| a.score().total_cmp(&b.score()));
+        let nearest = if spec.space_box.is_some() {
+            let relaxed = JumpSpec { space_box: None, ..spec.clone() };
+            let specs = candidates(&relaxed, space, options)?;
+            let all = evaluate(&specs, space, criteria, options)?;
+            cheapest(all.iter().filter(|c| c.passes())).cloned().map(Box::new)
+        } else {
+            None
+        };
+        match best.and_then(|b| b.envelope.binding().map(|c| (b, c))) {
+            Some((b, c)) => {
+                let w = c.worst.as_ref();
+                let shortfall = w.and_then(|w| w.margin).map(|m| -m);
+                let how = match (w.and_then(|w| w.value), w.and_then(|w| w.limit), shortfall) {
+                    (Some(v), Some(l), Some(s)) => format!(
+                        "its worst case reaches {v:.3} {u} against a limit of {l:.3} {u}: {s:.3} {u} short",
+                        u = c.name.unit()
+                    ),
+                    _ => format!(
+                        "in its worst case it cannot be measured ({})",
+                        w.and_then(|w| w.failure.clone()).unwrap_or_else(|| "no landing".into())
+                    ),
+                };
+                let relax = match &nearest {
+                    Some(n) => format!(
+                        "; without the space box the cheapest passing design is takeoff {:.1}°, EFH {} m, {:.0} m³, \
+                         ending {:.1} m from the lip",
+                        n.takeoff_deg, n.efh_m, n.snow_volume_m3, n.design.bucket_end_x_from_lip_m
+                    ),
+                    None => String::new(),
+                };
+                Binding {
+                    name: c.name.name().into(),
+                    shortfall,
+                    unit: c.name.unit(),
+                    message: format!(
+                        "no design passes every case: {} binds. The closest candidate (takeoff {:.1}°, EFH {} m, \
+                         design pop {} m/s, {:.0} m³) passes {:.1} % of the cases; {how}{relax}",
+                        c.name.name(),
+                        b.takeoff_deg,
+                        b.efh_m,
+                        b.design_pop_m_s,
+                        b.snow_volume_m3,
+                        100.0 * b.pass_fraction
+                    ),
+                    nearest,
+                }
+            }
+            None => Binding {
+                name: "space_box".into(),
+                shortfall: None,
+                unit: "m",
+                message: format!(
+                    "none of the {tried} candidate designs can be built on this site (the bucket or the space box \
+                     does not fit){}",
+                    nearest.as_ref().map_or(String::new(), |n| format!(
+                        "; without the space box the cheapest passing design takes {:.0} m³ and ends {:.1} m from the lip",
+                        n.snow_volume_m3, n.design.bucket_end_x_from_lip_m
+                    ))
+                ),
+                nearest,
+            },
+        }
+    };
+    Ok(DesignSearch {
+        outcome: SearchOutcome::NothingPasses(binding),
+        chosen: None,
+        alternatives: Vec::new(),
+        tried,
+        built,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::conditions::Conditions;
+    use crate::sweep::Axis;
+
+    /// A small space (debug-mode tests): μ and C_dA at both ends, three pops.
+    fn space() -> Space {
+        let mut s = Space::single(Conditions::default(), 0.9);
+        s.conditions.friction = Axis { lo: 0.04, hi: 0.12, count: 2 };
+        s.conditions.cda_m2 = Axis { lo: 0.279, hi: 0.836, count: 2 };
+        s.pop_m_s = Axis { lo: -1.0, hi: 1.0, count: 3 };
+        s.lateral_speed_m_s = Axis { lo: 0.0, hi: 1.0, count: 2 };
+        s
+    }
+
+    fn small_options() -> SearchOptions {
+        SearchOptions {
+            takeoff_angles_rad: vec![15f64.to_radians(), 25f64.to_radians()],
+            efh_m: vec![0.75, 1.0],
+            radii_m: vec![15.0, 25.0],
+            approach_fractions: vec![1.0],
+            ..SearchOptions::default()
+        }
+    }
+
+    #[test]
+    fn the_chosen_design_passes_its_own_envelope() {
+        let spec = JumpSpec::default();
+        let sp = space();
+        let s = design_for_envelope(&spec, &sp, &Criteria::default(), &small_options()).unwrap();
+        assert!(matches!(s.outcome, SearchOutcome::Chosen), "{:?}", s.outcome);
+        let c = s.chosen.as_ref().unwrap();
+        // Verified independently: a fresh envelope run of the chosen design.
+        let jump = EnvelopeJump::design(&c.design, None).unwrap();
+        let env = run_envelope(&jump, &sp, &Criteria::default(), &[], &EnvelopeOptions::default(), &|_| {}).unwrap();
+        assert_eq!(env.pass_fraction, 1.0);
+        assert_eq!(env, c.envelope);
+        // Least snow among the passing alternatives, and those are not dominated.
+        assert!(!s.alternatives.is_empty());
+        assert!(s.alternatives.iter().all(|a| a.snow_volume_m3 >= c.snow_volume_m3 && a.pass_fraction == 1.0));
+        assert_eq!(s.tried, 2 * 2 * 2 * 2);
+    }
+
+    #[test]
+    fn an_impossible_case_names_what_binds() {
+        let spec = JumpSpec::default();
+        let sp = space();
+        // A snow budget no jump meets: the budget binds, by the cheapest passing design's excess.
+        let o = SearchOptions { snow_budget_m3: Some(1.0), ..small_options() };
+        let s = design_for_envelope(&spec, &sp, &Criteria::default(), &o).unwrap();
+        let SearchOutcome::NothingPasses(b) = &s.outcome else { panic!("{:?}", s.outcome) };
+        assert_eq!(b.name, "snow_budget_m3");
+        let n = b.nearest.as_ref().unwrap();
+        assert!((b.shortfall.unwrap() - (n.snow_volume_m3 - 1.0)).abs() < 1e-9);
+        assert!(s.chosen.is_none());
+        // An EFH criterion below every design EFH: the EFH binds, by the worst EFH's excess.
+        let strict = Criteria { efh_max_m: 0.3, ..Criteria::default() };
+        let s = design_for_envelope(&spec, &sp, &strict, &small_options()).unwrap();
+        let SearchOutcome::NothingPasses(b) = &s.outcome else { panic!("{:?}", s.outcome) };
+        assert_eq!(b.name, "efh", "{}", b.message);
+        assert!(b.shortfall.unwrap() > 0.3, "{b:?}");
+        assert!(b.message.contains("efh binds"), "{}", b.message);
+    }
+}

@@ -1,0 +1,354 @@
+//! The rider's mass centre above the snow (rider height, Sec. II.C: "a range
+//! for the rider's mass and height"): the surface the *mass centre* meets.
+//!
+//! # Model (the one place rider height enters the physics)
+//! * The mass centre rides at a fixed distance `h` (m) from the snow along
+//!   the snow's outward normal n̂ = (−sin α, cos α), α the tangent angle.
+//! * At the lip the rider's feet are on the lip and the mass centre is at
+//!   lip + h·n̂(θ_T) ([`mass_centre_at_lip_m`]); it flies from there.
+//! * The rider lands when the mass centre first comes within `h` of the snow,
+//!   i.e. when its path crosses the *offset surface* [`OffsetProfile`]: the
+//!   upper envelope of the circles of radius `h` round every snow point.
+//!   On a smooth piece that is the parallel curve (x − h sin α, y + h cos α),
+//!   whose tangent is parallel to the snow's at the foot point, so the
+//!   landing angle and the EFH (Eq. 7) use the snow's angle under the feet.
+//!   At a convex corner (the tabletop knuckle, the lip) it is an arc of
+//!   radius `h` round the corner: a rider landing there touches the corner
+//!   and the contact normal points from the corner to the mass centre. At a
+//!   concave corner the two parallel curves cross and the higher one holds.
+//! * Not modelled: the mass centre's smaller radius in a transition (R − h
+//!   instead of R: the slide treats the rider as a point on the snow, a
+//!   relative change of h/R in the transition's radial acceleration), and
+//!   any change of h during the flight (a rider who extends or absorbs).
+//!
+//! With h = 0 the offset surface is the snow itself.
+
+use super::{Profile, SurfacePoint};
+use crate::error::{within, Result};
+
+/// Most Newton iterations for the foot point of one x (each one evaluation of
+/// the snow surface; converges quadratically from the one-step guess, 3–4 suffice).
+const MAX_NEWTON: usize = 12;
+/// Foot-point tolerance, m (far below any survey's resolution).
+const FOOT_TOL_M: f64 = 1e-12;
+/// Smallest 1 − hκ accepted in the Newton step: a concave piece tighter than
+/// the rider height (radius < h / 0.9) has no regular parallel curve there.
+const MIN_STRETCH: f64 = 0.1;
+/// Tallest rider height accepted, m (a mass centre above 3 m is no rider).
+pub const MAX_RIDER_HEIGHT_M: f64 = 3.0;
+/// Offset of a breakpoint used to read the tangent just before/after it, m.
+const SIDE_M: f64 = 1e-9;
+
+/// One piece of the offset surface, in offset-frame x (`xa..xb`).
+#[derive(Debug, Clone, Copy)]
+enum Piece {
+    /// Parallel curve of the snow between feet `a..b` (the foot is kept in
+    /// `a..b`, inset from a breakpoint so the piece's own slope is read).
+    Parallel { a: f64, b: f64, xa: f64, xb: f64 },
+    /// Arc of radius h round a convex corner at snow point (cx, cy).
+    Corner { cx: f64, cy: f64, xa: f64, xb: f64 },
+    /// The takeoff ramp through the lip (0, 0) at slope `slope`, offset by h,
+    /// for x up to `xb` (where the mass centre leaves).
+    Ramp { slope: f64, xb: f64 },
+}
+
+/// The surface the rider's mass centre meets: `base` offset by `height_m`
+/// along its normal (see the module docs).
+#[derive(Debug, Clone)]
+pub struct OffsetProfile<P> {
+    base: P,
+    height_m: f64,
+    pieces: Vec<Piece>,
+}
+
+/// Where the mass centre is when the feet leave a lip at the origin with the
+/// ramp at `takeoff_angle_rad`: h·(−sin θ_T, cos θ_T), m.
+pub fn mass_centre_at_lip_m(height_m: f64, takeoff_angle_rad: f64) -> (f64, f64) {
+    let (s, c) = takeoff_angle_rad.sin_cos();
+    (-height_m * s, height_m * c)
+}
+
+impl<P: Profile> OffsetProfile<P> {
+    /// Offsets `base` by `height_m` (0 ≤ h ≤ [`MAX_RIDER_HEIGHT_M`]).
+    ///
+    /// # Errors
+    /// `height_m` outside that range or not finite.
+    pub fn new(base: P, height_m: f64) -> Result<Self> {
+        within("rider_height_m", height_m, 0.0, MAX_RIDER_HEIGHT_M, " m")?;
+        let h = height_m;
+        let (x0, x1) = (base.x_start_m(), base.x_end_m());
+        let mut knots = vec![x0];
+        knots.extend(base.breakpoints_m().into_iter().filter(|&b| b > x0 && b < x1));
+        knots.push(x1);
+        let shift = |x: f64, slope: f64| x - h * slope_sin(slope);
+        let mut pieces = Vec::with_capacity(2 * knots.len());
+        for (i, w) in knots.windows(2).enumerate() {
+            let (a, b) = (w[0], w[1]);
+            let sa = base.slope(if i == 0 { a } else { a + SIDE_M });
+            let sb = base.slope(if i + 2 == knots.len() { b } else { b - SIDE_M });
+            // The ends of the surface extend along their tangents (the Profile
+            // convention), so the first and last pieces reach ±∞.
+            let (first, last) = (i == 0, i + 2 == knots.len());
+            let xa = if first { f64::NEG_INFINITY } else { shift(a, sa) };
+            let xb = if last { f64::INFINITY } else { shift(b, sb) };
+            if i > 0 {
+                // Corner at `a`: the slope before it is the previous piece's end.
+                let before = base.slope(a - SIDE_M);
+                if before > sa && h > 0.0 {
+                    pieces.push(Piece::Corner { cx: a, cy: base.height_m(a), xa: shift(a, before), xb: shift(a, sa) });
+                }
+            }
+            // Feet past the surface's ends follow its end tangents; at a joint, stay on this piece.
+            let foot_a = if first { f64::NEG_INFINITY } else { a + SIDE_M };
+            let foot_b = if last { f64::INFINITY } else { b - SIDE_M };
+            pieces.push(Piece::Parallel { a: foot_a, b: foot_b, xa, xb });
+        }
+        Ok(Self { base, height_m, pieces })
+    }
+
+    /// As [`Self::new`] for a landing in the lip frame behind a takeoff ramp
+    /// at `takeoff_angle_rad` ending at the lip (0, 0): adds the ramp's offset
+    /// line up to where the mass centre leaves ([`mass_centre_at_lip_m`]) and
+    /// the arc round the lip (to the landing's first point, or down a
+    /// vertical face when the landing starts below the lip, as a tabletop's
+    /// deck does), instead of extending the landing's first piece back past
+    /// the lip.
+    ///
+    /// # Errors
+    /// As [`Self::new`].
+    pub fn behind_lip(base: P, height_m: f64, takeoff_angle_rad: f64) -> Result<Self> {
+        let mut o = Self::new(base, height_m)?;
+        let h = height_m;
+        let x0 = o.base.x_start_m();
+        let s0 = o.base.slope(x0);
+        if let Some(Piece::Parallel { a, xa, .. }) = o.pieces.first_mut() {
+            *a = x0;
+            *xa = x0 - h * slope_sin(s0);
+        }
+        let starts_at_lip = x0.abs() < 1e-9 && o.base.height_m(x0).abs() < 1e-9;
+        let arc_end = if starts_at_lip { -h * slope_sin(s0) } else { h };
+        let (leave_x, _) = mass_centre_at_lip_m(h, takeoff_angle_rad);
+        o.pieces.push(Piece::Ramp { slope: takeoff_angle_rad.tan(), xb: leave_x });
+        o.pieces.push(Piece::Corner { cx: 0.0, cy: 0.0, xa: leave_x, xb: arc_end });
+        Ok(o)
+    }
+
+    /// The snow surface underneath.
+    pub fn base(&self) -> &P {
+        &self.base
+    }
+
+    /// Rider height h, m.
+    pub fn rider_height_m(&self) -> f64 {
+        self.height_m
+    }
+
+    /// Foot point on piece `[a, b]` for offset x `x`: x_f − h sin α(x_f) = x.
+    fn foot(&self, a: f64, b: f64, x: f64) -> f64 {
+        let h = self.height_m;
+        let mut f = (x + h * slope_sin(self.base.slope(x.clamp(a, b)))).clamp(a, b);
+        for _ in 0..MAX_NEWTON {
+            let p = self.base.eval(f);
+            // d/dx_f (x_f − h sin α) = 1 − hκ (κ the signed curvature).
+            let stretch = (1.0 - h * p.curvature_per_m).max(MIN_STRETCH);
+            let step = (f - h * slope_sin(p.slope) - x) / stretch;
+            let next = (f - step).clamp(a, b);
+            let step = f - next;
+            f = next;
+            if step.abs() < FOOT_TOL_M {
+                break;
+            }
+        }
+        f
+    }
+
+    /// (offset point, foot x) of the highest piece over `x`.
+    fn best(&self, x: f64) -> (SurfacePoint, f64) {
+        let h = self.height_m;
+        let mut best: Option<(SurfacePoint, f64)> = None;
+        for piece in &self.pieces {
+            let cand = match *piece {
+                Piece::Parallel { a, b, xa, xb } if x >= xa && x <= xb => {
+                    let f = self.foot(a, b, x);
+                    let p = self.base.eval(f);
+                    let k = p.curvature_per_m;
+                    let c = 1.0 / (1.0 + p.slope * p.slope).sqrt();
+                    let point = SurfacePoint {
+                        y_m: p.y_m + h * c,
+                        slope: p.slope,
+                        curvature_per_m: k / (1.0 - h * k).max(MIN_STRETCH),
+                    };
+                    (point, f)
+                }
+                Piece::Corner { cx, cy, xa, xb } if x >= xa && x <= xb => {
+                    let d = x - cx;
+                    let r = (h * h - d * d).max(0.0).sqrt().max(1e-12);
+                    (SurfacePoint { y_m: cy + r, slope: -d / r, curvature_per_m: -1.0 / h }, cx)
+                }
+                Piece::Ramp { slope, xb } if x <= xb => {
+                    let c = 1.0 / (1.0 + slope * slope).sqrt();
+                    (SurfacePoint { y_m: h / c + slope * x, slope, curvature_per_m: 0.0 }, x + h * slope * c)
+                }
+                _ => continue,
+            };
+            if best.is_none_or(|(b, _)| cand.0.y_m > b.y_m) {
+                best = Some(cand);
+            }
+        }
+        // Every x is covered (the end pieces reach ±∞); keep a finite fallback anyway.
+        best.unwrap_or_else(|| {
+            let p = self.base.eval(x);
+            (SurfacePoint { y_m: p.y_m + h, ..p }, x)
+        })
+    }
+
+    /// x of the snow point under the mass centre at offset x `x_m` (the foot
+    /// point; a corner's x when the rider is on a corner arc), m.
+    pub fn foot_x_m(&self, x_m: f64) -> f64 {
+        if self.height_m == 0.0 {
+            return x_m;
+        }
+        self.best(x_m).1
+    }
+}
+
+/// sin α for α = atan(slope), without trigonometric calls.
+fn slope_sin(slope: f64) -> f64 {
+    slope / (1.0 + slope * slope).sqrt()
+}
+
+impl<P: Profile> Profile for OffsetProfile<P> {
+    fn x_start_m(&self) -> f64 {
+        let x = self.base.x_start_m();
+        let ramp = self.pieces.iter().find_map(|p| match *p {
+            Piece::Ramp { xb, .. } => Some(xb),
+            _ => None,
+        });
+        ramp.unwrap_or(x - self.height_m * slope_sin(self.base.slope(x)))
+    }
+    fn x_end_m(&self) -> f64 {
+        let x = self.base.x_end_m();
+        x - self.height_m * slope_sin(self.base.slope(x))
+    }
+    fn eval(&self, x_m: f64) -> SurfacePoint {
+        if self.height_m == 0.0 {
+            return self.base.eval(x_m);
+        }
+        self.best(x_m).0
+    }
+    fn breakpoints_m(&self) -> Vec<f64> {
+        let mut out: Vec<f64> = self
+            .pieces
+            .iter()
+            .flat_map(|p| match *p {
+                Piece::Parallel { xa, xb, .. } | Piece::Corner { xa, xb, .. } => [xa, xb],
+                Piece::Ramp { xb, .. } => [xb, xb],
+            })
+            .filter(|x| x.is_finite())
+            .collect();
+        out.sort_by(f64::total_cmp);
+        out.dedup();
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::surfaces::{PiecewiseBuilder, Tabletop};
+
+    #[test]
+    fn a_straight_line_moves_by_h_along_its_normal() {
+        let pitch = 30f64.to_radians();
+        let line = PiecewiseBuilder::new(0.0, -1.0, -pitch).line(20.0).build().unwrap();
+        let o = OffsetProfile::new(line, 0.9).unwrap();
+        // A line offset along its normal is the same line raised by h / cos θ.
+        for x in [2.0, 5.0, 11.0] {
+            let want = -1.0 - pitch.tan() * x + 0.9 / pitch.cos();
+            assert!((o.height_m(x) - want).abs() < 1e-10, "{x}: {} vs {want}", o.height_m(x));
+            assert!((o.slope(x) + pitch.tan()).abs() < 1e-12);
+            // The foot is h sin θ further uphill (the normal leans downhill).
+            assert!((o.foot_x_m(x) - (x - 0.9 * pitch.sin())).abs() < 1e-10);
+        }
+    }
+
+    #[test]
+    fn a_convex_knuckle_is_an_arc_round_the_corner_and_h_zero_is_the_snow() {
+        let t = Tabletop {
+            lip_height_m: 1.5,
+            deck_m: 9.1,
+            landing_pitch_rad: 30f64.to_radians(),
+            landing_length_x_m: 40.0,
+        };
+        let snow = t.profile().unwrap();
+        let h = 0.9;
+        let o = OffsetProfile::new(&snow, h).unwrap();
+        // Over the deck: h above it; over the corner: distance h from the knuckle.
+        assert!((o.height_m(4.0) - (-1.5 + h)).abs() < 1e-12);
+        for x in [9.1 + 1e-6, 9.2, 9.3, 9.1 + 0.5 * h - 1e-6] {
+            let y = o.height_m(x);
+            let d = (x - 9.1).hypot(y + 1.5);
+            assert!((d - h).abs() < 1e-9, "{x}: distance {d}");
+            assert_eq!(o.foot_x_m(x), 9.1);
+        }
+        // Continuous at the ends of the arc (no step for a flight to hit).
+        for x in [9.1, 9.1 + h * 0.5] {
+            assert!((o.height_m(x - 1e-9) - o.height_m(x + 1e-9)).abs() < 1e-6);
+        }
+        // Every point of the offset surface is at least h from the snow.
+        for i in 0..400 {
+            let x = 0.5 + 0.1 * i as f64;
+            let y = o.height_m(x);
+            let nearest = (0..=40_000)
+                .map(|j| {
+                    let xs = j as f64 * 0.001;
+                    (x - xs).hypot(y - snow.height_m(xs))
+                })
+                .fold(f64::INFINITY, f64::min);
+            assert!(nearest > h - 2e-3, "x = {x}: nearest snow {nearest} m");
+        }
+        let zero = OffsetProfile::new(&snow, 0.0).unwrap();
+        for x in [1.0, 9.1, 20.0] {
+            assert_eq!(zero.eval(x), snow.eval(x));
+        }
+        assert!(OffsetProfile::new(&snow, -0.1).is_err());
+        assert!(OffsetProfile::new(&snow, f64::NAN).is_err());
+    }
+
+    #[test]
+    fn behind_the_lip_the_mass_centre_leaves_from_the_ramp_offset() {
+        let t = Tabletop {
+            lip_height_m: 1.5,
+            deck_m: 9.1,
+            landing_pitch_rad: 30f64.to_radians(),
+            landing_length_x_m: 40.0,
+        };
+        let (h, tt) = (0.9, 20f64.to_radians());
+        let o = OffsetProfile::behind_lip(t.profile().unwrap(), h, tt).unwrap();
+        let (x0, y0) = mass_centre_at_lip_m(h, tt);
+        // The mass centre leaves exactly on the offset surface …
+        assert!((o.height_m(x0) - y0).abs() < 1e-12 && o.x_start_m() == x0);
+        // … which is the ramp raised by h before it and the arc round the lip after it.
+        assert!((o.height_m(x0 - 1.0) - (y0 - tt.tan())).abs() < 1e-12);
+        for x in [0.0, 0.3, 0.8] {
+            assert!((o.height_m(x).hypot(x) - h).abs() < 1e-12);
+        }
+        // Past the vertical face the deck, h above it.
+        assert!((o.height_m(1.0) - (-1.5 + h)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn on_a_circle_the_offset_is_the_concentric_circle() {
+        // A concave arc of radius 20: the mass centre rides on radius 20 − h.
+        let arc = PiecewiseBuilder::new(0.0, 0.0, -0.5).arc_to_angle(20.0, 0.3).build().unwrap();
+        let o = OffsetProfile::new(&arc, 0.9).unwrap();
+        let (x0, y0) = (0.0, 0.0);
+        // Centre of the arc: from the start, along the inward normal.
+        let (cx, cy) = (x0 - 20.0 * (-0.5f64).sin(), y0 + 20.0 * (-0.5f64).cos());
+        for x in [2.0, 6.0, 10.0] {
+            let y = o.height_m(x);
+            assert!(((x - cx).hypot(y - cy) - 19.1).abs() < 1e-9);
+            assert!((o.curvature_per_m(x) - 1.0 / 19.1).abs() < 1e-9);
+        }
+    }
+}
