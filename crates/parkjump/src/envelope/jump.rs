@@ -4,7 +4,7 @@
 
 use crate::design::jump::JumpDesign;
 use crate::error::{positive, Error, Result};
-use crate::motion::root::brent;
+use crate::numerics::root::brent;
 use crate::surfaces::{Profile, StandardTakeoff, SurfacePoint, Tabletop};
 use crate::sweep::Axis;
 use std::sync::Arc;
