@@ -14,7 +14,6 @@ use crate::motion::slide::{slide, SlideEnd, SlideOptions};
 use crate::surfaces::offset::{mass_centre_at_lip_m, OffsetProfile};
 use crate::surfaces::Profile;
 use crate::sweep::{Axis, ConditionAxes};
-use rayon::prelude::*;
 use serde::Serialize;
 
 /// Slack on the straight-takeoff criterion, s: [`crate::design::jump`] sizes
@@ -252,6 +251,7 @@ fn widen(r: &mut Option<Range>, v: f64) {
     *r = Some(r.map_or(Range { min: v, max: v }, |r| Range { min: r.min.min(v), max: r.max.max(v) }));
 }
 
+#[cfg_attr(not(feature = "parallel"), allow(dead_code))]
 fn merge_range(a: &mut Option<Range>, b: Option<Range>) {
     if let Some(b) = b {
         widen(a, b.min);
@@ -271,6 +271,7 @@ impl Acc {
             schedule: vec![(0, 0); schedule_size],
         }
     }
+    #[cfg_attr(not(feature = "parallel"), allow(dead_code))]
     fn merge(mut self, mut o: Acc) -> Acc {
         self.cases += o.cases;
         self.passed += o.passed;
@@ -385,8 +386,7 @@ impl Ctx<'_> {
         ix[idx(if self.run_up_is_length { Parameter::ApproachLengthM } else { Parameter::TakeoffSpeedMS })] = r;
         let t = self.takeoff(&c0, r);
         let s = self.space;
-        let (nl, nh, np, nz) =
-            (s.conditions.lift_drag_ratio.count, s.rider_height_m.count, s.pop_m_s.count, s.lateral_speed_m_s.count);
+        let (nh, np, nz) = (s.rider_height_m.count, s.pop_m_s.count, s.lateral_speed_m_s.count);
         let theta = self.jump.takeoff_angle_rad;
         for f in 0..self.nf {
             let (ip, iz, ih, il) = (f % np, (f / np) % nz, (f / (np * nz)) % nh, f / (np * nz * nh));
@@ -394,7 +394,6 @@ impl Ctx<'_> {
             ix[idx(Parameter::LateralSpeedMS)] = iz;
             ix[idx(Parameter::RiderHeightM)] = ih;
             ix[idx(Parameter::LiftDragRatio)] = il;
-            let _ = nl;
             let c = Conditions { lift_drag_ratio: s.conditions.lift_drag_ratio.value(il), ..c0 };
             let h = s.rider_height_m.value(ih);
             let params = Parameters {
@@ -616,17 +615,14 @@ pub fn run_envelope(
     }
     let sizes: Vec<usize> = maps.iter().map(|m| ctx.axis_count(m.x) * ctx.axis_count(m.y)).collect();
     let schedule_size = if run_up_is_length { ctx.slide_axes.friction.count * run_up.count } else { 0 };
-    let acc = (0..groups)
-        .into_par_iter()
-        .fold(
-            || Acc::new(&sizes, schedule_size),
-            |mut acc, g| {
-                ctx.group(g, &mut acc);
-                progress(nf);
-                acc
-            },
-        )
-        .reduce(|| Acc::new(&sizes, schedule_size), Acc::merge);
+    let acc = fold_groups(
+        groups,
+        || Acc::new(&sizes, schedule_size),
+        |acc, g| {
+            ctx.group(g, acc);
+            progress(nf);
+        },
+    );
     let cases = acc.cases;
     let frac = |n: usize| if cases == 0 { 0.0 } else { n as f64 / cases as f64 };
     let criteria_out = ALL_CRITERIA
@@ -703,6 +699,32 @@ pub fn run_envelope(
         maps: maps_out,
         start_schedule: schedule,
     })
+}
+
+/// Folds `step` over groups `0..n` into accumulators from `new`, merged:
+/// on all cores with the `parallel` feature (rayon), in order without it.
+/// The result does not depend on the split (sums, and worst cases ranked by
+/// margin, then case index).
+#[cfg(feature = "parallel")]
+fn fold_groups(n: usize, new: impl Fn() -> Acc + Sync + Send, step: impl Fn(&mut Acc, usize) + Sync + Send) -> Acc {
+    use rayon::prelude::*;
+    (0..n)
+        .into_par_iter()
+        .fold(&new, |mut acc, g| {
+            step(&mut acc, g);
+            acc
+        })
+        .reduce(&new, Acc::merge)
+}
+
+/// As the parallel `fold_groups`, on this thread (the `parallel` feature is off).
+#[cfg(not(feature = "parallel"))]
+fn fold_groups(n: usize, new: impl Fn() -> Acc, step: impl Fn(&mut Acc, usize)) -> Acc {
+    let mut acc = new();
+    for g in 0..n {
+        step(&mut acc, g);
+    }
+    acc
 }
 
 /// Number of cases `space` gives on `jump` (for a progress bar), or an error

@@ -15,7 +15,6 @@ use super::run::{relative_margin, run_envelope, Criterion, Envelope, EnvelopeOpt
 use super::space::{Criteria, Space};
 use crate::design::jump::{design_jump, JumpDesign, JumpSpec, TransitionSpec};
 use crate::error::{positive, Error, Result};
-use rayon::prelude::*;
 use serde::Serialize;
 
 /// Most candidate designs in one search.
@@ -208,37 +207,43 @@ fn candidates(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<Vec<J
 
 fn evaluate(specs: &[JumpSpec], space: &Space, criteria: &Criteria, o: &SearchOptions) -> Result<Vec<Candidate>> {
     let quiet = |_: usize| {};
-    let results: Vec<Option<Result<Candidate>>> = specs
-        .par_iter()
-        .map(|s| {
-            // A design that cannot be built (bucket does not fit, space box) is not a candidate.
-            let d = design_jump(s).ok()?;
-            let run = || -> Result<Candidate> {
-                let jump = EnvelopeJump::design(&d, None)?;
-                let envelope = run_envelope(&jump, space, criteria, &[], &o.envelope, &quiet)?;
-                Ok(Candidate {
-                    takeoff_deg: d.takeoff_angle_rad.to_degrees(),
-                    efh_m: d.efh_m,
-                    design_pop_m_s: s.design_pop_m_s,
-                    transition_radius_m: d.transition_radius_m,
-                    approach_length_m: d.approach_length_m,
-                    snow_volume_m3: d.snow_volume_m3,
-                    jump_length_m: d.jump_length_m,
-                    worst_efh_m: envelope.ranges.efh_m.map(|r| r.max),
-                    pass_fraction: envelope.pass_fraction,
-                    margins: envelope
-                        .criteria
-                        .iter()
-                        .map(|c| (c.name, c.worst.as_ref().and_then(|w| w.margin)))
-                        .collect(),
-                    design: d,
-                    envelope,
-                })
-            };
-            Some(run())
-        })
-        .collect();
+    let results: Vec<Option<Result<Candidate>>> = map_specs(specs, |s| {
+        // A design that cannot be built (bucket does not fit, space box) is not a candidate.
+        let d = design_jump(s).ok()?;
+        let run = || -> Result<Candidate> {
+            let jump = EnvelopeJump::design(&d, None)?;
+            let envelope = run_envelope(&jump, space, criteria, &[], &o.envelope, &quiet)?;
+            Ok(Candidate {
+                takeoff_deg: d.takeoff_angle_rad.to_degrees(),
+                efh_m: d.efh_m,
+                design_pop_m_s: s.design_pop_m_s,
+                transition_radius_m: d.transition_radius_m,
+                approach_length_m: d.approach_length_m,
+                snow_volume_m3: d.snow_volume_m3,
+                jump_length_m: d.jump_length_m,
+                worst_efh_m: envelope.ranges.efh_m.map(|r| r.max),
+                pass_fraction: envelope.pass_fraction,
+                margins: envelope.criteria.iter().map(|c| (c.name, c.worst.as_ref().and_then(|w| w.margin))).collect(),
+                design: d,
+                envelope,
+            })
+        };
+        Some(run())
+    });
     results.into_iter().flatten().collect()
+}
+
+/// `f` of every spec, in order: on all cores with the `parallel` feature.
+#[cfg(feature = "parallel")]
+fn map_specs<T: Send>(specs: &[JumpSpec], f: impl Fn(&JumpSpec) -> T + Sync + Send) -> Vec<T> {
+    use rayon::prelude::*;
+    specs.par_iter().map(f).collect()
+}
+
+/// `f` of every spec, in order, on this thread (the `parallel` feature is off).
+#[cfg(not(feature = "parallel"))]
+fn map_specs<T>(specs: &[JumpSpec], f: impl Fn(&JumpSpec) -> T) -> Vec<T> {
+    specs.iter().map(f).collect()
 }
 
 fn pareto(passing: &[&Candidate]) -> Vec<Candidate> {
