@@ -568,8 +568,20 @@ fn inversion_from_radius_and_from_a_survey() {
 
 #[test]
 fn design_contract_keys_build_sheet_and_spec_file() {
-    let args =
-        ["design", "--slope-deg", "15", "--approach-length-m", "40", "--takeoff-deg", "25", "--efh-m", "0.5", "--json"];
+    let args = [
+        "design",
+        "--slope-deg",
+        "15",
+        "--approach-length-m",
+        "40",
+        "--takeoff-deg",
+        "25",
+        "--efh-m",
+        "0.5",
+        "--radius-m",
+        "15",
+        "--json",
+    ];
     let v = json(&args);
     for k in [
         "design_speed_m_s",
@@ -611,7 +623,10 @@ fn design_contract_keys_build_sheet_and_spec_file() {
     };
     assert!((f(&v, "lip_height_m") - geo.lip_height_m()).abs() < 1e-6);
     // The same from a TOML spec file.
-    let spec = temp_file("jump.toml", "slope_deg = 15\napproach_length_m = 40\ntakeoff_deg = 25\nefh_m = 0.5\n");
+    let spec = temp_file(
+        "jump.toml",
+        "slope_deg = 15\napproach_length_m = 40\ntakeoff_deg = 25\nefh_m = 0.5\nradius_m = 15\n",
+    );
     let w = json(&["design", "--spec", spec.to_str().unwrap(), "--json"]);
     assert_eq!(f(&w, "jump_length_m"), f(&v, "jump_length_m"));
     // A flag overrides the file.
@@ -628,6 +643,8 @@ fn design_contract_keys_build_sheet_and_spec_file() {
         "25",
         "--efh-m",
         "0.5",
+        "--radius-m",
+        "15",
         "--json",
     ]);
     assert!((f(&h, "approach_length_m") - 40.0).abs() < 1e-3);
@@ -752,6 +769,8 @@ fn efh_surface_and_compare() {
         "15",
         "--takeoff-length-m",
         "4",
+        "--radius-m",
+        "15",
         "--buildable-line",
         "--json",
     ]);
@@ -1078,4 +1097,60 @@ fn a_reader_that_goes_away_ends_the_program_quietly() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(0), "stderr: {err}");
     assert!(err.is_empty(), "expected no message, got: {err}");
+}
+
+/// Issue 11.6: the default design passes every check it warns about.
+#[test]
+fn default_design_passes_every_check() {
+    let v = json(&["design", "--json"]);
+    let criteria = v["criteria"].as_array().expect("criteria");
+    assert!(criteria.len() >= 7, "{criteria:?}");
+    for c in criteria {
+        assert_eq!(c["pass"], Value::Bool(true), "{c}");
+        for k in ["name", "value", "limit", "unit", "pass"] {
+            assert!(c.get(k).is_some(), "criterion without {k}: {c}");
+        }
+    }
+    assert_eq!(v["warnings"].as_array().map(Vec::len), Some(0), "{}", v["warnings"]);
+    // Sized to 2 g radial and designed for the +1.2 m/s pop (with its snow cost stated).
+    assert_eq!(f(&v, "design_pop_m_s"), 1.2);
+    let note = v["notes"][0].as_str().unwrap();
+    assert!(note.contains("snow") && note.contains('%'), "{note}");
+    // A fixed radius is kept, and then the 2 g check can fail and warn.
+    let v = json(&["design", "--radius-m", "10", "--json"]);
+    assert_eq!(f(&v, "transition_radius_m"), 10.0);
+    let w = v["warnings"].as_array().unwrap();
+    assert!(w.iter().any(|w| w.as_str().unwrap().contains("radial")), "{w:?}");
+}
+
+#[test]
+fn design_efh_above_the_criterion_is_a_warning_naming_it() {
+    let o = parkjump(&["design", "--efh-m", "3"]);
+    assert!(o.status.success());
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert!(s.contains("WARNING") && s.contains("design EFH 3 m is above the 1.5 m USTPC criterion"), "{s}");
+}
+
+#[test]
+fn takeoff_and_approach_flag_the_ustpc_limits() {
+    let v = json(&[
+        "takeoff",
+        "--approach-deg",
+        "15",
+        "--takeoff-deg",
+        "20",
+        "--radius-m",
+        "15",
+        "--approach-length-m",
+        "100",
+        "--json",
+    ]);
+    assert!(f(&v, "peak_radial_accel_g") > 2.0);
+    let w = v["warnings"].as_array().unwrap();
+    assert!(w.iter().any(|w| w.as_str().unwrap().contains("2.00 g")), "{w:?}");
+    let v = json(&["approach", "--slope-deg", "15", "--length-m", "200", "--json"]);
+    let w = v["warnings"].as_array().unwrap();
+    assert!(w.iter().any(|w| w.as_str().unwrap().contains("80 % of terminal")), "{w:?}");
+    let v = json(&["approach", "--slope-deg", "15", "--length-m", "100", "--json"]);
+    assert_eq!(v["warnings"].as_array().map(Vec::len), Some(0));
 }

@@ -4,6 +4,7 @@
 pub mod analysis;
 pub mod conditions;
 pub mod conventions;
+pub mod criteria;
 pub mod design;
 pub mod envelope;
 pub mod error;

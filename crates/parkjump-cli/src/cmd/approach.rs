@@ -11,7 +11,7 @@ use serde_json::json;
 use std::path::PathBuf;
 
 /// Fraction of terminal speed in the USTPC landing-length rule.
-pub const USTPC_TERMINAL_FRACTION: f64 = 0.8;
+pub const USTPC_TERMINAL_FRACTION: f64 = parkjump::criteria::USTPC_TERMINAL_FRACTION;
 
 #[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
@@ -62,6 +62,10 @@ pub fn run(a: &ApproachArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result
     let samples = s.samples_every_m(&profile, a.sample_m);
     let terminal = pitch.and_then(|p| c.terminal_speed_m_s(p));
     let d80 = pitch.and_then(|p| c.distance_to_terminal_fraction_m(p, USTPC_TERMINAL_FRACTION));
+    let check = pitch.map(|p| parkjump::criteria::straight_approach_criterion(&c, p, s.last.s_m));
+    for k in check.iter().filter(|k| k.pass == Some(false)) {
+        run.warn(crate::cmd::design::criterion_warning(k));
+    }
     if s.end == parkjump::motion::slide::SlideEnd::LeftSnow {
         run.warn(format!(
             "the rider leaves the snow at x = {:.2} m ({:.1} m along the surface) and flies from there",
@@ -78,6 +82,7 @@ pub fn run(a: &ApproachArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result
             "distance_to_80pct_terminal_m": d80,
             "air_density_kg_m3": c.air_density_kg_m3,
             "length_along_surface_m": s.last.s_m,
+            "criteria": check.iter().collect::<Vec<_>>(),
             "time_s": s.duration_s(),
             "left_snow": s.end == parkjump::motion::slide::SlideEnd::LeftSnow,
             "conditions": c,

@@ -7,6 +7,7 @@ use crate::output::{KeyValues, Run, Table};
 use crate::rider::RiderArgs;
 use anyhow::{bail, Context};
 use clap::Args;
+use parkjump::criteria::{self, Criterion};
 use parkjump::design::compare::{compare_with_tabletop, TabletopSpec};
 use parkjump::design::jump::{design_jump, JumpDesign, JumpSpec, LandingRule, Parent, SpaceBox, TransitionSpec};
 use parkjump::motion::flight::{fly, FlightOptions, Launch};
@@ -43,7 +44,7 @@ pub struct DesignInputs {
     /// Equivalent fall height the landing holds at every speed, m
     #[arg(long, value_name = "M")]
     pub efh_m: Option<f64>,
-    /// Circular transition radius, m [default: 15]
+    /// Circular transition radius, m [default: sized from the design speed to the USTPC 2 g radial limit]
     #[arg(long, value_name = "M", conflicts_with = "transition_max_g")]
     pub radius_m: Option<f64>,
     /// Clothoid–circle–clothoid transition sized so that the normal acceleration stays under this, g
@@ -83,7 +84,8 @@ pub struct DesignInputs {
     #[arg(long, value_name = "M_S")]
     pub design_speed_m_s: Option<f64>,
     /// Pop included in the design path, m/s: e.g. 1.2 keeps riders who pop at the design speed on the
-    /// constant-EFH landing [default: 0, the paper's rule]
+    /// constant-EFH landing [default: 0, the paper's rule, unless a pop in --pop-range-m-s would then land
+    /// above 1.5 m EFH: then the top of the pop range, and the snow cost is stated]
     #[arg(long, value_name = "M_S", allow_hyphen_values = true)]
     pub design_pop_m_s: Option<f64>,
     /// Cheaper Fig. 11 rule: the buildable-limit line (not the EFH curve) catches the design path
@@ -203,7 +205,8 @@ pub fn spec_from(
         transition: match (i.transition_max_g, i.radius_m) {
             (Some(g), _) => TransitionSpec::ClothoidCircleClothoid { max_normal_accel_g: g },
             (None, Some(r)) => TransitionSpec::Circular { radius_m: r },
-            (None, None) => d.transition,
+            // Safe default: the radius follows the design speed to the USTPC 2 g radial limit.
+            (None, None) => TransitionSpec::CircularRadialLimit { max_radial_g: criteria::USTPC_RADIAL_G },
         },
         takeoff_angle_rad: i.takeoff_deg.map_or(d.takeoff_angle_rad, f64::to_radians),
         takeoff_length_m: i.takeoff_length_m,
@@ -236,11 +239,8 @@ pub fn spec_from(
 pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     register_inputs(&a.inputs, a.spec.as_deref(), run);
     run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref()])?;
-    let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
-    run.input("effective", spec_inputs(&spec));
-    let d = design_jump(&spec)?;
+    let Designed { spec, design: d, criteria: checks, notes } = compute(a, rider, run)?;
     let ft = units_ft(&a.format)?;
-    design_warnings(&d, &spec, run);
     if let Some(path) = &a.csv {
         write_profile_csv(&d, path, run)?;
     }
@@ -252,6 +252,9 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
         v["takeoff_deg"] = json!(d.takeoff_angle_rad.to_degrees());
         // The largest EFH over the speeds and pops of `efh_along_landing` (drag-free).
         v["max_efh_m"] = json!(d.efh_along_landing.iter().map(|s| s.efh_m).fold(0.0, f64::max));
+        v["design_pop_m_s"] = json!(spec.design_pop_m_s);
+        v["criteria"] = json!(checks);
+        v["notes"] = json!(notes);
         if ft {
             v["build_sheet_ft"] = json!(d
                 .build_sheet
@@ -273,6 +276,12 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
     }
     kv.num("takeoff length (straight)", d.takeoff_length_m * k, 2, u)
         .num("transition radius", d.transition_radius_m * k, 2, u)
+        .opt(
+            "peak radial acceleration v²/R in the transition",
+            checks.iter().find(|c| c.name == criteria::names::RADIAL).and_then(|c| c.value),
+            2,
+            "g",
+        )
         .num("peak normal acceleration in the transition", d.transition_peak_normal_g, 2, "g")
         .num("lip height above the ground", d.lip_height_m * k, 2, u)
         .num(
@@ -296,6 +305,9 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
         .num("deepest snow", d.max_snow_depth_m * k, 2, u);
     let efh_max = d.efh_along_landing.iter().map(|s| s.efh_m).fold(0.0, f64::max);
     kv.num("largest EFH over speeds and pops (drag-free)", efh_max, 2, "m");
+    for n in &notes {
+        kv.text("note", n.clone());
+    }
     println!(
         "Constant-EFH jump, EFH {} m (x from the start of the approach; lip-frame distances from the lip)\n{}",
         d.efh_m,
@@ -367,23 +379,81 @@ fn register_inputs(inputs: &DesignInputs, spec: Option<&Path>, run: &mut Run) {
     }
 }
 
+/// A design with its checklist and notes: what `design` prints and `report design` renders.
+pub struct Designed {
+    pub spec: JumpSpec,
+    pub design: JumpDesign,
+    pub criteria: Vec<Criterion>,
+    pub notes: Vec<String>,
+}
+
+/// Designs the jump of the flags (by default for the pop range when the
+/// paper's rule would leave popped riders above the criterion), records the
+/// effective inputs and warns about every failed check.
+pub fn compute(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<Designed> {
+    let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
+    let pop_given = a.inputs.design_pop_m_s.is_some() || spec.design_pop_m_s != 0.0;
+    let (spec, d, notes) = if pop_given {
+        let d = design_jump(&spec)?;
+        (spec, d, Vec::new())
+    } else {
+        let safe = criteria::design_for_pop_range(&spec)?;
+        let mut notes = Vec::new();
+        if let Some(before) = safe.without_pop_snow_area_m2 {
+            let after = safe.design.snow_area_m2;
+            notes.push(format!(
+                "designed for pop up to {:+} m/s (the paper's rule, --design-pop-m-s 0, lets a rider who pops it \
+                 land above 1.5 m EFH): snow {after:.1} m² per m of width instead of {before:.1} (+{:.0} %)",
+                safe.spec.design_pop_m_s,
+                100.0 * (after / before - 1.0)
+            ));
+        }
+        (safe.spec, safe.design, notes)
+    };
+    run.input("effective", spec_inputs(&spec));
+    let checks = criteria::design_criteria(&spec, &d)?;
+    design_warnings(&d, &checks, run);
+    Ok(Designed { spec, design: d, criteria: checks, notes })
+}
+
+/// One failed checklist line as a sentence.
+pub fn criterion_warning(c: &Criterion) -> String {
+    let v = c.value.unwrap_or(f64::NAN);
+    let (cmp, side) = match c.bound {
+        criteria::Bound::AtMost => (">", "above"),
+        criteria::Bound::AtLeast => ("<", "below"),
+    };
+    let unit = if c.unit.is_empty() { String::new() } else { format!(" {}", c.unit) };
+    format!("{}: {v:.2}{unit} {cmp} {:.2}{unit}, {side} the limit ({})", c.name, c.limit, c.basis)
+}
+
 /// The design's checks against the USTPC limits, as warnings (lengths in metres).
-fn design_warnings(d: &JumpDesign, spec: &JumpSpec, run: &mut Run) {
-    let _ = spec;
-    if let Some(w) = d.efh_along_landing.iter().filter(|s| s.efh_m > 1.5).max_by(|a, b| a.efh_m.total_cmp(&b.efh_m)) {
+fn design_warnings(d: &JumpDesign, checks: &[Criterion], run: &mut Run) {
+    if criteria::classify_efh(d.efh_m, criteria::USTPC_EFH_M) == criteria::EfhClass::Over {
         run.warn(format!(
-            "a rider at {:.1} m/s with pop {} m/s lands at {:.1} m from the lip (the constant-EFH landing ends at \
-             {:.1} m) with EFH {:.2} m, above the 1.5 m USTPC criterion: design for the pop (--design-pop-m-s {}) \
-             or limit the speed",
-            w.speed_m_s, w.pop_m_s, w.landing_x_m, d.jump_length_m, w.efh_m, w.pop_m_s
+            "the design EFH {} m is above the {} m USTPC criterion: every landing on this jump is harder than the \
+             criterion (--efh-m)",
+            d.efh_m,
+            criteria::USTPC_EFH_M
         ));
     }
-    if d.transition_peak_normal_g > 3.0 {
-        run.warn(format!(
-            "the transition's normal acceleration peaks at {:.2} g, over 3 g (the USTPC 2 g radial limit plus \
-             gravity): use a larger --radius-m or --transition-max-g",
-            d.transition_peak_normal_g
-        ));
+    if let Some(w) = d
+        .efh_along_landing
+        .iter()
+        .filter(|s| criteria::classify_efh(s.efh_m, criteria::USTPC_EFH_M) == criteria::EfhClass::Over)
+        .max_by(|a, b| a.efh_m.total_cmp(&b.efh_m))
+    {
+        if w.pop_m_s > 0.0 && d.efh_m <= criteria::USTPC_EFH_M {
+            run.warn(format!(
+                "a rider at {:.1} m/s with pop {} m/s lands at {:.1} m from the lip (the constant-EFH landing ends at \
+                 {:.1} m) with EFH {:.2} m, above the 1.5 m USTPC criterion: design for the pop (--design-pop-m-s {}) \
+                 or limit the speed",
+                w.speed_m_s, w.pop_m_s, w.landing_x_m, d.jump_length_m, w.efh_m, w.pop_m_s
+            ));
+        }
+    }
+    for c in checks.iter().filter(|c| c.pass == Some(false)) {
+        run.warn(criterion_warning(c));
     }
 }
 

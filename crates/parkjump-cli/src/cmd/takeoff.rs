@@ -79,6 +79,14 @@ pub fn run(a: &TakeoffArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
                 a.takeoff_length_m, need
             ));
         }
+        let checks = [
+            parkjump::criteria::radial_criterion(radial, "peak v²/R in the transition"),
+            parkjump::criteria::straight_approach_criterion(&c, a.approach_deg.to_radians(), len),
+        ];
+        for k in checks.iter().filter(|k| k.pass == Some(false)) {
+            run.warn(crate::cmd::design::criterion_warning(k));
+        }
+        out["criteria"] = json!(checks);
         kv.num("takeoff speed", v, 2, "m/s")
             .num("peak radial acceleration v²/R", radial, 2, "g")
             .num("peak normal acceleration g cos α + v²/R", normal, 2, "g")

@@ -58,6 +58,13 @@ pub enum TransitionSpec {
         /// Limit on N/(mg) in the transition (> 1).
         max_normal_accel_g: f64,
     },
+    /// A circular arc of the smallest radius for which the design rider's
+    /// radial acceleration v²/R stays under `max_radial_g` (the USTPC 2 g
+    /// limit, Sec. II.A): the radius follows the design speed.
+    CircularRadialLimit {
+        /// Limit on v²/(gR) in the transition, g (> 0).
+        max_radial_g: f64,
+    },
 }
 
 /// A rectangle the landing must fit in (Sec. V), lip frame.
@@ -193,6 +200,9 @@ impl JumpSpec {
             TransitionSpec::ClothoidCircleClothoid { max_normal_accel_g } => {
                 within("transition max_normal_accel_g", max_normal_accel_g, 1.2, 10.0, " g")?
             }
+            TransitionSpec::CircularRadialLimit { max_radial_g } => {
+                within("transition max_radial_g", max_radial_g, 0.2, 10.0, " g")?
+            }
         };
         let t = finite("takeoff_angle_rad", self.takeoff_angle_rad)?;
         let approach = match &self.parent {
@@ -234,7 +244,7 @@ impl JumpSpec {
 
     /// The fastest snow and air of the ranges (lowest μ, lowest C_dA): the
     /// design rider of Sec. V.A step 1.
-    pub(crate) fn design_conditions(&self) -> Conditions {
+    pub fn design_conditions(&self) -> Conditions {
         Conditions { friction: self.friction_range.0, cda_m2: self.cda_range_m2.0, ..self.rider }
     }
 }

@@ -98,7 +98,9 @@ fn build_takeoff(spec: &JumpSpec, theta: f64, radius: f64, length: f64) -> Resul
         Some(_) => PiecewiseBuilder::new(x0, y0, a0),
     };
     match spec.transition {
-        TransitionSpec::Circular { .. } => b = b.arc_to_angle(radius, theta),
+        TransitionSpec::Circular { .. } | TransitionSpec::CircularRadialLimit { .. } => {
+            b = b.arc_to_angle(radius, theta)
+        }
         TransitionSpec::ClothoidCircleClothoid { .. } => {
             let turn = theta - a0;
             let lc = radius * turn / 2.0;
@@ -119,14 +121,17 @@ fn build_takeoff(spec: &JumpSpec, theta: f64, radius: f64, length: f64) -> Resul
     Ok(Takeoff { profile, transition_start_x: x0, lip, radius, length })
 }
 
-/// Slides the design rider to the lip: (lip speed, peak N/mg in the transition).
-fn lip_speed(spec: &JumpSpec, t: &Takeoff) -> Result<(f64, f64)> {
+/// Slides the design rider to the lip: (lip speed, peak N/mg, peak v²κ/g in the transition).
+fn lip_speed(spec: &JumpSpec, t: &Takeoff) -> Result<(f64, f64, f64)> {
     let c = spec.design_conditions();
     let s = slide(&t.profile, 0.0, 0.0, &c, &SlideOptions::default())?;
     let peak = s
         .peak_between(&t.profile, t.transition_start_x, t.lip.0, |p| p.normal_accel_g)
         .map_or(0.0, |p| p.normal_accel_g);
-    Ok((s.end_speed_m_s(), peak))
+    let radial = s
+        .peak_between(&t.profile, t.transition_start_x, t.lip.0, |p| p.radial_accel_g)
+        .map_or(0.0, |p| p.radial_accel_g);
+    Ok((s.end_speed_m_s(), peak, radial))
 }
 
 /// First guess of the transition radius: the spec's circle, or the radius at
@@ -143,6 +148,16 @@ fn first_radius_m(spec: &JumpSpec) -> f64 {
             let v2 = c.straight_slope_speed_sq(pitch, 0.0, spec.approach_length_m).max(MIN_GUESS_SPEED_SQ_M2_S2);
             v2 / (c.gravity_m_s2 * (max_normal_accel_g - 1.0))
         }
+        TransitionSpec::CircularRadialLimit { max_radial_g } => {
+            let c = spec.design_conditions();
+            let pitch = match spec.parent {
+                Parent::Slope { pitch_rad } => pitch_rad,
+                Parent::Terrain(ref p) => -p.angle_rad(0.0),
+            };
+            let v2 = c.straight_slope_speed_sq(pitch, 0.0, spec.approach_length_m).max(MIN_GUESS_SPEED_SQ_M2_S2);
+            // At least the smallest radius the spec accepts.
+            (v2 / (c.gravity_m_s2 * max_radial_g)).max(1.0)
+        }
     }
 }
 
@@ -153,7 +168,7 @@ pub(crate) fn size_takeoff(spec: &JumpSpec, theta: f64) -> Result<SizedTakeoff> 
     let mut length = spec.takeoff_length_m.unwrap_or(PAPER_TAKEOFF_LENGTH_M);
     for _ in 0..MAX_FIXED_POINT_ITERATIONS {
         let t = build_takeoff(spec, theta, radius, length)?;
-        let (v, peak) = lip_speed(spec, &t)?;
+        let (v, peak, radial) = lip_speed(spec, &t)?;
         let mut done = true;
         if spec.takeoff_length_m.is_none() {
             let l = TAKEOFF_TIME_S * v;
@@ -164,6 +179,13 @@ pub(crate) fn size_takeoff(spec: &JumpSpec, theta: f64) -> Result<SizedTakeoff> 
             if peak > n * (1.0 + RADIUS_OVER_LIMIT_TOL) || peak < n * (1.0 - RADIUS_UNDER_LIMIT_TOL) {
                 // N/mg ≈ cosα + v²/(gR): scale R by the excess of the radial part.
                 radius *= ((peak - 1.0).max(MIN_RADIAL_G) / (n - 1.0)).clamp(1.0 / MAX_RADIUS_SCALE, MAX_RADIUS_SCALE);
+                done = false;
+            }
+        }
+        if let TransitionSpec::CircularRadialLimit { max_radial_g: n } = spec.transition {
+            if radial > n * (1.0 + RADIUS_OVER_LIMIT_TOL) || radial < n * (1.0 - RADIUS_UNDER_LIMIT_TOL) {
+                // v²/(gR) with v nearly independent of R: scale R by the excess.
+                radius *= (radial / n).clamp(1.0 / MAX_RADIUS_SCALE, MAX_RADIUS_SCALE);
                 done = false;
             }
         }
