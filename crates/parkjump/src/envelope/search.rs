@@ -157,7 +157,7 @@ fn candidates(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<Vec<J
     };
     let radii = match spec.transition {
         TransitionSpec::Circular { radius_m } => or(&o.radii_m, radius_m),
-        TransitionSpec::ClothoidCircleClothoid { .. } => vec![f64::NAN],
+        TransitionSpec::ClothoidCircleClothoid { .. } | TransitionSpec::CircularRadialLimit { .. } => vec![f64::NAN],
     };
     let angles = or(&o.takeoff_angles_rad, spec.takeoff_angle_rad);
     let efhs = or(&o.efh_m, spec.efh_m);
