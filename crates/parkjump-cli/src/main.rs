@@ -17,10 +17,11 @@ macro_rules! println {
 
 mod cmd;
 mod input;
+mod limits;
 mod output;
 mod rider;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::process::ExitCode;
 
 /// Design snow-park jumps and check how safe they are: speeds on the snow,
@@ -68,7 +69,7 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cli = match parse_cli(std::env::args_os()) {
         Ok(c) => c,
         Err(e) => {
             let _ = e.print();
@@ -82,6 +83,20 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+/// Parses a command line with every flag's range applied (see [`limits`]):
+/// what `main` and `parkjump serve` both use.
+fn parse_cli<I, T>(argv: I) -> Result<Cli, clap::Error>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let mut command = limits::apply(Cli::command());
+    command
+        .try_get_matches_from_mut(argv)
+        .and_then(|mut m| Cli::from_arg_matches_mut(&mut m))
+        .map_err(|e| e.format(&mut command))
 }
 
 /// Runs the parsed command (also in-process, for `parkjump serve`).

@@ -55,6 +55,12 @@ pub fn print_json(value: &Value) {
     }
 }
 
+/// Whether [`capture_json`] is running: a command that streams its JSON to
+/// stdout must then print it with [`print_json`] instead.
+pub fn capturing() -> bool {
+    CAPTURED.with(|c| c.borrow().is_some())
+}
+
 /// Runs `f` and returns, instead of printing, the JSON it printed with
 /// [`print_json`]: how `parkjump serve` answers exactly what `--json` prints.
 pub fn capture_json<T>(f: impl FnOnce() -> T) -> (T, Option<Value>) {
@@ -167,6 +173,18 @@ impl Run {
         o.entry("inputs").or_insert_with(|| Value::Object(self.inputs.clone()));
         o.insert("warnings".into(), Value::from(self.warnings.clone()));
         Value::Object(o)
+    }
+
+    /// Records that the command printed its JSON itself (streamed, with
+    /// [`Run::envelope`]), so the warnings are not printed again as text.
+    pub fn json_done(&mut self) {
+        self.json_printed = true;
+    }
+
+    /// The `# warning: …` lines of a CSV, for one that is streamed and
+    /// learns its warnings at the end (readers skip `#` lines anywhere).
+    pub fn csv_warning_lines(&self) -> Vec<String> {
+        self.warnings.iter().map(|w| format!("# warning: {}\n", w.replace('\n', " "))).collect()
     }
 
     /// Prints `body` in the envelope as pretty JSON.

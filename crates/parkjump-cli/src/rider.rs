@@ -32,7 +32,7 @@ pub struct RiderArgs {
     #[arg(long, value_name = "M_S", global = true, allow_hyphen_values = true)]
     pub wind_m_s: Option<f64>,
     /// No air drag (C_dA = 0): the paper's closed forms
-    #[arg(long, global = true)]
+    #[arg(long, global = true, conflicts_with = "cda_m2")]
     pub no_drag: bool,
 }
 

@@ -253,19 +253,25 @@ fn reproduce_writes_report_and_figures() {
 
 #[test]
 fn bad_input_is_a_clear_error() {
-    fails(&["approach", "--slope-deg", "15", "--length-m", "100", "--mass-kg", "0"], "mass_kg");
-    fails(&["approach", "--slope-deg", "15", "--length-m", "100", "--mass-kg", "-5"], "mass_kg");
-    fails(&["approach", "--slope-deg", "15", "--length-m", "100", "--friction", "-0.1"], "friction");
-    fails(&["approach", "--slope-deg", "15", "--length-m", "100", "--air-density", "0"], "air_density");
-    fails(&["approach", "--slope-deg", "15", "--length-m", "100", "--cda-m2", "NaN"], "cda_m2");
-    fails(&["approach", "--slope-deg", "15", "--length-m", "100", "--mass-kg", "inf"], "mass_kg");
+    fails(
+        &["approach", "--slope-deg", "15", "--length-m", "100", "--mass-kg", "0"],
+        "'--mass-kg <KG>': the rider mass must be between 10 and 300 kg",
+    );
+    fails(&["approach", "--slope-deg", "15", "--length-m", "100", "--mass-kg", "-5"], "--mass-kg");
+    fails(&["approach", "--slope-deg", "15", "--length-m", "100", "--friction", "-0.1"], "--friction");
+    fails(&["approach", "--slope-deg", "15", "--length-m", "100", "--air-density", "0"], "--air-density");
+    fails(
+        &["approach", "--slope-deg", "15", "--length-m", "100", "--cda-m2", "NaN"],
+        "'--cda-m2 <M2>': not a finite number",
+    );
+    fails(&["approach", "--slope-deg", "15", "--length-m", "100", "--mass-kg", "inf"], "--mass-kg");
     fails(&["approach", "--slope-deg", "1", "--length-m", "100", "--friction", "0.1"], "does not start");
     fails(&["approach", "--slope-deg", "15", "--length-m", "-3"], "--length-m");
     fails(&["approach", "--slope-deg", "15"], "--length-m");
     fails(&["approach", "--slope-deg", "15", "--length-m", "10", "--altitude-m", "3000"], "temperature");
-    fails(&["takeoff", "--approach-deg", "15", "--takeoff-deg", "20", "--radius-m", "0"], "radius_m");
-    fails(&["takeoff", "--approach-deg", "15", "--takeoff-deg", "95", "--radius-m", "10"], "takeoff_deg");
-    fails(&["fly", "--speed-m-s", "-1", "--takeoff-deg", "20"], "speed_m_s");
+    fails(&["takeoff", "--approach-deg", "15", "--takeoff-deg", "20", "--radius-m", "0"], "--radius-m");
+    fails(&["takeoff", "--approach-deg", "15", "--takeoff-deg", "95", "--radius-m", "10"], "--takeoff-deg");
+    fails(&["fly", "--speed-m-s", "-1", "--takeoff-deg", "20"], "--speed-m-s");
     fails(&["fly", "--speed-m-s", "40", "--takeoff-deg", "20", "--landing-length-m", "5"], "flies past the end");
     fails(&["fly", "--speed-m-s", "15", "--takeoff-deg", "20", "--max-flight-time-s", "0.2"], "0.2 s");
     fails(
@@ -484,8 +490,8 @@ fn tabletop_contract_keys_and_paper_numbers() {
     // Sweeps.
     let o = parkjump(&["tabletop", "--takeoff-deg", "20", "--sweep", "lip-height", "--values", "1,1.5,2", "--no-drag"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    fails(&["tabletop", "--takeoff-deg", "20", "--deck-m", "-1"], "deck_m");
-    fails(&["tabletop", "--takeoff-deg", "20", "--spacing-m", "0"], "spacing_m");
+    fails(&["tabletop", "--takeoff-deg", "20", "--deck-m", "-1"], "--deck-m");
+    fails(&["tabletop", "--takeoff-deg", "20", "--spacing-m", "0"], "--spacing-m");
 }
 
 #[test]
@@ -783,11 +789,11 @@ fn efh_surface_and_compare() {
 fn design_bad_input_fails_fast_with_the_value() {
     fails(&["design", "--slope-deg", "15", "--approach-length-m", "40", "--takeoff-deg", "-20"], "takeoff");
     fails(&["design", "--slope-deg", "15", "--approach-length-m", "5", "--takeoff-deg", "25"], "stops");
-    fails(&["design", "--efh-m", "0"], "efh_m");
+    fails(&["design", "--efh-m", "0"], "--efh-m");
     fails(&["design", "--efh-m", "4.9", "--approach-length-m", "40", "--takeoff-deg", "10"], "too large for the slope");
     fails(&["design", "--space-x-m", "3"], "max_x_m = 3");
     fails(&["design", "--friction-range", "0.1"], "friction-range");
-    fails(&["design", "--slope-deg", "NaN"], "pitch");
+    fails(&["design", "--slope-deg", "NaN"], "--slope-deg");
 }
 
 #[test]
@@ -873,8 +879,8 @@ fn sweep_flights_and_whole_jumps() {
         v["cases"].as_array().unwrap().iter().map(|c| c["takeoff_speed_m_s"].as_f64().unwrap()).collect();
     assert!((speeds[0] - 15.19).abs() < 0.05 && speeds[2] < speeds[0], "{speeds:?}");
     fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "8:16"], "LO:HI:N");
-    fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "8:16:0"], "speed_m_s");
-    fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "10", "--masses-kg", "70:-1:3"], "mass_kg");
+    fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "8:16:0"], "--speeds-m-s");
+    fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "10", "--masses-kg", "70:-1:3"], "--masses-kg");
 }
 
 // ---- The common envelope, warnings as data, safe files (issue 8) ----
@@ -1153,4 +1159,129 @@ fn takeoff_and_approach_flag_the_ustpc_limits() {
     assert!(w.iter().any(|w| w.as_str().unwrap().contains("80 % of terminal")), "{w:?}");
     let v = json(&["approach", "--slope-deg", "15", "--length-m", "100", "--json"]);
     assert_eq!(v["warnings"].as_array().map(Vec::len), Some(0));
+}
+
+#[test]
+fn one_range_per_quantity_named_by_the_flag() {
+    // The same quantity has the same range in every command, in --help and in the error.
+    for (args, needle) in [
+        (
+            vec!["design", "--bucket-max-g", "0.5"],
+            "'--bucket-max-g <G>': the normal acceleration limit must be between 1.2 and 10 g",
+        ),
+        (vec!["design", "--cda-range-m2", "0.2,9"], "'--cda-range-m2 <LO,HI>'"),
+        (vec!["design", "--buildable-deg", "nan"], "'--buildable-deg <DEG>': not a finite number"),
+        (
+            vec![
+                "efh-surface",
+                "--takeoff-deg",
+                "20",
+                "--efh-m",
+                "1",
+                "--end-x-m",
+                "20",
+                "--end-y-m",
+                "-5",
+                "--buildable-deg",
+                "nan",
+            ],
+            "--buildable-deg",
+        ),
+        (
+            vec!["analyze", "x.csv", "--takeoff-deg", "20", "--max-takeoff-speed-m-s", "0.0009"],
+            "'--max-takeoff-speed-m-s <M_S>'",
+        ),
+        (vec!["tabletop", "--takeoff-deg", "20", "--max-takeoff-speed-m-s", "0.0009"], "--max-takeoff-speed-m-s"),
+        (vec!["sweep", "--takeoff-deg", "20", "--speeds-m-s", "10", "--criterion-m", "nan"], "'--criterion-m <M>'"),
+        (
+            vec![
+                "efh-surface",
+                "--takeoff-deg",
+                "20",
+                "--efh-m",
+                "1",
+                "--end-x-m",
+                "20",
+                "--end-y-m",
+                "-5",
+                "--spacing-m",
+                "1e-308",
+            ],
+            "'--spacing-m <M>': the spacing must be between 0.01 and 100 m",
+        ),
+        (vec!["approach", "--slope-deg", "15", "--length-m", "100", "--sample-m", "1e-308"], "'--sample-m <M>'"),
+        (
+            vec!["fly", "--speed-m-s", "10", "--takeoff-deg", "20", "--pop-m-s", "9"],
+            "the pop speed must be between -3 and 3 m/s",
+        ),
+        (vec!["design", "--design-pop-m-s", "9"], "the pop speed must be between -3 and 3 m/s"),
+        (
+            vec!["sweep", "--takeoff-deg", "20", "--speeds-m-s", "10", "--pops-m-s", "-9:1:3"],
+            "--pops-m-s: -9 is out of range: the pop speed must be between -3 and 3 m/s",
+        ),
+        (
+            vec!["tabletop", "--takeoff-deg", "20", "--sweep", "deck", "--values", "5,1e300"],
+            "--values (for --sweep deck): 1e300 is out of range",
+        ),
+        (
+            vec![
+                "efh-surface",
+                "--takeoff-deg",
+                "20",
+                "--efh-table",
+                "0:0.5,20:99",
+                "--end-x-m",
+                "20",
+                "--end-y-m",
+                "-5",
+            ],
+            "--efh-table '20:99': h",
+        ),
+    ] {
+        fails(&args, needle);
+    }
+    // A spacing inside its range that would still give too many rows is refused with the smallest that fits.
+    fails(
+        &["approach", "--slope-deg", "15", "--length-m", "2000", "--sample-m", "0.01"],
+        "--sample-m = 0.01 is out of range: covering",
+    );
+    // --help states the range.
+    let help = String::from_utf8(parkjump(&["design", "--help"]).stdout).unwrap();
+    assert!(help.contains("[range: 1.2 to 10 g]"), "{help}");
+    let help = String::from_utf8(parkjump(&["fly", "--help"]).stdout).unwrap();
+    assert!(help.contains("[range: 10 to 300 kg]") && help.contains("[range: -3 to 3 m/s]"), "{help}");
+}
+
+#[test]
+fn conflicting_inputs_are_errors_or_flags_win() {
+    let d = fresh_dir("conflicts");
+    let t = d.join("t.csv");
+    std::fs::write(&t, "0,0\n50,-13\n100,-27\n150,-40\n200,-54\n").unwrap();
+    fails(&["design", "--slope-deg", "15", "--terrain", t.to_str().unwrap()], "--terrain");
+    fails(&["approach", "--slope-deg", "15", "--length-m", "50", "--no-drag", "--cda-m2", "0.3"], "--no-drag");
+    fails(&["design", "--approach-length-m", "50", "--start-height-m", "10"], "--start-height-m");
+    // A spec with both alternatives is an error naming the file and both keys.
+    let both = d.join("both.toml");
+    std::fs::write(&both, "approach_length_m = 50\nstart_height_m = 10\n").unwrap();
+    fails(&["design", "--spec", both.to_str().unwrap()], "give approach_length_m or start_height_m, not both");
+    // A spec value out of range names its key and file.
+    let bad = d.join("bad.toml");
+    std::fs::write(&bad, "bucket_max_g = 0.5\n").unwrap();
+    fails(&["design", "--spec", bad.to_str().unwrap()], "bucket_max_g in ");
+    // Flags win over the spec, and a flag replaces the spec's alternative.
+    let spec = d.join("spec.toml");
+    std::fs::write(&spec, "takeoff_deg = 20\nstart_height_m = 12\n").unwrap();
+    let v = json(&[
+        "design",
+        "--spec",
+        spec.to_str().unwrap(),
+        "--takeoff-deg",
+        "22",
+        "--approach-length-m",
+        "60",
+        "--json",
+    ]);
+    assert!((v["inputs"]["effective"]["takeoff_deg"].as_f64().unwrap() - 22.0).abs() < 1e-9);
+    assert_eq!(v["inputs"]["effective"]["approach_length_m"], 60.0);
+    assert!(v["inputs"]["effective"]["start_height_m"].is_null());
 }

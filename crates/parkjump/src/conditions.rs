@@ -4,7 +4,7 @@
 //! (m = 75 kg, C_dA = 0.557 m², ρ = 0.90 kg/m³, μ = 0.04, no lift, no wind,
 //! g = 9.81 m/s²).
 
-use crate::error::{finite, non_negative, positive, within, Error, Result};
+use crate::error::{positive, Result};
 use serde::{Deserialize, Serialize};
 
 /// Gravitational acceleration used by the paper (Table I), m/s².
@@ -35,8 +35,8 @@ pub const CELSIUS_TO_KELVIN: f64 = 273.15;
 /// assert!((rho - 0.910).abs() < 5e-4);
 /// ```
 pub fn air_density_kg_m3(altitude_m: f64, temperature_c: f64) -> Result<f64> {
-    within("altitude_m", altitude_m, -500.0, 9000.0, " m")?;
-    within("temperature_c", temperature_c, -60.0, 50.0, " °C")?;
+    crate::ranges::ALTITUDE_M.check("altitude_m", altitude_m)?;
+    crate::ranges::TEMPERATURE_C.check("temperature_c", temperature_c)?;
     let t_k = temperature_c + CELSIUS_TO_KELVIN;
     let r = T0_K / t_k;
     Ok(RHO0_KG_M3 * r * (-r * altitude_m / Y0_M).exp())
@@ -98,25 +98,19 @@ impl Conditions {
     /// Checks every field; every solver calls this first.
     ///
     /// # Errors
-    /// Names the field and value: mass ≤ 0, C_dA < 0, ρ ≤ 0, μ < 0 (or > 1),
-    /// lift-to-drag outside 0…1, g ≤ 0, |wind| > 60 m/s, or any NaN/infinite value.
+    /// Names the field and value when one is outside its range in
+    /// [`crate::ranges`] (mass, C_dA, ρ, μ, lift-to-drag, wind), g ≤ 0, or any
+    /// NaN/infinite value.
     pub fn validate(&self) -> Result<()> {
-        positive("mass_kg", self.mass_kg)?;
-        non_negative("cda_m2", self.cda_m2)?;
-        positive("air_density_kg_m3", self.air_density_kg_m3)?;
-        within("friction", self.friction, 0.0, 1.0, "")?;
-        within("lift_drag_ratio", self.lift_drag_ratio, 0.0, 1.0, "")?;
-        within("wind_x_m_s", self.wind_x_m_s, -60.0, 60.0, " m/s")?;
-        within("wind_y_m_s", self.wind_y_m_s, -60.0, 60.0, " m/s")?;
+        use crate::ranges::{AIR_DENSITY_KG_M3, CDA_M2, FRICTION, LIFT_DRAG_RATIO, MASS_KG, WIND_M_S};
+        MASS_KG.check("mass_kg", self.mass_kg)?;
+        CDA_M2.check("cda_m2", self.cda_m2)?;
+        AIR_DENSITY_KG_M3.check("air_density_kg_m3", self.air_density_kg_m3)?;
+        FRICTION.check("friction", self.friction)?;
+        LIFT_DRAG_RATIO.check("lift_drag_ratio", self.lift_drag_ratio)?;
+        WIND_M_S.check("wind_x_m_s", self.wind_x_m_s)?;
+        WIND_M_S.check("wind_y_m_s", self.wind_y_m_s)?;
         positive("gravity_m_s2", self.gravity_m_s2)?;
-        if self.air_density_kg_m3 > 2.0 {
-            return Err(Error::OutOfRange {
-                field: "air_density_kg_m3",
-                value: self.air_density_kg_m3,
-                limit: "must be <= 2 kg/m³ (sea-level air is about 1.2)".into(),
-            });
-        }
-        finite("mass_kg", self.mass_kg)?;
         Ok(())
     }
 

@@ -23,7 +23,7 @@ pub enum Error {
         value: f64,
     },
     /// A parameter is outside the range where the model means anything.
-    #[error("{field} = {value} is out of range: {limit}")]
+    #[error("{field} = {} is out of range: {limit}", crate::ranges::readable(*value))]
     OutOfRange {
         /// Name of the parameter, as the user knows it.
         field: &'static str,

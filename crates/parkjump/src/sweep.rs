@@ -14,6 +14,11 @@
 //!
 //! A case that fails (the rider stops on the approach, flies past the end of
 //! the landing, …) is a result with its reason, not an error of the sweep.
+//!
+//! Each has a streaming form ([`sweep_flights_each`], [`sweep_jump_each`])
+//! that hands every case, in order, to a sink and keeps only the summary:
+//! cases are computed in parallel in chunks of [`CHUNK_CASES`], so memory
+//! stays bounded whatever the number of cases.
 
 use crate::conditions::Conditions;
 use crate::error::{finite, Error, Result};
@@ -21,11 +26,15 @@ use crate::motion::flight::{fly, FlightOptions, Launch};
 use crate::motion::slide::{slide, SlideOptions};
 use crate::surfaces::{Profile, StandardTakeoff};
 use serde::Serialize;
+use std::ops::ControlFlow;
 
 /// Most cases one sweep may have (each costs a few µs; 10⁷ is about a minute).
 pub const MAX_CASES: usize = 10_000_000;
 /// Most values on one axis.
 pub const MAX_AXIS_VALUES: usize = 100_000;
+/// Cases computed in parallel before they are handed to the sink: large
+/// enough to keep every core busy, small enough (about 10 MB) to bound memory.
+pub const CHUNK_CASES: usize = 1 << 16;
 
 /// Values of one parameter: `count` evenly spaced from `lo` to `hi` (both
 /// included; `count` = 1 gives `lo`).
@@ -227,33 +236,70 @@ pub struct Sweep {
     pub summary: Summary,
 }
 
-fn summarize(cases: Vec<Case>, criterion_m: f64) -> Sweep {
-    let mut s = Summary {
-        cases: cases.len(),
-        landed: 0,
-        over_criterion: 0,
-        criterion_m,
-        max_efh_m: None,
-        max_efh_case: None,
-        landing_x_range_m: None,
-        takeoff_speed_range_m_s: None,
-    };
-    let widen = |r: Option<(f64, f64)>, v: f64| Some(r.map_or((v, v), |(a, b)| (a.min(v), b.max(v))));
-    for (i, c) in cases.iter().enumerate() {
+/// What a streamed sweep keeps: the summary, the case with the largest EFH
+/// and the first failure.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepStats {
+    /// The overview.
+    pub summary: Summary,
+    /// The case with the largest EFH (index `summary.max_efh_case`).
+    pub max_efh: Option<Case>,
+    /// The reason of the first case that did not land.
+    pub first_failure: Option<String>,
+}
+
+/// Accumulates a summary case by case.
+struct Tally(SweepStats);
+
+impl Tally {
+    fn new(criterion_m: f64) -> Self {
+        Self(SweepStats {
+            summary: Summary {
+                cases: 0,
+                landed: 0,
+                over_criterion: 0,
+                criterion_m,
+                max_efh_m: None,
+                max_efh_case: None,
+                landing_x_range_m: None,
+                takeoff_speed_range_m_s: None,
+            },
+            max_efh: None,
+            first_failure: None,
+        })
+    }
+    fn add(&mut self, c: &Case) {
+        let widen = |r: Option<(f64, f64)>, v: f64| Some(r.map_or((v, v), |(a, b)| (a.min(v), b.max(v))));
+        let i = self.0.summary.cases;
+        let st = &mut self.0;
+        let s = &mut st.summary;
+        s.cases += 1;
         if let Some(v) = c.takeoff_speed_m_s {
             s.takeoff_speed_range_m_s = widen(s.takeoff_speed_range_m_s, v);
         }
         if let (Some(x), Some(e)) = (c.landing_x_m, c.efh_m) {
             s.landed += 1;
-            s.over_criterion += usize::from(e > criterion_m);
+            s.over_criterion += usize::from(e > s.criterion_m);
             s.landing_x_range_m = widen(s.landing_x_range_m, x);
             if s.max_efh_m.is_none_or(|m| e > m) {
                 s.max_efh_m = Some(e);
                 s.max_efh_case = Some(i);
+                st.max_efh = Some(c.clone());
             }
+        } else if st.first_failure.is_none() {
+            st.first_failure = c.failure.clone();
         }
     }
-    Sweep { cases, summary: s }
+}
+
+/// Collects every case of a streamed sweep (for callers that want them all in memory).
+fn collected(run: impl FnOnce(&mut dyn FnMut(&Case) -> ControlFlow<()>) -> Result<SweepStats>) -> Result<Sweep> {
+    let mut cases = Vec::new();
+    let stats = run(&mut |c: &Case| {
+        cases.push(c.clone());
+        ControlFlow::Continue(())
+    })?;
+    Ok(Sweep { cases, summary: stats.summary })
 }
 
 fn fly_case(c: Conditions, v0: f64, theta: f64, pop: f64, surface: &impl Profile, o: &FlightOptions) -> Case {
@@ -285,7 +331,8 @@ fn check_count(n: usize) -> Result<()> {
 
 /// Flies every combination of takeoff speed × pop × conditions from the lip
 /// (origin) at `takeoff_angle_rad` onto `surface`, in parallel (see the module docs). Case order:
-/// speed varies fastest, then pop, then the condition axes.
+/// speed varies fastest, then pop, then the condition axes. Holds every case
+/// in memory: see [`sweep_flights_each`] for large sweeps.
 ///
 /// # Errors
 /// An invalid axis or corner condition, or more than [`MAX_CASES`] cases.
@@ -298,25 +345,57 @@ pub fn sweep_flights(
     criterion_m: f64,
     opts: &FlightOptions,
 ) -> Result<Sweep> {
+    collected(|sink| {
+        sweep_flights_each(takeoff_angle_rad, speeds_m_s, pops_m_s, axes, surface, criterion_m, opts, sink)
+    })
+}
+
+/// As [`sweep_flights`], handing each case in order to `sink` (which may
+/// stop the sweep with `ControlFlow::Break`) and keeping only the summary.
+///
+/// # Errors
+/// As [`sweep_flights`].
+#[allow(clippy::too_many_arguments)]
+pub fn sweep_flights_each(
+    takeoff_angle_rad: f64,
+    speeds_m_s: Axis,
+    pops_m_s: Axis,
+    axes: &ConditionAxes,
+    surface: &impl Profile,
+    criterion_m: f64,
+    opts: &FlightOptions,
+    sink: &mut dyn FnMut(&Case) -> ControlFlow<()>,
+) -> Result<SweepStats> {
     speeds_m_s.validate("speed_m_s")?;
     pops_m_s.validate("pop_m_s")?;
     axes.validate()?;
     finite("takeoff_angle_rad", takeoff_angle_rad)?;
+    finite("criterion_m", criterion_m)?;
     let (ns, np) = (speeds_m_s.count, pops_m_s.count);
     let n = ns.saturating_mul(np).saturating_mul(axes.count());
     check_count(n)?;
-    let cases = map_cases(n, |i| {
-        let (is, ip, ic) = (i % ns, (i / ns) % np, i / (ns * np));
-        std::iter::once(fly_case(
-            axes.at(ic),
-            speeds_m_s.value(is),
-            takeoff_angle_rad,
-            pops_m_s.value(ip),
-            surface,
-            opts,
-        ))
-    });
-    Ok(summarize(cases, criterion_m))
+    let mut tally = Tally::new(criterion_m);
+    for start in (0..n).step_by(CHUNK_CASES) {
+        let chunk = map_cases((start + CHUNK_CASES).min(n) - start, |j| {
+            let i = start + j;
+            let (is, ip, ic) = (i % ns, (i / ns) % np, i / (ns * np));
+            std::iter::once(fly_case(
+                axes.at(ic),
+                speeds_m_s.value(is),
+                takeoff_angle_rad,
+                pops_m_s.value(ip),
+                surface,
+                opts,
+            ))
+        });
+        for c in &chunk {
+            tally.add(c);
+            if sink(c).is_break() {
+                return Ok(tally.0);
+            }
+        }
+    }
+    Ok(tally.0)
 }
 
 /// The whole jump: for every friction × drag area × air density × wind ×
@@ -336,25 +415,55 @@ pub fn sweep_jump(
     slide_opts: &SlideOptions,
     opts: &FlightOptions,
 ) -> Result<Sweep> {
+    collected(|sink| sweep_jump_each(geometry, pops_m_s, axes, landing, criterion_m, slide_opts, opts, sink))
+}
+
+/// As [`sweep_jump`], handing each case in order to `sink` and keeping only
+/// the summary (see [`sweep_flights_each`]).
+///
+/// # Errors
+/// As [`sweep_jump`].
+#[allow(clippy::too_many_arguments)]
+pub fn sweep_jump_each(
+    geometry: &StandardTakeoff,
+    pops_m_s: Axis,
+    axes: &ConditionAxes,
+    landing: &impl Profile,
+    criterion_m: f64,
+    slide_opts: &SlideOptions,
+    opts: &FlightOptions,
+    sink: &mut dyn FnMut(&Case) -> ControlFlow<()>,
+) -> Result<SweepStats> {
     pops_m_s.validate("pop_m_s")?;
     axes.validate()?;
+    finite("criterion_m", criterion_m)?;
     let approach = geometry.profile()?;
     let np = pops_m_s.count;
-    let n = axes.count().saturating_mul(np);
-    check_count(n)?;
+    let nk = axes.count();
+    check_count(nk.saturating_mul(np))?;
     let theta = geometry.takeoff_angle_rad;
-    let cases = map_cases(axes.count(), |k| {
-        let c = axes.at(k);
-        let lip = slide(&approach, 0.0, 0.0, &c, slide_opts).map(|s| s.end_speed_m_s());
-        (0..np).map(move |ip| {
-            let pop = pops_m_s.value(ip);
-            match &lip {
-                Ok(v) => fly_case(c, *v, theta, pop, landing, opts),
-                Err(e) => Case::failed(c, None, pop, e.to_string()),
+    let per_chunk = (CHUNK_CASES / np).max(1);
+    let mut tally = Tally::new(criterion_m);
+    for start in (0..nk).step_by(per_chunk) {
+        let chunk = map_cases((start + per_chunk).min(nk) - start, |j| {
+            let c = axes.at(start + j);
+            let lip = slide(&approach, 0.0, 0.0, &c, slide_opts).map(|s| s.end_speed_m_s());
+            (0..np).map(move |ip| {
+                let pop = pops_m_s.value(ip);
+                match &lip {
+                    Ok(v) => fly_case(c, *v, theta, pop, landing, opts),
+                    Err(e) => Case::failed(c, None, pop, e.to_string()),
+                }
+            })
+        });
+        for c in &chunk {
+            tally.add(c);
+            if sink(c).is_break() {
+                return Ok(tally.0);
             }
-        })
-    });
-    Ok(summarize(cases, criterion_m))
+        }
+    }
+    Ok(tally.0)
 }
 
 /// `work(0) ++ work(1) ++ … ++ work(n − 1)`, in that order: on all cores
@@ -491,6 +600,41 @@ mod tests {
             sweep_jump(&geo, Axis::fixed(0.0), &axes, &short, 1.5, &SlideOptions::default(), &FlightOptions::default())
                 .unwrap();
         assert!(s.cases[0].failure.as_deref().unwrap_or("").contains("past the end"));
+    }
+
+    #[test]
+    fn streaming_gives_the_same_cases_in_the_same_order_across_chunks() {
+        // More cases than one chunk, so the chunk boundaries are crossed.
+        let axes = ConditionAxes::fixed(Conditions::drag_free());
+        let speeds = Axis { lo: 6.0, hi: 16.0, count: CHUNK_CASES / 100 + 7 };
+        let pops = Axis { lo: -1.0, hi: 1.0, count: 101 };
+        let all = sweep_flights(0.35, speeds, pops, &axes, &table(), 1.5, &FlightOptions::default()).unwrap();
+        assert!(all.cases.len() > CHUNK_CASES);
+        let mut i = 0;
+        let stats = sweep_flights_each(0.35, speeds, pops, &axes, &table(), 1.5, &FlightOptions::default(), &mut |c| {
+            assert_eq!(c, &all.cases[i]);
+            i += 1;
+            ControlFlow::Continue(())
+        })
+        .unwrap();
+        assert_eq!(i, all.cases.len());
+        assert_eq!(stats.summary, all.summary);
+        assert_eq!(stats.max_efh.as_ref(), all.summary.max_efh_case.map(|k| &all.cases[k]));
+        // A sink can stop the sweep.
+        let mut seen = 0;
+        let s = sweep_flights_each(0.35, speeds, pops, &axes, &table(), 1.5, &FlightOptions::default(), &mut |_| {
+            seen += 1;
+            if seen == 10 {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
+        })
+        .unwrap();
+        assert_eq!((seen, s.summary.cases), (10, 10));
+        // A NaN criterion is refused, not counted as "0 cases above NaN".
+        let e = sweep_flights(0.35, speeds, pops, &axes, &table(), f64::NAN, &FlightOptions::default());
+        assert!(matches!(e, Err(Error::NotFinite { field: "criterion_m", .. })));
     }
 
     #[test]

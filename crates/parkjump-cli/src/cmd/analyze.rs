@@ -99,6 +99,7 @@ pub fn run(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
     let surface = MeasuredProfile::fit(&landing, &loaded.smoothing)?;
     let opts = a.report.options();
     let x0 = surface.x_start_m().max(a.report.spacing_m.min(surface.x_end_m()));
+    parkjump::ranges::check_rows("--spacing-m", a.report.spacing_m, surface.x_end_m() - x0)?;
     let p = efh_profile(&surface, takeoff_rad, a.report.pop_m_s, &c, x0, surface.x_end_m(), &opts)?;
     let title =
         format!("EFH along {}", a.file.file_name().map_or("the landing".into(), |n| n.to_string_lossy().into_owned()));

@@ -41,24 +41,16 @@ pub struct ApproachArgs {
 
 pub fn run(a: &ApproachArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let c = rider.conditions()?;
-    if a.sample_m.is_nan() || a.sample_m <= 0.0 {
-        bail!("--sample-m must be > 0, got {}", a.sample_m);
-    }
     let (profile, pitch): (Box<dyn Profile>, Option<f64>) = match (&a.profile, a.slope_deg, a.length_m) {
         (Some(path), _, _) => (Box::new(a.format.load(path, (0.0, 0.0))?.profile), None),
         (None, Some(deg), Some(len)) => {
-            if !(deg > 0.0 && deg < 80.0) {
-                bail!("--slope-deg must be between 0 and 80 degrees (a descending approach), got {deg}");
-            }
-            if !(len > 0.0 && len <= 10_000.0) {
-                bail!("--length-m must be between 0 and 10000 m, got {len}");
-            }
             (Box::new(PiecewiseBuilder::new(0.0, 0.0, -deg.to_radians()).line(len).build()?), Some(deg.to_radians()))
         }
         _ => bail!("give --slope-deg and --length-m, or --profile FILE"),
     };
     let start_x = profile.x_start_m();
     let s = slide(&profile, start_x, a.start_speed_m_s, &c, &SlideOptions::default())?;
+    parkjump::ranges::check_rows("--sample-m", a.sample_m, s.last.s_m)?;
     let samples = s.samples_every_m(&profile, a.sample_m);
     let terminal = pitch.and_then(|p| c.terminal_speed_m_s(p));
     let d80 = pitch.and_then(|p| c.distance_to_terminal_fraction_m(p, USTPC_TERMINAL_FRACTION));

@@ -22,7 +22,10 @@ const M_PER_FT: f64 = 0.3048;
 
 /// What the park wants. Every flag can also be given in a TOML file
 /// (`--spec`), with the flag's name in snake_case as the key
-/// (`slope_deg = 15`); flags given on the command line win.
+/// (`slope_deg = 15`); flags given on the command line win. Of two
+/// alternatives (`slope_deg`/`terrain`, `approach_length_m`/`start_height_m`,
+/// `radius_m`/`transition_max_g`) a flag replaces the file's other one; a
+/// file giving both is an error.
 #[derive(Debug, Clone, Default, Args, Deserialize, serde::Serialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct DesignInputs {
@@ -30,7 +33,7 @@ pub struct DesignInputs {
     #[arg(long, value_name = "DEG")]
     pub slope_deg: Option<f64>,
     /// A measured parent slope instead: x,y of the ground with the start of the approach at x = 0 (see --units)
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", conflicts_with = "slope_deg")]
     pub terrain: Option<PathBuf>,
     /// Approach length along the slope from the start (rest) to the transition, m
     #[arg(long, value_name = "M")]
@@ -95,8 +98,27 @@ pub struct DesignInputs {
 }
 
 impl DesignInputs {
-    /// Flags over file values.
+    /// Flags over file values; of two alternatives, a flag drops the file's other one.
     fn merged(&self, file: &DesignInputs) -> DesignInputs {
+        let mut file = file.clone();
+        if self.slope_deg.is_some() {
+            file.terrain = None;
+        }
+        if self.terrain.is_some() {
+            file.slope_deg = None;
+        }
+        if self.approach_length_m.is_some() {
+            file.start_height_m = None;
+        }
+        if self.start_height_m.is_some() {
+            file.approach_length_m = None;
+        }
+        if self.radius_m.is_some() {
+            file.transition_max_g = None;
+        }
+        if self.transition_max_g.is_some() {
+            file.radius_m = None;
+        }
         macro_rules! pick {
             ($($f:ident),*) => { DesignInputs { $($f: self.$f.clone().or_else(|| file.$f.clone()),)* buildable_line: self.buildable_line || file.buildable_line } };
         }
@@ -148,9 +170,22 @@ pub struct DesignArgs {
     pub format: ProfileFormatArgs,
 }
 
+/// Build-sheet station spacing (the library's limits): finer than 5 cm is
+/// not staked, coarser than 50 m misses the jump.
+const STATION_STEP_M: parkjump::ranges::Range = parkjump::ranges::Range {
+    quantity: "station spacing",
+    min: 0.05,
+    max: 50.0,
+    unit: "m",
+    reason: "Finer than 5 cm is not staked; coarser than 50 m misses the jump.",
+};
+
 fn pair(name: &str, v: &Option<Vec<f64>>, default: (f64, f64)) -> anyhow::Result<(f64, f64)> {
     match v {
         None => Ok(default),
+        Some(v) if v.len() == 2 && v[1] < v[0] => {
+            bail!("--{name}: the high end {} is below the low end {}", v[1], v[0])
+        }
         Some(v) if v.len() == 2 => Ok((v[0], v[1])),
         Some(v) => bail!("--{name} takes two values LO,HI, got {v:?}"),
     }
@@ -161,6 +196,41 @@ fn units_ft(format: &ProfileFormatArgs) -> anyhow::Result<bool> {
     Ok(u == parkjump_io::Units::Feet)
 }
 
+/// The spec file's values, each checked against its flag's range (naming
+/// the key and the file), merged under the flags.
+///
+/// # Errors
+/// The file cannot be read or parsed, a value is out of range, or the file
+/// gives two alternatives (e.g. `approach_length_m` and `start_height_m`).
+pub fn design_inputs(args: &DesignInputs, spec_file: Option<&Path>) -> anyhow::Result<DesignInputs> {
+    let Some(p) = spec_file else { return Ok(args.clone()) };
+    let text = parkjump_io::read_text(p)?;
+    let file = toml::from_str::<DesignInputs>(&text).with_context(|| format!("in {}", p.display()))?;
+    if let serde_json::Value::Object(keys) = serde_json::to_value(&file)? {
+        for (key, value) in keys {
+            let Some(range) = crate::limits::range_for("design", &key) else { continue };
+            let values: Vec<f64> = match &value {
+                serde_json::Value::Number(n) => n.as_f64().into_iter().collect(),
+                serde_json::Value::Array(a) => a.iter().filter_map(|v| v.as_f64()).collect(),
+                _ => Vec::new(),
+            };
+            for v in values {
+                crate::limits::check(&format!("{key} in {}", p.display()), v, range)?;
+            }
+        }
+    }
+    for (a, b, x, y) in [
+        ("slope_deg", "terrain", file.slope_deg.is_some(), file.terrain.is_some()),
+        ("approach_length_m", "start_height_m", file.approach_length_m.is_some(), file.start_height_m.is_some()),
+        ("radius_m", "transition_max_g", file.radius_m.is_some(), file.transition_max_g.is_some()),
+    ] {
+        if x && y {
+            bail!("{}: give {a} or {b}, not both (they are alternatives)", p.display());
+        }
+    }
+    Ok(args.merged(&file))
+}
+
 /// Builds the library spec from the flags (and the TOML file, if any).
 pub fn spec_from(
     args: &DesignInputs,
@@ -168,14 +238,7 @@ pub fn spec_from(
     format: &ProfileFormatArgs,
     rider: &RiderArgs,
 ) -> anyhow::Result<JumpSpec> {
-    let file = match spec_file {
-        Some(p) => {
-            let text = parkjump_io::read_text(p)?;
-            toml::from_str::<DesignInputs>(&text).with_context(|| format!("in {}", p.display()))?
-        }
-        None => DesignInputs::default(),
-    };
-    let i = args.merged(&file);
+    let i = design_inputs(args, spec_file)?;
     let d = JumpSpec::default();
     let ft = units_ft(format)?;
     let parent = match (&i.terrain, i.slope_deg) {
@@ -198,6 +261,7 @@ pub fn spec_from(
         pair("cda-range-m2", &i.cda_range_m2, d.cda_range_m2)?
     };
     let station = i.station_step.map_or(if ft { M_PER_FT } else { 1.0 }, |s| if ft { s * M_PER_FT } else { s });
+    crate::limits::check("--station-step (in metres)", station, STATION_STEP_M)?;
     Ok(JumpSpec {
         parent,
         approach_length_m: i.approach_length_m.unwrap_or(d.approach_length_m),
@@ -371,11 +435,13 @@ fn spec_inputs(s: &JumpSpec) -> serde_json::Value {
 
 /// Registers the design's input files (terrain, spec) so no output overwrites them.
 fn register_inputs(inputs: &DesignInputs, spec: Option<&Path>, run: &mut Run) {
-    if let Some(p) = &inputs.terrain {
-        run.input_file(p);
-    }
     if let Some(p) = spec {
         run.input_file(p);
+    }
+    // The terrain may come from the spec file; an unreadable spec is reported later.
+    let terrain = design_inputs(inputs, spec).ok().and_then(|i| i.terrain).or_else(|| inputs.terrain.clone());
+    if let Some(p) = terrain {
+        run.input_file(&p);
     }
 }
 

@@ -15,6 +15,9 @@ use parkjump_plot::{Chart, Color, Dash, Figure, Series};
 use serde_json::json;
 use std::path::PathBuf;
 
+/// Where an EFH-table knot may sit: from the lip to the farthest boundary point.
+const KNOT_X_M: parkjump::ranges::Range = parkjump::ranges::Range { min: 0.0, ..parkjump::ranges::DISTANCE_M };
+
 #[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct EfhSurfaceArgs {
@@ -59,9 +62,7 @@ pub struct EfhSurfaceArgs {
 pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let c = rider.conditions()?;
     run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref()])?;
-    if a.spacing_m.is_nan() || a.spacing_m <= 0.0 {
-        bail!("--spacing-m must be > 0, got {}", a.spacing_m);
-    }
+    parkjump::ranges::check_rows("--spacing-m", a.spacing_m, a.forward_to_x_m.unwrap_or(a.end_x_m).max(a.end_x_m))?;
     let efh = match a.efh_m {
         Some(h) => EfhTarget::Constant(h),
         None => {
@@ -71,7 +72,11 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
                     .split_once(':')
                     .and_then(|(x, h)| Some((x.trim().parse::<f64>().ok()?, h.trim().parse::<f64>().ok()?)));
                 match parsed {
-                    Some(p) => knots.push(p),
+                    Some((x, h)) => {
+                        crate::limits::check(&format!("--efh-table '{k}': x"), x, KNOT_X_M)?;
+                        crate::limits::check(&format!("--efh-table '{k}': h"), h, parkjump::ranges::EFH_M)?;
+                        knots.push((x, h))
+                    }
                     None => bail!("--efh-table: '{k}' is not x:h (two numbers in metres)"),
                 }
             }

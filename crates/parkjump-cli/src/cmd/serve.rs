@@ -5,7 +5,7 @@
 
 use crate::output::capture_json;
 use crate::Cli;
-use clap::{ArgAction, Args, CommandFactory, Parser};
+use clap::{ArgAction, Args, CommandFactory};
 use parkjump_web::{Artifact, Engine, InputError, Inputs, Outcome, ServeOptions};
 use serde_json::Value;
 use std::path::Path;
@@ -225,7 +225,7 @@ impl Engine for CliEngine {
             .tempdir()
             .map_err(|e| InputError::new(format!("cannot create a temporary folder: {e}")))?;
         let argv = Self::argv(command, inputs, artifact, dir.path())?;
-        let cli = Cli::try_parse_from(&argv).map_err(|e| {
+        let cli = crate::parse_cli(&argv).map_err(|e| {
             let text = e.render().to_string();
             let first = text.lines().next().unwrap_or_default().trim_start_matches("error: ");
             InputError::new(Self::api_words(command, first, dir.path()))
@@ -259,7 +259,7 @@ mod tests {
         let mut argv = vec!["parkjump"];
         argv.extend_from_slice(args);
         argv.push("--json");
-        let cli = Cli::try_parse_from(&argv).unwrap();
+        let cli = crate::parse_cli(&argv).unwrap();
         let (r, json) = capture_json(|| crate::run(&cli));
         r.unwrap();
         json.unwrap()
@@ -312,7 +312,7 @@ mod tests {
         assert!(svg.contains("Constant-EFH jump"));
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("cli.svg");
-        let cli = Cli::try_parse_from(["parkjump", "design", "--svg", path.to_str().unwrap()]).unwrap();
+        let cli = crate::parse_cli(["parkjump", "design", "--svg", path.to_str().unwrap()]).unwrap();
         let _ = capture_json(|| crate::run(&cli));
         assert_eq!(std::fs::read_to_string(path).unwrap(), svg);
     }

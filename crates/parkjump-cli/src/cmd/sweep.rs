@@ -9,21 +9,31 @@ use anyhow::{bail, Context};
 use clap::Args;
 use parkjump::motion::flight::FlightOptions;
 use parkjump::motion::slide::SlideOptions;
+use parkjump::ranges::{self, Range};
 use parkjump::surfaces::{Profile, StandardTakeoff};
-use parkjump::sweep::{sweep_flights, sweep_jump, Axis, ConditionAxes, Sweep};
+use parkjump::sweep::{sweep_flights_each, sweep_jump_each, Axis, Case, ConditionAxes, SweepStats, MAX_AXIS_VALUES};
 use serde_json::json;
+use std::io::Write as _;
+use std::ops::ControlFlow;
 use std::path::PathBuf;
 
-/// Parses `LO:HI:N` (N evenly spaced values, both ends included) or a single value.
-fn axis(text: &str, flag: &str) -> anyhow::Result<Axis> {
+/// Parses `LO:HI:N` (N evenly spaced values, both ends included) or a single
+/// value, each value inside the quantity's range.
+fn axis(text: &str, flag: &str, range: Range) -> anyhow::Result<Axis> {
     let parts: Vec<&str> = text.split(':').map(str::trim).collect();
-    let num = |s: &str| {
-        s.parse::<f64>().map_err(|_| anyhow::anyhow!("--{flag}: '{s}' is not a number (give LO:HI:N or one value)"))
+    let num = |s: &str| -> anyhow::Result<f64> {
+        let v = s
+            .parse::<f64>()
+            .map_err(|_| anyhow::anyhow!("--{flag}: '{s}' is not a number (give LO:HI:N or one value)"))?;
+        crate::limits::check(&format!("--{flag}"), v, range)
     };
     match parts.as_slice() {
         [v] => Ok(Axis::fixed(num(v)?)),
         [lo, hi, n] => {
             let n: usize = n.parse().map_err(|_| anyhow::anyhow!("--{flag}: '{n}' is not a whole number of values"))?;
+            if !(1..=MAX_AXIS_VALUES).contains(&n) {
+                bail!("--{flag}: the number of values must be between 1 and {MAX_AXIS_VALUES}, got {n}");
+            }
             Ok(Axis { lo: num(lo)?, hi: num(hi)?, count: n })
         }
         _ => bail!("--{flag}: '{text}' is not LO:HI:N or one value"),
@@ -92,22 +102,101 @@ pub struct SweepArgs {
     pub format: ProfileFormatArgs,
 }
 
+/// The CSV columns, one row per case; a case without a landing has empty
+/// number cells and its reason.
+const CSV_COLUMNS: [&str; 13] = [
+    "takeoff_speed_m_s",
+    "pop_m_s",
+    "friction",
+    "cda_m2",
+    "air_density_kg_m3",
+    "wind_m_s",
+    "lift_drag_ratio",
+    "mass_kg",
+    "landing_x_m",
+    "efh_m",
+    "impact_speed_m_s",
+    "flight_time_s",
+    "reason",
+];
+
+fn csv_row(c: &Case) -> Vec<String> {
+    use parkjump_io::csv_number as n;
+    vec![
+        n(c.takeoff_speed_m_s),
+        n(Some(c.pop_m_s)),
+        n(Some(c.conditions.friction)),
+        n(Some(c.conditions.cda_m2)),
+        n(Some(c.conditions.air_density_kg_m3)),
+        n(Some(c.conditions.wind_x_m_s)),
+        n(Some(c.conditions.lift_drag_ratio)),
+        n(Some(c.conditions.mass_kg)),
+        n(c.landing_x_m),
+        n(c.efh_m),
+        n(c.impact_speed_m_s),
+        n(c.flight_time_s),
+        c.failure.clone().unwrap_or_default(),
+    ]
+}
+
+/// Where the cases go while they are computed: a staged CSV file and/or
+/// stdout (JSON), each written case by case, so memory stays bounded.
+struct Sinks {
+    csv: Option<csv::Writer<std::io::BufWriter<std::fs::File>>>,
+    json: Option<std::io::BufWriter<std::io::StdoutLock<'static>>>,
+    first_json: bool,
+    /// The reader of stdout went away (`parkjump sweep … | head`).
+    broken_pipe: bool,
+    /// Cases kept for `parkjump serve`, which takes the JSON as one value.
+    captured: Option<Vec<serde_json::Value>>,
+    error: Option<anyhow::Error>,
+}
+
+impl Sinks {
+    fn case(&mut self, c: &Case) -> ControlFlow<()> {
+        if let Some(w) = &mut self.csv {
+            if let Err(e) = w.write_record(csv_row(c)) {
+                self.error = Some(anyhow::anyhow!("cannot write the CSV: {e}"));
+                return ControlFlow::Break(());
+            }
+        }
+        if let Some(cases) = &mut self.captured {
+            cases.push(json!(c));
+        }
+        if let Some(out) = &mut self.json {
+            let sep = if self.first_json { "\n" } else { ",\n" };
+            self.first_json = false;
+            let r = out.write_all(sep.as_bytes()).and_then(|_| serde_json::to_writer(&mut *out, c).map_err(Into::into));
+            if let Err(e) = r {
+                self.broken_pipe = e.kind() == std::io::ErrorKind::BrokenPipe;
+                self.error = Some(anyhow::anyhow!("cannot write the JSON: {e}"));
+                return ControlFlow::Break(());
+            }
+        }
+        ControlFlow::Continue(())
+    }
+}
+
 pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let c = rider.conditions()?;
     let mut axes = ConditionAxes::fixed(c);
-    let set = |s: &Option<String>, flag: &str, into: &mut Axis| -> anyhow::Result<()> {
+    let set = |s: &Option<String>, flag: &str, range: Range, into: &mut Axis| -> anyhow::Result<()> {
         if let Some(t) = s {
-            *into = axis(t, flag)?;
+            *into = axis(t, flag, range)?;
         }
         Ok(())
     };
-    set(&a.frictions, "frictions", &mut axes.friction)?;
-    set(&a.cdas_m2, "cdas-m2", &mut axes.cda_m2)?;
-    set(&a.air_densities_kg_m3, "air-densities-kg-m3", &mut axes.air_density_kg_m3)?;
-    set(&a.winds_m_s, "winds-m-s", &mut axes.wind_x_m_s)?;
-    set(&a.lift_drag_ratios, "lift-drag-ratios", &mut axes.lift_drag_ratio)?;
-    set(&a.masses_kg, "masses-kg", &mut axes.mass_kg)?;
-    let pops = axis(&a.pops_m_s, "pops-m-s")?;
+    set(&a.frictions, "frictions", ranges::FRICTION, &mut axes.friction)?;
+    set(&a.cdas_m2, "cdas-m2", ranges::CDA_M2, &mut axes.cda_m2)?;
+    set(&a.air_densities_kg_m3, "air-densities-kg-m3", ranges::AIR_DENSITY_KG_M3, &mut axes.air_density_kg_m3)?;
+    set(&a.winds_m_s, "winds-m-s", ranges::WIND_M_S, &mut axes.wind_x_m_s)?;
+    set(&a.lift_drag_ratios, "lift-drag-ratios", ranges::LIFT_DRAG_RATIO, &mut axes.lift_drag_ratio)?;
+    set(&a.masses_kg, "masses-kg", ranges::MASS_KG, &mut axes.mass_kg)?;
+    let pops = axis(&a.pops_m_s, "pops-m-s", ranges::POP_M_S)?;
+    let speeds = a.speeds_m_s.as_deref().map(|s| axis(s, "speeds-m-s", ranges::SPEED_M_S)).transpose()?;
+    if rider.no_drag && a.cdas_m2.is_some() {
+        bail!("--no-drag and --cdas-m2 contradict each other: give one");
+    }
     let surface: Box<dyn Profile> = match &a.landing_profile {
         Some(p) => {
             run.input_file(p);
@@ -118,7 +207,32 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
     run.check_outputs(&[a.csv.as_deref()])?;
     let theta = a.takeoff_deg.to_radians();
     let started = std::time::Instant::now();
-    let s = match (a.approach_deg, &a.speeds_m_s) {
+
+    // Stage the CSV (header first) and open the JSON before any case is computed.
+    let csv_file = match &a.csv {
+        Some(path) => {
+            let mut f = run.files.create(path)?;
+            f.write_all(run.csv_header().as_bytes()).with_context(|| format!("cannot write {}", path.display()))?;
+            Some(f)
+        }
+        None => None,
+    };
+    let mut sinks = Sinks {
+        csv: csv_file.map(|f| csv::WriterBuilder::new().terminator(csv::Terminator::Any(b'\n')).from_writer(f)),
+        json: (a.json && !crate::output::capturing()).then(|| std::io::BufWriter::new(std::io::stdout().lock())),
+        first_json: true,
+        broken_pipe: false,
+        captured: (a.json && crate::output::capturing()).then(Vec::new),
+        error: None,
+    };
+    if let Some(w) = &mut sinks.csv {
+        w.write_record(CSV_COLUMNS).context("cannot write the CSV")?;
+    }
+    if let Some(out) = &mut sinks.json {
+        out.write_all(b"{\"cases\": [")?;
+    }
+    let mut sink = |c: &Case| sinks.case(c);
+    let stats: SweepStats = match (a.approach_deg, speeds) {
         (Some(deg), _) => {
             let geo = StandardTakeoff {
                 approach_pitch_rad: deg.to_radians(),
@@ -127,42 +241,74 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
                 takeoff_angle_rad: theta,
                 takeoff_length_m: a.takeoff_length_m,
             };
-            sweep_jump(&geo, pops, &axes, &surface, a.criterion_m, &SlideOptions::default(), &FlightOptions::default())?
+            let (so, fo) = (SlideOptions::default(), FlightOptions::default());
+            sweep_jump_each(&geo, pops, &axes, &surface, a.criterion_m, &so, &fo, &mut sink)?
         }
-        (None, Some(speeds)) => {
-            let speeds = axis(speeds, "speeds-m-s")?;
-            sweep_flights(theta, speeds, pops, &axes, &surface, a.criterion_m, &FlightOptions::default())?
-        }
+        (None, Some(speeds)) => sweep_flights_each(
+            theta,
+            speeds,
+            pops,
+            &axes,
+            &surface,
+            a.criterion_m,
+            &FlightOptions::default(),
+            &mut sink,
+        )?,
         (None, None) => {
             bail!("give --speeds-m-s, or the approach flags (--approach-deg, --approach-length-m, --radius-m)")
         }
     };
+    if sinks.broken_pipe {
+        // Like other Unix filters, end quietly when the reader has gone; no
+        // file is written (dropping the staged set removes its temporary files).
+        drop(std::mem::take(&mut run.files));
+        std::process::exit(0);
+    }
+    if let Some(e) = sinks.error.take() {
+        return Err(e);
+    }
     let elapsed = started.elapsed().as_secs_f64();
-    if s.summary.landed == 0 {
-        let why = s.cases.iter().find_map(|c| c.failure.clone()).unwrap_or_default();
-        bail!("none of the {} cases lands on the landing surface (first failure: {why})", s.summary.cases);
-    }
-    if s.summary.landed < s.summary.cases {
+    let m = &stats.summary;
+    let none_landed = m.landed == 0;
+    if none_landed {
         run.warn(format!(
-            "{} of {} cases did not land (see each case's failure)",
-            s.summary.cases - s.summary.landed,
-            s.summary.cases
+            "none of the {} cases lands on the landing surface (first failure: {})",
+            m.cases,
+            stats.first_failure.as_deref().unwrap_or("none recorded")
         ));
+    } else if m.landed < m.cases {
+        run.warn(format!("{} of {} cases did not land (see each case's reason)", m.cases - m.landed, m.cases));
     }
-    if s.summary.over_criterion > 0 {
-        run.warn(format!(
-            "{} of {} landings have an EFH above {} m",
-            s.summary.over_criterion, s.summary.landed, s.summary.criterion_m
-        ));
+    if m.over_criterion > 0 {
+        run.warn(format!("{} of {} landings have an EFH above {} m", m.over_criterion, m.landed, m.criterion_m));
     }
-    if let Some(path) = &a.csv {
-        write_csv(&s, path, run)?;
+    if let Some(w) = sinks.csv.take() {
+        let mut f = w.into_inner().map_err(|e| anyhow::anyhow!("cannot write the CSV: {}", e.error()))?;
+        for warning in run.csv_warning_lines() {
+            f.write_all(warning.as_bytes()).context("cannot write the CSV")?;
+        }
+        f.flush().context("cannot write the CSV")?;
+    }
+    if let Some(mut out) = sinks.json.take() {
+        // The rest of the envelope after the streamed cases, in one object.
+        let rest = run.envelope(json!({ "summary": m, "max_efh_case": stats.max_efh }));
+        let text = serde_json::to_string_pretty(&rest)?;
+        out.write_all(b"\n],\n")?;
+        out.write_all(text.trim_start_matches('{').as_bytes())?;
+        out.write_all(b"\n")?;
+        out.flush()?;
+        run.json_done();
+    }
+    if let Some(cases) = sinks.captured.take() {
+        run.print_json(json!({ "cases": cases, "summary": m, "max_efh_case": stats.max_efh }));
+    }
+    if none_landed {
+        // Exit 2: the sweep found nothing to report. Any CSV is discarded.
+        bail!("none of the {} cases lands on the landing surface (see the warnings)", m.cases);
     }
     if a.json {
-        run.print_json(json!({ "summary": s.summary, "cases": s.cases }));
         return Ok(());
     }
-    let m = &s.summary;
     let mut kv = KeyValues::new();
     kv.text("cases", format!("{} ({} landed, {} failed)", m.cases, m.landed, m.cases - m.landed))
         .text(
@@ -174,13 +320,12 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
             ),
         )
         .opt("largest EFH", m.max_efh_m, 2, "m");
-    if let Some(i) = m.max_efh_case {
-        let w = &s.cases[i];
+    if let Some(w) = &stats.max_efh {
         kv.text(
             "  for",
             format!(
-                "takeoff {:.2} m/s, pop {:.3} m/s, μ {:.3}, C_dA {:.3} m², ρ {:.3} kg/m³, wind {:.2} m/s, lift/drag {:.3}, {:.1} kg",
-                w.takeoff_speed_m_s.unwrap_or(f64::NAN),
+                "takeoff {}, pop {:.3} m/s, μ {:.3}, C_dA {:.3} m², ρ {:.3} kg/m³, wind {:.2} m/s, lift/drag {:.3}, {:.1} kg",
+                w.takeoff_speed_m_s.map_or("-".into(), |v| format!("{v:.2} m/s")),
                 w.pop_m_s,
                 w.conditions.friction,
                 w.conditions.cda_m2,
@@ -198,54 +343,9 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
         kv.text("takeoff speeds", format!("{lo:.2} to {hi:.2} m/s"));
     }
     kv.num("computed in", elapsed * 1e3, 1, "ms");
-    if let Some(first) = s.cases.iter().find_map(|c| c.failure.as_ref()) {
+    if let Some(first) = &stats.first_failure {
         kv.text("first failure", first.clone());
     }
     println!("Sweep of rider, snow and air (takeoff {}°)\n{}", a.takeoff_deg, kv.render());
-    Ok(())
-}
-
-fn write_csv(s: &Sweep, path: &std::path::Path, run: &mut Run) -> anyhow::Result<()> {
-    use parkjump_io::csv_number as n;
-    let mut f = run.files.create(path)?;
-    std::io::Write::write_all(&mut f, run.csv_header().as_bytes())
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    let rows = s.cases.iter().map(|c| {
-        vec![
-            n(c.takeoff_speed_m_s),
-            n(Some(c.pop_m_s)),
-            n(Some(c.conditions.friction)),
-            n(Some(c.conditions.cda_m2)),
-            n(Some(c.conditions.air_density_kg_m3)),
-            n(Some(c.conditions.wind_x_m_s)),
-            n(Some(c.conditions.lift_drag_ratio)),
-            n(Some(c.conditions.mass_kg)),
-            n(c.landing_x_m),
-            n(c.efh_m),
-            n(c.impact_speed_m_s),
-            n(c.flight_time_s),
-            c.failure.clone().unwrap_or_default(),
-        ]
-    });
-    parkjump_io::write_csv_text(
-        &mut f,
-        &[
-            "takeoff_speed_m_s",
-            "pop_m_s",
-            "friction",
-            "cda_m2",
-            "air_density_kg_m3",
-            "wind_m_s",
-            "lift_drag_ratio",
-            "mass_kg",
-            "landing_x_m",
-            "efh_m",
-            "impact_speed_m_s",
-            "flight_time_s",
-            "reason",
-        ],
-        rows,
-    )
-    .with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
 }

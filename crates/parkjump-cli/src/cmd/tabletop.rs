@@ -71,6 +71,7 @@ pub fn run(a: &TabletopCmdArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
     let c = rider.conditions()?;
     run.check_outputs(&[a.report.csv.as_deref(), a.report.svg.as_deref()])?;
     let t = a.table.tabletop();
+    parkjump::ranges::check_rows("--spacing-m", a.report.spacing_m, t.deck_m + t.landing_length_x_m)?;
     let opts = a.report.options();
     let theta = a.takeoff_deg.to_radians();
     if let Some(p) = a.sweep {
@@ -133,6 +134,16 @@ fn study(
         None => {
             if a.friction_range.len() != 2 {
                 bail!("--friction-range takes two values LO,HI, got {:?}", a.friction_range);
+            }
+            if !(1..=100).contains(&a.friction_count) {
+                bail!("--friction-count must be between 1 and 100, got {}", a.friction_count);
+            }
+            if a.friction_range[1] < a.friction_range[0] {
+                bail!(
+                    "--friction-range: the high end {} is below the low end {}",
+                    a.friction_range[1],
+                    a.friction_range[0]
+                );
             }
             ((a.friction_range[0], a.friction_range[1]), a.friction_count)
         }
@@ -228,6 +239,19 @@ fn print_study(s: &ApproachStudy) {
 }
 
 fn sweep(a: &TabletopCmdArgs, p: SweepParam, c: &parkjump::Conditions, run: &mut Run) -> anyhow::Result<()> {
+    use parkjump::ranges as r;
+    let range = match p {
+        SweepParam::LipHeight => r::LIP_HEIGHT_M,
+        SweepParam::Deck => r::DECK_M,
+        SweepParam::Takeoff => r::TAKEOFF_DEG,
+        SweepParam::Landing => r::LANDING_DEG,
+    };
+    for v in &a.values {
+        crate::limits::check(&format!("--values (for --sweep {})", format!("{p:?}").to_lowercase()), *v, range)?;
+    }
+    if a.values.len() > r::MAX_ROWS {
+        bail!("--values: {} values, over the {}-row limit", a.values.len(), r::MAX_ROWS);
+    }
     let param = match p {
         SweepParam::LipHeight => TabletopParameter::LipHeight,
         SweepParam::Deck => TabletopParameter::Deck,

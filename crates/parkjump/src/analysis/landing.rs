@@ -132,8 +132,7 @@ impl LandingOptions {
     pub fn validate(&self) -> Result<()> {
         positive("spacing_m", self.spacing_m)?;
         positive("criterion_m", self.criterion_m)?;
-        positive("max_takeoff_speed_m_s", self.max_takeoff_speed_m_s)?;
-        within("max_takeoff_speed_m_s", self.max_takeoff_speed_m_s, 0.0, 100.0, " m/s")?;
+        crate::ranges::MAX_TAKEOFF_SPEED_M_S.check("max_takeoff_speed_m_s", self.max_takeoff_speed_m_s)?;
         positive("speed_tol_m_s", self.speed_tol_m_s)?;
         positive("landing_tol_m", self.landing_tol_m)?;
         within("correction_window_m", self.correction_window_m, 0.0, 1e-3, " m")?;

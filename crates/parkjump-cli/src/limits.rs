@@ -1,0 +1,213 @@
+//! Every numeric flag's range, from the library's one table
+//! ([`parkjump::ranges`]), applied to the parser: a value outside it (or NaN,
+//! or ±∞) is refused by clap with the flag as typed, the value and the range,
+//! exit code 2; `--help` shows the range after each flag's text.
+//!
+//! [`range_for`] maps a flag (by its id, the snake_case field name) to its
+//! range, per command where the same name means a different quantity. A test
+//! below checks that every value-taking flag is either in this table or
+//! listed as not a plain number (paths, lists parsed by the command).
+
+use clap::{builder::ValueParser, Arg, Command};
+use parkjump::ranges::{self as r, Range};
+
+/// The compare command's tabletop needs a lip and a deck (its library check is `> 0`).
+const TABLETOP_LIP_M: Range = Range { min: 0.1, ..r::LIP_HEIGHT_M };
+const TABLETOP_DECK_M: Range = Range { min: 0.1, ..r::DECK_M };
+/// The longest approach of the tabletop approach study: its grid starts at 10 m.
+const APPROACH_STUDY_MAX_M: Range = Range { min: 10.0, ..r::LENGTH_M };
+/// Height of the approach start above the lip.
+pub const START_HEIGHT_M: Range = Range {
+    quantity: "start height above the lip",
+    min: 0.1,
+    max: 500.0,
+    unit: "m",
+    reason: "From a roll-in to the top of the highest park run.",
+};
+
+/// The range of flag `id` of `command` ("" for the global rider flags).
+pub fn range_for(command: &str, id: &str) -> Option<Range> {
+    Some(match (command, id) {
+        (_, "mass_kg") => r::MASS_KG,
+        (_, "cda_m2" | "cda_range_m2") => r::CDA_M2,
+        (_, "air_density") => r::AIR_DENSITY_KG_M3,
+        (_, "altitude_m") => r::ALTITUDE_M,
+        (_, "temperature_c") => r::TEMPERATURE_C,
+        (_, "friction" | "friction_range") => r::FRICTION,
+        (_, "lift_drag_ratio") => r::LIFT_DRAG_RATIO,
+        (_, "wind_m_s") => r::WIND_M_S,
+        (_, "smoothing_m") => r::SMOOTHING_M,
+        (_, "slope_deg" | "approach_deg") => r::SLOPE_DEG,
+        (_, "takeoff_deg") => r::TAKEOFF_DEG,
+        (_, "landing_deg") => r::LANDING_DEG,
+        (_, "buildable_deg") => r::BUILDABLE_DEG,
+        (_, "speed_m_s" | "takeoff_speed_m_s" | "design_speed_m_s") => r::SPEED_M_S,
+        (_, "start_speed_m_s") => r::START_SPEED_M_S,
+        (_, "max_takeoff_speed_m_s") => r::MAX_TAKEOFF_SPEED_M_S,
+        (_, "pop_m_s" | "design_pop_m_s" | "pop_range_m_s") => r::POP_M_S,
+        (_, "lateral_m_s") => r::LATERAL_M_S,
+        (_, "efh_m" | "criterion_m") => r::EFH_M,
+        ("compare", "lip_height_m") => TABLETOP_LIP_M,
+        ("compare", "deck_m") => TABLETOP_DECK_M,
+        (_, "lip_height_m") => r::LIP_HEIGHT_M,
+        (_, "deck_m") => r::DECK_M,
+        ("tabletop", "approach_max_m") => APPROACH_STUDY_MAX_M,
+        (_, "length_m" | "approach_length_m" | "landing_length_m" | "fit_length_m") => r::LENGTH_M,
+        (_, "takeoff_length_m" | "straight_length_m") => r::TAKEOFF_LENGTH_M,
+        (_, "radius_m") => r::RADIUS_M,
+        (_, "transition_max_g" | "bucket_max_g") => r::ACCEL_G,
+        (_, "radial_limit_g") => r::RADIAL_G,
+        (_, "takeoff_width_m") => r::WIDTH_M,
+        (_, "max_snow_depth_m") => r::SNOW_DEPTH_M,
+        (_, "space_x_m" | "jump_distance_m" | "end_x_m" | "forward_to_x_m") => r::DISTANCE_M,
+        (_, "end_y_m") => r::HEIGHT_M,
+        (_, "start_height_m") => START_HEIGHT_M,
+        (_, "spacing_m" | "sample_m") => r::SPACING_M,
+        (_, "max_flight_time_s") => r::FLIGHT_TIME_S,
+        (_, "warn_deg" | "danger_deg") => r::BACKWARD_ANGLE_DEG,
+        (_, "takeoff_x_m" | "takeoff_y_m") => r::COORDINATE_M,
+        _ => return None,
+    })
+}
+
+/// Flags that take a value but are not one plain number in a fixed range:
+/// paths, words, lists the command parses and checks itself (each element
+/// against its quantity's range), counts, and values in a chosen unit.
+#[cfg_attr(not(test), allow(dead_code))]
+pub const NOT_A_RANGED_NUMBER: &[&str] = &[
+    "profile",
+    "landing_profile",
+    "terrain",
+    "spec",
+    "csv",
+    "svg",
+    "file",
+    "out",
+    "units",
+    "format",
+    "sweep",
+    "values",
+    "efh_table",
+    "speeds_m_s",
+    "pops_m_s",
+    "frictions",
+    "cdas_m2",
+    "air_densities_kg_m3",
+    "winds_m_s",
+    "lift_drag_ratios",
+    "masses_kg",
+    "friction_count",
+    "station_step",
+];
+
+/// A parser of one number in `range`, with a message naming the range.
+fn parser(range: Range) -> ValueParser {
+    ValueParser::new(move |s: &str| -> Result<f64, String> {
+        let v: f64 = s.trim().parse().map_err(|_| format!("not a number; give {}", range.describe()))?;
+        if !v.is_finite() {
+            return Err(format!("not a finite number; give {}", range.describe()));
+        }
+        if range.contains(v) {
+            Ok(v)
+        } else {
+            Err(format!("the {} must be {}", range.quantity, range.describe()))
+        }
+    })
+}
+
+fn with_range(a: Arg, command: &str) -> Arg {
+    let Some(range) = range_for(command, a.get_id().as_str()) else { return a };
+    let help = a.get_help().map(|h| h.to_string()).unwrap_or_default();
+    a.value_parser(parser(range)).help(format!("{help} [range: {}]", range.bounds()))
+}
+
+/// `cli` with every ranged flag's parser and help set from [`range_for`].
+pub fn apply(cli: Command) -> Command {
+    let names: Vec<String> = cli.get_subcommands().map(|c| c.get_name().to_string()).collect();
+    let mut cli = cli.mut_args(|a| with_range(a, ""));
+    for name in names {
+        let n = name.clone();
+        cli = cli.mut_subcommand(&name, move |sc| sc.mut_args(|a| with_range(a, &n)));
+    }
+    cli
+}
+
+/// Checks a value that does not go through the parser (a spec file's key,
+/// an element of a list flag), naming it as `what` (`--values`, `key in FILE`).
+///
+/// # Errors
+/// The value is not finite or outside `range`.
+pub fn check(what: &str, value: f64, range: Range) -> anyhow::Result<f64> {
+    if !value.is_finite() {
+        anyhow::bail!("{what}: {value} is not a finite number; give {}", range.describe());
+    }
+    if !range.contains(value) {
+        anyhow::bail!(
+            "{what}: {} is out of range: the {} must be {}",
+            r::readable(value),
+            range.quantity,
+            range.describe()
+        );
+    }
+    Ok(value)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn every_numeric_flag_has_a_range() {
+        let cli = apply(crate::Cli::command());
+        let mut checked = 0;
+        let commands: Vec<&Command> = std::iter::once(&cli).chain(cli.get_subcommands()).collect();
+        for (i, c) in commands.iter().enumerate() {
+            let name = if i == 0 { "" } else { c.get_name() };
+            for a in c.get_arguments() {
+                let id = a.get_id().as_str();
+                if !a.get_action().takes_values() || a.is_positional() || NOT_A_RANGED_NUMBER.contains(&id) {
+                    continue;
+                }
+                assert!(range_for(name, id).is_some(), "{name} --{id} takes a value but has no range");
+                assert!(a.get_help().unwrap().to_string().contains("[range: "), "{name} --{id}: no range in --help");
+                checked += 1;
+            }
+        }
+        assert!(checked > 80, "only {checked} flags checked");
+    }
+
+    #[test]
+    fn refused_values_name_the_flag_the_value_and_the_range() {
+        let cli = apply(crate::Cli::command());
+        for (args, needle) in [
+            (vec!["parkjump", "fly", "--speed-m-s", "10", "--takeoff-deg", "20", "--mass-kg", "nan"], "--mass-kg"),
+            (vec!["parkjump", "design", "--bucket-max-g", "0.5"], "--bucket-max-g"),
+            (vec!["parkjump", "design", "--cda-range-m2", "0.2,9"], "--cda-range-m2"),
+            (
+                vec![
+                    "parkjump",
+                    "efh-surface",
+                    "--takeoff-deg",
+                    "20",
+                    "--efh-m",
+                    "1",
+                    "--end-x-m",
+                    "20",
+                    "--end-y-m",
+                    "-5",
+                    "--buildable-deg",
+                    "nan",
+                ],
+                "--buildable-deg",
+            ),
+            (vec!["parkjump", "analyze", "x.csv", "--max-takeoff-speed-m-s", "0.0009"], "--max-takeoff-speed-m-s"),
+        ] {
+            let e = cli.clone().try_get_matches_from(&args).unwrap_err();
+            let msg = e.to_string();
+            assert!(msg.contains(needle), "{args:?}: {msg}");
+            assert!(msg.contains("must be between") || msg.contains("give between"), "{args:?}: {msg}");
+            assert_eq!(e.exit_code(), 2);
+        }
+    }
+}
