@@ -98,6 +98,8 @@ pub const NOT_A_RANGED_NUMBER: &[&str] = &[
     "masses_kg",
     "friction_count",
     "station_step",
+    "host",
+    "port",
 ];
 
 /// A parser of one number in `range`, with a message naming the range.
