@@ -175,7 +175,11 @@ mod tests {
         // Sea level at T0 gives ρ0 exactly.
         assert!((air_density_kg_m3(0.0, 25.0).unwrap() - RHO0_KG_M3).abs() < 1e-12);
         // The paper's quoted 0.928 is 2 % off its own equation.
-        assert!((rho - 0.928).abs() > 0.01);
+        let quoted = crate::paper::paper_number(&crate::paper::Quantity::AirDensity {
+            altitude_m: 3000.0,
+            temperature_c: -10.0,
+        });
+        assert!((rho - quoted).abs() > 0.01, "{quoted}");
     }
 
     #[test]
@@ -188,6 +192,12 @@ mod tests {
             (2.0 * 75.0 * 9.81 * (15f64.to_radians().sin() - 0.04 * 15f64.to_radians().cos()) / (0.557 * 0.928)).sqrt();
         assert!((v - by_hand).abs() < 1e-12);
         assert!((v - 25.0).abs() < 0.05, "{v}");
+        let quoted = crate::paper::paper_number(&crate::paper::Quantity::TerminalSpeed {
+            pitch_rad: 15f64.to_radians(),
+            friction: 0.04,
+            air_density_kg_m3: 0.928,
+        });
+        assert!((v - quoted).abs() > 0.5, "{quoted}");
     }
 
     #[test]

@@ -11,6 +11,7 @@ pub mod error;
 pub mod impact;
 pub mod motion;
 pub mod numerics;
+pub mod paper;
 pub mod ranges;
 pub mod surfaces;
 pub mod sweep;

@@ -794,7 +794,19 @@ mod tests {
         let (vt90, s90) = (c90.terminal_speed_m_s(p).unwrap(), c90.distance_to_terminal_fraction_m(p, 0.8).unwrap());
         let (vt928, s928) =
             (c928.terminal_speed_m_s(p).unwrap(), c928.distance_to_terminal_fraction_m(p, 0.8).unwrap());
-        assert!((0.8 * vt90 - 20.3).abs() < 0.05 && (s90 - 150.0).abs() < 5.0, "{vt90} {s90}");
+        let (v80, s80) = (
+            crate::paper::paper_number(&crate::paper::Quantity::TerminalSpeedFraction {
+                pitch_rad: p,
+                friction: 0.04,
+                fraction: 0.8,
+            }),
+            crate::paper::paper_number(&crate::paper::Quantity::DistanceToTerminalFraction {
+                pitch_rad: p,
+                friction: 0.04,
+                fraction: 0.8,
+            }),
+        );
+        assert!((0.8 * vt90 - v80).abs() < 0.05 && (s90 - s80).abs() < 5.0, "{vt90} {s90}");
         assert!((0.8 * vt928 - 20.0).abs() < 0.05 && (s928 - 148.2).abs() < 0.1, "{vt928} {s928}");
         // The slide on the straight slope equals the closed form, both
         // frictions of Fig. 2.
@@ -828,7 +840,11 @@ mod tests {
         // III.B: a 100 m approach lands "about 32 m" at low friction: the
         // model gives 31.7 m.
         let low = point(100.0, 0.04);
-        assert!((low.landing_x_m - 32.0).abs() < 1.0, "{low:?}");
+        let quoted = crate::paper::paper_number(&crate::paper::Quantity::LandingDistanceAfterApproach {
+            friction: crate::paper::FrictionEnd::Low,
+            approach_length_m: 100.0,
+        });
+        assert!((low.landing_x_m - quoted).abs() < 1.0, "{low:?}");
         // "About 18 m" at high friction disagrees with the model (9.7 m, just
         // past the knuckle) and with the paper's own Fig. 6b, where the
         // high-friction rider needs about 95 m just to reach the knuckle at
@@ -852,7 +868,8 @@ mod tests {
         // Fig. 6a (μ = 0.04): 2 g at about 90 m for R = 15 m, about 150 m for
         // R = 20 m. Root-solved on a coarse two-point bracket.
         let opts = ApproachOptions { length_tol_m: 0.1, ..ApproachOptions::default() };
-        for (radius, paper, lo, hi) in [(15.0, 90.0, 60.0, 120.0), (20.0, 150.0, 110.0, 180.0)] {
+        for (radius, lo, hi) in [(15.0, 60.0, 120.0), (20.0, 110.0, 180.0)] {
+            let paper = crate::paper::paper_number(&crate::paper::Quantity::ApproachAtRadialLimit { radius_m: radius });
             let spec = ApproachStudySpec {
                 geometry: paper_geometry(0.0, radius),
                 friction_count: 1,
@@ -899,8 +916,10 @@ mod tests {
         // agrees with Fig. 6b (±4 m, reading a length off a 0–200 m axis);
         // the 75 m of the Fig. 5b text is 23 m short of the model (see
         // `fig5_landing_distances_at_a_hundred_metres`).
-        assert!((k_low - 45.0).abs() < 4.0, "{k_low}");
-        assert!((k_high - 95.0).abs() < 4.0, "{k_high}");
+        use crate::paper::{paper_number_in, FrictionEnd, Quantity};
+        let fig6b = |end| paper_number_in(Some("Fig. 6(b)"), &Quantity::ApproachToClearKnuckle(end));
+        assert!((k_low - fig6b(FrictionEnd::Low)).abs() < 4.0, "{k_low}");
+        assert!((k_high - fig6b(FrictionEnd::High)).abs() < 4.0, "{k_high}");
         // At the refined length the rider lands at the knuckle.
         let at = point(k_low, 0.04);
         assert!((at.landing_x_m - 9.1).abs() < 0.05, "{at:?}");

@@ -433,11 +433,16 @@ mod tests {
         // needs θ_T + θ_L = 63°. Assumption: θ_T = θ_L = 31.5° (the paper's
         // "θ_T = θ_L ∼ 30°"), so x_L = 7.59 m — a plausible jump over a ~6 m
         // deck. With θ_T = θ_L = 30° exactly, Eq. 19 gives 123°, not 126°.
-        let x_l = 63f64.to_radians() * 8.1 * deg(31.5).cos();
+        use crate::paper::{paper_number, Quantity};
+        let (phi, big_phi) =
+            (paper_number(&Quantity::InversionRotation), paper_number(&Quantity::InversionTotalBackwardAngle));
+        let x_l = phi.to_radians() * 8.1 * deg(31.5).cos();
         assert!((x_l - 7.594).abs() < 1e-3 && x_l > 6.0);
+        // The paper's claims are computed on this case (x_L rounded to 7.59 m).
+        assert!((x_l - crate::paper::setups::SEC4_JUMP_DISTANCE_M).abs() < 5e-3);
         let i = inversion(&spec(7.2, 8.1, 31.5, 31.5, x_l)).unwrap();
-        assert!((i.rotation_deg - 63.0).abs() < 1e-9, "{}", i.rotation_deg);
-        assert!((i.total_backward_angle_deg - 126.0).abs() < 1e-9);
+        assert!((i.rotation_deg - phi).abs() < 1e-9, "{}", i.rotation_deg);
+        assert!((i.total_backward_angle_deg - big_phi).abs() < 1e-9);
         assert_eq!(i.risk, InversionRisk::Danger);
         assert!((i.omega_rad_s - 0.8889).abs() < 1e-4 && (i.flight_time_s - 1.237).abs() < 1e-3);
         // The 30°/30° reading: φ = 63° needs x_L = 7.71 m and gives Φ = 123°.
@@ -447,6 +452,7 @@ mod tests {
         // Straight section: 7.2 m/s → 2.16 m ≈ "about 2.2 m" (USTPC, 0.3 s);
         // the Nordic 0.25 s rule gives 1.8 m.
         assert!((i.ustpc_straight.required_m - 2.16).abs() < 1e-12);
+        assert!((i.ustpc_straight.required_m - paper_number(&Quantity::InversionMinimumStraightTakeoff)).abs() < 0.05);
         assert!((i.nordic_straight.required_m - 1.8).abs() < 1e-12);
         assert_eq!(i.ustpc_straight.passes, None);
         let k = inversion(&InversionSpec { straight_length_m: Some(2.0), ..spec(7.2, 8.1, 30.0, 30.0, x30) }).unwrap();

@@ -275,6 +275,7 @@ pub fn sweep_tabletop(
 mod tests {
     use super::*;
     use crate::motion::flight::{fly_numeric, FlightOptions};
+    use crate::paper::{Quantity as Q, TabletopCase};
     use crate::surfaces::Profile;
 
     /// Figure-reading precision (conventions.md).
@@ -296,6 +297,12 @@ mod tests {
         .unwrap()
     }
 
+    /// The paper's number for `quantity` of the tabletop (H, D, θL °, θT °),
+    /// from its claims ([`crate::paper`]).
+    fn paper(quantity: fn(TabletopCase) -> Q, h: f64, d: f64, tl_deg: f64, tt_deg: f64) -> f64 {
+        crate::paper::paper_number(&quantity(TabletopCase::from_deg(h, d, tl_deg, tt_deg)))
+    }
+
     fn near(got: f64, paper: f64, tol: f64, what: &str) {
         assert!((got - paper).abs() <= tol, "{what}: computed {got:.3}, paper {paper}");
     }
@@ -313,8 +320,13 @@ mod tests {
         assert!(low.deck_max_efh_m < 1.5, "{}", low.deck_max_efh_m);
         // "... increasing to 1.5 m at a distance of about 16 m" — 16.00 m;
         // "a 10 m long soft-landing region" — 9.90 m.
-        near(end(&low), 16.0, X_TOL_M, "H = 1.0 end");
-        near(low.soft_landing_length_m.unwrap(), 10.0, X_TOL_M, "H = 1.0 soft length");
+        near(end(&low), paper(Q::TabletopSoftLandingEnd, 1.0, 6.1, 30.0, 20.0), X_TOL_M, "H = 1.0 end");
+        near(
+            low.soft_landing_length_m.unwrap(),
+            paper(Q::TabletopSoftLandingLength, 1.0, 6.1, 30.0, 20.0),
+            X_TOL_M,
+            "H = 1.0 soft length",
+        );
         // "drops rapidly ... after the deck": 0.03 m just past the knuckle.
         assert!(low.knuckle_efh_landing_m < 0.1);
         let high = fig(2.0, 6.1, 30.0, 20.0);
@@ -324,8 +336,13 @@ mod tests {
         assert!(deck.iter().all(|&e| e > 1.5));
         assert!(high.knuckle_efh_landing_m < 1.5, "acceptable after the knuckle");
         // "increasing quickly again to 1.5 m at about 13 m" — 13.12 m; "about 7 m" — 7.02 m.
-        near(end(&high), 13.0, X_TOL_M, "H = 2.0 end");
-        near(high.soft_landing_length_m.unwrap(), 7.0, X_TOL_M, "H = 2.0 soft length");
+        near(end(&high), paper(Q::TabletopSoftLandingEnd, 2.0, 6.1, 30.0, 20.0), X_TOL_M, "H = 2.0 end");
+        near(
+            high.soft_landing_length_m.unwrap(),
+            paper(Q::TabletopSoftLandingLength, 2.0, 6.1, 30.0, 20.0),
+            X_TOL_M,
+            "H = 2.0 soft length",
+        );
     }
 
     #[test]
@@ -341,14 +358,24 @@ mod tests {
         // "drops to a very small value" — 0.02 m; "1.5 m again at about 18 m" —
         // 18.20 m; "fairly long, ~12 m" — 12.10 m.
         assert!(t10.knuckle_efh_landing_m < 0.05);
-        near(end(&t10), 18.0, X_TOL_M, "θT = 10° end");
-        near(t10.soft_landing_length_m.unwrap(), 12.0, X_TOL_M, "θT = 10° soft length");
+        near(end(&t10), paper(Q::TabletopSoftLandingEnd, 1.5, 6.1, 30.0, 10.0), X_TOL_M, "θT = 10° end");
+        near(
+            t10.soft_landing_length_m.unwrap(),
+            paper(Q::TabletopSoftLandingLength, 1.5, 6.1, 30.0, 10.0),
+            X_TOL_M,
+            "θT = 10° soft length",
+        );
         let t30 = fig(1.5, 6.1, 30.0, 30.0);
         // "rises quickly along the deck" — to 2.12 m; "1.5 m again at about 12 m" —
         // 11.88 m; "about 6 m long" — 5.78 m.
         assert!(t30.knuckle_efh_deck_m > 2.0);
-        near(end(&t30), 12.0, X_TOL_M, "θT = 30° end");
-        near(t30.soft_landing_length_m.unwrap(), 6.0, X_TOL_M, "θT = 30° soft length");
+        near(end(&t30), paper(Q::TabletopSoftLandingEnd, 1.5, 6.1, 30.0, 30.0), X_TOL_M, "θT = 30° end");
+        near(
+            t30.soft_landing_length_m.unwrap(),
+            paper(Q::TabletopSoftLandingLength, 1.5, 6.1, 30.0, 30.0),
+            X_TOL_M,
+            "θT = 30° soft length",
+        );
     }
 
     #[test]
@@ -358,20 +385,40 @@ mod tests {
         let l30 = fig(1.5, 6.1, 30.0, 20.0);
         // "for both cases the EFH for landing on the deck rises with distance to
         // about 1.8 m at the knuckle" — 1.83 m for both.
-        near(l10.knuckle_efh_deck_m, 1.8, EFH_TOL_M, "deck at knuckle");
+        near(
+            l10.knuckle_efh_deck_m,
+            paper(Q::TabletopKnuckleEfhDeck, 1.5, 6.1, 10.0, 20.0),
+            EFH_TOL_M,
+            "deck at knuckle",
+        );
         assert_eq!(l10.knuckle_efh_deck_m, l30.knuckle_efh_deck_m);
         // θL = 10°: "starts at about 1.1 m just after the knuckle" — 1.12 m;
         // "1.5 m at a distance of about 9 m" — 9.03 m; "only ~3 m" — 2.93 m.
-        near(l10.knuckle_efh_landing_m, 1.1, EFH_TOL_M, "θL = 10° after knuckle");
-        near(end(&l10), 9.0, X_TOL_M, "θL = 10° end");
-        near(l10.soft_landing_length_m.unwrap(), 3.0, X_TOL_M, "θL = 10° soft length");
+        near(
+            l10.knuckle_efh_landing_m,
+            paper(Q::TabletopKnuckleEfhLanding, 1.5, 6.1, 10.0, 20.0),
+            EFH_TOL_M,
+            "θL = 10° after knuckle",
+        );
+        near(end(&l10), paper(Q::TabletopSoftLandingEnd, 1.5, 6.1, 10.0, 20.0), X_TOL_M, "θL = 10° end");
+        near(
+            l10.soft_landing_length_m.unwrap(),
+            paper(Q::TabletopSoftLandingLength, 1.5, 6.1, 10.0, 20.0),
+            X_TOL_M,
+            "θL = 10° soft length",
+        );
         // θL = 30°: "starts considerably lower" — 0.15 m; "fairly long, ~8 m" — 8.47 m.
         assert!(l30.knuckle_efh_landing_m < 0.5 * l10.knuckle_efh_landing_m);
-        near(l30.soft_landing_length_m.unwrap(), 8.0, X_TOL_M, "θL = 30° soft length");
+        near(
+            l30.soft_landing_length_m.unwrap(),
+            paper(Q::TabletopSoftLandingLength, 1.5, 6.1, 30.0, 20.0),
+            X_TOL_M,
+            "θL = 30° soft length",
+        );
         // "rises to 1.5 m at about 14 m": Eq. 16 gives 14.57 m, 0.07 m beyond
         // figure-reading precision; we assert the equation's value (the paper's
         // own "~8 m" soft length, 8.47 m, is consistent with 14.57 m).
-        assert!((end(&l30) - 14.0).abs() > X_TOL_M);
+        assert!((end(&l30) - paper(Q::TabletopSoftLandingEnd, 1.5, 6.1, 30.0, 20.0)).abs() > X_TOL_M);
         near(end(&l30), 14.571, 0.001, "θL = 30° end (Eq. 16)");
     }
 
@@ -383,15 +430,40 @@ mod tests {
         // to about 0.4 m after the deck" — 0.40 m; "rising to 1.5 m at a distance
         // of 9 m" — 9.23 m; "about 6 m long" — 6.23 m.
         near(d3.profile.stations[0].efh_m.unwrap(), 1.5, EFH_TOL_M, "D = 3 deck start");
-        near(d3.knuckle_efh_deck_m, 1.6, EFH_TOL_M, "D = 3 knuckle deck side");
-        near(d3.knuckle_efh_landing_m, 0.4, EFH_TOL_M, "D = 3 knuckle landing side");
-        near(end(&d3), 9.0, X_TOL_M, "D = 3 end");
-        near(d3.soft_landing_length_m.unwrap(), 6.0, X_TOL_M, "D = 3 soft length");
+        near(
+            d3.knuckle_efh_deck_m,
+            paper(Q::TabletopKnuckleEfhDeck, 1.5, 3.0, 30.0, 20.0),
+            EFH_TOL_M,
+            "D = 3 knuckle deck side",
+        );
+        near(
+            d3.knuckle_efh_landing_m,
+            paper(Q::TabletopKnuckleEfhLanding, 1.5, 3.0, 30.0, 20.0),
+            EFH_TOL_M,
+            "D = 3 knuckle landing side",
+        );
+        near(end(&d3), paper(Q::TabletopSoftLandingEnd, 1.5, 3.0, 30.0, 20.0), X_TOL_M, "D = 3 end");
+        near(
+            d3.soft_landing_length_m.unwrap(),
+            paper(Q::TabletopSoftLandingLength, 1.5, 3.0, 30.0, 20.0),
+            X_TOL_M,
+            "D = 3 soft length",
+        );
 
         let d6 = fig(1.5, 6.1, 30.0, 20.0);
         // "rises to about 1.8 m at the knuckle" — 1.83 m; "about 8 m long" — 8.47 m.
-        near(d6.knuckle_efh_deck_m, 1.8, EFH_TOL_M, "D = 6.1 knuckle deck side");
-        near(d6.soft_landing_length_m.unwrap(), 8.0, X_TOL_M, "D = 6.1 soft length");
+        near(
+            d6.knuckle_efh_deck_m,
+            paper(Q::TabletopKnuckleEfhDeck, 1.5, 6.1, 30.0, 20.0),
+            EFH_TOL_M,
+            "D = 6.1 knuckle deck side",
+        );
+        near(
+            d6.soft_landing_length_m.unwrap(),
+            paper(Q::TabletopSoftLandingLength, 1.5, 6.1, 30.0, 20.0),
+            X_TOL_M,
+            "D = 6.1 soft length",
+        );
         // "dropping to 0.2 m just after the knuckle": Eq. 16 gives 0.145 m
         // (0.055 m off); "rising to 1.5 m at a distance of 14 m": 14.57 m
         // (0.57 m off). Both slightly beyond figure-reading precision; the
@@ -402,8 +474,13 @@ mod tests {
         let d9 = fig(1.5, 9.1, 30.0, 20.0);
         // "rising to 1.5 m at a distance of ~19 m" — 19.43 m; "quite long, ~10 m"
         // — 10.33 m; "significantly exceeds the USTPC criterion value" before the knuckle.
-        near(end(&d9), 19.0, X_TOL_M, "D = 9.1 end");
-        near(d9.soft_landing_length_m.unwrap(), 10.0, X_TOL_M, "D = 9.1 soft length");
+        near(end(&d9), paper(Q::TabletopSoftLandingEnd, 1.5, 9.1, 30.0, 20.0), X_TOL_M, "D = 9.1 end");
+        near(
+            d9.soft_landing_length_m.unwrap(),
+            paper(Q::TabletopSoftLandingLength, 1.5, 9.1, 30.0, 20.0),
+            X_TOL_M,
+            "D = 9.1 soft length",
+        );
         assert!(d9.deck_max_efh_m > 1.5);
         // "the EFH rises to about 2.2 m at the knuckle": Eq. 16's deck branch
         // gives H + D² tan²θT / (4(D tan θT + H)) = 2.07 m (0.13 m off; likely
@@ -496,15 +573,15 @@ mod tests {
         let o = LandingOptions { spacing_m: 0.5, ..LandingOptions::default() };
         let tt = 20f64.to_radians();
         let by_h = sweep_tabletop(&base, tt, TabletopParameter::LipHeight, &[1.0, 2.0], &c, &o).unwrap();
-        near(end(&by_h[0]), 16.0, X_TOL_M, "sweep H = 1");
-        near(end(&by_h[1]), 13.0, X_TOL_M, "sweep H = 2");
+        near(end(&by_h[0]), paper(Q::TabletopSoftLandingEnd, 1.0, 6.1, 30.0, 20.0), X_TOL_M, "sweep H = 1");
+        near(end(&by_h[1]), paper(Q::TabletopSoftLandingEnd, 2.0, 6.1, 30.0, 20.0), X_TOL_M, "sweep H = 2");
         let by_t = sweep_tabletop(&base, tt, TabletopParameter::TakeoffAngle, &[10.0, 30.0], &c, &o).unwrap();
         assert!((by_t[0].takeoff_angle_deg - 10.0).abs() < 1e-12);
-        near(end(&by_t[0]), 18.0, X_TOL_M, "sweep θT = 10");
+        near(end(&by_t[0]), paper(Q::TabletopSoftLandingEnd, 1.5, 6.1, 30.0, 10.0), X_TOL_M, "sweep θT = 10");
         let by_l = sweep_tabletop(&base, tt, TabletopParameter::LandingAngle, &[10.0], &c, &o).unwrap();
-        near(end(&by_l[0]), 9.0, X_TOL_M, "sweep θL = 10");
+        near(end(&by_l[0]), paper(Q::TabletopSoftLandingEnd, 1.5, 6.1, 10.0, 20.0), X_TOL_M, "sweep θL = 10");
         let by_d = sweep_tabletop(&base, tt, TabletopParameter::Deck, &[3.0, 9.1], &c, &o).unwrap();
-        near(end(&by_d[1]), 19.0, X_TOL_M, "sweep D = 9.1");
+        near(end(&by_d[1]), paper(Q::TabletopSoftLandingEnd, 1.5, 9.1, 30.0, 20.0), X_TOL_M, "sweep D = 9.1");
         assert_eq!(by_d[1].profile.stations.last().unwrap().x_m, 49.1);
         assert!(sweep_tabletop(&base, tt, TabletopParameter::Deck, &[f64::NAN], &c, &o).is_err());
         assert!(sweep_tabletop(&base, tt, TabletopParameter::Deck, &[0.0], &c, &o).is_err());

@@ -178,14 +178,17 @@ mod tests {
         let spec_a = JumpSpec { landing_rule: LandingRule::EfhToDesignPath, ..spec.clone() };
         let da = design_jump(&spec_a).unwrap();
         let ca = compare_with_tabletop(&da, &TabletopSpec::default()).unwrap();
+        use crate::paper::{paper_number, Quantity};
         // Fig. 11 caption: landing pitch 27.6° to meet the ground at the design path.
-        assert!((c.tabletop_landing_pitch_rad.to_degrees() - 27.6).abs() < 0.1);
+        let pitch_deg = paper_number(&Quantity::Fig11TabletopLandingPitch);
+        assert!((c.tabletop_landing_pitch_rad.to_degrees() - pitch_deg).abs() < 0.1);
         // "The landing surfaces end … when intersecting with the parent slope at x ≈ 27 m".
-        assert!((c.design_path_ground_x_m - 27.0).abs() < 1.0, "{}", c.design_path_ground_x_m);
+        let end_x = paper_number(&Quantity::Fig11LandingEnd);
+        assert!((c.design_path_ground_x_m - end_x).abs() < 1.0, "{}", c.design_path_ground_x_m);
         // The tabletop is under 1.5 m only between the knuckle (9.1 m) and ≈ 22 m.
         assert_eq!(c.tabletop_under_criterion_m.len(), 1);
         let (a, b) = c.tabletop_under_criterion_m[0];
-        assert!((a - 9.15).abs() < 0.2 && (b - 22.0).abs() < 0.5, "{a} {b}");
+        assert!((a - 9.15).abs() < 0.2 && (b - paper_number(&Quantity::Fig11TabletopSoftUntil)).abs() < 0.5, "{a} {b}");
         // Model, not paper: with the bucket kept clear of every landing up to the
         // design speed, the buildable-line rule falls back to the member that is at
         // 30° on the design path, at x = 25.2 m (the paper's ≈ 23 m surface lets its

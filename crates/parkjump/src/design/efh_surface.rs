@@ -962,15 +962,23 @@ mod tests {
         // (26 m, −5.0 m) — to the quoted precision (±0.05 m/s and ±0.005 m/s
         // correspond to ±0.05 m and ±0.011 m in y) — so that is where the
         // figures' uppermost paths land.
+        let quoted = |theta: f64| {
+            crate::paper::paper_number(&crate::paper::Quantity::TakeoffSpeedThrough {
+                x_m: 26.0,
+                y_m: -5.0,
+                takeoff_angle_rad: deg(theta),
+            })
+        };
         let v10 = takeoff_speed_to_reach_m_s(26.0, -5.0, deg(10.0), G_M_S2).unwrap();
         let v25 = takeoff_speed_to_reach_m_s(26.0, -5.0, deg(25.0), G_M_S2).unwrap();
-        assert!((v10 - 18.9).abs() < 0.05, "{v10}");
-        assert!((v25 - 15.35).abs() < 0.005, "{v25}");
+        assert!((v10 - quoted(10.0)).abs() < 0.05, "{v10}");
+        assert!((v25 - quoted(25.0)).abs() < 0.005, "{v25}");
         // (26, −5) is not on the uppermost member (y_F = −6) of the h = 1 m
         // books: there y_L(26) is about −4.1 m (θ_T = 25°) and the 26 m jump
         // needs 15.79 m/s (19.16 m/s at θ_T = 10°). It is on a member inside
         // the range: y_F ≈ −7.17 m (θ_T = 25°) and −6.34 m (θ_T = 10°).
-        for (theta, v_quoted, v_top, yf_through) in [(10.0, 18.9, 19.16, -6.34), (25.0, 15.35, 15.79, -7.17)] {
+        for (theta, v_top, yf_through) in [(10.0, 19.16, -6.34), (25.0, 15.79, -7.17)] {
+            let v_quoted = quoted(theta);
             let fam =
                 efh_surface_family(deg(theta), 1.0, 30.0, (-12.0, -6.0), 7, G_M_S2, &OdeOptions::default()).unwrap();
             let speeds: Vec<f64> = fam.iter().map(|s| s.takeoff_speed_m_s(26.0).unwrap()).collect();

@@ -522,7 +522,11 @@ mod tests {
         assert!((d.design_speed_m_s - 15.0).abs() < 1.0, "{}", d.design_speed_m_s);
         // Table II: R = 15 m, θT = 25° → 6.295 m above the parent line through the
         // transition start, which on a straight slope is the ground under the lip.
-        assert!((d.lip_height_m - 6.295).abs() < 5e-4, "{}", d.lip_height_m);
+        let table_ii = crate::paper::paper_number(&crate::paper::Quantity::LipHeight {
+            takeoff_angle_rad: deg(25.0),
+            radius_m: 15.0,
+        });
+        assert!((d.lip_height_m - table_ii).abs() < 5e-4, "{}", d.lip_height_m);
     }
 
     #[test]
@@ -585,8 +589,12 @@ mod tests {
                 fly(&l, &Conditions::drag_free(), &s, &FlightOptions::default()).unwrap().landing.efh_m()
             })
             .collect();
-        // Paper: 0.639, 1.00, 1.44 (speed not stated; here the no-pop jump lands at x_F).
-        assert!((e[0] - 0.639).abs() < 0.03 && (e[1] - 1.0).abs() < 1e-6 && (e[2] - 1.44).abs() < 0.03);
+        // The paper's 0.639, 1.00, 1.44 (speed not stated; here the no-pop jump lands at x_F).
+        use crate::paper::{paper_number, Extreme, Quantity};
+        let quoted = |pop_m_s: f64, extreme: Extreme| paper_number(&Quantity::PopEfh { pop_m_s, extreme });
+        assert!((e[0] - quoted(-1.2, Extreme::Min)).abs() < 0.03, "{e:?}");
+        assert!((e[1] - quoted(0.0, Extreme::Max)).abs() < 1e-6, "{e:?}");
+        assert!((e[2] - quoted(1.2, Extreme::Max)).abs() < 0.03, "{e:?}");
         // Space box: the default jump needs ≈ 61 m; allow 50 m from the lip.
         let js =
             JumpSpec { space_box: Some(SpaceBox { max_x_m: 50.0, max_snow_depth_m: None }), ..JumpSpec::default() };

@@ -155,8 +155,12 @@ mod tests {
 
     #[test]
     fn table_ii_lip_heights_to_three_decimals() {
-        let cases = [(10.0, 15.0, 3.205), (25.0, 15.0, 6.295), (10.0, 20.0, 3.690), (25.0, 20.0, 7.506)];
-        for (t, r, h) in cases {
+        // The four rows of Table II, as the paper's claims hold them.
+        for (t, r) in [(10.0, 15.0), (25.0, 15.0), (10.0, 20.0), (25.0, 20.0)] {
+            let h = crate::paper::paper_number(&crate::paper::Quantity::LipHeight {
+                takeoff_angle_rad: f64::to_radians(t),
+                radius_m: r,
+            });
             let s = StandardTakeoff {
                 approach_pitch_rad: 15f64.to_radians(),
                 approach_length_m: 50.0,
