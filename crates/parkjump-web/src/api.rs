@@ -47,15 +47,25 @@ pub fn router(engine: Arc<dyn Engine>, options: &ServeOptions) -> Router {
         }))
 }
 
-async fn health() -> Json<Value> {
-    Json(json!({ "status": "ok", "parkjump_version": env!("CARGO_PKG_VERSION") }))
+/// 200 with the version and, per command, the files `POST /api/{command}/{output}` gives.
+async fn health(State(s): State<AppState>) -> Json<Value> {
+    let outputs: serde_json::Map<String, Value> = API_COMMANDS
+        .iter()
+        .map(|c| (c.to_string(), json!(s.engine.artifacts(c).iter().map(|a| a.name).collect::<Vec<_>>())))
+        .collect();
+    Json(json!({ "status": "ok", "parkjump_version": env!("CARGO_PKG_VERSION"), "outputs": outputs }))
 }
 
+/// A JSON 404 under `/api/`, a page elsewhere.
 async fn not_found(uri: axum::http::Uri) -> Response {
-    error(
-        StatusCode::NOT_FOUND,
-        format!("no route {} (POST /api/design, /api/analyze, /api/tabletop, /api/sweep)", uri.path()),
-    )
+    if uri.path().starts_with("/api/") {
+        error(
+            StatusCode::NOT_FOUND,
+            format!("no route {} (POST /api/design, /api/analyze, /api/tabletop, /api/sweep)", uri.path()),
+        )
+    } else {
+        crate::pages::not_found()
+    }
 }
 
 async fn run_json(State(s): State<AppState>, Path(command): Path<String>, body: Bytes) -> Response {
@@ -213,6 +223,8 @@ mod tests {
         let (s, b) = send(&app, "GET", "/api/health", Body::empty()).await;
         assert_eq!(s, StatusCode::OK);
         assert!(b.contains("\"ok\""));
+        let v: Value = serde_json::from_str(&b).unwrap();
+        assert_eq!(v["outputs"]["design"], json!(["svg"]));
         let (s, b) = send(&app, "POST", "/api/design", r#"{"slope_deg": 15}"#).await;
         assert_eq!(s, StatusCode::OK, "{b}");
         let v: Value = serde_json::from_str(&b).unwrap();

@@ -18,6 +18,7 @@
 //! - malformed JSON is a 400, bad values a 422 `{"error": "..."}`.
 
 mod api;
+mod pages;
 
 use axum::Router;
 use serde_json::{Map, Value};
@@ -109,9 +110,9 @@ impl Default for ServeOptions {
     }
 }
 
-/// The whole application.
+/// The whole application: the pages and the API.
 pub fn app(engine: Arc<dyn Engine>, options: &ServeOptions) -> Router {
-    router(engine, options)
+    pages::router().merge(router(engine, options))
 }
 
 /// Binds `host:port` (port 0: a free one), prints `listening on http://HOST:PORT`

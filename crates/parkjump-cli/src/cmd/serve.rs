@@ -5,6 +5,7 @@
 
 use crate::output::capture_json;
 use crate::Cli;
+use base64::Engine as _;
 use clap::{ArgAction, Args, CommandFactory};
 use parkjump_web::{Artifact, Engine, InputError, Inputs, Outcome, ServeOptions};
 use serde_json::Value;
@@ -49,11 +50,15 @@ fn open_browser(url: &str) {
     }
 }
 
-/// Commands' input files, given to the API as text: (the flag's key, the API key).
-/// A positional file (the survey of `analyze`) is `survey_csv`.
+/// Commands' input files: (the flag's key, the API key's stem). The API takes
+/// a file as text under `{stem}_csv`, or an XLSX workbook as base64 under
+/// `{stem}_xlsx`. A positional file (the survey of `analyze`) has the stem `survey`.
 const INPUT_FILES: &[(&str, &str)] =
-    &[("terrain", "terrain_csv"), ("landing_profile", "landing_profile_csv"), ("profile", "profile_csv")];
-const POSITIONAL_FILE_KEY: &str = "survey_csv";
+    &[("terrain", "terrain"), ("landing_profile", "landing_profile"), ("profile", "profile")];
+const POSITIONAL_FILE_STEM: &str = "survey";
+
+/// The file kinds an upload can be: (API key suffix, file extension).
+const UPLOAD_KINDS: &[&str] = &["csv", "xlsx"];
 
 /// Output flags the API returns as files: (flag, content type).
 const OUTPUT_FILES: &[(&str, &str)] =
@@ -70,7 +75,8 @@ struct Flag {
     long: String,
     value_name: Option<String>,
     switch: bool,
-    input_file: bool,
+    /// An uploaded file: `csv` (text) or `xlsx` (base64).
+    upload: Option<&'static str>,
 }
 
 fn flags(command: &str) -> Option<Vec<Flag>> {
@@ -79,22 +85,35 @@ fn flags(command: &str) -> Option<Vec<Flag>> {
     let mut out: Vec<Flag> = Vec::new();
     for arg in root.get_arguments().chain(sub.get_arguments()) {
         let value_name = arg.get_value_names().and_then(|v| v.first()).map(|s| s.to_string());
-        let (key, long, input_file) = match arg.get_long() {
+        let (stem, long) = match arg.get_long() {
             Some(long) => {
                 let key = long.replace('-', "_");
                 match INPUT_FILES.iter().find(|(f, _)| *f == key) {
-                    Some((_, text_key)) => (text_key.to_string(), long.to_string(), true),
-                    None => (key, long.to_string(), false),
+                    Some((_, stem)) => (Some(*stem), long.to_string()),
+                    None => {
+                        if !out.iter().any(|f| f.key == key) {
+                            let switch = matches!(arg.get_action(), ArgAction::SetTrue);
+                            out.push(Flag { key, long: long.to_string(), value_name, switch, upload: None });
+                        }
+                        continue;
+                    }
                 }
             }
-            None if arg.is_positional() => (POSITIONAL_FILE_KEY.to_string(), String::new(), true),
+            None if arg.is_positional() => (Some(POSITIONAL_FILE_STEM), String::new()),
             None => continue,
         };
-        if out.iter().any(|f| f.key == key) {
-            continue;
+        for kind in UPLOAD_KINDS {
+            let key = format!("{}_{kind}", stem.unwrap_or_default());
+            if !out.iter().any(|f| f.key == key) {
+                out.push(Flag {
+                    key,
+                    long: long.clone(),
+                    value_name: value_name.clone(),
+                    switch: false,
+                    upload: Some(kind),
+                });
+            }
         }
-        let switch = matches!(arg.get_action(), ArgAction::SetTrue);
-        out.push(Flag { key, long, value_name, switch, input_file });
     }
     Some(out)
 }
@@ -102,7 +121,7 @@ fn flags(command: &str) -> Option<Vec<Flag>> {
 /// Keys that do not reach the command: output switches and paths on the server.
 fn refused(f: &Flag) -> bool {
     let path = matches!(f.value_name.as_deref(), Some("FILE" | "DIR"));
-    matches!(f.key.as_str(), "json" | "help" | "version") || (path && !f.input_file)
+    matches!(f.key.as_str(), "json" | "help" | "version") || (path && f.upload.is_none())
 }
 
 /// The flag's value as one command-line word.
@@ -150,9 +169,18 @@ impl CliEngine {
                 continue;
             }
             let text = word(key, value)?;
-            if f.input_file {
-                let path = dir.join(format!("{key}.csv"));
-                std::fs::write(&path, &text)
+            if let Some(kind) = f.upload {
+                if f.long.is_empty() && positional.is_some() {
+                    return Err(InputError::new(format!("{key}: give one survey (survey_csv or survey_xlsx)")));
+                }
+                let bytes = match kind {
+                    "xlsx" => base64::engine::general_purpose::STANDARD
+                        .decode(text.trim())
+                        .map_err(|e| InputError::new(format!("{key}: not base64 ({e})")))?,
+                    _ => text.into_bytes(),
+                };
+                let path = dir.join(format!("{key}.{kind}"));
+                std::fs::write(&path, bytes)
                     .map_err(|e| InputError::new(format!("{key}: cannot store the uploaded file ({e})")))?;
                 let path = path.to_string_lossy().into_owned();
                 if f.long.is_empty() {
@@ -188,21 +216,26 @@ impl CliEngine {
             }
             m = m.replace(&format!("--{}", f.long), &f.key);
         }
-        for key in INPUT_FILES.iter().map(|(_, k)| *k).chain([POSITIONAL_FILE_KEY]) {
-            m = m.replace(&dir.join(format!("{key}.csv")).to_string_lossy().into_owned(), key);
-        }
-        m
+        upload_paths_to_keys(&m, dir)
     }
+}
+
+/// `text` with the temporary path of every upload replaced by the upload's key.
+fn upload_paths_to_keys(text: &str, dir: &Path) -> String {
+    let mut t = text.to_string();
+    for stem in INPUT_FILES.iter().map(|(_, k)| *k).chain([POSITIONAL_FILE_STEM]) {
+        for kind in UPLOAD_KINDS {
+            let key = format!("{stem}_{kind}");
+            t = t.replace(&*dir.join(format!("{key}.{kind}")).to_string_lossy(), &key);
+        }
+    }
+    t
 }
 
 /// Replaces the temporary path of every upload in `v`'s texts by the upload's key.
 fn uploads_by_key(v: &mut Value, dir: &Path) {
     match v {
-        Value::String(s) if s.contains(&*dir.to_string_lossy()) => {
-            for key in INPUT_FILES.iter().map(|(_, k)| *k).chain([POSITIONAL_FILE_KEY]) {
-                *s = s.replace(&*dir.join(format!("{key}.csv")).to_string_lossy(), key);
-            }
-        }
+        Value::String(s) if s.contains(&*dir.to_string_lossy()) => *s = upload_paths_to_keys(s, dir),
         Value::Array(items) => items.iter_mut().for_each(|x| uploads_by_key(x, dir)),
         Value::Object(m) => m.values_mut().for_each(|x| uploads_by_key(x, dir)),
         _ => {}
@@ -270,7 +303,7 @@ mod tests {
         let inputs = v["inputs"].as_object_mut().expect("an inputs object");
         for x in inputs.values_mut() {
             if x.as_str() == Some(path) {
-                *x = json!(POSITIONAL_FILE_KEY);
+                *x = json!("survey_csv");
             }
         }
     }

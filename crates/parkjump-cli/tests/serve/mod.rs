@@ -223,3 +223,48 @@ fn each_error_code() {
     let (status, _) = server.post("/api/design", &json!({}));
     assert_eq!(status, 200);
 }
+
+#[test]
+fn pages_are_served_with_their_assets() {
+    let server = Server::start();
+    for page in ["/", "/analyze", "/tabletop", "/sweep"] {
+        let (status, html) = server.request("GET", page, b"");
+        assert_eq!(status, 200, "{page}");
+        assert!(html.contains("/assets/app.js") && html.contains("id=\"figure\""), "{page}");
+        assert!(html.contains("id=\"warnings\""), "{page}");
+        assert!(!html.contains("http://") && !html.contains("https://"), "{page} refers outside the server");
+    }
+    let (_, analyze) = server.request("GET", "/analyze", b"");
+    assert!(analyze.contains("name=\"survey\"") && analyze.contains("name=\"takeoff_deg\""));
+    assert!(analyze.contains("id=\"stations\""));
+    for asset in ["/assets/app.js", "/assets/app.css", "/assets/example-survey.csv", "/favicon.ico"] {
+        let (status, body) = server.request("GET", asset, b"");
+        assert_eq!(status, 200, "{asset}");
+        assert!(!body.contains("https://"), "{asset} refers outside the server");
+    }
+    let (status, _) = server.request("PUT", "/", b"");
+    assert_eq!(status, 405);
+}
+
+/// Every input of the design page is an API key of `design`: the page cannot
+/// send a key the CLI does not take.
+#[test]
+fn every_page_input_is_an_api_key() {
+    let server = Server::start();
+    for (page, command) in [("/", "design"), ("/analyze", "analyze"), ("/tabletop", "tabletop"), ("/sweep", "sweep")] {
+        let (_, html) = server.request("GET", page, b"");
+        for chunk in html.split("<input").chain(html.split("<select")).skip(1) {
+            let tag = &chunk[..chunk.find('>').unwrap()];
+            let Some(name) = tag.split("name=\"").nth(1).map(|r| &r[..r.find('"').unwrap()]) else { continue };
+            if tag.contains("data-local") || name == "survey" || name.ends_with("_csv") {
+                continue;
+            }
+            // An empty value for every key would be a default; a null is "not given".
+            let (status, text) = server.post(&format!("/api/{command}"), &json!({ name: null }));
+            assert!(
+                status == 200 || (status == 422 && !error_of(&text).contains("unknown input")),
+                "{page}: input {name} is not an input of {command}: {text}"
+            );
+        }
+    }
+}
