@@ -788,7 +788,13 @@ fn efh_surface_and_compare() {
 #[test]
 fn design_bad_input_fails_fast_with_the_value() {
     fails(&["design", "--slope-deg", "15", "--approach-length-m", "40", "--takeoff-deg", "-20"], "takeoff");
-    fails(&["design", "--slope-deg", "15", "--approach-length-m", "5", "--takeoff-deg", "25"], "stops");
+    // A 5 m approach reaches a lip with a self-consistent short takeoff (issue 8.6),
+    // only 0.89 m high; the rider stops where even no ramp is too much.
+    fails(
+        &["design", "--slope-deg", "15", "--approach-length-m", "5", "--takeoff-deg", "25"],
+        "too large for the slope",
+    );
+    fails(&["design", "--slope-deg", "5", "--approach-length-m", "5", "--friction-range", "0.08,0.12"], "stops");
     fails(&["design", "--efh-m", "0"], "--efh-m");
     fails(&["design", "--efh-m", "4.9", "--approach-length-m", "40", "--takeoff-deg", "10"], "too large for the slope");
     fails(&["design", "--space-x-m", "3"], "max_x_m = 3");

@@ -112,6 +112,21 @@ pub enum Error {
         /// How far below, m.
         depth_m: f64,
     },
+    /// The design rider leaves the snow on the approach, before the lip, so
+    /// the lip speed (the design speed) depends on how they land again.
+    #[error(
+        "the design rider leaves the snow at x = {x_m:.2} m, {before_lip_m:.2} m before the lip, at {speed_m_s:.2} m/s \
+         (a crest of the approach taken fast): the design speed would depend on how they land again; smooth the \
+         approach there, start lower, or give the design speed (design_speed_override_m_s)"
+    )]
+    LeavesSnowBeforeLip {
+        /// Where the rider leaves the snow, ground-frame x, m.
+        x_m: f64,
+        /// How far before the lip, horizontally, m.
+        before_lip_m: f64,
+        /// Speed there, m/s.
+        speed_m_s: f64,
+    },
     /// An integration needed more steps than allowed.
     #[error(
         "integration did not finish within {max_steps} steps (at t = {at}); tighten the input or raise the step limit"

@@ -521,6 +521,14 @@ fn design_warnings(d: &JumpDesign, checks: &[Criterion], run: &mut Run) {
     for c in checks.iter().filter(|c| c.pass == Some(false)) {
         run.warn(criterion_warning(c));
     }
+    if let Some(l) = d.left_snow_before_lip {
+        run.warn(format!(
+            "the design rider leaves the snow at x = {:.2} m, {:.2} m before the lip, at {:.2} m/s (a crest of the \
+             approach taken fast); the transition's numbers assume they land again on the approach: smooth the \
+             approach there",
+            l.x_m, l.before_lip_m, l.speed_m_s
+        ));
+    }
 }
 
 fn write_profile_csv(d: &JumpDesign, path: &Path, run: &mut Run) -> anyhow::Result<()> {

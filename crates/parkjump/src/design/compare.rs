@@ -189,21 +189,28 @@ mod tests {
         assert_eq!(c.tabletop_under_criterion_m.len(), 1);
         let (a, b) = c.tabletop_under_criterion_m[0];
         assert!((a - 9.15).abs() < 0.2 && (b - paper_number(&Quantity::Fig11TabletopSoftUntil)).abs() < 0.5, "{a} {b}");
-        // Model, not paper: with the bucket kept clear of every landing up to the
-        // design speed, the buildable-line rule falls back to the member that is at
-        // 30° on the design path, at x = 25.2 m (the paper's ≈ 23 m surface lets its
-        // 30° line meet the ground exactly at the path, leaving no room for a bucket
-        // before the landing). EFH then stays at h = 1 m to x_L and never reaches
-        // 1.5 m before the bucket (paper: exceeds after ≈ 27 m on its lower surface).
-        assert!((d.efh_end_x_from_lip_m - 25.22).abs() < 0.05, "{}", d.efh_end_x_from_lip_m);
-        assert!(ca.constant_exceeds_criterion_from_m.is_none() && c.constant_exceeds_criterion_from_m.is_none());
-        // Snow per metre of width: the model gives ≈ 107 m² (constant EFH, to the
-        // bucket end) and ≈ 91 m² (tabletop), against the paper's 76.2 and 72.3.
-        // Both include the transition and the 4 m takeoff from the transition start;
-        // the paper's integration range is not stated (likely the landing alone,
-        // and its constant-EFH surface is the lower 23 m one). The ordering and the
-        // "small extra cost" (here +18 %, paper +5 %) are what the model supports.
+        // The buildable-line rule (Fig. 11b): the member whose 30° line carries the
+        // design landing ends at x = 23.6 m (paper: "≈ 23 m"), the bucket starts
+        // where the design path lands (26.6 m), and the EFH rises along the straight
+        // part to exceed 1.5 m from 26.8 m (paper: "after ≈ 27 m"). Until issue 8.6
+        // the search for this member started at the lip, where the 30° line leaves
+        // no room for a bucket, missed the bracket and silently built rule A (the
+        // member at 30° on the design path, ending at 25.2 m, EFH h to x_L).
+        assert_eq!(d.surface_choice, crate::design::jump::SurfaceChoice::BuildableLine);
+        assert!((d.efh_end_x_from_lip_m - 23.57).abs() < 0.05, "{}", d.efh_end_x_from_lip_m);
+        assert!((d.bucket_start_x_from_lip_m - d.jump_length_m).abs() < 1e-6);
+        let exceeds = c.constant_exceeds_criterion_from_m.expect("EFH rises above 1.5 m on the straight part");
+        assert!((exceeds - 27.0).abs() < 0.5, "{exceeds}");
+        assert!((da.efh_end_x_from_lip_m - 25.22).abs() < 0.05, "{}", da.efh_end_x_from_lip_m);
+        assert!(ca.constant_exceeds_criterion_from_m.is_none());
+        // Snow per metre of width: the model gives ≈ 98.7 m² (buildable line, to the
+        // bucket end), ≈ 107 m² (rule A) and ≈ 91 m² (tabletop), against the paper's
+        // 76.2 and 72.3. All include the transition and the 4 m takeoff from the
+        // transition start; the paper's integration range is not stated (likely the
+        // landing alone). The ordering and the "small extra cost" (here +8.7 %,
+        // paper +5 %) are what the model supports.
         assert!(c.constant_snow_area_m2 > c.tabletop_snow_area_m2);
-        assert!((c.tabletop_snow_area_m2 - 90.8).abs() < 0.5 && (c.constant_snow_area_m2 - 107.3).abs() < 0.5);
+        assert!((c.tabletop_snow_area_m2 - 90.8).abs() < 0.5 && (c.constant_snow_area_m2 - 98.7).abs() < 0.5);
+        assert!((ca.constant_snow_area_m2 - 107.2).abs() < 0.5);
     }
 }

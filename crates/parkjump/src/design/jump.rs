@@ -60,7 +60,7 @@ use serde::Serialize;
 pub use super::member::SurfaceChoice;
 pub use super::snow::{BuildRow, JumpPart, LANDING_TAPER_RAD};
 pub use super::spec::{JumpSpec, LandingRule, Parent, SpaceBox, TransitionSpec};
-pub use super::takeoff::{approach_length_for_start_height_m, MAX_APPROACH_M, TAKEOFF_TIME_S};
+pub use super::takeoff::{approach_length_for_start_height_m, LeftSnow, MAX_APPROACH_M, TAKEOFF_TIME_S};
 pub use super::MAX_LANDING_X_M;
 
 /// Lowest takeoff angle the space-box search goes down to, rad (3°): below it
@@ -112,6 +112,10 @@ pub struct JumpDesign {
     pub transition_radius_m: f64,
     /// Peak N/(mg) of the design rider in the transition.
     pub transition_peak_normal_g: f64,
+    /// Where the design rider leaves the snow before the lip, if anywhere
+    /// (possible only with a given design speed: otherwise it is
+    /// [`Error::LeavesSnowBeforeLip`]); a warning to show.
+    pub left_snow_before_lip: Option<LeftSnow>,
     /// x where the transition starts, m.
     pub transition_start_x_m: f64,
     /// Lip (x, y), m.
@@ -398,6 +402,7 @@ fn design_at(spec: &JumpSpec, theta: f64, steps: usize) -> Result<JumpDesign> {
         takeoff_length_m: t.takeoff.length,
         transition_radius_m: t.takeoff.radius,
         transition_peak_normal_g: t.peak_normal_g,
+        left_snow_before_lip: t.left_snow,
         transition_start_x_m: t.takeoff.transition_start_x,
         lip_m: lip,
         lip_height_m: lip_height,
@@ -711,5 +716,118 @@ mod tests {
         let l = Launch::from_lip(popped.design_speed_m_s, popped.takeoff_angle_rad).with_pop(1.2);
         let f = fly(&l, &Conditions::drag_free(), &popped.landing_from_lip, &FlightOptions::default()).unwrap();
         assert!((f.landing.x_m - popped.jump_length_m).abs() < 1e-6);
+    }
+
+    /// The design path (design speed and pop) lands at x_L on the built
+    /// landing with EFH h (drag-free, as designed): the design's own check.
+    fn assert_design_path_lands_at_x_l(d: &JumpDesign, pop_m_s: f64, h: f64) {
+        let l = Launch::from_lip(d.design_speed_m_s, d.takeoff_angle_rad).with_pop(pop_m_s);
+        let f = fly(&l, &Conditions::drag_free(), &d.landing_from_lip, &FlightOptions::default()).unwrap();
+        assert!((f.landing.x_m - d.jump_length_m).abs() < 1e-6, "{} vs {}", f.landing.x_m, d.jump_length_m);
+        // At x_L the member ends (rule A), so the EFH there is h (Eq. 20's boundary condition).
+        if d.surface_choice != SurfaceChoice::BuildableLine && pop_m_s == 0.0 {
+            assert!((f.landing.efh_m() - h).abs() < 1e-4, "EFH {} vs {h}", f.landing.efh_m());
+        }
+    }
+
+    fn short_slope(efh_m: f64, takeoff_length_m: Option<f64>) -> JumpSpec {
+        JumpSpec {
+            parent: Parent::Slope { pitch_rad: deg(10.0) },
+            approach_length_m: 20.0,
+            takeoff_angle_rad: deg(20.0),
+            efh_m,
+            takeoff_length_m,
+            ..JumpSpec::default()
+        }
+    }
+
+    #[test]
+    fn takeoff_length_is_the_self_consistent_one_even_where_4_m_stops_the_rider() {
+        // Issue 8.6: a 4 m first guess stops the rider on this short slope, but
+        // L_TO = 0.3 s × v(L_TO) has a root near 1.3 m.
+        let d = design_jump(&short_slope(0.5, None)).unwrap();
+        assert!((d.takeoff_length_m - 1.3).abs() < 0.05, "{}", d.takeoff_length_m);
+        assert!((d.takeoff_length_m - TAKEOFF_TIME_S * d.design_speed_m_s).abs() < 1e-6);
+        assert_design_path_lands_at_x_l(&d, 0.0, 0.5);
+        // And the fixed point agrees with the default design's old iteration to
+        // 1e-4 m (its convergence test), here on the default jump.
+        let d = design_jump(&JumpSpec::default()).unwrap();
+        assert!((d.takeoff_length_m - TAKEOFF_TIME_S * d.design_speed_m_s).abs() < 1e-6);
+    }
+
+    #[test]
+    fn member_search_skips_the_stretch_where_no_member_exists() {
+        // Issue 8.6: with h = 1 m near the lip of this slow jump, E < h (Eq. 20 has
+        // no member there); the search used to start there and fail on NaN.
+        for h in [0.5, 1.0, 1.5] {
+            let d = design_jump(&short_slope(h, Some(1.2971))).unwrap_or_else(|e| panic!("h = {h}: {e}"));
+            assert_design_path_lands_at_x_l(&d, 0.0, h);
+        }
+        // Low design speeds (1–4 m/s, inside the stated 1–60 m/s range).
+        for v in [1.0, 2.0, 3.0, 4.0] {
+            let d = design_jump(&JumpSpec { design_speed_override_m_s: Some(v), ..JumpSpec::default() })
+                .unwrap_or_else(|e| panic!("{v} m/s: {e}"));
+            assert_eq!(d.design_speed_m_s, v);
+            assert_design_path_lands_at_x_l(&d, 0.0, 1.0);
+        }
+    }
+
+    #[test]
+    fn negative_design_pops_are_designed() {
+        // Issue 8.6: every negative design pop used to fail. A rider who pops down at
+        // the design speed lands at x_L on the built landing.
+        for pop in [-0.5, -1.0, -2.6, -3.0] {
+            let d = design_jump(&JumpSpec { design_pop_m_s: pop, ..JumpSpec::default() })
+                .unwrap_or_else(|e| panic!("pop {pop}: {e}"));
+            assert_design_path_lands_at_x_l(&d, pop, 1.0);
+            // Up to x_L the landing is the member: EFH h by Eq. 14 for the no-pop jumps.
+            let x = 0.5 * (d.efh_edge_x_from_lip_m + d.jump_length_m);
+            let p = d.landing_from_lip.eval(x);
+            let e = efh_drag_free_m(x, p.y_m, p.slope, d.takeoff_angle_rad).unwrap();
+            assert!((e - 1.0).abs() < 1e-3, "pop {pop}: EFH {e} at {x}");
+        }
+    }
+
+    #[test]
+    fn buildable_line_rule_is_built_not_silently_replaced() {
+        // The Fig. 11 rule on the default jump: near the lip the buildable line meets
+        // the ground at once (no room for a bucket), so the bracket [lip, ground]
+        // did not change sign and the design silently fell back to the EFH rule.
+        let a = design_jump(&JumpSpec::default()).unwrap();
+        let b = design_jump(&JumpSpec { landing_rule: LandingRule::BuildableLineToDesignPath, ..JumpSpec::default() })
+            .unwrap();
+        assert_eq!(b.surface_choice, SurfaceChoice::BuildableLine);
+        // The bucket starts exactly where the design path lands (the rule's definition).
+        assert!((b.bucket_start_x_from_lip_m - b.jump_length_m).abs() < 1e-6);
+        // Cheaper than the EFH rule (Fig. 11's point).
+        assert!(b.snow_area_m2 < a.snow_area_m2, "{} vs {}", b.snow_area_m2, a.snow_area_m2);
+        assert_design_path_lands_at_x_l(&b, 0.0, 1.0);
+    }
+
+    /// A terrain like the 15° slope with 0.5 m bumps of issue 8: the design rider
+    /// leaves the snow at a crest 40 m down (above ~11 m/s, v²κ > g cos α).
+    fn bumpy_terrain() -> Arc<dyn Profile> {
+        use crate::surfaces::{MeasuredProfile, SmoothingOptions};
+        let y = |x: f64| -x * deg(15.0).tan() - 0.5 * (2.0 * std::f64::consts::PI * x / 15.0).sin();
+        let pts: Vec<(f64, f64)> = (0..=3000).map(|i| i as f64 * 0.1).map(|x| (x, y(x))).collect();
+        Arc::new(MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap())
+    }
+
+    #[test]
+    fn a_rider_who_leaves_the_snow_before_the_lip_is_never_a_silent_0_g() {
+        let spec = JumpSpec { parent: Parent::Terrain(bumpy_terrain()), ..JumpSpec::default() };
+        // The design speed depends on it: an error with the place.
+        match design_jump(&spec).unwrap_err() {
+            Error::LeavesSnowBeforeLip { x_m, before_lip_m, speed_m_s } => {
+                assert!((x_m - 39.6).abs() < 1.0 && before_lip_m > 30.0 && speed_m_s > 10.0, "{x_m} {speed_m_s}");
+            }
+            e => panic!("{e}"),
+        }
+        // With the design speed given: designed, the place reported, and the
+        // transition's peak measured (not 0 g).
+        let d = design_jump(&JumpSpec { design_speed_override_m_s: Some(16.0), ..spec }).unwrap();
+        let l = d.left_snow_before_lip.expect("the crest is reported");
+        assert!((l.x_m - 39.6).abs() < 1.0);
+        assert!(d.transition_peak_normal_g > 2.0, "{}", d.transition_peak_normal_g);
     }
 }

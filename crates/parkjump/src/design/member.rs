@@ -10,6 +10,7 @@
 use super::spec::{JumpSpec, LandingRule, Parent};
 use super::{MAX_LANDING_X_M, SCAN_STEP_M, X_TOL_M};
 use crate::error::{Error, Result};
+use crate::numerics::bracket::{bisect_to_non_negative, first_root, first_sign_change, steps_of};
 use crate::numerics::root::brent;
 use serde::Serialize;
 
@@ -105,7 +106,7 @@ impl LipFrame<'_> {
         }
     }
     /// Energy height E = v²/2g of the drag-free jump through (x, y), m.
-    fn energy(&self, x: f64, y: f64) -> f64 {
+    pub(crate) fn energy(&self, x: f64, y: f64) -> f64 {
         x * x / (4.0 * self.cos2_t * (x * self.tan_t - y)) - y
     }
     /// Eq. 20 tangent angle of the member through (x, y), rad (NaN if none).
@@ -178,76 +179,124 @@ pub(crate) struct Choice {
     pub tail: Tail,
 }
 
-pub(crate) fn choose_member(f: &LipFrame, rule: LandingRule, buildable: f64) -> Result<Choice> {
-    let xg = f.path_ground_x()?;
-    // Members exist only through points below the ramp line: a popped design
-    // path starts above it and crosses it at x* (Eq. 13 against y = x tan θ_T).
-    let lo = MEMBER_SEARCH_START_X_M + f.path_above_ramp_until_x();
-    // Room for the bucket after the path point at x: > 0 when it fits.
-    let room = |x: f64| f.tail_from_path(x).map_or(-1.0, |t| t.start_x - x);
-    // The landing x closest to `hi` (at most `hi`) after which the bucket fits.
-    // Walk back toward the lip in SCAN_STEP_M steps (near the lip the member
-    // through a path point may not exist, so `room` is not continuous there),
-    // then refine the last step with Brent.
-    let fit = |hi: f64| -> Result<f64> {
-        let b = room(hi);
-        if b >= 0.0 {
-            return Ok(hi);
-        }
-        let n = ((hi - lo) / SCAN_STEP_M).ceil().max(1.0) as usize;
-        let mut prev = (hi, b);
-        for i in 1..=n {
-            let x = (hi - i as f64 * SCAN_STEP_M).max(lo);
-            let r = room(x);
-            if r >= 0.0 {
-                let root = brent(room, x, prev.0, r, prev.1, X_TOL_M)?;
-                return Ok(if room(root) >= 0.0 { root } else { x });
-            }
-            prev = (x, r);
-        }
-        Err(Error::Infeasible(format!(
+/// Room for the bucket after the member through the path point at x, m:
+/// ≥ 0 when it fits; −1 where no member or no bucket exists there.
+fn room(f: &LipFrame, x: f64) -> f64 {
+    f.tail_from_path(x).ok().map(|t| t.start_x - x).filter(|r| r.is_finite()).unwrap_or(-1.0)
+}
+
+/// The first x on the design path, from `lo` toward the ground crossing
+/// `xg`, through which a member exists: Eq. 20's arcsine needs h ≤ E, the
+/// energy height of the drag-free jump through the point, which grows as the
+/// path descends. Near the lip E < h for a slow design speed or a negative
+/// design pop; the scan skips that stretch.
+///
+/// # Errors
+/// E < h all the way to the ground: the design path is too slow for h.
+fn first_member_x(f: &LipFrame, lo: f64, xg: f64) -> Result<f64> {
+    let margin = |x: f64| f.energy(x, f.path(x)) - f.h;
+    if margin(lo) >= 0.0 {
+        return Ok(lo);
+    }
+    let b = first_sign_change(margin, lo, xg, steps_of(lo, xg, SCAN_STEP_M)).ok_or_else(|| {
+        Error::Infeasible(format!(
+            "no constant-EFH landing holds h = {} m on the design path at {:.2} m/s before it meets the ground \
+             {xg:.2} m from the lip: the rider never falls far enough for that EFH; lower h or raise the design speed",
+            f.h, f.v
+        ))
+    })?;
+    Ok(bisect_to_non_negative(margin, b, X_TOL_M))
+}
+
+/// The landing x closest to `hi` (at most `hi`, at least `lo`) after which
+/// the bucket fits: a scan back toward the lip, then bisection that keeps
+/// the fitting side.
+fn fit_bucket(f: &LipFrame, lo: f64, hi: f64) -> Result<f64> {
+    let room = |x: f64| room(f, x);
+    if room(hi) >= 0.0 {
+        return Ok(hi);
+    }
+    match first_sign_change(room, hi, lo, steps_of(lo, hi, SCAN_STEP_M)) {
+        Some(b) => Ok(bisect_to_non_negative(room, b, X_TOL_M)),
+        None => Err(Error::Infeasible(format!(
             "the bucket does not fit after any landing between the lip and x = {hi:.2} m: the design EFH h = {} m \
              puts the landing too close to the ground below the lip at {:.2} m/s; lower h, lower the takeoff angle \
              or raise landing_transition_max_normal_g ({} g)",
             f.h, f.v, f.n_max
-        )))
-    };
-    let on_path = |x: f64| f.member_angle(x, f.path(x)) + buildable;
-    let x30 = if on_path(xg) < 0.0 { Some(brent(on_path, lo, xg, on_path(lo), on_path(xg), X_TOL_M)?) } else { None };
-    if rule == LandingRule::BuildableLineToDesignPath {
-        // The landing x_F on the buildable line with the bucket just fitting.
-        let room_line = |xf: f64| {
-            let y = f.path(xf);
-            f.tail(xf, y, buildable, f.speed_after_landing(xf, buildable)).map_or(-1.0, |t| t.start_x - xf)
-        };
-        let (a, b) = (room_line(lo), room_line(xg));
-        if a > 0.0 && b < 0.0 {
-            let xf = brent(room_line, lo, xg, a, b, X_TOL_M)?;
-            let yf = f.path(xf);
-            let t = buildable.tan();
-            // Point q on that line where the member through it is at the buildable pitch.
-            let g = |q: f64| f.member_angle(q, yf + t * (xf - q)) + buildable;
-            let (ga, gb) = (g(lo), g(xf));
-            if ga > 0.0 && gb < 0.0 {
-                let q = brent(g, lo, xf, ga, gb, X_TOL_M)?;
-                let yq = yf + t * (xf - q);
-                let tail = f.tail(xf, yf, buildable, f.speed_after_landing(xf, buildable))?;
-                return Ok(Choice {
-                    choice: SurfaceChoice::BuildableLine,
-                    jump_length: xf,
-                    member_end: (q, yq),
-                    continuation_from: (q, yq),
-                    pitch: buildable,
-                    tail,
-                });
-            }
-        }
-        // Otherwise the path already meets members below the limit: rule A.
+        ))),
     }
+}
+
+/// [`LandingRule::BuildableLineToDesignPath`]: the landing x_F on the
+/// buildable line where the bucket just fits, and the point q on that line
+/// where the member through it is at the buildable pitch. `None` where the
+/// path already meets members below the limit (rule A applies).
+fn buildable_line_choice(f: &LipFrame, lo: f64, xg: f64, buildable: f64) -> Result<Option<Choice>> {
+    let room_line = |xf: f64| {
+        let y = f.path(xf);
+        f.tail(xf, y, buildable, f.speed_after_landing(xf, buildable))
+            .ok()
+            .map(|t| t.start_x - xf)
+            .filter(|r| r.is_finite())
+            .unwrap_or(-1.0)
+    };
+    // The bucket starts exactly at x_F: the last place before the ground
+    // crossing where the room turns from positive to negative (near the lip
+    // the buildable line meets the ground at once, so the room is negative
+    // there too: scanning from the lip's end would miss this bracket).
+    let Some(xf) = first_root(room_line, xg, lo, SCAN_STEP_M, X_TOL_M)? else { return Ok(None) };
+    let yf = f.path(xf);
+    let t = buildable.tan();
+    let g = |q: f64| f.member_angle(q, yf + t * (xf - q)) + buildable;
+    let Some(q) = first_root(g, lo, xf, SCAN_STEP_M, X_TOL_M)? else { return Ok(None) };
+    let yq = yf + t * (xf - q);
+    let tail = f.tail(xf, yf, buildable, f.speed_after_landing(xf, buildable))?;
+    Ok(Some(Choice {
+        choice: SurfaceChoice::BuildableLine,
+        jump_length: xf,
+        member_end: (q, yq),
+        continuation_from: (q, yq),
+        pitch: buildable,
+        tail,
+    }))
+}
+
+/// Sec. V.A step 3: the member the rule picks on the design path, with its
+/// continuation and bucket.
+///
+/// # Errors
+/// No member on the path, no bucket that fits, no ground crossing.
+pub(crate) fn choose_member(f: &LipFrame, rule: LandingRule, buildable: f64) -> Result<Choice> {
+    let xg = f.path_ground_x()?;
+    // Members exist only through points below the ramp line (a popped design
+    // path starts above it and crosses it at x*, Eq. 13 against y = x tan θ_T)
+    // and where E ≥ h.
+    let lo = first_member_x(f, MEMBER_SEARCH_START_X_M + f.path_above_ramp_until_x(), xg)?;
+    if rule == LandingRule::BuildableLineToDesignPath {
+        if let Some(c) = buildable_line_choice(f, lo, xg, buildable)? {
+            return Ok(c);
+        }
+    }
+    // Where the member on the path turns steeper than the buildable pitch:
+    // the lowest member no steeper than the limit meets the path farthest from
+    // the lip, so the crossing nearest the ground is the one (scan back from it).
+    let on_path = |x: f64| f.member_angle(x, f.path(x)) + buildable;
+    let x30 = if on_path(xg) < 0.0 {
+        let x30 = first_root(on_path, xg, lo, SCAN_STEP_M, X_TOL_M)?;
+        Some(x30.ok_or_else(|| {
+            Error::Infeasible(format!(
+                "every constant-EFH landing on the design path between {lo:.2} m and {xg:.2} m from the lip is \
+                 steeper than the buildable pitch {:.1}°: raise the buildable pitch or lower the takeoff angle",
+                buildable.to_degrees()
+            ))
+        })?)
+    } else {
+        None
+    };
     let (x, choice) = match x30 {
-        Some(x30) if room(x30) >= 0.0 => (x30, SurfaceChoice::BuildableLimit),
-        Some(x30) => (fit(x30)?, SurfaceChoice::ParentSlope),
-        None => (fit(xg)?, SurfaceChoice::ParentSlope),
+        Some(x30) if room(f, x30) >= 0.0 => (x30, SurfaceChoice::BuildableLimit),
+        Some(x30) => (fit_bucket(f, lo, x30)?, SurfaceChoice::ParentSlope),
+        None => (fit_bucket(f, lo, xg)?, SurfaceChoice::ParentSlope),
     };
     let y = f.path(x);
     let tail = f.tail_from_path(x)?;

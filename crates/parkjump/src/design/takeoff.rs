@@ -10,20 +10,24 @@
 use super::spec::{JumpSpec, Parent, TransitionSpec};
 use super::X_TOL_M;
 use crate::error::{Error, Result};
-use crate::motion::slide::{slide, SlideOptions};
+use crate::motion::flight::FlightOptions;
+use crate::motion::slide::{ride, slide, Phase, Slide, SlideEnd, SlideOptions, SlideSample};
 use crate::numerics::root::brent;
 use crate::surfaces::{JoinedProfile, Piecewise, PiecewiseBuilder, Profile};
+use serde::Serialize;
 use std::sync::Arc;
 
 /// USTPC: the takeoff should be at least this long in time at the design speed, s.
 pub const TAKEOFF_TIME_S: f64 = 0.3;
-/// Fixed-point iterations for the takeoff length and transition sizing (each
-/// converges geometrically; 30 is far more than the 4–6 needed).
+/// Fixed-point iterations for the clothoid transition radius (it converges
+/// geometrically; 30 is far more than the 4–6 needed).
 const MAX_FIXED_POINT_ITERATIONS: usize = 30;
-/// Convergence of the takeoff length fixed point, m.
-const TAKEOFF_LENGTH_TOL_M: f64 = 1e-4;
-/// The paper's takeoff length (Sec. III.B), m: the first guess of the
-/// fixed point when the spec leaves the length to the 0.3 s rule.
+/// Tolerance of the takeoff length L_TO = 0.3 s × v, m (far below build
+/// precision; tight enough that the lip moves by < 1e-8 m, so reported
+/// positions do not depend on where in the tolerance the search stopped).
+const TAKEOFF_LENGTH_TOL_M: f64 = 1e-8;
+/// The paper's takeoff length (Sec. III.B), m: the start-height search's
+/// first guess when the spec leaves the length to the 0.3 s rule.
 pub const PAPER_TAKEOFF_LENGTH_M: f64 = 4.0;
 /// The paper's transition radius (Table II), m: the first guess of the
 /// start-height search when the transition is sized, not given.
@@ -42,6 +46,10 @@ const MIN_RADIAL_G: f64 = 0.05;
 const MAX_RADIUS_SCALE: f64 = 2.0;
 /// Smallest v² of the first radius guess, m²/s² (a rider at rest would give R = 0).
 const MIN_GUESS_SPEED_SQ_M2_S2: f64 = 1.0;
+
+/// Smallest first guess of a sized circular transition, m (the smallest
+/// radius the spec accepts).
+const MIN_GUESS_RADIUS_M: f64 = 1.0;
 
 /// Longest approach the start-height search considers, m.
 pub const MAX_APPROACH_M: f64 = 3000.0;
@@ -78,6 +86,8 @@ pub(crate) struct SizedTakeoff {
     pub design_speed_m_s: f64,
     /// Peak N/(mg) of the design rider in the transition.
     pub peak_normal_g: f64,
+    /// Where the design rider left the snow before the lip (only with a given design speed).
+    pub left_snow: Option<LeftSnow>,
 }
 
 fn build_takeoff(spec: &JumpSpec, theta: f64, radius: f64, length: f64) -> Result<Takeoff> {
@@ -121,86 +131,175 @@ fn build_takeoff(spec: &JumpSpec, theta: f64, radius: f64, length: f64) -> Resul
     Ok(Takeoff { profile, transition_start_x: x0, lip, radius, length })
 }
 
-/// Slides the design rider to the lip: (lip speed, peak N/mg, peak v²κ/g in the transition).
-fn lip_speed(spec: &JumpSpec, t: &Takeoff) -> Result<(f64, f64, f64)> {
+/// Where the design rider leaves the snow before the lip (a crest of the
+/// approach taken fast), flies and lands again on the approach.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LeftSnow {
+    /// Where the rider leaves the snow, ground-frame x, m.
+    pub x_m: f64,
+    /// How far before the lip that is, horizontally, m.
+    pub before_lip_m: f64,
+    /// Speed there, m/s.
+    pub speed_m_s: f64,
+}
+
+/// The design rider's run to the lip.
+struct LipRun {
+    speed_m_s: f64,
+    /// Peak N/(mg) in the transition.
+    peak_normal_g: f64,
+    /// Peak radial acceleration v²κ/g in the transition.
+    peak_radial_g: f64,
+    /// Where the rider first left the snow before the lip, if anywhere.
+    left_snow: Option<LeftSnow>,
+}
+
+/// Slides the design rider to the lip. A rider who leaves the snow before
+/// the lip makes the slide's end speed meaningless (it is the speed at the
+/// crest): when the design speed comes from this run, that is an error
+/// naming the place; when the spec gives the design speed, the rider is
+/// flown and landed again on the approach ([`ride`]) so that the transition's
+/// normal acceleration is still measured, and the place is reported.
+fn lip_run(spec: &JumpSpec, t: &Takeoff) -> Result<LipRun> {
     let c = spec.design_conditions();
     let s = slide(&t.profile, 0.0, 0.0, &c, &SlideOptions::default())?;
-    let peak = s
-        .peak_between(&t.profile, t.transition_start_x, t.lip.0, |p| p.normal_accel_g)
-        .map_or(0.0, |p| p.normal_accel_g);
-    let radial = s
-        .peak_between(&t.profile, t.transition_start_x, t.lip.0, |p| p.radial_accel_g)
-        .map_or(0.0, |p| p.radial_accel_g);
-    Ok((s.end_speed_m_s(), peak, radial))
+    if s.end == SlideEnd::ReachedEnd {
+        let (peak_normal_g, peak_radial_g) = transition_peaks_g(&[&s], t)?;
+        return Ok(LipRun { speed_m_s: s.end_speed_m_s(), peak_normal_g, peak_radial_g, left_snow: None });
+    }
+    let left = LeftSnow { x_m: s.last.x_m, before_lip_m: t.lip.0 - s.last.x_m, speed_m_s: s.last.speed_m_s };
+    if spec.design_speed_override_m_s.is_none() {
+        return Err(Error::LeavesSnowBeforeLip {
+            x_m: left.x_m,
+            before_lip_m: left.before_lip_m,
+            speed_m_s: left.speed_m_s,
+        });
+    }
+    let r = ride(&t.profile, 0.0, 0.0, &c, &SlideOptions::default(), &FlightOptions::default())?;
+    let slides: Vec<&Slide> =
+        r.phases.iter().filter_map(|p| if let Phase::Slide(s) = p { Some(s) } else { None }).collect();
+    let last = slides.last().map_or(0.0, |s| s.end_speed_m_s());
+    let (peak_normal_g, peak_radial_g) = transition_peaks_g(&slides, t)?;
+    Ok(LipRun { speed_m_s: last, peak_normal_g, peak_radial_g, left_snow: Some(left) })
+}
+
+/// Peak N/(mg) and peak v²κ/g over the transition and takeoff, from the
+/// slide phases that cross it.
+///
+/// # Errors
+/// No slide phase crosses the transition (the rider flies over all of it).
+fn transition_peaks_g(slides: &[&Slide], t: &Takeoff) -> Result<(f64, f64)> {
+    let peak = |f: fn(&SlideSample) -> f64| {
+        slides
+            .iter()
+            .filter_map(|s| s.peak_between(&t.profile, t.transition_start_x, t.lip.0, f))
+            .map(|p| f(&p))
+            .reduce(f64::max)
+    };
+    let normal = peak(|p| p.normal_accel_g);
+    let radial = peak(|p| p.radial_accel_g);
+    normal.zip(radial).ok_or(Error::NoSolution {
+        what: "transition peak",
+        reason: format!(
+            "the design rider is in the air over the whole transition (x = {:.2} m to the lip at {:.2} m)",
+            t.transition_start_x, t.lip.0
+        ),
+    })
 }
 
 /// First guess of the transition radius: the spec's circle, or the radius at
 /// which the frictionless speed down the approach's drop meets the limit.
 fn first_radius_m(spec: &JumpSpec) -> f64 {
+    let approach_v2 = || {
+        let c = spec.design_conditions();
+        let pitch = match spec.parent {
+            Parent::Slope { pitch_rad } => pitch_rad,
+            Parent::Terrain(ref p) => -p.angle_rad(0.0),
+        };
+        let v2 = c.straight_slope_speed_sq(pitch, 0.0, spec.approach_length_m).max(MIN_GUESS_SPEED_SQ_M2_S2);
+        (v2, c.gravity_m_s2)
+    };
     match spec.transition {
         TransitionSpec::Circular { radius_m } => radius_m,
         TransitionSpec::ClothoidCircleClothoid { max_normal_accel_g } => {
-            let c = spec.design_conditions();
-            let pitch = match spec.parent {
-                Parent::Slope { pitch_rad } => pitch_rad,
-                Parent::Terrain(ref p) => -p.angle_rad(0.0),
-            };
-            let v2 = c.straight_slope_speed_sq(pitch, 0.0, spec.approach_length_m).max(MIN_GUESS_SPEED_SQ_M2_S2);
-            v2 / (c.gravity_m_s2 * (max_normal_accel_g - 1.0))
+            let (v2, g) = approach_v2();
+            v2 / (g * (max_normal_accel_g - 1.0))
         }
         TransitionSpec::CircularRadialLimit { max_radial_g } => {
-            let c = spec.design_conditions();
-            let pitch = match spec.parent {
-                Parent::Slope { pitch_rad } => pitch_rad,
-                Parent::Terrain(ref p) => -p.angle_rad(0.0),
-            };
-            let v2 = c.straight_slope_speed_sq(pitch, 0.0, spec.approach_length_m).max(MIN_GUESS_SPEED_SQ_M2_S2);
+            let (v2, g) = approach_v2();
             // At least the smallest radius the spec accepts.
-            (v2 / (c.gravity_m_s2 * max_radial_g)).max(1.0)
+            (v2 / (g * max_radial_g)).max(MIN_GUESS_RADIUS_M)
         }
     }
 }
 
-/// Design speed and the takeoff geometry, with the fixed points of the
-/// takeoff length (0.3 s × v) and the clothoid transition radius.
-pub(crate) fn size_takeoff(spec: &JumpSpec, theta: f64) -> Result<SizedTakeoff> {
-    let mut radius = first_radius_m(spec);
-    let mut length = spec.takeoff_length_m.unwrap_or(PAPER_TAKEOFF_LENGTH_M);
+/// The takeoff of ramp length `length` (m) with its transition settled: a
+/// circle as given, or the clothoid–circle–clothoid radius whose peak
+/// N/(mg) meets the limit (a fixed point from `radius` (m), which converges
+/// geometrically because N/mg − cos α ∝ 1/R). Returns the takeoff and the
+/// design rider's run to its lip.
+fn settle_transition(spec: &JumpSpec, theta: f64, length: f64, radius: &mut f64) -> Result<(Takeoff, LipRun)> {
     for _ in 0..MAX_FIXED_POINT_ITERATIONS {
-        let t = build_takeoff(spec, theta, radius, length)?;
-        let (v, peak, radial) = lip_speed(spec, &t)?;
-        let mut done = true;
-        if spec.takeoff_length_m.is_none() {
-            let l = TAKEOFF_TIME_S * v;
-            done &= (l - length).abs() < TAKEOFF_LENGTH_TOL_M;
-            length = l;
-        }
-        if let TransitionSpec::ClothoidCircleClothoid { max_normal_accel_g: n } = spec.transition {
-            if peak > n * (1.0 + RADIUS_OVER_LIMIT_TOL) || peak < n * (1.0 - RADIUS_UNDER_LIMIT_TOL) {
-                // N/mg ≈ cosα + v²/(gR): scale R by the excess of the radial part.
-                radius *= ((peak - 1.0).max(MIN_RADIAL_G) / (n - 1.0)).clamp(1.0 / MAX_RADIUS_SCALE, MAX_RADIUS_SCALE);
-                done = false;
+        let t = build_takeoff(spec, theta, *radius, length)?;
+        let run = lip_run(spec, &t)?;
+        // The sized quantity, its limit, and the radius scale that moves it onto the limit.
+        let (value, limit, scale) = match spec.transition {
+            TransitionSpec::Circular { .. } => return Ok((t, run)),
+            // N/mg ≈ cosα + v²/(gR): scale R by the excess of the radial part.
+            TransitionSpec::ClothoidCircleClothoid { max_normal_accel_g: n } => {
+                (run.peak_normal_g, n, (run.peak_normal_g - 1.0).max(MIN_RADIAL_G) / (n - 1.0))
             }
+            // v²/(gR) with v nearly independent of R: scale R by the excess.
+            TransitionSpec::CircularRadialLimit { max_radial_g: n } => (run.peak_radial_g, n, run.peak_radial_g / n),
+        };
+        if value <= limit * (1.0 + RADIUS_OVER_LIMIT_TOL) && value >= limit * (1.0 - RADIUS_UNDER_LIMIT_TOL) {
+            return Ok((t, run));
         }
-        if let TransitionSpec::CircularRadialLimit { max_radial_g: n } = spec.transition {
-            if radial > n * (1.0 + RADIUS_OVER_LIMIT_TOL) || radial < n * (1.0 - RADIUS_UNDER_LIMIT_TOL) {
-                // v²/(gR) with v nearly independent of R: scale R by the excess.
-                radius *= (radial / n).clamp(1.0 / MAX_RADIUS_SCALE, MAX_RADIUS_SCALE);
-                done = false;
-            }
-        }
-        if done {
-            let design_speed_m_s = spec.design_speed_override_m_s.unwrap_or(v);
-            return Ok(SizedTakeoff { takeoff: t, design_speed_m_s, peak_normal_g: peak });
-        }
+        *radius *= scale.clamp(1.0 / MAX_RADIUS_SCALE, MAX_RADIUS_SCALE);
     }
     Err(Error::NoSolution {
-        what: "takeoff sizing",
+        what: "transition sizing",
         reason: format!(
-            "the takeoff length / transition radius did not settle in {MAX_FIXED_POINT_ITERATIONS} iterations \
-             (last L_TO = {length:.3} m, R = {radius:.3} m)"
+            "the transition radius did not settle in {MAX_FIXED_POINT_ITERATIONS} iterations (last R = {radius:.3} m)"
         ),
     })
+}
+
+/// Sec. V.A step 1: the design speed and the takeoff it is reached on.
+///
+/// With the takeoff length left to the USTPC rule, L_TO = 0.3 s × v(L_TO) is
+/// solved as a root of r(L) = 0.3 v(L) − L. The lip speed v falls as the
+/// ramp (which climbs) grows, so r falls from r(0) = 0.3 v(0) > 0 and
+/// r(0.3 v(0)) ≤ 0: [0, 0.3 v(0)] brackets the one root, and Brent refines
+/// it. A ramp so long that the rider stops on it counts as v = 0 (r = −L),
+/// which keeps the bracket's sign, so the search never starts from a guess
+/// the rider cannot climb.
+///
+/// # Errors
+/// The rider stops before the lip even with no ramp; the transition does
+/// not settle; the errors of the slide.
+pub(crate) fn size_takeoff(spec: &JumpSpec, theta: f64) -> Result<SizedTakeoff> {
+    let mut radius = first_radius_m(spec);
+    let length = match spec.takeoff_length_m {
+        Some(l) => l,
+        None => {
+            let (_, run0) = settle_transition(spec, theta, 0.0, &mut radius)?;
+            let hi = TAKEOFF_TIME_S * run0.speed_m_s;
+            let start_radius = radius;
+            let r = |l: f64| -> f64 {
+                let mut radius = start_radius;
+                match settle_transition(spec, theta, l, &mut radius) {
+                    Ok((_, run)) => TAKEOFF_TIME_S * run.speed_m_s - l,
+                    Err(Error::RiderStops { .. }) => -l,
+                    Err(_) => f64::NAN,
+                }
+            };
+            brent(r, 0.0, hi, hi, r(hi), TAKEOFF_LENGTH_TOL_M)?
+        }
+    };
+    let (takeoff, run) = settle_transition(spec, theta, length, &mut radius)?;
+    let design_speed_m_s = spec.design_speed_override_m_s.unwrap_or(run.speed_m_s);
+    Ok(SizedTakeoff { takeoff, design_speed_m_s, peak_normal_g: run.peak_normal_g, left_snow: run.left_snow })
 }
 
 /// The approach length whose start stands `start_height_m` above the lip

@@ -517,12 +517,7 @@ fn fig11() -> Vec<Claim> {
             Quantity::Fig11EfhSurfaceEnd,
             1.0,
             "",
-            disagrees(
-                "the model keeps the bucket clear of every landing up to the design speed, which the paper's lower \
-                 surface (whose 30° line meets the ground exactly at the design landing) does not; the next member \
-                 that leaves room reaches 30° at the model value, and its EFH then never exceeds 1.5 m before the bucket (paper: \
-                 after ≈27 m)",
-            ),
+            AGREES,
         ),
         num(
             "Fig. 11",
@@ -543,14 +538,14 @@ fn fig11() -> Vec<Claim> {
             3.8,
             "",
             disagrees(
-                "the model's constant-EFH member is the higher one that leaves room for the bucket (see the 30° \
-                 row), so it holds more snow; the ordering (the constant-EFH jump costs more snow than the tabletop) \
-                 agrees",
+                "the model's bucket starts at the design landing and is sized to keep N/(mg) under 3 g at a \
+                 conservative speed; the paper says neither how its bucket is sized nor where its integration ends; \
+                 the ordering (the constant-EFH jump costs more snow than the tabletop) agrees",
             ),
         ),
         num(
             "Fig. 11(b)",
-            "largest EFH with drag on the constant-EFH surface up to the design landing (“modest” effect)",
+            "largest EFH with drag on the constant-EFH surface, edge to end (“modest” effect)",
             1.0,
             "m",
             Quantity::Fig11MaxEfhWithDrag,

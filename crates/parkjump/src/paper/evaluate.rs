@@ -234,7 +234,9 @@ impl Evaluator {
             }
             Q::Fig11MaxEfhWithDrag => {
                 let f = self.fig11()?;
-                let up_to = f.design.jump_length_m;
+                // The constant-EFH part (with the buildable-line rule the straight
+                // part after it, where the EFH rises by design, is not this claim).
+                let up_to = f.design.efh_end_x_from_lip_m;
                 number(
                     f.with_drag.stations.iter().filter(|s| s.x_m <= up_to).filter_map(|s| s.efh_m).fold(0.0, f64::max),
                 )

@@ -381,9 +381,9 @@ mod tests {
             }
         }
         assert!(wrong.is_empty(), "verdicts changed:\n{}", wrong.join("\n"));
-        // The report's totals: 62 claims, 49 agreeing, 13 explained.
+        // The report's totals: 62 claims, 50 agreeing, 12 explained.
         assert_eq!(all.len(), 62);
-        assert_eq!(all.iter().filter(|c| c.expected.agrees()).count(), 49);
+        assert_eq!(all.iter().filter(|c| c.expected.agrees()).count(), 50);
     }
 
     #[test]
