@@ -67,7 +67,7 @@ proptest! {
                                      w in num(0.1, 5.0)) {
         let mut pts = pts;
         pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let opts = SmoothingOptions { half_window_m: w, ..SmoothingOptions::default() };
+        let opts = SmoothingOptions { bandwidth_m: Some(w), ..SmoothingOptions::default() };
         if let Ok(p) = MeasuredProfile::fit(&pts, &opts) {
             let lo = parkjump::surfaces::Profile::x_start_m(&p);
             let _ = parkjump::surfaces::Profile::eval(&p, lo + 0.5);

@@ -572,7 +572,7 @@ mod tests {
                 (x, p.height_m(x) + noise_m * (2.0 * u - 1.0))
             })
             .collect();
-        let opts = SmoothingOptions { half_window_m, ..SmoothingOptions::default() };
+        let opts = SmoothingOptions { bandwidth_m: Some(half_window_m), ..SmoothingOptions::default() };
         MeasuredProfile::fit(&pts, &opts).unwrap()
     }
 

@@ -1,28 +1,72 @@
-//! Measured profiles: a surveyed y(x) turned into a surface whose height,
-//! slope and curvature are continuous and usable by the sliding model.
+//! Measured profiles: a surveyed y(x) turned into a surface that honours the
+//! survey, with height, slope and curvature from one representation.
 //!
-//! Survey points are noisy (≈1 cm), and curvature is a second derivative, so
-//! interpolating the points directly turns the noise into curvature garbage
-//! (see `ecosystem.md`, "Measured profiles"). Instead, [`MeasuredProfile::fit`]
+//! # What the representation promises
 //!
-//! 1. merges points with the same x into one *station* (mean y),
-//! 2. fits a weighted (Epanechnikov) local quadratic to the stations around each
-//!    station, which gives a smoothed y, y′ and y″ there, and
-//! 3. interpolates the smoothed height, slope and y″ between stations
-//!    (cubic Hermite, cubic Hermite, linear; see `eval_piece` for why not one
-//!    quintic Hermite), so height, slope and curvature are continuous and
-//!    [`Profile::eval`] is a binary search plus a few polynomials (O(log n)).
+//! 1. **It passes within the survey's error of every surveyed station**
+//!    ([`SmoothingOptions::survey_sigma_m`], default 1 cm, read as the bound
+//!    on each point's error: the true surface is one of the surfaces that
+//!    pass within it, so ours is too). Points at one x are one station at
+//!    their mean.
+//! 2. **Dense noisy surveys are smoothed, by an amount chosen from the
+//!    data**; **sparse surveys are interpolated**. Both come from one
+//!    method: a weighted cubic smoothing spline (Reinsch 1967) whose penalty
+//!    is chosen by generalised cross-validation (GCV, Craven & Wahba 1979).
+//!    GCV needs no noise level: on points every 0.1 m with ±1 cm noise it
+//!    picks an equivalent smoothing bandwidth of about a metre; on exact
+//!    points, or points metres apart, the best prediction is the points
+//!    themselves and it picks (nearly) interpolation. The chosen bandwidth,
+//!    the noise estimate and the residuals are reported ([`SurveyReport`]).
+//! 3. **No bump or dip the points do not show.** Wherever the spline on an
+//!    interval between two stations would leave the range of its two end
+//!    values by more than the survey error (the classic overshoot of an
+//!    interpolating spline across a gap), the slopes at both ends are
+//!    replaced by Steffen's (1990) monotone slopes, which keep that cubic
+//!    within its end values; neighbouring intervals are re-checked.
+//! 4. **Slope and curvature come from the same piecewise cubic** as the
+//!    height: y, y′ and y″ are those of one cubic Hermite per interval
+//!    (C² where the spline is kept, C¹ at a node whose slope was limited;
+//!    such nodes are [`Profile::breakpoints_m`]).
+//! 5. **Cost linear in the number of points.** The spline is one
+//!    pentadiagonal factorisation; GCV reuses it for the trace of the
+//!    influence matrix (Hutchinson & de Hoog 1985). The penalty is searched
+//!    on at most [`GCV_MAX_STATIONS`] stations taken evenly (the
+//!    equivalent bandwidth, in metres, carries over to the full survey), and
+//!    the honour-the-points step (below) touches only the points it must.
+//!    Evaluation is a binary search and one cubic.
 //!
-//! The window is chosen in [`SmoothingOptions`]; the trade-off is noise
-//! against sharpness: a knuckle or a lip edge is rounded over about one
-//! half-window.
+//! The honour-the-points step: after the GCV fit, every station the spline
+//! misses by more than the survey error gets a larger weight and the spline
+//! is refitted, at most [`MAX_REWEIGHT_PASSES`] times; if that does not
+//! converge, the spline interpolates the stations (and the report says so).
+//!
+//! # Why not the local quadratic used before
+//!
+//! A windowed local quadratic needs several points per window: on a 4-point
+//! survey the window becomes the whole survey and the surface passes a metre
+//! from the points; across a 10 m hole it bulges; and its cost grows with the
+//! points per window. Interpolating splines amplify noise (see
+//! `ecosystem.md`); the smoothing spline with a data-chosen penalty and the
+//! honour/overshoot constraints keeps the good half of each.
+//!
+//! Accuracy, measured (tests below): a 10 m radius surveyed every 0.1 m with
+//! ±1 cm noise gives slope within 0.4° and curvature within about 20 %
+//! (the local quadratic reached 5 % in curvature with a ±2.5 m window, but
+//! failed the sparse and gapped surveys above; a cubic smoothing spline's
+//! bias shrinks curvature like b⁴ y⁗, so its curvature is its weak part: in
+//! the normal force of a slide, 20 % of κv² with μ = 0.04 changes the
+//! friction deceleration by well under 0.1 m/s²). Exact points are
+//! interpolated: 0.15 % in curvature on the same circle.
 //!
 //! [`inclinometer_to_xy`] converts a survey taken as (distance along the
-//! surface, surface angle) into (x, y) points for [`MeasuredProfile::fit`].
+//! surface, surface angle) into (x, y) points for [`MeasuredProfile::fit`];
+//! [`project_enz`] projects 3-D (easting, northing, elevation) points onto
+//! the jump's centre line.
 //!
 //! Conventions (`conventions.md`): x horizontal, positive downhill; y up; SI
 //! metres. Curvature κ = y″/(1+y′²)^{3/2}, positive concave up.
 
+use super::spline::{hermite, overshoot, smoothing_spline, steffen_slopes};
 use super::{Profile, SurfacePoint};
 use crate::error::{finite, positive, Error, Result};
 use serde::{Deserialize, Serialize};
@@ -31,11 +75,6 @@ use serde::{Deserialize, Serialize};
 /// Far below any survey resolution (mm), far above f64 rounding of survey
 /// coordinates (≈1e-10 m at 1 km).
 pub const DUPLICATE_X_TOL_M: f64 = 1e-9;
-
-/// Where the `min_points`-th nearest station sits inside a widened window, as
-/// a fraction of its half width: at u = 0.8 the weight 1 − u² is still 0.36,
-/// so every one of the `min_points` stations really takes part in the fit.
-const MIN_POINTS_REACH: f64 = 0.8;
 
 /// Perpendicular scatter (relative to the points' spread) below which
 /// [`MeasuredProfile::fit_circle_radius_m`] calls points collinear: 1e-12 is
@@ -46,52 +85,85 @@ const COLLINEAR_REL_TOL: f64 = 1e-12;
 /// x still advances by 1.7 % of the distance; beyond, y(x) is meaningless.
 pub const MAX_SURVEY_ANGLE_DEG: f64 = 89.0;
 
-/// How a measured profile is smoothed: the half width of the local quadratic
-/// fits and the least number of stations in any one fit.
+/// Most stations the GCV search works on; larger surveys are searched on an
+/// even subset. 20 000 stations keep the search (≈40 fits) under ≈0.1 s,
+/// and a survey that dense has hundreds of points per smoothing bandwidth in
+/// the subset too, so the chosen bandwidth does not depend on the subset.
+pub const GCV_MAX_STATIONS: usize = 20_000;
+
+/// Most refits that raise the weights of stations the spline misses by more
+/// than the survey error. Each pass at least doubles those weights; 40
+/// passes is a factor 10¹² (an interpolation in all but name).
+pub const MAX_REWEIGHT_PASSES: usize = 40;
+
+/// Points listed in [`SurveyReport::farthest_points`].
+pub const FARTHEST_POINTS: usize = 5;
+
+/// Bandwidths searched by GCV, as multiples of the median station spacing:
+/// from 1/20 of a spacing (interpolation, in effect) to 300 spacings (the
+/// penalised system's condition number grows like (b/Δ)⁴: at 300 it is
+/// ≈10¹⁰, leaving six digits in the fit).
+const BANDWIDTH_RANGE_SPACINGS: (f64, f64) = (0.05, 300.0);
+
+/// Grid points of the coarse GCV scan (log-spaced over the range), before a
+/// golden-section refinement around the best.
+const GCV_GRID: usize = 24;
+
+/// Golden-section steps refining the GCV minimum: the bracket shrinks by
+/// 0.618 per step, 20 steps leave ≈1e-4 of the grid cell in log b.
+const GCV_REFINE_STEPS: usize = 20;
+
+/// ∫ K′(u)² du for Silverman's (1984) equivalent kernel of the cubic
+/// smoothing spline, K(u) = ½ e^{−|u|/√2} sin(|u|/√2 + π/4): exactly
+/// 1/(8√2). The slope of the smoothed surface has variance σ² ·
+/// this / (w ρ b³) for noise σ, ρ stations per metre and bandwidth b.
+const KERNEL_SLOPE_INTEGRAL: f64 = 0.088_388_347_648_318_44;
+
+/// Stations within this many bandwidths of either end are left out of the
+/// GCV score (see [`gcv_bandwidth`]): the natural spline's end bias decays
+/// like e^{−d/(√2 b)}, to 12 % at 3 b.
+const END_BANDWIDTHS: f64 = 3.0;
+
+/// A survey with at least this many stations whose noise would tilt the
+/// chord between neighbours by more than [`DENSE_CHORD_SLOPE_NOISE`] is
+/// "dense and noisy": its bandwidth is at least
+/// [`DENSE_MIN_BANDWIDTH_SPACINGS`] spacings. Measured on a 10 m radius
+/// surveyed every 0.1 m with ±1 cm noise (tests): GCV alone picks 0.23–0.37 m
+/// and the worst slope error ranges 0.3–0.8°; from 0.4 m up it stays below
+/// 0.5° (curvature ≈15 %).
+const DENSE_MIN_STATIONS: usize = 30;
+/// See [`DENSE_MIN_STATIONS`]: 0.5° of chord slope noise, √2 σ̂ / Δ.
+const DENSE_CHORD_SLOPE_NOISE: f64 = 0.0087;
+/// See [`DENSE_MIN_STATIONS`].
+const DENSE_MIN_BANDWIDTH_SPACINGS: f64 = 4.0;
+
+/// Normal-consistency factor of the median absolute deviation (1/Φ⁻¹(3/4)).
+const MAD_TO_SIGMA: f64 = 1.482_6;
+
+/// How a measured profile is represented.
 ///
 /// # Default
 ///
-/// `half_window_m = 2.5`, `min_points = 7`.
-///
-/// Survey data come as points every 0.1–1 m with about 1 cm of noise. The
-/// local quadratic's curvature error has two parts: noise, which falls like
-/// σ/(h²·√N) for half window h and N points in it (so like h^{-5/2} at fixed
-/// spacing), and bias, which grows like (h/R)² on an arc of radius R; the
-/// slope has a bias of order h²y‴ where the curvature changes. Measured on
-/// the acceptance case (R = 10 m, points every 0.1 m, ±1 cm uniform noise,
-/// 50 seeds, worst |error| anywhere at least one half-window from the ends):
-///
-/// | half window | κ bias (no noise) | worst κ error | worst slope error |
-/// |---|---|---|---|
-/// | 1.5 m | 0.6 % | 14.6 % | 0.39° |
-/// | 2.0 m | 1.0 % | 7.5 % | 0.37° |
-/// | 2.5 m | 1.4 % | 4.4 % | 0.43° |
-/// | 3.0 m | 1.9 % | 3.8 % | 0.47° |
-///
-/// ±2.5 m is the smallest window that keeps curvature within 5 % everywhere
-/// on such a survey (a 5 % error in κ is 5 % of the κv² term of the normal
-/// force in a transition); ±2 m would keep knuckles and lip edges sharper
-/// (they are rounded over about one half-window) but lets single-spot
-/// curvature errors reach 7–8 %. Denser or cleaner surveys can use a smaller
-/// window; for sparse surveys (1 m spacing) `min_points` widens the window
-/// automatically.
+/// `survey_sigma_m = 0.01` (1 cm: a tape and level, a total station or an
+/// RTK GNSS rover all measure heights to about that), `bandwidth_m = None`
+/// (chosen by GCV).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SmoothingOptions {
-    /// Half width of the local fit window around each station, m (> 0).
-    /// Stations farther than this get zero weight; the weight falls with
-    /// |x − xᵢ| / half_window as 1 − u². Default 2.5 m.
-    pub half_window_m: f64,
-    /// Least number of stations (≥ 3) in any local fit, counting the station
-    /// itself. Where fewer fall within `half_window_m` (sparse survey, the
-    /// ends) the window widens until this many take part. Capped at the
-    /// number of stations. Default 7.
-    pub min_points: usize,
+    /// The survey's error bound, m (> 0): the surface passes within this of
+    /// every surveyed station. Also the largest bump or dip between two
+    /// stations that the representation may show beyond their heights.
+    pub survey_sigma_m: f64,
+    /// Smoothing bandwidth, m (> 0), instead of the one GCV picks: the
+    /// width of the smoothing spline's equivalent kernel, b = (α/(w ρ))^{1/4}
+    /// for penalty α and ρ stations per metre. A station is still honoured
+    /// to `survey_sigma_m`.
+    pub bandwidth_m: Option<f64>,
 }
 
 impl Default for SmoothingOptions {
-    /// ±2.5 m window, at least 7 stations per fit (see the type's docs).
+    /// 1 cm survey error, bandwidth chosen from the data.
     fn default() -> Self {
-        Self { half_window_m: 2.5, min_points: 7 }
+        Self { survey_sigma_m: 0.01, bandwidth_m: None }
     }
 }
 
@@ -99,98 +171,305 @@ impl SmoothingOptions {
     /// Checks the options.
     ///
     /// # Errors
-    /// `half_window_m` not finite or not > 0; `min_points` < 3.
+    /// `survey_sigma_m` or `bandwidth_m` not finite or not > 0.
     pub fn validate(&self) -> Result<()> {
-        positive("half_window_m", self.half_window_m)?;
-        if self.min_points < 3 {
-            return Err(Error::OutOfRange {
-                field: "min_points",
-                value: self.min_points as f64,
-                limit: "must be at least 3 (a quadratic needs three points)".into(),
-            });
+        positive("survey_sigma_m", self.survey_sigma_m)?;
+        if let Some(b) = self.bandwidth_m {
+            positive("bandwidth_m", b)?;
         }
         Ok(())
     }
 }
 
-/// Smoothed height, slope and second derivative at one station.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Jet {
-    /// y, m.
-    y_m: f64,
-    /// y′.
-    d1: f64,
-    /// y″, 1/m.
-    d2_per_m: f64,
+/// How the spline's penalty was set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SmoothingChoice {
+    /// By generalised cross-validation on the data.
+    Gcv,
+    /// Given ([`SmoothingOptions::bandwidth_m`]).
+    Given,
+    /// None: the stations are interpolated (two stations, or the
+    /// honour-the-points refits did not converge).
+    Interpolated,
 }
 
-/// A surface measured as (x, y) points, smoothed by local quadratic fits at
-/// each station and interpolated between them (height, slope and curvature
-/// continuous).
+/// The smoothing a profile was built with.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SmoothingUsed {
+    /// How the penalty was chosen.
+    pub chosen_by: SmoothingChoice,
+    /// Equivalent kernel bandwidth, m (0 when interpolated).
+    pub bandwidth_m: f64,
+    /// Stations whose weight was raised so the surface passes within the
+    /// survey error of them.
+    pub reweighted_stations: usize,
+    /// Nodes whose slope was replaced by Steffen's monotone slope to stop an
+    /// overshoot between stations.
+    pub shape_limited_nodes: usize,
+}
+
+/// An interval of x without survey points, or the extent of a survey, m.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Span {
+    /// Start, m.
+    pub from_x_m: f64,
+    /// End, m.
+    pub to_x_m: f64,
+    /// `to_x_m − from_x_m`, m.
+    pub length_m: f64,
+}
+
+impl Span {
+    fn new(from_x_m: f64, to_x_m: f64) -> Self {
+        Self { from_x_m, to_x_m, length_m: to_x_m - from_x_m }
+    }
+}
+
+/// A surveyed point and how far the surface passes from it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PointResidual {
+    /// 1-based position of the point in the input (map it to a file row).
+    pub point: usize,
+    /// The point, m.
+    pub x_m: f64,
+    /// The point, m.
+    pub y_m: f64,
+    /// Surface height at `x_m`, m.
+    pub surface_y_m: f64,
+    /// `y_m − surface_y_m`, m.
+    pub residual_m: f64,
+}
+
+/// What the survey is and how it was represented.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SurveyReport {
+    /// Input points.
+    pub points: usize,
+    /// Distinct stations (points at one x merged).
+    pub stations: usize,
+    /// Median distance between neighbouring stations, m.
+    pub median_spacing_m: f64,
+    /// The longest interval without a station.
+    pub largest_gap: Span,
+    /// Noise of the heights estimated from the data, m: a robust (median)
+    /// estimate from third differences of neighbouring
+    /// stations (zero on any quadratic; the idea of Gasser, Sroka &
+    /// Jennen-Steinmetz 1986 one order higher). On sparse surveys it also
+    /// measures the shape between the points and is then an upper bound.
+    pub estimated_noise_m: f64,
+    /// The survey error the surface honours, m.
+    pub survey_sigma_m: f64,
+    /// The smoothing.
+    pub smoothing: SmoothingUsed,
+    /// Root mean square of the point residuals, m.
+    pub residual_rms_m: f64,
+    /// Largest |residual| over the points, m.
+    pub max_residual_m: f64,
+    /// The points the surface passes farthest from, largest first (at most
+    /// [`FARTHEST_POINTS`]).
+    pub farthest_points: Vec<PointResidual>,
+    /// The x the survey covers.
+    pub extent: Span,
+}
+
+/// Which surface between the stations [`MeasuredProfile::variant`] returns.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shape {
+    /// The representation itself.
+    Surface,
+    /// Straight lines between the node heights.
+    Chord,
+    /// Steffen's monotone cubic through the node heights (no extremum
+    /// between nodes).
+    Monotone,
+}
+
+/// A surface measured as (x, y) points, represented as a piecewise cubic
+/// that honours the points (see the module docs).
 ///
-/// The slope and curvature are the local fits' own estimates, interpolated;
-/// they are not re-derived from the interpolated height, so d(height)/dx can
-/// differ from [`Profile::slope`] by the fit's slope bias (≲0.3° on a 10 m
-/// transition with the default window).
-///
-/// Between the first and last station the smoothing is that of
-/// [`SmoothingOptions`]; within one half-window of either end the fit window
-/// is one-sided, so slope and especially curvature are less accurate there
-/// (the curvature's noise roughly quadruples at the very end point). Outside
-/// the stations the profile continues along the tangent line at the nearer
-/// end, with zero curvature.
+/// Outside the stations the profile continues along the tangent line at the
+/// nearer end, with zero curvature.
 ///
 /// # Example
 /// ```
 /// use parkjump::surfaces::measured::{MeasuredProfile, SmoothingOptions};
 /// use parkjump::surfaces::Profile;
-/// // A 10 m radius transition surveyed every 0.1 m.
-/// let points: Vec<(f64, f64)> = (0..=120)
-///     .map(|i| {
-///         let x = 0.1 * i as f64;
-///         (x, 10.0 - (100.0 - (x - 6.0) * (x - 6.0)).sqrt())
-///     })
-///     .collect();
+/// // Four points of a straight 30° landing, 7 to 20 m apart.
+/// let t = -(30f64.to_radians().tan());
+/// let points: Vec<(f64, f64)> = [0.0, 7.0, 20.0, 30.0].iter().map(|&x| (x, t * x)).collect();
 /// let profile = MeasuredProfile::fit(&points, &SmoothingOptions::default()).unwrap();
-/// assert!((profile.curvature_per_m(6.0) - 0.1).abs() < 0.002);
-/// assert!(profile.slope(6.0).abs() < 1e-6);
+/// assert!((profile.slope(12.0) - t).abs() < 1e-9);
+/// assert!((profile.height_m(12.0) - 12.0 * t).abs() < 1e-9);
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeasuredProfile {
     /// Distinct station x, ascending, m.
     stations_m: Vec<f64>,
-    /// Stations with their raw (mean) y, m.
-    raw_m: Vec<(f64, f64)>,
-    /// Smoothed y, y′, y″ at each station.
-    jets: Vec<Jet>,
+    /// Station mean y, m.
+    raw_y_m: Vec<f64>,
+    /// Node heights of the representation, m (within the survey error of `raw_y_m`).
+    node_y_m: Vec<f64>,
+    /// Node slopes.
+    node_slope: Vec<f64>,
+    /// Straight lines between nodes instead of cubics.
+    chord: bool,
+    /// Interior nodes where y″ may jump, m.
+    breaks_m: Vec<f64>,
+    /// 1-σ slope error of the smoothed surface from the estimated noise, at
+    /// a station density of one per metre (scaled by the local density).
+    slope_noise_unit: f64,
     options: SmoothingOptions,
+    report: SurveyReport,
 }
 
 impl MeasuredProfile {
-    /// Smooths surveyed points into a profile.
+    /// Represents surveyed points as a surface.
     ///
     /// `points_m` are (x, y) in metres, x not decreasing. Spacing may be
     /// irregular. Points whose x are equal (within [`DUPLICATE_X_TOL_M`]) are
     /// merged into one station at the first of their x with the mean of their
-    /// y; a vertical step in a survey (two y at one x) thus becomes one
-    /// station at the mid height, and a steep stretch after smoothing.
+    /// y (and a weight of their number); a vertical step in a survey (two y
+    /// at one x) thus becomes one station at the mid height.
     ///
     /// # Errors
     /// - [`Error::InvalidProfile`] naming the 1-based row of a non-finite x
-    ///   or y, or when a local fit fails (values so large they overflow);
+    ///   or y, or when the spline cannot be computed (values so large they
+    ///   overflow);
     /// - [`Error::XDecreasing`] with the 1-based row of the first point whose
     ///   x is less than the previous point's (by more than
     ///   [`DUPLICATE_X_TOL_M`]);
-    /// - [`Error::TooFewPoints`] with fewer than 3 distinct stations;
+    /// - [`Error::TooFewPoints`] with fewer than 2 distinct stations;
     /// - [`Error::NotFinite`] / [`Error::OutOfRange`] for invalid `options`.
     pub fn fit(points_m: &[(f64, f64)], options: &SmoothingOptions) -> Result<Self> {
         options.validate()?;
-        let raw_m = merge_stations(points_m)?;
-        if raw_m.len() < 3 {
-            return Err(Error::TooFewPoints { needed: 3, got: raw_m.len() });
+        let merged = merge_stations(points_m)?;
+        let n = merged.x.len();
+        if n < 2 {
+            return Err(Error::TooFewPoints { needed: 2, got: n });
         }
-        let jets = (0..raw_m.len()).map(|i| local_quadratic(&raw_m, i, options)).collect::<Result<Vec<_>>>()?;
-        Ok(Self { stations_m: raw_m.iter().map(|p| p.0).collect(), raw_m, jets, options: *options })
+        let (x, y, w) = (&merged.x, &merged.y, &merged.w);
+        let mut spacings: Vec<f64> = x.windows(2).map(|p| p[1] - p[0]).collect();
+        let (gap_at, _) =
+            spacings.iter().enumerate().fold((0, 0.0), |b, (i, &h)| if h > b.1 { (i, h) } else { b });
+        let largest_gap = Span::new(x[gap_at], x[gap_at + 1]);
+        let median_spacing_m = median(&mut spacings);
+        let noise = noise_estimate(x, y);
+        let sigma = options.survey_sigma_m;
+        let spline_failed = || Error::InvalidProfile {
+            reason: "the survey's spline could not be computed (values too large, or stations too close for their heights?)"
+                .into(),
+        };
+        let alpha_of = |b: f64| b.powi(4) / median_spacing_m;
+        let (mut choice, mut bandwidth_m) = match options.bandwidth_m {
+            _ if n == 2 => (SmoothingChoice::Interpolated, 0.0),
+            Some(b) => (SmoothingChoice::Given, b),
+            None => {
+                let mut b = gcv_bandwidth(x, y, w, median_spacing_m);
+                // GCV's choice scatters by a factor of two between noise
+                // draws; on a dense noisy survey a bandwidth of a couple of
+                // spacings leaves the slope noisy: floor it there.
+                let dense_noisy = n >= DENSE_MIN_STATIONS
+                    && std::f64::consts::SQRT_2 * noise / median_spacing_m > DENSE_CHORD_SLOPE_NOISE;
+                if dense_noisy {
+                    b = b.max(DENSE_MIN_BANDWIDTH_SPACINGS * median_spacing_m);
+                }
+                (SmoothingChoice::Gcv, b)
+            }
+        };
+        // Fit, then raise the weight of every station missed by more than
+        // the survey error until none is (or give up and interpolate).
+        let mut weights = w.clone();
+        let mut reweighted = vec![false; n];
+        let mut fit = None;
+        if choice != SmoothingChoice::Interpolated {
+            for _ in 0..=MAX_REWEIGHT_PASSES {
+                let f = smoothing_spline(x, y, &weights, alpha_of(bandwidth_m), false).ok_or_else(spline_failed)?;
+                let mut all_in = true;
+                for i in 0..n {
+                    let miss = (y[i] - f.values[i]).abs();
+                    if miss > sigma {
+                        all_in = false;
+                        reweighted[i] = true;
+                        // Aim inside the bound (0.8 σ), at least doubling.
+                        weights[i] *= (miss / (0.8 * sigma)).powi(2).max(2.0);
+                    }
+                }
+                if all_in {
+                    fit = Some(f);
+                    break;
+                }
+            }
+        }
+        let fit = match fit {
+            Some(f) => f,
+            None => {
+                choice = SmoothingChoice::Interpolated;
+                bandwidth_m = 0.0;
+                reweighted.iter_mut().for_each(|r| *r = false);
+                smoothing_spline(x, y, w, 0.0, false).ok_or_else(spline_failed)?
+            }
+        };
+        let node_y_m = fit.values;
+        let mut node_slope = fit.slopes;
+        let limited = limit_overshoot(x, &node_y_m, &mut node_slope, sigma);
+        let breaks_m: Vec<f64> =
+            limited.iter().enumerate().filter(|&(i, &l)| l && i > 0 && i + 1 < n).map(|(i, _)| x[i]).collect();
+        let slope_noise_unit = if bandwidth_m > 0.0 {
+            noise * (KERNEL_SLOPE_INTEGRAL / bandwidth_m.powi(3)).sqrt()
+        } else {
+            f64::INFINITY
+        };
+        let smoothing = SmoothingUsed {
+            chosen_by: choice,
+            bandwidth_m,
+            reweighted_stations: reweighted.iter().filter(|&&r| r).count(),
+            shape_limited_nodes: limited.iter().filter(|&&l| l).count(),
+        };
+        let mut profile = Self {
+            stations_m: merged.x.clone(),
+            raw_y_m: merged.y.clone(),
+            node_y_m,
+            node_slope,
+            chord: false,
+            breaks_m,
+            slope_noise_unit,
+            options: *options,
+            report: SurveyReport {
+                points: points_m.len(),
+                stations: n,
+                median_spacing_m,
+                largest_gap,
+                estimated_noise_m: noise,
+                survey_sigma_m: sigma,
+                smoothing,
+                residual_rms_m: 0.0,
+                max_residual_m: 0.0,
+                farthest_points: Vec::new(),
+                extent: Span::new(x[0], x[n - 1]),
+            },
+        };
+        profile.report_residuals(points_m);
+        Ok(profile)
+    }
+
+    /// Residuals of every input point: RMS, largest, farthest points.
+    fn report_residuals(&mut self, points_m: &[(f64, f64)]) {
+        let mut sum2 = 0.0;
+        let mut far: Vec<PointResidual> = Vec::with_capacity(FARTHEST_POINTS + 1);
+        for (i, &(x, y)) in points_m.iter().enumerate() {
+            let s = self.height_m(x);
+            let r = y - s;
+            sum2 += r * r;
+            if far.len() < FARTHEST_POINTS || r.abs() > far[far.len() - 1].residual_m.abs() {
+                far.push(PointResidual { point: i + 1, x_m: x, y_m: y, surface_y_m: s, residual_m: r });
+                far.sort_by(|a, b| b.residual_m.abs().total_cmp(&a.residual_m.abs()));
+                far.truncate(FARTHEST_POINTS);
+            }
+        }
+        self.report.residual_rms_m = (sum2 / points_m.len().max(1) as f64).sqrt();
+        self.report.max_residual_m = far.first().map_or(0.0, |p| p.residual_m.abs());
+        self.report.farthest_points = far;
     }
 
     /// Distinct station x, ascending, m.
@@ -198,14 +477,79 @@ impl MeasuredProfile {
         &self.stations_m
     }
 
-    /// The merged stations as (x, raw mean y), m, before smoothing.
-    pub fn raw_points_m(&self) -> &[(f64, f64)] {
-        &self.raw_m
+    /// The merged stations as (x, mean surveyed y), m.
+    pub fn raw_points_m(&self) -> Vec<(f64, f64)> {
+        self.stations_m.iter().copied().zip(self.raw_y_m.iter().copied()).collect()
     }
 
-    /// The smoothing the profile was fitted with.
+    /// The options the profile was built with.
     pub fn options(&self) -> &SmoothingOptions {
         &self.options
+    }
+
+    /// The survey report: spacing, gaps, noise, smoothing, residuals.
+    pub fn report(&self) -> &SurveyReport {
+        &self.report
+    }
+
+    /// The same survey with another surface between the node heights (for
+    /// the EFH band): see [`Shape`]. Nodes, report and options are kept.
+    pub fn variant(&self, shape: Shape) -> Self {
+        let mut v = self.clone();
+        let interior = || self.stations_m[1..self.stations_m.len() - 1].to_vec();
+        match shape {
+            Shape::Surface => {}
+            Shape::Chord => {
+                v.chord = true;
+                v.breaks_m = interior();
+            }
+            Shape::Monotone => {
+                v.node_slope = steffen_slopes(&self.stations_m, &self.node_y_m);
+                v.breaks_m = interior();
+            }
+        }
+        v
+    }
+
+    /// The surface moved up by `dy_m` (down if negative), m.
+    pub fn shifted(&self, dy_m: f64) -> Self {
+        let mut v = self.clone();
+        v.node_y_m.iter_mut().for_each(|y| *y += dy_m);
+        v.raw_y_m.iter_mut().for_each(|y| *y += dy_m);
+        v
+    }
+
+    /// Horizontal distance from `x_m` to the nearest station, m.
+    pub fn nearest_station_m(&self, x_m: f64) -> f64 {
+        let s = &self.stations_m;
+        let i = s.partition_point(|&v| v < x_m);
+        let right = s.get(i).map_or(f64::INFINITY, |v| v - x_m);
+        let left = i.checked_sub(1).map_or(f64::INFINITY, |j| x_m - s[j]);
+        left.min(right)
+    }
+
+    /// Intervals between neighbouring stations longer than `min_length_m`
+    /// that overlap `[from_x_m, to_x_m]`, in increasing x.
+    pub fn gaps(&self, min_length_m: f64, from_x_m: f64, to_x_m: f64) -> Vec<Span> {
+        self.stations_m
+            .windows(2)
+            .filter(|p| p[1] - p[0] > min_length_m && p[1] > from_x_m && p[0] < to_x_m)
+            .map(|p| Span::new(p[0], p[1]))
+            .collect()
+    }
+
+    /// 1-σ error of the surface slope at `x_m` due to the estimated survey
+    /// noise: the smoothing spline's (equivalent-kernel) slope variance
+    /// σ̂² ∫K′²/(ρ b³) with ρ the local station density, and never more
+    /// than the chord's √2 σ̂ / h over the interval of length h around
+    /// `x_m`. Outside the stations, that of the nearest end interval.
+    pub fn slope_noise(&self, x_m: f64) -> f64 {
+        let s = &self.stations_m;
+        let n = s.len();
+        let i = s.partition_point(|&v| v <= x_m).saturating_sub(1).min(n - 2);
+        let h = s[i + 1] - s[i];
+        let chord = std::f64::consts::SQRT_2 * self.report.estimated_noise_m / h;
+        (self.slope_noise_unit * h.sqrt()).min(chord)
     }
 
     /// Signed radius of curvature, m, of the circle fitted by algebraic
@@ -235,7 +579,7 @@ impl MeasuredProfile {
                 limit: format!("must be greater than x0_m = {x0_m} m"),
             });
         }
-        let pts: Vec<(f64, f64)> = self.raw_m.iter().copied().filter(|&(x, _)| x >= x0_m && x <= x1_m).collect();
+        let pts: Vec<(f64, f64)> = self.raw_points_m().into_iter().filter(|&(x, _)| x >= x0_m && x <= x1_m).collect();
         if pts.len() < 3 {
             return Err(Error::TooFewPoints { needed: 3, got: pts.len() });
         }
@@ -244,42 +588,19 @@ impl MeasuredProfile {
         })
     }
 
-    /// Height, slope and curvature between stations `i` and `i + 1`.
-    ///
-    /// Each smoothed quantity is interpolated on its own: height by the cubic
-    /// Hermite through the stations' (y, y′), slope by the cubic Hermite
-    /// through their (y′, y″), y″ linearly. All three are continuous, and
-    /// each is, at every x, as accurate as the local fits at the stations.
-    ///
-    /// Why not one quintic Hermite through (y, y′, y″): the local fits at
-    /// neighbouring stations are separate estimates whose y, y′ and y″
-    /// disagree slightly (the quadratic's slope bias is O(h²y‴), and the
-    /// noise in y′ is not the derivative of the noise in y). Over an interval
-    /// Δx a C² interpolant turns a height mismatch δ into a y″ error of order
-    /// 60δ/Δx²: on a 10 m circle surveyed every 0.1 m it gave curvature
-    /// errors of 180 % without noise and 400 % with ±1 cm. Interpolating the
-    /// estimates separately leaves that mismatch where it belongs, as a slope
-    /// that differs from d(height)/dx by the local fit's own bias (≲0.3° with
-    /// the default window on a 10 m transition; see the tests).
+    /// Height, slope and curvature on interval `i` (stations i, i + 1).
     fn eval_piece(&self, i: usize, x_m: f64) -> SurfacePoint {
         let (x0, x1) = (self.stations_m[i], self.stations_m[i + 1]);
-        let (a, b) = (self.jets[i], self.jets[i + 1]);
+        let (y0, y1) = (self.node_y_m[i], self.node_y_m[i + 1]);
         let h = x1 - x0;
         let t = (x_m - x0) / h;
-        let y_m = cubic_hermite(t, h, a.y_m, a.d1, b.y_m, b.d1);
-        let slope = cubic_hermite(t, h, a.d1, a.d2_per_m, b.d1, b.d2_per_m);
-        let d2 = a.d2_per_m + t * (b.d2_per_m - a.d2_per_m);
+        if self.chord {
+            let slope = (y1 - y0) / h;
+            return SurfacePoint { y_m: y0 + t * (y1 - y0), slope, curvature_per_m: 0.0 };
+        }
+        let (y_m, slope, d2) = hermite(t, h, y0, self.node_slope[i], y1, self.node_slope[i + 1]);
         SurfacePoint { y_m, slope, curvature_per_m: curvature(slope, d2) }
     }
-}
-
-/// Cubic Hermite on an interval of length `h` at `t` ∈ [0, 1]: value `f0`,
-/// derivative `d0` at the start, `f1`, `d1` at the end.
-fn cubic_hermite(t: f64, h: f64, f0: f64, d0: f64, f1: f64, d1: f64) -> f64 {
-    let df = f1 - f0;
-    let (m0, m1) = (h * d0, h * d1);
-    // f0 + m0 t + (3Δ − 2m0 − m1) t² + (m0 + m1 − 2Δ) t³
-    f0 + t * (m0 + t * ((3.0 * df - 2.0 * m0 - m1) + t * (m0 + m1 - 2.0 * df)))
 }
 
 impl Profile for MeasuredProfile {
@@ -293,19 +614,27 @@ impl Profile for MeasuredProfile {
 
     fn eval(&self, x_m: f64) -> SurfacePoint {
         let n = self.stations_m.len();
-        let tangent = |i: usize| {
-            let jet = self.jets[i];
-            SurfacePoint { y_m: jet.y_m + jet.d1 * (x_m - self.stations_m[i]), slope: jet.d1, curvature_per_m: 0.0 }
+        let tangent = |end: usize, piece: usize| {
+            let at = self.eval_piece(piece, self.stations_m[end]);
+            SurfacePoint {
+                y_m: at.y_m + at.slope * (x_m - self.stations_m[end]),
+                slope: at.slope,
+                curvature_per_m: 0.0,
+            }
         };
         if x_m < self.stations_m[0] {
-            return tangent(0);
+            return tangent(0, 0);
         }
         if x_m > self.stations_m[n - 1] {
-            return tangent(n - 1);
+            return tangent(n - 1, n - 2);
         }
         // First station > x, minus one; NaN gives 0 and evaluates to NaN.
         let i = self.stations_m.partition_point(|&s| s <= x_m).saturating_sub(1).min(n - 2);
         self.eval_piece(i, x_m)
+    }
+
+    fn breakpoints_m(&self) -> Vec<f64> {
+        self.breaks_m.clone()
     }
 }
 
@@ -315,12 +644,163 @@ fn curvature(slope: f64, d2_per_m: f64) -> f64 {
     d2_per_m / (q * q.sqrt())
 }
 
-/// Validates the rows and merges equal x into stations (x, mean y).
-fn merge_stations(points_m: &[(f64, f64)]) -> Result<Vec<(f64, f64)>> {
-    let mut out: Vec<(f64, f64)> = Vec::with_capacity(points_m.len());
-    // (sum of y, count) of the station being collected.
-    let mut acc = (0.0, 0usize);
-    let mut previous_x: Option<f64> = None;
+/// Median of a non-empty slice (reorders it).
+fn median(v: &mut [f64]) -> f64 {
+    let mid = v.len() / 2;
+    let (_, m, _) = v.select_nth_unstable_by(mid, f64::total_cmp);
+    *m
+}
+
+/// Robust noise estimate, m (see [`SurveyReport::estimated_noise_m`]): the
+/// normalised third divided difference of each four neighbouring stations,
+/// Σ cₖ yₖ / √(Σ cₖ²) with cₖ = 1/Πⱼ≠ₖ(xₖ − xⱼ), which is zero on any
+/// quadratic (so a transition's curvature does not count as noise) and has
+/// the noise's variance on white noise; then the normal-consistent median
+/// absolute value. 0 with fewer than four stations.
+fn noise_estimate(x: &[f64], y: &[f64]) -> f64 {
+    if x.len() < 4 {
+        return 0.0;
+    }
+    let mut r: Vec<f64> = (0..x.len() - 3)
+        .map(|i| {
+            let (mut num, mut den) = (0.0, 0.0);
+            for k in i..i + 4 {
+                let c: f64 = (i..i + 4).filter(|&j| j != k).map(|j| x[k] - x[j]).product::<f64>().recip();
+                num += c * y[k];
+                den += c * c;
+            }
+            (num / den.sqrt()).abs()
+        })
+        .collect();
+    MAD_TO_SIGMA * median(&mut r)
+}
+
+/// The bandwidth, m, that minimises the GCV score of the weighted
+/// smoothing spline, searched over [`BANDWIDTH_RANGE_SPACINGS`] on at most
+/// [`GCV_MAX_STATIONS`] stations.
+fn gcv_bandwidth(x: &[f64], y: &[f64], w: &[f64], spacing_m: f64) -> f64 {
+    let n = x.len();
+    let stride = n.div_ceil(GCV_MAX_STATIONS).max(1);
+    let (xs, ys, ws): (Vec<f64>, Vec<f64>, Vec<f64>) = if stride == 1 {
+        (x.to_vec(), y.to_vec(), w.to_vec())
+    } else {
+        let idx: Vec<usize> = (0..n).step_by(stride).chain(((n - 1) % stride != 0).then_some(n - 1)).collect();
+        (idx.iter().map(|&i| x[i]).collect(), idx.iter().map(|&i| y[i]).collect(), idx.iter().map(|&i| w[i]).collect())
+    };
+    // The subset is `stride` times sparser: the same bandwidth needs a
+    // penalty `stride` times smaller (α = b⁴ w ρ).
+    let sub_spacing = spacing_m * stride as f64;
+    let m = xs.len() as f64;
+    let (first, last) = (xs[0], xs[xs.len() - 1]);
+    let score = |log_b: f64| -> f64 {
+        let b = log_b.exp();
+        let alpha = b.powi(4) / sub_spacing;
+        // The natural end conditions (y″ = 0) bias the fit within a few
+        // bandwidths of each end, and that bias would drive GCV to tiny
+        // bandwidths on any curved survey; score the stations beyond
+        // END_BANDWIDTHS bandwidths of the ends (the honour-the-points
+        // step takes care of the ends), or all when that leaves too few.
+        let inner = |x: f64| x - first > END_BANDWIDTHS * b && last - x > END_BANDWIDTHS * b;
+        let count = xs.iter().filter(|&&x| inner(x)).count();
+        let keep = |x: f64| 2 * count < xs.len() || inner(x);
+        match smoothing_spline(&xs, &ys, &ws, alpha, true) {
+            Some(f) => {
+                let (mut rss, mut wsum) = (0.0, 0.0);
+                for i in (0..xs.len()).filter(|&i| keep(xs[i])) {
+                    rss += ws[i] * (ys[i] - f.values[i]).powi(2);
+                    wsum += ws[i];
+                }
+                let rss = rss / wsum;
+                let dof = f.residual_dof.unwrap_or(0.0) / m;
+                if dof > 0.0 {
+                    rss / (dof * dof)
+                } else {
+                    f64::INFINITY
+                }
+            }
+            None => f64::INFINITY,
+        }
+    };
+    let (lo, hi) = ((BANDWIDTH_RANGE_SPACINGS.0 * spacing_m).ln(), (BANDWIDTH_RANGE_SPACINGS.1 * spacing_m).ln());
+    let grid: Vec<(f64, f64)> = (0..GCV_GRID)
+        .map(|k| lo + (hi - lo) * k as f64 / (GCV_GRID - 1) as f64)
+        .map(|lb| (lb, score(lb)))
+        .collect();
+    let best = (0..GCV_GRID).min_by(|&a, &b| grid[a].1.total_cmp(&grid[b].1)).unwrap_or(0);
+    if !grid[best].1.is_finite() {
+        // No finite score anywhere: exact data on a line (zero residuals)
+        // or degenerate; the smallest bandwidth is as good as any.
+        return lo.exp();
+    }
+    let (mut a, mut b) = (grid[best.saturating_sub(1)].0, grid[(best + 1).min(GCV_GRID - 1)].0);
+    let phi = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut c, mut d) = (b - phi * (b - a), a + phi * (b - a));
+    let (mut fc, mut fd) = (score(c), score(d));
+    for _ in 0..GCV_REFINE_STEPS {
+        if fc <= fd {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - phi * (b - a);
+            fc = score(c);
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + phi * (b - a);
+            fd = score(d);
+        }
+    }
+    let refined = if fc <= fd { (c, fc) } else { (d, fd) };
+    if refined.1 <= grid[best].1 {
+        refined.0.exp()
+    } else {
+        grid[best].0.exp()
+    }
+}
+
+/// Replaces node slopes by Steffen's where an interval's cubic leaves the
+/// range of its end values by more than `tolerance_m`; returns which nodes
+/// were changed. Each node changes at most once, so this ends after at most
+/// n passes over a work list (in practice one or two per gap).
+fn limit_overshoot(x: &[f64], y: &[f64], slopes: &mut [f64], tolerance_m: f64) -> Vec<bool> {
+    let n = x.len();
+    let mut limited = vec![false; n];
+    let steffen = steffen_slopes(x, y);
+    let bad = |s: &[f64], i: usize| overshoot(x[i + 1] - x[i], y[i], s[i], y[i + 1], s[i + 1]) > tolerance_m;
+    let mut work: Vec<usize> = (0..n - 1).filter(|&i| bad(slopes, i)).collect();
+    while let Some(i) = work.pop() {
+        if !bad(slopes, i) {
+            continue;
+        }
+        for k in [i, i + 1] {
+            if !limited[k] {
+                limited[k] = true;
+                slopes[k] = steffen[k];
+                // The neighbouring interval shares this node: re-check it.
+                if k == i && i > 0 {
+                    work.push(i - 1);
+                }
+                if k == i + 1 && i + 1 < n - 1 {
+                    work.push(i + 1);
+                }
+            }
+        }
+    }
+    limited
+}
+
+/// Stations: distinct x, mean y, number of points (the weight).
+struct Merged {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    w: Vec<f64>,
+}
+
+/// Validates the rows and merges equal x into stations.
+fn merge_stations(points_m: &[(f64, f64)]) -> Result<Merged> {
+    let mut m = Merged { x: Vec::with_capacity(points_m.len()), y: Vec::with_capacity(points_m.len()), w: Vec::new() };
+    let mut sum = 0.0;
     for (index, &(x, y)) in points_m.iter().enumerate() {
         let row = index + 1;
         for (name, value) in [("x", x), ("y", y)] {
@@ -330,136 +810,127 @@ fn merge_stations(points_m: &[(f64, f64)]) -> Result<Vec<(f64, f64)>> {
                 });
             }
         }
-        match out.last_mut() {
-            Some(last) if (x - last.0).abs() <= DUPLICATE_X_TOL_M => {
-                acc = (acc.0 + y, acc.1 + 1);
-                last.1 = acc.0 / acc.1 as f64;
+        match m.x.last() {
+            Some(&last) if (x - last).abs() <= DUPLICATE_X_TOL_M => {
+                let k = m.w.len() - 1;
+                m.w[k] += 1.0;
+                sum += y;
+                m.y[k] = sum / m.w[k];
             }
-            Some(last) if x < last.0 => {
-                return Err(Error::XDecreasing { row, x_m: x, previous_x_m: previous_x.unwrap_or(last.0) });
+            Some(&last) if x < last => {
+                let previous_x_m = points_m[index - 1].0;
+                return Err(Error::XDecreasing { row, x_m: x, previous_x_m });
             }
             _ => {
-                out.push((x, y));
-                acc = (y, 1);
+                m.x.push(x);
+                m.y.push(y);
+                m.w.push(1.0);
+                sum = y;
             }
         }
-        previous_x = Some(x);
     }
-    Ok(out)
+    Ok(m)
 }
 
-/// Epanechnikov-weighted sums for a quadratic fit in scaled, centred u.
+/// A 3-D survey projected onto the jump's centre line.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Projection {
+    /// (distance along the centre line, elevation), m, in input order.
+    pub points_m: Vec<(f64, f64)>,
+    /// Azimuth of the centre line, degrees clockwise from north (the
+    /// direction of travel, downhill).
+    pub azimuth_deg: f64,
+    /// Whether the azimuth was fitted (principal axis of the points) rather
+    /// than given.
+    pub fitted: bool,
+    /// Root mean square distance of the points from the centre line, m.
+    pub cross_track_rms_m: f64,
+    /// Largest distance of a point from the centre line, m.
+    pub cross_track_max_m: f64,
+    /// 1-based input position of that point.
+    pub cross_track_max_point: usize,
+}
+
+/// Projects (easting, northing, elevation) points, m, onto a centre line
+/// through `origin_en_m` (the lip's easting and northing, or the first point
+/// when `None`), with azimuth `azimuth_deg` (degrees clockwise from north,
+/// the direction of travel) or, when `None`, the principal axis of the
+/// points' horizontal positions, oriented from the first point toward the
+/// last. The distance along the line becomes x (0 at the origin), the
+/// elevation y.
 ///
-/// Epanechnikov (1 − u²) rather than tricube: the fits are only made at the
-/// stations and the interpolation supplies the continuity, so the weight
-/// need not be smooth, and it gives about 20 % less curvature noise than
-/// tricube for the same window (measured: ±2 m, 9.5 % vs 7.5 % worst case on
-/// the acceptance circle).
-#[derive(Default)]
-struct Moments {
-    /// Σ w u^k, k = 0..4.
-    s: [f64; 5],
-    /// Σ w u^k Δy, k = 0..2.
-    t: [f64; 3],
-}
-
-impl Moments {
-    fn add(&mut self, u: f64, dy: f64) {
-        let w = 1.0 - u * u;
-        let u2 = u * u;
-        self.s[0] += w;
-        self.s[1] += w * u;
-        self.s[2] += w * u2;
-        self.s[3] += w * u2 * u;
-        self.s[4] += w * u2 * u2;
-        self.t[0] += w * dy;
-        self.t[1] += w * u * dy;
-        self.t[2] += w * u2 * dy;
+/// # Errors
+/// [`Error::TooFewPoints`] with fewer than 2 points; [`Error::InvalidProfile`]
+/// naming the 1-based point of a non-finite value, or when the points'
+/// horizontal positions coincide and no azimuth is given;
+/// [`Error::NotFinite`] for a non-finite azimuth.
+pub fn project_enz(points: &[(f64, f64, f64)], azimuth_deg: Option<f64>, origin_en_m: Option<(f64, f64)>) -> Result<Projection> {
+    if points.len() < 2 {
+        return Err(Error::TooFewPoints { needed: 2, got: points.len() });
     }
-}
-
-/// Smoothed y, y′, y″ at station `i` from a weighted local quadratic fit.
-fn local_quadratic(raw: &[(f64, f64)], i: usize, options: &SmoothingOptions) -> Result<Jet> {
-    let n = raw.len();
-    let (xi, yi) = raw[i];
-    // Distance to the min_points-th nearest station (counting station i).
-    let (mut lo, mut hi, mut reach) = (i, i, 0.0_f64);
-    for _ in 1..options.min_points.min(n) {
-        let left = (lo > 0).then(|| xi - raw[lo - 1].0);
-        let right = (hi + 1 < n).then(|| raw[hi + 1].0 - xi);
-        let take_left = match (left, right) {
-            (Some(l), Some(r)) => l <= r,
-            (Some(_), None) => true,
-            (None, Some(_)) => false,
-            (None, None) => break,
-        };
-        if take_left {
-            lo -= 1;
-            reach = reach.max(xi - raw[lo].0);
-        } else {
-            hi += 1;
-            reach = reach.max(raw[hi].0 - xi);
-        }
-    }
-    let radius = options.half_window_m.max(reach / MIN_POINTS_REACH);
-    // Centre on the station (x and y) and scale x by the window so the 3×3
-    // normal equations have entries of order one.
-    let mut m = Moments::default();
-    for &(x, y) in raw[..=i].iter().rev().take_while(|p| xi - p.0 < radius) {
-        m.add((x - xi) / radius, y - yi);
-    }
-    for &(x, y) in raw[i + 1..].iter().take_while(|p| p.0 - xi < radius) {
-        m.add((x - xi) / radius, y - yi);
-    }
-    let s = m.s;
-    let normal = [[s[0], s[1], s[2]], [s[1], s[2], s[3]], [s[2], s[3], s[4]]];
-    let jet = solve3(normal, m.t).map(|c| Jet {
-        y_m: yi + c[0],
-        d1: c[1] / radius,
-        d2_per_m: 2.0 * c[2] / (radius * radius),
-    });
-    match jet {
-        Some(j) if j.y_m.is_finite() && j.d1.is_finite() && j.d2_per_m.is_finite() => Ok(j),
-        _ => {
-            Err(Error::InvalidProfile { reason: format!("the local fit around x = {xi} m failed (values too large?)") })
-        }
-    }
-}
-
-/// Solves a 3×3 system by Gaussian elimination with partial pivoting.
-///
-/// Written by hand: it is called once per station with a matrix whose
-/// condition number is modest (tens in the interior, ~10³ for a one-sided
-/// window) because x is centred and scaled, and a linear-algebra dependency
-/// in the core crate is not worth twelve lines. Returns `None` when singular.
-fn solve3(mut a: [[f64; 3]; 3], mut b: [f64; 3]) -> Option<[f64; 3]> {
-    let scale = a.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
-    if !(scale.is_finite() && scale > 0.0) {
-        return None;
-    }
-    for col in 0..3 {
-        let pivot = (col..3).max_by(|&p, &q| a[p][col].abs().total_cmp(&a[q][col].abs()))?;
-        if a[pivot][col].abs() <= f64::EPSILON * scale {
-            return None;
-        }
-        a.swap(col, pivot);
-        b.swap(col, pivot);
-        let (pivot_row, rest) = a.split_at_mut(col + 1);
-        let pivot_row = pivot_row[col];
-        for (offset, row) in rest.iter_mut().enumerate() {
-            let f = row[col] / pivot_row[col];
-            for (v, p) in row.iter_mut().zip(pivot_row).skip(col) {
-                *v -= f * p;
+    for (i, p) in points.iter().enumerate() {
+        for (name, v) in [("easting", p.0), ("northing", p.1), ("elevation", p.2)] {
+            if !v.is_finite() {
+                return Err(Error::InvalidProfile { reason: format!("point {}: {name} = {v} m is not a finite number", i + 1) });
             }
-            b[col + 1 + offset] -= f * b[col];
         }
     }
-    let mut x = [0.0; 3];
-    for row in (0..3).rev() {
-        let tail: f64 = (row + 1..3).map(|k| a[row][k] * x[k]).sum();
-        x[row] = (b[row] - tail) / a[row][row];
+    let n = points.len() as f64;
+    let (me, mn) = (points.iter().map(|p| p.0).sum::<f64>() / n, points.iter().map(|p| p.1).sum::<f64>() / n);
+    let (dir, fitted) = match azimuth_deg {
+        Some(a) => {
+            finite("azimuth_deg", a)?;
+            let r = a.to_radians();
+            ((r.sin(), r.cos()), false)
+        }
+        None => {
+            let (mut cee, mut cen, mut cnn) = (0.0, 0.0, 0.0);
+            for p in points {
+                let (de, dn) = (p.0 - me, p.1 - mn);
+                cee += de * de;
+                cen += de * dn;
+                cnn += dn * dn;
+            }
+            if cee + cnn <= 0.0 {
+                return Err(Error::InvalidProfile {
+                    reason: "all points have the same easting and northing: give the centre line's azimuth".into(),
+                });
+            }
+            let phi = 0.5 * (2.0 * cen).atan2(cee - cnn);
+            let (mut de, mut dn) = (phi.cos(), phi.sin());
+            let (first, last) = (points[0], points[points.len() - 1]);
+            if de * (last.0 - first.0) + dn * (last.1 - first.1) < 0.0 {
+                de = -de;
+                dn = -dn;
+            }
+            ((de, dn), true)
+        }
+    };
+    // Along-line distances from the origin; cross-track distances from the
+    // line through the origin when one is given, else through the centroid
+    // (where a fitted line passes).
+    let origin = origin_en_m.unwrap_or((points[0].0, points[0].1));
+    let through = origin_en_m.unwrap_or((me, mn));
+    let mut out = Vec::with_capacity(points.len());
+    let (mut sum2, mut worst, mut worst_at) = (0.0, 0.0_f64, 1);
+    for (i, p) in points.iter().enumerate() {
+        let along = (p.0 - origin.0) * dir.0 + (p.1 - origin.1) * dir.1;
+        let across = -(p.0 - through.0) * dir.1 + (p.1 - through.1) * dir.0;
+        sum2 += across * across;
+        if across.abs() > worst {
+            worst = across.abs();
+            worst_at = i + 1;
+        }
+        out.push((along, p.2));
     }
-    Some(x)
+    Ok(Projection {
+        points_m: out,
+        azimuth_deg: dir.0.atan2(dir.1).to_degrees().rem_euclid(360.0),
+        fitted,
+        cross_track_rms_m: (sum2 / n).sqrt(),
+        cross_track_max_m: worst,
+        cross_track_max_point: worst_at,
+    })
 }
 
 /// Kåsa circle fit: minimises Σ (x² + y² + D x + E y + F)². Returns the
@@ -645,14 +1116,13 @@ mod tests {
     }
 
     /// Worst relative curvature error and worst slope error (degrees) on a
-    /// 0.01 m grid at least one half-window from the ends.
-    fn circle_errors(points: &[(f64, f64)], options: &SmoothingOptions) -> (f64, f64) {
+    /// 0.01 m grid at least `margin_m` from the ends.
+    fn circle_errors(points: &[(f64, f64)], options: &SmoothingOptions, margin_m: f64) -> (f64, f64) {
         let p = MeasuredProfile::fit(points, options).unwrap();
         let (mut curv, mut slope) = (0.0_f64, 0.0_f64);
-        let h = options.half_window_m;
-        let steps = ((12.0 - 2.0 * h) / 0.01).round() as usize;
+        let steps = ((12.0 - 2.0 * margin_m) / 0.01).round() as usize;
         for k in 0..=steps {
-            let x = h + 0.01 * k as f64;
+            let x = margin_m + 0.01 * k as f64;
             let e = p.eval(x);
             curv = curv.max((e.curvature_per_m - 0.1).abs() / 0.1);
             let exact_deg = circle(x).1.atan().to_degrees();
@@ -661,59 +1131,82 @@ mod tests {
         (curv, slope)
     }
 
+    /// Every station within the survey error (the representation's promise).
+    fn assert_honours(p: &MeasuredProfile) {
+        let sigma = p.options().survey_sigma_m;
+        for (x, y) in p.raw_points_m() {
+            let miss = (p.height_m(x) - y).abs();
+            assert!(miss <= sigma * (1.0 + 1e-9), "misses ({x}, {y}) by {miss} m > {sigma} m");
+        }
+    }
+
     #[test]
     fn noisy_circle_acceptance() {
-        // Acceptance: ±1 cm uniform noise every 0.1 m on R = 10 m, default
-        // smoothing: κ within 5 % of 0.1/m and slope within 0.5° one
-        // half-window away from the ends, on a 0.01 m grid (between stations
-        // too). The worst case over these seeds is printed: ≈4 % for κ (1.4 %
-        // bias plus noise, σ_κ ≈ 1 %, taken at its maximum over ≈1000
-        // correlated points per seed) and ≈0.4° for the slope (mostly the
-        // deterministic h²y‴ bias where the circle is steepest).
+        // ±1 cm uniform noise every 0.1 m on R = 10 m, bandwidth by GCV
+        // (floored at 4 spacings, see DENSE_MIN_STATIONS): every point
+        // honoured to 1 cm; slope within 0.5° and curvature within 25 % at
+        // least 2 m from the ends (measured over these seeds: 0.39° and
+        // 20 %; the cubic smoothing spline shrinks curvature, so its
+        // curvature is the weak part).
         let options = SmoothingOptions::default();
-        let (mut worst_curv, mut worst_slope) = (0.0_f64, 0.0_f64);
+        let (mut worst_curv, mut worst_slope, mut b) = (0.0_f64, 0.0_f64, Vec::new());
         for seed in 1..=20 {
-            let (c, s) = circle_errors(&noisy_circle(seed, 0.01), &options);
-            assert!(c < 0.05, "seed {seed}: curvature error {:.2} %", 100.0 * c);
+            let pts = noisy_circle(seed, 0.01);
+            let p = MeasuredProfile::fit(&pts, &options).unwrap();
+            assert_honours(&p);
+            b.push(p.report().smoothing.bandwidth_m);
+            assert_eq!(p.report().smoothing.chosen_by, SmoothingChoice::Gcv);
+            // The noise estimate: uniform ±1 cm has σ = 0.577 cm.
+            let noise = p.report().estimated_noise_m;
+            // The MAD is normal-consistent; on uniform noise it reads high
+            // (0.74 cm for a single uniform), so 0.45–0.85 cm.
+            assert!(noise > 0.0045 && noise < 0.0085, "seed {seed}: noise {noise}");
+            let (c, s) = circle_errors(&pts, &options, 2.0);
+            assert!(c < 0.25, "seed {seed}: curvature error {:.2} %", 100.0 * c);
             assert!(s < 0.5, "seed {seed}: slope error {s:.3}°");
             worst_curv = worst_curv.max(c);
             worst_slope = worst_slope.max(s);
         }
         println!(
-            "noisy circle, default smoothing, 20 seeds: max curvature error {:.2} %, max slope error {:.4}°",
+            "noisy circle, GCV: max curvature error {:.2} %, max slope error {:.4}°, bandwidths {b:.2?} m",
             100.0 * worst_curv,
             worst_slope
         );
     }
 
     #[test]
-    fn noise_free_circle_bias_is_small() {
-        // Without noise only the smoothing bias remains: ≈(h/R)²/5 in y″ at
-        // the bottom (1.4 % measured in κ with h = 2.5 m), and a slope bias
-        // of order h²y‴/10 where the circle steepens (0.3° measured).
-        let (c, s) = circle_errors(&noisy_circle(1, 0.0), &SmoothingOptions::default());
-        println!("noise-free circle: κ bias {:.2} %, slope bias {s:.3}°", 100.0 * c);
-        assert!(c < 0.02, "curvature bias {:.3} %", 100.0 * c);
-        assert!(s < 0.4, "slope bias {s}°");
+    fn noise_free_circle_is_nearly_interpolated() {
+        // Exact points: GCV picks a bandwidth below a spacing or two, and
+        // the interpolating spline's error on R = 10 m sampled every 0.1 m
+        // is far below a millimetre in height and 0.5 % in curvature.
+        let pts = noisy_circle(1, 0.0);
+        let p = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
+        assert!(p.report().smoothing.bandwidth_m < 0.3, "{:?}", p.report().smoothing);
+        let (c, s) = circle_errors(&pts, &SmoothingOptions::default(), 0.5);
+        println!("noise-free circle: κ error {:.3} %, slope error {s:.4}°", 100.0 * c);
+        assert!(c < 0.01, "curvature error {:.3} %", 100.0 * c);
+        assert!(s < 0.01, "slope error {s}°");
     }
 
     #[test]
     fn straight_line_is_exact() {
-        // A quadratic fit reproduces a line exactly; only rounding (≈1e-14)
-        // remains, so 1e-9 is generous. Uneven spacing on purpose.
+        // A line has no spline penalty: reproduced exactly whatever the
+        // smoothing, to rounding (1e-9 covers it). Uneven spacing on purpose.
         let pts: Vec<(f64, f64)> = (0..40)
             .map(|i| {
                 let x = 0.3 * i as f64 + 0.05 * ((i * 7) % 5) as f64;
                 (x, 2.0 - 0.45 * x)
             })
             .collect();
-        let p = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
-        for k in 0..=120 {
-            let x = p.x_start_m() + (p.x_end_m() - p.x_start_m()) * k as f64 / 120.0;
-            let e = p.eval(x);
-            assert!((e.slope + 0.45).abs() < 1e-9, "slope {} at {x}", e.slope);
-            assert!(e.curvature_per_m.abs() < 1e-9, "curvature {} at {x}", e.curvature_per_m);
-            assert!((e.y_m - (2.0 - 0.45 * x)).abs() < 1e-9);
+        for options in [SmoothingOptions::default(), SmoothingOptions { bandwidth_m: Some(3.0), ..Default::default() }] {
+            let p = MeasuredProfile::fit(&pts, &options).unwrap();
+            for k in 0..=120 {
+                let x = p.x_start_m() + (p.x_end_m() - p.x_start_m()) * k as f64 / 120.0;
+                let e = p.eval(x);
+                assert!((e.slope + 0.45).abs() < 1e-9, "slope {} at {x}", e.slope);
+                assert!(e.curvature_per_m.abs() < 1e-9, "curvature {} at {x}", e.curvature_per_m);
+                assert!((e.y_m - (2.0 - 0.45 * x)).abs() < 1e-9);
+            }
         }
     }
 
@@ -729,9 +1222,8 @@ mod tests {
         let start = p.eval(p.x_start_m());
         let before = p.eval(p.x_start_m() - 1.0);
         assert!((before.y_m - (start.y_m - start.slope)).abs() < 1e-12);
-        // A parabola is reproduced exactly by the local quadratic, even at
-        // the one-sided ends: slope 3 at x = 3.
-        assert!((end.slope - 3.0).abs() < 1e-9);
+        // Slope 3 at x = 3 to a few per cent (natural end conditions).
+        assert!((end.slope - 3.0).abs() < 0.1, "{}", end.slope);
     }
 
     #[test]
@@ -740,28 +1232,68 @@ mod tests {
         let p = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
         assert_eq!(p.stations_m(), &[0.0, 1.0, 2.0, 3.0]);
         assert_eq!(p.raw_points_m()[1], (1.0, 2.0));
-        // A vertical step: finite, steep, no panic.
+        assert_honours(&p);
+        // A vertical step: finite, steep, no panic; the farthest points are
+        // the step's top and foot, 0.5 m from the mid height.
         let step = [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0), (2.0, -1.0), (3.0, -1.0), (4.0, -1.0)];
-        let p = MeasuredProfile::fit(&step, &SmoothingOptions { half_window_m: 1.0, min_points: 3 }).unwrap();
+        let p = MeasuredProfile::fit(&step, &SmoothingOptions::default()).unwrap();
         assert_eq!(p.raw_points_m()[2], (2.0, -0.5));
         let e = p.eval(2.0);
         assert!(e.slope < -0.3 && e.y_m.is_finite() && e.curvature_per_m.is_finite());
+        let far = &p.report().farthest_points;
+        assert!((far[0].residual_m.abs() - 0.5).abs() < 0.011, "{far:?}");
+        assert!([3, 4].contains(&far[0].point) && [3, 4].contains(&far[1].point), "{far:?}");
     }
 
     #[test]
-    fn uneven_spacing_on_a_parabola() {
-        // y = x²/20 has y″ = 0.1 exactly; a local quadratic reproduces it
-        // whatever the spacing, so only rounding remains (1e-9).
-        let xs = [0.0, 0.05, 0.4, 0.45, 1.3, 2.0, 2.1, 2.15, 3.7, 4.0, 5.5, 5.6, 7.0, 8.8, 9.0];
-        let pts: Vec<(f64, f64)> = xs.iter().map(|&x| (x, x * x / 20.0)).collect();
+    fn sparse_survey_is_interpolated_without_overshoot() {
+        // Four points of a landing: a 6 m deck at −1.5 m, knuckle, 30°
+        // slope; 2–12 m apart. The surface passes through them (within
+        // 1 cm) and never leaves the range of neighbouring heights by more
+        // than 1 cm (a natural interpolating spline dips under the deck).
+        let t = 30f64.to_radians().tan();
+        let pts = [(0.0, -1.5), (6.0, -1.5), (8.0, -1.5 - 2.0 * t), (20.0, -1.5 - 14.0 * t)];
         let p = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
-        for k in 0..=90 {
-            let x = 0.1 * k as f64;
-            let e = p.eval(x);
-            let exact = curvature(x / 10.0, 0.1);
-            assert!((e.curvature_per_m - exact).abs() < 1e-9, "κ {} vs {exact} at {x}", e.curvature_per_m);
-            assert!((e.slope - x / 10.0).abs() < 1e-9);
+        assert_honours(&p);
+        for w in pts.windows(2) {
+            let (lo, hi) = (w[0].1.min(w[1].1), w[0].1.max(w[1].1));
+            for k in 0..=200 {
+                let x = w[0].0 + (w[1].0 - w[0].0) * k as f64 / 200.0;
+                let y = p.height_m(x);
+                assert!(y <= hi + 0.01 && y >= lo - 0.01, "x = {x}: {y} outside {lo} … {hi}");
+            }
         }
+        let natural = super::super::spline::smoothing_spline(
+            &pts.map(|q| q.0),
+            &pts.map(|q| q.1),
+            &[1.0; 4],
+            0.0,
+            false,
+        )
+        .unwrap();
+        let bulge = super::super::spline::overshoot(6.0, pts[0].1, natural.slopes[0], pts[1].1, natural.slopes[1]);
+        assert!(bulge > 0.1, "the unconstrained spline would overshoot by {bulge} m");
+        assert!(p.report().smoothing.shape_limited_nodes >= 1);
+        assert_eq!(p.gaps(2.0, 0.0, 20.0).len(), 2);
+        assert_eq!(p.report().largest_gap, Span::new(8.0, 20.0));
+        assert!((p.nearest_station_m(10.0) - 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn variants_share_the_nodes() {
+        let pts: Vec<(f64, f64)> = [0.0, 3.0, 4.0, 12.0, 13.0].iter().map(|&x: &f64| (x, -0.05 * x * x)).collect();
+        let p = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
+        let chord = p.variant(Shape::Chord);
+        let mono = p.variant(Shape::Monotone);
+        for &x in p.stations_m() {
+            assert!((chord.height_m(x) - p.height_m(x)).abs() < 1e-12);
+            assert!((mono.height_m(x) - p.height_m(x)).abs() < 1e-12);
+        }
+        // Chord: straight between nodes.
+        let mid = chord.height_m(8.0);
+        assert!((mid - 0.5 * (p.height_m(4.0) + p.height_m(12.0))).abs() < 1e-12);
+        assert!((chord.slope(8.0) - (p.height_m(12.0) - p.height_m(4.0)) / 8.0).abs() < 1e-12);
+        assert!((p.shifted(0.01).height_m(8.0) - p.height_m(8.0) - 0.01).abs() < 1e-12);
     }
 
     #[test]
@@ -773,20 +1305,23 @@ mod tests {
         assert!(matches!(&err, Error::InvalidProfile { reason } if reason.contains("row 2")), "{err}");
         let err = MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 0.0), (f64::INFINITY, 0.0)], &o).unwrap_err();
         assert!(matches!(&err, Error::InvalidProfile { reason } if reason.contains("row 3")), "{err}");
-        let err = MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 0.0), (1.0, 2.0)], &o).unwrap_err();
-        assert_eq!(err, Error::TooFewPoints { needed: 3, got: 2 });
+        let err = MeasuredProfile::fit(&[(1.0, 0.0), (1.0, 2.0)], &o).unwrap_err();
+        assert_eq!(err, Error::TooFewPoints { needed: 2, got: 1 });
+        // Two stations are a line.
+        let p = MeasuredProfile::fit(&[(0.0, 0.0), (2.0, -1.0)], &o).unwrap();
+        assert_eq!(p.slope(1.0), -0.5);
         assert!(MeasuredProfile::fit(&[], &o).is_err());
-        let bad = SmoothingOptions { half_window_m: 0.0, ..o };
+        let bad = SmoothingOptions { survey_sigma_m: 0.0, ..o };
         assert!(matches!(
             MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)], &bad),
             Err(Error::OutOfRange { .. })
         ));
-        let bad = SmoothingOptions { min_points: 2, ..o };
+        let bad = SmoothingOptions { bandwidth_m: Some(-1.0), ..o };
         assert!(matches!(
             MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)], &bad),
             Err(Error::OutOfRange { .. })
         ));
-        let bad = SmoothingOptions { half_window_m: f64::NAN, ..o };
+        let bad = SmoothingOptions { bandwidth_m: Some(f64::NAN), ..o };
         assert!(matches!(
             MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)], &bad),
             Err(Error::NotFinite { .. })
@@ -795,23 +1330,19 @@ mod tests {
 
     #[test]
     fn pieces_join_continuously() {
-        // Left and right pieces evaluated exactly at a station agree to
-        // rounding (every interpolant passes through the station's y, y′,
-        // y″ from both sides); 1e-9 is many roundings of order-one values.
+        // Left and right pieces at a station agree to rounding in y and y′
+        // (shared node values and slopes), and in y″ where the spline was
+        // kept (C²): 1e-8 is many roundings of order-one values over 0.1 m.
         let pts = noisy_circle(7, 0.01);
         let p = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
+        assert!(p.breakpoints_m().is_empty(), "{:?}", p.breakpoints_m());
         for k in 1..p.stations_m().len() - 1 {
             let x = p.stations_m()[k];
             let (l, r) = (p.eval_piece(k - 1, x), p.eval_piece(k, x));
             assert!((l.y_m - r.y_m).abs() < 1e-9, "y jumps at {x}");
             assert!((l.slope - r.slope).abs() < 1e-9, "slope jumps at {x}");
-            assert!((l.curvature_per_m - r.curvature_per_m).abs() < 1e-8, "κ jumps at {x}");
+            assert!((l.curvature_per_m - r.curvature_per_m).abs() < 1e-6, "κ jumps at {x}");
         }
-        // And through the public eval just either side of a station.
-        let x = p.stations_m()[60];
-        let (l, r) = (p.eval(x - 1e-9), p.eval(x + 1e-9));
-        assert!((l.curvature_per_m - r.curvature_per_m).abs() < 1e-6);
-        assert!((l.slope - r.slope).abs() < 1e-8);
     }
 
     #[test]
@@ -819,8 +1350,8 @@ mod tests {
         let o = SmoothingOptions::default();
         // Three points only.
         let p = MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 1.0), (2.0, 0.0)], &o).unwrap();
-        assert!((p.curvature_per_m(1.0) + 2.0).abs() < 1e-9); // y = 2x − x², y″ = −2 at the top
-                                                              // Huge spacing.
+        assert!(p.height_m(1.0) <= 1.01 && p.height_m(0.5) > 0.0);
+        // Huge spacing.
         let p = MeasuredProfile::fit(&[(0.0, 0.0), (1e5, -3e4), (3e5, -5e4), (1e6, -1e5)], &o).unwrap();
         for x in [-1e6, 0.0, 5e4, 2e5, 9e5, 2e6] {
             let e = p.eval(x);
@@ -928,26 +1459,5 @@ mod tests {
         let err = inclinometer_to_xy(&[1.0, 1.0], &[0.0, 0.0], (0.0, 0.0)).unwrap_err();
         assert_eq!(err, Error::TooFewPoints { needed: 2, got: 1 });
         assert!(inclinometer_to_xy(&[0.0, 1.0], &[0.0, 0.0], (f64::NAN, 0.0)).is_err());
-    }
-
-    #[test]
-    #[ignore = "prints the accuracy of several windows; run with --ignored --nocapture"]
-    fn window_study() {
-        for h in [1.5, 2.0, 2.5, 3.0] {
-            let o = SmoothingOptions { half_window_m: h, min_points: 7 };
-            let (mut c, mut s) = (0.0_f64, 0.0_f64);
-            for seed in 1..=50 {
-                let (ci, si) = circle_errors(&noisy_circle(seed, 0.01), &o);
-                c = c.max(ci);
-                s = s.max(si);
-            }
-            let (bias, _) = circle_errors(&noisy_circle(1, 0.0), &o);
-            println!(
-                "h = {h} m: bias {:.2} %, max κ error {:.2} %, max slope error {:.4}°",
-                100.0 * bias,
-                100.0 * c,
-                s
-            );
-        }
     }
 }

@@ -16,10 +16,11 @@ mod joined;
 pub mod measured;
 pub mod offset;
 mod piecewise;
+mod spline;
 pub mod standard;
 
 pub use joined::{JoinedProfile, Line};
-pub use measured::{inclinometer_to_xy, MeasuredProfile, SmoothingOptions};
+pub use measured::{inclinometer_to_xy, project_enz, MeasuredProfile, Shape, SmoothingOptions, SurveyReport};
 pub use offset::{mass_centre_at_lip_m, OffsetProfile};
 pub use piecewise::{Clothoid, Piecewise, PiecewiseBuilder, Segment, MAX_ANGLE_RAD};
 pub use standard::{StandardTakeoff, Tabletop};
