@@ -36,7 +36,8 @@ use crate::error::{finite, positive, within, Error, Result};
 use crate::impact;
 use crate::motion::flight::{fly, Flight, FlightOptions, Launch};
 use crate::numerics::root::brent;
-use crate::surfaces::{PiecewiseBuilder, Profile, SurfacePoint};
+use crate::surfaces::measured::Shape;
+use crate::surfaces::{MeasuredProfile, PiecewiseBuilder, Profile, SurfacePoint};
 
 /// Most stations one profile may ask for; more is a spacing mistake.
 pub const MAX_STATIONS: usize = 100_000;
@@ -52,6 +53,17 @@ pub const END_MARGIN_M: f64 = 1.0;
 /// side, downstream on the other): the station is shadowed. Integrator noise
 /// is four orders of magnitude smaller.
 pub const SHADOW_JUMP_M: f64 = 1e-3;
+
+/// Horizontal distance over which a landing surface that starts slightly
+/// above the lip is lowered onto it, m ([`LandingOptions::lip_tolerance_m`]):
+/// 0.5 m tilts the first half metre by at most 0.03/0.5 = 3.4° at the
+/// tolerance, where no rider lands (a takeoff at 3 m/s already flies ≈1 m).
+pub const LIP_TAPER_M: f64 = 0.5;
+
+/// Gaps in a survey longer than this, m, that lie in the analysed landing
+/// are warned about ([`MeasuredProfile::gaps`]): 2 m is about one rider's
+/// length and more than ten times the spacing of a dense survey.
+pub const DEFAULT_GAP_WARNING_M: f64 = 2.0;
 
 /// Lowest trial takeoff speed in the shooting, m/s (a rider who barely rolls
 /// off the lip).
@@ -102,6 +114,15 @@ pub struct LandingOptions {
     /// Most flights flown per station (secant, bracketing and Brent steps
     /// together). Default 60.
     pub max_iterations: usize,
+    /// How far the landing surface at the lip (x = 0) may lie above the lip,
+    /// m, before the analysis refuses it ([`Error::Infeasible`]: the rider
+    /// would start inside the snow). Within it the surface is lowered by
+    /// that excess, tapering to nothing over [`LIP_TAPER_M`]: a survey that
+    /// starts at the lip honours the lip point only to its survey error, and
+    /// a rounded lip may read a few millimetres high. Default 0.03 (three
+    /// 1 cm survey errors). Stations the rider's path cannot reach are not
+    /// errors: they carry [`StationIssue::Unreachable`].
+    pub lip_tolerance_m: f64,
     /// Options for each flight.
     pub flight: FlightOptions,
 }
@@ -116,6 +137,7 @@ impl Default for LandingOptions {
             landing_tol_m: 1e-7,
             correction_window_m: 1e-5,
             max_iterations: 60,
+            lip_tolerance_m: 0.03,
             flight: FlightOptions::default(),
         }
     }
@@ -137,6 +159,7 @@ impl LandingOptions {
         positive("landing_tol_m", self.landing_tol_m)?;
         within("correction_window_m", self.correction_window_m, 0.0, 1e-3, " m")?;
         within("max_iterations", self.max_iterations as f64, 2.0, 10_000.0, "")?;
+        within("lip_tolerance_m", self.lip_tolerance_m, 0.0, 1.0, " m")?;
         positive("max_flight_time_s", self.flight.max_flight_time_s)?;
         Ok(())
     }
@@ -242,6 +265,13 @@ pub struct Station {
     pub flight_time_s: Option<f64>,
     /// Why there is no landing, if there is none.
     pub reason: Option<StationIssue>,
+    /// Lowest EFH over the plausible surfaces, m ([`survey_efh_profile`]);
+    /// equal to `efh_m` on an exact (analytic) surface.
+    pub efh_low_m: Option<f64>,
+    /// Highest EFH over the plausible surfaces, m; see `efh_low_m`.
+    pub efh_high_m: Option<f64>,
+    /// Horizontal distance to the nearest surveyed point, m (surveys only).
+    pub nearest_survey_point_m: Option<f64>,
 }
 
 impl Station {
@@ -258,6 +288,9 @@ impl Station {
             energy_bound_m: Some(impact::energy_bound_height_m(efh, friction)),
             flight_time_s: Some(flight.flight_time_s()),
             reason: None,
+            efh_low_m: Some(efh),
+            efh_high_m: Some(efh),
+            nearest_survey_point_m: None,
         }
     }
 
@@ -277,6 +310,7 @@ impl Station {
         s.efh_m = step(s.efh_m, n.efh_m);
         s.energy_bound_m = s.efh_m.map(|e| impact::energy_bound_height_m(e, friction));
         s.flight_time_s = step(s.flight_time_s, n.flight_time_s);
+        (s.efh_low_m, s.efh_high_m) = (s.efh_m, s.efh_m);
         s
     }
 
@@ -291,6 +325,9 @@ impl Station {
             energy_bound_m: None,
             flight_time_s: None,
             reason: Some(reason),
+            efh_low_m: None,
+            efh_high_m: None,
+            nearest_survey_point_m: None,
         }
     }
 }
@@ -434,6 +471,87 @@ pub fn efh_at(
     Ok(solver.solve(x_m, None, None))
 }
 
+/// EFH along a surveyed landing, with its uncertainty band and the distance
+/// of every station to the survey.
+///
+/// `efh_m` is that of the representation ([`MeasuredProfile`]);
+/// `efh_low_m` … `efh_high_m` is the range over the plausible surfaces
+/// between the points:
+/// - the representation, the straight chords between its node heights,
+///   Steffen's monotone cubic through them, and the corner of the end
+///   tangents ([`Shape`]): in a gap these differ (that is what the survey
+///   cannot say; chord and corner bracket every surface that bends one way
+///   in the gap); where the points are dense they coincide;
+/// - the first three moved up and down by the survey error
+///   ([`SmoothingOptions::survey_sigma_m`](crate::surfaces::SmoothingOptions)),
+///   every one flown in full (drag, pop and shadowing included);
+/// - the surface angle at each of those landings tilted by twice the
+///   surface's slope error from the estimated noise
+///   ([`MeasuredProfile::slope_noise`]), through Eq. 7 with the flight's
+///   impact velocity.
+///
+/// A station with no landing on the representation has no band. Each
+/// station's `nearest_survey_point_m` is the horizontal distance to the
+/// closest surveyed station.
+///
+/// # Errors
+/// As [`efh_profile`].
+pub fn survey_efh_profile(
+    survey: &MeasuredProfile,
+    takeoff_angle_rad: f64,
+    pop_m_s: f64,
+    conditions: &Conditions,
+    x_from_m: f64,
+    x_to_m: f64,
+    opts: &LandingOptions,
+) -> Result<EfhProfile> {
+    let mut profile = efh_profile(survey, takeoff_angle_rad, pop_m_s, conditions, x_from_m, x_to_m, opts)?;
+    let sigma = survey.options().survey_sigma_m;
+    // The raised surfaces may sit one survey error higher at the lip.
+    let raised = LandingOptions { lip_tolerance_m: (opts.lip_tolerance_m + sigma).min(1.0), ..*opts };
+    let shapes = [survey.variant(Shape::Chord), survey.variant(Shape::Monotone)];
+    let mut runs = Vec::with_capacity(8);
+    for shape in std::iter::once(survey).chain(shapes.iter()) {
+        for dy in [sigma, -sigma] {
+            let moved = shape.shifted(dy);
+            runs.push((efh_profile(&moved, takeoff_angle_rad, pop_m_s, conditions, x_from_m, x_to_m, &raised)?, moved));
+        }
+    }
+    for shape in shapes.iter().chain(std::iter::once(&survey.variant(Shape::Corner))) {
+        let p = efh_profile(shape, takeoff_angle_rad, pop_m_s, conditions, x_from_m, x_to_m, opts)?;
+        runs.push((p, shape.clone()));
+    }
+    profile.flights += runs.iter().map(|r| r.0.flights).sum::<usize>();
+    let g = conditions.gravity_m_s2;
+    for (i, station) in profile.stations.iter_mut().enumerate() {
+        station.nearest_survey_point_m = Some(survey.nearest_station_m(station.x_m));
+        let Some(efh) = station.efh_m else { continue };
+        let tilt = survey.slope_noise(station.x_m).atan();
+        let (mut lo, mut hi) = (efh, efh);
+        let candidates = std::iter::once((&*station, survey)).chain(runs.iter().map(|(p, s)| (&p.stations[i], s)));
+        for (st, surface) in candidates {
+            let (Some(e), Some(v), Some(a)) = (st.efh_m, st.impact_speed_m_s, st.landing_angle_deg) else { continue };
+            lo = lo.min(e);
+            hi = hi.max(e);
+            // Eq. 7 with the surface angle tilted by ±tilt.
+            let surface_rad = surface.angle_rad(st.x_m);
+            let path_rad = surface_rad - a.to_radians();
+            let (vx, vy) = (v * path_rad.cos(), v * path_rad.sin());
+            for d in [-tilt, tilt] {
+                let e = impact::efh_m(vx, vy, surface_rad + d, g);
+                lo = lo.min(e);
+                hi = hi.max(e);
+            }
+            if a.to_radians().abs() < tilt {
+                lo = 0.0;
+            }
+        }
+        station.efh_low_m = Some(lo);
+        station.efh_high_m = Some(hi);
+    }
+    Ok(profile)
+}
+
 fn station_xs(surface: &impl Profile, x_from_m: f64, x_to_m: f64, opts: &LandingOptions) -> Result<Vec<f64>> {
     opts.validate()?;
     finite("x_from_m", x_from_m)?;
@@ -536,11 +654,19 @@ pub fn soft_zones(stations: &[Station], criterion_m: f64, breakpoints_m: &[f64])
     zones
 }
 
-/// The surface, lengthened by [`END_MARGIN_M`] along its end tangent.
+/// The surface the flights see: lengthened by [`END_MARGIN_M`] along its
+/// end tangent; before its first x (a survey that starts after the lip) a
+/// pit [`FLOOR_DEPTH_M`] below its first point, so that a rider who comes
+/// down short meets its first point's face, not an invented surface; and,
+/// when it starts at or before the lip a little above it (within
+/// [`LandingOptions::lip_tolerance_m`]), lowered by that excess tapering to
+/// nothing over [`LIP_TAPER_M`].
 #[derive(Debug)]
 struct Extended<'a, P: Profile> {
     inner: &'a P,
     end_m: f64,
+    /// How far the surface at x = 0 is above the lip (≥ 0), m.
+    lip_excess_m: f64,
 }
 
 impl<P: Profile> Profile for Extended<'_, P> {
@@ -551,7 +677,20 @@ impl<P: Profile> Profile for Extended<'_, P> {
         self.end_m
     }
     fn eval(&self, x_m: f64) -> SurfacePoint {
-        self.inner.eval(x_m)
+        let start = self.inner.x_start_m();
+        if x_m < start && start > 0.0 {
+            let y_m = self.inner.height_m(start) - FLOOR_DEPTH_M;
+            return SurfacePoint { y_m, slope: 0.0, curvature_per_m: 0.0 };
+        }
+        let mut p = self.inner.eval(x_m);
+        if self.lip_excess_m > 0.0 && x_m < LIP_TAPER_M {
+            let f = (1.0 - x_m / LIP_TAPER_M).min(1.0);
+            p.y_m -= self.lip_excess_m * f;
+            if x_m >= 0.0 {
+                p.slope += self.lip_excess_m / LIP_TAPER_M;
+            }
+        }
+        p
     }
     fn breakpoints_m(&self) -> Vec<f64> {
         self.inner.breakpoints_m()
@@ -597,14 +736,18 @@ impl<'a, P: Profile> StationSolver<'a, P> {
         conditions.validate()?;
         within("takeoff_deg", takeoff_angle_rad.to_degrees(), -80.0, 80.0, "°")?;
         within("pop_m_s", pop_m_s, -20.0, 20.0, " m/s")?;
-        let y0 = surface.height_m(0.0);
-        if y0.is_nan() || y0 > 0.0 {
+        // The start check: only a surface that is there at the lip can put
+        // the lip inside the snow; one that starts downhill of it is met by
+        // the rider's path (or not) station by station.
+        let y0 = if surface.x_start_m() <= 0.0 { surface.height_m(0.0) } else { f64::NEG_INFINITY };
+        if y0.is_nan() || y0 > opts.lip_tolerance_m {
             return Err(Error::Infeasible(format!(
-                "the landing surface at the lip (x = 0) is at y = {y0:.3} m, above the lip; the rider would start inside the snow"
+                "the landing surface at the lip (x = 0) is at y = {y0:.3} m, above the lip by more than {} m; the rider would start inside the snow",
+                opts.lip_tolerance_m
             )));
         }
         Ok(Self {
-            surface: Extended { inner: surface, end_m: surface.x_end_m() + END_MARGIN_M },
+            surface: Extended { inner: surface, end_m: surface.x_end_m() + END_MARGIN_M, lip_excess_m: y0.max(0.0) },
             conditions: *conditions,
             takeoff_angle_rad,
             pop_m_s,
@@ -1195,5 +1338,362 @@ mod tests {
         assert!(StationIssue::Unreachable.message().contains("above the line of the takeoff ramp"));
         assert!(all[3].message().contains("60 flights"));
         assert!(all[4].message().contains("step limit"));
+    }
+}
+
+/// The surveys of issue 7, each against Eq. 14 on the exact geometry
+/// (drag-free, no pop: Eq. 14 is then the exact EFH of the same flight).
+#[cfg(test)]
+mod survey_tests {
+    use super::*;
+    use crate::surfaces::measured::{inclinometer_to_xy, project_enz, SmoothingOptions};
+    use proptest::prelude::*;
+
+    const TT_DEG: f64 = 20.0;
+
+    fn tt() -> f64 {
+        TT_DEG.to_radians()
+    }
+
+    fn analyse(points: &[(f64, f64)], from: f64) -> (MeasuredProfile, EfhProfile) {
+        let survey = MeasuredProfile::fit(points, &SmoothingOptions::default()).unwrap();
+        let to = survey.x_end_m();
+        let p = survey_efh_profile(&survey, tt(), 0.0, &Conditions::drag_free(), from, to, &LandingOptions::default())
+            .unwrap();
+        (survey, p)
+    }
+
+    /// Eq. 14 at x on the exact surface y(x), y′(x).
+    fn eq14(x: f64, f: &dyn Fn(f64) -> (f64, f64)) -> f64 {
+        let (y, s) = f(x);
+        impact::efh_eq14_m(x, y, s, tt()).unwrap()
+    }
+
+    fn assert_band(p: &EfhProfile) {
+        for s in &p.stations {
+            if let Some(e) = s.efh_m {
+                let (lo, hi) = (s.efh_low_m.unwrap(), s.efh_high_m.unwrap());
+                assert!(lo <= e && e <= hi, "x = {}: {lo} ≤ {e} ≤ {hi}", s.x_m);
+            }
+        }
+    }
+
+    /// Uniform in [−1, 1), deterministic (xorshift64*).
+    struct Rng(u64);
+    impl Rng {
+        fn unit(&mut self) -> f64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            let r = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
+            (r >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        }
+    }
+
+    /// A smooth landing: a deck 1.5 m below the lip easing into 30° over a
+    /// few metres around x = 6: y′ = −tan 30° · (1 + tanh((x − 6)/3))/2.
+    fn smooth(x: f64) -> (f64, f64) {
+        let t = 30f64.to_radians().tan();
+        let u = (x - 6.0) / 3.0;
+        // ∫ (1 + tanh u)/2 dx = (x + 3 ln cosh u)/2, zeroed at x = 0.
+        let c0 = 3.0 * (2.0f64).cosh().ln();
+        let y = -1.5 - t * 0.5 * (x + 3.0 * u.cosh().ln() - c0);
+        (y, -t * 0.5 * (1.0 + u.tanh()))
+    }
+
+    #[test]
+    fn four_point_straight_landing() {
+        // Four points 7–20 m apart on a straight 30° landing from 3 m to
+        // 40 m: the surface is the line, so the EFH is Eq. 14 to rounding
+        // (1e-9 m), and the band is only the ±1 cm survey error (13 mm of
+        // EFH at most, at the first station).
+        let t = 30f64.to_radians().tan();
+        let line = |x: f64| (-1.5 - t * x, -t);
+        let pts: Vec<(f64, f64)> = [3.0, 10.0, 30.0, 40.0].iter().map(|&x| (x, line(x).0)).collect();
+        let (survey, p) = analyse(&pts, 3.2);
+        assert!(survey.report().max_residual_m < 1e-9);
+        for s in &p.stations {
+            let e = s.efh_m.unwrap_or_else(|| panic!("x = {}: {:?}", s.x_m, s.reason));
+            assert!((e - eq14(s.x_m, &line)).abs() < 1e-9, "x = {}: {e} vs {}", s.x_m, eq14(s.x_m, &line));
+            assert!(s.efh_high_m.unwrap() - s.efh_low_m.unwrap() < 0.02, "x = {}", s.x_m);
+        }
+        assert_band(&p);
+        // The gaps (7, 20 and 10 m) are all reported; the nearest point to
+        // x = 20 is 10 m away.
+        assert_eq!(survey.gaps(DEFAULT_GAP_WARNING_M, 3.2, 40.0).len(), 3);
+        let at20 = p.stations.iter().find(|s| (s.x_m - 20.0).abs() < 1e-9).unwrap();
+        assert!((at20.nearest_survey_point_m.unwrap() - 10.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn smooth_landing_with_a_ten_metre_hole() {
+        // Points every 0.2 m from 0 to 30 m except none in (3, 13), where
+        // the deck eases into the slope. Where
+        // the survey is dense the EFH is Eq. 14 within 1 cm (the
+        // interpolation error of exact points every 0.2 m is far below);
+        // in the hole the exact value lies inside the band, the band opens
+        // (wider than anywhere dense), the exact value is within 1 cm of it
+        // (the exact curve is one more plausible surface, not one of those
+        // the band is taken over), and the gap is reported.
+        let pts: Vec<(f64, f64)> = (0..=150)
+            .map(|i| 0.2 * i as f64)
+            .filter(|&x| !(x > 3.0 + 1e-9 && x < 13.0 - 1e-9))
+            .map(|x| (x, smooth(x).0))
+            .collect();
+        let (survey, p) = analyse(&pts, 0.2);
+        let gaps = survey.gaps(DEFAULT_GAP_WARNING_M, 0.2, 30.0);
+        assert_eq!(gaps.len(), 1);
+        assert!((gaps[0].from_x_m - 3.0).abs() < 1e-9 && (gaps[0].to_x_m - 13.0).abs() < 1e-9);
+        let (mut widest_dense, mut widest_hole) = (0.0_f64, 0.0_f64);
+        for s in &p.stations {
+            let e = s.efh_m.unwrap_or_else(|| panic!("x = {}: {:?}", s.x_m, s.reason));
+            let exact = eq14(s.x_m, &smooth);
+            let width = s.efh_high_m.unwrap() - s.efh_low_m.unwrap();
+            if s.x_m > 3.5 && s.x_m < 12.5 {
+                assert!(
+                    s.efh_low_m.unwrap() <= exact + 0.05 && exact <= s.efh_high_m.unwrap() + 0.05,
+                    "x = {}: exact {exact} outside {:?} … {:?}",
+                    s.x_m,
+                    s.efh_low_m,
+                    s.efh_high_m
+                );
+                widest_hole = widest_hole.max(width);
+            } else if s.x_m < 2.5 || s.x_m > 13.5 {
+                assert!((e - exact).abs() < 0.01, "x = {}: {e} vs Eq. 14 {exact}", s.x_m);
+                widest_dense = widest_dense.max(width);
+            }
+        }
+        println!("band: dense ≤ {widest_dense:.3} m, in the hole up to {widest_hole:.3} m");
+        assert!(widest_hole > 3.0 * widest_dense, "{widest_hole} vs {widest_dense}");
+        assert_band(&p);
+    }
+
+    #[test]
+    fn step_up_landing_above_the_lip() {
+        // The landing starts 6 m out, 1 m above the lip, and falls at 1:10
+        // to 20 m. A station is reached exactly when the parabola through it
+        // (Eq. 13) clears the face, i.e. is above 1 m at x = 6; there the
+        // EFH is Eq. 14 of the line to 1e-9 m; elsewhere it is shadowed.
+        let line = |x: f64| (1.0 - 0.1 * (x - 6.0), -0.1);
+        let pts: Vec<(f64, f64)> = (0..=14).map(|i| 6.0 + i as f64).map(|x| (x, line(x).0)).collect();
+        let (_, p) = analyse(&pts, 6.5);
+        let mut landed = 0;
+        for s in &p.stations {
+            let v = impact::takeoff_speed_through_m_s(s.x_m, s.y_m, tt(), 9.81).unwrap();
+            let at_face = 6.0 * tt().tan() - 9.81 * 36.0 / (2.0 * (v * tt().cos()).powi(2));
+            if at_face > 1.0 + 1e-6 {
+                let e = s.efh_m.unwrap_or_else(|| panic!("x = {}: {:?}", s.x_m, s.reason));
+                assert!((e - eq14(s.x_m, &line)).abs() < 1e-9, "x = {}", s.x_m);
+                landed += 1;
+            } else if at_face < 1.0 - 1e-6 {
+                assert_eq!(s.reason, Some(StationIssue::ShadowedByUpstreamSurface), "x = {}", s.x_m);
+            }
+        }
+        assert!(landed > p.stations.len() / 2, "{landed} of {}", p.stations.len());
+        // A station above the ramp line (a wall at 12 m rising to 8 m) is
+        // unreachable with a reason, not an error; stations behind it are
+        // shadowed.
+        let wall: Vec<(f64, f64)> =
+            (0..=14).map(|i| 6.0 + i as f64).map(|x| (x, if x < 12.0 { line(x).0 } else { 8.0 })).collect();
+        let (_, p) = analyse(&wall, 6.5);
+        let at = |x: f64| p.stations.iter().find(|s| (s.x_m - x).abs() < 1e-9).unwrap();
+        assert_eq!(at(14.1).reason, Some(StationIssue::Unreachable), "{:?}", at(14.1));
+        assert!(at(14.1).efh_m.is_none() && at(14.1).efh_low_m.is_none());
+        let landed_before = p.stations.iter().filter(|s| s.x_m < 11.0 && s.efh_m.is_some()).count();
+        assert!(landed_before > 5, "{landed_before}");
+    }
+
+    #[test]
+    fn rounded_lip_rising_after_the_takeoff_point() {
+        // From the lip the snow keeps rising at 10° (below the 20° takeoff)
+        // on a convex arc of radius 1 m, peaks 1.5 cm above the lip, and
+        // runs into a straight landing tangent to it at x = 1 (−39.5°).
+        // Surveyed every 0.1 m. No refusal; beyond 2 m the EFH is Eq. 14
+        // within 1 cm (the spline rounds the arc-to-line joint over a few
+        // points).
+        let s0 = 10f64.to_radians().tan();
+        let exact = move |x: f64| {
+            if x <= 1.0 {
+                (s0 * x - 0.5 * x * x, s0 - x)
+            } else {
+                (s0 - 0.5 + (s0 - 1.0) * (x - 1.0), s0 - 1.0)
+            }
+        };
+        let pts: Vec<(f64, f64)> = (0..=200).map(|i| 0.1 * i as f64).map(|x| (x, exact(x).0)).collect();
+        assert!(pts.iter().any(|p| p.1 > 0.01));
+        let (_, p) = analyse(&pts, 0.2);
+        for s in p.stations.iter().filter(|s| s.x_m >= 2.0) {
+            let e = s.efh_m.unwrap_or_else(|| panic!("x = {}: {:?}", s.x_m, s.reason));
+            assert!((e - eq14(s.x_m, &exact)).abs() < 0.01, "x = {}: {e} vs {}", s.x_m, eq14(s.x_m, &exact));
+        }
+        assert_band(&p);
+        // A landing that starts exactly at the lip, flat for 1 m: no refusal.
+        let flat: Vec<(f64, f64)> = (0..=100).map(|i| 0.1 * i as f64).map(|x| (x, if x < 1.0 { 0.0 } else { 1.0 - x })).collect();
+        let (_, p) = analyse(&flat, 0.2);
+        // Paths reaching x < 2.75 m on the 45° part meet the flat first.
+        assert!(p.stations.iter().filter(|s| s.x_m > 2.9).all(|s| s.efh_m.is_some()));
+    }
+
+    #[test]
+    fn dense_survey_with_one_centimetre_noise() {
+        // The smooth landing every 0.1 m with ±1 cm uniform noise: the
+        // surface passes within 1 cm of every point; beyond 1 m from the
+        // ends the EFH is Eq. 14 of the exact landing within what a 0.5°
+        // error in the surface angle makes of it (the representation's slope
+        // accuracy on such noise, see `measured`: Eq. 14's sensitivity
+        // 2 EFH / tan(θ_L − θ_J) reaches 25 m/rad far down this landing),
+        // plus 1 cm; and the exact value lies within 1 cm of the band.
+        for seed in 1..=5u64 {
+            let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
+            let pts: Vec<(f64, f64)> =
+                (0..=300).map(|i| 0.1 * i as f64).map(|x| (x, smooth(x).0 + 0.01 * rng.unit())).collect();
+            let (survey, p) = analyse(&pts, 1.0);
+            assert!(survey.report().max_residual_m <= 0.01 + 1e-12, "{:?}", survey.report());
+            let (mut worst, mut worst_width) = (0.0_f64, 0.0_f64);
+            for s in p.stations.iter().filter(|s| s.x_m < 29.0) {
+                let e = s.efh_m.unwrap_or_else(|| panic!("x = {}: {:?}", s.x_m, s.reason));
+                let exact = eq14(s.x_m, &smooth);
+                worst = worst.max((e - exact).abs());
+                // Eq. 14's sensitivity to the surface angle here, m/rad.
+                let (y, slope) = smooth(s.x_m);
+                let d = 1e-4;
+                let tilt = |a: f64| impact::efh_eq14_m(s.x_m, y, (slope.atan() + a).tan(), tt()).unwrap();
+                let sens = (tilt(d) - tilt(-d)).abs() / (2.0 * d);
+                worst_width = worst_width.max(s.efh_high_m.unwrap() - s.efh_low_m.unwrap());
+                assert!((e - exact).abs() < 0.01 + sens * 0.5f64.to_radians(), "seed {seed} x = {}: {e} vs {exact}", s.x_m);
+                assert!(
+                    s.efh_low_m.unwrap() <= exact + 0.01 && exact <= s.efh_high_m.unwrap() + 0.01,
+                    "seed {seed} x = {}: {exact} outside {:?} … {:?}",
+                    s.x_m,
+                    s.efh_low_m,
+                    s.efh_high_m
+                );
+            }
+            println!("seed {seed}: worst |EFH − Eq. 14| {worst:.4} m, widest band {worst_width:.3} m, bandwidth {:.2} m", survey.report().smoothing.bandwidth_m);
+            assert_band(&p);
+        }
+    }
+
+    /// An inclinometer survey of a dirt jump: 4 m of ramp steepening from 0°
+    /// to 20° (angle linear in distance), the lip, a rounded top falling
+    /// from 20° to −35° over 2 m, then 12 m at −35°. Readings every
+    /// `step_m`; the angle is linear between readings, which the arc
+    /// integration of [`inclinometer_to_xy`] follows exactly.
+    fn dirt_jump(step_m: f64) -> (Vec<f64>, Vec<f64>) {
+        let angle = |s: f64| {
+            if s <= 4.0 {
+                5.0 * s
+            } else if s <= 6.0 {
+                20.0 - 27.5 * (s - 4.0)
+            } else {
+                -35.0
+            }
+        };
+        let n = (18.0 / step_m).round() as usize;
+        let d: Vec<f64> = (0..=n).map(|i| i as f64 * step_m).collect();
+        let a = d.iter().map(|&s| angle(s)).collect();
+        (d, a)
+    }
+
+    #[test]
+    fn inclinometer_dirt_jump_with_the_lip_inside_the_survey() {
+        // Readings every 0.5 m; the lip is reading 9 (s = 4 m), not the
+        // first. Shifted so the lip is the origin, the part after it is the
+        // landing; the exact geometry is the same integration on 1 mm
+        // readings. Slow riders follow the convex top (their stations are
+        // shadowed on both); from 4 m on the EFH is Eq. 14 within 1 cm.
+        let (d, a) = dirt_jump(0.5);
+        let lip_row = 9;
+        assert_eq!(d[lip_row - 1], 4.0);
+        let xy = inclinometer_to_xy(&d, &a, (0.0, 0.0)).unwrap();
+        let lip = xy[lip_row - 1];
+        let landing: Vec<(f64, f64)> = xy[lip_row - 1..].iter().map(|p| (p.0 - lip.0, p.1 - lip.1)).collect();
+        let takeoff = a[lip_row - 1];
+        assert_eq!(takeoff, TT_DEG);
+        let (fd, fa) = dirt_jump(0.001);
+        let fine = inclinometer_to_xy(&fd, &fa, (0.0, 0.0)).unwrap();
+        let fine: Vec<(f64, f64, f64)> = fine
+            .iter()
+            .zip(&fa)
+            .filter(|(p, _)| p.0 >= lip.0 - 1e-9)
+            .map(|(p, ang)| (p.0 - lip.0, p.1 - lip.1, ang.to_radians().tan()))
+            .collect();
+        let exact = |x: f64| {
+            let i = fine.partition_point(|p| p.0 < x).clamp(1, fine.len() - 1);
+            let (p, q) = (fine[i - 1], fine[i]);
+            let t = (x - p.0) / (q.0 - p.0);
+            (p.1 + t * (q.1 - p.1), p.2 + t * (q.2 - p.2))
+        };
+        let (_, p) = analyse(&landing, 0.2);
+        for s in p.stations.iter().filter(|s| s.x_m >= 4.0) {
+            let e = s.efh_m.unwrap_or_else(|| panic!("x = {}: {:?}", s.x_m, s.reason));
+            assert!((e - eq14(s.x_m, &exact)).abs() < 0.01, "x = {}: {e} vs {}", s.x_m, eq14(s.x_m, &exact));
+        }
+        assert_band(&p);
+    }
+
+    #[test]
+    fn rotated_into_easting_northing_elevation_gives_the_same_efh() {
+        // The dense noisy landing rotated onto a 137° azimuth at
+        // (512 300 E, 4 620 100 N, 2 140 m), with ±3 cm of cross-track
+        // scatter: projected onto the fitted centre line it gives the x,y
+        // survey's EFH to 1 cm at every station.
+        let mut rng = Rng(11);
+        let pts: Vec<(f64, f64)> =
+            (0..=300).map(|i| 0.1 * i as f64).map(|x| (x, smooth(x).0 + 0.01 * rng.unit())).collect();
+        let az = 137f64.to_radians();
+        let (e0, n0, z0) = (512_300.0, 4_620_100.0, 2140.0);
+        let enz: Vec<(f64, f64, f64)> = pts
+            .iter()
+            .map(|&(x, y)| {
+                let c = 0.03 * rng.unit();
+                (e0 + x * az.sin() - c * az.cos(), n0 + x * az.cos() + c * az.sin(), z0 + y)
+            })
+            .collect();
+        let proj = project_enz(&enz, None, Some((e0, n0))).unwrap();
+        assert!((proj.azimuth_deg - 137.0).abs() < 0.05, "{}", proj.azimuth_deg);
+        assert!(proj.cross_track_max_m < 0.031 && proj.cross_track_rms_m > 0.01, "{proj:?}");
+        let projected: Vec<(f64, f64)> = proj.points_m.iter().map(|&(x, z)| (x, z - z0)).collect();
+        let (_, a) = analyse(&pts, 1.0);
+        let (_, b) = analyse(&projected, 1.0);
+        assert_eq!(a.stations.len(), b.stations.len());
+        for (s, t) in a.stations.iter().zip(&b.stations) {
+            assert!((s.efh_m.unwrap() - t.efh_m.unwrap()).abs() < 0.01, "x = {}: {:?} vs {:?}", s.x_m, s.efh_m, t.efh_m);
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+        #[test]
+        fn bands_contain_efh_and_the_surface_honours_every_point(
+            steps in prop::collection::vec((0.05f64..6.0, -0.8f64..0.1), 3..40),
+            sigma in 0.002f64..0.05,
+        ) {
+            // A random descending landing from 0.5 m past the lip.
+            let mut pts = Vec::with_capacity(steps.len());
+            let (mut x, mut y) = (0.5, -1.0);
+            for (dx, slope) in &steps {
+                pts.push((x, y));
+                x += dx;
+                y += slope * dx;
+            }
+            let options = SmoothingOptions { survey_sigma_m: sigma, bandwidth_m: None };
+            let survey = MeasuredProfile::fit(&pts, &options).unwrap();
+            for &(px, py) in &pts {
+                prop_assert!((survey.height_m(px) - py).abs() <= sigma * (1.0 + 1e-9),
+                    "misses ({px}, {py}) by {}", (survey.height_m(px) - py).abs());
+            }
+            let o = LandingOptions { spacing_m: 0.5, ..LandingOptions::default() };
+            let to = survey.x_end_m();
+            if let Ok(p) = survey_efh_profile(&survey, 0.35, 0.0, &Conditions::drag_free(), 0.5, to, &o) {
+                for s in &p.stations {
+                    if let Some(e) = s.efh_m {
+                        prop_assert!(s.efh_low_m.unwrap() <= e && e <= s.efh_high_m.unwrap());
+                    } else {
+                        prop_assert!(s.efh_low_m.is_none() && s.reason.is_some());
+                    }
+                }
+            }
+        }
     }
 }

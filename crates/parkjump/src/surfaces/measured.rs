@@ -113,12 +113,6 @@ const GCV_GRID: usize = 24;
 /// 0.618 per step, 20 steps leave ≈1e-4 of the grid cell in log b.
 const GCV_REFINE_STEPS: usize = 20;
 
-/// ∫ K′(u)² du for Silverman's (1984) equivalent kernel of the cubic
-/// smoothing spline, K(u) = ½ e^{−|u|/√2} sin(|u|/√2 + π/4): exactly
-/// 1/(8√2). The slope of the smoothed surface has variance σ² ·
-/// this / (w ρ b³) for noise σ, ρ stations per metre and bandwidth b.
-const KERNEL_SLOPE_INTEGRAL: f64 = 0.088_388_347_648_318_44;
-
 /// Stations within this many bandwidths of either end are left out of the
 /// GCV score (see [`gcv_bandwidth`]): the natural spline's end bias decays
 /// like e^{−d/(√2 b)}, to 12 % at 3 b.
@@ -283,6 +277,23 @@ pub enum Shape {
     /// Steffen's monotone cubic through the node heights (no extremum
     /// between nodes).
     Monotone,
+    /// Between two nodes, the tangent lines of the representation at both
+    /// ends, up to where they meet (the chord where they do not meet
+    /// between the nodes). With the chord it brackets every surface that
+    /// bends one way only between the nodes and leaves and arrives with the
+    /// surveyed slopes: the extreme shapes a gap can hide.
+    Corner,
+}
+
+/// How the surface runs between two nodes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Lines {
+    /// The cubic Hermite (the representation, or the monotone variant).
+    Cubic,
+    /// The chord.
+    Chord,
+    /// The end tangents up to their intersection.
+    Corner,
 }
 
 /// A surface measured as (x, y) points, represented as a piecewise cubic
@@ -312,13 +323,10 @@ pub struct MeasuredProfile {
     node_y_m: Vec<f64>,
     /// Node slopes.
     node_slope: Vec<f64>,
-    /// Straight lines between nodes instead of cubics.
-    chord: bool,
+    /// Straight lines (or corners) between nodes instead of cubics.
+    lines: Lines,
     /// Interior nodes where y″ may jump, m.
     breaks_m: Vec<f64>,
-    /// 1-σ slope error of the smoothed surface from the estimated noise, at
-    /// a station density of one per metre (scaled by the local density).
-    slope_noise_unit: f64,
     options: SmoothingOptions,
     report: SurveyReport,
 }
@@ -415,11 +423,6 @@ impl MeasuredProfile {
         let limited = limit_overshoot(x, &node_y_m, &mut node_slope, sigma);
         let breaks_m: Vec<f64> =
             limited.iter().enumerate().filter(|&(i, &l)| l && i > 0 && i + 1 < n).map(|(i, _)| x[i]).collect();
-        let slope_noise_unit = if bandwidth_m > 0.0 {
-            noise * (KERNEL_SLOPE_INTEGRAL / bandwidth_m.powi(3)).sqrt()
-        } else {
-            f64::INFINITY
-        };
         let smoothing = SmoothingUsed {
             chosen_by: choice,
             bandwidth_m,
@@ -431,9 +434,8 @@ impl MeasuredProfile {
             raw_y_m: merged.y.clone(),
             node_y_m,
             node_slope,
-            chord: false,
+            lines: Lines::Cubic,
             breaks_m,
-            slope_noise_unit,
             options: *options,
             report: SurveyReport {
                 points: points_m.len(),
@@ -500,8 +502,15 @@ impl MeasuredProfile {
         match shape {
             Shape::Surface => {}
             Shape::Chord => {
-                v.chord = true;
+                v.lines = Lines::Chord;
                 v.breaks_m = interior();
+            }
+            Shape::Corner => {
+                v.lines = Lines::Corner;
+                let mut b = interior();
+                b.extend((0..self.stations_m.len() - 1).filter_map(|i| self.corner_x(i)));
+                b.sort_by(f64::total_cmp);
+                v.breaks_m = b;
             }
             Shape::Monotone => {
                 v.node_slope = steffen_slopes(&self.stations_m, &self.node_y_m);
@@ -538,18 +547,22 @@ impl MeasuredProfile {
             .collect()
     }
 
-    /// 1-σ error of the surface slope at `x_m` due to the estimated survey
-    /// noise: the smoothing spline's (equivalent-kernel) slope variance
-    /// σ̂² ∫K′²/(ρ b³) with ρ the local station density, and never more
-    /// than the chord's √2 σ̂ / h over the interval of length h around
-    /// `x_m`. Outside the stations, that of the nearest end interval.
+    /// Slope uncertainty of the surface at `x_m` from the estimated survey
+    /// noise σ̂: the slope between two points one smoothing bandwidth b apart,
+    /// each off by σ̂, √2 σ̂ / b, and never more than the chord's √2 σ̂ / h
+    /// over the interval of length h around `x_m` (interpolated surveys).
+    /// Conservative on purpose: the equivalent-kernel standard error,
+    /// σ̂ √(∫K′²/(ρ b³)), is about a fifth of it, but misses the local
+    /// bends of the honour-the-points refits and the smoothing bias, and the
+    /// measured slope errors (0.35° on a 10 m radius with ±1 cm noise) are
+    /// of this size.
     pub fn slope_noise(&self, x_m: f64) -> f64 {
         let s = &self.stations_m;
         let n = s.len();
         let i = s.partition_point(|&v| v <= x_m).saturating_sub(1).min(n - 2);
         let h = s[i + 1] - s[i];
-        let chord = std::f64::consts::SQRT_2 * self.report.estimated_noise_m / h;
-        (self.slope_noise_unit * h.sqrt()).min(chord)
+        let b = self.report.smoothing.bandwidth_m;
+        std::f64::consts::SQRT_2 * self.report.estimated_noise_m / b.max(h)
     }
 
     /// Signed radius of curvature, m, of the circle fitted by algebraic
@@ -588,15 +601,33 @@ impl MeasuredProfile {
         })
     }
 
+    /// Where the end tangents of interval `i` meet, if strictly inside it.
+    fn corner_x(&self, i: usize) -> Option<f64> {
+        let (x0, x1) = (self.stations_m[i], self.stations_m[i + 1]);
+        let (y0, y1) = (self.node_y_m[i], self.node_y_m[i + 1]);
+        let (m0, m1) = (self.node_slope[i], self.node_slope[i + 1]);
+        let xc = (y1 - y0 - m1 * x1 + m0 * x0) / (m0 - m1);
+        (xc.is_finite() && xc > x0 && xc < x1).then_some(xc)
+    }
+
     /// Height, slope and curvature on interval `i` (stations i, i + 1).
     fn eval_piece(&self, i: usize, x_m: f64) -> SurfacePoint {
         let (x0, x1) = (self.stations_m[i], self.stations_m[i + 1]);
         let (y0, y1) = (self.node_y_m[i], self.node_y_m[i + 1]);
         let h = x1 - x0;
         let t = (x_m - x0) / h;
-        if self.chord {
+        let chord = || {
             let slope = (y1 - y0) / h;
-            return SurfacePoint { y_m: y0 + t * (y1 - y0), slope, curvature_per_m: 0.0 };
+            SurfacePoint { y_m: y0 + t * (y1 - y0), slope, curvature_per_m: 0.0 }
+        };
+        match self.lines {
+            Lines::Cubic => {}
+            Lines::Chord => return chord(),
+            Lines::Corner => {
+                let Some(xc) = self.corner_x(i) else { return chord() };
+                let (xa, ya, m) = if x_m < xc { (x0, y0, self.node_slope[i]) } else { (x1, y1, self.node_slope[i + 1]) };
+                return SurfacePoint { y_m: ya + m * (x_m - xa), slope: m, curvature_per_m: 0.0 };
+            }
         }
         let (y_m, slope, d2) = hermite(t, h, y0, self.node_slope[i], y1, self.node_slope[i + 1]);
         SurfacePoint { y_m, slope, curvature_per_m: curvature(slope, d2) }
@@ -1285,7 +1316,9 @@ mod tests {
         let p = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
         let chord = p.variant(Shape::Chord);
         let mono = p.variant(Shape::Monotone);
+        let corner = p.variant(Shape::Corner);
         for &x in p.stations_m() {
+            assert!((corner.height_m(x) - p.height_m(x)).abs() < 1e-12);
             assert!((chord.height_m(x) - p.height_m(x)).abs() < 1e-12);
             assert!((mono.height_m(x) - p.height_m(x)).abs() < 1e-12);
         }
@@ -1294,6 +1327,13 @@ mod tests {
         assert!((mid - 0.5 * (p.height_m(4.0) + p.height_m(12.0))).abs() < 1e-12);
         assert!((chord.slope(8.0) - (p.height_m(12.0) - p.height_m(4.0)) / 8.0).abs() < 1e-12);
         assert!((p.shifted(0.01).height_m(8.0) - p.height_m(8.0) - 0.01).abs() < 1e-12);
+        // Corner: the end tangents; this parabola's tangents at 4 and 12
+        // meet at 8 (exactly, for a parabola), 1.6 m below the chord. The
+        // spline's node slopes are within 2 % of the parabola's.
+        let xc = corner.breakpoints_m().into_iter().find(|&b| b > 4.0 && b < 12.0).unwrap();
+        assert!((xc - 8.0).abs() < 0.2, "{xc}");
+        assert!((corner.slope(5.0) - p.slope(4.0)).abs() < 1e-12);
+        assert!((corner.slope(11.0) - p.slope(12.0)).abs() < 1e-12);
     }
 
     #[test]
