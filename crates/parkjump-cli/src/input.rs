@@ -2,7 +2,8 @@
 
 use anyhow::{anyhow, Context};
 use clap::Args;
-use parkjump::surfaces::{inclinometer_to_xy, MeasuredProfile, SmoothingOptions};
+use parkjump::surfaces::measured::Projection;
+use parkjump::surfaces::{inclinometer_to_xy, project_enz, MeasuredProfile, SmoothingOptions};
 use parkjump::Error;
 use parkjump_io::{Layout, Units};
 use std::path::Path;
@@ -14,32 +15,52 @@ pub struct ProfileFormatArgs {
     /// Length unit of the file: m or ft (angles are always degrees)
     #[arg(long, default_value = "m", value_name = "UNIT", global = true)]
     pub units: String,
-    /// Layout: xy (x, y columns) or distance-angle (distance along the surface, surface angle in degrees
+    /// Layout: xy (x, y columns), distance-angle (distance along the surface, surface angle in degrees
     /// from the horizontal, positive where it rises in the direction of travel: a takeoff reads positive,
-    /// a landing negative; for `analyze` the first reading is the lip)
+    /// a landing negative) or enz (easting, northing, elevation: projected onto the jump's centre line)
     #[arg(long, default_value = "xy", value_name = "LAYOUT", global = true)]
     pub format: String,
-    /// Half width of the local smoothing window for slope and curvature, m [default: 2.5; 1.0 for `analyze`]
+    /// 1-based data row of the takeoff lip (distance-angle and enz; also xy): readings before it are the
+    /// ramp, after it the landing; the lip becomes the origin [default: the first row]
+    #[arg(long, value_name = "N", global = true)]
+    pub lip_row: Option<usize>,
+    /// Azimuth of the jump's centre line for enz surveys, degrees clockwise from north, in the direction
+    /// of travel [default: fitted to the points]
+    #[arg(long, value_name = "DEG", global = true)]
+    pub azimuth_deg: Option<f64>,
+    /// The survey's error, m: the surface passes within this of every surveyed point
+    #[arg(long, default_value_t = SmoothingOptions::default().survey_sigma_m, value_name = "M", global = true)]
+    pub survey_sigma_m: f64,
+    /// Smoothing bandwidth of the survey, m [default: chosen from the data by cross-validation]
     #[arg(long, value_name = "M", global = true)]
     pub smoothing_m: Option<f64>,
 }
 
-/// Default smoothing half-window for a landing analysed by `analyze`, m: EFH
-/// depends on the slope, not the curvature, and a local quadratic over ±1 m of
-/// points every 0.1 m with ±1 cm noise gives the slope to about 0.2°, while
-/// rounding a knuckle over only ±1 m (the library default of ±2.5 m is sized
-/// for 5 % curvature, which sliding needs).
-pub const LANDING_SMOOTHING_M: f64 = 1.0;
-
 /// A profile read from a file, with the file's row numbers.
 pub struct LoadedProfile {
     pub profile: MeasuredProfile,
-    /// The points in metres, origin at the lip (x,y files shifted by the given origin).
+    /// The points in metres, origin at the lip (x,y files shifted by the
+    /// given origin; with a lip row, by the lip point).
     pub points_m: Vec<(f64, f64)>,
-    /// The smoothing used.
+    /// The file row of each point.
+    pub rows: Vec<usize>,
+    /// The representation options used.
     pub smoothing: SmoothingOptions,
-    /// Angle of the first inclinometer reading, rad (distance-angle files).
+    /// The lip's reading angle, rad (distance-angle files): the ramp angle at the lip.
     pub first_angle_rad: Option<f64>,
+    /// The lip's data row (1-based) when one was given or implied (distance-angle, enz).
+    pub lip_row: Option<usize>,
+    /// How an enz survey was projected.
+    pub projection: Option<Projection>,
+}
+
+impl LoadedProfile {
+    /// The file row of the 1-based point `point` of `subset`, whose points
+    /// are a subset of [`Self::points_m`] (found by value).
+    pub fn row_of(&self, subset: &[(f64, f64)], point: usize) -> Option<usize> {
+        let p = subset.get(point.checked_sub(1)?)?;
+        self.points_m.iter().position(|q| q == p).and_then(|i| self.rows.get(i).copied())
+    }
 }
 
 impl ProfileFormatArgs {
@@ -49,53 +70,97 @@ impl ProfileFormatArgs {
         Ok((layout, units))
     }
 
+    /// The representation options of the flags.
+    pub fn smoothing(&self) -> anyhow::Result<SmoothingOptions> {
+        let s = self.survey_sigma_m;
+        if !(s.is_finite() && s > 0.0) {
+            anyhow::bail!("--survey-sigma-m: {s} is not a positive number of metres");
+        }
+        if let Some(b) = self.smoothing_m {
+            if !(b.is_finite() && b > 0.0) {
+                anyhow::bail!("--smoothing-m: {b} is not a positive number of metres");
+            }
+        }
+        Ok(SmoothingOptions { survey_sigma_m: s, bandwidth_m: self.smoothing_m })
+    }
+
     /// Reads `path`, shifting x,y data so that `origin_m` becomes (0, 0).
     pub fn load(&self, path: &Path, origin_m: (f64, f64)) -> anyhow::Result<LoadedProfile> {
         self.load_with(path, origin_m, false)
     }
 
-    /// As [`Self::load`]; with `lip_first`, a distance-angle survey's first
-    /// reading is the takeoff lip: its angle is the ramp's (returned as
-    /// `first_angle_rad`), and the surface from the lip to the second reading
-    /// is taken at the second reading's angle, since the lip angle describes
-    /// the ramp behind the lip, not the landing after it.
+    /// As [`Self::load`]; with `lip_first`, a distance-angle survey read
+    /// without `--lip-row` has its lip at the first reading: its angle is the
+    /// ramp's (returned as `first_angle_rad`), and the surface from the lip
+    /// to the second reading is taken at the second reading's angle, since
+    /// the lip angle describes the ramp behind the lip, not the landing after
+    /// it. With `--lip-row N` (any layout) point N becomes the origin and, for
+    /// distance-angle data, its reading is the ramp angle at the lip; the
+    /// angle is taken as varying linearly between every pair of readings.
     pub fn load_with(&self, path: &Path, origin_m: (f64, f64), lip_first: bool) -> anyhow::Result<LoadedProfile> {
-        self.load_full(path, origin_m, lip_first, None)
-    }
-
-    /// As [`Self::load_with`], with a command-specific default smoothing window.
-    pub fn load_full(
-        &self,
-        path: &Path,
-        origin_m: (f64, f64),
-        lip_first: bool,
-        default_window_m: Option<f64>,
-    ) -> anyhow::Result<LoadedProfile> {
         let (layout, units) = self.parsed()?;
+        let smoothing = self.smoothing()?;
         let rows = parkjump_io::read_file(path, layout, units)?;
-        let mut options = SmoothingOptions::default();
-        if let Some(w) = self.smoothing_m.or(default_window_m) {
-            options.half_window_m = w;
+        let n = rows.values.len();
+        if let Some(lip) = self.lip_row {
+            if lip == 0 || lip > n {
+                anyhow::bail!("--lip-row: {lip} is not a data row of {} (it has {n} data rows)", path.display());
+            }
         }
-        let (points, first_angle_rad) = match layout {
+        let lip_index = self.lip_row.map(|r| r - 1);
+        let mut projection = None;
+        let (mut points, first_angle_rad, lip_row) = match layout {
             Layout::Xy => {
-                (rows.values.iter().map(|&(x, y)| (x - origin_m.0, y - origin_m.1)).collect::<Vec<_>>(), None)
+                (rows.values.iter().map(|&(x, y)| (x - origin_m.0, y - origin_m.1)).collect::<Vec<_>>(), None, None)
             }
             Layout::DistanceAngle => {
                 let d: Vec<f64> = rows.values.iter().map(|r| r.0).collect();
                 let mut a: Vec<f64> = rows.values.iter().map(|r| r.1).collect();
-                let first = a.first().copied();
-                if lip_first && a.len() > 1 {
+                let lip = lip_index.unwrap_or(0);
+                let lip_angle = a.get(lip).copied();
+                if lip_first && self.lip_row.is_none() && a.len() > 1 {
                     a[0] = a[1];
                 }
                 let pts = inclinometer_to_xy(&d, &a, (0.0, 0.0)).map_err(|e| map_row(e, &rows.source_rows))?;
-                (pts, first.map(f64::to_radians))
+                (pts, lip_angle.map(f64::to_radians), Some(lip + 1))
+            }
+            Layout::Enz => {
+                let lip = lip_index.unwrap_or(0);
+                let enz: Vec<(f64, f64, f64)> =
+                    rows.values.iter().zip(&rows.third).map(|(&(e, n), &z)| (e, n, z)).collect();
+                let origin = enz.get(lip).map(|p| (p.0, p.1));
+                let proj =
+                    project_enz(&enz, self.azimuth_deg, origin).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+                let pts = proj.points_m.clone();
+                projection = Some(proj);
+                (pts, None, Some(lip + 1))
             }
         };
-        let profile = MeasuredProfile::fit(&points, &options)
-            .map_err(|e| map_row(e, &rows.source_rows))
+        if let Some(lip) = lip_index.or(lip_row.map(|r| r - 1)) {
+            // The lip point is the origin (enz: the lip's elevation is y = 0).
+            let (lx, ly) = points[lip];
+            let dx = if layout == Layout::Enz { 0.0 } else { lx };
+            points.iter_mut().for_each(|p| *p = (p.0 - dx, p.1 - ly));
+        }
+        // An enz survey may come in any order along the line: sort by x (rows kept).
+        let mut order: Vec<usize> = (0..points.len()).collect();
+        if layout == Layout::Enz {
+            order.sort_by(|&i, &j| points[i].0.total_cmp(&points[j].0));
+        }
+        let points: Vec<(f64, f64)> = order.iter().map(|&i| points[i]).collect();
+        let file_rows: Vec<usize> = order.iter().map(|&i| rows.source_rows[i]).collect();
+        let profile = MeasuredProfile::fit(&points, &smoothing)
+            .map_err(|e| map_row(e, &file_rows))
             .with_context(|| format!("in {}", path.display()))?;
-        Ok(LoadedProfile { profile, points_m: points, smoothing: options, first_angle_rad })
+        Ok(LoadedProfile {
+            profile,
+            points_m: points,
+            rows: file_rows,
+            smoothing,
+            first_angle_rad,
+            lip_row: lip_row.or(self.lip_row),
+            projection,
+        })
     }
 }
 

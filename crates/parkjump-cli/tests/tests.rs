@@ -1000,7 +1000,7 @@ fn csv_outputs_carry_version_inputs_and_warnings() {
     assert!(!text.contains("NaN") && !text.contains("inf"), "{text}");
     let body = csv_body(&out);
     assert!(
-        body.starts_with("x_m,y_m,takeoff_speed_m_s,impact_speed_m_s,landing_angle_deg,efh_m,energy_bound_m,reason\n")
+        body.starts_with("x_m,y_m,takeoff_speed_m_s,impact_speed_m_s,landing_angle_deg,efh_m,energy_bound_m,efh_low_m,efh_high_m,nearest_survey_point_m,reason\n")
     );
 }
 

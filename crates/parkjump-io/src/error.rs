@@ -77,6 +77,14 @@ pub enum ReadError {
         /// How many columns the row has.
         found_columns: usize,
     },
+    /// A data row of a [`crate::Layout::Enz`] survey without its third value.
+    #[error(
+        "row {row} has no elevation (third column); an enz survey needs easting, northing and elevation on every row"
+    )]
+    MissingElevation {
+        /// 1-based row (line in a text file, row in a spreadsheet).
+        row: usize,
+    },
     /// No data rows at all.
     #[error("no data rows: {what}")]
     Empty {

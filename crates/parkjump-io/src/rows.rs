@@ -15,6 +15,9 @@ pub struct Rows {
     /// row as the spreadsheet shows it) it came from. Use it to map a point
     /// index reported by the library back to the file.
     pub source_rows: Vec<usize>,
+    /// The third column of each data row for [`Layout::Enz`] (the
+    /// elevation, in metres); empty for the two-column layouts.
+    pub third: Vec<f64>,
     /// The header's first two cells (trimmed) if the first non-blank row was
     /// a header; the second is empty if the header had a single cell.
     pub header: Option<(String, String)>,
@@ -134,6 +137,13 @@ pub(crate) fn rows_from_records(
         let (Some(first), Some(second)) = (first, second) else {
             return Err(ReadError::MissingColumn { row: record.row, found_columns: record.cells.len() });
         };
+        if layout.columns() == 3 {
+            let third = match record.cells.get(2) {
+                Some(c) if !c.is_empty() => c,
+                _ => return Err(ReadError::MissingElevation { row: record.row }),
+            };
+            rows.third.push(number(third, record.row, record.first_column + 2, decimal_comma)? * scale);
+        }
         let a = number(first, record.row, record.first_column, decimal_comma)?;
         let b = number(second, record.row, record.first_column + 1, decimal_comma)?;
         rows.values.push((a * scale, b * second_scale));
@@ -180,6 +190,23 @@ mod tests {
         ];
         let err = rows_from_records(records, Layout::Xy, Units::Metres, false).unwrap_err();
         assert_eq!(err, ReadError::NotANumber { row: 3, column: 4, text: "#DIV/0!".into() });
+    }
+
+    #[test]
+    fn enz_reads_three_lengths_and_names_a_missing_third() {
+        let records = vec![
+            Record { row: 1, first_column: 1, cells: vec![text("E"), text("N"), text("Z")] },
+            Record { row: 2, first_column: 1, cells: vec![text("100"), text("200"), text("30")] },
+            Record { row: 3, first_column: 1, cells: vec![text("101"), text("201"), text("29.5")] },
+        ];
+        let rows = rows_from_records(records.clone(), Layout::Enz, Units::Feet, false).unwrap();
+        assert_eq!(rows.values, vec![(100.0 * 0.3048, 200.0 * 0.3048), (101.0 * 0.3048, 201.0 * 0.3048)]);
+        assert_eq!(rows.third, vec![30.0 * 0.3048, 29.5 * 0.3048]);
+        let mut short = records;
+        short[2].cells.pop();
+        let err = rows_from_records(short, Layout::Enz, Units::Metres, false).unwrap_err();
+        assert_eq!(err, ReadError::MissingElevation { row: 3 });
+        assert!(err.to_string().contains("row 3 has no elevation"));
     }
 
     #[test]

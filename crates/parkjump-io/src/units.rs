@@ -17,14 +17,25 @@ pub enum Layout {
     /// column 2: surface angle in degrees (an inclinometer survey).
     /// The angle is never converted: it is degrees in and degrees out.
     DistanceAngle,
+    /// Columns 1–3: easting, northing, elevation (a 3-D survey, e.g. a GNSS
+    /// rover file). All lengths. The elevations are in [`crate::Rows::third`].
+    Enz,
 }
 
 impl Layout {
     /// Whether the second column is a length (and so is converted from feet).
     pub fn second_is_length(self) -> bool {
         match self {
-            Layout::Xy => true,
+            Layout::Xy | Layout::Enz => true,
             Layout::DistanceAngle => false,
+        }
+    }
+
+    /// How many columns the layout reads: 2, or 3 for [`Layout::Enz`].
+    pub fn columns(self) -> usize {
+        match self {
+            Layout::Xy | Layout::DistanceAngle => 2,
+            Layout::Enz => 3,
         }
     }
 }
@@ -34,13 +45,14 @@ impl fmt::Display for Layout {
         f.write_str(match self {
             Layout::Xy => "xy",
             Layout::DistanceAngle => "distance-angle",
+            Layout::Enz => "enz",
         })
     }
 }
 
 /// A layout name that is not one of those [`Layout::from_str`] accepts.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
-#[error("unknown layout '{text}': use 'xy' or 'distance-angle'")]
+#[error("unknown layout '{text}': use 'xy', 'distance-angle' or 'enz'")]
 pub struct ParseLayoutError {
     /// The text given.
     pub text: String,
@@ -49,12 +61,13 @@ pub struct ParseLayoutError {
 impl FromStr for Layout {
     type Err = ParseLayoutError;
 
-    /// Accepts `xy` and `distance-angle` (also `distance_angle`, `da`),
-    /// ignoring case and surrounding spaces.
+    /// Accepts `xy`, `distance-angle` (also `distance_angle`, `da`) and
+    /// `enz` (also `e-n-z`, `e,n,z`), ignoring case and surrounding spaces.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s.trim().to_ascii_lowercase().as_str() {
             "xy" | "x-y" | "x,y" => Ok(Layout::Xy),
             "distance-angle" | "distance_angle" | "da" => Ok(Layout::DistanceAngle),
+            "enz" | "e-n-z" | "e,n,z" => Ok(Layout::Enz),
             _ => Err(ParseLayoutError { text: s.into() }),
         }
     }
@@ -148,7 +161,7 @@ mod tests {
 
     #[test]
     fn layout_parses_and_round_trips() {
-        for l in [Layout::Xy, Layout::DistanceAngle] {
+        for l in [Layout::Xy, Layout::DistanceAngle, Layout::Enz] {
             assert_eq!(l.to_string().parse::<Layout>(), Ok(l));
         }
         assert_eq!("DA".parse::<Layout>(), Ok(Layout::DistanceAngle));

@@ -958,21 +958,43 @@ fn render_series(out: &mut String, s: &Series, x: &Scale, y: &Scale) {
         }
         Style::Band { color, opacity: o, lower } => {
             let finite = |p: &&(f64, f64)| p.0.is_finite() && p.1.is_finite();
-            let mut pts: Vec<(f64, f64)> =
-                s.points.iter().filter(finite).map(|&(px, py)| (x.map(px), y.map(py))).collect();
-            pts.extend(lower.iter().rev().filter(finite).map(|&(px, py)| (x.map(px), y.map(py))));
             out.push_str(&format!(
                 "<g class=\"series-band\" fill=\"{}\" fill-opacity=\"{}\" stroke=\"none\">\n",
                 color.hex(),
                 num(opacity(*o))
             ));
-            if pts.len() >= 3 {
-                out.push_str(&format!("<polygon points=\"{}\"/>\n", points_attr(&pts)));
+            // Upper and lower of equal length pair up point by point: a
+            // point missing on either side splits the band (no bridge over
+            // it). Otherwise one polygon of the finite points.
+            let runs: Vec<Vec<BandPair>> = if lower.len() == s.points.len() {
+                s.points
+                    .iter()
+                    .zip(lower.iter())
+                    .collect::<Vec<_>>()
+                    .split(|(u, l)| !(finite(u) && finite(l)))
+                    .map(|run| run.iter().map(|(u, l)| (**u, **l)).collect())
+                    .collect()
+            } else {
+                let u: Vec<(f64, f64)> = s.points.iter().filter(finite).copied().collect();
+                let l: Vec<(f64, f64)> = lower.iter().filter(finite).copied().collect();
+                let n = u.len().max(l.len());
+                let pad = |v: &Vec<(f64, f64)>, i: usize| v.get(i).or(v.last()).copied().unwrap_or((0.0, 0.0));
+                vec![(0..n).map(|i| (pad(&u, i), pad(&l, i))).collect()]
+            };
+            for run in runs.iter().filter(|r| !r.is_empty()) {
+                let mut pts: Vec<(f64, f64)> = run.iter().map(|(u, _)| (x.map(u.0), y.map(u.1))).collect();
+                pts.extend(run.iter().rev().map(|(_, l)| (x.map(l.0), y.map(l.1))));
+                if pts.len() >= 3 {
+                    out.push_str(&format!("<polygon points=\"{}\"/>\n", points_attr(&pts)));
+                }
             }
             out.push_str("</g>\n");
         }
     }
 }
+
+/// One x of a band: (upper point, lower point).
+type BandPair = ((f64, f64), (f64, f64));
 
 fn render_legend(out: &mut String, legend: &Legend) {
     let r = legend.rect;

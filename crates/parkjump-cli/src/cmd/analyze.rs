@@ -1,12 +1,13 @@
 //! `parkjump analyze FILE`: the EFH of every landing on a surveyed jump.
 
-use crate::input::ProfileFormatArgs;
+use crate::input::{LoadedProfile, ProfileFormatArgs};
 use crate::output::{KeyValues, Run, Table};
 use crate::rider::RiderArgs;
 use anyhow::bail;
 use clap::Args;
-use parkjump::analysis::landing::{efh_profile, EfhProfile, LandingOptions};
+use parkjump::analysis::landing::{survey_efh_profile, EfhProfile, LandingOptions, DEFAULT_GAP_WARNING_M};
 use parkjump::motion::flight::{fly, FlightOptions, Launch};
+use parkjump::surfaces::measured::SmoothingChoice;
 use parkjump::surfaces::{MeasuredProfile, Profile};
 use parkjump::Conditions;
 use parkjump_plot::{Chart, Color, Dash, Figure, Series};
@@ -78,10 +79,10 @@ pub fn run(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
     let origin = (a.takeoff_x_m, a.takeoff_y_m);
     run.input_file(&a.file);
     run.check_outputs(&[a.report.csv.as_deref(), a.report.svg.as_deref()])?;
-    let loaded = a.format.load_full(&a.file, origin, true, Some(crate::input::LANDING_SMOOTHING_M))?;
+    let loaded = a.format.load_with(&a.file, origin, true)?;
     let takeoff_rad = match (a.takeoff_deg, loaded.first_angle_rad) {
         (Some(d), _) => d.to_radians(),
-        (None, Some(first)) => first,
+        (None, Some(lip)) => lip,
         (None, None) => bail!("give --takeoff-deg (the ramp angle at the lip, degrees)"),
     };
     // The landing is the part of the survey after the lip; where the survey has a
@@ -90,9 +91,9 @@ pub fn run(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
     if let Some(foot) = loaded.points_m.iter().filter(|p| p.0.abs() <= 1e-9).map(|p| p.1).reduce(f64::min) {
         landing.insert(0, (0.0, foot));
     }
-    if landing.len() < 3 {
+    if landing.len() < 2 {
         bail!(
-            "{}: fewer than 3 survey points after the lip (x > 0); is the lip at the origin? (see --takeoff-x-m)",
+            "{}: fewer than 2 survey points after the lip (x > 0); is the lip at the origin? (see --takeoff-x-m, --lip-row)",
             a.file.display()
         );
     }
@@ -100,25 +101,66 @@ pub fn run(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
     let opts = a.report.options();
     let x0 = surface.x_start_m().max(a.report.spacing_m.min(surface.x_end_m()));
     parkjump::ranges::check_rows("--spacing-m", a.report.spacing_m, surface.x_end_m() - x0)?;
-    let p = efh_profile(&surface, takeoff_rad, a.report.pop_m_s, &c, x0, surface.x_end_m(), &opts)?;
+    let x1 = surface.x_end_m();
+    let p = survey_efh_profile(&surface, takeoff_rad, a.report.pop_m_s, &c, x0, x1, &opts)?;
+    survey_warnings(&surface, x0, x1, run);
     let title =
         format!("EFH along {}", a.file.file_name().map_or("the landing".into(), |n| n.to_string_lossy().into_owned()));
-    let mut extra =
-        json!({ "takeoff_deg": takeoff_rad.to_degrees(), "smoothing_half_window_m": loaded.smoothing.half_window_m });
+    let mut extra = json!({
+        "takeoff_deg": takeoff_rad.to_degrees(),
+        "survey": survey_json(&surface, &loaded, &landing),
+    });
     if let Some(first) = loaded.first_angle_rad {
         extra["first_reading_angle_deg"] = json!(first.to_degrees());
     }
     // The survey's takeoff (x < 0), if it has one: the inversion risk at the lip for
     // the fastest rider who still lands on the surveyed landing.
-    // At a vertical face (several points at x = 0) the ramp keeps its top, the lip.
-    let mut ramp: Vec<(f64, f64)> = loaded.points_m.iter().copied().filter(|p| p.0 < -1e-9).collect();
-    if let Some(top) = loaded.points_m.iter().filter(|p| p.0.abs() <= 1e-9).map(|p| p.1).reduce(f64::max) {
-        ramp.push((0.0, top));
-    }
-    if let Some(inv) = lip_inversion(&ramp, &p, &surface, takeoff_rad, &loaded.smoothing)? {
+    let ramp: Vec<(f64, f64)> = loaded.points_m.iter().copied().filter(|p| p.0 <= 1e-9).collect();
+    if let Some(inv) = lip_inversion(&loaded.points_m, &ramp, &p, &surface, takeoff_rad, &loaded.smoothing)? {
         extra["inversion"] = inv;
     }
-    emit(&p, &surface, Some(&landing), takeoff_rad, &c, &a.report, &title, extra, run)
+    let ramp = (ramp.len() >= 2).then_some(ramp.as_slice());
+    emit(&p, &surface, Some(&landing), ramp, takeoff_rad, &c, &a.report, &title, extra, run)
+}
+
+/// Warnings about the survey of a landing analysed over `[x0, x1]`: gaps
+/// longer than [`DEFAULT_GAP_WARNING_M`], scatter beyond the stated survey
+/// error, a smoothing that had to fall back to interpolation.
+pub fn survey_warnings(surface: &MeasuredProfile, x0: f64, x1: f64, run: &mut Run) {
+    for g in surface.gaps(DEFAULT_GAP_WARNING_M, x0, x1) {
+        run.warn(format!(
+            "the survey has a {:.2} m gap in the landing, from x = {:.2} m to {:.2} m: the EFH there depends on the shape assumed between the points (see efh_low_m … efh_high_m)",
+            g.length_m, g.from_x_m, g.to_x_m
+        ));
+    }
+    let r = surface.report();
+    if r.estimated_noise_m > r.survey_sigma_m {
+        run.warn(format!(
+            "the survey points scatter by about {:.3} m (estimated noise), more than the survey error of {} m (--survey-sigma-m): the surface follows the scatter; give the survey's real error",
+            r.estimated_noise_m, r.survey_sigma_m
+        ));
+    }
+    if r.smoothing.chosen_by == SmoothingChoice::Interpolated && r.stations > 2 {
+        run.warn("the survey could not be smoothed within its stated error; it is interpolated");
+    }
+}
+
+/// The `survey` object of the JSON: the library's report, with file rows for
+/// the farthest points, the lip row and an enz projection.
+fn survey_json(surface: &MeasuredProfile, loaded: &LoadedProfile, landing: &[(f64, f64)]) -> serde_json::Value {
+    let mut v = serde_json::to_value(surface.report()).unwrap_or_default();
+    if let Some(far) = v["farthest_points"].as_array_mut() {
+        for (f, r) in far.iter_mut().zip(&surface.report().farthest_points) {
+            f["row"] = json!(loaded.row_of(landing, r.point));
+        }
+    }
+    v["points_in_file"] = json!(loaded.points_m.len());
+    v["ramp_points"] = json!(loaded.points_m.iter().filter(|p| p.0 < -1e-9).count());
+    v["lip_row"] = json!(loaded.lip_row);
+    if let Some(p) = &loaded.projection {
+        v["projection"] = json!(p);
+    }
+    v
 }
 
 /// Inversion at the lip (Sec. IV) when the survey includes at least 1 m of the
@@ -126,6 +168,7 @@ pub fn run(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
 /// ramp surveyed), the straight length before the lip, for the fastest rider
 /// that lands on the surveyed landing (its takeoff speed and jump distance).
 fn lip_inversion(
+    points: &[(f64, f64)],
     ramp: &[(f64, f64)],
     p: &EfhProfile,
     landing: &impl Profile,
@@ -133,19 +176,16 @@ fn lip_inversion(
     smoothing: &parkjump::surfaces::SmoothingOptions,
 ) -> anyhow::Result<Option<serde_json::Value>> {
     use parkjump::analysis::inversion::{
-        inversion, straight_length_before_lip_m, takeoff_radius_from_profile, InversionSpec, InversionThresholds,
-        DEFAULT_FIT_LENGTH_M, DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M,
+        inversion, takeoff_from_survey, InversionSpec, InversionThresholds, DEFAULT_FIT_LENGTH_M,
+        DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M,
     };
     let span = ramp.iter().map(|q| -q.0).fold(0.0, f64::max);
     if ramp.len() < 5 || span < 1.0 {
         return Ok(None);
     }
     let Some(fast) = p.stations.iter().rev().find(|s| s.takeoff_speed_m_s.is_some()) else { return Ok(None) };
-    let ramp_profile = MeasuredProfile::fit(ramp, smoothing)?;
-    let lip = ramp_profile.x_end_m();
-    let fit =
-        takeoff_radius_from_profile(&ramp_profile, lip, DEFAULT_FIT_LENGTH_M.min(lip - ramp_profile.x_start_m()))?;
-    let straight = straight_length_before_lip_m(&ramp_profile, lip, DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M)?;
+    let t = takeoff_from_survey(points, 0.0, DEFAULT_FIT_LENGTH_M, smoothing, DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M)?;
+    let (fit, straight) = (t.radius, t.straight_length_m);
     let spec = InversionSpec {
         takeoff_speed_m_s: fast.takeoff_speed_m_s.unwrap_or(0.0),
         takeoff_radius_m: fit.takeoff_radius_m(),
@@ -173,6 +213,7 @@ pub fn emit(
     p: &EfhProfile,
     surface: &impl Profile,
     survey: Option<&[(f64, f64)]>,
+    ramp: Option<&[(f64, f64)]>,
     takeoff_rad: f64,
     c: &Conditions,
     r: &ReportArgs,
@@ -196,7 +237,7 @@ pub fn emit(
         write_csv(p, path, run)?;
     }
     if let Some(path) = &r.svg {
-        let svg = figure(p, surface, survey, takeoff_rad, c, title).to_svg();
+        let svg = figure(p, surface, survey, ramp, takeoff_rad, c, title).to_svg();
         run.file(path, svg.as_bytes())?;
     }
     if r.json {
@@ -222,8 +263,58 @@ pub fn emit(
     for z in &p.soft_zones {
         kv.text("soft-landing zone", format!("{:.2} m to {:.2} m ({:.2} m long)", z.start_x_m, z.end_x_m, z.length_m));
     }
-    if let Some(w) = extra["smoothing_half_window_m"].as_f64() {
-        kv.num("survey smoothing window (half width)", w, 2, "m");
+    let sv = &extra["survey"];
+    if sv.is_object() {
+        let num = |k: &str| sv[k].as_f64().unwrap_or(f64::NAN);
+        kv.text(
+            "survey",
+            format!(
+                "{} points over x = {:.2} … {:.2} m, median spacing {:.2} m, largest gap {:.2} m (x = {:.2} … {:.2} m)",
+                sv["points"],
+                sv["extent"]["from_x_m"].as_f64().unwrap_or(f64::NAN),
+                sv["extent"]["to_x_m"].as_f64().unwrap_or(f64::NAN),
+                num("median_spacing_m"),
+                sv["largest_gap"]["length_m"].as_f64().unwrap_or(f64::NAN),
+                sv["largest_gap"]["from_x_m"].as_f64().unwrap_or(f64::NAN),
+                sv["largest_gap"]["to_x_m"].as_f64().unwrap_or(f64::NAN)
+            ),
+        )
+        .text(
+            "survey representation",
+            format!(
+                "smoothing spline, bandwidth {:.2} m ({}), estimated noise {:.3} m; passes within {:.3} m of every point (survey error {} m)",
+                sv["smoothing"]["bandwidth_m"].as_f64().unwrap_or(f64::NAN),
+                sv["smoothing"]["chosen_by"].as_str().unwrap_or("?"),
+                num("estimated_noise_m"),
+                num("max_residual_m"),
+                num("survey_sigma_m")
+            ),
+        );
+        if let Some(far) = sv["farthest_points"].as_array().and_then(|f| f.first()) {
+            kv.text(
+                "farthest point",
+                format!(
+                    "row {}: ({:.2}, {:.3}) m, surface {:+.3} m from it",
+                    far["row"],
+                    far["x_m"].as_f64().unwrap_or(f64::NAN),
+                    far["y_m"].as_f64().unwrap_or(f64::NAN),
+                    -far["residual_m"].as_f64().unwrap_or(f64::NAN)
+                ),
+            );
+        }
+        if sv["projection"].is_object() {
+            let pr = &sv["projection"];
+            kv.text(
+                "centre line (enz)",
+                format!(
+                    "azimuth {:.2}° ({}), cross-track scatter {:.3} m rms, {:.3} m largest",
+                    pr["azimuth_deg"].as_f64().unwrap_or(f64::NAN),
+                    if pr["fitted"].as_bool() == Some(true) { "fitted" } else { "given" },
+                    pr["cross_track_rms_m"].as_f64().unwrap_or(f64::NAN),
+                    pr["cross_track_max_m"].as_f64().unwrap_or(f64::NAN)
+                ),
+            );
+        }
     }
     let inv = &extra["inversion"];
     if inv.is_object() {
@@ -257,7 +348,16 @@ pub fn emit(
         );
     }
     println!("{title}\n{}", kv.render());
-    let mut t = Table::new(&["x (m)", "y (m)", "takeoff (m/s)", "impact (m/s)", "EFH (m)", "note"]);
+    let mut t = Table::new(&[
+        "x (m)",
+        "y (m)",
+        "takeoff (m/s)",
+        "impact (m/s)",
+        "EFH (m)",
+        "EFH low … high (m)",
+        "nearest point (m)",
+        "note",
+    ]);
     let stride = (p.stations.len() / 60).max(1);
     for s in p.stations.iter().step_by(stride) {
         let f = |v: Option<f64>, d: usize| v.map_or("-".to_string(), |x| format!("{x:.d$}"));
@@ -267,6 +367,11 @@ pub fn emit(
             f(s.takeoff_speed_m_s, 2),
             f(s.impact_speed_m_s, 2),
             f(s.efh_m, 2),
+            match (s.efh_low_m, s.efh_high_m) {
+                (Some(lo), Some(hi)) => format!("{lo:.2} … {hi:.2}"),
+                _ => "-".into(),
+            },
+            f(s.nearest_survey_point_m, 2),
             s.reason.as_ref().map_or(String::new(), |r| r.message()),
         ]);
     }
@@ -293,6 +398,9 @@ fn write_csv(p: &EfhProfile, path: &Path, run: &mut Run) -> anyhow::Result<()> {
                 n(s.landing_angle_deg),
                 n(s.efh_m),
                 n(s.energy_bound_m),
+                n(s.efh_low_m),
+                n(s.efh_high_m),
+                n(s.nearest_survey_point_m),
                 s.reason.as_ref().map_or(String::new(), |r| r.message()),
             ]
         })
@@ -307,6 +415,9 @@ fn write_csv(p: &EfhProfile, path: &Path, run: &mut Run) -> anyhow::Result<()> {
             "landing_angle_deg",
             "efh_m",
             "energy_bound_m",
+            "efh_low_m",
+            "efh_high_m",
+            "nearest_survey_point_m",
             "reason",
         ],
         rows,
@@ -318,6 +429,7 @@ pub fn figure(
     p: &EfhProfile,
     surface: &impl Profile,
     survey: Option<&[(f64, f64)]>,
+    ramp: Option<&[(f64, f64)]>,
     takeoff_rad: f64,
     c: &Conditions,
     title: &str,
@@ -325,12 +437,23 @@ pub fn figure(
     let (a, b) = (surface.x_start_m(), surface.x_end_m());
     let pts: Vec<(f64, f64)> =
         (0..=400).map(|i| a + (b - a) * i as f64 / 400.0).map(|x| (x, surface.height_m(x))).collect();
-    let ramp: Vec<(f64, f64)> = (0..=10).map(|i| -3.0 + 0.3 * i as f64).map(|x| (x, x * takeoff_rad.tan())).collect();
-    let mut top = Chart::new("", "x from the lip (m)", "y (m)")
-        .line("landing surface", pts, Color::palette(0))
-        .with(Series::line("takeoff ramp (at θT)", ramp, Color::GREY));
+    let mut top = Chart::new("", "x from the lip (m)", "y (m)").line("landing surface", pts, Color::palette(0));
+    // The ramp as surveyed; without a surveyed ramp, only the takeoff
+    // direction (1 m at θT), labelled as such: no invented ramp.
+    match ramp {
+        Some(r) => top = top.with(Series::line("takeoff ramp (surveyed)", r.to_vec(), Color::GREY)),
+        None => {
+            let dir = vec![(-takeoff_rad.cos(), -takeoff_rad.sin()), (0.0, 0.0)];
+            top = top.with(
+                Series::line(format!("takeoff direction ({:.1}°)", takeoff_rad.to_degrees()), dir, Color::GREY)
+                    .dashed(Dash::Dotted),
+            );
+        }
+    }
     if let Some(pts) = survey {
-        top = top.markers("survey points", pts.to_vec(), Color::BLACK);
+        let mut all = ramp.map(<[_]>::to_vec).unwrap_or_default();
+        all.extend_from_slice(pts);
+        top = top.markers("survey points", all, Color::BLACK);
     }
     let landed: Vec<_> = p.stations.iter().filter(|s| s.takeoff_speed_m_s.is_some()).collect();
     for (j, k) in [0.2, 0.5, 0.8, 1.0].iter().enumerate() {
@@ -353,6 +476,14 @@ pub fn figure(
         .bars(format!("EFH ≤ {crit} m (soft)"), bar(&|e| e <= crit), Color::palette(2), spacing * 0.8)
         .bars(format!("EFH > {crit} m"), bar(&|e| e > crit), Color::palette(1), spacing * 0.8)
         .hline(crit, format!("{crit} m criterion (USTPC)"), Color::BLACK);
+    // The EFH band over the plausible surfaces between the survey points.
+    let band = |f: &dyn Fn(&parkjump::analysis::landing::Station) -> Option<f64>| -> Vec<(f64, f64)> {
+        p.stations.iter().map(|s| (s.x_m, f(s).unwrap_or(f64::NAN))).collect()
+    };
+    let (hi, lo) = (band(&|s| s.efh_high_m), band(&|s| s.efh_low_m));
+    if hi.iter().zip(&lo).any(|(h, l)| h.1 - l.1 > 1e-3) {
+        bottom = bottom.band("EFH range over the plausible surfaces", hi, lo, Color::GREY);
+    }
     let unlandable: Vec<(f64, f64)> = p.stations.iter().filter(|s| s.efh_m.is_none()).map(|s| (s.x_m, 0.0)).collect();
     if !unlandable.is_empty() {
         bottom = bottom.markers("cannot be landed on (see CSV/JSON reason)", unlandable, Color::GREY);

@@ -6,8 +6,8 @@ use crate::rider::RiderArgs;
 use anyhow::bail;
 use clap::Args;
 use parkjump::analysis::inversion::{
-    inversion, straight_length_before_lip_m, takeoff_radius_from_profile, InversionSpec, InversionThresholds,
-    DEFAULT_FIT_LENGTH_M, DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M,
+    inversion, takeoff_from_survey, InversionSpec, InversionThresholds, DEFAULT_FIT_LENGTH_M,
+    DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M,
 };
 use parkjump::surfaces::Profile;
 use serde_json::json;
@@ -63,22 +63,33 @@ pub fn run(a: &InversionArgs, _rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
     let (radius, takeoff_rad) = match &a.profile {
         Some(path) => {
             run.input_file(path);
-            let p = a.format.load(path, (a.takeoff_x_m, 0.0))?.profile;
+            let loaded = a.format.load(path, (a.takeoff_x_m, 0.0))?;
+            let p = &loaded.profile;
             if p.x_end_m() < -1e-6 || p.x_start_m() > -0.5 {
                 bail!(
                     "{}: the takeoff survey must end at the lip (x = 0) and reach back at least 0.5 m",
                     path.display()
                 );
             }
+            // Only the ramp before the lip is the takeoff: a deck or a drop
+            // face surveyed past the lip is left out (it bent the surface at
+            // the lip of the project's tabletop example down to −20.8°).
             let lip = p.x_end_m().min(0.0);
-            // Fit over the requested stretch, or over the whole survey if it is shorter.
-            let f = takeoff_radius_from_profile(&p, lip, a.fit_length_m.min(lip - p.x_start_m()))?;
+            let t = takeoff_from_survey(
+                &loaded.points_m,
+                lip,
+                a.fit_length_m,
+                &loaded.smoothing,
+                DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M,
+            )?;
             if straight.is_none() {
-                straight = Some(straight_length_before_lip_m(&p, lip, DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M)?);
+                straight = Some(t.straight_length_m);
             }
-            let angle = a.takeoff_deg.map_or(p.angle_rad(lip), f64::to_radians);
-            let r = f.takeoff_radius_m();
-            fitted = Some(f);
+            // An inclinometer reads the ramp angle at the lip directly.
+            let read = loaded.first_angle_rad.filter(|_| a.format.lip_row.is_some());
+            let angle = a.takeoff_deg.map(f64::to_radians).or(read).unwrap_or(t.takeoff_angle_rad);
+            let r = t.radius.takeoff_radius_m();
+            fitted = Some(t.radius);
             (r, angle)
         }
         None => {

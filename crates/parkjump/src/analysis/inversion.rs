@@ -26,7 +26,7 @@
 use serde::Serialize;
 
 use crate::error::{finite, non_negative, positive, within, Error, Result};
-use crate::surfaces::{MeasuredProfile, Profile};
+use crate::surfaces::{MeasuredProfile, Profile, SmoothingOptions};
 
 /// USTPC straight-takeoff rule: 1.5 human reaction times, s (Sec. IV).
 pub const USTPC_STRAIGHT_TIME_S: f64 = 0.3;
@@ -325,6 +325,70 @@ pub fn takeoff_radius_from_profile(profile: &MeasuredProfile, lip_x_m: f64, fit_
     })
 }
 
+/// The takeoff ramp read from a survey that may continue past the lip.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SurveyedTakeoff {
+    /// The ramp: the survey's points before the lip (and the top of a
+    /// vertical face at the lip), represented on their own.
+    pub ramp: MeasuredProfile,
+    /// The ramp's angle at the lip, rad (positive rising): its tangent at
+    /// the lip, extended from the last ramp point if the lip itself is not
+    /// surveyed.
+    pub takeoff_angle_rad: f64,
+    /// The radius fitted over the last stretch before the lip.
+    pub radius: FittedRadius,
+    /// Straight length before the lip, m along the surface
+    /// ([`straight_length_before_lip_m`]).
+    pub straight_length_m: f64,
+    /// Survey points beyond the lip (a deck, a drop face, the landing),
+    /// left out of the ramp.
+    pub points_beyond_lip: usize,
+}
+
+/// Reads the takeoff ramp out of a survey `points_m` (x, y, m, x not
+/// decreasing) whose lip is at `lip_x_m`: only the points before the lip are
+/// the ramp (a tabletop's deck or a drop face after the lip would otherwise
+/// bend the surface at the lip down, and a survey of a whole jump gave a
+/// takeoff angle of −20.8°). At a vertical face (several points at the lip's
+/// x) the top one is the lip. The radius is fitted over the last
+/// `fit_length_m` (or the whole ramp if shorter), the straight length uses
+/// `curvature_tol_per_m`.
+///
+/// # Errors
+/// [`Error::TooFewPoints`] with fewer than 3 ramp stations; the errors of
+/// [`MeasuredProfile::fit`], [`takeoff_radius_from_profile`] and
+/// [`straight_length_before_lip_m`].
+pub fn takeoff_from_survey(
+    points_m: &[(f64, f64)],
+    lip_x_m: f64,
+    fit_length_m: f64,
+    options: &SmoothingOptions,
+    curvature_tol_per_m: f64,
+) -> Result<SurveyedTakeoff> {
+    finite("lip_x_m", lip_x_m)?;
+    let tol = crate::surfaces::measured::DUPLICATE_X_TOL_M;
+    let mut ramp: Vec<(f64, f64)> = points_m.iter().copied().filter(|p| p.0 < lip_x_m - tol).collect();
+    let at_lip = points_m.iter().filter(|p| (p.0 - lip_x_m).abs() <= tol).map(|p| p.1).reduce(f64::max);
+    if let Some(top) = at_lip {
+        ramp.push((lip_x_m, top));
+    }
+    let points_beyond_lip = points_m.iter().filter(|p| p.0 > lip_x_m + tol).count();
+    if ramp.len() < 3 {
+        return Err(Error::TooFewPoints { needed: 3, got: ramp.len() });
+    }
+    let profile = MeasuredProfile::fit(&ramp, options)?;
+    let end = profile.x_end_m();
+    let fit = takeoff_radius_from_profile(&profile, end, fit_length_m.min(end - profile.x_start_m()))?;
+    let straight_length_m = straight_length_before_lip_m(&profile, end, curvature_tol_per_m)?;
+    Ok(SurveyedTakeoff {
+        takeoff_angle_rad: profile.angle_rad(lip_x_m),
+        ramp: profile,
+        radius: fit,
+        straight_length_m,
+        points_beyond_lip,
+    })
+}
+
 /// How far back from the lip the surface stays straight, m along the surface:
 /// the arc length from the lip back to the first x where
 /// |κ| > `curvature_tol_per_m` (concave or convex), or back to the start of
@@ -392,7 +456,7 @@ pub fn straight_length_before_lip_m(profile: &impl Profile, lip_x_m: f64, curvat
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::surfaces::{PiecewiseBuilder, SmoothingOptions};
+    use crate::surfaces::PiecewiseBuilder;
 
     fn deg(d: f64) -> f64 {
         d.to_radians()
@@ -605,5 +669,49 @@ mod tests {
         assert!(straight_length_before_lip_m(&p, f64::NAN, 0.01).unwrap_err().to_string().contains("lip_x_m"));
         assert!(straight_length_before_lip_m(&p, lip, 0.0).unwrap_err().to_string().contains("curvature_tol"));
         assert!(matches!(straight_length_before_lip_m(&p, lip + 5.0, 0.01), Err(Error::OutsideProfile { .. })));
+    }
+
+    #[test]
+    fn takeoff_angle_from_a_whole_jump_survey_ignores_the_deck() {
+        // The project's tabletop example: a 20° straight ramp surveyed every
+        // 0.1 m to x = −0.2, then a deck 1.5 m below from x = 0.2. The ramp
+        // alone gives the 20° it was built with (to 0.01°: exact points of a
+        // line), straight all the way; the whole survey bent the surface at
+        // the lip down to −20.8°.
+        let t = 20f64.to_radians().tan();
+        let mut pts: Vec<(f64, f64)> = (0..=28).map(|i| -3.0 + 0.1 * i as f64).map(|x| (x, x * t)).collect();
+        pts.extend((2..=60).map(|i| (0.1 * i as f64, -1.5)));
+        let s = takeoff_from_survey(
+            &pts,
+            0.0,
+            DEFAULT_FIT_LENGTH_M,
+            &SmoothingOptions::default(),
+            DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M,
+        )
+        .unwrap();
+        assert!((s.takeoff_angle_rad.to_degrees() - 20.0).abs() < 0.01, "{}", s.takeoff_angle_rad.to_degrees());
+        assert_eq!(s.radius.takeoff_radius_m(), f64::INFINITY);
+        assert!((s.straight_length_m - 2.8 / 20f64.to_radians().cos()).abs() < 1e-3, "{}", s.straight_length_m);
+        assert_eq!(s.points_beyond_lip, 59);
+        let whole = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
+        assert!(whole.angle_rad(0.0).to_degrees() < -10.0);
+        // A curved ramp (R = 8 m) ending at the lip at 25°: its radius.
+        let p = PiecewiseBuilder::new(0.0, 0.0, deg(-15.0)).line(6.0).arc_to_angle(8.0, deg(25.0)).build().unwrap();
+        let lip = p.x_end_m();
+        let mut pts: Vec<(f64, f64)> = (0..=(lip / 0.1) as usize)
+            .map(|i| 0.1 * i as f64)
+            .map(|x| (x - lip, p.height_m(x) - p.height_m(lip)))
+            .collect();
+        pts.extend((1..=40).map(|i| (0.25 * i as f64, -1.0 - 0.5 * 0.25 * i as f64)));
+        let s = takeoff_from_survey(
+            &pts,
+            0.0,
+            DEFAULT_FIT_LENGTH_M,
+            &SmoothingOptions::default(),
+            DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M,
+        )
+        .unwrap();
+        assert!((s.radius.radius_m - 8.0).abs() < 0.05, "{:?}", s.radius);
+        assert!((s.takeoff_angle_rad.to_degrees() - 25.0).abs() < 1.0, "{}", s.takeoff_angle_rad.to_degrees());
     }
 }

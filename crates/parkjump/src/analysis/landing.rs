@@ -1528,7 +1528,8 @@ mod survey_tests {
         }
         assert_band(&p);
         // A landing that starts exactly at the lip, flat for 1 m: no refusal.
-        let flat: Vec<(f64, f64)> = (0..=100).map(|i| 0.1 * i as f64).map(|x| (x, if x < 1.0 { 0.0 } else { 1.0 - x })).collect();
+        let flat: Vec<(f64, f64)> =
+            (0..=100).map(|i| 0.1 * i as f64).map(|x| (x, if x < 1.0 { 0.0 } else { 1.0 - x })).collect();
         let (_, p) = analyse(&flat, 0.2);
         // Paths reaching x < 2.75 m on the 45° part meet the flat first.
         assert!(p.stations.iter().filter(|s| s.x_m > 2.9).all(|s| s.efh_m.is_some()));
@@ -1560,7 +1561,11 @@ mod survey_tests {
                 let tilt = |a: f64| impact::efh_eq14_m(s.x_m, y, (slope.atan() + a).tan(), tt()).unwrap();
                 let sens = (tilt(d) - tilt(-d)).abs() / (2.0 * d);
                 worst_width = worst_width.max(s.efh_high_m.unwrap() - s.efh_low_m.unwrap());
-                assert!((e - exact).abs() < 0.01 + sens * 0.5f64.to_radians(), "seed {seed} x = {}: {e} vs {exact}", s.x_m);
+                assert!(
+                    (e - exact).abs() < 0.01 + sens * 0.5f64.to_radians(),
+                    "seed {seed} x = {}: {e} vs {exact}",
+                    s.x_m
+                );
                 assert!(
                     s.efh_low_m.unwrap() <= exact + 0.01 && exact <= s.efh_high_m.unwrap() + 0.01,
                     "seed {seed} x = {}: {exact} outside {:?} … {:?}",
@@ -1569,7 +1574,10 @@ mod survey_tests {
                     s.efh_high_m
                 );
             }
-            println!("seed {seed}: worst |EFH − Eq. 14| {worst:.4} m, widest band {worst_width:.3} m, bandwidth {:.2} m", survey.report().smoothing.bandwidth_m);
+            println!(
+                "seed {seed}: worst |EFH − Eq. 14| {worst:.4} m, widest band {worst_width:.3} m, bandwidth {:.2} m",
+                survey.report().smoothing.bandwidth_m
+            );
             assert_band(&p);
         }
     }
@@ -1658,7 +1666,13 @@ mod survey_tests {
         let (_, b) = analyse(&projected, 1.0);
         assert_eq!(a.stations.len(), b.stations.len());
         for (s, t) in a.stations.iter().zip(&b.stations) {
-            assert!((s.efh_m.unwrap() - t.efh_m.unwrap()).abs() < 0.01, "x = {}: {:?} vs {:?}", s.x_m, s.efh_m, t.efh_m);
+            assert!(
+                (s.efh_m.unwrap() - t.efh_m.unwrap()).abs() < 0.01,
+                "x = {}: {:?} vs {:?}",
+                s.x_m,
+                s.efh_m,
+                t.efh_m
+            );
         }
     }
 

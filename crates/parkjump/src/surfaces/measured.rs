@@ -358,15 +358,15 @@ impl MeasuredProfile {
         }
         let (x, y, w) = (&merged.x, &merged.y, &merged.w);
         let mut spacings: Vec<f64> = x.windows(2).map(|p| p[1] - p[0]).collect();
-        let (gap_at, _) =
-            spacings.iter().enumerate().fold((0, 0.0), |b, (i, &h)| if h > b.1 { (i, h) } else { b });
+        let (gap_at, _) = spacings.iter().enumerate().fold((0, 0.0), |b, (i, &h)| if h > b.1 { (i, h) } else { b });
         let largest_gap = Span::new(x[gap_at], x[gap_at + 1]);
         let median_spacing_m = median(&mut spacings);
         let noise = noise_estimate(x, y);
         let sigma = options.survey_sigma_m;
         let spline_failed = || Error::InvalidProfile {
-            reason: "the survey's spline could not be computed (values too large, or stations too close for their heights?)"
-                .into(),
+            reason:
+                "the survey's spline could not be computed (values too large, or stations too close for their heights?)"
+                    .into(),
         };
         let alpha_of = |b: f64| b.powi(4) / median_spacing_m;
         let (mut choice, mut bandwidth_m) = match options.bandwidth_m {
@@ -625,7 +625,8 @@ impl MeasuredProfile {
             Lines::Chord => return chord(),
             Lines::Corner => {
                 let Some(xc) = self.corner_x(i) else { return chord() };
-                let (xa, ya, m) = if x_m < xc { (x0, y0, self.node_slope[i]) } else { (x1, y1, self.node_slope[i + 1]) };
+                let (xa, ya, m) =
+                    if x_m < xc { (x0, y0, self.node_slope[i]) } else { (x1, y1, self.node_slope[i + 1]) };
                 return SurfacePoint { y_m: ya + m * (x_m - xa), slope: m, curvature_per_m: 0.0 };
             }
         }
@@ -715,7 +716,7 @@ fn gcv_bandwidth(x: &[f64], y: &[f64], w: &[f64], spacing_m: f64) -> f64 {
     let (xs, ys, ws): (Vec<f64>, Vec<f64>, Vec<f64>) = if stride == 1 {
         (x.to_vec(), y.to_vec(), w.to_vec())
     } else {
-        let idx: Vec<usize> = (0..n).step_by(stride).chain(((n - 1) % stride != 0).then_some(n - 1)).collect();
+        let idx: Vec<usize> = (0..n).step_by(stride).chain((!(n - 1).is_multiple_of(stride)).then_some(n - 1)).collect();
         (idx.iter().map(|&i| x[i]).collect(), idx.iter().map(|&i| y[i]).collect(), idx.iter().map(|&i| w[i]).collect())
     };
     // The subset is `stride` times sparser: the same bandwidth needs a
@@ -753,10 +754,8 @@ fn gcv_bandwidth(x: &[f64], y: &[f64], w: &[f64], spacing_m: f64) -> f64 {
         }
     };
     let (lo, hi) = ((BANDWIDTH_RANGE_SPACINGS.0 * spacing_m).ln(), (BANDWIDTH_RANGE_SPACINGS.1 * spacing_m).ln());
-    let grid: Vec<(f64, f64)> = (0..GCV_GRID)
-        .map(|k| lo + (hi - lo) * k as f64 / (GCV_GRID - 1) as f64)
-        .map(|lb| (lb, score(lb)))
-        .collect();
+    let grid: Vec<(f64, f64)> =
+        (0..GCV_GRID).map(|k| lo + (hi - lo) * k as f64 / (GCV_GRID - 1) as f64).map(|lb| (lb, score(lb))).collect();
     let best = (0..GCV_GRID).min_by(|&a, &b| grid[a].1.total_cmp(&grid[b].1)).unwrap_or(0);
     if !grid[best].1.is_finite() {
         // No finite score anywhere: exact data on a line (zero residuals)
@@ -895,14 +894,20 @@ pub struct Projection {
 /// naming the 1-based point of a non-finite value, or when the points'
 /// horizontal positions coincide and no azimuth is given;
 /// [`Error::NotFinite`] for a non-finite azimuth.
-pub fn project_enz(points: &[(f64, f64, f64)], azimuth_deg: Option<f64>, origin_en_m: Option<(f64, f64)>) -> Result<Projection> {
+pub fn project_enz(
+    points: &[(f64, f64, f64)],
+    azimuth_deg: Option<f64>,
+    origin_en_m: Option<(f64, f64)>,
+) -> Result<Projection> {
     if points.len() < 2 {
         return Err(Error::TooFewPoints { needed: 2, got: points.len() });
     }
     for (i, p) in points.iter().enumerate() {
         for (name, v) in [("easting", p.0), ("northing", p.1), ("elevation", p.2)] {
             if !v.is_finite() {
-                return Err(Error::InvalidProfile { reason: format!("point {}: {name} = {v} m is not a finite number", i + 1) });
+                return Err(Error::InvalidProfile {
+                    reason: format!("point {}: {name} = {v} m is not a finite number", i + 1),
+                });
             }
         }
     }
@@ -1229,7 +1234,8 @@ mod tests {
                 (x, 2.0 - 0.45 * x)
             })
             .collect();
-        for options in [SmoothingOptions::default(), SmoothingOptions { bandwidth_m: Some(3.0), ..Default::default() }] {
+        for options in [SmoothingOptions::default(), SmoothingOptions { bandwidth_m: Some(3.0), ..Default::default() }]
+        {
             let p = MeasuredProfile::fit(&pts, &options).unwrap();
             for k in 0..=120 {
                 let x = p.x_start_m() + (p.x_end_m() - p.x_start_m()) * k as f64 / 120.0;
@@ -1294,14 +1300,9 @@ mod tests {
                 assert!(y <= hi + 0.01 && y >= lo - 0.01, "x = {x}: {y} outside {lo} … {hi}");
             }
         }
-        let natural = super::super::spline::smoothing_spline(
-            &pts.map(|q| q.0),
-            &pts.map(|q| q.1),
-            &[1.0; 4],
-            0.0,
-            false,
-        )
-        .unwrap();
+        let natural =
+            super::super::spline::smoothing_spline(&pts.map(|q| q.0), &pts.map(|q| q.1), &[1.0; 4], 0.0, false)
+                .unwrap();
         let bulge = super::super::spline::overshoot(6.0, pts[0].1, natural.slopes[0], pts[1].1, natural.slopes[1]);
         assert!(bulge > 0.1, "the unconstrained spline would overshoot by {bulge} m");
         assert!(p.report().smoothing.shape_limited_nodes >= 1);

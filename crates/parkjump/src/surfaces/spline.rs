@@ -93,10 +93,8 @@ pub(crate) fn smoothing_spline(x: &[f64], y: &[f64], w: &[f64], alpha: f64, trac
         f[j] = a2 / dj;
     }
     // Qᵀ y, then forward and back substitution.
-    let mut z: Vec<f64> = (0..m)
-        .map(|j| (y[j + 1] - y[j]) / h(j) - (y[j + 2] - y[j + 1]) / h(j + 1))
-        .map(|v| -v)
-        .collect();
+    let mut z: Vec<f64> =
+        (0..m).map(|j| (y[j + 1] - y[j]) / h(j) - (y[j + 2] - y[j + 1]) / h(j + 1)).map(|v| -v).collect();
     for j in 0..m {
         if j >= 1 {
             z[j] -= e[j - 1] * z[j - 1];
@@ -168,7 +166,15 @@ pub(crate) fn steffen_slopes(x: &[f64], y: &[f64]) -> Vec<f64> {
     if n == 2 {
         return vec![s(0), s(0)];
     }
-    let sign = |v: f64| if v > 0.0 { 1.0 } else if v < 0.0 { -1.0 } else { 0.0 };
+    let sign = |v: f64| {
+        if v > 0.0 {
+            1.0
+        } else if v < 0.0 {
+            -1.0
+        } else {
+            0.0
+        }
+    };
     let mut m = vec![0.0; n];
     for i in 1..n - 1 {
         let (h0, h1) = (x[i] - x[i - 1], x[i + 1] - x[i]);
