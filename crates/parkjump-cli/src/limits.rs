@@ -37,6 +37,8 @@ pub fn range_for(command: &str, id: &str) -> Option<Range> {
         (_, "lift_drag_ratio") => r::LIFT_DRAG_RATIO,
         (_, "wind_m_s") => r::WIND_M_S,
         (_, "smoothing_m") => r::SMOOTHING_M,
+        (_, "survey_sigma_m") => r::SURVEY_SIGMA_M,
+        (_, "azimuth_deg") => r::AZIMUTH_DEG,
         (_, "slope_deg" | "approach_deg") => r::SLOPE_DEG,
         (_, "takeoff_deg") => r::TAKEOFF_DEG,
         (_, "landing_deg") => r::LANDING_DEG,
@@ -98,6 +100,7 @@ pub const NOT_A_RANGED_NUMBER: &[&str] = &[
     "masses_kg",
     "friction_count",
     "station_step",
+    "lip_row",
     "host",
     "port",
 ];

@@ -213,9 +213,15 @@ ranges! {
     /// A spacing of output points, stations or samples.
     SPACING_M = "spacing", 0.01, 100.0, "m",
         "A centimetre is finer than any staking; together with the row cap (`MAX_ROWS`) it keeps outputs finite.";
-    /// Half width of the survey smoothing window.
-    SMOOTHING_M = "smoothing half window", 0.05, 50.0, "m",
+    /// Smoothing bandwidth of a survey.
+    SMOOTHING_M = "smoothing bandwidth", 0.05, 50.0, "m",
         "At least a few survey points wide at 1–5 cm spacing, at most the length of a jump.";
+    /// A survey's error bound.
+    SURVEY_SIGMA_M = "survey error", 0.0001, 1.0, "m",
+        "From a total station's tenth of a millimetre to a metre (a hand-drawn profile).";
+    /// Azimuth of a jump's centre line.
+    AZIMUTH_DEG = "azimuth", -360.0, 360.0, "°",
+        "Any direction, clockwise from north, either sign.";
     /// Flight-time limit.
     FLIGHT_TIME_S = "flight-time limit", 0.1, 600.0, "s",
         "A park flight lasts 1–4 s; ten minutes is a safe upper bound for any search.";

@@ -716,7 +716,8 @@ fn gcv_bandwidth(x: &[f64], y: &[f64], w: &[f64], spacing_m: f64) -> f64 {
     let (xs, ys, ws): (Vec<f64>, Vec<f64>, Vec<f64>) = if stride == 1 {
         (x.to_vec(), y.to_vec(), w.to_vec())
     } else {
-        let idx: Vec<usize> = (0..n).step_by(stride).chain((!(n - 1).is_multiple_of(stride)).then_some(n - 1)).collect();
+        let idx: Vec<usize> =
+            (0..n).step_by(stride).chain((!(n - 1).is_multiple_of(stride)).then_some(n - 1)).collect();
         (idx.iter().map(|&i| x[i]).collect(), idx.iter().map(|&i| y[i]).collect(), idx.iter().map(|&i| w[i]).collect())
     };
     // The subset is `stride` times sparser: the same bandwidth needs a
