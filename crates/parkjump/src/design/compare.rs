@@ -7,7 +7,6 @@
 //! EFH is the drag-free Eq. 14 value for a landing at each x (on the deck the
 //! deck-side value, `conventions.md`).
 
-use crate::design::efh_surface::efh_drag_free_m;
 use crate::design::jump::{efh_at_m, JumpDesign};
 use crate::error::{positive, Error, Result};
 use crate::numerics::quadrature::simpson;
@@ -111,7 +110,7 @@ pub fn compare_with_tabletop(design: &JumpDesign, tabletop: &TabletopSpec) -> Re
         .map(|i| {
             let x = i as f64 * STATION_M;
             let c = (x >= design.efh_edge_x_from_lip_m).then(|| efh_at_m(design, x)).flatten();
-            let t = efh_drag_free_m(x, tt(x), tt_slope(x), theta).unwrap_or(f64::NAN);
+            let t = crate::impact::efh_eq14_m(x, tt(x), tt_slope(x), theta).unwrap_or(f64::NAN);
             ComparisonRow { x_from_lip_m: x, efh_constant_m: c, efh_tabletop_m: t }
         })
         .collect();

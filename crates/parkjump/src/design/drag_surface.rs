@@ -82,6 +82,8 @@ use super::efh_surface::{
 };
 use crate::conditions::Conditions;
 use crate::error::{finite, positive, within, Error, Result};
+use crate::impact;
+use crate::motion::flight::AirForces;
 use crate::motion::flight::FlightOptions;
 use crate::numerics::ode::{integrate, DenseStep, OdeOptions, Stop};
 use crate::surfaces::{Profile, SurfacePoint};
@@ -296,11 +298,8 @@ struct Shooter {
     cos_t: f64,
     tan_t: f64,
     pop: f64,
-    eta: f64,
     g: f64,
-    ld: f64,
-    wx: f64,
-    wy: f64,
+    air: AirForces,
     flight: FlightOptions,
     tol: f64,
     max_shots: usize,
@@ -319,11 +318,8 @@ impl Shooter {
             cos_t,
             tan_t,
             pop: pop_m_s,
-            eta: c.eta_per_m(),
             g: c.gravity_m_s2,
-            ld: c.lift_drag_ratio,
-            wx: c.wind_x_m_s,
-            wy: c.wind_y_m_s,
+            air: AirForces::of(c),
             flight: opts.flight,
             tol: opts.shooting_tol,
             max_shots: opts.max_shots,
@@ -335,8 +331,7 @@ impl Shooter {
     /// Eq. 13 speed (no drag, no pop) through (x, y), m/s; `None` on or above
     /// the ramp line.
     fn v_eq13(&self, x: f64, y: f64) -> Option<f64> {
-        let d = x * self.tan_t - y;
-        (x > 0.0 && d > 0.0).then(|| (self.g * x * x / (2.0 * self.cos_t * self.cos_t * d)).sqrt())
+        impact::takeoff_speed_through_m_s(x, y, self.sin_t.atan2(self.cos_t), self.g)
     }
 
     /// Drag-free ∂y(x_P)/∂v₀ at the solution, m/(m/s): g x²/(v³cos²θ) =
@@ -349,16 +344,14 @@ impl Shooter {
     /// One trial flight with takeoff speed `v0`: the miss at (x_p, y_p), m
     /// (see the module docs), and the velocity where the flight stopped.
     ///
-    /// The right-hand side is Eq. 9 in the plane, as in
-    /// [`crate::motion::flight::fly_numeric`]: −η|v−w|[(v−w) − ρ_ld ẑ×(v−w)].
+    /// The right-hand side is Eq. 9 in the plane, the one
+    /// [`crate::motion::flight::fly_numeric`] integrates.
     fn miss(&self, v0: f64, x_p: f64, y_p: f64) -> Result<(f64, f64, f64)> {
-        let (eta, g, ld, wx, wy) = (self.eta, self.g, self.ld, self.wx, self.wy);
         let vx0 = v0 * self.cos_t - self.pop * self.sin_t;
         let vy0 = v0 * self.sin_t + self.pop * self.cos_t;
         let rhs = |_t: f64, s: &[f64; 4]| {
-            let (rx, ry) = (s[2] - wx, s[3] - wy);
-            let k = eta * rx.hypot(ry);
-            [s[2], s[3], -k * (rx + ld * ry), -g - k * (ry - ld * rx)]
+            let a = self.air.accel_m_s2([s[2], s[3], 0.0]);
+            [s[2], s[3], a[0], a[1]]
         };
         // Events fire on > 0 → ≤ 0: reaching the vertical line, falling through y_P.
         let events = |_t: f64, s: &[f64; 4]| [x_p - s[0], s[1] - y_p];
@@ -1026,16 +1019,7 @@ impl Profile for DragEfhSurface {
         self.end_x_m
     }
     fn eval(&self, x_m: f64) -> SurfacePoint {
-        let (a, b) = (self.edge_x_m, self.end_x_m);
-        let end = if x_m < a {
-            a
-        } else if x_m > b {
-            b
-        } else {
-            return self.eval_inside(x_m);
-        };
-        let p = self.eval_inside(end);
-        SurfacePoint { y_m: p.y_m + p.slope * (x_m - end), slope: p.slope, curvature_per_m: 0.0 }
+        crate::surfaces::with_end_tangents(x_m, self.edge_x_m, self.end_x_m, |x| self.eval_inside(x))
     }
     fn breakpoints_m(&self) -> Vec<f64> {
         match &self.spec.base.efh {

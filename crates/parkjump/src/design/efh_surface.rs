@@ -13,7 +13,7 @@
 //! * speed²/2g = E(x, y) = x² / (4 cos²θ_T (x tanθ_T − y)) − y (energy height),
 //!
 //! so the equivalent fall height on a surface of slope y' is
-//! E sin²(θ_J − atan y') (Eq. 14, [`efh_drag_free_m`]). Solving that for y'
+//! E sin²(θ_J − atan y') (Eq. 14, [`impact::efh_eq14_m`]). Solving that for y'
 //! gives Eq. 20, y' = tan(θ_J + asin √(h/E)), which does not contain g or v₀:
 //! a surface satisfying it gives every drag-free landing the same EFH h.
 //!
@@ -45,6 +45,7 @@
 //! y'' grows like 1/√(1 − h/E), which a fixed difference step straddles.
 
 use crate::error::{finite, positive, Error, Result};
+use crate::impact;
 use crate::numerics::ode::{integrate, DenseStep, OdeOptions, Stop};
 use crate::numerics::root::brent;
 use crate::surfaces::{Profile, SurfacePoint};
@@ -322,8 +323,7 @@ pub struct EfhSurface {
 /// (x and x tanθ − y floored), which events keep away from the guards.
 fn energy_height_m(x: f64, y: f64, tan_t: f64, cos2_t: f64) -> f64 {
     let x = x.max(X_LIP_MIN_M);
-    let d = (x * tan_t - y).max(RAMP_LINE_MARGIN_M);
-    x * x / (4.0 * cos2_t * d) - y
+    impact::energy_height_from_rise_m(x, y, (x * tan_t - y).max(RAMP_LINE_MARGIN_M), cos2_t)
 }
 
 /// h/E clamped to [0, 1] (E ≤ 0 counts as 1): the arcsine stays defined in
@@ -340,7 +340,7 @@ fn efh_ratio(x: f64, y: f64, h: f64, tan_t: f64, cos2_t: f64) -> f64 {
 /// The Eq. 20 tangent argument θ_J + asin √(h/E), rad.
 fn tangent_argument(x: f64, y: f64, h: f64, tan_t: f64, cos2_t: f64) -> f64 {
     let x = x.max(X_LIP_MIN_M);
-    (2.0 * y / x - tan_t).atan() + efh_ratio(x, y, h, tan_t, cos2_t).sqrt().asin()
+    impact::path_angle_through_rad(x, y, tan_t) + efh_ratio(x, y, h, tan_t, cos2_t).sqrt().asin()
 }
 
 /// Eq. 20 slope; the argument is kept short of ±π/2 so trial stages stay finite.
@@ -366,50 +366,6 @@ fn tangent_argument_rate(x: f64, y: f64, h: f64, h_slope: f64, tan_t: f64, cos2_
     // dψ/dr = 1/(2√r √(1−r)); floors keep it finite at the (excluded) limits.
     let dpsi = dr / (2.0 * r.max(f64::MIN_POSITIVE).sqrt() * (1.0 - r).max(f64::EPSILON).sqrt());
     dphi + dpsi
-}
-
-/// Eq. 14: the drag-free equivalent fall height, m, of a jumper from a lip at
-/// angle `takeoff_angle_rad` (rad, positive rising) landing at (`x_m`, `y_m`)
-/// (m, from the lip, y up) on a surface of slope `slope` (dy/dx there):
-/// E sin²(θ_J − atan y'), E = x²/(4cos²θ (x tanθ − y)) − y, θ_J = atan(2y/x − tanθ).
-/// Independent of g and of the takeoff speed (which the point determines).
-///
-/// Returns `None` (never NaN) where no drag-free jump from the lip reaches the
-/// point: x ≤ 0, x tanθ − y ≤ 0 (on or above the ramp line), or non-finite
-/// input.
-pub fn efh_drag_free_m(x_m: f64, y_m: f64, slope: f64, takeoff_angle_rad: f64) -> Option<f64> {
-    let t = takeoff_angle_rad;
-    if !(x_m.is_finite() && y_m.is_finite() && slope.is_finite() && t.is_finite()) || x_m <= 0.0 {
-        return None;
-    }
-    let d = x_m * t.tan() - y_m;
-    if d <= 0.0 {
-        return None;
-    }
-    let e = x_m * x_m / (4.0 * t.cos().powi(2) * d) - y_m;
-    let theta_j = (2.0 * y_m / x_m - t.tan()).atan();
-    Some(e * (theta_j - slope.atan()).sin().powi(2))
-}
-
-/// Eq. 13 solved for the takeoff speed, m/s, that carries a drag-free jumper
-/// from the lip at `takeoff_angle_rad` (rad) through (`x_m`, `y_m`) (m):
-/// v₀ = √(g x² / (2 cos²θ (x tanθ − y))), with g = `gravity_m_s2`.
-///
-/// Returns `None` if the point is unreachable (x ≤ 0 or on/above the ramp
-/// line), g ≤ 0, or any input is non-finite.
-pub fn takeoff_speed_to_reach_m_s(x_m: f64, y_m: f64, takeoff_angle_rad: f64, gravity_m_s2: f64) -> Option<f64> {
-    let t = takeoff_angle_rad;
-    if !(x_m.is_finite() && y_m.is_finite() && t.is_finite() && gravity_m_s2.is_finite())
-        || x_m <= 0.0
-        || gravity_m_s2 <= 0.0
-    {
-        return None;
-    }
-    let d = x_m * t.tan() - y_m;
-    if d <= 0.0 {
-        return None;
-    }
-    Some((gravity_m_s2 * x_m * x_m / (2.0 * t.cos().powi(2) * d)).sqrt())
 }
 
 /// Designs a constant-EFH landing surface: integrates Eq. 20 backward from
@@ -438,7 +394,7 @@ pub fn takeoff_speed_to_reach_m_s(x_m: f64, y_m: f64, takeoff_angle_rad: f64, gr
 /// assert_eq!(surface.edge_reason(), EdgeReason::SingularPoint);
 /// let x = 20.0;
 /// let p = surface.eval(x);
-/// let h = efh_drag_free_m(x, p.y_m, p.slope, spec.takeoff_angle_rad).unwrap();
+/// let h = parkjump::impact::efh_eq14_m(x, p.y_m, p.slope, spec.takeoff_angle_rad).unwrap();
 /// assert!((h - 1.0).abs() < 1e-9);
 /// // Beyond this x the surface is too steep to groom without a winch.
 /// let x30 = surface.x_where_angle_reaches(30f64.to_radians()).unwrap();
@@ -650,7 +606,7 @@ impl EfhSurface {
         if !(self.edge_x_m..=self.end_x_m).contains(&x_m) {
             return None;
         }
-        takeoff_speed_to_reach_m_s(x_m, self.height_m(x_m), self.spec.takeoff_angle_rad, self.spec.gravity_m_s2)
+        impact::takeoff_speed_through_m_s(x_m, self.height_m(x_m), self.spec.takeoff_angle_rad, self.spec.gravity_m_s2)
     }
 
     /// Points (x, y), m, at x = edge, edge + `spacing_m`, edge + 2·`spacing_m`, …
@@ -745,16 +701,7 @@ impl Profile for EfhSurface {
         self.end_x_m
     }
     fn eval(&self, x_m: f64) -> SurfacePoint {
-        let (a, b) = (self.edge_x_m, self.end_x_m);
-        let end = if x_m < a {
-            a
-        } else if x_m > b {
-            b
-        } else {
-            return self.eval_inside(x_m);
-        };
-        let p = self.eval_inside(end);
-        SurfacePoint { y_m: p.y_m + p.slope * (x_m - end), slope: p.slope, curvature_per_m: 0.0 }
+        crate::surfaces::with_end_tangents(x_m, self.edge_x_m, self.end_x_m, |x| self.eval_inside(x))
     }
     fn breakpoints_m(&self) -> Vec<f64> {
         self.spec.efh.knots_m().into_iter().filter(|&k| k > self.edge_x_m && k < self.end_x_m).collect()
@@ -808,7 +755,7 @@ mod tests {
         let th = s.spec().takeoff_angle_rad;
         let g = s.spec().gravity_m_s2;
         let p = s.eval(x);
-        let v0 = takeoff_speed_to_reach_m_s(x, p.y_m, th, g).unwrap();
+        let v0 = impact::takeoff_speed_through_m_s(x, p.y_m, th, g).unwrap();
         let t = x / (v0 * th.cos());
         // The flight does pass through the surface point (Eq. 11).
         let y_flight = v0 * th.sin() * t - 0.5 * g * t * t;
@@ -833,12 +780,12 @@ mod tests {
             let s = constant_efh_surface(&sp, &tight()).unwrap();
             for x in stations(&s) {
                 let p = s.eval(x);
-                let e = efh_drag_free_m(x, p.y_m, p.slope, sp.takeoff_angle_rad).unwrap();
+                let e = impact::efh_eq14_m(x, p.y_m, p.slope, sp.takeoff_angle_rad).unwrap();
                 assert!((e - h).abs() < 1e-6, "θ_T = {}°, x = {x}: EFH {e} vs {h}", sp.takeoff_angle_rad.to_degrees());
                 let d = 1e-3;
                 if x - d > s.edge_x_m() + 0.1 && x + d < s.x_end_m() {
                     let slope_fd = (s.height_m(x + d) - s.height_m(x - d)) / (2.0 * d);
-                    let e = efh_drag_free_m(x, p.y_m, slope_fd, sp.takeoff_angle_rad).unwrap();
+                    let e = impact::efh_eq14_m(x, p.y_m, slope_fd, sp.takeoff_angle_rad).unwrap();
                     assert!((e - h).abs() < 1e-6, "x = {x}: EFH from differenced heights {e} vs {h}");
                 }
             }
@@ -875,7 +822,7 @@ mod tests {
         for x in stations(&s) {
             let p = s.eval(x);
             let want = sp.efh.at(x);
-            let e = efh_drag_free_m(x, p.y_m, p.slope, sp.takeoff_angle_rad).unwrap();
+            let e = impact::efh_eq14_m(x, p.y_m, p.slope, sp.takeoff_angle_rad).unwrap();
             assert!((e - want).abs() < 1e-5, "x = {x}: Eq. 14 EFH {e} vs h(x) = {want}");
             let e = efh_by_flight(&s, x);
             assert!((e - want).abs() < 1e-5, "x = {x}: flight EFH {e} vs h(x) = {want}");
@@ -969,8 +916,8 @@ mod tests {
                 takeoff_angle_rad: deg(theta),
             })
         };
-        let v10 = takeoff_speed_to_reach_m_s(26.0, -5.0, deg(10.0), G_M_S2).unwrap();
-        let v25 = takeoff_speed_to_reach_m_s(26.0, -5.0, deg(25.0), G_M_S2).unwrap();
+        let v10 = impact::takeoff_speed_through_m_s(26.0, -5.0, deg(10.0), G_M_S2).unwrap();
+        let v25 = impact::takeoff_speed_through_m_s(26.0, -5.0, deg(25.0), G_M_S2).unwrap();
         assert!((v10 - quoted(10.0)).abs() < 0.05, "{v10}");
         assert!((v25 - quoted(25.0)).abs() < 0.005, "{v25}");
         // (26, −5) is not on the uppermost member (y_F = −6) of the h = 1 m
@@ -1079,17 +1026,17 @@ mod tests {
 
     #[test]
     fn closed_forms_refuse_unreachable_points() {
-        assert_eq!(efh_drag_free_m(0.0, -1.0, 0.0, deg(20.0)), None);
-        assert_eq!(efh_drag_free_m(-1.0, -1.0, 0.0, deg(20.0)), None);
-        assert_eq!(efh_drag_free_m(10.0, 10.0, 0.0, deg(20.0)), None); // above the ramp line
-        assert_eq!(efh_drag_free_m(f64::NAN, -1.0, 0.0, deg(20.0)), None);
-        assert_eq!(takeoff_speed_to_reach_m_s(10.0, 10.0, deg(20.0), G_M_S2), None);
-        assert_eq!(takeoff_speed_to_reach_m_s(10.0, -1.0, deg(20.0), 0.0), None);
-        assert_eq!(takeoff_speed_to_reach_m_s(0.0, -1.0, deg(20.0), G_M_S2), None);
+        assert_eq!(impact::efh_eq14_m(0.0, -1.0, 0.0, deg(20.0)), None);
+        assert_eq!(impact::efh_eq14_m(-1.0, -1.0, 0.0, deg(20.0)), None);
+        assert_eq!(impact::efh_eq14_m(10.0, 10.0, 0.0, deg(20.0)), None); // above the ramp line
+        assert_eq!(impact::efh_eq14_m(f64::NAN, -1.0, 0.0, deg(20.0)), None);
+        assert_eq!(impact::takeoff_speed_through_m_s(10.0, 10.0, deg(20.0), G_M_S2), None);
+        assert_eq!(impact::takeoff_speed_through_m_s(10.0, -1.0, deg(20.0), 0.0), None);
+        assert_eq!(impact::takeoff_speed_through_m_s(0.0, -1.0, deg(20.0), G_M_S2), None);
         // Flat landing 1 m below a flat lip, dropped from rest: EFH → h as x → 0 is
         // the singular point; a horizontal takeoff over flat ground 1 m down has
         // EFH = fall height 1 m exactly (v_y² / 2g = 1 m).
-        let e = efh_drag_free_m(5.0, -1.0, 0.0, 0.0).unwrap();
+        let e = impact::efh_eq14_m(5.0, -1.0, 0.0, 0.0).unwrap();
         assert!((e - 1.0).abs() < 1e-12, "{e}");
     }
 

@@ -50,8 +50,9 @@ pub use super::snow::LANDING_WIDTH_FACTOR;
 use super::snow::{Outline, Snow};
 use super::takeoff::{size_takeoff, SizedTakeoff};
 use crate::conditions::Conditions;
-use crate::design::efh_surface::{efh_drag_free_m, EfhSurface};
+use crate::design::efh_surface::EfhSurface;
 use crate::error::{Error, Result};
+use crate::impact::efh_eq14_m;
 use crate::motion::flight::{fly, FlightOptions, Launch};
 use crate::surfaces::{JoinedProfile, Profile};
 use serde::Serialize;
@@ -437,7 +438,7 @@ fn design_at(spec: &JumpSpec, theta: f64, steps: usize) -> Result<JumpDesign> {
 /// landing, m (`None` where no drag-free jump from the lip lands there).
 pub fn efh_at_m(design: &JumpDesign, x_from_lip_m: f64) -> Option<f64> {
     let p = design.landing_from_lip.eval(x_from_lip_m);
-    efh_drag_free_m(x_from_lip_m, p.y_m, p.slope, design.takeoff_angle_rad)
+    efh_eq14_m(x_from_lip_m, p.y_m, p.slope, design.takeoff_angle_rad)
 }
 
 #[cfg(test)]
@@ -471,7 +472,7 @@ mod tests {
         for i in 1..=n {
             let x = d.efh_edge_x_from_lip_m + (d.jump_length_m - d.efh_edge_x_from_lip_m) * i as f64 / n as f64;
             let p = d.landing_from_lip.eval(x);
-            let e = efh_drag_free_m(x, p.y_m, p.slope, d.takeoff_angle_rad).unwrap();
+            let e = efh_eq14_m(x, p.y_m, p.slope, d.takeoff_angle_rad).unwrap();
             assert!((e - spec.efh_m).abs() < 1e-3, "x = {x}: EFH {e}");
         }
         // The design path lands at x_L.
@@ -679,7 +680,7 @@ mod tests {
         for i in 1..=100 {
             let x = d.efh_edge_x_from_lip_m + (d.jump_length_m - d.efh_edge_x_from_lip_m) * i as f64 / 100.0;
             let p = d.landing_from_lip.eval(x);
-            let e = efh_drag_free_m(x, p.y_m, p.slope, d.takeoff_angle_rad).unwrap();
+            let e = efh_eq14_m(x, p.y_m, p.slope, d.takeoff_angle_rad).unwrap();
             assert!((e - spec.efh_m).abs() < 1e-3, "x = {x}: EFH {e}");
         }
     }
@@ -783,7 +784,7 @@ mod tests {
             // Up to x_L the landing is the member: EFH h by Eq. 14 for the no-pop jumps.
             let x = 0.5 * (d.efh_edge_x_from_lip_m + d.jump_length_m);
             let p = d.landing_from_lip.eval(x);
-            let e = efh_drag_free_m(x, p.y_m, p.slope, d.takeoff_angle_rad).unwrap();
+            let e = efh_eq14_m(x, p.y_m, p.slope, d.takeoff_angle_rad).unwrap();
             assert!((e - 1.0).abs() < 1e-3, "pop {pop}: EFH {e} at {x}");
         }
     }

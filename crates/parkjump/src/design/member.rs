@@ -10,6 +10,7 @@
 use super::spec::{JumpSpec, LandingRule, Parent};
 use super::{MAX_LANDING_X_M, SCAN_STEP_M, X_TOL_M};
 use crate::error::{Error, Result};
+use crate::impact;
 use crate::numerics::bracket::{bisect_to_non_negative, first_root, first_sign_change, steps_of};
 use crate::numerics::root::brent;
 use serde::Serialize;
@@ -41,8 +42,9 @@ pub(crate) struct LipFrame<'a> {
     pub parent: &'a Parent,
     pub lip: (f64, f64),
     pub v: f64,
+    /// θ_T, rad.
+    pub theta: f64,
     pub tan_t: f64,
-    pub cos2_t: f64,
     /// The design path's launch (with the design pop, Eq. 12): speed, tan and cos² of its angle.
     pub path_v: f64,
     pub path_tan: f64,
@@ -73,8 +75,8 @@ impl<'a> LipFrame<'a> {
             parent: &spec.parent,
             lip,
             v,
+            theta,
             tan_t: theta.tan(),
-            cos2_t: theta.cos().powi(2),
             path_v: v.hypot(spec.design_pop_m_s),
             path_tan: path_angle.tan(),
             path_cos2: path_angle.cos().powi(2),
@@ -105,14 +107,13 @@ impl LipFrame<'_> {
             2.0 * self.path_v * self.path_v * self.path_cos2 * rise / self.g
         }
     }
-    /// Energy height E = v²/2g of the drag-free jump through (x, y), m.
+    /// Energy height E(x, y) of the drag-free jump through (x, y), m (NaN if none).
     pub(crate) fn energy(&self, x: f64, y: f64) -> f64 {
-        x * x / (4.0 * self.cos2_t * (x * self.tan_t - y)) - y
+        impact::energy_height_m(x, y, self.theta).unwrap_or(f64::NAN)
     }
     /// Eq. 20 tangent angle of the member through (x, y), rad (NaN if none).
     pub(crate) fn member_angle(&self, x: f64, y: f64) -> f64 {
-        let e = self.energy(x, y);
-        (2.0 * y / x - self.tan_t).atan() + (self.h / e).sqrt().asin()
+        impact::eq20_tangent_angle_rad(x, y, self.h, self.theta).unwrap_or(f64::NAN)
     }
     /// First x > x0 where `f` (positive at x0) turns ≤ 0, refined.
     fn first_crossing(&self, x0: f64, f: impl Fn(f64) -> f64) -> Result<f64> {
@@ -136,7 +137,7 @@ impl LipFrame<'_> {
     fn speed_after_landing(&self, x: f64, pitch: f64) -> f64 {
         let y = self.path(x);
         let vj = (self.path_v * self.path_v - 2.0 * self.g * y).sqrt();
-        let theta_j = (2.0 * y / x - self.path_tan).atan();
+        let theta_j = impact::path_angle_through_rad(x, y, self.path_tan);
         vj * (theta_j + pitch).cos().max(0.0)
     }
     /// The straight line from (x0, y0) at `pitch` to the ground and the

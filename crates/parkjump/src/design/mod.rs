@@ -4,8 +4,7 @@
 pub mod efh_surface;
 
 pub use efh_surface::{
-    constant_efh_surface, efh_drag_free_m, efh_surface_family, takeoff_speed_to_reach_m_s, EdgeReason, EfhSurface,
-    EfhSurfaceSpec, EfhTarget, ForwardEnd,
+    constant_efh_surface, efh_surface_family, EdgeReason, EfhSurface, EfhSurfaceSpec, EfhTarget, ForwardEnd,
 };
 pub mod compare;
 pub mod drag_surface;

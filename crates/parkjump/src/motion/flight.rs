@@ -245,6 +245,41 @@ fn check_start(launch: &Launch, surface: &impl Profile) -> Result<()> {
     Ok(())
 }
 
+/// The in-air forces per unit mass of Eq. 9 for one rider and air: gravity,
+/// drag −η|v−w|(v−w) and lift η|v−w| ρ_ld ẑ×(v−w) on the air-relative
+/// velocity (conventions: lift rotated +90° from it).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct AirForces {
+    /// η = C_dA ρ / (2m), 1/m.
+    eta_per_m: f64,
+    /// g, m/s².
+    gravity_m_s2: f64,
+    /// ρ_ld.
+    lift_drag_ratio: f64,
+    /// Wind (w_x, w_y), m/s.
+    wind_m_s: (f64, f64),
+}
+
+impl AirForces {
+    /// The forces on the rider and air of `c`.
+    pub(crate) fn of(c: &Conditions) -> Self {
+        Self {
+            eta_per_m: c.eta_per_m(),
+            gravity_m_s2: c.gravity_m_s2,
+            lift_drag_ratio: c.lift_drag_ratio,
+            wind_m_s: (c.wind_x_m_s, c.wind_y_m_s),
+        }
+    }
+    /// Eq. 9: the acceleration, m/s², at velocity `v_m_s` (x, y, z):
+    /// −g ŷ − η|v−w|[(v−w) − ρ_ld ẑ×(v−w)], with ẑ×(a, b, ·) = (−b, a, 0).
+    pub(crate) fn accel_m_s2(&self, v_m_s: [f64; 3]) -> [f64; 3] {
+        let (rx, ry, rz) = (v_m_s[0] - self.wind_m_s.0, v_m_s[1] - self.wind_m_s.1, v_m_s[2]);
+        let k = self.eta_per_m * (rx * rx + ry * ry + rz * rz).sqrt();
+        let ld = self.lift_drag_ratio;
+        [-k * (rx + ld * ry), -self.gravity_m_s2 - k * (ry - ld * rx), -k * rz]
+    }
+}
+
 /// Numerical flight (Eq. 9) whatever the drag: with C_dA = 0 it reproduces the
 /// parabola, which the tests use as a check of the integrator.
 ///
@@ -254,16 +289,14 @@ pub fn fly_numeric(launch: &Launch, c: &Conditions, surface: &impl Profile, opts
     c.validate()?;
     launch.validate()?;
     check_start(launch, surface)?;
-    let eta = c.eta_per_m();
-    let (g, ld, wx, wy) = (c.gravity_m_s2, c.lift_drag_ratio, c.wind_x_m_s, c.wind_y_m_s);
+    let air = AirForces::of(c);
+    let g = c.gravity_m_s2;
     let v = launch.velocity_m_s();
     let y0 = [launch.x_m, launch.y_m, 0.0, v[0], v[1], v[2]];
     let x_end = surface.x_end_m();
     let rhs = |_t: f64, s: &[f64; 6]| {
-        let (rx, ry, rz) = (s[3] - wx, s[4] - wy, s[5]);
-        let k = eta * (rx * rx + ry * ry + rz * rz).sqrt();
-        // −η|v−w|[(v−w) − ρ_ld ẑ×(v−w)], ẑ×(a, b, ·) = (−b, a, 0).
-        [s[3], s[4], s[5], -k * (rx + ld * ry), -g - k * (ry - ld * rx), -k * rz]
+        let a = air.accel_m_s2([s[3], s[4], s[5]]);
+        [s[3], s[4], s[5], a[0], a[1], a[2]]
     };
     let events = |_t: f64, s: &[f64; 6]| [s[1] - surface.height_m(s[0]), x_end - s[0]];
     let mut steps = Vec::with_capacity(32);

@@ -10,8 +10,8 @@ use crate::conditions::{air_density_kg_m3, Conditions};
 use crate::design::compare::{compare_with_tabletop, Comparison, TabletopSpec};
 use crate::design::jump::{design_jump, JumpDesign};
 use crate::design::{
-    constant_efh_surface, constant_efh_surface_with_drag, takeoff_speed_to_reach_m_s, DragEfhSurfaceSpec,
-    DragSurfaceOptions, EfhSurface, EfhSurfaceSpec,
+    constant_efh_surface, constant_efh_surface_with_drag, DragEfhSurfaceSpec, DragSurfaceOptions, EfhSurface,
+    EfhSurfaceSpec,
 };
 use crate::error::Result;
 use crate::impact::tabletop_efh_eq16_m;
@@ -190,9 +190,10 @@ impl Evaluator {
             Q::LipHeight { takeoff_angle_rad, radius_m } => {
                 number(setups::table_ii_geometry(takeoff_angle_rad, radius_m).lip_height_m())
             }
-            Q::TakeoffSpeedThrough { x_m, y_m, takeoff_angle_rad } => {
-                number(takeoff_speed_to_reach_m_s(x_m, y_m, takeoff_angle_rad, base.gravity_m_s2).unwrap_or(f64::NAN))
-            }
+            Q::TakeoffSpeedThrough { x_m, y_m, takeoff_angle_rad } => number(
+                crate::impact::takeoff_speed_through_m_s(x_m, y_m, takeoff_angle_rad, base.gravity_m_s2)
+                    .unwrap_or(f64::NAN),
+            ),
             Q::PopDragRangeResidual => self.pop_drag_residual()?,
             Q::DragSurfaceDifference => {
                 let spec = EfhSurfaceSpec { forward_to_x_m: None, ..setups::fig9_surface_spec() };

@@ -87,6 +87,21 @@ pub trait Profile: Send + Sync + std::fmt::Debug {
     }
 }
 
+/// A profile evaluated by `inside` on [a, b] and continued beyond its ends
+/// along the tangent line there (the [`Profile`] convention), curvature 0
+/// outside: the one end-tangent extension of the computed surfaces.
+pub(crate) fn with_end_tangents(x_m: f64, a: f64, b: f64, inside: impl Fn(f64) -> SurfacePoint) -> SurfacePoint {
+    let end = if x_m < a {
+        a
+    } else if x_m > b {
+        b
+    } else {
+        return inside(x_m);
+    };
+    let p = inside(end);
+    SurfacePoint { y_m: p.y_m + p.slope * (x_m - end), slope: p.slope, curvature_per_m: 0.0 }
+}
+
 impl<P: Profile + ?Sized> Profile for &P {
     fn x_start_m(&self) -> f64 {
         (**self).x_start_m()
