@@ -75,3 +75,27 @@
 //!   every internal threshold is a named constant with its reason.
 //! * Every integration, search and iteration is bounded; reaching a bound is
 //!   an [`crate::Error`] that names it.
+
+/// Serializing an angle held in radians under its contract key in degrees.
+///
+/// Library types hold angles in radians (`rotation_rad`); the JSON that the
+/// command line and the web API print keeps the keys and degree values
+/// scripts rely on (`rotation_deg`). Used as
+/// `#[serde(rename = "rotation_deg", serialize_with = "crate::conventions::serialize_deg")]`.
+///
+/// # Errors
+/// As the serializer's.
+pub fn serialize_deg<S: serde::Serializer>(angle_rad: &f64, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_f64(angle_rad.to_degrees())
+}
+
+/// [`serialize_deg`] for an optional angle (`None` stays `null`).
+///
+/// # Errors
+/// As the serializer's.
+pub fn serialize_opt_deg<S: serde::Serializer>(angle_rad: &Option<f64>, s: S) -> Result<S::Ok, S::Error> {
+    match angle_rad {
+        Some(a) => s.serialize_some(&a.to_degrees()),
+        None => s.serialize_none(),
+    }
+}

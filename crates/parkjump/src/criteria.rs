@@ -208,7 +208,11 @@ pub fn design_criteria(spec: &JumpSpec, d: &JumpDesign) -> Result<Vec<Criterion>
         straight_length_m: Some(d.takeoff_length_m),
         thresholds: InversionThresholds::default(),
     })?;
-    out.push(inversion_criterion(inv.total_backward_angle_deg, inv.risk, "straight takeoff: no inverting rotation"));
+    out.push(inversion_criterion(
+        inv.total_backward_angle_rad.to_degrees(),
+        inv.risk,
+        "straight takeoff: no inverting rotation",
+    ));
     let (pitch, what) = match &spec.parent {
         Parent::Slope { pitch_rad } => (*pitch_rad, "the straight approach".to_string()),
         Parent::Terrain(_) => {
@@ -228,10 +232,15 @@ fn inversion_criterion(total_deg: f64, risk: InversionRisk, basis: &str) -> Crit
     let mut c = Criterion::new(
         names::INVERSION,
         Some(total_deg),
-        t.warn_deg,
+        t.warn_rad.to_degrees(),
         "deg",
         Bound::AtMost,
-        format!("{basis}; risk {risk:?} (warning from {}°, danger from {}°)", t.warn_deg, t.danger_deg).to_lowercase(),
+        format!(
+            "{basis}; risk {risk:?} (warning from {}°, danger from {}°)",
+            t.warn_rad.to_degrees(),
+            t.danger_rad.to_degrees()
+        )
+        .to_lowercase(),
     );
     c.pass = Some(risk == InversionRisk::Ok);
     c
@@ -323,7 +332,11 @@ pub fn survey_criteria(p: &EfhProfile, ramp: Option<SurveyedRamp>) -> Vec<Criter
                     r.straight_length_m, r.speed_m_s
                 ),
             ));
-            out.push(inversion_criterion(r.total_backward_angle_deg, r.risk, "surveyed ramp, fitted radius"));
+            out.push(inversion_criterion(
+                r.total_backward_angle_rad.to_degrees(),
+                r.risk,
+                "surveyed ramp, fitted radius",
+            ));
         }
         None => {
             out.push(not(
@@ -335,7 +348,7 @@ pub fn survey_criteria(p: &EfhProfile, ramp: Option<SurveyedRamp>) -> Vec<Criter
             ));
             out.push(not(
                 names::INVERSION,
-                InversionThresholds::default().warn_deg,
+                InversionThresholds::default().warn_rad.to_degrees(),
                 "deg",
                 Bound::AtMost,
                 "not assessed: the survey has no takeoff ramp",
@@ -374,8 +387,8 @@ pub struct SurveyedRamp {
     pub straight_length_m: f64,
     /// Takeoff speed of the fastest rider considered, m/s.
     pub speed_m_s: f64,
-    /// Total backward angle (Eq. 19), degrees.
-    pub total_backward_angle_deg: f64,
+    /// Total backward angle (Eq. 19), rad.
+    pub total_backward_angle_rad: f64,
     /// The risk band of that angle.
     pub risk: InversionRisk,
 }

@@ -44,10 +44,10 @@ pub struct InversionArgs {
     #[arg(long, value_name = "M")]
     pub straight_length_m: Option<f64>,
     /// Total backward angle at which to warn, degrees
-    #[arg(long, default_value_t = InversionThresholds::default().warn_deg, value_name = "DEG")]
+    #[arg(long, default_value_t = InversionThresholds::default().warn_rad.to_degrees(), value_name = "DEG")]
     pub warn_deg: f64,
     /// Total backward angle counted as dangerous, degrees
-    #[arg(long, default_value_t = InversionThresholds::default().danger_deg, value_name = "DEG")]
+    #[arg(long, default_value_t = InversionThresholds::default().danger_rad.to_degrees(), value_name = "DEG")]
     pub danger_deg: f64,
     /// Print JSON instead of a table
     #[arg(long)]
@@ -104,14 +104,14 @@ pub fn run(a: &InversionArgs, _rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
         landing_pitch_rad: a.landing_deg.to_radians(),
         jump_distance_m: a.jump_distance_m,
         straight_length_m: straight,
-        thresholds: InversionThresholds { warn_deg: a.warn_deg, danger_deg: a.danger_deg },
+        thresholds: InversionThresholds { warn_rad: a.warn_deg.to_radians(), danger_rad: a.danger_deg.to_radians() },
     };
     let inv = inversion(&spec)?;
     if inv.risk != parkjump::analysis::inversion::InversionRisk::Ok {
         run.warn(format!(
             "inversion risk {}: a total backward angle of {:.0}° (warn at {}°, dangerous at {}°)",
             format!("{:?}", inv.risk).to_lowercase(),
-            inv.total_backward_angle_deg,
+            inv.total_backward_angle_rad.to_degrees(),
             a.warn_deg,
             a.danger_deg
         ));
@@ -147,8 +147,8 @@ pub fn run(a: &InversionArgs, _rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
     kv.num("takeoff angle", takeoff_rad.to_degrees(), 1, "°")
         .num("inverting angular speed v0/R", inv.omega_rad_s, 3, "rad/s")
         .num("flight time (Eq. 17)", inv.flight_time_s, 2, "s")
-        .num("rotation in the air (Eq. 18)", inv.rotation_deg, 1, "°")
-        .num("total backward angle (Eq. 19)", inv.total_backward_angle_deg, 1, "°")
+        .num("rotation in the air (Eq. 18)", inv.rotation_rad.to_degrees(), 1, "°")
+        .num("total backward angle (Eq. 19)", inv.total_backward_angle_rad.to_degrees(), 1, "°")
         .text("risk (rigid-body bound)", format!("{:?}", inv.risk).to_lowercase());
     for (name, c) in [("USTPC 0.3 s", &inv.ustpc_straight), ("Nordic 0.25 s", &inv.nordic_straight)] {
         let verdict = match c.passes {

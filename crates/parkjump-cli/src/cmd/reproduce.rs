@@ -512,7 +512,7 @@ fn sec4(out: &Out, _ev: &mut Evaluator) -> anyhow::Result<()> {
         .map(|i| i as f64 * 0.5)
         .map(|x| {
             let r = inversion(&setups::sec4_inversion_spec(x))
-                .map(|v| (v.rotation_deg, v.total_backward_angle_deg))
+                .map(|v| (v.rotation_rad.to_degrees(), v.total_backward_angle_rad.to_degrees()))
                 .unwrap_or((f64::NAN, f64::NAN));
             vec![x, r.0, r.1]
         })

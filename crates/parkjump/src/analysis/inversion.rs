@@ -18,8 +18,8 @@
 //! section of at least 0.3 s × v0 (USTPC, 1.5 human reaction times) or
 //! 0.25 s × v0 (Nordic jumping standard) before the lip.
 //!
-//! Units: SI inside (m, m/s, s); the outputs are in degrees where the paper
-//! quotes degrees (`_deg` fields). Angles in the spec are radians; θ_T is
+//! Units: SI (m, m/s, s, rad) in the spec and the results; serialized results
+//! keep degree keys (`rotation_deg`, …) as the JSON contract. θ_T is
 //! positive for a ramp rising to the lip, θ_L positive for a descending
 //! landing.
 
@@ -60,10 +60,10 @@ const MAX_STRAIGHT_SCAN_STEPS: usize = 1_000_000;
 /// Width to which the end of the straight is bisected, m.
 const STRAIGHT_BISECTION_TOL_M: f64 = 1e-6;
 
-/// Risk bands on the total backward angle Φ of Eq. 19, degrees.
+/// Risk bands on the total backward angle Φ of Eq. 19, rad.
 ///
 /// # Default
-/// `warn_deg = 70`, `danger_deg = 90`. At Φ = 90° the rigid rider's body is
+/// Warning from 70°, danger from 90°. At Φ = 90° the rigid rider's body is
 /// parallel to the landing (flat on the back); beyond it the head and
 /// shoulders meet the snow before the feet. The paper's Sec. IV example,
 /// Φ = 126°, is therefore *danger*. A straight takeoff on a large jump with
@@ -72,15 +72,19 @@ const STRAIGHT_BISECTION_TOL_M: f64 = 1e-6;
 /// warning band starts 10° above that, within 20° of landing flat on the back.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct InversionThresholds {
-    /// Φ at or above this is [`InversionRisk::Warning`], degrees.
-    pub warn_deg: f64,
-    /// Φ at or above this is [`InversionRisk::Danger`], degrees.
-    pub danger_deg: f64,
+    /// Φ at or above this is [`InversionRisk::Warning`], rad (serialized as
+    /// `warn_deg`, degrees).
+    #[serde(rename = "warn_deg", serialize_with = "crate::conventions::serialize_deg")]
+    pub warn_rad: f64,
+    /// Φ at or above this is [`InversionRisk::Danger`], rad (serialized as
+    /// `danger_deg`, degrees).
+    #[serde(rename = "danger_deg", serialize_with = "crate::conventions::serialize_deg")]
+    pub danger_rad: f64,
 }
 
 impl Default for InversionThresholds {
     fn default() -> Self {
-        Self { warn_deg: 70.0, danger_deg: 90.0 }
+        Self { warn_rad: 70f64.to_radians(), danger_rad: 90f64.to_radians() }
     }
 }
 
@@ -88,25 +92,27 @@ impl InversionThresholds {
     /// Checks the bands.
     ///
     /// # Errors
-    /// Either not finite or not > 0, or `danger_deg` below `warn_deg`.
+    /// Either not finite or not > 0, or the danger band below the warning
+    /// band (named and valued in degrees, as users give them).
     pub fn validate(&self) -> Result<()> {
-        positive("warn_deg", self.warn_deg)?;
-        positive("danger_deg", self.danger_deg)?;
-        if self.danger_deg < self.warn_deg {
+        let (warn_deg, danger_deg) = (self.warn_rad.to_degrees(), self.danger_rad.to_degrees());
+        positive("warn_deg", warn_deg)?;
+        positive("danger_deg", danger_deg)?;
+        if self.danger_rad < self.warn_rad {
             return Err(Error::OutOfRange {
                 field: "danger_deg",
-                value: self.danger_deg,
-                limit: format!("must not be below warn_deg = {}°", self.warn_deg),
+                value: danger_deg,
+                limit: format!("must not be below warn_deg = {warn_deg}°"),
             });
         }
         Ok(())
     }
 
-    /// The band of a total backward angle `phi_total_deg`, degrees.
-    pub fn classify(&self, phi_total_deg: f64) -> InversionRisk {
-        if phi_total_deg >= self.danger_deg {
+    /// The band of a total backward angle `phi_total_rad`, rad.
+    pub fn classify(&self, phi_total_rad: f64) -> InversionRisk {
+        if phi_total_rad >= self.danger_rad {
             InversionRisk::Danger
-        } else if phi_total_deg >= self.warn_deg {
+        } else if phi_total_rad >= self.warn_rad {
             InversionRisk::Warning
         } else {
             InversionRisk::Ok
@@ -204,11 +210,15 @@ pub struct Inversion {
     pub omega_rad_s: f64,
     /// Drag-free flight time, Eq. 17: x_L/(v0 cos θ_T), s.
     pub flight_time_s: f64,
-    /// Inverting rotation in the air, Eq. 18: φ = x_L/(R_TO cos θ_T), degrees.
-    pub rotation_deg: f64,
+    /// Inverting rotation in the air, Eq. 18: φ = x_L/(R_TO cos θ_T), rad
+    /// (serialized as `rotation_deg`, degrees).
+    #[serde(rename = "rotation_deg", serialize_with = "crate::conventions::serialize_deg")]
+    pub rotation_rad: f64,
     /// Total backward angle from the landing normal at touchdown, Eq. 19:
-    /// Φ = φ + θ_T + θ_L, degrees (rigid-body bound).
-    pub total_backward_angle_deg: f64,
+    /// Φ = φ + θ_T + θ_L, rad (rigid-body bound; serialized as
+    /// `total_backward_angle_deg`, degrees).
+    #[serde(rename = "total_backward_angle_deg", serialize_with = "crate::conventions::serialize_deg")]
+    pub total_backward_angle_rad: f64,
     /// Band of Φ.
     pub risk: InversionRisk,
     /// USTPC rule: straight ≥ 0.3 s × v0.
@@ -236,8 +246,8 @@ pub struct Inversion {
 ///     thresholds: InversionThresholds::default(),
 /// };
 /// let i = inversion(&spec).unwrap();
-/// assert_eq!(i.rotation_deg, 0.0);
-/// assert!((i.total_backward_angle_deg - 50.0).abs() < 1e-9);
+/// assert_eq!(i.rotation_rad, 0.0);
+/// assert!((i.total_backward_angle_rad.to_degrees() - 50.0).abs() < 1e-9);
 /// assert_eq!(i.risk, InversionRisk::Ok);
 /// assert_eq!(i.ustpc_straight.passes, Some(true)); // 2.5 m ≥ 0.3 s × 7.2 m/s = 2.16 m
 /// ```
@@ -246,15 +256,14 @@ pub fn inversion(spec: &InversionSpec) -> Result<Inversion> {
     let v0 = spec.takeoff_speed_m_s;
     let omega_rad_s = v0 / spec.takeoff_radius_m; // 0 for an infinite radius
     let flight_time_s = spec.jump_distance_m / (v0 * spec.takeoff_angle_rad.cos());
-    let rotation_deg = (omega_rad_s * flight_time_s).to_degrees();
-    let total_backward_angle_deg =
-        rotation_deg + spec.takeoff_angle_rad.to_degrees() + spec.landing_pitch_rad.to_degrees();
+    let rotation_rad = omega_rad_s * flight_time_s;
+    let total_backward_angle_rad = rotation_rad + spec.takeoff_angle_rad + spec.landing_pitch_rad;
     Ok(Inversion {
         omega_rad_s,
         flight_time_s,
-        rotation_deg,
-        total_backward_angle_deg,
-        risk: spec.thresholds.classify(total_backward_angle_deg),
+        rotation_rad,
+        total_backward_angle_rad,
+        risk: spec.thresholds.classify(total_backward_angle_rad),
         ustpc_straight: StraightCheck::new(USTPC_STRAIGHT_TIME_S, v0, spec.straight_length_m),
         nordic_straight: StraightCheck::new(NORDIC_STRAIGHT_TIME_S, v0, spec.straight_length_m),
     })
@@ -482,10 +491,10 @@ mod tests {
         assert!((i.omega_rad_s - 10.0 / 12.0).abs() < 1e-15);
         assert!((i.flight_time_s - 15.0 / (10.0 * c)).abs() < 1e-12);
         // Eq. 18 = ω t_F: the speed cancels.
-        assert!((i.rotation_deg - (15.0 / (12.0 * c)).to_degrees()).abs() < 1e-9);
-        assert!((i.total_backward_angle_deg - (i.rotation_deg + 53.0)).abs() < 1e-9);
+        assert!((i.rotation_rad.to_degrees() - (15.0 / (12.0 * c)).to_degrees()).abs() < 1e-9);
+        assert!((i.total_backward_angle_rad.to_degrees() - (i.rotation_rad.to_degrees() + 53.0)).abs() < 1e-9);
         let j = inversion(&InversionSpec { takeoff_speed_m_s: 20.0, ..s }).unwrap();
-        assert!((j.rotation_deg - i.rotation_deg).abs() < 1e-9);
+        assert!((j.rotation_rad.to_degrees() - i.rotation_rad.to_degrees()).abs() < 1e-9);
     }
 
     #[test]
@@ -505,14 +514,14 @@ mod tests {
         // The paper's claims are computed on this case (x_L rounded to 7.59 m).
         assert!((x_l - crate::paper::setups::SEC4_JUMP_DISTANCE_M).abs() < 5e-3);
         let i = inversion(&spec(7.2, 8.1, 31.5, 31.5, x_l)).unwrap();
-        assert!((i.rotation_deg - phi).abs() < 1e-9, "{}", i.rotation_deg);
-        assert!((i.total_backward_angle_deg - big_phi).abs() < 1e-9);
+        assert!((i.rotation_rad.to_degrees() - phi).abs() < 1e-9, "{}", i.rotation_rad.to_degrees());
+        assert!((i.total_backward_angle_rad.to_degrees() - big_phi).abs() < 1e-9);
         assert_eq!(i.risk, InversionRisk::Danger);
         assert!((i.omega_rad_s - 0.8889).abs() < 1e-4 && (i.flight_time_s - 1.237).abs() < 1e-3);
         // The 30°/30° reading: φ = 63° needs x_L = 7.71 m and gives Φ = 123°.
         let x30 = 63f64.to_radians() * 8.1 * deg(30.0).cos();
         let j = inversion(&spec(7.2, 8.1, 30.0, 30.0, x30)).unwrap();
-        assert!((j.total_backward_angle_deg - 123.0).abs() < 1e-9 && j.risk == InversionRisk::Danger);
+        assert!((j.total_backward_angle_rad.to_degrees() - 123.0).abs() < 1e-9 && j.risk == InversionRisk::Danger);
         // Straight section: 7.2 m/s → 2.16 m ≈ "about 2.2 m" (USTPC, 0.3 s);
         // the Nordic 0.25 s rule gives 1.8 m.
         assert!((i.ustpc_straight.required_m - 2.16).abs() < 1e-12);
@@ -526,12 +535,12 @@ mod tests {
     #[test]
     fn straight_takeoff_has_no_rotation_and_risk_bands() {
         let i = inversion(&spec(12.0, f64::INFINITY, 30.0, 30.0, 20.0)).unwrap();
-        assert_eq!((i.omega_rad_s, i.rotation_deg), (0.0, 0.0));
-        assert!((i.total_backward_angle_deg - 60.0).abs() < 1e-12);
+        assert_eq!((i.omega_rad_s, i.rotation_rad), (0.0, 0.0));
+        assert!((i.total_backward_angle_rad.to_degrees() - 60.0).abs() < 1e-12);
         assert_eq!(i.risk, InversionRisk::Ok);
         let t = InversionThresholds::default();
         assert_eq!(
-            [t.classify(69.9), t.classify(70.0), t.classify(89.9), t.classify(90.0)],
+            [t.classify(deg(69.9)), t.classify(deg(70.0)), t.classify(deg(89.9)), t.classify(deg(90.0))],
             [InversionRisk::Ok, InversionRisk::Warning, InversionRisk::Warning, InversionRisk::Danger]
         );
     }
@@ -551,7 +560,7 @@ mod tests {
             (InversionSpec { jump_distance_m: 0.0, ..ok }, "jump_distance_m"),
             (InversionSpec { straight_length_m: Some(-1.0), ..ok }, "straight_length_m"),
             (
-                InversionSpec { thresholds: InversionThresholds { warn_deg: 90.0, danger_deg: 70.0 }, ..ok },
+                InversionSpec { thresholds: InversionThresholds { warn_rad: deg(90.0), danger_rad: deg(70.0) }, ..ok },
                 "danger_deg",
             ),
         ];
@@ -596,7 +605,7 @@ mod tests {
         assert_eq!(f.takeoff_radius_m(), f.radius_m);
         // And it feeds the inversion: φ ≈ 63° at x_L = 7.71 m, θ_T = 30°.
         let s = InversionSpec { takeoff_radius_m: f.takeoff_radius_m(), ..spec(7.2, 1.0, 30.0, 30.0, 7.71) };
-        assert!((inversion(&s).unwrap().rotation_deg - 63.0).abs() < 1.5);
+        assert!((inversion(&s).unwrap().rotation_rad.to_degrees() - 63.0).abs() < 1.5);
         // Errors: outside the survey, too short a stretch.
         assert!(matches!(takeoff_radius_from_profile(&p, lip, 10.0), Err(Error::OutsideProfile { .. })));
         assert!(matches!(takeoff_radius_from_profile(&p, lip, 0.15), Err(Error::TooFewPoints { .. })));
@@ -612,7 +621,7 @@ mod tests {
         assert_eq!(f.takeoff_radius_m(), f64::INFINITY);
         let i = inversion(&InversionSpec { takeoff_radius_m: f.takeoff_radius_m(), ..spec(7.2, 1.0, 16.7, 30.0, 8.0) })
             .unwrap();
-        assert_eq!(i.rotation_deg, 0.0);
+        assert_eq!(i.rotation_rad, 0.0);
         let l = straight_length_before_lip_m(&p, 5.0, DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M).unwrap();
         assert!((l - 5.0 * 1.09f64.sqrt()).abs() < 1e-6, "{l}");
     }

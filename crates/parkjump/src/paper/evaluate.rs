@@ -184,8 +184,8 @@ impl Evaluator {
                 let study = self.approach_study(15.0)?;
                 ModelResult { value: ModelValue::Flag(study.dilemma), detail: Some(study.message.clone()) }
             }
-            Q::InversionRotation => number(sec4()?.rotation_deg),
-            Q::InversionTotalBackwardAngle => number(sec4()?.total_backward_angle_deg),
+            Q::InversionRotation => number(sec4()?.rotation_rad.to_degrees()),
+            Q::InversionTotalBackwardAngle => number(sec4()?.total_backward_angle_rad.to_degrees()),
             Q::InversionMinimumStraightTakeoff => number(sec4()?.ustpc_straight.required_m),
             Q::LipHeight { takeoff_angle_rad, radius_m } => {
                 number(setups::table_ii_geometry(takeoff_angle_rad, radius_m).lip_height_m())
