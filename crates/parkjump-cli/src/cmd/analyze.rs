@@ -395,7 +395,7 @@ fn write_csv(p: &EfhProfile, path: &Path, run: &mut Run) -> anyhow::Result<()> {
                 n(Some(s.y_m)),
                 n(s.takeoff_speed_m_s),
                 n(s.impact_speed_m_s),
-                n(s.landing_angle_deg),
+                n(s.landing_angle_rad.map(f64::to_degrees)),
                 n(s.efh_m),
                 n(s.energy_bound_m),
                 n(s.efh_low_m),

@@ -24,8 +24,8 @@
 //! says why, never dropped.
 //!
 //! Conventions (`conventions.md`): origin at the takeoff lip, x downhill, y
-//! up, SI units, angles in radians inside; degrees appear only in the
-//! reported `landing_angle_deg` and `takeoff_angle_deg` fields.
+//! up, SI units, angles in radians (serialized under the contract keys
+//! `landing_angle_deg` and `takeoff_angle_deg`, in degrees).
 
 use std::fmt;
 
@@ -254,9 +254,10 @@ pub struct Station {
     pub takeoff_speed_m_s: Option<f64>,
     /// Impact speed, m/s.
     pub impact_speed_m_s: Option<f64>,
-    /// Angle between the path and the snow at impact, θ_L − θ_J, degrees
-    /// (positive into the snow).
-    pub landing_angle_deg: Option<f64>,
+    /// Angle between the path and the snow at impact, θ_L − θ_J, rad
+    /// (positive into the snow; serialized as `landing_angle_deg`, degrees).
+    #[serde(rename = "landing_angle_deg", serialize_with = "crate::conventions::serialize_opt_deg")]
+    pub landing_angle_rad: Option<f64>,
     /// Equivalent fall height, Eq. 7, m.
     pub efh_m: Option<f64>,
     /// Eq. 8 bound on the absorbed energy, as a height ΔU/(m g), m.
@@ -283,7 +284,7 @@ impl Station {
             y_m,
             takeoff_speed_m_s: Some(flight.launch.speed_m_s),
             impact_speed_m_s: Some(l.speed_m_s()),
-            landing_angle_deg: Some(l.landing_angle_rad().to_degrees()),
+            landing_angle_rad: Some(l.landing_angle_rad()),
             efh_m: Some(efh),
             energy_bound_m: Some(impact::energy_bound_height_m(efh, friction)),
             flight_time_s: Some(flight.flight_time_s()),
@@ -306,7 +307,7 @@ impl Station {
         };
         s.takeoff_speed_m_s = Some(flight.launch.speed_m_s - miss_m * dv0_dx);
         s.impact_speed_m_s = step(s.impact_speed_m_s, n.impact_speed_m_s);
-        s.landing_angle_deg = step(s.landing_angle_deg, n.landing_angle_deg);
+        s.landing_angle_rad = step(s.landing_angle_rad, n.landing_angle_rad);
         s.efh_m = step(s.efh_m, n.efh_m);
         s.energy_bound_m = s.efh_m.map(|e| impact::energy_bound_height_m(e, friction));
         s.flight_time_s = step(s.flight_time_s, n.flight_time_s);
@@ -320,7 +321,7 @@ impl Station {
             y_m,
             takeoff_speed_m_s: None,
             impact_speed_m_s: None,
-            landing_angle_deg: None,
+            landing_angle_rad: None,
             efh_m: None,
             energy_bound_m: None,
             flight_time_s: None,
@@ -354,8 +355,10 @@ pub struct EfhProfile {
     pub max_efh_m: Option<f64>,
     /// The soft-landing criterion used, m.
     pub criterion_m: f64,
-    /// Takeoff angle θ_T, degrees (positive rising).
-    pub takeoff_angle_deg: f64,
+    /// Takeoff angle θ_T, rad (positive rising; serialized as
+    /// `takeoff_angle_deg`, degrees).
+    #[serde(rename = "takeoff_angle_deg", serialize_with = "crate::conventions::serialize_deg")]
+    pub takeoff_angle_rad: f64,
     /// Pop speed, m/s.
     pub pop_m_s: f64,
     /// True when the flights were the closed-form parabola (no drag).
@@ -447,7 +450,7 @@ pub fn efh_profile(
         stations,
         max_efh_m,
         criterion_m: opts.criterion_m,
-        takeoff_angle_deg: takeoff_angle_rad.to_degrees(),
+        takeoff_angle_rad,
         pop_m_s,
         drag_free: conditions.is_drag_free(),
         flights: solver.flights,

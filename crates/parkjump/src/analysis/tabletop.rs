@@ -35,10 +35,14 @@ pub struct TabletopAnalysis {
     pub lip_height_m: f64,
     /// Deck length D, m.
     pub deck_m: f64,
-    /// Landing pitch θ_L, degrees (positive descending).
-    pub landing_pitch_deg: f64,
-    /// Takeoff angle θ_T, degrees (positive rising).
-    pub takeoff_angle_deg: f64,
+    /// Landing pitch θ_L, rad (positive descending; serialized as
+    /// `landing_pitch_deg`, degrees).
+    #[serde(rename = "landing_pitch_deg", serialize_with = "crate::conventions::serialize_deg")]
+    pub landing_pitch_rad: f64,
+    /// Takeoff angle θ_T, rad (positive rising; serialized as
+    /// `takeoff_angle_deg`, degrees).
+    #[serde(rename = "takeoff_angle_deg", serialize_with = "crate::conventions::serialize_deg")]
+    pub takeoff_angle_rad: f64,
     /// EFH at every station from one spacing after the lip to the end of the landing.
     pub profile: EfhProfile,
     /// EFH for landing on the deck just short of the knuckle (x → D⁻), m.
@@ -151,8 +155,8 @@ pub fn analyze_tabletop(
     Ok(TabletopAnalysis {
         lip_height_m: h,
         deck_m: d,
-        landing_pitch_deg: tl.to_degrees(),
-        takeoff_angle_deg: takeoff_angle_rad.to_degrees(),
+        landing_pitch_rad: tl,
+        takeoff_angle_rad,
         profile,
         knuckle_efh_deck_m: knuckle_deck,
         knuckle_efh_landing_m: knuckle_landing,
@@ -576,7 +580,7 @@ mod tests {
         near(end(&by_h[0]), paper(Q::TabletopSoftLandingEnd, 1.0, 6.1, 30.0, 20.0), X_TOL_M, "sweep H = 1");
         near(end(&by_h[1]), paper(Q::TabletopSoftLandingEnd, 2.0, 6.1, 30.0, 20.0), X_TOL_M, "sweep H = 2");
         let by_t = sweep_tabletop(&base, tt, TabletopParameter::TakeoffAngle, &[10.0, 30.0], &c, &o).unwrap();
-        assert!((by_t[0].takeoff_angle_deg - 10.0).abs() < 1e-12);
+        assert!((by_t[0].takeoff_angle_rad.to_degrees() - 10.0).abs() < 1e-12);
         near(end(&by_t[0]), paper(Q::TabletopSoftLandingEnd, 1.5, 6.1, 30.0, 10.0), X_TOL_M, "sweep θT = 10");
         let by_l = sweep_tabletop(&base, tt, TabletopParameter::LandingAngle, &[10.0], &c, &o).unwrap();
         near(end(&by_l[0]), paper(Q::TabletopSoftLandingEnd, 1.5, 6.1, 10.0, 20.0), X_TOL_M, "sweep θL = 10");
