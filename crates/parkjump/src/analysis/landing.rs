@@ -533,19 +533,19 @@ pub fn survey_efh_profile(
         let (mut lo, mut hi) = (efh, efh);
         let candidates = std::iter::once((&*station, survey)).chain(runs.iter().map(|(p, s)| (&p.stations[i], s)));
         for (st, surface) in candidates {
-            let (Some(e), Some(v), Some(a)) = (st.efh_m, st.impact_speed_m_s, st.landing_angle_deg) else { continue };
+            let (Some(e), Some(v), Some(a)) = (st.efh_m, st.impact_speed_m_s, st.landing_angle_rad) else { continue };
             lo = lo.min(e);
             hi = hi.max(e);
             // Eq. 7 with the surface angle tilted by ±tilt.
             let surface_rad = surface.angle_rad(st.x_m);
-            let path_rad = surface_rad - a.to_radians();
+            let path_rad = surface_rad - a;
             let (vx, vy) = (v * path_rad.cos(), v * path_rad.sin());
             for d in [-tilt, tilt] {
                 let e = impact::efh_m(vx, vy, surface_rad + d, g);
                 lo = lo.min(e);
                 hi = hi.max(e);
             }
-            if a.to_radians().abs() < tilt {
+            if a.abs() < tilt {
                 lo = 0.0;
             }
         }
