@@ -4,7 +4,9 @@ use clap::Args;
 use parkjump::Conditions;
 
 /// Rider, snow and air. Defaults: the paper's Sec. III.B values.
-#[derive(Debug, Clone, Args, serde::Serialize)]
+/// The same keys (snake_case) may be given in a `design --spec` TOML file; flags win.
+#[derive(Debug, Clone, Default, Args, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 #[command(next_help_heading = "Rider, snow and air (every command)")]
 pub struct RiderArgs {
     /// Rider mass, kg [default: 75]
@@ -37,6 +39,34 @@ pub struct RiderArgs {
 }
 
 impl RiderArgs {
+    /// The keys of these flags in a spec file.
+    pub const SPEC_KEYS: &'static [&'static str] = &[
+        "mass_kg",
+        "cda_m2",
+        "air_density",
+        "altitude_m",
+        "temperature_c",
+        "friction",
+        "lift_drag_ratio",
+        "wind_m_s",
+        "no_drag",
+    ];
+
+    /// Flags over file values.
+    pub fn merged(&self, file: &RiderArgs) -> RiderArgs {
+        RiderArgs {
+            mass_kg: self.mass_kg.or(file.mass_kg),
+            cda_m2: self.cda_m2.or(file.cda_m2),
+            air_density: self.air_density.or(file.air_density),
+            altitude_m: self.altitude_m.or(file.altitude_m),
+            temperature_c: self.temperature_c.or(file.temperature_c),
+            friction: self.friction.or(file.friction),
+            lift_drag_ratio: self.lift_drag_ratio.or(file.lift_drag_ratio),
+            wind_m_s: self.wind_m_s.or(file.wind_m_s),
+            no_drag: self.no_drag || file.no_drag,
+        }
+    }
+
     /// The conditions these flags describe, validated.
     pub fn conditions(&self) -> anyhow::Result<Conditions> {
         let d = Conditions::default();

@@ -282,6 +282,28 @@ mod tests {
     }
 
     #[tokio::test]
+    async fn a_client_that_never_finishes_its_request_is_disconnected() {
+        use tokio::io::{AsyncReadExt, AsyncWriteExt};
+        let options = ServeOptions { header_read_timeout: Duration::from_millis(200), ..ServeOptions::default() };
+        let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+        let addr = listener.local_addr().unwrap();
+        let server = tokio::spawn(crate::serve_on(listener, app(&options), &options, std::future::pending()));
+        let mut slow = tokio::net::TcpStream::connect(addr).await.unwrap();
+        slow.write_all(b"POST /api/design HTTP/1.1\r\nHost: x\r\n").await.unwrap();
+        // The server hangs up (an end of stream, or an error) instead of waiting for ever.
+        let mut buf = Vec::new();
+        let closed = tokio::time::timeout(Duration::from_secs(10), slow.read_to_end(&mut buf)).await;
+        assert!(closed.is_ok(), "the slow client is still connected");
+        // Meanwhile and after, others are served.
+        let mut fast = tokio::net::TcpStream::connect(addr).await.unwrap();
+        fast.write_all(b"GET /api/health HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n").await.unwrap();
+        let mut reply = String::new();
+        fast.read_to_string(&mut reply).await.unwrap();
+        assert!(reply.starts_with("HTTP/1.1 200"), "{reply}");
+        server.abort();
+    }
+
+    #[tokio::test]
     async fn slow_computations_time_out_and_free_their_slot() {
         let options =
             ServeOptions { max_concurrent: 1, compute_timeout: Duration::from_millis(50), ..ServeOptions::default() };

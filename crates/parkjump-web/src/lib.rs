@@ -14,6 +14,9 @@
 //! - request bodies over [`ServeOptions::body_limit_bytes`] are refused (413),
 //!   a request that takes longer than [`ServeOptions::request_timeout`] in
 //!   total (a slow or abandoned client) gets 408;
+//! - a client that has not sent its request head within
+//!   [`ServeOptions::header_read_timeout`] is disconnected, and at most
+//!   [`ServeOptions::max_connections`] are served at once;
 //! - a panic in the engine or a handler becomes a 500 and the server keeps serving;
 //! - malformed JSON is a 400, bad values a 422 `{"error": "..."}`.
 
@@ -91,6 +94,11 @@ pub struct ServeOptions {
     pub compute_timeout: Duration,
     /// Longest whole request, body upload included, after which the answer is 408.
     pub request_timeout: Duration,
+    /// Longest wait for a request's head (method, path, headers); a client
+    /// slower than this is disconnected.
+    pub header_read_timeout: Duration,
+    /// Connections served at once; further clients wait to be accepted.
+    pub max_connections: usize,
 }
 
 /// Largest request body by default: 10 MB, room for a survey of about 300 000 points.
@@ -106,6 +114,10 @@ impl Default for ServeOptions {
             max_concurrent: 2 * cores,
             compute_timeout: Duration::from_secs(20),
             request_timeout: Duration::from_secs(30),
+            header_read_timeout: Duration::from_secs(10),
+            // Far above what a few browser tabs and scripts open, far below
+            // the usual limit of 1024 open files.
+            max_connections: 256,
         }
     }
 }
@@ -135,10 +147,66 @@ pub fn serve_blocking(
         println!("listening on {url}");
         on_listening(&url);
         let app = app(engine, options);
-        axum::serve(listener, app)
-            .with_graceful_shutdown(async {
-                let _ = tokio::signal::ctrl_c().await;
-            })
-            .await
+        serve_on(listener, app, options, async {
+            let _ = tokio::signal::ctrl_c().await;
+        })
+        .await
     })
+}
+
+/// Serves `app` on `listener` until `shutdown` resolves: each connection in its
+/// own task, at most [`ServeOptions::max_connections`] at once, and a client
+/// that does not finish sending its request head within
+/// [`ServeOptions::header_read_timeout`] is disconnected (a slow or abandoned
+/// client cannot hold a connection open).
+///
+/// # Errors
+/// None in practice: a failed accept (e.g. out of file descriptors) is
+/// reported on stderr and the loop goes on.
+pub fn serve_on(
+    listener: tokio::net::TcpListener,
+    app: Router,
+    options: &ServeOptions,
+    shutdown: impl std::future::Future<Output = ()>,
+) -> impl std::future::Future<Output = std::io::Result<()>> {
+    let connections = Arc::new(tokio::sync::Semaphore::new(options.max_connections.max(1)));
+    let header_timeout = options.header_read_timeout;
+    accept_loop(listener, app, connections, header_timeout, shutdown)
+}
+
+async fn accept_loop(
+    listener: tokio::net::TcpListener,
+    app: Router,
+    connections: Arc<tokio::sync::Semaphore>,
+    header_timeout: Duration,
+    shutdown: impl std::future::Future<Output = ()>,
+) -> std::io::Result<()> {
+    use hyper_util::rt::{TokioExecutor, TokioIo, TokioTimer};
+    use hyper_util::service::TowerToHyperService;
+    tokio::pin!(shutdown);
+    loop {
+        let permit = tokio::select! {
+            p = Arc::clone(&connections).acquire_owned() => p.expect("the semaphore is never closed"),
+            () = &mut shutdown => return Ok(()),
+        };
+        let stream = tokio::select! {
+            r = listener.accept() => match r {
+                Ok((stream, _)) => stream,
+                Err(e) => {
+                    eprintln!("warning: accepting a connection: {e}");
+                    tokio::time::sleep(Duration::from_millis(50)).await;
+                    continue;
+                }
+            },
+            () = &mut shutdown => return Ok(()),
+        };
+        let service = TowerToHyperService::new(app.clone());
+        tokio::spawn(async move {
+            let _permit = permit;
+            let mut builder = hyper_util::server::conn::auto::Builder::new(TokioExecutor::new());
+            builder.http1().timer(TokioTimer::new()).header_read_timeout(header_timeout);
+            // A client that goes away mid-request is not an error of the server.
+            let _ = builder.serve_connection(TokioIo::new(stream), service).await;
+        });
+    }
 }

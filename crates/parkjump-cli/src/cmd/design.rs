@@ -205,7 +205,7 @@ fn units_ft(format: &ProfileFormatArgs) -> anyhow::Result<bool> {
 pub fn design_inputs(args: &DesignInputs, spec_file: Option<&Path>) -> anyhow::Result<DesignInputs> {
     let Some(p) = spec_file else { return Ok(args.clone()) };
     let text = parkjump_io::read_text(p)?;
-    let file = toml::from_str::<DesignInputs>(&text).with_context(|| format!("in {}", p.display()))?;
+    let (file, _) = parse_spec(&text, p)?;
     if let serde_json::Value::Object(keys) = serde_json::to_value(&file)? {
         for (key, value) in keys {
             let Some(range) = crate::limits::range_for("design", &key) else { continue };
@@ -231,6 +231,38 @@ pub fn design_inputs(args: &DesignInputs, spec_file: Option<&Path>) -> anyhow::R
     Ok(args.merged(&file))
 }
 
+/// A spec file's design keys, and its rider keys (the rider flags' names:
+/// `friction = 0.06`, `cda_m2 = 0.3`, …), so that one file holds a whole design.
+fn parse_spec(text: &str, p: &Path) -> anyhow::Result<(DesignInputs, RiderArgs)> {
+    let mut design: toml::Table = toml::from_str(text).with_context(|| format!("in {}", p.display()))?;
+    let mut rider = toml::Table::new();
+    for key in RiderArgs::SPEC_KEYS {
+        if let Some(v) = design.remove(*key) {
+            rider.insert((*key).to_string(), v);
+        }
+    }
+    let design: DesignInputs = toml::Value::Table(design).try_into().with_context(|| format!("in {}", p.display()))?;
+    let rider: RiderArgs = toml::Value::Table(rider).try_into().with_context(|| format!("in {}", p.display()))?;
+    Ok((design, rider))
+}
+
+/// The rider flags over the spec file's rider keys (range-checked like the flags).
+///
+/// # Errors
+/// The file cannot be read or parsed, or a value is out of its range.
+pub fn spec_rider(rider: &RiderArgs, spec_file: Option<&Path>) -> anyhow::Result<RiderArgs> {
+    let Some(p) = spec_file else { return Ok(rider.clone()) };
+    let (_, file) = parse_spec(&parkjump_io::read_text(p)?, p)?;
+    if let serde_json::Value::Object(keys) = serde_json::to_value(&file)? {
+        for (key, value) in keys {
+            if let (Some(range), Some(v)) = (crate::limits::range_for("design", &key), value.as_f64()) {
+                crate::limits::check(&format!("{key} in {}", p.display()), v, range)?;
+            }
+        }
+    }
+    Ok(rider.merged(&file))
+}
+
 /// Builds the library spec from the flags (and the TOML file, if any).
 pub fn spec_from(
     args: &DesignInputs,
@@ -239,6 +271,7 @@ pub fn spec_from(
     rider: &RiderArgs,
 ) -> anyhow::Result<JumpSpec> {
     let i = design_inputs(args, spec_file)?;
+    let rider = &spec_rider(rider, spec_file)?;
     let d = JumpSpec::default();
     let ft = units_ft(format)?;
     let parent = match (&i.terrain, i.slope_deg) {

@@ -10,7 +10,7 @@ use clap::{ArgAction, Args, CommandFactory};
 use parkjump_web::{Artifact, Engine, InputError, Inputs, Outcome, ServeOptions};
 use serde_json::Value;
 use std::path::Path;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 #[derive(Debug, Args, serde::Serialize)]
 pub struct ServeArgs {
@@ -68,6 +68,7 @@ const OUTPUT_FILES: &[(&str, &str)] =
 pub struct CliEngine;
 
 /// One flag of a command, as the API sees it.
+#[derive(Clone)]
 struct Flag {
     /// The API key: the long flag with underscores, or the text key of an input file.
     key: String,
@@ -79,7 +80,17 @@ struct Flag {
     upload: Option<&'static str>,
 }
 
+/// The flags of `command`, read once from the CLI's own definitions.
 fn flags(command: &str) -> Option<Vec<Flag>> {
+    static ALL: OnceLock<Vec<(String, Vec<Flag>)>> = OnceLock::new();
+    let all = ALL.get_or_init(|| {
+        let root = Cli::command();
+        root.get_subcommands().filter_map(|c| Some((c.get_name().to_string(), read_flags(c.get_name())?))).collect()
+    });
+    all.iter().find(|(name, _)| name == command).map(|(_, f)| f.clone())
+}
+
+fn read_flags(command: &str) -> Option<Vec<Flag>> {
     let root = Cli::command();
     let sub = root.find_subcommand(command)?;
     let mut out: Vec<Flag> = Vec::new();
@@ -360,6 +371,34 @@ mod tests {
         let mut cli = cli_json(&["analyze", path, "--takeoff-deg", "20"]);
         uploads_named(&mut cli, path);
         assert_eq!(out.json, cli);
+    }
+
+    #[test]
+    fn an_xlsx_survey_comes_as_base64() {
+        let csv = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/survey-tabletop.csv"))
+            .unwrap();
+        let mut book = rust_xlsxwriter::Workbook::new();
+        let sheet = book.add_worksheet();
+        sheet.write_string(0, 0, "x").unwrap();
+        sheet.write_string(0, 1, "y").unwrap();
+        let rows: Vec<(f64, f64)> = csv
+            .lines()
+            .filter_map(|l| l.split_once(','))
+            .filter_map(|(x, y)| Some((x.trim().parse().ok()?, y.trim().parse().ok()?)))
+            .collect();
+        for (i, (x, y)) in rows.iter().enumerate() {
+            sheet.write_number(i as u32 + 1, 0, *x).unwrap();
+            sheet.write_number(i as u32 + 1, 1, *y).unwrap();
+        }
+        let b64 = base64::engine::general_purpose::STANDARD.encode(book.save_to_buffer().unwrap());
+        let from_xlsx =
+            CliEngine.run("analyze", &inputs(json!({"survey_xlsx": b64, "takeoff_deg": 20})), None).unwrap();
+        let from_csv = CliEngine.run("analyze", &inputs(json!({"survey_csv": csv, "takeoff_deg": 20})), None).unwrap();
+        assert!(rows.len() > 100);
+        assert_eq!(from_xlsx.json["stations"], from_csv.json["stations"]);
+        assert_eq!(from_xlsx.json["inputs"]["file"], json!("survey_xlsx"));
+        let e = CliEngine.run("analyze", &inputs(json!({"survey_xlsx": "not base64!"})), None).unwrap_err();
+        assert!(e.message.contains("survey_xlsx: not base64"), "{e}");
     }
 
     #[test]

@@ -268,3 +268,40 @@ fn every_page_input_is_an_api_key() {
         }
     }
 }
+
+/// The design page's TOML download holds rider keys next to the design keys;
+/// `design --spec` reads them back to the same design as the flags.
+#[test]
+fn a_spec_with_rider_keys_is_the_same_design_as_the_flags() {
+    let spec = super::temp_file(
+        "serve-rider.toml",
+        "slope_deg = 12\ntakeoff_deg = 22\nefh_m = 0.8\nfriction = 0.06\ncda_m2 = 0.3\nwind_m_s = -2\nmass_kg = 80\n",
+    );
+    let from_spec = super::json(&["design", "--spec", spec.to_str().unwrap(), "--json"]);
+    let from_flags = super::json(&[
+        "design",
+        "--slope-deg",
+        "12",
+        "--takeoff-deg",
+        "22",
+        "--efh-m",
+        "0.8",
+        "--friction",
+        "0.06",
+        "--cda-m2",
+        "0.3",
+        "--wind-m-s=-2",
+        "--mass-kg",
+        "80",
+        "--json",
+    ]);
+    for key in ["design_speed_m_s", "jump_length_m", "lip_height_m", "snow_area_m2", "max_efh_m", "build_sheet"] {
+        assert_eq!(from_spec[key], from_flags[key], "{key}");
+    }
+    // Flags still win over the file.
+    let v = super::json(&["design", "--spec", spec.to_str().unwrap(), "--friction", "0.1", "--json"]);
+    assert_ne!(v["design_speed_m_s"], from_spec["design_speed_m_s"]);
+    // And the file's rider values are range-checked like the flags.
+    let bad = super::temp_file("serve-rider-bad.toml", "slope_deg = 12\nfriction = 3\n");
+    super::fails(&["design", "--spec", bad.to_str().unwrap()], "friction");
+}
