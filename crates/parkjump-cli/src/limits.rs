@@ -68,6 +68,9 @@ pub fn range_for(command: &str, id: &str) -> Option<Range> {
         (_, "max_flight_time_s") => r::FLIGHT_TIME_S,
         (_, "warn_deg" | "danger_deg") => r::BACKWARD_ANGLE_DEG,
         (_, "takeoff_x_m" | "takeoff_y_m") => r::COORDINATE_M,
+        (_, "landing_width_m") => crate::cmd::envelope::LANDING_WIDTH_M,
+        (_, "straight_takeoff_s") => crate::cmd::envelope::STRAIGHT_TAKEOFF_S,
+        (_, "snow_budget_m3") => crate::cmd::envelope::SNOW_BUDGET_M3,
         _ => return None,
     })
 }
@@ -99,6 +102,10 @@ pub const NOT_A_RANGED_NUMBER: &[&str] = &[
     "lift_drag_ratios",
     "masses_kg",
     "friction_count",
+    "rider_heights_m",
+    "lateral_speeds_m_s",
+    "approach_lengths_m",
+    "map",
     "station_step",
     "lip_row",
     "host",
@@ -132,9 +139,20 @@ pub fn apply(cli: Command) -> Command {
     let mut cli = cli.mut_args(|a| with_range(a, ""));
     for name in names {
         let n = name.clone();
-        cli = cli.mut_subcommand(&name, move |sc| sc.mut_args(|a| with_range(a, &n)));
+        cli = cli.mut_subcommand(&name, move |sc| apply_nested(sc, &n));
     }
     cli
+}
+
+/// A subcommand's flags, and those of its own subcommands (`envelope
+/// tabletop`), ranged as flags of the top-level command `command`.
+fn apply_nested(sc: Command, command: &str) -> Command {
+    let names: Vec<String> = sc.get_subcommands().map(|c| c.get_name().to_string()).collect();
+    let mut sc = sc.mut_args(|a| with_range(a, command));
+    for name in names {
+        sc = sc.mut_subcommand(&name, |s| apply_nested(s, command));
+    }
+    sc
 }
 
 /// Checks a value that does not go through the parser (a spec file's key,
@@ -166,9 +184,14 @@ mod tests {
     fn every_numeric_flag_has_a_range() {
         let cli = apply(crate::Cli::command());
         let mut checked = 0;
-        let commands: Vec<&Command> = std::iter::once(&cli).chain(cli.get_subcommands()).collect();
-        for (i, c) in commands.iter().enumerate() {
-            let name = if i == 0 { "" } else { c.get_name() };
+        // Top level, commands, and nested commands (`envelope tabletop`) under their command's name.
+        let mut commands: Vec<(&str, &Command)> = vec![("", &cli)];
+        for c in cli.get_subcommands() {
+            commands.push((c.get_name(), c));
+            commands.extend(c.get_subcommands().map(|n| (c.get_name(), n)));
+        }
+        for (i, (name, c)) in commands.iter().enumerate() {
+            let (name, _) = (*name, i);
             for a in c.get_arguments() {
                 let id = a.get_id().as_str();
                 if !a.get_action().takes_values() || a.is_positional() || NOT_A_RANGED_NUMBER.contains(&id) {

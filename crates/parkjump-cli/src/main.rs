@@ -62,6 +62,9 @@ enum Command {
     EfhSurface(cmd::efh_surface::EfhSurfaceArgs),
     /// Every combination of rider, snow and air values on one jump: speeds, pops, drag, wind… (Sec. II.C)
     Sweep(cmd::sweep::SweepArgs),
+    /// The whole parameter space of a jump against the criteria: pass fractions, worst cases, EFH maps,
+    /// start points per snow condition (a designed jump, a tabletop, or a surveyed landing)
+    Envelope(cmd::envelope::EnvelopeArgs),
     /// Reproduce the paper's tables and figures into a folder, with a report of agreement
     Reproduce(cmd::reproduce::ReproduceArgs),
     /// The design and analysis workbench in a browser: a local web server with pages and a JSON API
@@ -112,6 +115,7 @@ fn run(cli: &Cli) -> anyhow::Result<()> {
         Command::Compare(a) => ("compare", serde_json::to_value(a).unwrap_or_default()),
         Command::EfhSurface(a) => ("efh-surface", serde_json::to_value(a).unwrap_or_default()),
         Command::Sweep(a) => ("sweep", serde_json::to_value(a).unwrap_or_default()),
+        Command::Envelope(a) => ("envelope", serde_json::to_value(a).unwrap_or_default()),
         Command::Reproduce(a) => ("reproduce", serde_json::to_value(a).unwrap_or_default()),
         Command::Serve(a) => return cmd::serve::run(a),
     };
@@ -132,6 +136,7 @@ fn run(cli: &Cli) -> anyhow::Result<()> {
         Command::Compare(a) => cmd::design::run_compare(a, &cli.rider, r),
         Command::EfhSurface(a) => cmd::efh_surface::run(a, &cli.rider, r),
         Command::Sweep(a) => cmd::sweep::run(a, &cli.rider, r),
+        Command::Envelope(a) => cmd::envelope::run(a, &cli.rider, r),
         Command::Reproduce(a) => cmd::reproduce::run(a, &cli.rider, r),
         Command::Serve(a) => cmd::serve::run(a),
     }

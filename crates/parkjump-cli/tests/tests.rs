@@ -1291,3 +1291,129 @@ fn conflicting_inputs_are_errors_or_flags_win() {
     assert_eq!(v["inputs"]["effective"]["approach_length_m"], 60.0);
     assert!(v["inputs"]["effective"]["start_height_m"].is_null());
 }
+
+/// The space flags for one rider: no drag ranges, no pop, no sideways speed, a point mass.
+const ONE_RIDER: [&str; 14] = [
+    "--cdas-m2",
+    "0.557",
+    "--air-densities-kg-m3",
+    "0.9",
+    "--lift-drag-ratios",
+    "0",
+    "--pops-m-s",
+    "0",
+    "--lateral-speeds-m-s",
+    "0",
+    "--rider-heights-m",
+    "0",
+    "--quiet",
+    "--json",
+];
+
+#[test]
+fn envelope_tabletop_start_schedule_is_the_fig6_dilemma() {
+    let mut args = vec!["envelope", "tabletop", "--frictions", "0.04:0.12:2", "--approach-lengths-m", "30:120:19"];
+    args.extend(ONE_RIDER);
+    let v = json(&args);
+    assert_eq!(v["cases"], 38);
+    let names: Vec<&str> = v["criteria"].as_array().unwrap().iter().map(|c| c["name"].as_str().unwrap()).collect();
+    for n in ["efh", "transition_g", "straight_takeoff", "landing_width"] {
+        assert!(names.contains(&n), "{names:?}");
+    }
+    for c in v["criteria"].as_array().unwrap() {
+        assert!(c["pass_fraction"].as_f64().is_some() && c["worst"]["parameters"]["friction"].as_f64().is_some());
+    }
+    // Knuckle cleared from 43.3 m at μ 0.04 and 98.4 m at μ 0.12 (the approach study): on a 5 m
+    // grid the first passing starts are 45 m and 100 m, and no single start serves both.
+    let s = v["start_schedule"].as_array().unwrap();
+    assert_eq!(s.len(), 2, "{s:?}");
+    assert_eq!(f(&s[0], "friction_low"), 0.04);
+    assert_eq!(f(&s[0], "approach_length_low_m"), 45.0);
+    assert_eq!(f(&s[1], "friction_high"), 0.12);
+    assert_eq!(f(&s[1], "approach_length_low_m"), 100.0);
+    assert!(f(&s[0], "approach_length_high_m") < f(&s[1], "approach_length_low_m"));
+    assert_eq!(v["single_start"], false);
+    assert!(v["warnings"].as_array().is_some() && v["parkjump_version"].is_string());
+}
+
+#[test]
+fn envelope_maps_as_json_csv_and_svg() {
+    let dir = std::env::temp_dir().join(format!("parkjump-envelope-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (csv, svg) = (dir.join("map.csv"), dir.join("map.svg"));
+    let (c, g) = (csv.to_str().unwrap(), svg.to_str().unwrap());
+    let v = json(&["envelope", "tabletop", "--map", "pop_m_s,friction", "--csv", c, "--svg", g, "--json", "--quiet"]);
+    let m = &v["maps"][0];
+    assert_eq!((m["x"].as_str(), m["y"].as_str()), (Some("pop_m_s"), Some("friction")));
+    let cells = m["worst_efh_m"].as_array().unwrap();
+    assert_eq!((cells.len(), cells[0].as_array().unwrap().len()), (5, 5));
+    // The largest cell is the EFH criterion's worst case.
+    let max = cells.iter().flat_map(|r| r.as_array().unwrap()).filter_map(Value::as_f64).fold(0.0, f64::max);
+    let efh = v["criteria"].as_array().unwrap().iter().find(|c| c["name"] == "efh").unwrap();
+    assert_eq!(Some(max), efh["worst"]["value"].as_f64());
+    assert_eq!(csv_body(&csv).lines().count(), 1 + 25);
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn design_for_envelope_passes_its_own_envelope_or_names_what_binds() {
+    let mut args = vec!["design", "--for-envelope", "--frictions", "0.04:0.12:2"];
+    args.extend(ONE_RIDER);
+    let v = json(&args);
+    // The usual design keys, plus the envelope of the chosen design and the runners-up.
+    for k in ["design_speed_m_s", "jump_length_m", "snow_volume_m3", "build_sheet", "takeoff_deg"] {
+        assert!(!v[k].is_null(), "{k} missing");
+    }
+    assert_eq!(f(&v["envelope"], "pass_fraction"), 1.0);
+    assert!(!v["alternatives"].as_array().unwrap().is_empty());
+    // Re-run the chosen design's envelope through `envelope design`: it passes.
+    let takeoff = format!("{}", f(&v, "takeoff_deg"));
+    let efh = format!("{}", f(&v, "efh_m"));
+    let radius = format!("{}", f(&v, "transition_radius_m"));
+    let length = format!("{}", f(&v, "approach_length_m"));
+    let pop = format!("{}", v["alternatives"][0]["design_pop_m_s"].as_f64().unwrap());
+    let mut again = vec![
+        "envelope",
+        "design",
+        "--takeoff-deg",
+        &takeoff,
+        "--efh-m",
+        &efh,
+        "--radius-m",
+        &radius,
+        "--approach-length-m",
+        &length,
+        "--design-pop-m-s",
+        &pop,
+        "--frictions",
+        "0.04:0.12:2",
+        "--friction-range",
+        "0.04,0.12",
+        "--cda-range-m2",
+        "0.557,0.557",
+    ];
+    again.extend(ONE_RIDER);
+    let e = json(&again);
+    assert_eq!(f(&e, "pass_fraction"), 1.0, "{e}");
+    // A snow budget no jump meets: exit 2, naming the budget and by how much.
+    let mut tight = args.clone();
+    tight.extend(["--snow-budget-m3", "10"]);
+    fails(&tight, "the snow budget binds");
+    fails(&["design", "--for-envelope", "--approach-lengths-m", "50:100:3"], "--approach-lengths-m");
+    fails(&["design", "--for-envelope", "--snow-budget-m3", "-5"], "--snow-budget-m3");
+}
+
+#[test]
+fn envelope_bad_input_names_the_flag() {
+    fails(&["envelope", "tabletop", "--rider-heights-m", "0.5:4:2"], "--rider-heights-m");
+    fails(&["envelope", "tabletop", "--pops-m-s", "a:1:3"], "--pops-m-s");
+    fails(&["envelope", "tabletop", "--frictions", "0.04:0.12:0"], "--frictions");
+    fails(&["envelope", "tabletop", "--map", "pop,friction"], "--map");
+    fails(&["envelope", "tabletop", "--approach-lengths-m", "0:100:3"], "--approach-lengths-m");
+    fails(&["design", "--frictions", "0.04:0.1:2"], "--for-envelope");
+    fails(
+        &["envelope", "profile", "no-such-file.csv", "--takeoff-deg", "20", "--speeds-m-s", "8:14:3"],
+        "no-such-file",
+    );
+}

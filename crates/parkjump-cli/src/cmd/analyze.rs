@@ -79,25 +79,8 @@ pub fn run(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
     let origin = (a.takeoff_x_m, a.takeoff_y_m);
     run.input_file(&a.file);
     run.check_outputs(&[a.report.csv.as_deref(), a.report.svg.as_deref()])?;
-    let loaded = a.format.load_with(&a.file, origin, true)?;
-    let takeoff_rad = match (a.takeoff_deg, loaded.first_angle_rad) {
-        (Some(d), _) => d.to_radians(),
-        (None, Some(lip)) => lip,
-        (None, None) => bail!("give --takeoff-deg (the ramp angle at the lip, degrees)"),
-    };
-    // The landing is the part of the survey after the lip; where the survey has a
-    // vertical face at the lip (several points at x = 0) its foot is kept.
-    let mut landing: Vec<(f64, f64)> = loaded.points_m.iter().copied().filter(|p| p.0 > 1e-9).collect();
-    if let Some(foot) = loaded.points_m.iter().filter(|p| p.0.abs() <= 1e-9).map(|p| p.1).reduce(f64::min) {
-        landing.insert(0, (0.0, foot));
-    }
-    if landing.len() < 2 {
-        bail!(
-            "{}: fewer than 2 survey points after the lip (x > 0); is the lip at the origin? (see --takeoff-x-m, --lip-row)",
-            a.file.display()
-        );
-    }
-    let surface = MeasuredProfile::fit(&landing, &loaded.smoothing)?;
+    let SurveyLanding { loaded, landing, surface, takeoff_rad } =
+        read_survey_landing(&a.file, &a.format, origin, a.takeoff_deg)?;
     let opts = a.report.options();
     let x0 = surface.x_start_m().max(a.report.spacing_m.min(surface.x_end_m()));
     parkjump::ranges::check_rows("--spacing-m", a.report.spacing_m, surface.x_end_m() - x0)?;
@@ -161,6 +144,52 @@ fn survey_json(surface: &MeasuredProfile, loaded: &LoadedProfile, landing: &[(f6
         v["projection"] = json!(p);
     }
     v
+}
+
+/// A survey read as `analyze` reads it: the file, the landing after the lip
+/// and its smoothed profile, and the takeoff angle.
+pub struct SurveyLanding {
+    /// Everything read from the file (origin at the lip).
+    pub loaded: LoadedProfile,
+    /// The landing's points (x ≥ 0, the foot of a vertical face at the lip kept), m.
+    pub landing: Vec<(f64, f64)>,
+    /// The landing, smoothed.
+    pub surface: MeasuredProfile,
+    /// Takeoff angle at the lip, rad (given, or a distance-angle file's first reading).
+    pub takeoff_rad: f64,
+}
+
+/// Reads a surveyed jump with the lip at `origin` (m, in the file's x,y
+/// frame) and `--takeoff-deg` (if given): the landing is the part of the
+/// survey after the lip; where the survey has a vertical face at the lip
+/// (several points at x = 0) its foot is kept.
+///
+/// # Errors
+/// The file cannot be read; no takeoff angle; fewer than 2 points after the lip.
+pub fn read_survey_landing(
+    file: &Path,
+    format: &ProfileFormatArgs,
+    origin: (f64, f64),
+    takeoff_deg: Option<f64>,
+) -> anyhow::Result<SurveyLanding> {
+    let loaded = format.load_with(file, origin, true)?;
+    let takeoff_rad = match (takeoff_deg, loaded.first_angle_rad) {
+        (Some(d), _) => d.to_radians(),
+        (None, Some(lip)) => lip,
+        (None, None) => bail!("give --takeoff-deg (the ramp angle at the lip, degrees)"),
+    };
+    let mut landing: Vec<(f64, f64)> = loaded.points_m.iter().copied().filter(|p| p.0 > 1e-9).collect();
+    if let Some(foot) = loaded.points_m.iter().filter(|p| p.0.abs() <= 1e-9).map(|p| p.1).reduce(f64::min) {
+        landing.insert(0, (0.0, foot));
+    }
+    if landing.len() < 2 {
+        bail!(
+            "{}: fewer than 2 survey points after the lip (x > 0); is the lip at the origin? (see --takeoff-x-m, --lip-row)",
+            file.display()
+        );
+    }
+    let surface = MeasuredProfile::fit(&landing, &loaded.smoothing)?;
+    Ok(SurveyLanding { loaded, landing, surface, takeoff_rad })
 }
 
 /// Inversion at the lip (Sec. IV) when the survey includes at least 1 m of the

@@ -168,6 +168,16 @@ pub struct DesignArgs {
     #[command(flatten)]
     #[serde(flatten)]
     pub format: ProfileFormatArgs,
+    /// Search takeoff angle, design EFH, design pop, transition radius and start for the jump with the least
+    /// snow that passes every case of the envelope (the range flags; defaults: the paper's ranges)
+    #[arg(long)]
+    pub for_envelope: bool,
+    /// Most snow the jump may take, m³ (with --for-envelope)
+    #[arg(long, value_name = "M3", requires = "for_envelope")]
+    pub snow_budget_m3: Option<f64>,
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub envelope: crate::cmd::envelope::SpaceArgs,
 }
 
 /// Build-sheet station spacing (the library's limits): finer than 5 cm is
@@ -336,6 +346,26 @@ pub fn spec_from(
 pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     register_inputs(&a.inputs, a.spec.as_deref(), run);
     run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref()])?;
+    if a.for_envelope {
+        if a.csv.is_some() || a.svg.is_some() {
+            bail!("--for-envelope prints the chosen design; run `design` on it for --csv and --svg");
+        }
+        let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
+        run.input("effective", spec_inputs(&spec));
+        let ft = units_ft(&a.format)?;
+        return crate::cmd::envelope::run_for_envelope(
+            &spec,
+            &a.envelope,
+            a.snow_budget_m3,
+            rider,
+            a.json,
+            |spec, d| design_json(spec, d, &criteria::design_criteria(spec, d)?, &[], ft),
+            run,
+        );
+    }
+    if let Some(flag) = a.envelope.first_given() {
+        bail!("--{flag} describes an envelope: add --for-envelope, or use `parkjump envelope design`");
+    }
     let Designed { spec, design: d, criteria: checks, notes } = compute(a, rider, run)?;
     let ft = units_ft(&a.format)?;
     if let Some(path) = &a.csv {
@@ -345,21 +375,7 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
         run.file(path, drawing(&d).to_svg().as_bytes())?;
     }
     if a.json {
-        let mut v = serde_json::to_value(&d)?;
-        v["takeoff_deg"] = json!(d.takeoff_angle_rad.to_degrees());
-        // The largest EFH over the speeds and pops of `efh_along_landing` (drag-free).
-        v["max_efh_m"] = json!(d.efh_along_landing.iter().map(|s| s.efh_m).fold(0.0, f64::max));
-        v["design_pop_m_s"] = json!(spec.design_pop_m_s);
-        v["criteria"] = json!(checks);
-        v["notes"] = json!(notes);
-        if ft {
-            v["build_sheet_ft"] = json!(d
-                .build_sheet
-                .iter()
-                .map(|r| json!({"x_ft": r.x_m / M_PER_FT, "ground_y_ft": r.ground_y_m / M_PER_FT, "surface_y_ft": r.surface_y_m / M_PER_FT, "snow_depth_ft": r.snow_depth_m / M_PER_FT, "part": r.part}))
-                .collect::<Vec<_>>());
-        }
-        run.print_json(v);
+        run.print_json(design_json(&spec, &d, &checks, &notes, ft)?);
         return Ok(());
     }
     let (u, k) = if ft { ("ft", 1.0 / M_PER_FT) } else { ("m", 1.0) };
@@ -562,6 +578,31 @@ fn design_warnings(d: &JumpDesign, checks: &[Criterion], run: &mut Run) {
             l.x_m, l.before_lip_m, l.speed_m_s
         ));
     }
+}
+
+/// A design as JSON (the `design --json` keys): the design, its checklist and notes.
+pub fn design_json(
+    spec: &JumpSpec,
+    d: &JumpDesign,
+    checks: &[Criterion],
+    notes: &[String],
+    ft: bool,
+) -> anyhow::Result<serde_json::Value> {
+    let mut v = serde_json::to_value(d)?;
+    v["takeoff_deg"] = json!(d.takeoff_angle_rad.to_degrees());
+    // The largest EFH over the speeds and pops of `efh_along_landing` (drag-free).
+    v["max_efh_m"] = json!(d.efh_along_landing.iter().map(|s| s.efh_m).fold(0.0, f64::max));
+    v["design_pop_m_s"] = json!(spec.design_pop_m_s);
+    v["criteria"] = json!(checks);
+    v["notes"] = json!(notes);
+    if ft {
+        v["build_sheet_ft"] = json!(d
+            .build_sheet
+            .iter()
+            .map(|r| json!({"x_ft": r.x_m / M_PER_FT, "ground_y_ft": r.ground_y_m / M_PER_FT, "surface_y_ft": r.surface_y_m / M_PER_FT, "snow_depth_ft": r.snow_depth_m / M_PER_FT, "part": r.part}))
+            .collect::<Vec<_>>());
+    }
+    Ok(v)
 }
 
 fn write_profile_csv(d: &JumpDesign, path: &Path, run: &mut Run) -> anyhow::Result<()> {

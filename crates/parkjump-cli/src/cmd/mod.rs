@@ -4,6 +4,7 @@ pub mod analyze;
 pub mod approach;
 pub mod design;
 pub mod efh_surface;
+pub mod envelope;
 pub mod fly;
 pub mod inversion;
 pub mod reproduce;

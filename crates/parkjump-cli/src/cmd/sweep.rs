@@ -19,7 +19,7 @@ use std::path::PathBuf;
 
 /// Parses `LO:HI:N` (N evenly spaced values, both ends included) or a single
 /// value, each value inside the quantity's range.
-fn axis(text: &str, flag: &str, range: Range) -> anyhow::Result<Axis> {
+pub fn axis(text: &str, flag: &str, range: Range) -> anyhow::Result<Axis> {
     let parts: Vec<&str> = text.split(':').map(str::trim).collect();
     let num = |s: &str| -> anyhow::Result<f64> {
         let v = s

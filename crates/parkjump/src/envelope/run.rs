@@ -22,6 +22,11 @@ use serde::Serialize;
 /// design's own rule by that rounding.
 const STRAIGHT_TAKEOFF_TOL_S: f64 = 1e-4;
 
+/// Relative slack on the transition criterion: [`crate::design::jump`] sizes
+/// a radial-limit transition until its peak v²/R is within 0.01 % over the
+/// limit at the design speed, so the design rider may sit that far above it.
+const TRANSITION_G_TOL_REL: f64 = 1e-4;
+
 /// Numerical settings of an envelope run.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct EnvelopeOptions {
@@ -441,7 +446,8 @@ impl Ctx<'_> {
             checks[0] = Some((v, 0.0, v));
             widen(&mut r[0], v);
             if let Some(g) = t.peak_g {
-                checks[1] = Some((g, lim.transition_radial_max_g, lim.transition_radial_max_g - g));
+                let limit = lim.transition_radial_max_g;
+                checks[1] = Some((g, limit, limit * (1.0 + TRANSITION_G_TOL_REL) - g));
                 widen(&mut r[1], g);
             }
             if let Some(s) = t.straight_s {

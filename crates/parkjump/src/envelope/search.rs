@@ -82,6 +82,9 @@ pub struct Candidate {
     pub pass_fraction: f64,
     /// Each criterion's worst-case margin (positive: inside the limit), in its unit.
     pub margins: Vec<(Criterion, Option<f64>)>,
+    /// The spec it was designed from.
+    #[serde(skip)]
+    pub spec: JumpSpec,
     /// The design.
     #[serde(skip)]
     pub design: JumpDesign,
@@ -175,6 +178,14 @@ fn candidates(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<Vec<J
     }
     let c = &space.conditions;
     let span = |a: crate::sweep::Axis| (a.lo.min(a.hi), a.lo.max(a.hi));
+    // The design speed is the space's fastest rider: thinnest air, heaviest
+    // rider (least drag per mass), strongest tailwind.
+    let fastest = crate::conditions::Conditions {
+        air_density_kg_m3: span(c.air_density_kg_m3).0,
+        mass_kg: span(c.mass_kg).1,
+        wind_x_m_s: span(c.wind_x_m_s).1,
+        ..spec.rider
+    };
     let mut out = Vec::with_capacity(n);
     for &t in &angles {
         for &h in &efhs {
@@ -195,6 +206,7 @@ fn candidates(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<Vec<J
                             friction_range: span(c.friction),
                             cda_range_m2: span(c.cda_m2),
                             pop_range_m_s: span(space.pop_m_s),
+                            rider: fastest,
                             ..spec.clone()
                         });
                     }
@@ -225,6 +237,7 @@ fn evaluate(specs: &[JumpSpec], space: &Space, criteria: &Criteria, o: &SearchOp
                 pass_fraction: envelope.pass_fraction,
                 margins: envelope.criteria.iter().map(|c| (c.name, c.worst.as_ref().and_then(|w| w.margin))).collect(),
                 design: d,
+                spec: s.clone(),
                 envelope,
             })
         };
@@ -264,8 +277,9 @@ fn cheapest<'a>(it: impl Iterator<Item = &'a Candidate>) -> Option<&'a Candidate
 
 /// Searches the design variables of `options` around `spec` for the jump
 /// with the least snow that meets every criterion in every case of `space`
-/// (see the module docs). The spec's friction, C_dA and pop ranges are
-/// replaced by the space's, so the design speed is the space's fastest rider.
+/// (see the module docs). The spec's friction, C_dA and pop ranges, and its
+/// rider's air density, mass and wind, are replaced by the space's extremes,
+/// so that the design speed is the space's fastest rider.
 ///
 /// # Errors
 /// An invalid spec, space, criteria or options; too many candidates. That

@@ -1,0 +1,846 @@
+//! `parkjump envelope design|tabletop|profile` and `design --for-envelope`:
+//! the whole parameter space of a jump (Sec. II.C) against the criteria,
+//! maps of EFH over two parameters, start points per snow condition, and
+//! the cheapest design that passes for every rider. Parses, calls
+//! [`parkjump::envelope`], prints.
+
+use crate::cmd::design::{spec_from, DesignInputs};
+use crate::cmd::fly::TabletopArgs;
+use crate::cmd::sweep::axis;
+use crate::input::ProfileFormatArgs;
+use crate::output::{KeyValues, Run, Table};
+use crate::rider::RiderArgs;
+use anyhow::{anyhow, bail};
+use clap::{Args, Subcommand};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use parkjump::design::jump::{design_jump, JumpSpec};
+use parkjump::envelope::{
+    case_count, design_for_envelope, run_envelope, Criteria, Envelope, EnvelopeJump, EnvelopeOptions, Map, MapSpec,
+    Parameter, Parameters, SearchOptions, SearchOutcome, Space,
+};
+use parkjump::ranges::{self, Range};
+use parkjump::surfaces::StandardTakeoff;
+use parkjump::sweep::Axis;
+use parkjump::Error;
+use parkjump_plot::{Chart, Color, Figure};
+use serde_json::{json, Value};
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+/// Rider height: the mass centre above the snow.
+pub const RIDER_HEIGHT_M: Range = Range {
+    quantity: "rider mass-centre height above the snow",
+    min: 0.0,
+    max: parkjump::surfaces::offset::MAX_RIDER_HEIGHT_M,
+    unit: "m",
+    reason: "0 is the paper's point rider; a mass centre above 3 m is no rider.",
+};
+/// Landing width of a tabletop or surveyed landing.
+pub const LANDING_WIDTH_M: Range = Range {
+    quantity: "landing width",
+    min: 0.3,
+    max: 150.0,
+    unit: "m",
+    reason: "3 × the narrowest (0.1 m) to 3 × the widest (50 m) takeoff width.",
+};
+/// Shortest straight takeoff, in seconds of the lip speed.
+pub const STRAIGHT_TAKEOFF_S: Range = Range {
+    quantity: "straight takeoff time",
+    min: 0.01,
+    max: 2.0,
+    unit: "s",
+    reason: "USTPC asks 0.3 s (nordic 0.25 s); above 2 s no park takeoff passes.",
+};
+/// Snow budget of a design search.
+pub const SNOW_BUDGET_M3: Range = Range {
+    quantity: "snow budget",
+    min: 1.0,
+    max: 1.0e6,
+    unit: "m³",
+    reason: "From a single roller to a whole big-air jump many times over.",
+};
+
+/// A run shorter than this shows no progress bar.
+const PROGRESS_AFTER: Duration = Duration::from_secs(1);
+
+/// The ranges of the parameter space, each `LO:HI:N` (N evenly spaced values,
+/// both ends included) or one value. Defaults: the paper's ranges, or the
+/// single value of the matching rider flag (`--friction`, `--cda-m2`, …) when
+/// that is given.
+#[derive(Debug, Clone, Default, Args, serde::Serialize)]
+#[command(next_help_heading = "Parameter space (LO:HI:N or one value)")]
+pub struct SpaceArgs {
+    /// Friction coefficients μ [default: 0.04:0.12:5]
+    #[arg(long, value_name = "LO:HI:N")]
+    pub frictions: Option<String>,
+    /// Drag areas C_dA, m² [default: 0.279:0.836:3]
+    #[arg(long, value_name = "LO:HI:N")]
+    pub cdas_m2: Option<String>,
+    /// Air densities, kg/m³ [default: 0.85:1.2:2]
+    #[arg(long, value_name = "LO:HI:N")]
+    pub air_densities_kg_m3: Option<String>,
+    /// Horizontal winds, m/s (positive downhill) [default: 0]
+    #[arg(long, value_name = "LO:HI:N", allow_hyphen_values = true)]
+    pub winds_m_s: Option<String>,
+    /// Lift-to-drag ratios [default: 0:0.1:2]
+    #[arg(long, value_name = "LO:HI:N")]
+    pub lift_drag_ratios: Option<String>,
+    /// Rider masses, kg [default: 75]
+    #[arg(long, value_name = "LO:HI:N")]
+    pub masses_kg: Option<String>,
+    /// Rider mass-centre heights above the snow, m [default: 0.9]
+    #[arg(long, value_name = "LO:HI:N")]
+    pub rider_heights_m: Option<String>,
+    /// Pop speeds, m/s [default: -2.6:1.2:5, McNeil's field range]
+    #[arg(long, value_name = "LO:HI:N", allow_hyphen_values = true)]
+    pub pops_m_s: Option<String>,
+    /// Sideways takeoff speeds, m/s [default: 0:1:2]
+    #[arg(long, value_name = "LO:HI:N", allow_hyphen_values = true)]
+    pub lateral_speeds_m_s: Option<String>,
+    /// Start points: approach lengths along the slope, m [default: the jump's own start]; with several,
+    /// the start schedule per snow condition
+    #[arg(long, value_name = "LO:HI:N")]
+    pub approach_lengths_m: Option<String>,
+    /// EFH criterion, m
+    #[arg(long, default_value_t = 1.5, value_name = "M")]
+    pub criterion_m: f64,
+    /// Largest peak radial acceleration v²/R in the transition, g
+    #[arg(long, default_value_t = 2.0, value_name = "G")]
+    pub radial_limit_g: f64,
+    /// Shortest straight takeoff, in seconds of the rider's lip speed (USTPC: 0.3)
+    #[arg(long, default_value_t = 0.3, value_name = "S")]
+    pub straight_takeoff_s: f64,
+    /// No progress bar on stderr
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// The flags of `SpaceArgs` that describe the space (not the criteria).
+const SPACE_FLAGS: [&str; 10] = [
+    "frictions",
+    "cdas-m2",
+    "air-densities-kg-m3",
+    "winds-m-s",
+    "lift-drag-ratios",
+    "masses-kg",
+    "rider-heights-m",
+    "pops-m-s",
+    "lateral-speeds-m-s",
+    "approach-lengths-m",
+];
+
+impl SpaceArgs {
+    fn values(&self) -> [&Option<String>; 10] {
+        [
+            &self.frictions,
+            &self.cdas_m2,
+            &self.air_densities_kg_m3,
+            &self.winds_m_s,
+            &self.lift_drag_ratios,
+            &self.masses_kg,
+            &self.rider_heights_m,
+            &self.pops_m_s,
+            &self.lateral_speeds_m_s,
+            &self.approach_lengths_m,
+        ]
+    }
+
+    /// The first range flag given, if any (for commands where they need another flag).
+    pub fn first_given(&self) -> Option<&'static str> {
+        self.values().iter().zip(SPACE_FLAGS).find(|(v, _)| v.is_some()).map(|(_, f)| f)
+    }
+
+    /// The space: each range flag, else the matching rider flag's single value, else the paper's range.
+    pub fn space(&self, rider: &RiderArgs) -> anyhow::Result<Space> {
+        let mut s = Space::paper();
+        let c = rider.conditions()?;
+        s.conditions.base = c;
+        let pick = |text: &Option<String>,
+                    flag: &str,
+                    range: Range,
+                    pinned: Option<f64>,
+                    into: &mut Axis|
+         -> anyhow::Result<()> {
+            match (text, pinned) {
+                (Some(t), _) => *into = axis(t, flag, range)?,
+                (None, Some(v)) => *into = Axis::fixed(v),
+                (None, None) => {}
+            }
+            Ok(())
+        };
+        let cda_pin = if rider.no_drag { Some(0.0) } else { rider.cda_m2 };
+        let air_pin = (rider.air_density.is_some() || rider.altitude_m.is_some()).then_some(c.air_density_kg_m3);
+        pick(&self.frictions, "frictions", ranges::FRICTION, rider.friction, &mut s.conditions.friction)?;
+        pick(&self.cdas_m2, "cdas-m2", ranges::CDA_M2, cda_pin, &mut s.conditions.cda_m2)?;
+        pick(
+            &self.air_densities_kg_m3,
+            "air-densities-kg-m3",
+            ranges::AIR_DENSITY_KG_M3,
+            air_pin,
+            &mut s.conditions.air_density_kg_m3,
+        )?;
+        pick(&self.winds_m_s, "winds-m-s", ranges::WIND_M_S, rider.wind_m_s, &mut s.conditions.wind_x_m_s)?;
+        pick(
+            &self.lift_drag_ratios,
+            "lift-drag-ratios",
+            ranges::LIFT_DRAG_RATIO,
+            rider.lift_drag_ratio,
+            &mut s.conditions.lift_drag_ratio,
+        )?;
+        pick(&self.masses_kg, "masses-kg", ranges::MASS_KG, rider.mass_kg, &mut s.conditions.mass_kg)?;
+        pick(&self.rider_heights_m, "rider-heights-m", RIDER_HEIGHT_M, None, &mut s.rider_height_m)?;
+        pick(&self.pops_m_s, "pops-m-s", ranges::POP_M_S, None, &mut s.pop_m_s)?;
+        pick(&self.lateral_speeds_m_s, "lateral-speeds-m-s", ranges::LATERAL_M_S, None, &mut s.lateral_speed_m_s)?;
+        if let Some(t) = &self.approach_lengths_m {
+            s.approach_length_m = Some(axis(t, "approach-lengths-m", ranges::LENGTH_M)?);
+        }
+        s.validate().map_err(flag_error)?;
+        Ok(s)
+    }
+
+    /// The criteria, validated with the flags' names.
+    pub fn criteria(&self) -> anyhow::Result<Criteria> {
+        let c = Criteria {
+            efh_max_m: self.criterion_m,
+            transition_radial_max_g: self.radial_limit_g,
+            straight_takeoff_min_s: self.straight_takeoff_s,
+        };
+        for (flag, v) in [
+            ("--criterion-m", self.criterion_m),
+            ("--radial-limit-g", self.radial_limit_g),
+            ("--straight-takeoff-s", self.straight_takeoff_s),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                bail!("{flag}: {v} must be a number > 0");
+            }
+        }
+        Ok(c)
+    }
+}
+
+/// A library error about a space axis, named by its flag.
+fn flag_error(e: Error) -> anyhow::Error {
+    let field = match &e {
+        Error::OutOfRange { field, .. } | Error::NotFinite { field, .. } => *field,
+        _ => return anyhow!(e),
+    };
+    let flag = match field {
+        "friction" => "--frictions",
+        "cda_m2" => "--cdas-m2",
+        "air_density_kg_m3" => "--air-densities-kg-m3",
+        "wind_x_m_s" => "--winds-m-s",
+        "lift_drag_ratio" => "--lift-drag-ratios",
+        "mass_kg" => "--masses-kg",
+        "rider_height_m" => "--rider-heights-m",
+        "pop_m_s" => "--pops-m-s",
+        "lateral_speed_m_s" => "--lateral-speeds-m-s",
+        "approach_length_m" => "--approach-lengths-m",
+        "speed_m_s" => "--speeds-m-s",
+        _ => return anyhow!(e),
+    };
+    anyhow!("{flag}: {e}")
+}
+
+/// Output flags of `envelope`.
+#[derive(Debug, Clone, Args, serde::Serialize)]
+#[command(next_help_heading = "Output")]
+pub struct EnvelopeOutputArgs {
+    /// An EFH map over two parameters, e.g. pop_m_s,friction (repeatable). Names: friction, cda_m2,
+    /// air_density_kg_m3, wind_m_s, lift_drag_ratio, mass_kg, rider_height_m, pop_m_s, lateral_speed_m_s,
+    /// approach_length_m, takeoff_speed_m_s
+    #[arg(long, value_name = "X,Y")]
+    pub map: Vec<String>,
+    /// Write the maps' cells to a CSV file
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Write the maps as an SVG figure (worst EFH per cell, pass/fail, the criterion contour)
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+    /// Print JSON instead of tables
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl EnvelopeOutputArgs {
+    fn maps(&self) -> anyhow::Result<Vec<MapSpec>> {
+        self.map
+            .iter()
+            .map(|m| {
+                let parts: Vec<&str> = m.split(',').map(str::trim).collect();
+                let [x, y] = parts.as_slice() else { bail!("--map: '{m}' is not two parameter names X,Y") };
+                let p = |n: &str| {
+                    Parameter::from_name(n).ok_or_else(|| {
+                        let names: Vec<&str> = Parameter::ALL.iter().map(|p| p.name()).collect();
+                        anyhow!("--map: '{n}' is not a parameter (one of {})", names.join(", "))
+                    })
+                };
+                Ok(MapSpec { x: p(x)?, y: p(y)? })
+            })
+            .collect()
+    }
+}
+
+#[derive(Debug, Args, serde::Serialize)]
+pub struct EnvelopeArgs {
+    #[command(subcommand)]
+    pub form: EnvelopeForm,
+}
+
+#[derive(Debug, Subcommand, serde::Serialize)]
+#[allow(clippy::large_enum_variant)] // parsed once per run
+pub enum EnvelopeForm {
+    /// A constant-EFH jump designed by the `design` flags
+    Design(EnvelopeDesignArgs),
+    /// The paper's tabletop behind the standard approach (Sec. III.B)
+    Tabletop(EnvelopeTabletopArgs),
+    /// A surveyed landing (as `analyze` reads it) with the riders' takeoff speeds
+    Profile(EnvelopeProfileArgs),
+}
+
+#[derive(Debug, Args, serde::Serialize)]
+#[command(allow_negative_numbers = true)]
+pub struct EnvelopeDesignArgs {
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub inputs: DesignInputs,
+    /// Read the design inputs from a TOML file
+    #[arg(long, value_name = "FILE")]
+    pub spec: Option<PathBuf>,
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub space: SpaceArgs,
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub out: EnvelopeOutputArgs,
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub format: ProfileFormatArgs,
+}
+
+#[derive(Debug, Args, serde::Serialize)]
+#[command(allow_negative_numbers = true)]
+pub struct EnvelopeTabletopArgs {
+    /// Takeoff angle θ_T, degrees (positive: rising)
+    #[arg(long, default_value_t = 20.0, value_name = "DEG")]
+    pub takeoff_deg: f64,
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub table: TabletopArgs,
+    /// Approach pitch θ_A, degrees
+    #[arg(long, default_value_t = 15.0, value_name = "DEG")]
+    pub approach_deg: f64,
+    /// The riders' start: approach length along the slope, m (--approach-lengths-m sweeps it)
+    #[arg(long, default_value_t = 100.0, value_name = "M")]
+    pub approach_length_m: f64,
+    /// Transition radius R, m
+    #[arg(long, default_value_t = 15.0, value_name = "M")]
+    pub radius_m: f64,
+    /// Straight takeoff length L_TO, m
+    #[arg(long, default_value_t = 4.0, value_name = "M")]
+    pub takeoff_length_m: f64,
+    /// Landing width, m (the guideline: 3 × the takeoff width)
+    #[arg(long, default_value_t = 12.0, value_name = "M")]
+    pub landing_width_m: f64,
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub space: SpaceArgs,
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub out: EnvelopeOutputArgs,
+}
+
+#[derive(Debug, Args, serde::Serialize)]
+#[command(allow_negative_numbers = true)]
+pub struct EnvelopeProfileArgs {
+    /// Surveyed profile: x,y (takeoff lip at the origin, landing at x > 0) or distance,angle
+    pub file: PathBuf,
+    /// Takeoff angle at the lip, degrees (positive: rising). Default for distance-angle data: the first reading
+    #[arg(long, value_name = "DEG")]
+    pub takeoff_deg: Option<f64>,
+    /// x of the takeoff lip in the file's coordinates (x,y data), m
+    #[arg(long, default_value_t = 0.0, value_name = "X")]
+    pub takeoff_x_m: f64,
+    /// y of the takeoff lip in the file's coordinates (x,y data), m
+    #[arg(long, default_value_t = 0.0, value_name = "Y")]
+    pub takeoff_y_m: f64,
+    /// No-pop takeoff speeds at the lip, m/s, LO:HI:N or one value (the survey has no approach to slide down)
+    #[arg(long, value_name = "LO:HI:N")]
+    pub speeds_m_s: String,
+    /// Landing width, m
+    #[arg(long, default_value_t = 12.0, value_name = "M")]
+    pub landing_width_m: f64,
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub space: SpaceArgs,
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub out: EnvelopeOutputArgs,
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub format: ProfileFormatArgs,
+}
+
+/// A progress bar on stderr that appears only once a run has taken
+/// [`PROGRESS_AFTER`], and never when stderr is not a terminal or with `--quiet`.
+struct Progress {
+    bar: ProgressBar,
+    started: Instant,
+    shown: AtomicBool,
+    enabled: bool,
+}
+
+impl Progress {
+    fn new(total: usize, quiet: bool) -> Self {
+        let bar = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::hidden());
+        if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {eta} left") {
+            bar.set_style(style);
+        }
+        Self {
+            bar,
+            started: Instant::now(),
+            shown: AtomicBool::new(false),
+            enabled: !quiet && std::io::stderr().is_terminal(),
+        }
+    }
+    fn tick(&self, n: usize) {
+        self.bar.inc(n as u64);
+        if self.enabled && !self.shown.load(Ordering::Relaxed) && self.started.elapsed() > PROGRESS_AFTER {
+            self.shown.store(true, Ordering::Relaxed);
+            self.bar.set_draw_target(ProgressDrawTarget::stderr());
+        }
+    }
+    fn finish(&self) {
+        self.bar.finish_and_clear();
+    }
+}
+
+fn run_with_progress(
+    jump: &EnvelopeJump,
+    space: &Space,
+    criteria: &Criteria,
+    maps: &[MapSpec],
+    quiet: bool,
+) -> anyhow::Result<(Envelope, f64)> {
+    let total = case_count(jump, space).map_err(flag_error)?;
+    let p = Progress::new(total, quiet);
+    let t0 = Instant::now();
+    let env = run_envelope(jump, space, criteria, maps, &EnvelopeOptions::default(), &|n| p.tick(n));
+    p.finish();
+    Ok((env.map_err(flag_error)?, t0.elapsed().as_secs_f64()))
+}
+
+pub fn run(a: &EnvelopeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
+    match &a.form {
+        EnvelopeForm::Design(d) => run_design(d, rider, run),
+        EnvelopeForm::Tabletop(t) => run_tabletop(t, rider, run),
+        EnvelopeForm::Profile(p) => run_profile(p, rider, run),
+    }
+}
+
+fn longest(space: &Space) -> Option<f64> {
+    space.approach_length_m.map(|a| a.lo.max(a.hi))
+}
+
+fn run_design(a: &EnvelopeDesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
+    run.check_outputs(&[a.out.csv.as_deref(), a.out.svg.as_deref()])?;
+    let space = a.space.space(rider)?;
+    let criteria = a.space.criteria()?;
+    let maps = a.out.maps()?;
+    let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
+    let d = design_jump(&spec)?;
+    let jump = EnvelopeJump::design(&d, longest(&space)).map_err(flag_error)?;
+    let title = format!(
+        "Envelope of a constant-EFH jump (EFH {} m, takeoff {:.1}°, design speed {:.2} m/s)",
+        d.efh_m,
+        d.takeoff_angle_rad.to_degrees(),
+        d.design_speed_m_s
+    );
+    let (env, secs) = run_with_progress(&jump, &space, &criteria, &maps, a.space.quiet)?;
+    report(&env, &space, &a.out, &title, secs, run)
+}
+
+fn run_tabletop(a: &EnvelopeTabletopArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
+    run.check_outputs(&[a.out.csv.as_deref(), a.out.svg.as_deref()])?;
+    let space = a.space.space(rider)?;
+    let criteria = a.space.criteria()?;
+    let maps = a.out.maps()?;
+    let geometry = StandardTakeoff {
+        approach_pitch_rad: a.approach_deg.to_radians(),
+        approach_length_m: a.approach_length_m,
+        radius_m: a.radius_m,
+        takeoff_angle_rad: a.takeoff_deg.to_radians(),
+        takeoff_length_m: a.takeoff_length_m,
+    };
+    let jump = EnvelopeJump::tabletop(&geometry, &a.table.tabletop(), a.landing_width_m, longest(&space)).map_err(
+        |e| match &e {
+            Error::OutOfRange { field: "landing_width_m", .. } => anyhow!("--landing-width-m: {e}"),
+            _ => anyhow!(e),
+        },
+    )?;
+    let title = format!(
+        "Envelope of a tabletop: lip {} m above a {} m deck, {}° landing, {}° takeoff, {}° approach",
+        a.table.lip_height_m, a.table.deck_m, a.table.landing_deg, a.takeoff_deg, a.approach_deg
+    );
+    let (env, secs) = run_with_progress(&jump, &space, &criteria, &maps, a.space.quiet)?;
+    report(&env, &space, &a.out, &title, secs, run)
+}
+
+fn run_profile(a: &EnvelopeProfileArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
+    run.input_file(&a.file);
+    run.check_outputs(&[a.out.csv.as_deref(), a.out.svg.as_deref()])?;
+    if let Some(flag) = a.space.approach_lengths_m.as_ref().map(|_| "approach-lengths-m") {
+        bail!("--{flag}: a surveyed landing has no approach to start on; its riders' speeds are --speeds-m-s");
+    }
+    if a.space.frictions.is_some() {
+        bail!("--frictions: a surveyed landing has no approach, and friction acts only on the snow before the lip");
+    }
+    let space = a.space.space(rider)?;
+    let criteria = a.space.criteria()?;
+    let maps = a.out.maps()?;
+    let survey =
+        crate::cmd::analyze::read_survey_landing(&a.file, &a.format, (a.takeoff_x_m, a.takeoff_y_m), a.takeoff_deg)?;
+    let speeds = axis(&a.speeds_m_s, "speeds-m-s", ranges::SPEED_M_S)?;
+    let jump = EnvelopeJump::landing_only(survey.takeoff_rad, Arc::new(survey.surface), speeds, a.landing_width_m)
+        .map_err(|e| match &e {
+            Error::OutOfRange { field: "landing_width_m", .. } => anyhow!("--landing-width-m: {e}"),
+            _ => flag_error(e),
+        })?;
+    let title = format!(
+        "Envelope of the surveyed landing {} (takeoff {:.1}°)",
+        a.file.display(),
+        survey.takeoff_rad.to_degrees()
+    );
+    let (env, secs) = run_with_progress(&jump, &space, &criteria, &maps, a.space.quiet)?;
+    report(&env, &space, &a.out, &title, secs, run)
+}
+
+/// The envelope as JSON: the library's result with degrees and names added.
+pub fn envelope_json(env: &Envelope, space: &Space) -> anyhow::Result<Value> {
+    let mut v = serde_json::to_value(env)?;
+    v["space"] = serde_json::to_value(space)?;
+    if let Some(s) = &env.start_schedule {
+        v["start_schedule"] = serde_json::to_value(&s.bands)?;
+        v["start_points_per_friction"] = serde_json::to_value(&s.per_friction)?;
+        v["single_start"] = json!(s.single_start);
+        v["frictions_without_start"] = json!(s.frictions_without_start);
+    }
+    Ok(v)
+}
+
+fn describe(p: &Parameters) -> String {
+    let mut s = format!(
+        "μ {:.3}, C_dA {:.3} m², ρ {:.3} kg/m³, wind {:.2} m/s, lift/drag {:.3}, {:.0} kg, height {:.2} m, pop {:.2} m/s, sideways {:.2} m/s",
+        p.friction,
+        p.cda_m2,
+        p.air_density_kg_m3,
+        p.wind_m_s,
+        p.lift_drag_ratio,
+        p.mass_kg,
+        p.rider_height_m,
+        p.pop_m_s,
+        p.lateral_speed_m_s
+    );
+    if let Some(l) = p.approach_length_m {
+        s += &format!(", start {l:.1} m");
+    }
+    if let Some(v) = p.takeoff_speed_m_s {
+        s += &format!(", takeoff {v:.2} m/s");
+    }
+    s
+}
+
+/// Prints the envelope (JSON or tables) and stages the map files.
+fn report(
+    env: &Envelope,
+    space: &Space,
+    out: &EnvelopeOutputArgs,
+    title: &str,
+    secs: f64,
+    run: &mut Run,
+) -> anyhow::Result<()> {
+    if env.pass_fraction < 1.0 {
+        if let Some(b) = env.binding() {
+            run.warn(format!(
+                "{:.1} % of the cases fail at least one criterion; {} binds (passes {:.1} %)",
+                100.0 * (1.0 - env.pass_fraction),
+                b.name.name(),
+                100.0 * b.pass_fraction
+            ));
+        }
+    }
+    if let Some(path) = &out.csv {
+        let mut rows = Vec::new();
+        for (i, m) in env.maps.iter().enumerate() {
+            for (iy, y) in m.y_values.iter().enumerate() {
+                for (ix, x) in m.x_values.iter().enumerate() {
+                    rows.push(vec![
+                        (i + 1).to_string(),
+                        m.x.name().to_string(),
+                        parkjump_io::csv_number(Some(*x)),
+                        m.y.name().to_string(),
+                        parkjump_io::csv_number(Some(*y)),
+                        parkjump_io::csv_number(m.worst_efh_m[iy][ix]),
+                        parkjump_io::csv_number(Some(m.pass_fraction[iy][ix])),
+                    ]);
+                }
+            }
+        }
+        run.csv(path, &["map", "x_parameter", "x", "y_parameter", "y", "worst_efh_m", "pass_fraction"], rows)?;
+    }
+    if let Some(path) = &out.svg {
+        if env.maps.is_empty() {
+            bail!("--svg draws the maps: give at least one --map X,Y");
+        }
+        run.file(path, map_figure(env, title).to_svg().as_bytes())?;
+    }
+    if out.json {
+        let mut v = envelope_json(env, space)?;
+        v["computed_in_s"] = json!(secs);
+        run.print_json(v);
+        return Ok(());
+    }
+    println!("{title}\n{}", summary(env, secs).render());
+    print!("{}", criteria_table(env).render());
+    if let Some(s) = &env.start_schedule {
+        println!("\nStart points per snow condition (approach length along the slope)");
+        let mut t = Table::new(&["friction", "passing approach lengths (m)"]);
+        for f in &s.per_friction {
+            t.row(vec![
+                format!("{:.3}", f.friction),
+                match (f.approach_length_low_m, f.approach_length_high_m) {
+                    (Some(a), Some(b)) => format!("{a:.1} to {b:.1}"),
+                    _ => "none".into(),
+                },
+            ]);
+        }
+        print!("{}", t.render());
+        let mut t = Table::new(&["friction from", "to", "mark the start at (m)", "start above the lip (m)"]);
+        for b in &s.bands {
+            t.row(vec![
+                format!("{:.3}", b.friction_low),
+                format!("{:.3}", b.friction_high),
+                format!("{:.1}", b.marked_approach_length_m),
+                format!("{:.2}", b.marked_start_height_above_lip_m),
+            ]);
+        }
+        println!(
+            "{}",
+            if s.single_start {
+                "One start serves every friction:".to_string()
+            } else {
+                format!("No single start serves every friction: {} marked starts", s.bands.len())
+            }
+        );
+        print!("{}", t.render());
+    }
+    for m in &env.maps {
+        println!("\nWorst EFH (m) over {} (columns) and {} (rows); * marks cells where every case passes", m.x, m.y);
+        let mut header = vec![format!("{} \\ {}", m.y, m.x)];
+        header.extend(m.x_values.iter().map(|x| format!("{x:.3}")));
+        let refs: Vec<&str> = header.iter().map(String::as_str).collect();
+        let mut t = Table::new(&refs);
+        for (iy, y) in m.y_values.iter().enumerate() {
+            let mut row = vec![format!("{y:.3}")];
+            row.extend((0..m.x_values.len()).map(|ix| {
+                let mark = if m.pass_fraction[iy][ix] == 1.0 { "*" } else { "" };
+                m.worst_efh_m[iy][ix].map_or("-".into(), |e| format!("{e:.2}{mark}"))
+            }));
+            t.row(row);
+        }
+        print!("{}", t.render());
+    }
+    Ok(())
+}
+
+fn summary(env: &Envelope, secs: f64) -> KeyValues {
+    let mut kv = KeyValues::new();
+    kv.text("cases", env.cases.to_string())
+        .text("pass every criterion", format!("{} ({:.1} %)", env.passed, 100.0 * env.pass_fraction));
+    let r = &env.ranges;
+    let range = |kv: &mut KeyValues, name: &str, r: Option<parkjump::envelope::Range>, unit: &str| {
+        if let Some(r) = r {
+            kv.text(name, format!("{:.2} to {:.2} {unit}", r.min, r.max));
+        }
+    };
+    range(&mut kv, "takeoff speeds", r.takeoff_speed_m_s, "m/s");
+    range(&mut kv, "transition peak v²/R", r.transition_g, "g");
+    range(&mut kv, "jump distance (landing x)", r.landing_x_m, "m");
+    range(&mut kv, "EFH", r.efh_m, "m");
+    range(&mut kv, "sideways landing offset", r.lateral_offset_m, "m");
+    range(&mut kv, "flight time", r.flight_time_s, "s");
+    kv.num("computed in", secs * 1e3, 1, "ms");
+    kv
+}
+
+fn criteria_table(env: &Envelope) -> Table {
+    let mut t = Table::new(&["criterion", "pass %", "worst", "limit", "margin", "worst case"]);
+    for c in &env.criteria {
+        let w = c.worst.as_ref();
+        let num = |v: Option<f64>| v.map_or("-".into(), |v| format!("{v:.3} {}", c.unit));
+        t.row(vec![
+            c.name.name().into(),
+            format!("{:.1}", 100.0 * c.pass_fraction),
+            num(w.and_then(|w| w.value)),
+            num(w.and_then(|w| w.limit)),
+            num(w.and_then(|w| w.margin)),
+            w.map_or(String::new(), |w| match &w.failure {
+                Some(f) => format!("{} ({f})", describe(&w.parameters)),
+                None => describe(&w.parameters),
+            }),
+        ]);
+    }
+    t
+}
+
+/// For one row of a map, the x where the worst EFH crosses the criterion
+/// (linear between cells), in order.
+fn crossings(m: &Map, iy: usize) -> Vec<f64> {
+    let c = m.criterion_m;
+    let row = &m.worst_efh_m[iy];
+    let mut out = Vec::new();
+    for ix in 1..row.len() {
+        if let (Some(a), Some(b)) = (row[ix - 1], row[ix]) {
+            if (a - c) * (b - c) < 0.0 {
+                let (x0, x1) = (m.x_values[ix - 1], m.x_values[ix]);
+                out.push(x0 + (x1 - x0) * (c - a) / (b - a));
+            }
+        }
+    }
+    out
+}
+
+/// Each map: the worst EFH against the x parameter for every y value, with
+/// the criterion; and the (x, y) plane with each cell's verdict and the
+/// contour where the worst EFH reaches the criterion.
+fn map_figure(env: &Envelope, title: &str) -> Figure {
+    let mut charts = Vec::new();
+    for m in &env.maps {
+        let mut lines = Chart::new("", m.x.name(), "worst EFH (m)").hline(
+            m.criterion_m,
+            format!("{} m criterion", m.criterion_m),
+            Color::BLACK,
+        );
+        let step = (m.y_values.len() / 6).max(1);
+        for (j, iy) in (0..m.y_values.len()).step_by(step).enumerate() {
+            let pts: Vec<(f64, f64)> =
+                m.x_values.iter().zip(&m.worst_efh_m[iy]).filter_map(|(x, e)| e.map(|e| (*x, e))).collect();
+            lines = lines.line(format!("{} = {:.3}", m.y, m.y_values[iy]), pts, Color::palette(j));
+        }
+        let mut pass = Vec::new();
+        let mut efh_ok = Vec::new();
+        let mut over = Vec::new();
+        for (iy, y) in m.y_values.iter().enumerate() {
+            for (ix, x) in m.x_values.iter().enumerate() {
+                let p = (*x, *y);
+                match m.worst_efh_m[iy][ix] {
+                    _ if m.pass_fraction[iy][ix] == 1.0 => pass.push(p),
+                    Some(e) if e <= m.criterion_m => efh_ok.push(p),
+                    _ => over.push(p),
+                }
+            }
+        }
+        let contour: Vec<(f64, f64)> = (0..m.y_values.len())
+            .flat_map(|iy| crossings(m, iy).into_iter().map(move |x| (x, iy)))
+            .map(|(x, iy)| (x, m.y_values[iy]))
+            .collect();
+        let verdict = format!("{} cases, {:.1} % pass every criterion", env.cases, 100.0 * env.pass_fraction);
+        let mut plane = Chart::new(verdict, m.x.name(), m.y.name())
+            .markers("every case passes", pass, Color(40, 150, 60))
+            .markers("EFH within the criterion, another criterion fails", efh_ok, Color(230, 150, 30))
+            .markers(format!("worst EFH over {} m", m.criterion_m), over, Color(200, 40, 40));
+        if !contour.is_empty() {
+            plane = plane.line(format!("worst EFH = {} m", m.criterion_m), contour, Color::BLACK);
+        }
+        charts.push(lines);
+        charts.push(plane);
+    }
+    Figure::new("Envelope: the worst EFH over the other parameters, per cell", title, charts)
+}
+
+/// `design --for-envelope`: the cheapest design whose own envelope passes.
+pub fn run_for_envelope(
+    spec: &JumpSpec,
+    space_args: &SpaceArgs,
+    snow_budget_m3: Option<f64>,
+    rider: &RiderArgs,
+    json: bool,
+    design_json: impl Fn(&JumpSpec, &parkjump::design::jump::JumpDesign) -> anyhow::Result<Value>,
+    run: &mut Run,
+) -> anyhow::Result<()> {
+    if space_args.approach_lengths_m.is_some() {
+        bail!("--approach-lengths-m: a design search starts every rider at the top of each candidate's approach");
+    }
+    if let Some(b) = snow_budget_m3 {
+        if !(b.is_finite() && b > 0.0) {
+            bail!("--snow-budget-m3: {b} must be a number > 0");
+        }
+    }
+    let space = space_args.space(rider)?;
+    let criteria = space_args.criteria()?;
+    let options = SearchOptions { snow_budget_m3, ..SearchOptions::default() };
+    let t0 = Instant::now();
+    let s = design_for_envelope(spec, &space, &criteria, &options).map_err(flag_error)?;
+    let secs = t0.elapsed().as_secs_f64();
+    let chosen = match (&s.outcome, &s.chosen) {
+        (SearchOutcome::Chosen, Some(c)) => c,
+        (SearchOutcome::NothingPasses(b), _) => bail!("{}", b.message),
+        (SearchOutcome::Chosen, None) => bail!("the design search chose nothing"),
+    };
+    if json {
+        let mut v = design_json(&chosen.spec, &chosen.design)?;
+        v["envelope"] = envelope_json(&chosen.envelope, &space)?;
+        v["alternatives"] = serde_json::to_value(&s.alternatives)?;
+        v["search"] = json!({
+            "tried": s.tried,
+            "built": s.built,
+            "snow_budget_m3": snow_budget_m3,
+            "computed_in_s": secs,
+            "margins": chosen.margins,
+        });
+        run.print_json(v);
+        return Ok(());
+    }
+    let d = &chosen.design;
+    let mut kv = KeyValues::new();
+    kv.text("designs tried", format!("{} ({} could be built)", s.tried, s.built))
+        .num("takeoff angle", d.takeoff_angle_rad.to_degrees(), 1, "°")
+        .num("design EFH", d.efh_m, 2, "m")
+        .num("design pop", chosen.design_pop_m_s, 2, "m/s")
+        .num("transition radius", d.transition_radius_m, 1, "m")
+        .num("approach length", d.approach_length_m, 1, "m")
+        .num("design speed", d.design_speed_m_s, 2, "m/s")
+        .num("jump length", d.jump_length_m, 2, "m")
+        .num("snow volume", d.snow_volume_m3, 0, "m³")
+        .num("computed in", secs, 2, "s");
+    println!("Cheapest constant-EFH design that passes every case of the envelope\n{}", kv.render());
+    println!("Its envelope ({} cases, {:.1} % pass)", chosen.envelope.cases, 100.0 * chosen.envelope.pass_fraction);
+    print!("{}", criteria_table(&chosen.envelope).render());
+    println!("\nRunners-up (passing designs not beaten on snow, jump length and worst EFH together)");
+    let mut t = Table::new(&[
+        "takeoff (°)",
+        "EFH (m)",
+        "pop (m/s)",
+        "R (m)",
+        "approach (m)",
+        "snow (m³)",
+        "jump (m)",
+        "worst EFH (m)",
+    ]);
+    for c in &s.alternatives {
+        t.row(vec![
+            format!("{:.1}", c.takeoff_deg),
+            format!("{:.2}", c.efh_m),
+            format!("{:.2}", c.design_pop_m_s),
+            format!("{:.1}", c.transition_radius_m),
+            format!("{:.1}", c.approach_length_m),
+            format!("{:.0}", c.snow_volume_m3),
+            format!("{:.2}", c.jump_length_m),
+            c.worst_efh_m.map_or("-".into(), |e| format!("{e:.2}")),
+        ]);
+    }
+    print!("{}", t.render());
+    Ok(())
+}
