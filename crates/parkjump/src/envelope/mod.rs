@@ -193,6 +193,28 @@ mod tests {
     }
 
     #[test]
+    fn envelope_flight_tolerance_changes_nothing_a_criterion_can_see() {
+        // Drag, lift, pop, a tall rider: the envelope's 1e-6 flights against 1e-8 ones.
+        let (geo, table) = paper_tabletop();
+        let mut space = Space::paper();
+        space.conditions.friction = Axis { lo: 0.04, hi: 0.12, count: 2 };
+        space.conditions.air_density_kg_m3 = Axis::fixed(0.9);
+        space.pop_m_s = Axis { lo: -2.6, hi: 1.2, count: 3 };
+        let jump = EnvelopeJump::tabletop(&geo, &table, 12.0, None).unwrap();
+        let fine = EnvelopeOptions { flight: crate::motion::flight::FlightOptions::default(), ..Default::default() };
+        let a = run_envelope(&jump, &space, &Criteria::default(), &[], &EnvelopeOptions::default(), &quiet).unwrap();
+        let b = run_envelope(&jump, &space, &Criteria::default(), &[], &fine, &quiet).unwrap();
+        let (ra, rb) = (a.ranges, b.ranges);
+        for (x, y) in
+            [(ra.landing_x_m, rb.landing_x_m), (ra.efh_m, rb.efh_m), (ra.lateral_offset_m, rb.lateral_offset_m)]
+        {
+            let (x, y) = (x.unwrap(), y.unwrap());
+            assert!((x.min - y.min).abs() < 1e-3 && (x.max - y.max).abs() < 1e-3, "{x:?} vs {y:?}");
+        }
+        assert_eq!(a.passed, b.passed);
+    }
+
+    #[test]
     fn bad_spaces_are_errors_naming_the_parameter() {
         let (geo, table) = paper_tabletop();
         let jump = EnvelopeJump::tabletop(&geo, &table, 12.0, None).unwrap();

@@ -28,12 +28,28 @@ const STRAIGHT_TAKEOFF_TOL_S: f64 = 1e-4;
 const TRANSITION_G_TOL_REL: f64 = 1e-4;
 
 /// Numerical settings of an envelope run.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EnvelopeOptions {
     /// Slides down the approach.
     pub slide: SlideOptions,
     /// Flights.
     pub flight: FlightOptions,
+}
+
+/// Flight tolerances of an envelope (relative and absolute, m and m/s):
+/// looser than a single flight's 1e-8 because an envelope asks only whether
+/// each case meets criteria stated to a centimetre (EFH 1.5 m, a landing
+/// zone, a width): at 1e-6 the landing point moves by well under a millimetre
+/// and the EFH by about 1e-4 m, with about half the integration steps.
+pub const ENVELOPE_FLIGHT_TOL: f64 = 1e-6;
+
+impl Default for EnvelopeOptions {
+    fn default() -> Self {
+        let mut flight = FlightOptions::default();
+        flight.ode.rtol = ENVELOPE_FLIGHT_TOL;
+        flight.ode.atol = ENVELOPE_FLIGHT_TOL;
+        Self { slide: SlideOptions::default(), flight }
+    }
 }
 
 /// One criterion, named as in the JSON.

@@ -143,23 +143,28 @@ impl<P: Profile> OffsetProfile<P> {
         self.height_m
     }
 
-    /// Foot point on piece `[a, b]` for offset x `x`: x_f − h sin α(x_f) = x.
-    fn foot(&self, a: f64, b: f64, x: f64) -> f64 {
+    /// Foot point on piece `[a, b]` for offset x `x` (x_f − h sin α(x_f) = x)
+    /// and the snow there. Newton from the one-step guess; the residual is
+    /// checked at each evaluation, so a straight piece costs two evaluations.
+    fn foot(&self, a: f64, b: f64, x: f64) -> (f64, SurfacePoint) {
         let h = self.height_m;
         let mut f = (x + h * slope_sin(self.base.slope(x.clamp(a, b)))).clamp(a, b);
+        let mut p = self.base.eval(f);
         for _ in 0..MAX_NEWTON {
-            let p = self.base.eval(f);
-            // d/dx_f (x_f − h sin α) = 1 − hκ (κ the signed curvature).
-            let stretch = (1.0 - h * p.curvature_per_m).max(MIN_STRETCH);
-            let step = (f - h * slope_sin(p.slope) - x) / stretch;
-            let next = (f - step).clamp(a, b);
-            let step = f - next;
-            f = next;
-            if step.abs() < FOOT_TOL_M {
+            let residual = f - h * slope_sin(p.slope) - x;
+            if residual.abs() < FOOT_TOL_M {
                 break;
             }
+            // d/dx_f (x_f − h sin α) = 1 − hκ (κ the signed curvature).
+            let stretch = (1.0 - h * p.curvature_per_m).max(MIN_STRETCH);
+            let next = (f - residual / stretch).clamp(a, b);
+            if next == f {
+                break; // held at the piece's end
+            }
+            f = next;
+            p = self.base.eval(f);
         }
-        f
+        (f, p)
     }
 
     /// (offset point, foot x) of the highest piece over `x`.
@@ -169,8 +174,7 @@ impl<P: Profile> OffsetProfile<P> {
         for piece in &self.pieces {
             let cand = match *piece {
                 Piece::Parallel { a, b, xa, xb } if x >= xa && x <= xb => {
-                    let f = self.foot(a, b, x);
-                    let p = self.base.eval(f);
+                    let (f, p) = self.foot(a, b, x);
                     let k = p.curvature_per_m;
                     let c = 1.0 / (1.0 + p.slope * p.slope).sqrt();
                     let point = SurfacePoint {
