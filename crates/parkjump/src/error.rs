@@ -137,6 +137,206 @@ pub enum Error {
         /// Independent variable reached.
         at: f64,
     },
+    /// The integrator's step shrank to rounding level without meeting the
+    /// tolerance (a singular or discontinuous right-hand side); not a step
+    /// count, see [`Error::StepLimit`].
+    #[error(
+        "integration stalled at t = {at}: the step shrank to {step:.1e} without meeting the tolerance (the equations \
+         are singular or jump there); check the input near that point or loosen the tolerance"
+    )]
+    StepSizeUnderflow {
+        /// The step that was too small.
+        step: f64,
+        /// Independent variable reached.
+        at: f64,
+    },
+    /// The takeoff does not rise relative to the approach.
+    #[error(
+        "the takeoff angle {:.2}° does not rise relative to the approach pitch {:.2}°: the takeoff must rise; \
+         give a takeoff angle above {:.2}°",
+        .takeoff_angle_rad.to_degrees(), .approach_pitch_rad.to_degrees(), (-.approach_pitch_rad).to_degrees()
+    )]
+    TakeoffBelowSlope {
+        /// θ_T, rad (positive rising).
+        takeoff_angle_rad: f64,
+        /// The approach pitch, rad (positive descending).
+        approach_pitch_rad: f64,
+    },
+    /// The design EFH is not below the lip's height above the ground.
+    #[error(
+        "EFH h = {efh_m} m is too large for the slope: the lip stands only {lip_height_m:.2} m above the ground, and \
+         the constant-EFH surface starts near h below the lip; lower h below {lip_height_m:.2} m"
+    )]
+    EfhTooLargeForLip {
+        /// h, m.
+        efh_m: f64,
+        /// The lip's height above the ground below it, m.
+        lip_height_m: f64,
+    },
+    /// The designed landing would dip below the ground (a cut).
+    #[error(
+        "EFH h = {efh_m} m is too large for the slope at a {:.1}° takeoff: the landing would lie {depth_m:.2} m below \
+         the ground at x = {x_from_lip_m:.2} m from the lip (the lip stands {lip_height_m:.2} m above the ground); \
+         lower h, or raise the takeoff angle or the lip",
+        .takeoff_angle_rad.to_degrees()
+    )]
+    LandingBelowGround {
+        /// h, m.
+        efh_m: f64,
+        /// θ_T, rad.
+        takeoff_angle_rad: f64,
+        /// How far below the ground, m.
+        depth_m: f64,
+        /// Where, from the lip, m.
+        x_from_lip_m: f64,
+        /// The lip's height above the ground, m.
+        lip_height_m: f64,
+    },
+    /// No landing up to a point leaves room for the bucket.
+    #[error(
+        "the bucket does not fit after any landing between the lip and x = {up_to_x_from_lip_m:.2} m: the design EFH \
+         h = {efh_m} m puts the landing too close to the ground below the lip at {design_speed_m_s:.2} m/s; lower h, \
+         lower the takeoff angle or raise landing_transition_max_normal_g ({max_normal_g} g)"
+    )]
+    BucketDoesNotFit {
+        /// The farthest landing tried, from the lip, m.
+        up_to_x_from_lip_m: f64,
+        /// h, m.
+        efh_m: f64,
+        /// Design speed, m/s.
+        design_speed_m_s: f64,
+        /// The bucket's N/(mg) limit.
+        max_normal_g: f64,
+    },
+    /// The landing is not steeper than the ground it should turn onto.
+    #[error(
+        "the landing at x = {x_from_lip_m:.2} m from the lip descends at {:.2}°, no steeper than the parent ({:.2}°): \
+         it would need a convex roll-over, not a bucket; use a steeper h or takeoff angle",
+        .landing_pitch_rad.to_degrees(), .ground_pitch_rad.to_degrees()
+    )]
+    LandingNotSteeperThanGround {
+        /// Where, from the lip, m.
+        x_from_lip_m: f64,
+        /// The landing's pitch there, rad (positive descending).
+        landing_pitch_rad: f64,
+        /// The ground's pitch, rad (positive descending).
+        ground_pitch_rad: f64,
+    },
+    /// The bucket cannot be joined tangentially to a curved terrain.
+    #[error(
+        "the landing transition cannot be joined tangentially to the terrain near x = {near_x_from_lip_m:.2} m from \
+         the lip (the terrain curves too much there for a {radius_m:.1} m bucket radius); smooth the terrain there or \
+         change landing_transition_max_normal_g"
+    )]
+    BucketCannotJoinTerrain {
+        /// Where, from the lip, m.
+        near_x_from_lip_m: f64,
+        /// The bucket radius, m.
+        radius_m: f64,
+    },
+    /// The design path never gets fast enough for the design EFH.
+    #[error(
+        "no constant-EFH landing holds h = {efh_m} m on the design path at {design_speed_m_s:.2} m/s before it meets \
+         the ground {ground_x_from_lip_m:.2} m from the lip: the rider never falls far enough for that EFH; lower h or \
+         raise the design speed"
+    )]
+    DesignPathTooSlowForEfh {
+        /// h, m.
+        efh_m: f64,
+        /// Design speed, m/s.
+        design_speed_m_s: f64,
+        /// Where the design path meets the ground, from the lip, m.
+        ground_x_from_lip_m: f64,
+    },
+    /// Every member on the design path is steeper than the buildable pitch.
+    #[error(
+        "every constant-EFH landing on the design path between {from_x_m:.2} m and {to_x_m:.2} m from the lip is \
+         steeper than the buildable pitch {:.1}°: raise the buildable pitch or lower the takeoff angle",
+        .buildable_pitch_rad.to_degrees()
+    )]
+    MembersSteeperThanBuildable {
+        /// Nearest landing tried, from the lip, m.
+        from_x_m: f64,
+        /// Farthest, m.
+        to_x_m: f64,
+        /// The buildable pitch, rad.
+        buildable_pitch_rad: f64,
+    },
+    /// The jump does not fit the space box at any takeoff angle tried.
+    #[error(
+        "even at a takeoff angle of {:.1}° {}: enlarge the space box by that much, or shorten the approach (now \
+         {approach_length_m} m) to lower the design speed ({design_speed_m_s:.2} m/s)",
+        .takeoff_angle_rad.to_degrees(),
+        space_box_shortfall(*.needed_x_m, *.max_x_m, *.snow_depth_m, *.max_snow_depth_m)
+    )]
+    SpaceBoxNotMet {
+        /// The lowest takeoff angle tried, rad.
+        takeoff_angle_rad: f64,
+        /// Where the landing rejoins the ground there, from the lip, m.
+        needed_x_m: f64,
+        /// The space box's limit, from the lip, m.
+        max_x_m: f64,
+        /// The deepest snow there, m.
+        snow_depth_m: f64,
+        /// The space box's depth limit, m.
+        max_snow_depth_m: Option<f64>,
+        /// Approach length, m.
+        approach_length_m: f64,
+        /// Design speed, m/s.
+        design_speed_m_s: f64,
+    },
+    /// Lowering the takeoff angle to fit the space box made the design fail.
+    #[error(
+        "at a takeoff angle of {:.1}° the landing needs x up to {needed_x_m:.2} m from the lip against the space box's \
+         max_x_m = {max_x_m} m (snow depth {snow_depth_m:.2} m); lowering the takeoff angle to {:.1}° does not help \
+         ({cause}): enlarge the space box or shorten the approach (now {approach_length_m} m)",
+        .takeoff_angle_rad.to_degrees(), .lowered_to_rad.to_degrees()
+    )]
+    SpaceBoxLoweringFails {
+        /// The last takeoff angle that designed, rad.
+        takeoff_angle_rad: f64,
+        /// Where its landing rejoins the ground, from the lip, m.
+        needed_x_m: f64,
+        /// The space box's limit, m.
+        max_x_m: f64,
+        /// Its deepest snow, m.
+        snow_depth_m: f64,
+        /// The next, lower angle tried, rad.
+        lowered_to_rad: f64,
+        /// Why that one failed.
+        cause: Box<Error>,
+        /// Approach length, m.
+        approach_length_m: f64,
+    },
+    /// A comparison tabletop that does not fit the design's slope.
+    #[error(
+        "a tabletop with H = {lip_height_m} m and D = {deck_m} m does not fit: the design path meets the ground at \
+         {ground_x_from_lip_m:.2} m from the lip, and the deck must lie above the ground; shorten the deck or lower H"
+    )]
+    TabletopDoesNotFit {
+        /// H, m.
+        lip_height_m: f64,
+        /// D, m.
+        deck_m: f64,
+        /// Where the design path meets the ground, from the lip, m.
+        ground_x_from_lip_m: f64,
+    },
+    /// A search that scanned its whole interval without a solution.
+    #[error("no {what} between {low:.4} and {high:.4} {unit} {goal}")]
+    NoSolutionInBracket {
+        /// What was searched for, in the user's words (e.g. "approach length").
+        what: &'static str,
+        /// The input the search varies (a spec field, for the CLI to map to its flag).
+        field: &'static str,
+        /// Low end searched.
+        low: f64,
+        /// High end searched.
+        high: f64,
+        /// Unit of `low` and `high`.
+        unit: &'static str,
+        /// What it should achieve, with the numbers (e.g. "puts the start 20 m above the lip").
+        goal: String,
+    },
     /// A root or shooting solve that found no answer.
     #[error("{what}: {reason}")]
     NoSolution {
@@ -148,6 +348,42 @@ pub enum Error {
     /// Inconsistent geometry or design constraints.
     #[error("{0}")]
     Infeasible(String),
+}
+
+/// The space-box shortfall in words: by how much x and/or depth are over.
+fn space_box_shortfall(needed_x_m: f64, max_x_m: f64, snow_depth_m: f64, max_snow_depth_m: Option<f64>) -> String {
+    let mut what = Vec::new();
+    let over_x = needed_x_m - max_x_m;
+    if over_x > 0.0 {
+        what.push(format!(
+            "the landing needs x up to {needed_x_m:.2} m from the lip, {over_x:.2} m more than the space box's \
+             max_x_m = {max_x_m} m"
+        ));
+    }
+    if let Some(over) = max_snow_depth_m.map(|m| snow_depth_m - m).filter(|&o| o > 0.0) {
+        what.push(format!("the snow is {snow_depth_m:.2} m deep, {over:.2} m more than max_snow_depth_m"));
+    }
+    what.join(" and ")
+}
+
+impl Error {
+    /// The input an error is about, as a spec field name (`efh_m`,
+    /// `takeoff_deg`, `space_box.max_x_m`, …), for front ends that name their
+    /// own flags; `None` when the error is not about one input.
+    pub fn field(&self) -> Option<&'static str> {
+        Some(match self {
+            Self::NotFinite { field, .. } | Self::OutOfRange { field, .. } => field,
+            Self::NoSolutionInBracket { field, .. } => field,
+            Self::TakeoffBelowSlope { .. } | Self::MembersSteeperThanBuildable { .. } => "takeoff_deg",
+            Self::EfhTooLargeForLip { .. } | Self::LandingBelowGround { .. } | Self::DesignPathTooSlowForEfh { .. } => {
+                "efh_m"
+            }
+            Self::BucketDoesNotFit { .. } | Self::BucketCannotJoinTerrain { .. } => "landing_transition_max_normal_g",
+            Self::SpaceBoxNotMet { .. } | Self::SpaceBoxLoweringFails { .. } => "space_box.max_x_m",
+            Self::LeavesSnowBeforeLip { .. } => "design_speed_override_m_s",
+            _ => return None,
+        })
+    }
 }
 
 /// Checks that `value` is finite, naming `field` otherwise.

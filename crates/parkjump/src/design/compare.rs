@@ -8,9 +8,10 @@
 //! deck-side value, `conventions.md`).
 
 use crate::design::jump::{efh_at_m, JumpDesign};
+use crate::design::MAX_LANDING_X_M;
 use crate::error::{positive, Error, Result};
+use crate::numerics::bracket::first_root;
 use crate::numerics::quadrature::simpson;
-use crate::numerics::root::brent;
 use crate::surfaces::Profile;
 use serde::Serialize;
 
@@ -68,12 +69,19 @@ pub struct Comparison {
     pub tabletop_under_criterion_m: Vec<(f64, f64)>,
 }
 
+/// Where the design-path search starts, m from the lip (the path starts on the lip).
+const PATH_START_X_M: f64 = 1e-6;
+/// Scan step for the design path's ground crossing, m (finer than any park feature).
+const SCAN_STEP_M: f64 = 0.5;
+/// Root tolerance in x, m.
+const X_TOL_M: f64 = 1e-10;
+
 /// Compares `design` with a tabletop on its takeoff (Fig. 11).
 ///
 /// # Errors
 /// Non-positive H or D or criterion ([`Error::OutOfRange`]); a deck that does not
 /// reach the design path's ground point, or lies below the ground
-/// ([`Error::Infeasible`]).
+/// ([`Error::TabletopDoesNotFit`]).
 pub fn compare_with_tabletop(design: &JumpDesign, tabletop: &TabletopSpec) -> Result<Comparison> {
     let (hh, dd) =
         (positive("tabletop lip_height_m", tabletop.lip_height_m)?, positive("tabletop deck_m", tabletop.deck_m)?);
@@ -85,22 +93,17 @@ pub fn compare_with_tabletop(design: &JumpDesign, tabletop: &TabletopSpec) -> Re
     let ground = |x: f64| design.ground_y_m(lx + x) - ly;
     let path = |x: f64| x * theta.tan() - g * x * x / (2.0 * v * v * theta.cos().powi(2));
     let gap = |x: f64| path(x) - ground(x);
-    let mut a = 1e-6;
-    let xg = loop {
-        let b = a + 0.5;
-        if gap(b) <= 0.0 {
-            break brent(gap, a, b, gap(a), gap(b), 1e-10)?;
-        }
-        if b > 300.0 {
-            return Err(Error::Infeasible("the design path does not meet the ground within 300 m".into()));
-        }
-        a = b;
-    };
+    let xg =
+        first_root(gap, PATH_START_X_M, MAX_LANDING_X_M, SCAN_STEP_M, X_TOL_M)?.ok_or(Error::NoSolutionInBracket {
+            what: "crossing of the parent ground by the design path",
+            field: "efh_m",
+            low: PATH_START_X_M,
+            high: MAX_LANDING_X_M,
+            unit: "m from the lip",
+            goal: String::new(),
+        })?;
     if xg <= dd || -hh <= ground(dd) {
-        return Err(Error::Infeasible(format!(
-            "a tabletop with H = {hh} m and D = {dd} m does not fit: the design path meets the ground at {xg:.2} m \
-             from the lip, and the deck must lie above the ground"
-        )));
+        return Err(Error::TabletopDoesNotFit { lip_height_m: hh, deck_m: dd, ground_x_from_lip_m: xg });
     }
     let pitch = ((-hh - ground(xg)) / (xg - dd)).atan();
     let tt = |x: f64| if x < dd { -hh } else { -hh - pitch.tan() * (x - dd) };

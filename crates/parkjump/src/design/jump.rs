@@ -38,7 +38,7 @@
 //! 5. **Space box**: if the bucket cannot end inside [`SpaceBox`], the takeoff
 //!    angle is lowered one degree at a time (Sec. V: "it is always possible,
 //!    by decreasing the takeoff angle, …"), at most down to
-//!    [`MIN_TAKEOFF_ANGLE_RAD`]; failing that, [`Error::Infeasible`] says by
+//!    [`MIN_TAKEOFF_ANGLE_RAD`]; failing that, [`Error::SpaceBoxNotMet`] says by
 //!    how much to relax which constraint.
 //!
 //! # Snow
@@ -221,28 +221,36 @@ impl JumpDesign {
 ///
 /// # Errors
 /// [`JumpSpec::validate`]'s errors; [`Error::RiderStops`] if the design rider
-/// cannot reach the lip; [`Error::Infeasible`] when h is too large for the lip
-/// height, the bucket cannot fit, or the space box cannot be met at any takeoff
-/// angle down to [`MIN_TAKEOFF_ANGLE_RAD`] (naming the shortfall).
+/// cannot reach the lip and [`Error::LeavesSnowBeforeLip`] if they fly off a
+/// crest on the way; [`Error::EfhTooLargeForLip`], [`Error::LandingBelowGround`],
+/// [`Error::DesignPathTooSlowForEfh`] when h does not suit the slope and speed;
+/// [`Error::BucketDoesNotFit`] and its kin when the landing cannot be finished;
+/// [`Error::SpaceBoxNotMet`] / [`Error::SpaceBoxLoweringFails`] when the space
+/// box cannot be met at any takeoff angle down to [`MIN_TAKEOFF_ANGLE_RAD`]
+/// (naming the shortfall).
 pub fn design_jump(spec: &JumpSpec) -> Result<JumpDesign> {
     spec.validate()?;
     if let Some(hs) = spec.start_height_above_lip_m {
         let l = approach_length_for_start_height_m(spec, hs)?;
         return design_jump(&JumpSpec { approach_length_m: l, start_height_above_lip_m: None, ..spec.clone() });
     }
+    // Sec. V: "it is always possible, by decreasing the takeoff angle, …" to fit a space box.
     let mut theta = spec.takeoff_angle_rad;
     let mut steps = 0;
-    let mut last_short: Option<String> = None;
+    let mut last: Option<(f64, JumpDesign)> = None;
     loop {
-        let d = match (design_at(spec, theta, steps), &last_short) {
+        let d = match (design_at(spec, theta, steps), last) {
             (Ok(d), _) => d,
-            (Err(e), Some(short)) => {
-                return Err(Error::Infeasible(format!(
-                    "{short}; lowering the takeoff angle to {:.1}° does not help ({e}): enlarge the space box or \
-                     shorten the approach (now {} m)",
-                    theta.to_degrees(),
-                    spec.approach_length_m
-                )))
+            (Err(e), Some((prev_theta, prev))) => {
+                return Err(Error::SpaceBoxLoweringFails {
+                    takeoff_angle_rad: prev_theta,
+                    needed_x_m: prev.bucket_end_x_from_lip_m,
+                    max_x_m: spec.space_box.map_or(f64::INFINITY, |b| b.max_x_m),
+                    snow_depth_m: prev.max_snow_depth_m,
+                    lowered_to_rad: theta,
+                    cause: Box::new(e),
+                    approach_length_m: spec.approach_length_m,
+                })
             }
             (Err(e), None) => return Err(e),
         };
@@ -254,37 +262,17 @@ pub fn design_jump(spec: &JumpSpec) -> Result<JumpDesign> {
         }
         let next = spec.takeoff_angle_rad - TAKEOFF_ANGLE_STEP_RAD * (steps + 1) as f64;
         if next < MIN_TAKEOFF_ANGLE_RAD {
-            let mut what = Vec::new();
-            if over_x > 0.0 {
-                what.push(format!(
-                    "the landing needs x up to {:.2} m from the lip, {over_x:.2} m more than the space box's \
-                     max_x_m = {} m",
-                    d.bucket_end_x_from_lip_m, b.max_x_m
-                ));
-            }
-            if over_depth > 0.0 {
-                what.push(format!(
-                    "the snow is {:.2} m deep, {over_depth:.2} m more than max_snow_depth_m",
-                    d.max_snow_depth_m
-                ));
-            }
-            return Err(Error::Infeasible(format!(
-                "even at a takeoff angle of {:.1}° {}: enlarge the space box by that much, or shorten the \
-                 approach (now {} m) to lower the design speed ({:.2} m/s)",
-                theta.to_degrees(),
-                what.join(" and "),
-                spec.approach_length_m,
-                d.design_speed_m_s
-            )));
+            return Err(Error::SpaceBoxNotMet {
+                takeoff_angle_rad: theta,
+                needed_x_m: d.bucket_end_x_from_lip_m,
+                max_x_m: b.max_x_m,
+                snow_depth_m: d.max_snow_depth_m,
+                max_snow_depth_m: b.max_snow_depth_m,
+                approach_length_m: spec.approach_length_m,
+                design_speed_m_s: d.design_speed_m_s,
+            });
         }
-        last_short = Some(format!(
-            "at a takeoff angle of {:.1}° the landing needs x up to {:.2} m from the lip against the space box's \
-             max_x_m = {} m (snow depth {:.2} m)",
-            theta.to_degrees(),
-            d.bucket_end_x_from_lip_m,
-            b.max_x_m,
-            d.max_snow_depth_m
-        ));
+        last = Some((theta, d));
         theta = next;
         steps += 1;
     }
@@ -332,11 +320,7 @@ fn efh_along_landing(spec: &JumpSpec, v: f64, theta: f64, landing: &JoinedProfil
 fn lip_height_m(spec: &JumpSpec, lip: (f64, f64)) -> Result<f64> {
     let lip_height = lip.1 - spec.parent.y(lip.0);
     if spec.efh_m >= lip_height {
-        return Err(Error::Infeasible(format!(
-            "EFH h = {} m is too large for the slope: the lip stands only {lip_height:.2} m above the ground, and the \
-             constant-EFH surface starts near h below the lip; lower h below {lip_height:.2} m",
-            spec.efh_m
-        )));
+        return Err(Error::EfhTooLargeForLip { efh_m: spec.efh_m, lip_height_m: lip_height });
     }
     Ok(lip_height)
 }
@@ -362,14 +346,12 @@ fn snow(
         takeoff_width_m: spec.takeoff_width_m,
     };
     let lip_height = lip.1 - spec.parent.y(lip.0);
-    outline.account(spec.station_spacing_m, marks, |depth, x_from_lip| {
-        Error::Infeasible(format!(
-            "EFH h = {} m is too large for the slope at a {:.1}° takeoff: the landing would lie {depth:.2} m below the \
-             ground at x = {x_from_lip:.2} m from the lip (the lip stands {lip_height:.2} m above the ground); lower h, or \
-             raise the takeoff angle or the lip",
-            spec.efh_m,
-            theta.to_degrees(),
-        ))
+    outline.account(spec.station_spacing_m, marks, |depth_m, x_from_lip_m| Error::LandingBelowGround {
+        efh_m: spec.efh_m,
+        takeoff_angle_rad: theta,
+        depth_m,
+        x_from_lip_m,
+        lip_height_m: lip_height,
     })
 }
 
@@ -537,18 +519,33 @@ mod tests {
 
     #[test]
     fn bad_inputs_fail_fast_naming_the_value() {
+        // Inputs out of range name their field (the CLI maps it to its flag).
         let cases: Vec<(JumpSpec, &str)> = vec![
-            (JumpSpec { takeoff_angle_rad: deg(-20.0), ..JumpSpec::default() }, "-20.00°"),
             (JumpSpec { efh_m: 0.0, ..JumpSpec::default() }, "efh_m"),
             (JumpSpec { efh_m: f64::NAN, ..JumpSpec::default() }, "efh_m"),
             (JumpSpec { approach_length_m: -1.0, ..JumpSpec::default() }, "approach_length_m"),
             (JumpSpec { friction_range: (0.12, 0.04), ..JumpSpec::default() }, "friction_range"),
             (JumpSpec { station_spacing_m: 0.0, ..JumpSpec::default() }, "station_spacing_m"),
-            (JumpSpec { landing_transition_max_normal_g: 1.0, ..JumpSpec::default() }, "landing_transition"),
+            (
+                JumpSpec { landing_transition_max_normal_g: 1.0, ..JumpSpec::default() },
+                "landing_transition_max_normal_g",
+            ),
+            (JumpSpec { takeoff_angle_rad: f64::NAN, ..JumpSpec::default() }, "takeoff_deg"),
+            (JumpSpec { takeoff_angle_rad: deg(70.0), ..JumpSpec::default() }, "takeoff_deg"),
         ];
-        for (s, needle) in cases {
-            let e = design_jump(&s).unwrap_err().to_string();
-            assert!(e.contains(needle), "{e}");
+        for (s, field) in cases {
+            let e = design_jump(&s).unwrap_err();
+            assert!(matches!(e, Error::OutOfRange { .. } | Error::NotFinite { .. }), "{e}");
+            assert_eq!(e.field(), Some(field), "{e}");
+        }
+        let e = design_jump(&JumpSpec { takeoff_angle_rad: deg(-20.0), ..JumpSpec::default() }).unwrap_err();
+        match e {
+            Error::TakeoffBelowSlope { takeoff_angle_rad, approach_pitch_rad } => {
+                assert!(
+                    (takeoff_angle_rad - deg(-20.0)).abs() < 1e-12 && (approach_pitch_rad - deg(15.0)).abs() < 1e-12
+                );
+            }
+            e => panic!("{e}"),
         }
         // h small enough for the lip, but the landing would dip below the ground: a cut.
         let s = JumpSpec {
@@ -558,12 +555,16 @@ mod tests {
             efh_m: 2.646,
             ..JumpSpec::default()
         };
-        let e = design_jump(&s).unwrap_err().to_string();
-        assert!(e.contains("below the ground") && e.contains("h = 2.646"), "{e}");
+        match design_jump(&s).unwrap_err() {
+            Error::LandingBelowGround { efh_m, depth_m, .. } => assert!(efh_m == 2.646 && depth_m > 0.01),
+            e => panic!("{e}"),
+        }
         // h too large for the lip height.
         let s = JumpSpec { efh_m: 4.9, transition: TransitionSpec::Circular { radius_m: 3.0 }, ..JumpSpec::default() };
-        let e = design_jump(&s).unwrap_err().to_string();
-        assert!(e.contains("too large for the slope"), "{e}");
+        match design_jump(&s).unwrap_err() {
+            Error::EfhTooLargeForLip { efh_m, lip_height_m } => assert!(efh_m == 4.9 && lip_height_m < 4.9),
+            e => panic!("{e}"),
+        }
         // Approach too short on a shallow slope: the rider stops, and says how much is missing.
         let s = JumpSpec {
             parent: Parent::Slope { pitch_rad: deg(5.0) },
@@ -607,8 +608,13 @@ mod tests {
         let d = design_jump(&js).unwrap();
         assert!(d.takeoff_angle_steps_lowered > 0 && d.bucket_end_x_from_lip_m <= 50.0);
         let js = JumpSpec { space_box: Some(SpaceBox { max_x_m: 5.0, max_snow_depth_m: None }), ..JumpSpec::default() };
-        let e = design_jump(&js).unwrap_err().to_string();
-        assert!(e.contains("max_x_m = 5"), "{e}");
+        match design_jump(&js).unwrap_err() {
+            Error::SpaceBoxNotMet { takeoff_angle_rad, needed_x_m, max_x_m, .. } => {
+                assert!((takeoff_angle_rad - MIN_TAKEOFF_ANGLE_RAD).abs() < 1e-9);
+                assert!(max_x_m == 5.0 && needed_x_m > 5.0, "{needed_x_m}");
+            }
+            e => panic!("{e}"),
+        }
     }
 
     #[test]
@@ -698,7 +704,7 @@ mod tests {
         let drop = 100.0 * a.sin() - 15.0 * (a.cos() - t.cos()) - by_length.takeoff_length_m * t.sin();
         assert!((hs - drop).abs() < 1e-6, "{hs} vs {drop}");
         let e = design_jump(&JumpSpec { start_height_above_lip_m: Some(-1.0), ..JumpSpec::default() }).unwrap_err();
-        assert!(e.to_string().contains("start_height_above_lip_m"), "{e}");
+        assert_eq!(e.field(), Some("start_height_above_lip_m"), "{e}");
     }
 
     #[test]

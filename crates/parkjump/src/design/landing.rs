@@ -72,13 +72,8 @@ fn bucket_start(f: &LipFrame, c: &Choice, tail: &mut Tail) -> Result<(f64, f64, 
     };
     let bx0 = tail.start_x + tail.radius * (a1 + tail.ground_pitch).abs().sin();
     let (lo, hi) = ((bx0 - TERRAIN_BUCKET_SEARCH_HALF_WIDTH_M).max(qx), bx0 + TERRAIN_BUCKET_SEARCH_HALF_WIDTH_M);
-    let xe = brent(gap, lo, hi, gap(lo), gap(hi), X_TOL_M).map_err(|_| {
-        Error::Infeasible(format!(
-            "the landing transition cannot be joined tangentially to the terrain near x = {:.2} m from the lip \
-             (the terrain curves too much there for a {:.1} m bucket radius)",
-            bx0, tail.radius
-        ))
-    })?;
+    let xe = brent(gap, lo, hi, gap(lo), gap(hi), X_TOL_M)
+        .map_err(|_| Error::BucketCannotJoinTerrain { near_x_from_lip_m: bx0, radius_m: tail.radius })?;
     let (cx, cy) = centre(xe);
     let (sx, sy) = (cx - tail.radius * n1.0, cy - tail.radius * n1.1);
     tail.start_x = sx;

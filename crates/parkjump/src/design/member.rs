@@ -126,7 +126,14 @@ impl LipFrame<'_> {
             }
             (a, fa) = (b, fb);
         }
-        Err(Error::Infeasible(format!("no crossing of the parent ground within {MAX_LANDING_X_M} m of the lip")))
+        Err(Error::NoSolutionInBracket {
+            what: "crossing of the parent ground",
+            field: "efh_m",
+            low: x0,
+            high: MAX_LANDING_X_M,
+            unit: "m from the lip",
+            goal: "by the design path or the landing line: the ground falls away faster than they do".into(),
+        })
     }
     /// Where the design path meets the ground, m from the lip.
     fn path_ground_x(&self) -> Result<f64> {
@@ -149,12 +156,11 @@ impl LipFrame<'_> {
         let ground_pitch = -self.ground_slope(corner_x).atan();
         let turn = pitch - ground_pitch;
         if turn <= 0.0 {
-            return Err(Error::Infeasible(format!(
-                "the landing at x = {x0:.2} m from the lip descends at {:.2}°, no steeper than the parent \
-                 ({:.2}°): it would need a convex roll-over, not a bucket; use a steeper h or takeoff angle",
-                pitch.to_degrees(),
-                ground_pitch.to_degrees()
-            )));
+            return Err(Error::LandingNotSteeperThanGround {
+                x_from_lip_m: x0,
+                landing_pitch_rad: pitch,
+                ground_pitch_rad: ground_pitch,
+            });
         }
         let drop = (y0 - line(corner_x)).max(0.0);
         let speed = (speed0 * speed0 + 2.0 * self.g * drop).sqrt();
@@ -199,12 +205,10 @@ fn first_member_x(f: &LipFrame, lo: f64, xg: f64) -> Result<f64> {
     if margin(lo) >= 0.0 {
         return Ok(lo);
     }
-    let b = first_sign_change(margin, lo, xg, steps_of(lo, xg, SCAN_STEP_M)).ok_or_else(|| {
-        Error::Infeasible(format!(
-            "no constant-EFH landing holds h = {} m on the design path at {:.2} m/s before it meets the ground \
-             {xg:.2} m from the lip: the rider never falls far enough for that EFH; lower h or raise the design speed",
-            f.h, f.v
-        ))
+    let b = first_sign_change(margin, lo, xg, steps_of(lo, xg, SCAN_STEP_M)).ok_or(Error::DesignPathTooSlowForEfh {
+        efh_m: f.h,
+        design_speed_m_s: f.v,
+        ground_x_from_lip_m: xg,
     })?;
     Ok(bisect_to_non_negative(margin, b, X_TOL_M))
 }
@@ -219,12 +223,12 @@ fn fit_bucket(f: &LipFrame, lo: f64, hi: f64) -> Result<f64> {
     }
     match first_sign_change(room, hi, lo, steps_of(lo, hi, SCAN_STEP_M)) {
         Some(b) => Ok(bisect_to_non_negative(room, b, X_TOL_M)),
-        None => Err(Error::Infeasible(format!(
-            "the bucket does not fit after any landing between the lip and x = {hi:.2} m: the design EFH h = {} m \
-             puts the landing too close to the ground below the lip at {:.2} m/s; lower h, lower the takeoff angle \
-             or raise landing_transition_max_normal_g ({} g)",
-            f.h, f.v, f.n_max
-        ))),
+        None => Err(Error::BucketDoesNotFit {
+            up_to_x_from_lip_m: hi,
+            efh_m: f.h,
+            design_speed_m_s: f.v,
+            max_normal_g: f.n_max,
+        }),
     }
 }
 
@@ -284,12 +288,10 @@ pub(crate) fn choose_member(f: &LipFrame, rule: LandingRule, buildable: f64) -> 
     let on_path = |x: f64| f.member_angle(x, f.path(x)) + buildable;
     let x30 = if on_path(xg) < 0.0 {
         let x30 = first_root(on_path, xg, lo, SCAN_STEP_M, X_TOL_M)?;
-        Some(x30.ok_or_else(|| {
-            Error::Infeasible(format!(
-                "every constant-EFH landing on the design path between {lo:.2} m and {xg:.2} m from the lip is \
-                 steeper than the buildable pitch {:.1}°: raise the buildable pitch or lower the takeoff angle",
-                buildable.to_degrees()
-            ))
+        Some(x30.ok_or(Error::MembersSteeperThanBuildable {
+            from_x_m: lo,
+            to_x_m: xg,
+            buildable_pitch_rad: buildable,
         })?)
     } else {
         None

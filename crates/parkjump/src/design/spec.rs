@@ -186,7 +186,7 @@ impl JumpSpec {
     ///
     /// # Errors
     /// [`Error::NotFinite`]/[`Error::OutOfRange`] naming the field and value;
-    /// [`Error::Infeasible`] if the takeoff does not rise relative to the approach.
+    /// [`Error::TakeoffBelowSlope`] if the takeoff does not rise relative to the approach.
     pub fn validate(&self) -> Result<()> {
         if let Parent::Slope { pitch_rad } = self.parent {
             within("parent pitch_deg", pitch_rad.to_degrees(), 0.5, 45.0, "°")?;
@@ -204,17 +204,15 @@ impl JumpSpec {
                 within("transition max_radial_g", max_radial_g, 0.2, 10.0, " g")?
             }
         };
-        let t = finite("takeoff_angle_rad", self.takeoff_angle_rad)?;
+        // One name for the takeoff angle in every error: the value in degrees, as people give it.
+        finite("takeoff_deg", self.takeoff_angle_rad.to_degrees())?;
+        let t = self.takeoff_angle_rad;
         let approach = match &self.parent {
             Parent::Slope { pitch_rad } => *pitch_rad,
             Parent::Terrain(_) => 0.0,
         };
         if t <= -approach {
-            return Err(Error::Infeasible(format!(
-                "the takeoff angle {:.2}° does not rise relative to the approach pitch {:.2}°: the takeoff must rise",
-                t.to_degrees(),
-                approach.to_degrees()
-            )));
+            return Err(Error::TakeoffBelowSlope { takeoff_angle_rad: t, approach_pitch_rad: approach });
         }
         within("takeoff_deg", t.to_degrees(), 1.0, 60.0, "°")?;
         if let Some(l) = self.takeoff_length_m {

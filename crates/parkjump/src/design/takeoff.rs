@@ -344,9 +344,14 @@ pub fn approach_length_for_start_height_m(spec: &JumpSpec, start_height_m: f64) 
         }
     }
     if !(flo <= 0.0 && fhi >= 0.0) {
-        return Err(Error::Infeasible(format!(
-            "no approach length between {lo:.1} m and {hi:.1} m puts the start {start_height_m} m above the lip"
-        )));
+        return Err(Error::NoSolutionInBracket {
+            what: "approach length",
+            field: "start_height_above_lip_m",
+            low: lo,
+            high: hi,
+            unit: "m",
+            goal: format!("puts the start {start_height_m} m above the lip"),
+        });
     }
     brent(f, lo, hi, flo, fhi, APPROACH_LENGTH_TOL_M)
 }

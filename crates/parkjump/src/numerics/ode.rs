@@ -20,6 +20,10 @@
 use crate::error::{Error, Result};
 use crate::numerics::root::brent;
 
+/// Smallest step relative to the span (or |t|) before a rejected step counts
+/// as stalled: ~50 ulp of f64, below which t + h no longer moves reliably.
+const MIN_RELATIVE_STEP: f64 = 1e-14;
+
 /// Error-control and limit settings for one integration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OdeOptions {
@@ -242,8 +246,8 @@ pub fn integrate<const N: usize, const M: usize>(
         } else {
             let fac = (SAFETY * err.powf(-0.2)).clamp(FAC_MIN, 1.0);
             h *= fac;
-            if h.abs() < 1e-14 * span.max(t.abs()) {
-                return Err(Error::StepLimit { max_steps: steps, at: t });
+            if h.abs() < MIN_RELATIVE_STEP * span.max(t.abs()) {
+                return Err(Error::StepSizeUnderflow { step: h, at: t });
             }
         }
     }

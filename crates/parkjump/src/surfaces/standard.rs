@@ -40,7 +40,10 @@ impl StandardTakeoff {
         non_negative("approach_length_m", self.approach_length_m)?;
         non_negative("takeoff_length_m", self.takeoff_length_m)?;
         if self.takeoff_angle_rad <= -self.approach_pitch_rad {
-            return Err(Error::Infeasible("the takeoff must rise relative to the approach".into()));
+            return Err(Error::TakeoffBelowSlope {
+                takeoff_angle_rad: self.takeoff_angle_rad,
+                approach_pitch_rad: self.approach_pitch_rad,
+            });
         }
         Ok(())
     }
