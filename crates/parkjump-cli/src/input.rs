@@ -129,8 +129,8 @@ impl ProfileFormatArgs {
                 let enz: Vec<(f64, f64, f64)> =
                     rows.values.iter().zip(&rows.third).map(|(&(e, n), &z)| (e, n, z)).collect();
                 let origin = enz.get(lip).map(|p| (p.0, p.1));
-                let proj =
-                    project_enz(&enz, self.azimuth_deg, origin).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+                let proj = project_enz(&enz, self.azimuth_deg.map(f64::to_radians), origin)
+                    .map_err(|e| anyhow!("{}: {e}", path.display()))?;
                 let pts = proj.points_m.clone();
                 projection = Some(proj);
                 (pts, None, Some(lip + 1))

@@ -1662,7 +1662,7 @@ mod survey_tests {
             })
             .collect();
         let proj = project_enz(&enz, None, Some((e0, n0))).unwrap();
-        assert!((proj.azimuth_deg - 137.0).abs() < 0.05, "{}", proj.azimuth_deg);
+        assert!((proj.azimuth_rad.to_degrees() - 137.0).abs() < 0.05, "{}", proj.azimuth_rad);
         assert!(proj.cross_track_max_m < 0.031 && proj.cross_track_rms_m > 0.01, "{proj:?}");
         let projected: Vec<(f64, f64)> = proj.points_m.iter().map(|&(x, z)| (x, z - z0)).collect();
         let (_, a) = analyse(&pts, 1.0);

@@ -62,8 +62,9 @@ impl Default for SearchOptions {
 /// One candidate design and how it did.
 #[derive(Debug, Clone, Serialize)]
 pub struct Candidate {
-    /// θ_T built, degrees.
-    pub takeoff_deg: f64,
+    /// θ_T built, rad (serialized as `takeoff_deg`, degrees).
+    #[serde(rename = "takeoff_deg", serialize_with = "crate::conventions::serialize_deg")]
+    pub takeoff_angle_rad: f64,
     /// Design EFH, m.
     pub efh_m: f64,
     /// Design pop, m/s.
@@ -226,7 +227,7 @@ fn evaluate(specs: &[JumpSpec], space: &Space, criteria: &Criteria, o: &SearchOp
             let jump = EnvelopeJump::design(&d, None)?;
             let envelope = run_envelope(&jump, space, criteria, &[], &o.envelope, &quiet)?;
             Ok(Candidate {
-                takeoff_deg: d.takeoff_angle_rad.to_degrees(),
+                takeoff_angle_rad: d.takeoff_angle_rad,
                 efh_m: d.efh_m,
                 design_pop_m_s: s.design_pop_m_s,
                 transition_radius_m: d.transition_radius_m,
@@ -325,7 +326,9 @@ pub fn design_for_envelope(
             message: format!(
                 "the snow budget binds: the cheapest design that passes every case needs {:.0} m³, {over:.0} m³ more \
                  than the budget of {budget:.0} m³ (takeoff {:.1}°, EFH {} m)",
-                p.snow_volume_m3, p.takeoff_deg, p.efh_m
+                p.snow_volume_m3,
+                p.takeoff_angle_rad.to_degrees(),
+                p.efh_m
             ),
             nearest: Some(Box::new(p.clone())),
         }
@@ -358,7 +361,7 @@ pub fn design_for_envelope(
                     Some(n) => format!(
                         "; without the space box the cheapest passing design is takeoff {:.1}°, EFH {} m, {:.0} m³, \
                          ending {:.1} m from the lip",
-                        n.takeoff_deg, n.efh_m, n.snow_volume_m3, n.design.bucket_end_x_from_lip_m
+                        n.takeoff_angle_rad.to_degrees(), n.efh_m, n.snow_volume_m3, n.design.bucket_end_x_from_lip_m
                     ),
                     None => String::new(),
                 };
@@ -370,7 +373,7 @@ pub fn design_for_envelope(
                         "no design passes every case: {} binds. The closest candidate (takeoff {:.1}°, EFH {} m, \
                          design pop {} m/s, {:.0} m³) passes {:.1} % of the cases; {how}{relax}",
                         c.name.name(),
-                        b.takeoff_deg,
+                        b.takeoff_angle_rad.to_degrees(),
                         b.efh_m,
                         b.design_pop_m_s,
                         b.snow_volume_m3,

@@ -868,9 +868,10 @@ fn merge_stations(points_m: &[(f64, f64)]) -> Result<Merged> {
 pub struct Projection {
     /// (distance along the centre line, elevation), m, in input order.
     pub points_m: Vec<(f64, f64)>,
-    /// Azimuth of the centre line, degrees clockwise from north (the
-    /// direction of travel, downhill).
-    pub azimuth_deg: f64,
+    /// Azimuth of the centre line, rad clockwise from north in [0, 2π) (the
+    /// direction of travel, downhill; serialized as `azimuth_deg`, degrees).
+    #[serde(rename = "azimuth_deg", serialize_with = "crate::conventions::serialize_deg")]
+    pub azimuth_rad: f64,
     /// Whether the azimuth was fitted (principal axis of the points) rather
     /// than given.
     pub fitted: bool,
@@ -884,7 +885,7 @@ pub struct Projection {
 
 /// Projects (easting, northing, elevation) points, m, onto a centre line
 /// through `origin_en_m` (the lip's easting and northing, or the first point
-/// when `None`), with azimuth `azimuth_deg` (degrees clockwise from north,
+/// when `None`), with azimuth `azimuth_rad` (rad clockwise from north,
 /// the direction of travel) or, when `None`, the principal axis of the
 /// points' horizontal positions, oriented from the first point toward the
 /// last. The distance along the line becomes x (0 at the origin), the
@@ -897,7 +898,7 @@ pub struct Projection {
 /// [`Error::NotFinite`] for a non-finite azimuth.
 pub fn project_enz(
     points: &[(f64, f64, f64)],
-    azimuth_deg: Option<f64>,
+    azimuth_rad: Option<f64>,
     origin_en_m: Option<(f64, f64)>,
 ) -> Result<Projection> {
     if points.len() < 2 {
@@ -914,10 +915,9 @@ pub fn project_enz(
     }
     let n = points.len() as f64;
     let (me, mn) = (points.iter().map(|p| p.0).sum::<f64>() / n, points.iter().map(|p| p.1).sum::<f64>() / n);
-    let (dir, fitted) = match azimuth_deg {
-        Some(a) => {
-            finite("azimuth_deg", a)?;
-            let r = a.to_radians();
+    let (dir, fitted) = match azimuth_rad {
+        Some(r) => {
+            finite("azimuth_deg", r.to_degrees())?;
             ((r.sin(), r.cos()), false)
         }
         None => {
@@ -962,7 +962,7 @@ pub fn project_enz(
     }
     Ok(Projection {
         points_m: out,
-        azimuth_deg: dir.0.atan2(dir.1).to_degrees().rem_euclid(360.0),
+        azimuth_rad: dir.0.atan2(dir.1).rem_euclid(std::f64::consts::TAU),
         fitted,
         cross_track_rms_m: (sum2 / n).sqrt(),
         cross_track_max_m: worst,
