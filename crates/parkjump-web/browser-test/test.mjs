@@ -59,7 +59,7 @@ async function post(path, body) {
 
 /** Every `[data-key]` on the page: {key: text}. */
 async function numbers(page) {
-  return page.$$eval("[data-key]", (els) => Object.fromEntries(els.map((e) => [e.dataset.key, e.textContent])));
+  return page.$$eval(".numbers [data-key]", (els) => Object.fromEntries(els.map((e) => [e.dataset.key, e.textContent])));
 }
 
 async function waitForResult(page) {
@@ -114,6 +114,11 @@ try {
   assert.deepEqual(warnings, api.warnings, "every warning is listed");
   const sheetRows = await page.$$eval("#build-sheet tbody tr", (r) => r.length);
   assert.equal(sheetRows, api.build_sheet.length, "the build sheet table has every station");
+  // Every number shown is in an element whose data-key is its JSON key (cells too).
+  const bare = await page.$$eval("#build-sheet td:not(.text):not([data-key])", (c) => c.length);
+  assert.equal(bare, 0, "every build sheet number has its data-key");
+  const depth = await page.$eval('#build-sheet tbody tr:last-child td[data-key="snow_depth_m"]', (c) => c.textContent);
+  assert.equal(depth, shown(api.build_sheet[api.build_sheet.length - 1].snow_depth_m, 2), "the last station's snow depth");
 
   // A shared link reproduces the design.
   const shared = watch(await context.newPage(), "shared link");

@@ -188,10 +188,10 @@ function liveRunner(run, delay = 90) {
 
 /** Fills every `[data-key]` element from the result (`data-path` for nested keys). */
 function renderNumbers(result) {
-  for (const el of $$("[data-key]")) {
+  for (const el of $$(".numbers [data-key]")) {
     const v = lookup(result, el.dataset.path || el.dataset.key);
     const decimals = el.dataset.decimals !== undefined ? Number(el.dataset.decimals) : 2;
-    el.textContent = "count" in el.dataset ? String(Array.isArray(v) ? v.length : 0) : fmt(v, decimals);
+    el.textContent = fmt(v, decimals);
     const card = el.closest(".num");
     if (card && card.dataset.limit) card.classList.toggle("over", typeof v === "number" && v > Number(card.dataset.limit));
   }
@@ -228,7 +228,8 @@ function tableHtml(rows, columns, decimals = 2, rowClass = () => "") {
   const body = rows.map((r) => {
     const cells = columns.map((c) => {
       const v = r[c];
-      return typeof v === "number" ? `<td>${fmt(v, decimals)}</td>` : `<td class="text">${escapeHtml(v ?? "")}</td>`;
+      // Every number shown sits in an element whose data-key is its JSON key.
+      return typeof v === "number" ? `<td data-key="${escapeHtml(c)}">${fmt(v, decimals)}</td>` : `<td class="text">${escapeHtml(v ?? "")}</td>`;
     });
     return `<tr class="${rowClass(r)}">${cells.join("")}</tr>`;
   });
