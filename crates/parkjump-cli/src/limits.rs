@@ -85,6 +85,8 @@ pub const NOT_A_RANGED_NUMBER: &[&str] = &[
     "terrain",
     "spec",
     "csv",
+    "build_sheet",
+    "stake",
     "svg",
     "file",
     "out",

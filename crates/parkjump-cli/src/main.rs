@@ -20,6 +20,7 @@ mod input;
 mod limits;
 mod output;
 mod rider;
+mod units;
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::process::ExitCode;
@@ -67,6 +68,10 @@ enum Command {
     Envelope(cmd::envelope::EnvelopeArgs),
     /// Reproduce the paper's tables and figures into a folder, with a report of agreement
     Reproduce(cmd::reproduce::ReproduceArgs),
+    /// One self-contained HTML report (or its data with --json): inputs and provenance, criteria, figures,
+    /// stations, assumptions, warnings; `report analyze FILE …` or `report design …` with those commands' flags
+    #[command(subcommand)]
+    Report(cmd::report::ReportCommand),
     /// The design and analysis workbench in a browser: a local web server with pages and a JSON API
     Serve(cmd::serve::ServeArgs),
 }
@@ -117,6 +122,7 @@ fn run(cli: &Cli) -> anyhow::Result<()> {
         Command::Sweep(a) => ("sweep", serde_json::to_value(a).unwrap_or_default()),
         Command::Envelope(a) => ("envelope", serde_json::to_value(a).unwrap_or_default()),
         Command::Reproduce(a) => ("reproduce", serde_json::to_value(a).unwrap_or_default()),
+        Command::Report(a) => ("report", serde_json::to_value(a).unwrap_or_default()),
         Command::Serve(a) => return cmd::serve::run(a),
     };
     let mut run = output::Run::new(name, &inputs);
@@ -138,6 +144,7 @@ fn run(cli: &Cli) -> anyhow::Result<()> {
         Command::Sweep(a) => cmd::sweep::run(a, &cli.rider, r),
         Command::Envelope(a) => cmd::envelope::run(a, &cli.rider, r),
         Command::Reproduce(a) => cmd::reproduce::run(a, &cli.rider, r),
+        Command::Report(a) => cmd::report::run(a, &cli.rider, r),
         Command::Serve(a) => cmd::serve::run(a),
     }
     .and_then(|()| run.finish())

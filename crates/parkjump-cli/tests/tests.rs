@@ -1417,3 +1417,155 @@ fn envelope_bad_input_names_the_flag() {
         "no-such-file",
     );
 }
+
+/// Issue 11.1: one self-contained HTML report with provenance, checklist, figures, stations, assumptions.
+#[test]
+fn report_design_and_analyze_are_self_contained_html() {
+    let d = fresh_dir("report");
+    let out = d.join("design.html");
+    let o = parkjump(&["report", "design", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let html = std::fs::read_to_string(&out).unwrap();
+    assert!(html.starts_with("<!DOCTYPE html>") && html.trim_end().ends_with("</html>"));
+    // Self-contained: inline SVG and CSS, nothing loaded from elsewhere.
+    assert!(html.contains("<svg") && html.contains("<style>"));
+    for bad in ["<script", "<link", "src=", "href=", "@import", "url(http"] {
+        assert!(!html.contains(bad), "report loads something: {bad}");
+    }
+    for needed in [
+        "parkjump version",
+        "date (UTC)",
+        "command line",
+        "EFH along the landing",
+        "straight takeoff at the design speed",
+        "transition radial acceleration",
+        "inversion",
+        "approach length vs distance to 80 % of terminal speed",
+        "landing width",
+        "PASS",
+        "Eq. 20",
+        "Build sheet",
+        "short steep drop",
+        "Appendix: effective inputs",
+    ] {
+        assert!(html.contains(needed), "no '{needed}' in the design report");
+    }
+    // The same as data.
+    let v = json(&["report", "design", "--json"]);
+    let criteria = v["criteria"].as_array().unwrap();
+    assert!(criteria.len() >= 7);
+    for c in criteria {
+        for k in ["name", "value", "limit", "unit", "pass"] {
+            assert!(c.get(k).is_some(), "{c}");
+        }
+    }
+    assert!(v["parkjump_version"].is_string() && v["inputs"].is_object());
+
+    let survey = d.join("survey.csv");
+    std::fs::write(&survey, SURVEY).unwrap();
+    let out = d.join("analyze.html");
+    let o = parkjump(&[
+        "report",
+        "analyze",
+        survey.to_str().unwrap(),
+        "--takeoff-deg",
+        "20",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let html = std::fs::read_to_string(&out).unwrap();
+    // The survey's SHA-256, as `sha256sum` prints it.
+    use sha2::Digest as _;
+    let sha: String = sha2::Sha256::digest(SURVEY.as_bytes()).iter().map(|b| format!("{b:02x}")).collect();
+    assert!(html.contains(&sha), "no SHA-256 {sha}");
+    assert!(html.contains("survey.csv") && html.contains("not assessed"));
+    let v = json(&["report", "analyze", survey.to_str().unwrap(), "--takeoff-deg", "20", "--json"]);
+    let efh = v["criteria"].as_array().unwrap().iter().find(|c| c["name"] == "EFH along the landing").unwrap();
+    assert_eq!(efh["limit"], 1.5);
+    assert_eq!(efh["pass"], Value::Bool(f(efh, "value") <= 1.5));
+    // Without --out or --json: exit 2 naming the flag.
+    fails(&["report", "design"], "--out");
+}
+
+/// Issue 11.3: the groomer's build sheet.
+#[test]
+fn build_sheet_is_staked_along_the_slope_to_the_centimetre() {
+    let d = fresh_dir("buildsheet");
+    let path = d.join("sheet.csv");
+    let o = parkjump(&["design", "--build-sheet", path.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let body = csv_body(&path);
+    let mut lines = body.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "station_along_slope_m,x_m,ground_y_m,surface_y_m,snow_depth_m,width_m,part,landmark"
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert!(rows.len() > 50);
+    let mut lips = 0;
+    for r in &rows {
+        for cell in &r[..6] {
+            assert!(!cell.starts_with("-0.00"), "{r:?}");
+            let (_, decimals) = cell.split_once('.').unwrap_or_else(|| panic!("{r:?}"));
+            assert_eq!(decimals.len(), 2, "not to the centimetre: {r:?}");
+        }
+        if r[7].split('+').any(|m| m == "lip") {
+            lips += 1;
+            assert_eq!(r[0], "0.00", "the lip is the default stake");
+        }
+        // Regular stations every 1 m along the slope from the stake.
+        if r[7].is_empty() {
+            let s: f64 = r[0].parse().unwrap();
+            assert!((s - s.round()).abs() < 1e-9, "{r:?}");
+        }
+        let (g, s, depth): (f64, f64, f64) = (r[2].parse().unwrap(), r[3].parse().unwrap(), r[4].parse().unwrap());
+        assert!((s - g - depth).abs() <= 0.011, "{r:?}");
+    }
+    assert_eq!(lips, 1);
+    for m in ["transition_start", "takeoff_start", "landing_start", "design_landing_point", "bucket", "run_out"] {
+        assert!(rows.iter().any(|r| r[7].split('+').any(|x| x == m)), "no {m} row");
+    }
+    // From the start of the approach, in feet: the foot of the takeoff is 100 m = 328.08 ft up the slope.
+    let o = parkjump(&["design", "--build-sheet", path.to_str().unwrap(), "--stake", "start", "--units", "ft"]);
+    assert!(o.status.success());
+    let body = csv_body(&path);
+    assert!(body.starts_with("station_along_slope_ft,x_ft,ground_y_ft,surface_y_ft,snow_depth_ft,width_ft,"));
+    let first: Vec<&str> = body.lines().nth(1).unwrap().split(',').collect();
+    assert_eq!((first[0], first[7]), ("328.08", "transition_start"));
+    fails(&["design", "--build-sheet", path.to_str().unwrap(), "--stake", "middle"], "--stake");
+    fails(&["design", "--station-step", "0", "--build-sheet", path.to_str().unwrap()], "--station-step");
+}
+
+/// Issue 11.4: --units ft reaches tables, CSV headers and figure axes; JSON stays SI.
+#[test]
+fn feet_reach_tables_csv_headers_and_figures() {
+    let d = fresh_dir("feet");
+    let survey = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/survey-ft.csv");
+    let (csv, svg) = (d.join("s.csv"), d.join("s.svg"));
+    let o = parkjump(&[
+        "analyze",
+        survey.to_str().unwrap(),
+        "--takeoff-deg",
+        "20",
+        "--units",
+        "ft",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let table = String::from_utf8_lossy(&o.stdout);
+    assert!(table.contains("x (ft)") && table.contains("takeoff (mph)") && table.contains("EFH (ft)"), "{table}");
+    assert!(csv_body(&csv).starts_with("x_ft,y_ft,takeoff_speed_mph,impact_speed_mph,landing_angle_deg,efh_ft,"));
+    let fig = std::fs::read_to_string(&svg).unwrap();
+    assert!(fig.contains("x from the lip (ft)") && !fig.contains("x from the lip (m)"));
+    // The design: speeds in mph, the drawing in feet; its JSON in SI.
+    let o = parkjump(&["design", "--units", "ft", "--svg", svg.to_str().unwrap()]);
+    assert!(String::from_utf8_lossy(&o.stdout).contains(" mph"));
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("x from the start of the approach (ft)"));
+    let si = json(&["design", "--json"]);
+    let ft = json(&["design", "--units", "ft", "--json"]);
+    assert_eq!(f(&si, "design_speed_m_s"), f(&ft, "design_speed_m_s"));
+}

@@ -34,6 +34,9 @@ const Y_TICK_SPACING_PX: f64 = 36.0;
 const GRID_COLOR: &str = "#e0e0e0";
 const FRAME_COLOR: &str = "#444444";
 const MUTED_TEXT_COLOR: &str = "#555555";
+/// Landmark triangles and their names: dark grey, away from every data colour.
+const MARK_COLOR: &str = "#333333";
+const MARK_FONT_PX: f64 = 10.0;
 
 /// Stroke pattern of a line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -231,6 +234,20 @@ pub struct Chart {
     /// Fixed left y range, same rules as `x_range`. The right axis is always
     /// autoscaled.
     pub y_range: Option<(f64, f64)>,
+    /// Named points (landmarks: lip, knuckle, landing point, bucket), drawn
+    /// over the data as a small triangle with the name above it.
+    pub marks: Vec<Mark>,
+}
+
+/// A named point of a chart, in data units of the left axis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mark {
+    /// x, data units.
+    pub x: f64,
+    /// y, data units (left axis).
+    pub y: f64,
+    /// The name written above the point.
+    pub label: String,
 }
 
 impl Chart {
@@ -246,7 +263,44 @@ impl Chart {
             equal_aspect: false,
             x_range: None,
             y_range: None,
+            marks: Vec::new(),
         }
+    }
+
+    /// The chart in other display units: every x multiplied by `kx`, every
+    /// left-axis y by `ky` (points, band edges, bar widths, reference lines,
+    /// marks, fixed ranges), e.g. metres to feet. Labels are the caller's.
+    pub fn scaled(mut self, kx: f64, ky: f64) -> Self {
+        for s in &mut self.series {
+            let k2 = if s.axis == Axis::Left { ky } else { 1.0 };
+            for p in &mut s.points {
+                *p = (p.0 * kx, p.1 * k2);
+            }
+            match &mut s.style {
+                Style::Band { lower, .. } => {
+                    for p in lower.iter_mut() {
+                        *p = (p.0 * kx, p.1 * k2);
+                    }
+                }
+                Style::Bars { width, .. } => *width *= kx,
+                _ => {}
+            }
+        }
+        for h in self.hlines.iter_mut().filter(|h| h.axis == Axis::Left) {
+            h.y *= ky;
+        }
+        for m in &mut self.marks {
+            (m.x, m.y) = (m.x * kx, m.y * ky);
+        }
+        self.x_range = self.x_range.map(|(a, b)| (a * kx, b * kx));
+        self.y_range = self.y_range.map(|(a, b)| (a * ky, b * ky));
+        self
+    }
+
+    /// Marks a named point (a landmark) at (x, y), data units.
+    pub fn mark(mut self, x: f64, y: f64, label: impl Into<String>) -> Self {
+        self.marks.push(Mark { x, y, label: label.into() });
+        self
     }
 
     /// Adds a series.
@@ -389,11 +443,21 @@ impl Chart {
                 Axis::Right => right.add(h.y),
             }
         }
+        for m in self.marks.iter().filter(|m| m.x.is_finite() && m.y.is_finite()) {
+            x.add(m.x);
+            left.add(m.y);
+        }
         (x, left, right)
     }
 
     /// Computes where everything goes for a `w` × `h` px chart.
     pub(crate) fn layout(&self, w: f64, h: f64) -> Layout {
+        self.layout_with(w, h, None)
+    }
+
+    /// As [`Chart::layout`], with the left and right margins (px) forced, so
+    /// that charts stacked in one figure share their plot width.
+    pub(crate) fn layout_with(&self, w: f64, h: f64, margins: Option<(f64, f64)>) -> Layout {
         let entries = self.legend_entries();
         let (x_ext, left_ext, right_ext) = self.data_extents();
         let no_data = x_ext.range().is_none() && left_ext.range().is_none() && right_ext.range().is_none();
@@ -435,6 +499,9 @@ impl Chart {
         // exact.
         let mut left = PAD_PX + 60.0;
         let mut right = PAD_PX + 30.0 + legend_right_w;
+        if let Some((l, r)) = margins {
+            (left, right) = (l, r);
+        }
         let mut ranges = (x_base, y_base);
         let mut ticks = (Ticks::default_for(x_base), Ticks::default_for(y_base), None);
         for pass in 0..3 {
@@ -461,6 +528,9 @@ impl Chart {
                 }
                 None => PAD_PX + x_overhang,
             } + legend_right_w;
+            if let Some((l, r)) = margins {
+                (left, right) = (l, r);
+            }
         }
 
         let pw = (w - left - right).max(MIN_PLOT_PX);
@@ -501,7 +571,12 @@ impl Chart {
     /// Writes the chart's elements (no document wrapper) for a `w` × `h` px
     /// area at the origin. `id` must be unique within the document.
     pub(crate) fn render_into(&self, out: &mut String, w: f64, h: f64, id: &str) {
-        let l = self.layout(w, h);
+        self.render_into_with(out, w, h, id, None)
+    }
+
+    /// As [`Chart::render_into`] with forced margins (see [`Chart::layout_with`]).
+    pub(crate) fn render_into_with(&self, out: &mut String, w: f64, h: f64, id: &str, margins: Option<(f64, f64)>) {
+        let l = self.layout_with(w, h, margins);
         let f = l.frame;
 
         if !self.title.is_empty() {
@@ -649,6 +724,35 @@ impl Chart {
                 &format!("fill=\"{MUTED_TEXT_COLOR}\""),
                 "no data",
             );
+        }
+
+        // Landmarks over everything: a downward triangle on the point, its name above
+        // (raised a line when it would overlap the name of a landmark placed before).
+        let mut placed: Vec<(f64, f64, f64)> = Vec::new();
+        for m in self.marks.iter().filter(|m| m.x.is_finite() && m.y.is_finite()) {
+            let (px, py) = (l.x.map(m.x), l.y.map(m.y));
+            if px < f.x - 0.5 || px > f.x + f.w + 0.5 || py < f.y - 0.5 || py > f.y + f.h + 0.5 {
+                continue;
+            }
+            out.push_str(&format!(
+                "<path class=\"mark\" d=\"M{} {}L{} {}L{} {}Z\" fill=\"{MARK_COLOR}\" stroke=\"#ffffff\" stroke-width=\"0.8\"/>\n",
+                num(px),
+                num(py),
+                num(px - 4.5),
+                num(py - 8.0),
+                num(px + 4.5),
+                num(py - 8.0)
+            ));
+            let half = text_width(&m.label, MARK_FONT_PX) / 2.0;
+            let mut ty = py - 11.0;
+            while placed
+                .iter()
+                .any(|&(x, hw, y)| (x - px).abs() < hw + half + 2.0 && (y - ty).abs() < MARK_FONT_PX + 1.0)
+            {
+                ty -= MARK_FONT_PX + 2.0;
+            }
+            placed.push((px, half, ty));
+            text(out, px, ty, MARK_FONT_PX, Anchor::Middle, &format!("fill=\"{MARK_COLOR}\""), &m.label);
         }
 
         if let Some(legend) = &l.legend {

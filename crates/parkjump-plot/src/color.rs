@@ -11,6 +11,12 @@ impl Color {
     pub const GREY: Color = Color(119, 119, 119);
     /// Pure white.
     pub const WHITE: Color = Color(255, 255, 255);
+    /// Every criterion line (the 1.5 m EFH limit, the 2 g limit, 80 % of
+    /// terminal speed), in every figure: a dark crimson that is in no data
+    /// palette, drawn dashed.
+    pub const CRITERION: Color = Color(170, 0, 40);
+    /// Surveyed points: a light grey-blue, so the line through them stays readable.
+    pub const SURVEY: Color = Color(150, 160, 175);
 
     /// The colour as an SVG hex string, e.g. `"#0072b2"`.
     pub fn hex(self) -> String {
@@ -49,6 +55,7 @@ mod tests {
 
     #[test]
     fn palette_colours_are_distinct_and_cycle() {
+        assert!(!PALETTE.contains(&Color::CRITERION), "the criterion colour is not a data colour");
         for (i, a) in PALETTE.iter().enumerate() {
             for b in &PALETTE[i + 1..] {
                 assert_ne!(a, b);

@@ -30,12 +30,57 @@ pub struct Figure {
     /// Height of each chart (px), at least 120. The figure is as tall as the
     /// header plus `charts.len()` × this.
     pub height_px_per_chart: f64,
+    /// The charts share one x axis: the same x range (the union of theirs,
+    /// widened for an equal-aspect chart) and the same plot width and left
+    /// edge, so a point can be read from one chart down to the other.
+    pub share_x: bool,
 }
 
 impl Figure {
     /// A figure 800 px wide with 320 px per chart.
     pub fn new(title: impl Into<String>, subtitle: impl Into<String>, charts: Vec<Chart>) -> Self {
-        Figure { title: title.into(), subtitle: subtitle.into(), charts, width_px: 800.0, height_px_per_chart: 320.0 }
+        Figure {
+            title: title.into(),
+            subtitle: subtitle.into(),
+            charts,
+            width_px: 800.0,
+            height_px_per_chart: 320.0,
+            share_x: false,
+        }
+    }
+
+    /// The charts share their x axis (see [`Figure::share_x`]).
+    pub fn with_shared_x(mut self) -> Self {
+        self.share_x = true;
+        self
+    }
+
+    /// The charts with a common x range, and the common margins, when shared.
+    fn shared(&self, w: f64, h: f64) -> (Vec<Chart>, Option<(f64, f64)>) {
+        if !self.share_x || self.charts.len() < 2 {
+            return (self.charts.clone(), None);
+        }
+        let union = |ranges: &mut dyn Iterator<Item = (f64, f64)>| {
+            ranges.fold(None, |acc: Option<(f64, f64)>, (a, b)| Some(acc.map_or((a, b), |(c, d)| (c.min(a), d.max(b)))))
+        };
+        // 1. The union of the charts' own x ranges; 2. margins that fit every chart;
+        // 3. an equal-aspect chart may widen x with those margins: take that too.
+        let own = union(&mut self.charts.iter().map(|c| {
+            let l = c.layout(w, h);
+            (l.x.lo, l.x.hi)
+        }));
+        let Some(mut range) = own else { return (self.charts.clone(), None) };
+        let with_range =
+            |r: (f64, f64)| -> Vec<Chart> { self.charts.iter().cloned().map(|c| c.with_x_range(r.0, r.1)).collect() };
+        let margins = with_range(range).iter().fold((0.0_f64, 0.0_f64), |m, c| {
+            let l = c.layout(w, h);
+            (m.0.max(l.frame.x), m.1.max(w - l.frame.x - l.frame.w))
+        });
+        for c in with_range(range).iter().filter(|c| c.equal_aspect) {
+            let l = c.layout_with(w, h, Some(margins));
+            range = (range.0.min(l.x.lo), range.1.max(l.x.hi));
+        }
+        (with_range(range), Some(margins))
     }
 
     /// A standalone SVG document of the whole figure.
@@ -82,9 +127,10 @@ impl Figure {
                 "no data",
             );
         }
-        for (i, chart) in self.charts.iter().enumerate() {
+        let (charts, margins) = self.shared(w, ch);
+        for (i, chart) in charts.iter().enumerate() {
             out.push_str(&format!("<g transform=\"translate(0,{})\">\n", svg::num(header + i as f64 * ch)));
-            chart.render_into(&mut out, w, ch, &format!("c{i}"));
+            chart.render_into_with(&mut out, w, ch, &format!("c{i}"), margins);
             out.push_str("</g>\n");
         }
         svg::close_document(&mut out);
@@ -100,11 +146,46 @@ fn size(v: f64, min: f64) -> f64 {
     }
 }
 
-/// Splits on `\n`, then greedily wraps words into lines of at most
-/// `max_chars` characters (a longer word gets a line of its own).
+/// Splits on `\n`, then greedily packs the `; `-separated clauses of each
+/// line into lines of at most `max_chars` characters, so that an expression
+/// such as `C_dA = 0.557 m²` is never split; a clause longer than a line is
+/// wrapped at its words (a longer word gets a line of its own).
 fn wrap(s: &str, max_chars: usize) -> Vec<String> {
     let mut lines = Vec::new();
     for para in s.lines() {
+        let mut cur = String::new();
+        for clause in para.split("; ").map(str::trim).filter(|c| !c.is_empty()) {
+            let sep = if cur.is_empty() { 0 } else { 2 };
+            if cur.chars().count() + sep + clause.chars().count() <= max_chars {
+                if sep > 0 {
+                    cur.push_str("; ");
+                }
+                cur.push_str(clause);
+                continue;
+            }
+            if !cur.is_empty() {
+                cur.push(';');
+                lines.push(std::mem::take(&mut cur));
+            }
+            if clause.chars().count() <= max_chars {
+                cur.push_str(clause);
+            } else {
+                let mut words = wrap_words(clause, max_chars);
+                cur = words.pop().unwrap_or_default();
+                lines.extend(words);
+            }
+        }
+        if !cur.is_empty() {
+            lines.push(cur);
+        }
+    }
+    lines
+}
+
+/// Greedy word wrap of one clause.
+fn wrap_words(para: &str, max_chars: usize) -> Vec<String> {
+    let mut lines = Vec::new();
+    {
         let mut cur = String::new();
         for word in para.split_whitespace() {
             let n = cur.chars().count();
@@ -132,5 +213,34 @@ mod tests {
         assert_eq!(wrap("a bb ccc\ndd", 4), ["a bb", "ccc", "dd"]);
         assert_eq!(wrap("", 10), Vec::<String>::new());
         assert_eq!(wrap("averyveryverylongword x", 5), ["averyveryverylongword", "x"]);
+    }
+
+    #[test]
+    fn wrap_keeps_clauses_whole() {
+        let s = "takeoff 20.0°, pop 0 m/s; with drag; m = 75 kg, C_dA = 0.557 m², ρ = 0.900 kg/m³, μ = 0.04";
+        let lines = wrap(s, 60);
+        assert_eq!(
+            lines,
+            ["takeoff 20.0°, pop 0 m/s; with drag;", "m = 75 kg, C_dA = 0.557 m², ρ = 0.900 kg/m³, μ = 0.04"]
+        );
+        assert!(lines.iter().all(|l| !l.ends_with('=') && !l.starts_with('=')), "{lines:?}");
+    }
+
+    #[test]
+    fn shared_x_gives_every_chart_the_same_plot_area_and_range() {
+        use crate::{Chart, Color};
+        let top = Chart::new("", "x (m)", "y (m)")
+            .line("surface", vec![(0.0, 0.0), (30.0, -10.0)], Color::palette(0))
+            .with_equal_aspect();
+        let bottom = Chart::new("", "x (m)", "EFH (m)")
+            .bars("EFH", vec![(5.0, 0.5), (12.0, 1.6)], Color::palette(1), 0.5)
+            .line("a long legend label that goes to the right or below", vec![(5.0, 1.0)], Color::palette(2));
+        let f = Figure::new("t", "s", vec![top, bottom]).with_shared_x();
+        let (charts, margins) = f.shared(800.0, 320.0);
+        let l: Vec<_> = charts.iter().map(|c| c.layout_with(800.0, 320.0, margins)).collect();
+        assert_eq!(l[0].frame.x, l[1].frame.x);
+        assert_eq!(l[0].frame.w, l[1].frame.w);
+        assert!((l[0].x.lo - l[1].x.lo).abs() < 1e-9 && (l[0].x.hi - l[1].x.hi).abs() < 1e-9);
+        assert!(l[0].x.lo <= 0.0 && l[0].x.hi >= 30.0);
     }
 }

@@ -18,7 +18,7 @@ mod figure;
 mod svg;
 pub mod ticks;
 
-pub use chart::{Axis, Chart, Dash, HLine, Series, Style};
+pub use chart::{Axis, Chart, Dash, HLine, Mark, Series, Style};
 pub use color::{Color, PALETTE};
 pub use figure::Figure;
 

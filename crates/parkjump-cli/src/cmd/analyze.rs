@@ -73,7 +73,48 @@ pub struct AnalyzeArgs {
     pub format: ProfileFormatArgs,
 }
 
+/// A surveyed landing analysed: what `analyze` prints and `report analyze` renders.
+pub struct Analysis {
+    pub conditions: Conditions,
+    pub profile: EfhProfile,
+    pub surface: MeasuredProfile,
+    /// The survey points after the lip, m, lip at the origin.
+    pub landing: Vec<(f64, f64)>,
+    /// The surveyed takeoff ramp (x ≤ 0), possibly empty.
+    pub ramp_points: Vec<(f64, f64)>,
+    pub takeoff_rad: f64,
+    pub title: String,
+    /// JSON keys merged into the result (takeoff angle, inversion, survey quality…).
+    pub extra: serde_json::Value,
+    /// The surveyed takeoff ramp's checks, when the survey has one.
+    pub ramp: Option<parkjump::criteria::SurveyedRamp>,
+    /// Points read from the file.
+    pub points_in_file: usize,
+}
+
 pub fn run(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
+    run.input_file(&a.file);
+    run.check_outputs(&[a.report.csv.as_deref(), a.report.svg.as_deref()])?;
+    let an = compute(a, rider, run)?;
+    let disp = crate::units::Display { ft: a.format.units.trim().eq_ignore_ascii_case("ft") };
+    let ramp = (an.ramp_points.len() >= 2).then_some(an.ramp_points.as_slice());
+    emit(
+        &an.profile,
+        &an.surface,
+        Some(&an.landing),
+        ramp,
+        an.takeoff_rad,
+        &an.conditions,
+        &a.report,
+        &an.title,
+        an.extra.clone(),
+        run,
+        disp,
+    )
+}
+
+/// Reads and analyses the survey of `a`.
+pub fn compute(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<Analysis> {
     let c = rider.conditions()?;
     // In metres whatever the file's --units (the flag names say so).
     let origin = (a.takeoff_x_m, a.takeoff_y_m);
@@ -99,11 +140,23 @@ pub fn run(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
     // The survey's takeoff (x < 0), if it has one: the inversion risk at the lip for
     // the fastest rider who still lands on the surveyed landing.
     let ramp: Vec<(f64, f64)> = loaded.points_m.iter().copied().filter(|p| p.0 <= 1e-9).collect();
-    if let Some(inv) = lip_inversion(&loaded.points_m, &ramp, &p, &surface, takeoff_rad, &loaded.smoothing)? {
+    let mut ramp_check = None;
+    if let Some((inv, check)) = lip_inversion(&loaded.points_m, &ramp, &p, &surface, takeoff_rad, &loaded.smoothing)? {
         extra["inversion"] = inv;
+        ramp_check = Some(check);
     }
-    let ramp = (ramp.len() >= 2).then_some(ramp.as_slice());
-    emit(&p, &surface, Some(&landing), ramp, takeoff_rad, &c, &a.report, &title, extra, run)
+    Ok(Analysis {
+        conditions: c,
+        profile: p,
+        surface,
+        landing,
+        ramp_points: ramp,
+        takeoff_rad,
+        title,
+        extra,
+        ramp: ramp_check,
+        points_in_file: loaded.points_m.len(),
+    })
 }
 
 /// Warnings about the survey of a landing analysed over `[x0, x1]`: gaps
@@ -203,7 +256,7 @@ fn lip_inversion(
     landing: &impl Profile,
     takeoff_rad: f64,
     smoothing: &parkjump::surfaces::SmoothingOptions,
-) -> anyhow::Result<Option<serde_json::Value>> {
+) -> anyhow::Result<Option<(serde_json::Value, parkjump::criteria::SurveyedRamp)>> {
     use parkjump::analysis::inversion::{
         inversion, takeoff_from_survey, InversionSpec, InversionThresholds, DEFAULT_FIT_LENGTH_M,
         DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M,
@@ -225,6 +278,12 @@ fn lip_inversion(
         thresholds: InversionThresholds::default(),
     };
     let inv = inversion(&spec)?;
+    let check = parkjump::criteria::SurveyedRamp {
+        straight_length_m: straight,
+        speed_m_s: spec.takeoff_speed_m_s,
+        total_backward_angle_rad: inv.total_backward_angle_rad,
+        risk: inv.risk,
+    };
     let mut v = serde_json::to_value(inv)?;
     v["takeoff_radius_m"] =
         if fit.takeoff_radius_m().is_finite() { json!(fit.takeoff_radius_m()) } else { json!(null) };
@@ -233,7 +292,7 @@ fn lip_inversion(
     v["straight_length_m"] = json!(straight);
     v["for_takeoff_speed_m_s"] = json!(spec.takeoff_speed_m_s);
     v["for_jump_distance_m"] = json!(spec.jump_distance_m);
-    Ok(Some(v))
+    Ok(Some((v, check)))
 }
 
 /// Prints/writes an EFH profile in every requested form; `extra` JSON keys are merged in.
@@ -249,6 +308,7 @@ pub fn emit(
     title: &str,
     extra: serde_json::Value,
     run: &mut Run,
+    disp: crate::units::Display,
 ) -> anyhow::Result<()> {
     let over: Vec<_> = p.stations.iter().filter(|s| s.efh_m.is_some_and(|e| e > p.criterion_m)).collect();
     if let (Some(first), Some(last)) = (over.first(), over.last()) {
@@ -263,10 +323,10 @@ pub fn emit(
         ));
     }
     if let Some(path) = &r.csv {
-        write_csv(p, path, run)?;
+        write_csv(p, path, run, disp)?;
     }
     if let Some(path) = &r.svg {
-        let svg = figure(p, surface, survey, ramp, takeoff_rad, c, title).to_svg();
+        let svg = crate::units::figure_in(disp, figure(p, surface, survey, ramp, takeoff_rad, c, title)).to_svg();
         run.file(path, svg.as_bytes())?;
     }
     if r.json {
@@ -276,6 +336,9 @@ pub fn emit(
                 o.insert(k.clone(), val.clone());
             }
             o.insert("conditions".into(), json!(c));
+            // One spelling across commands (design, takeoff, inversion): `takeoff_deg`.
+            o.remove("takeoff_angle_deg");
+            o.insert("takeoff_deg".into(), json!(takeoff_rad.to_degrees()));
         }
         run.print_json(v);
         return Ok(());
@@ -377,30 +440,32 @@ pub fn emit(
         );
     }
     println!("{title}\n{}", kv.render());
-    let mut t = Table::new(&[
-        "x (m)",
-        "y (m)",
-        "takeoff (m/s)",
-        "impact (m/s)",
-        "EFH (m)",
-        "EFH low … high (m)",
-        "nearest point (m)",
-        "note",
-    ]);
+    let (u, sp) = (disp.len_unit(), disp.speed_unit());
+    let h = [
+        format!("x ({u})"),
+        format!("y ({u})"),
+        format!("takeoff ({sp})"),
+        format!("impact ({sp})"),
+        format!("EFH ({u})"),
+        format!("EFH low … high ({u})"),
+        format!("nearest point ({u})"),
+    ];
+    let mut t = Table::new(&[&h[0], &h[1], &h[2], &h[3], &h[4], &h[5], &h[6], "note"]);
+    let (l, v) = (|x: f64| disp.len(x), |x: f64| disp.speed(x));
     let stride = (p.stations.len() / 60).max(1);
     for s in p.stations.iter().step_by(stride) {
         let f = |v: Option<f64>, d: usize| v.map_or("-".to_string(), |x| format!("{x:.d$}"));
         t.row(vec![
-            format!("{:.2}", s.x_m),
-            format!("{:.2}", s.y_m),
-            f(s.takeoff_speed_m_s, 2),
-            f(s.impact_speed_m_s, 2),
-            f(s.efh_m, 2),
+            format!("{:.2}", l(s.x_m)),
+            format!("{:.2}", l(s.y_m)),
+            f(s.takeoff_speed_m_s.map(v), 2),
+            f(s.impact_speed_m_s.map(v), 2),
+            f(s.efh_m.map(l), 2),
             match (s.efh_low_m, s.efh_high_m) {
-                (Some(lo), Some(hi)) => format!("{lo:.2} … {hi:.2}"),
+                (Some(lo), Some(hi)) => format!("{:.2} … {:.2}", l(lo), l(hi)),
                 _ => "-".into(),
             },
-            f(s.nearest_survey_point_m, 2),
+            f(s.nearest_survey_point_m.map(l), 2),
             s.reason.as_ref().map_or(String::new(), |r| r.message()),
         ]);
     }
@@ -413,23 +478,24 @@ pub fn emit(
 
 /// The stations as CSV; a station that cannot be landed on has empty number
 /// cells and says why in its `reason` column.
-fn write_csv(p: &EfhProfile, path: &Path, run: &mut Run) -> anyhow::Result<()> {
+fn write_csv(p: &EfhProfile, path: &Path, run: &mut Run, disp: crate::units::Display) -> anyhow::Result<()> {
     use parkjump_io::csv_number as n;
+    let (l, v) = (|x: f64| disp.len(x), |x: f64| disp.speed(x));
     let rows = p
         .stations
         .iter()
         .map(|s| {
             vec![
-                n(Some(s.x_m)),
-                n(Some(s.y_m)),
-                n(s.takeoff_speed_m_s),
-                n(s.impact_speed_m_s),
+                n(Some(l(s.x_m))),
+                n(Some(l(s.y_m))),
+                n(s.takeoff_speed_m_s.map(v)),
+                n(s.impact_speed_m_s.map(v)),
                 n(s.landing_angle_rad.map(f64::to_degrees)),
-                n(s.efh_m),
-                n(s.energy_bound_m),
-                n(s.efh_low_m),
-                n(s.efh_high_m),
-                n(s.nearest_survey_point_m),
+                n(s.efh_m.map(l)),
+                n(s.energy_bound_m.map(l)),
+                n(s.efh_low_m.map(l)),
+                n(s.efh_high_m.map(l)),
+                n(s.nearest_survey_point_m.map(l)),
                 s.reason.as_ref().map_or(String::new(), |r| r.message()),
             ]
         })
@@ -437,16 +503,16 @@ fn write_csv(p: &EfhProfile, path: &Path, run: &mut Run) -> anyhow::Result<()> {
     run.csv(
         path,
         &[
-            "x_m",
-            "y_m",
-            "takeoff_speed_m_s",
-            "impact_speed_m_s",
+            &format!("x_{}", disp.len_unit()),
+            &format!("y_{}", disp.len_unit()),
+            &format!("takeoff_speed_{}", disp.speed_key()),
+            &format!("impact_speed_{}", disp.speed_key()),
             "landing_angle_deg",
-            "efh_m",
-            "energy_bound_m",
-            "efh_low_m",
-            "efh_high_m",
-            "nearest_survey_point_m",
+            &format!("efh_{}", disp.len_unit()),
+            &format!("energy_bound_{}", disp.len_unit()),
+            &format!("efh_low_{}", disp.len_unit()),
+            &format!("efh_high_{}", disp.len_unit()),
+            &format!("nearest_survey_point_{}", disp.len_unit()),
             "reason",
         ],
         rows,
@@ -482,8 +548,16 @@ pub fn figure(
     if let Some(pts) = survey {
         let mut all = ramp.map(<[_]>::to_vec).unwrap_or_default();
         all.extend_from_slice(pts);
-        top = top.markers("survey points", all, Color::BLACK);
+        // Light markers, thinned to at most SURVEY_MARKERS so they stay points, under the surface line.
+        let step = all.len().div_ceil(SURVEY_MARKERS).max(1);
+        let shown: Vec<(f64, f64)> = all.iter().copied().step_by(step).collect();
+        let label = if step > 1 { format!("survey points (one in {step} shown)") } else { "survey points".to_string() };
+        let line = top.series.remove(0);
+        top = top
+            .with(Series::new(label, shown, parkjump_plot::Style::Markers { color: Color::SURVEY, radius: 1.8 }))
+            .with(Series { label: "surveyed landing (smoothed)".into(), ..line });
     }
+    top = top.mark(0.0, 0.0, "lip");
     let landed: Vec<_> = p.stations.iter().filter(|s| s.takeoff_speed_m_s.is_some()).collect();
     for (j, k) in [0.2, 0.5, 0.8, 1.0].iter().enumerate() {
         let Some(s) = landed.get(((landed.len() as f64 - 1.0) * k).round() as usize) else { continue };
@@ -495,16 +569,28 @@ pub fn figure(
             top = top.with(Series::line(label, path, Color::palette(j + 1)).dashed(Dash::Dashed));
         }
     }
-    top = top.with_equal_aspect();
+    // Not to scale: an equal-aspect profile of a long shallow landing would squeeze the shared x axis of the EFH bars.
     let spacing = if p.stations.len() > 1 { p.stations[1].x_m - p.stations[0].x_m } else { 0.2 };
     let bar = |keep: &dyn Fn(f64) -> bool| -> Vec<(f64, f64)> {
         p.stations.iter().map(|s| (s.x_m, s.efh_m.filter(|&e| keep(e)).unwrap_or(f64::NAN))).collect()
     };
     let crit = p.criterion_m;
+    // The same classification as the text and the checklist.
+    use parkjump::criteria::{classify_efh, EfhClass};
     let mut bottom = Chart::new("", "landing point x from the lip (m)", "equivalent fall height (m)")
-        .bars(format!("EFH ≤ {crit} m (soft)"), bar(&|e| e <= crit), Color::palette(2), spacing * 0.8)
-        .bars(format!("EFH > {crit} m"), bar(&|e| e > crit), Color::palette(1), spacing * 0.8)
-        .hline(crit, format!("{crit} m criterion (USTPC)"), Color::BLACK);
+        .bars(
+            format!("EFH within the {crit} m criterion"),
+            bar(&|e| classify_efh(e, crit) == EfhClass::Within),
+            Color::palette(2),
+            spacing * 0.8,
+        )
+        .bars(
+            format!("EFH over the {crit} m criterion"),
+            bar(&|e| classify_efh(e, crit) == EfhClass::Over),
+            Color::palette(1),
+            spacing * 0.8,
+        )
+        .hline(crit, format!("{crit} m criterion (USTPC)"), Color::CRITERION);
     // The EFH band over the plausible surfaces between the survey points.
     let band = |f: &dyn Fn(&parkjump::analysis::landing::Station) -> Option<f64>| -> Vec<(f64, f64)> {
         p.stations.iter().map(|s| (s.x_m, f(s).unwrap_or(f64::NAN))).collect()
@@ -527,5 +613,8 @@ pub fn figure(
         c.air_density_kg_m3,
         c.friction
     );
-    Figure::new(title, subtitle, vec![top, bottom])
+    Figure::new(title, subtitle, vec![top, bottom]).with_shared_x()
 }
+
+/// Most survey markers drawn: more would merge into a bar at figure scale.
+const SURVEY_MARKERS: usize = 120;

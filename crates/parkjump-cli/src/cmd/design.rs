@@ -10,6 +10,7 @@ use clap::Args;
 use parkjump::criteria::{self, Criterion};
 use parkjump::design::compare::{compare_with_tabletop, TabletopSpec};
 use parkjump::design::jump::{design_jump, JumpDesign, JumpSpec, LandingRule, Parent, SpaceBox, TransitionSpec};
+use parkjump::design::stakes::{stake_sheet, Landmark, Stake, StakeRow};
 use parkjump::motion::flight::{fly, FlightOptions, Launch};
 use parkjump::surfaces::Profile;
 use parkjump_plot::{Chart, Color, Dash, Figure, Series};
@@ -162,6 +163,14 @@ pub struct DesignArgs {
     /// Write an SVG drawing of the jump with trajectories and the EFH along the landing
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
+    /// Write the groomer's build sheet to a CSV file: a station every --station-step along the slope
+    /// from the --stake, with the landmarks as named rows, to the centimetre
+    #[arg(long, value_name = "FILE.csv")]
+    pub build_sheet: Option<PathBuf>,
+    /// Where the build sheet's stations are measured from, along the slope: start (of the approach),
+    /// takeoff (the foot of the takeoff, where the transition starts) or lip
+    #[arg(long, default_value = "lip", value_name = "STAKE")]
+    pub stake: String,
     /// Print JSON instead of a table
     #[arg(long)]
     pub json: bool,
@@ -303,6 +312,16 @@ pub fn spec_from(
     } else {
         pair("cda-range-m2", &i.cda_range_m2, d.cda_range_m2)?
     };
+    if let Some(step) = i.station_step {
+        // The library's limit, 0.05–50 m, named with the flag as typed.
+        let m = if ft { step * M_PER_FT } else { step };
+        if !(0.05..=50.0).contains(&m) {
+            bail!(
+                "--station-step must give 0.05 m to 50 m between stations, got {step} {}",
+                if ft { "ft" } else { "m" }
+            );
+        }
+    }
     let station = i.station_step.map_or(if ft { M_PER_FT } else { 1.0 }, |s| if ft { s * M_PER_FT } else { s });
     crate::limits::check("--station-step (in metres)", station, STATION_STEP_M)?;
     Ok(JumpSpec {
@@ -345,7 +364,7 @@ pub fn spec_from(
 
 pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     register_inputs(&a.inputs, a.spec.as_deref(), run);
-    run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref()])?;
+    run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref(), a.build_sheet.as_deref()])?;
     if a.for_envelope {
         if a.csv.is_some() || a.svg.is_some() {
             bail!("--for-envelope prints the chosen design; run `design` on it for --csv and --svg");
@@ -372,7 +391,15 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
         write_profile_csv(&d, path, run)?;
     }
     if let Some(path) = &a.svg {
-        run.file(path, drawing(&d).to_svg().as_bytes())?;
+        let disp = crate::units::Display { ft: units_ft(&a.format)? };
+        run.file(path, crate::units::figure_in(disp, drawing(&d)).to_svg().as_bytes())?;
+    }
+    let sheet = build_sheet(&d, a, &spec)?;
+    if let Some(path) = &a.build_sheet {
+        let ft = units_ft(&a.format)?;
+        let (header, rows) = build_sheet_rows(&sheet, ft);
+        let header: Vec<&str> = header.iter().map(String::as_str).collect();
+        run.csv(path, &header, rows)?;
     }
     if a.json {
         run.print_json(design_json(&spec, &d, &checks, &notes, ft)?);
@@ -382,7 +409,12 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
     let mut kv = KeyValues::new();
     kv.num("approach length", d.approach_length_m * k, 2, u)
         .num("start above the lip", d.start_height_above_lip_m * k, 2, u)
-        .num("design speed (fastest snow and air)", d.design_speed_m_s, 2, "m/s")
+        .num(
+            "design speed (fastest snow and air)",
+            crate::units::Display { ft }.speed(d.design_speed_m_s),
+            2,
+            crate::units::Display { ft }.speed_unit(),
+        )
         .num("takeoff angle built", d.takeoff_angle_rad.to_degrees(), 1, "°");
     if d.takeoff_angle_steps_lowered > 0 {
         kv.text("note", format!("takeoff angle lowered by {}° to fit the space box", d.takeoff_angle_steps_lowered));
@@ -616,7 +648,7 @@ fn write_profile_csv(d: &JumpDesign, path: &Path, run: &mut Run) -> anyhow::Resu
 }
 
 /// The jump drawn to scale with trajectories, and the EFH along the landing.
-fn drawing(d: &JumpDesign) -> Figure {
+pub fn drawing(d: &JumpDesign) -> Figure {
     let (lx, ly) = d.lip_m;
     let x0 = (d.transition_start_x_m - 10.0).max(0.0);
     let x1 = d.snow_end_x_m() + 15.0;
@@ -645,26 +677,36 @@ fn drawing(d: &JumpDesign) -> Figure {
             top = top.with(Series::line(label, path, Color::palette(j + 1)).dashed(Dash::Dashed));
         }
     }
-    top = top.with_equal_aspect();
-    let mut bottom = Chart::new("", "landing x from the lip (m)", "EFH (m)")
-        .hline(1.5, "1.5 m USTPC criterion", Color::BLACK)
+    // Landmarks, on the finished surface.
+    let on = |x: f64| (x, d.surface.height_m(x));
+    let xl = lx + d.jump_length_m;
+    top = top
+        .mark(lx, ly, "lip")
+        .mark(on(lx + d.efh_edge_x_from_lip_m).0, on(lx + d.efh_edge_x_from_lip_m).1, "knuckle")
+        .mark(xl, on(xl).1, "design landing")
+        .mark(lx + d.bucket_start_x_from_lip_m, on(lx + d.bucket_start_x_from_lip_m).1, "bucket")
+        .with_equal_aspect();
+    // The same x as the drawing above (from the start of the approach), so a landing reads down to its EFH.
+    let mut bottom = Chart::new("", "landing point x from the start of the approach (m)", "EFH (m)")
+        .hline(criteria::USTPC_EFH_M, "1.5 m USTPC criterion", Color::CRITERION)
         .hline(d.efh_m, "design EFH", Color::GREY);
     let mut pops: Vec<f64> = d.efh_along_landing.iter().map(|s| s.pop_m_s).collect();
     pops.sort_by(f64::total_cmp);
     pops.dedup();
     for (j, p) in pops.iter().enumerate() {
         let pts: Vec<(f64, f64)> =
-            d.efh_along_landing.iter().filter(|s| s.pop_m_s == *p).map(|s| (s.landing_x_m, s.efh_m)).collect();
+            d.efh_along_landing.iter().filter(|s| s.pop_m_s == *p).map(|s| (s.landing_x_m + lx, s.efh_m)).collect();
         bottom = bottom.with(Series::markers(format!("pop {p} m/s"), pts, Color::palette(j + 1)));
     }
     Figure::new(
         format!("Constant-EFH jump: EFH {} m, takeoff {:.1}°, design speed {:.1} m/s", d.efh_m, theta.to_degrees(), d.design_speed_m_s),
         format!(
-            "lip {:.2} m above the ground, jump {:.1} m, snow {:.1} m² per m of width, {:.0} m³; drag-free trajectories",
+            "lip {:.2} m above the ground; jump {:.1} m; snow {:.1} m² per m of width, {:.0} m³; drag-free trajectories",
             d.lip_height_m, d.jump_length_m, d.snow_area_m2, d.snow_volume_m3
         ),
         vec![top, bottom],
     )
+    .with_shared_x()
 }
 
 #[derive(Debug, Args, serde::Serialize)]
@@ -714,7 +756,7 @@ pub fn run_compare(a: &CompareArgs, rider: &RiderArgs, run: &mut Run) -> anyhow:
                 Color::palette(0),
             )
             .line("tabletop", c.rows.iter().map(|r| (r.x_from_lip_m, r.efh_tabletop_m)).collect(), Color::palette(3))
-            .hline(a.criterion_m, format!("{} m criterion", a.criterion_m), Color::BLACK);
+            .hline(a.criterion_m, format!("{} m criterion", a.criterion_m), Color::CRITERION);
         let fig = Figure::new(
             "Constant-EFH jump vs tabletop on the same slope (Fig. 11)",
             format!(
@@ -765,4 +807,124 @@ pub fn run_compare(a: &CompareArgs, rider: &RiderArgs, run: &mut Run) -> anyhow:
     }
     print!("{}", t.render());
     Ok(())
+}
+
+/// The build sheet of the flags: `--station-step` (in the --units unit) along the slope from `--stake`.
+pub fn build_sheet(d: &JumpDesign, a: &DesignArgs, spec: &JumpSpec) -> anyhow::Result<Vec<StakeRow>> {
+    let stake: Stake = a.stake.parse().map_err(|e| anyhow::anyhow!("--stake: {e}"))?;
+    stake_sheet(d, stake, spec.station_spacing_m).map_err(|e| anyhow::anyhow!("--station-step: {e}"))
+}
+
+/// A length rounded to the centimetre (or to 0.01 ft), without `-0.00`.
+pub fn cm(v_m: f64, ft: bool) -> String {
+    let v = if ft { v_m / M_PER_FT } else { v_m };
+    let r = (v * 100.0).round() / 100.0 + 0.0;
+    format!("{r:.2}")
+}
+
+/// The build sheet's CSV header and rows (lengths in m, or ft with `ft`).
+pub fn build_sheet_rows(sheet: &[StakeRow], ft: bool) -> (Vec<String>, Vec<Vec<String>>) {
+    let u = if ft { "ft" } else { "m" };
+    let header = ["station_along_slope", "x", "ground_y", "surface_y", "snow_depth", "width"]
+        .iter()
+        .map(|h| format!("{h}_{u}"))
+        .chain(["part".to_string(), "landmark".to_string()])
+        .collect();
+    let rows = sheet
+        .iter()
+        .map(|r| {
+            vec![
+                cm(r.station_along_slope_m, ft),
+                cm(r.x_m, ft),
+                cm(r.ground_y_m, ft),
+                cm(r.surface_y_m, ft),
+                cm(r.snow_depth_m, ft),
+                cm(r.width_m, ft),
+                part_key(r.part),
+                r.landmarks.iter().map(|m| landmark_key(*m)).collect::<Vec<_>>().join("+"),
+            ]
+        })
+        .collect();
+    (header, rows)
+}
+
+fn part_key(p: parkjump::design::snow::JumpPart) -> String {
+    serde_json::to_value(p).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default()
+}
+
+fn landmark_key(m: Landmark) -> String {
+    serde_json::to_value(m).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default()
+}
+
+/// The printable build-sheet page of the report: a side view with the stake
+/// marks, the table, and why the landing starts with a short steep drop.
+pub fn build_sheet_html(dz: &Designed, a: &DesignArgs) -> anyhow::Result<String> {
+    use crate::cmd::report::{esc, html_table, inline_svg};
+    let d = &dz.design;
+    let ft = units_ft(&a.format)?;
+    let sheet = build_sheet(d, a, &dz.spec)?;
+    let (u, k) = if ft { ("ft", 1.0 / M_PER_FT) } else { ("m", 1.0) };
+    let (x0, x1) = (d.transition_start_x_m - 3.0, d.snow_end_x_m() + 3.0);
+    let xs: Vec<f64> = (0..=500).map(|i| x0 + (x1 - x0) * i as f64 / 500.0).collect();
+    let ground: Vec<(f64, f64)> = xs.iter().map(|&x| (x * k, d.ground_y_m(x) * k)).collect();
+    let surface: Vec<(f64, f64)> =
+        xs.iter().map(|&x| (x * k, d.surface.height_m(x).max(d.ground_y_m(x)) * k)).collect();
+    let stakes: Vec<(f64, f64)> =
+        sheet.iter().filter(|r| r.landmarks.is_empty()).map(|r| (r.x_m * k, r.ground_y_m * k)).collect();
+    let marks: Vec<(f64, f64)> =
+        sheet.iter().filter(|r| !r.landmarks.is_empty()).map(|r| (r.x_m * k, r.surface_y_m * k)).collect();
+    let side = Chart::new("", format!("x from the start of the approach ({u})"), format!("height ({u})"))
+        .band("snow to build", surface.clone(), ground.clone(), Color(120, 170, 230))
+        .with(Series::line("parent ground", ground, Color(140, 90, 40)))
+        .line("finished snow surface", surface, Color::palette(0))
+        .with(Series::new(
+            "stakes (on the ground)",
+            stakes,
+            parkjump_plot::Style::Markers { color: Color::palette(6), radius: 1.6 },
+        ))
+        .with(Series::new("landmarks", marks, parkjump_plot::Style::Markers { color: Color::palette(1), radius: 3.5 }))
+        .with_equal_aspect();
+    let stake_name = match a.stake.as_str() {
+        "start" => "the start of the approach",
+        "takeoff" => "the foot of the takeoff (where the transition leaves the approach)",
+        _ => "the lip (on the ground below it)",
+    };
+    let step = dz.spec.station_spacing_m * k;
+    let fig = Figure::new(
+        "Build sheet: side view",
+        format!("stakes every {step:.2} {u} along the slope from {stake_name}; landmarks marked"),
+        vec![side],
+    );
+    let (header, rows) = build_sheet_rows(&sheet, ft);
+    let mut h = String::new();
+    h.push_str("<section class=\"page\">\n<h2>8. Build sheet</h2>\n");
+    h.push_str(&format!(
+        "<p>Stations every {step:.2} {u} measured <b>along the slope</b> (the parent ground, before any snow is moved) \
+         from {}; negative stations are uphill of it. Heights are to the centimetre. Landmark rows are named.</p>\n",
+        esc(stake_name)
+    ));
+    h.push_str(&format!("<figure>\n{}\n</figure>\n", inline_svg(&fig.to_svg())));
+    h.push_str(&format!(
+        "<p><b>The short steep drop after the lip.</b> A constant-EFH landing (Eq. 20) holds the same EFH for every \
+         takeoff speed, down to a rider who barely leaves the lip. Such a rider has almost no forward speed, so \
+         the surface under them must fall away almost vertically: the family of constant-EFH surfaces converges \
+         on the point {h:.2} {u} below the lip. The landing therefore starts {edge:.2} {u} beyond the lip, joined \
+         to it by a short steep face. Nobody leaving the lip at a riding speed lands on that face; it is not a \
+         landing zone. Build it as steep as the snow stands.</p>\n",
+        h = d.efh_m * k,
+        edge = d.efh_edge_x_from_lip_m * k
+    ));
+    let header: Vec<String> = header
+        .iter()
+        .map(|c| match c.rsplit_once('_') {
+            Some((name, unit)) if unit == "m" || unit == "ft" => format!("{} ({unit})", name.replace('_', " ")),
+            _ => c.replace('_', " "),
+        })
+        .collect();
+    // Words, not keys, on paper: `constant_efh_landing` reads "constant efh landing".
+    let rows: Vec<Vec<String>> =
+        rows.into_iter().map(|r| r.into_iter().map(|c| c.replace('_', " ").replace('+', ", ")).collect()).collect();
+    h.push_str(&html_table(&header, &rows));
+    h.push_str("</section>\n");
+    Ok(h)
 }

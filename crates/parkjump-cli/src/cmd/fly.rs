@@ -66,6 +66,9 @@ pub struct FlyArgs {
     /// Print JSON instead of a table
     #[arg(long)]
     pub json: bool,
+    /// Write a figure (the flight over the landing, the landing point and its EFH) to an SVG file
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
     #[command(flatten)]
     #[serde(flatten)]
     pub format: ProfileFormatArgs,
@@ -94,6 +97,53 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
     let (air, air_x) = f.air_height_m(&surface);
     let (t_apex, x_apex, y_apex) = f.apex();
     let efh = l.efh_m();
+    let disp = crate::units::Display { ft: a.format.units.trim().eq_ignore_ascii_case("ft") };
+    if let Some(path) = &a.svg {
+        run.check_outputs(&[Some(path.as_path())])?;
+        use parkjump_plot::{Chart, Color, Dash, Figure, Series};
+        let x1 = (l.x_m * 1.3).max(surface.x_start_m() + 1.0).min(surface.x_end_m());
+        let x0 = surface.x_start_m().max(0.0);
+        let ground: Vec<(f64, f64)> =
+            (0..=300).map(|i| x0 + (x1 - x0) * i as f64 / 300.0).map(|x| (x, surface.height_m(x))).collect();
+        let ramp: Vec<(f64, f64)> =
+            (0..=10).map(|i| -3.0 + 0.3 * i as f64).map(|x| (x, x * a.takeoff_deg.to_radians().tan())).collect();
+        let surveyed = a.landing_profile.is_some();
+        let mut chart = Chart::new("", "x from the lip (m)", "y (m)")
+            .with(Series::line("takeoff ramp: modelled at θT", ramp, Color::GREY).dashed(Dash::Dashed))
+            .line(if surveyed { "surveyed landing (smoothed)" } else { "tabletop landing" }, ground, Color::palette(0))
+            .with(
+                Series::line(
+                    "rider path",
+                    f.samples(120).iter().map(|q| (q.position_m[0], q.position_m[1])).collect(),
+                    Color::palette(1),
+                )
+                .dashed(Dash::Dashed),
+            )
+            .mark(0.0, 0.0, "lip")
+            .mark(l.x_m, l.y_m, format!("landing: EFH {efh:.2} m"));
+        if !surveyed {
+            let t = a.tabletop.tabletop();
+            chart = chart.mark(t.deck_m, -t.lip_height_m, "knuckle");
+        }
+        let class = match parkjump::criteria::classify_efh(efh, parkjump::criteria::USTPC_EFH_M) {
+            parkjump::criteria::EfhClass::Within => "within",
+            parkjump::criteria::EfhClass::Over => "over",
+        };
+        let fig = Figure::new(
+            format!("Flight at {} m/s: EFH {efh:.2} m, {class} the 1.5 m criterion", a.speed_m_s),
+            format!(
+                "takeoff {}°, pop {} m/s; {}; m = {} kg, C_dA = {} m², ρ = {:.3} kg/m³",
+                a.takeoff_deg,
+                a.pop_m_s,
+                if f.is_closed_form() { "no drag" } else { "with drag" },
+                c.mass_kg,
+                c.cda_m2,
+                c.air_density_kg_m3
+            ),
+            vec![chart.with_equal_aspect()],
+        );
+        run.file(path, crate::units::figure_in(disp, fig).to_svg().as_bytes())?;
+    }
     let path: Vec<_> = f
         .samples(41)
         .iter()
@@ -123,18 +173,23 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
             "path": path,
         }));
     } else {
+        let (lu, vu) = (disp.len_unit(), disp.speed_unit());
         let mut kv = KeyValues::new();
-        kv.num("landing x", l.x_m, 2, "m")
-            .num("landing y", l.y_m, 2, "m")
-            .num("lateral offset", l.z_m, 2, "m")
-            .num("impact speed", l.speed_m_s(), 2, "m/s")
+        kv.num("landing x", disp.len(l.x_m), 2, lu)
+            .num("landing y", disp.len(l.y_m), 2, lu)
+            .num("lateral offset", disp.len(l.z_m), 2, lu)
+            .num("impact speed", disp.speed(l.speed_m_s()), 2, vu)
             .num("angle between path and snow", l.landing_angle_rad().to_degrees(), 1, "°")
-            .num("equivalent fall height (EFH)", efh, 2, "m")
-            .num("energy bound (Eq. 8) as a height", energy_bound_height_m(efh, c.friction), 2, "m")
+            .num("equivalent fall height (EFH)", disp.len(efh), 2, lu)
+            .num("energy bound (Eq. 8) as a height", disp.len(energy_bound_height_m(efh, c.friction)), 2, lu)
             .num("flight time", f.flight_time_s(), 2, "s")
-            .num("air height", air, 2, "m")
-            .num("apex height above the lip", y_apex, 2, "m");
-        let verdict = if efh > 1.5 { "above the 1.5 m USTPC criterion" } else { "within the 1.5 m USTPC criterion" };
+            .num("air height", disp.len(air), 2, lu)
+            .num("apex height above the lip", disp.len(y_apex), 2, lu);
+        // The one classification the figures and the checklist use.
+        let verdict = match parkjump::criteria::classify_efh(efh, parkjump::criteria::USTPC_EFH_M) {
+            parkjump::criteria::EfhClass::Over => "above the 1.5 m USTPC criterion",
+            parkjump::criteria::EfhClass::Within => "within the 1.5 m USTPC criterion",
+        };
         kv.text("verdict", verdict);
         if efh > 1.5 {
             run.warn(format!("the landing's EFH {efh:.2} m is above the 1.5 m USTPC criterion"));

@@ -52,6 +52,9 @@ pub struct InversionArgs {
     /// Print JSON instead of a table
     #[arg(long)]
     pub json: bool,
+    /// Write a figure (total backward angle against jump distance, with the warning and danger angles) to an SVG file
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<std::path::PathBuf>,
     #[command(flatten)]
     #[serde(flatten)]
     pub format: ProfileFormatArgs,
@@ -107,6 +110,44 @@ pub fn run(a: &InversionArgs, _rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
         thresholds: InversionThresholds { warn_rad: a.warn_deg.to_radians(), danger_rad: a.danger_deg.to_radians() },
     };
     let inv = inversion(&spec)?;
+    if let Some(path) = &a.svg {
+        run.check_outputs(&[Some(path.as_path())])?;
+        use parkjump_plot::{Chart, Color, Figure};
+        // The same takeoff for shorter and longer jumps: the angle grows with the flight time (Eq. 17–19).
+        let curve: Vec<(f64, f64)> = (1..=60)
+            .map(|i| a.jump_distance_m * 2.0 * i as f64 / 60.0)
+            .filter_map(|x| {
+                inversion(&InversionSpec { jump_distance_m: x, ..spec })
+                    .ok()
+                    .map(|r| (x, r.total_backward_angle_rad.to_degrees()))
+            })
+            .collect();
+        let chart = Chart::new("", "jump distance x_L (m)", "total backward angle Φ (°)")
+            .line("total backward angle (Eq. 19)", curve, Color::palette(0))
+            .hline(a.warn_deg, format!("warning from {}°", a.warn_deg), Color::CRITERION)
+            .hline(a.danger_deg, format!("danger from {}°: landing on the back", a.danger_deg), Color::GREY)
+            .mark(
+                a.jump_distance_m,
+                inv.total_backward_angle_rad.to_degrees(),
+                format!("this jump: {:.0}°", inv.total_backward_angle_rad.to_degrees()),
+            );
+        let fig = Figure::new(
+            format!(
+                "Inversion: {:.0}° total backward angle ({})",
+                inv.total_backward_angle_rad.to_degrees(),
+                format!("{:?}", inv.risk).to_lowercase()
+            ),
+            format!(
+                "takeoff {:.1}°, R_TO = {}; v0 = {} m/s; landing {}°",
+                takeoff_rad.to_degrees(),
+                if radius.is_finite() { format!("{radius:.2} m") } else { "straight".to_string() },
+                a.takeoff_speed_m_s,
+                a.landing_deg
+            ),
+            vec![chart],
+        );
+        run.file(path, fig.to_svg().as_bytes())?;
+    }
     if inv.risk != parkjump::analysis::inversion::InversionRisk::Ok {
         run.warn(format!(
             "inversion risk {}: a total backward angle of {:.0}° (warn at {}°, dangerous at {}°)",

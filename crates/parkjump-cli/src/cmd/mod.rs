@@ -7,6 +7,7 @@ pub mod efh_surface;
 pub mod envelope;
 pub mod fly;
 pub mod inversion;
+pub mod report;
 pub mod reproduce;
 pub mod serve;
 pub mod sweep;

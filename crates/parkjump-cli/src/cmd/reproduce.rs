@@ -365,7 +365,7 @@ fn fig9(out: &Out, ev: &mut Evaluator) -> anyhow::Result<()> {
             .dashed(Dash::Dashed),
     );
     let mut bottom =
-        Chart::new("", "no-pop takeoff speed (m/s)", "EFH (m)").hline(1.5, "1.5 m criterion", Color::BLACK);
+        Chart::new("", "no-pop takeoff speed (m/s)", "EFH (m)").hline(1.5, "1.5 m criterion", Color::CRITERION);
     for (k, pop) in setups::FIG9_POPS_M_S.iter().enumerate() {
         bottom = bottom.line(
             format!("pop {pop} m/s"),
@@ -410,7 +410,7 @@ fn figs3_4(out: &Out, _ev: &mut Evaluator) -> anyhow::Result<()> {
     ];
     for (name, title, curves) in &panels {
         let mut chart =
-            Chart::new("", "jump distance x (m)", "EFH (m)").hline(1.5, "1.5 m USTPC criterion", Color::palette(2));
+            Chart::new("", "jump distance x (m)", "EFH (m)").hline(1.5, "1.5 m USTPC criterion", Color::CRITERION);
         let mut header = vec!["x_m".to_string()];
         let mut cols: Vec<Vec<(f64, f64)>> = Vec::new();
         for (j, (label, t)) in curves.iter().enumerate() {
@@ -448,7 +448,7 @@ fn figs5_6(out: &Out, ev: &mut Evaluator) -> anyhow::Result<()> {
         Color::GREY,
     );
     let mut radial = Chart::new("(a) peak radial acceleration, μ = 0.04", "approach length L_A (m)", "peak v²/R (g)")
-        .hline(2.0, "2 g USTPC limit", Color::BLACK);
+        .hline(2.0, "2 g USTPC limit", Color::CRITERION);
     let mut efh = Chart::new("(b) EFH at landing", "approach length L_A (m)", "EFH (m)").hline(
         1.5,
         "1.5 m criterion",
@@ -655,7 +655,7 @@ fn fig11(out: &Out, ev: &mut Evaluator) -> anyhow::Result<()> {
             cmp.rows.iter().map(|r| (r.x_from_lip_m, r.efh_tabletop_m)).collect(),
             Color::palette(3),
         )
-        .hline(1.5, "1.5 m criterion", Color::palette(2));
+        .hline(1.5, "1.5 m criterion", Color::CRITERION);
     out.svg(
         "fig11_constant_vs_tabletop.svg",
         &Figure::new(

@@ -94,6 +94,9 @@ pub struct SweepArgs {
     /// Write every case to a CSV file
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
+    /// Write a speed × pop map of the largest EFH over the other values, with the criterion contour, to an SVG file
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
     /// Print JSON (summary and every case) instead of a summary table
     #[arg(long)]
     pub json: bool,
@@ -150,10 +153,15 @@ struct Sinks {
     /// Cases kept for `parkjump serve`, which takes the JSON as one value.
     captured: Option<Vec<serde_json::Value>>,
     error: Option<anyhow::Error>,
+    /// (takeoff speed, pop, EFH) of every landing, for the --svg map.
+    map: Option<Vec<(f64, f64, f64)>>,
 }
 
 impl Sinks {
     fn case(&mut self, c: &Case) -> ControlFlow<()> {
+        if let (Some(m), Some(v), Some(e)) = (&mut self.map, c.takeoff_speed_m_s, c.efh_m) {
+            m.push((v, c.pop_m_s, e));
+        }
         if let Some(w) = &mut self.csv {
             if let Err(e) = w.write_record(csv_row(c)) {
                 self.error = Some(anyhow::anyhow!("cannot write the CSV: {e}"));
@@ -204,7 +212,7 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
         }
         None => Box::new(a.table.tabletop().profile()?),
     };
-    run.check_outputs(&[a.csv.as_deref()])?;
+    run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref()])?;
     let theta = a.takeoff_deg.to_radians();
     let started = std::time::Instant::now();
 
@@ -223,6 +231,7 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
         first_json: true,
         broken_pipe: false,
         captured: (a.json && crate::output::capturing()).then(Vec::new),
+        map: a.svg.is_some().then(Vec::new),
         error: None,
     };
     if let Some(w) = &mut sinks.csv {
@@ -281,6 +290,9 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
     }
     if m.over_criterion > 0 {
         run.warn(format!("{} of {} landings have an EFH above {} m", m.over_criterion, m.landed, m.criterion_m));
+    }
+    if let (Some(path), Some(points)) = (&a.svg, sinks.map.take()) {
+        run.file(path, efh_map(&points, a.criterion_m, a.takeoff_deg).to_svg().as_bytes())?;
     }
     if let Some(w) = sinks.csv.take() {
         let mut f = w.into_inner().map_err(|e| anyhow::anyhow!("cannot write the CSV: {}", e.error()))?;
@@ -348,4 +360,64 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
     }
     println!("Sweep of rider, snow and air (takeoff {}°)\n{}", a.takeoff_deg, kv.render());
     Ok(())
+}
+
+/// The speed × pop map: the largest EFH at each (takeoff speed, pop) over
+/// every other swept value, as a marker coloured by the criterion's class,
+/// and the criterion contour: for each pop, where the largest EFH crosses the
+/// criterion between two neighbouring speeds (linear interpolation).
+fn efh_map(points: &[(f64, f64, f64)], criterion_m: f64, takeoff_deg: f64) -> parkjump_plot::Figure {
+    use parkjump::criteria::{classify_efh, EfhClass};
+    use parkjump_plot::{Chart, Color, Figure, Series, Style};
+    use std::collections::BTreeMap;
+    // Largest EFH per (speed, pop), keyed by the values' bits (they come from the same grid).
+    let mut worst: BTreeMap<(u64, u64), (f64, f64, f64)> = BTreeMap::new();
+    for &(v, p, e) in points {
+        let key = ((p + 0.0).to_bits(), (v + 0.0).to_bits());
+        let w = worst.entry(key).or_insert((v, p, e));
+        w.2 = w.2.max(e);
+    }
+    let mut by_pop: BTreeMap<u64, Vec<(f64, f64, f64)>> = BTreeMap::new();
+    for w in worst.values() {
+        by_pop.entry((w.1 + 0.0).to_bits()).or_default().push(*w);
+    }
+    let (mut within, mut over, mut contour) = (Vec::new(), Vec::new(), Vec::new());
+    for row in by_pop.values_mut() {
+        row.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for w in row.iter() {
+            match classify_efh(w.2, criterion_m) {
+                EfhClass::Within => within.push((w.0, w.1)),
+                EfhClass::Over => over.push((w.0, w.1)),
+            }
+        }
+        for pair in row.windows(2) {
+            let (a, b) = (pair[0], pair[1]);
+            if (a.2 <= criterion_m) != (b.2 <= criterion_m) && (b.2 - a.2).abs() > 0.0 {
+                let t = (criterion_m - a.2) / (b.2 - a.2);
+                contour.push((a.0 + t * (b.0 - a.0), a.1));
+            }
+        }
+    }
+    contour.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.total_cmp(&b.0)));
+    let chart = Chart::new("", "takeoff speed at the lip (m/s)", "pop (m/s)")
+        .with(Series::new(
+            format!("largest EFH within {criterion_m} m"),
+            within,
+            Style::Markers { color: Color::palette(2), radius: 2.6 },
+        ))
+        .with(Series::new(
+            format!("largest EFH over {criterion_m} m"),
+            over,
+            Style::Markers { color: Color::palette(1), radius: 2.6 },
+        ))
+        .with(Series::new(
+            format!("{criterion_m} m criterion contour"),
+            contour,
+            Style::Markers { color: Color::CRITERION, radius: 1.8 },
+        ));
+    Figure::new(
+        format!("EFH over takeoff speed and pop (takeoff {takeoff_deg}°)"),
+        format!("{} landings; the largest EFH at each speed and pop over every other swept value", points.len()),
+        vec![chart],
+    )
 }

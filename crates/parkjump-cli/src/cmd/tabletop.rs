@@ -106,9 +106,33 @@ pub fn run(a: &TabletopCmdArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
         t.lip_height_m, t.deck_m, a.table.landing_deg, a.takeoff_deg
     );
     if a.report.json {
-        return emit(&an.profile, &t.profile()?, None, None, theta, &c, &a.report, &title, extra, run);
+        return emit(
+            &an.profile,
+            &t.profile()?,
+            None,
+            None,
+            theta,
+            &c,
+            &a.report,
+            &title,
+            extra,
+            run,
+            crate::units::Display { ft: false },
+        );
     }
-    emit(&an.profile, &t.profile()?, None, None, theta, &c, &a.report, &title, json!({}), run)?;
+    emit(
+        &an.profile,
+        &t.profile()?,
+        None,
+        None,
+        theta,
+        &c,
+        &a.report,
+        &title,
+        json!({}),
+        run,
+        crate::units::Display { ft: false },
+    )?;
     let mut kv = KeyValues::new();
     kv.num("EFH at the knuckle, deck side", an.knuckle_efh_deck_m, 2, "m")
         .num("EFH at the knuckle, landing side", an.knuckle_efh_landing_m, 2, "m")

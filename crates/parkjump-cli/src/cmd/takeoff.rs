@@ -4,7 +4,7 @@ use crate::output::{KeyValues, Run};
 use crate::rider::RiderArgs;
 use clap::Args;
 use parkjump::motion::slide::{slide, SlideOptions};
-use parkjump::surfaces::StandardTakeoff;
+use parkjump::surfaces::{Profile, StandardTakeoff};
 use serde_json::json;
 
 /// USTPC: straight takeoff at least 0.3 s × design speed (1.5 reaction times).
@@ -31,6 +31,10 @@ pub struct TakeoffArgs {
     /// Print JSON instead of a table
     #[arg(long)]
     pub json: bool,
+    /// Write a figure (the approach, transition and takeoff to scale; radial acceleration along it with the
+    /// USTPC 2 g limit) to an SVG file; needs --approach-length-m
+    #[arg(long, value_name = "FILE", requires = "approach_length_m")]
+    pub svg: Option<std::path::PathBuf>,
 }
 
 pub fn run(a: &TakeoffArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
@@ -78,6 +82,38 @@ pub fn run(a: &TakeoffArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
                 "the straight takeoff {:.2} m is shorter than the USTPC 0.3 s × speed = {:.2} m",
                 a.takeoff_length_m, need
             ));
+        }
+        if let Some(path) = &a.svg {
+            run.check_outputs(&[Some(path.as_path())])?;
+            let samples = s.samples_every_m(&p, (s.last.s_m / 400.0).max(0.05));
+            let (lx, ly) = geo.lip_m();
+            let lo = (x0 - 15.0).max(0.0);
+            let near: Vec<_> = samples.iter().filter(|q| q.x_m >= lo).collect();
+            use parkjump_plot::{Chart, Color, Figure};
+            let side = Chart::new("", "x from the start of the approach (m)", "height (m)")
+                .line("snow surface", near.iter().map(|q| (q.x_m, q.y_m)).collect(), Color::palette(0))
+                .mark(x0, p.height_m(x0), "transition")
+                .mark(x1, p.height_m(x1), "takeoff")
+                .mark(lx, ly, "lip")
+                .with_equal_aspect();
+            let acc = Chart::new("", "x from the start of the approach (m)", "acceleration (g)")
+                .line("radial v²/R", near.iter().map(|q| (q.x_m, q.radial_accel_g)).collect(), Color::palette(1))
+                .line(
+                    "normal g cos α + v²/R",
+                    near.iter().map(|q| (q.x_m, q.normal_accel_g)).collect(),
+                    Color::palette(2),
+                )
+                .hline(parkjump::criteria::USTPC_RADIAL_G, "2 g USTPC radial limit", Color::CRITERION);
+            let fig = Figure::new(
+                format!("Takeoff: peak radial acceleration {radial:.2} g, takeoff speed {v:.1} m/s"),
+                format!(
+                    "approach {}° × {len} m; transition R = {} m; takeoff {}° × {} m",
+                    a.approach_deg, a.radius_m, a.takeoff_deg, a.takeoff_length_m
+                ),
+                vec![side, acc],
+            )
+            .with_shared_x();
+            run.file(path, fig.to_svg().as_bytes())?;
         }
         let checks = [
             parkjump::criteria::radial_criterion(radial, "peak v²/R in the transition"),

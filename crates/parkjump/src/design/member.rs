@@ -25,6 +25,7 @@ const MEMBER_SEARCH_START_X_M: f64 = 1e-3;
 
 /// Which boundary condition fixed the chosen member.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum SurfaceChoice {
     /// The member reaches the buildable pitch exactly on the design path.
     BuildableLimit,

@@ -13,6 +13,7 @@ mod landing;
 mod member;
 pub mod snow;
 pub mod spec;
+pub mod stakes;
 pub mod takeoff;
 
 /// Farthest a landing search looks from the lip, m (no park jump is longer).

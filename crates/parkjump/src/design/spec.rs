@@ -44,6 +44,7 @@ impl Parent {
 
 /// The transition from the approach to the takeoff ramp.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum TransitionSpec {
     /// A circular arc of `radius_m` (m), the paper's standard geometry.
     Circular {
@@ -78,6 +79,7 @@ pub struct SpaceBox {
 
 /// Which member of the constant-EFH family to build.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum LandingRule {
     /// The lowest member that meets the design path at a slope no steeper
     /// than the buildable limit, with room for the bucket after it: EFH = h
