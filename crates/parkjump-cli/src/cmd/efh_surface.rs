@@ -225,7 +225,7 @@ macro_rules! efh_like {
                 (self.edge_x_m(), self.edge_y_m())
             }
             fn end_x_m(&self) -> f64 {
-                <$t>::end_x_m(self)
+                parkjump::design::extent::SurfaceExtent::end_x_m(self)
             }
         }
     };

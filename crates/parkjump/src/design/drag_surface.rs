@@ -81,6 +81,7 @@ use super::efh_surface::{
     MAX_FORWARD_PITCH_RAD, MAX_TAKEOFF_ANGLE_RAD, SINGULAR_MARGIN,
 };
 use crate::conditions::Conditions;
+use crate::design::extent::SurfaceExtent;
 use crate::error::{finite, positive, within, Error, Result};
 use crate::impact;
 use crate::motion::flight::AirForces;
@@ -645,12 +646,7 @@ pub struct DragEfhSurface {
     /// (x, warm start) at every step end, ascending x: queries that shoot
     /// start from the nearest.
     knots: Vec<(f64, Warm)>,
-    edge_x_m: f64,
-    edge_y_m: f64,
-    edge_reason: EdgeReason,
-    end_x_m: f64,
-    end_y_m: f64,
-    forward_end: Option<ForwardEnd>,
+    extent: SurfaceExtent,
     shots: usize,
 }
 
@@ -845,12 +841,14 @@ pub fn constant_efh_surface_with_drag(spec: &DragEfhSurfaceSpec, opts: &DragSurf
         opts: *opts,
         pieces,
         knots,
-        edge_x_m: edge_x,
-        edge_y_m: edge_y,
-        edge_reason,
-        end_x_m: end_x,
-        end_y_m: end_y,
-        forward_end,
+        extent: SurfaceExtent {
+            edge_x_m: edge_x,
+            edge_y_m: edge_y,
+            edge_reason,
+            end_x_m: end_x,
+            end_y_m: end_y,
+            forward_end,
+        },
         shots: field.shots.get(),
     })
 }
@@ -863,30 +861,6 @@ impl DragEfhSurface {
     /// The options it was designed with (queries that shoot use them too).
     pub fn options(&self) -> &DragSurfaceOptions {
         &self.opts
-    }
-    /// x where the backward integration stopped (the start of the surface), m.
-    pub fn edge_x_m(&self) -> f64 {
-        self.edge_x_m
-    }
-    /// y there, m (close to −h at the singular point).
-    pub fn edge_y_m(&self) -> f64 {
-        self.edge_y_m
-    }
-    /// Why the backward integration stopped there.
-    pub fn edge_reason(&self) -> EdgeReason {
-        self.edge_reason
-    }
-    /// Last x of the surface, m: x_F, or where the forward continuation ended.
-    pub fn end_x_m(&self) -> f64 {
-        self.end_x_m
-    }
-    /// y at [`Self::end_x_m`], m.
-    pub fn end_y_m(&self) -> f64 {
-        self.end_y_m
-    }
-    /// How the forward continuation ended (`None` if none was asked for).
-    pub fn forward_end(&self) -> Option<ForwardEnd> {
-        self.forward_end
     }
     /// Trial flights the design took (a cost measure).
     pub fn shots(&self) -> usize {
@@ -923,7 +897,7 @@ impl DragEfhSurface {
     /// drag flight lands at `x_m` on this surface, m/s, by shooting; `None`
     /// outside [edge, end] or if the shooting fails.
     pub fn takeoff_speed_m_s(&self, x_m: f64) -> Option<f64> {
-        if !(self.edge_x_m..=self.end_x_m).contains(&x_m) {
+        if !(self.extent.edge_x_m..=self.extent.end_x_m).contains(&x_m) {
             return None;
         }
         self.shoot(x_m).ok().map(|l| l.shot.v0)
@@ -937,8 +911,8 @@ impl DragEfhSurface {
     /// # Errors
     /// [`Error::OutsideProfile`] outside [edge, end]; a shooting failure.
     pub fn slope_from_field(&self, x_m: f64) -> Result<f64> {
-        if !(self.edge_x_m..=self.end_x_m).contains(&x_m) {
-            return Err(Error::OutsideProfile { x_m, start_m: self.edge_x_m, end_m: self.end_x_m });
+        if !(self.extent.edge_x_m..=self.extent.end_x_m).contains(&x_m) {
+            return Err(Error::OutsideProfile { x_m, start_m: self.extent.edge_x_m, end_m: self.extent.end_x_m });
         }
         Ok(slope_of(self.shoot(x_m)?.arg))
     }
@@ -948,7 +922,7 @@ impl DragEfhSurface {
     /// non-finite spacing gives just the two ends; the spacing is widened if
     /// it would give more than [`MAX_POINTS`](super::efh_surface::MAX_POINTS) points.
     pub fn points(&self, spacing_m: f64) -> Vec<(f64, f64)> {
-        sample_points(self.edge_x_m, self.end_x_m, spacing_m, |x| self.height_m(x))
+        sample_points(self.extent.edge_x_m, self.extent.end_x_m, spacing_m, |x| self.height_m(x))
     }
 
     /// First x, m, where the surface descends at pitch `pitch_rad` (rad,
@@ -957,7 +931,7 @@ impl DragEfhSurface {
     /// at least that steep there, and `None` if it never gets that steep
     /// within its extent or the pitch is not in (−90°, 90°).
     pub fn x_where_angle_reaches(&self, pitch_rad: f64) -> Option<f64> {
-        first_x_at_pitch(self.edge_x_m, self.pieces.iter().map(|p| p.x_hi), |x| self.slope(x), pitch_rad)
+        first_x_at_pitch(self.extent.edge_x_m, self.pieces.iter().map(|p| p.x_hi), |x| self.slope(x), pitch_rad)
     }
 
     /// Largest height difference |y_drag(x) − y_other(x)|, m, over the x-range
@@ -965,8 +939,8 @@ impl DragEfhSurface {
     /// 4000 evenly spaced x and refined by golden section around the
     /// largest sample. (NaN, NaN) if the ranges do not overlap.
     pub fn max_difference_from_m(&self, other: &EfhSurface) -> (f64, f64) {
-        let a = self.edge_x_m.max(other.edge_x_m());
-        let b = self.end_x_m.min(other.end_x_m());
+        let a = self.extent.edge_x_m.max(other.edge_x_m());
+        let b = self.extent.end_x_m.min(other.end_x_m());
         if a.is_nan() || b.is_nan() || b < a {
             return (f64::NAN, f64::NAN);
         }
@@ -1011,20 +985,31 @@ impl DragEfhSurface {
     }
 }
 
+/// The extent's accessors (`edge_x_m()`, `end_x_m()`, …), shared with the
+/// other constant-EFH surface.
+impl std::ops::Deref for DragEfhSurface {
+    type Target = SurfaceExtent;
+    fn deref(&self) -> &SurfaceExtent {
+        &self.extent
+    }
+}
+
 impl Profile for DragEfhSurface {
     fn x_start_m(&self) -> f64 {
-        self.edge_x_m
+        self.extent.edge_x_m
     }
     fn x_end_m(&self) -> f64 {
-        self.end_x_m
+        self.extent.end_x_m
     }
     fn eval(&self, x_m: f64) -> SurfacePoint {
-        crate::surfaces::with_end_tangents(x_m, self.edge_x_m, self.end_x_m, |x| self.eval_inside(x))
+        crate::surfaces::with_end_tangents(x_m, self.extent.edge_x_m, self.extent.end_x_m, |x| self.eval_inside(x))
     }
     fn breakpoints_m(&self) -> Vec<f64> {
         match &self.spec.base.efh {
             EfhTarget::Constant(_) => Vec::new(),
-            EfhTarget::Table(k) => k.iter().map(|p| p.0).filter(|&x| x > self.edge_x_m && x < self.end_x_m).collect(),
+            EfhTarget::Table(k) => {
+                k.iter().map(|p| p.0).filter(|&x| x > self.extent.edge_x_m && x < self.extent.end_x_m).collect()
+            }
         }
     }
 }

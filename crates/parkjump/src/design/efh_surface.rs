@@ -44,6 +44,7 @@
 //! amplify the dense output's ~1e-10 m error by 1/step², and near the edge
 //! y'' grows like 1/√(1 − h/E), which a fixed difference step straddles.
 
+use crate::design::extent::SurfaceExtent;
 use crate::error::{finite, positive, Error, Result};
 use crate::impact;
 use crate::numerics::ode::{integrate, DenseStep, OdeOptions, Stop};
@@ -308,12 +309,7 @@ impl Piece {
 pub struct EfhSurface {
     spec: EfhSurfaceSpec,
     pieces: Vec<Piece>,
-    edge_x_m: f64,
-    edge_y_m: f64,
-    edge_reason: EdgeReason,
-    end_x_m: f64,
-    end_y_m: f64,
-    forward_end: Option<ForwardEnd>,
+    extent: SurfaceExtent,
     tan_t: f64,
     cos2_t: f64,
 }
@@ -517,12 +513,14 @@ pub fn constant_efh_surface(spec: &EfhSurfaceSpec, opts: &OdeOptions) -> Result<
     Ok(EfhSurface {
         spec: spec.clone(),
         pieces,
-        edge_x_m: edge_x,
-        edge_y_m: edge_y,
-        edge_reason,
-        end_x_m: end_x,
-        end_y_m: end_y,
-        forward_end,
+        extent: SurfaceExtent {
+            edge_x_m: edge_x,
+            edge_y_m: edge_y,
+            edge_reason,
+            end_x_m: end_x,
+            end_y_m: end_y,
+            forward_end,
+        },
         tan_t,
         cos2_t,
     })
@@ -575,35 +573,11 @@ impl EfhSurface {
     pub fn spec(&self) -> &EfhSurfaceSpec {
         &self.spec
     }
-    /// x where the backward integration stopped (the start of the surface), m.
-    pub fn edge_x_m(&self) -> f64 {
-        self.edge_x_m
-    }
-    /// y there, m (close to −h at the singular point).
-    pub fn edge_y_m(&self) -> f64 {
-        self.edge_y_m
-    }
-    /// Why the backward integration stopped there.
-    pub fn edge_reason(&self) -> EdgeReason {
-        self.edge_reason
-    }
-    /// Last x of the surface, m: x_F, or where the forward continuation ended.
-    pub fn end_x_m(&self) -> f64 {
-        self.end_x_m
-    }
-    /// y at [`Self::end_x_m`], m.
-    pub fn end_y_m(&self) -> f64 {
-        self.end_y_m
-    }
-    /// How the forward continuation ended (`None` if none was asked for).
-    pub fn forward_end(&self) -> Option<ForwardEnd> {
-        self.forward_end
-    }
 
     /// Drag-free takeoff speed (Eq. 13, the spec's g) that lands at `x_m` on
     /// this surface, m/s; `None` outside the surface.
     pub fn takeoff_speed_m_s(&self, x_m: f64) -> Option<f64> {
-        if !(self.edge_x_m..=self.end_x_m).contains(&x_m) {
+        if !(self.extent.edge_x_m..=self.extent.end_x_m).contains(&x_m) {
             return None;
         }
         impact::takeoff_speed_through_m_s(x_m, self.height_m(x_m), self.spec.takeoff_angle_rad, self.spec.gravity_m_s2)
@@ -614,7 +588,7 @@ impl EfhSurface {
     /// non-finite spacing gives just the two ends; the spacing is widened if
     /// it would give more than [`MAX_POINTS`] points.
     pub fn points(&self, spacing_m: f64) -> Vec<(f64, f64)> {
-        sample_points(self.edge_x_m, self.end_x_m, spacing_m, |x| self.height_m(x))
+        sample_points(self.extent.edge_x_m, self.extent.end_x_m, spacing_m, |x| self.height_m(x))
     }
 
     /// First x, m, where the surface descends at pitch `pitch_rad` (rad,
@@ -624,7 +598,7 @@ impl EfhSurface {
     /// surface is already at least that steep there, and `None` if it never
     /// gets that steep within its extent or the pitch is not in (−90°, 90°).
     pub fn x_where_angle_reaches(&self, pitch_rad: f64) -> Option<f64> {
-        first_x_at_pitch(self.edge_x_m, self.pieces.iter().map(|p| p.x_hi), |x| self.slope(x), pitch_rad)
+        first_x_at_pitch(self.extent.edge_x_m, self.pieces.iter().map(|p| p.x_hi), |x| self.slope(x), pitch_rad)
     }
 
     /// The piece covering `x` (clamped to the extent).
@@ -693,18 +667,27 @@ pub(crate) fn first_x_at_pitch(
     None
 }
 
+/// The extent's accessors (`edge_x_m()`, `end_x_m()`, …), shared with the
+/// other constant-EFH surface.
+impl std::ops::Deref for EfhSurface {
+    type Target = SurfaceExtent;
+    fn deref(&self) -> &SurfaceExtent {
+        &self.extent
+    }
+}
+
 impl Profile for EfhSurface {
     fn x_start_m(&self) -> f64 {
-        self.edge_x_m
+        self.extent.edge_x_m
     }
     fn x_end_m(&self) -> f64 {
-        self.end_x_m
+        self.extent.end_x_m
     }
     fn eval(&self, x_m: f64) -> SurfacePoint {
-        crate::surfaces::with_end_tangents(x_m, self.edge_x_m, self.end_x_m, |x| self.eval_inside(x))
+        crate::surfaces::with_end_tangents(x_m, self.extent.edge_x_m, self.extent.end_x_m, |x| self.eval_inside(x))
     }
     fn breakpoints_m(&self) -> Vec<f64> {
-        self.spec.efh.knots_m().into_iter().filter(|&k| k > self.edge_x_m && k < self.end_x_m).collect()
+        self.spec.efh.knots_m().into_iter().filter(|&k| k > self.extent.edge_x_m && k < self.extent.end_x_m).collect()
     }
 }
 

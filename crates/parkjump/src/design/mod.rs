@@ -2,6 +2,7 @@
 //! surfaces (Sec. V, Eq. 20) in [`efh_surface`].
 
 pub mod efh_surface;
+pub mod extent;
 
 pub use efh_surface::{
     constant_efh_surface, efh_surface_family, EdgeReason, EfhSurface, EfhSurfaceSpec, EfhTarget, ForwardEnd,
