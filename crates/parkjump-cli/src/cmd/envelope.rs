@@ -831,7 +831,7 @@ pub fn run_for_envelope(
     ]);
     for c in &s.alternatives {
         t.row(vec![
-            format!("{:.1}", c.takeoff_deg),
+            format!("{:.1}", c.takeoff_angle_rad.to_degrees()),
             format!("{:.2}", c.efh_m),
             format!("{:.2}", c.design_pop_m_s),
             format!("{:.1}", c.transition_radius_m),
