@@ -29,16 +29,21 @@
 //!    such nodes are [`Profile::breakpoints_m`]).
 //! 5. **Cost linear in the number of points.** The spline is one
 //!    pentadiagonal factorisation; GCV reuses it for the trace of the
-//!    influence matrix (Hutchinson & de Hoog 1985). The penalty is searched
-//!    on at most [`GCV_MAX_STATIONS`] stations taken evenly (the
-//!    equivalent bandwidth, in metres, carries over to the full survey), and
-//!    the honour-the-points step (below) touches only the points it must.
+//!    influence matrix (Hutchinson & de Hoog 1985). The spline has at most
+//!    [`MAX_NODES`] nodes (bin means on denser surveys), so GCV and every
+//!    refit cost the same whatever the survey; each honour-the-points pass
+//!    checks every station once (a binary search among the nodes).
 //!    Evaluation is a binary search and one cubic.
 //!
 //! The honour-the-points step: after the GCV fit, every station the spline
 //! misses by more than the survey error gets a larger weight and the spline
 //! is refitted, at most [`MAX_REWEIGHT_PASSES`] times; if that does not
 //! converge, the spline interpolates the stations (and the report says so).
+//! A survey of more than [`MAX_NODES`] stations is represented on bin means
+//! (the decimation the scale requires); every station is still checked, and
+//! where a bin's own points spread over more than twice the survey error
+//! (scan noise at the error bound) the best refit is kept and the report's
+//! `max_residual_m` and `farthest_points` say by how much it misses.
 //!
 //! # Why not the local quadratic used before
 //!
@@ -95,6 +100,20 @@ pub const GCV_MAX_STATIONS: usize = 20_000;
 /// than the survey error. Each pass at least doubles those weights; 40
 /// passes is a factor 10¹² (an interpolation in all but name).
 pub const MAX_REWEIGHT_PASSES: usize = 40;
+
+/// Most nodes of the representation. A survey with more stations is
+/// represented on the means of bins of equal count (the first and last
+/// station kept as nodes), and every station is still checked against the
+/// survey error: 20 000 nodes over a 100 m landing are 5 mm apart, far finer
+/// than any smoothing bandwidth (tens of centimetres), and they keep the
+/// penalised system well conditioned ((b/Δ)⁴ stays below ≈10¹⁰) where a
+/// laser scan's 0.1 mm spacing would not.
+pub const MAX_NODES: usize = 20_000;
+
+/// Refits without fewer violating nodes after which the honour-the-points
+/// step stops: on a binned survey whose bins spread over more than twice the
+/// survey error no weight can help, and 5 passes are ≈0.2 s on 10⁶ points.
+const REWEIGHT_STALL_PASSES: usize = 5;
 
 /// Points listed in [`SurveyReport::farthest_points`].
 pub const FARTHEST_POINTS: usize = 5;
@@ -195,12 +214,15 @@ pub struct SmoothingUsed {
     pub chosen_by: SmoothingChoice,
     /// Equivalent kernel bandwidth, m (0 when interpolated).
     pub bandwidth_m: f64,
-    /// Stations whose weight was raised so the surface passes within the
-    /// survey error of them.
+    /// Nodes whose weight was raised so the surface passes within the
+    /// survey error of their stations.
     pub reweighted_stations: usize,
     /// Nodes whose slope was replaced by Steffen's monotone slope to stop an
     /// overshoot between stations.
     pub shape_limited_nodes: usize,
+    /// Nodes of the representation: the stations, or on a survey with more
+    /// than [`MAX_NODES`] stations the means of bins of equal count.
+    pub nodes: usize,
 }
 
 /// An interval of x without survey points, or the extent of a survey, m.
@@ -319,6 +341,10 @@ pub struct MeasuredProfile {
     stations_m: Vec<f64>,
     /// Station mean y, m.
     raw_y_m: Vec<f64>,
+    /// Node x of the representation, m: the stations, or bin means of them
+    /// on a survey with more than [`MAX_NODES`] stations (first and last
+    /// station kept).
+    node_x_m: Vec<f64>,
     /// Node heights of the representation, m (within the survey error of `raw_y_m`).
     node_y_m: Vec<f64>,
     /// Node slopes.
@@ -356,62 +382,89 @@ impl MeasuredProfile {
         if n < 2 {
             return Err(Error::TooFewPoints { needed: 2, got: n });
         }
-        let (x, y, w) = (&merged.x, &merged.y, &merged.w);
-        let mut spacings: Vec<f64> = x.windows(2).map(|p| p[1] - p[0]).collect();
+        let mut spacings: Vec<f64> = merged.x.windows(2).map(|p| p[1] - p[0]).collect();
         let (gap_at, _) = spacings.iter().enumerate().fold((0, 0.0), |b, (i, &h)| if h > b.1 { (i, h) } else { b });
-        let largest_gap = Span::new(x[gap_at], x[gap_at + 1]);
+        let largest_gap = Span::new(merged.x[gap_at], merged.x[gap_at + 1]);
         let median_spacing_m = median(&mut spacings);
-        let noise = noise_estimate(x, y);
+        let noise = noise_estimate(&merged.x, &merged.y);
+        // The nodes: the stations, or on a very dense survey their means over
+        // bins of equal count (see MAX_NODES).
+        let (nodes, bin_of) = bin_stations(&merged, MAX_NODES);
+        let (x, y, w) = (&nodes.x, &nodes.y, &nodes.w);
+        let nn = x.len();
+        let mut node_spacings: Vec<f64> = x.windows(2).map(|p| p[1] - p[0]).collect();
+        let node_spacing_m = median(&mut node_spacings);
         let sigma = options.survey_sigma_m;
         let spline_failed = || Error::InvalidProfile {
             reason:
                 "the survey's spline could not be computed (values too large, or stations too close for their heights?)"
                     .into(),
         };
-        let alpha_of = |b: f64| b.powi(4) / median_spacing_m;
+        let alpha_of = |b: f64| b.powi(4) / node_spacing_m;
         let (mut choice, mut bandwidth_m) = match options.bandwidth_m {
-            _ if n == 2 => (SmoothingChoice::Interpolated, 0.0),
+            _ if nn == 2 => (SmoothingChoice::Interpolated, 0.0),
             Some(b) => (SmoothingChoice::Given, b),
             None => {
-                let mut b = gcv_bandwidth(x, y, w, median_spacing_m);
+                let mut b = gcv_bandwidth(x, y, w, node_spacing_m);
                 // GCV's choice scatters by a factor of two between noise
                 // draws; on a dense noisy survey a bandwidth of a couple of
                 // spacings leaves the slope noisy: floor it there.
-                let dense_noisy = n >= DENSE_MIN_STATIONS
+                let dense_noisy = nn >= DENSE_MIN_STATIONS
                     && std::f64::consts::SQRT_2 * noise / median_spacing_m > DENSE_CHORD_SLOPE_NOISE;
                 if dense_noisy {
-                    b = b.max(DENSE_MIN_BANDWIDTH_SPACINGS * median_spacing_m);
+                    b = b.max(DENSE_MIN_BANDWIDTH_SPACINGS * node_spacing_m);
                 }
                 (SmoothingChoice::Gcv, b)
             }
         };
-        // Fit, then raise the weight of every station missed by more than
-        // the survey error until none is (or give up and interpolate).
+        // Fit, then raise the weight of every node whose stations the
+        // surface misses by more than the survey error until none is (or
+        // give up and interpolate the nodes).
         let mut weights = w.clone();
-        let mut reweighted = vec![false; n];
+        let mut reweighted = vec![false; nn];
         let mut fit = None;
+        let binned = nn < n;
+        // (violating nodes, passes since that number last fell, the fit)
+        let mut best: Option<(usize, usize, super::spline::Fit)> = None;
         if choice != SmoothingChoice::Interpolated {
             for _ in 0..=MAX_REWEIGHT_PASSES {
                 let f = smoothing_spline(x, y, &weights, alpha_of(bandwidth_m), false).ok_or_else(spline_failed)?;
-                let mut all_in = true;
-                for i in 0..n {
-                    let miss = (y[i] - f.values[i]).abs();
-                    if miss > sigma {
-                        all_in = false;
-                        reweighted[i] = true;
+                let mut worst = vec![0.0_f64; nn];
+                for (i, (&sx, &sy)) in merged.x.iter().zip(&merged.y).enumerate() {
+                    let k = bin_of(i);
+                    let miss = (sy - eval_nodes(x, &f.values, &f.slopes, sx)).abs();
+                    worst[k] = worst[k].max(miss);
+                }
+                let mut out = 0;
+                for k in 0..nn {
+                    if worst[k] > sigma {
+                        out += 1;
+                        reweighted[k] = true;
                         // Aim inside the bound (0.8 σ), at least doubling.
-                        weights[i] *= (miss / (0.8 * sigma)).powi(2).max(2.0);
+                        weights[k] *= (worst[k] / (0.8 * sigma)).powi(2).max(2.0);
                     }
                 }
-                if all_in {
+                if out == 0 {
                     fit = Some(f);
+                    break;
+                }
+                // A bin whose own stations spread over more than 2σ cannot
+                // be honoured by any surface: stop when the refits stop
+                // helping and keep the best (the report gives the misses).
+                best = match best {
+                    Some((b, _, _)) if out < b => Some((out, 0, f)),
+                    Some((b, stall, bf)) => Some((b, stall + 1, bf)),
+                    None => Some((out, 0, f)),
+                };
+                if best.as_ref().is_some_and(|b| b.1 >= REWEIGHT_STALL_PASSES) {
                     break;
                 }
             }
         }
-        let fit = match fit {
-            Some(f) => f,
-            None => {
+        let fit = match (fit, best) {
+            (Some(f), _) => f,
+            (None, Some((_, _, f))) if binned => f,
+            _ => {
                 choice = SmoothingChoice::Interpolated;
                 bandwidth_m = 0.0;
                 reweighted.iter_mut().for_each(|r| *r = false);
@@ -422,16 +475,19 @@ impl MeasuredProfile {
         let mut node_slope = fit.slopes;
         let limited = limit_overshoot(x, &node_y_m, &mut node_slope, sigma);
         let breaks_m: Vec<f64> =
-            limited.iter().enumerate().filter(|&(i, &l)| l && i > 0 && i + 1 < n).map(|(i, _)| x[i]).collect();
+            limited.iter().enumerate().filter(|&(i, &l)| l && i > 0 && i + 1 < nn).map(|(i, _)| x[i]).collect();
         let smoothing = SmoothingUsed {
             chosen_by: choice,
             bandwidth_m,
             reweighted_stations: reweighted.iter().filter(|&&r| r).count(),
             shape_limited_nodes: limited.iter().filter(|&&l| l).count(),
+            nodes: nn,
         };
+        let extent = Span::new(merged.x[0], merged.x[n - 1]);
         let mut profile = Self {
-            stations_m: merged.x.clone(),
-            raw_y_m: merged.y.clone(),
+            stations_m: merged.x,
+            raw_y_m: merged.y,
+            node_x_m: nodes.x,
             node_y_m,
             node_slope,
             lines: Lines::Cubic,
@@ -448,7 +504,7 @@ impl MeasuredProfile {
                 residual_rms_m: 0.0,
                 max_residual_m: 0.0,
                 farthest_points: Vec::new(),
-                extent: Span::new(x[0], x[n - 1]),
+                extent,
             },
         };
         profile.report_residuals(points_m);
@@ -498,7 +554,7 @@ impl MeasuredProfile {
     /// the EFH band): see [`Shape`]. Nodes, report and options are kept.
     pub fn variant(&self, shape: Shape) -> Self {
         let mut v = self.clone();
-        let interior = || self.stations_m[1..self.stations_m.len() - 1].to_vec();
+        let interior = || self.node_x_m[1..self.node_x_m.len() - 1].to_vec();
         match shape {
             Shape::Surface => {}
             Shape::Chord => {
@@ -508,12 +564,12 @@ impl MeasuredProfile {
             Shape::Corner => {
                 v.lines = Lines::Corner;
                 let mut b = interior();
-                b.extend((0..self.stations_m.len() - 1).filter_map(|i| self.corner_x(i)));
+                b.extend((0..self.node_x_m.len() - 1).filter_map(|i| self.corner_x(i)));
                 b.sort_by(f64::total_cmp);
                 v.breaks_m = b;
             }
             Shape::Monotone => {
-                v.node_slope = steffen_slopes(&self.stations_m, &self.node_y_m);
+                v.node_slope = steffen_slopes(&self.node_x_m, &self.node_y_m);
                 v.breaks_m = interior();
             }
         }
@@ -603,7 +659,7 @@ impl MeasuredProfile {
 
     /// Where the end tangents of interval `i` meet, if strictly inside it.
     fn corner_x(&self, i: usize) -> Option<f64> {
-        let (x0, x1) = (self.stations_m[i], self.stations_m[i + 1]);
+        let (x0, x1) = (self.node_x_m[i], self.node_x_m[i + 1]);
         let (y0, y1) = (self.node_y_m[i], self.node_y_m[i + 1]);
         let (m0, m1) = (self.node_slope[i], self.node_slope[i + 1]);
         let xc = (y1 - y0 - m1 * x1 + m0 * x0) / (m0 - m1);
@@ -612,7 +668,7 @@ impl MeasuredProfile {
 
     /// Height, slope and curvature on interval `i` (stations i, i + 1).
     fn eval_piece(&self, i: usize, x_m: f64) -> SurfacePoint {
-        let (x0, x1) = (self.stations_m[i], self.stations_m[i + 1]);
+        let (x0, x1) = (self.node_x_m[i], self.node_x_m[i + 1]);
         let (y0, y1) = (self.node_y_m[i], self.node_y_m[i + 1]);
         let h = x1 - x0;
         let t = (x_m - x0) / h;
@@ -637,31 +693,31 @@ impl MeasuredProfile {
 
 impl Profile for MeasuredProfile {
     fn x_start_m(&self) -> f64 {
-        self.stations_m[0]
+        self.node_x_m[0]
     }
 
     fn x_end_m(&self) -> f64 {
-        self.stations_m[self.stations_m.len() - 1]
+        self.node_x_m[self.node_x_m.len() - 1]
     }
 
     fn eval(&self, x_m: f64) -> SurfacePoint {
-        let n = self.stations_m.len();
+        let n = self.node_x_m.len();
         let tangent = |end: usize, piece: usize| {
-            let at = self.eval_piece(piece, self.stations_m[end]);
+            let at = self.eval_piece(piece, self.node_x_m[end]);
             SurfacePoint {
-                y_m: at.y_m + at.slope * (x_m - self.stations_m[end]),
+                y_m: at.y_m + at.slope * (x_m - self.node_x_m[end]),
                 slope: at.slope,
                 curvature_per_m: 0.0,
             }
         };
-        if x_m < self.stations_m[0] {
+        if x_m < self.node_x_m[0] {
             return tangent(0, 0);
         }
-        if x_m > self.stations_m[n - 1] {
+        if x_m > self.node_x_m[n - 1] {
             return tangent(n - 1, n - 2);
         }
         // First station > x, minus one; NaN gives 0 and evaluates to NaN.
-        let i = self.stations_m.partition_point(|&s| s <= x_m).saturating_sub(1).min(n - 2);
+        let i = self.node_x_m.partition_point(|&s| s <= x_m).saturating_sub(1).min(n - 2);
         self.eval_piece(i, x_m)
     }
 
@@ -819,6 +875,42 @@ fn limit_overshoot(x: &[f64], y: &[f64], slopes: &mut [f64], tolerance_m: f64) -
         }
     }
     limited
+}
+
+/// Groups `m`'s stations into at most `max` nodes of about equal count (the
+/// first and last station alone), at their weighted mean x and y with the
+/// summed weight; returns the nodes and the node of each station. With no
+/// more than `max` stations, the stations themselves.
+fn bin_stations(m: &Merged, max: usize) -> (Merged, impl Fn(usize) -> usize) {
+    let n = m.x.len();
+    let interior = n.saturating_sub(2);
+    let per = if n <= max { 1 } else { interior.div_ceil(max.saturating_sub(2).max(1)) };
+    let node = move |i: usize| if per == 1 || i == 0 { i } else if i == n - 1 { (n - 2).div_ceil(per) + 1 } else { (i - 1) / per + 1 };
+    if per == 1 {
+        return (Merged { x: m.x.clone(), y: m.y.clone(), w: m.w.clone() }, node);
+    }
+    let count = node(n - 1) + 1;
+    let mut b = Merged { x: vec![0.0; count], y: vec![0.0; count], w: vec![0.0; count] };
+    for i in 0..n {
+        let k = node(i);
+        b.x[k] += m.w[i] * m.x[i];
+        b.y[k] += m.w[i] * m.y[i];
+        b.w[k] += m.w[i];
+    }
+    for k in 0..count {
+        b.x[k] /= b.w[k];
+        b.y[k] /= b.w[k];
+    }
+    (b, node)
+}
+
+/// The cubic Hermite through nodes `x` with values `y` and slopes `m`, at
+/// `at` (binary search; the end tangents outside).
+fn eval_nodes(x: &[f64], y: &[f64], m: &[f64], at: f64) -> f64 {
+    let n = x.len();
+    let i = x.partition_point(|&v| v <= at).saturating_sub(1).min(n - 2);
+    let h = x[i + 1] - x[i];
+    hermite((at - x[i]) / h, h, y[i], m[i], y[i + 1], m[i + 1]).0
 }
 
 /// Stations: distinct x, mean y, number of points (the weight).
