@@ -1568,4 +1568,146 @@ fn feet_reach_tables_csv_headers_and_figures() {
     let si = json(&["design", "--json"]);
     let ft = json(&["design", "--units", "ft", "--json"]);
     assert_eq!(f(&si, "design_speed_m_s"), f(&ft, "design_speed_m_s"));
+
+fn example(name: &str) -> String {
+    format!("{}/../../examples/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn analyze_sparse_gapped_surveys_with_a_band() {
+    // Four points 7–20 m apart (refused before): the straight landing's EFH
+    // is Eq. 14 (drag-free); every station has its band and nearest point; each gap is
+    // a warning naming its extent.
+    let v = json(&["analyze", &example("survey-4-points.csv"), "--takeoff-deg", "20", "--no-drag", "--json"]);
+    let t = 30f64.to_radians().tan();
+    for s in v["stations"].as_array().unwrap() {
+        let x = f(s, "x_m");
+        let e14 = parkjump::impact::efh_eq14_m(x, -1.5 - t * x, -t, 20f64.to_radians()).unwrap();
+        // The file's heights are rounded to 0.1 mm: 1e-3 m of EFH covers it.
+        assert!((f(s, "efh_m") - e14).abs() < 1e-3, "x = {x}");
+        assert!(f(s, "efh_low_m") <= f(s, "efh_m") && f(s, "efh_m") <= f(s, "efh_high_m"));
+        assert!(f(s, "nearest_survey_point_m") >= 0.0);
+    }
+    let sv = &v["survey"];
+    assert_eq!(sv["points"], 4);
+    assert!((f(&sv["largest_gap"], "length_m") - 20.0).abs() < 1e-9);
+    for k in ["median_spacing_m", "estimated_noise_m", "max_residual_m", "survey_sigma_m"] {
+        assert!(sv[k].is_number(), "survey.{k} in {sv}");
+    }
+    assert!(sv["smoothing"]["chosen_by"].is_string() && sv["farthest_points"].is_array() && sv["extent"].is_object());
+    let w: Vec<&str> = v["warnings"].as_array().unwrap().iter().filter_map(Value::as_str).collect();
+    assert!(w.iter().any(|w| w.contains("20.00 m gap") && w.contains("x = 10.00 m to 30.00 m")), "{w:?}");
+    assert_eq!(w.iter().filter(|w| w.contains(" gap in the landing")).count(), 3, "{w:?}");
+    // --survey-sigma-m is honoured and reported; a bad one exits 2 naming it.
+    let v = json(&[
+        "analyze",
+        &example("survey-4-points.csv"),
+        "--takeoff-deg",
+        "20",
+        "--survey-sigma-m",
+        "0.05",
+        "--json",
+    ]);
+    assert_eq!(f(&v["survey"], "survey_sigma_m"), 0.05);
+    fails(
+        &["analyze", &example("survey-4-points.csv"), "--takeoff-deg", "20", "--survey-sigma-m", "-1"],
+        "--survey-sigma-m",
+    );
+}
+
+#[test]
+fn analyze_enz_equals_the_xy_survey() {
+    // The tabletop as easting, northing, elevation on a 137° line with ±2 cm
+    // of cross-track scatter: the fitted line's azimuth and scatter are
+    // reported, and the EFH equals that of the same points as x,y to 1 cm.
+    let enz = json(&[
+        "analyze",
+        &example("survey-enz.csv"),
+        "--format",
+        "enz",
+        "--lip-row",
+        "16",
+        "--takeoff-deg",
+        "20",
+        "--no-drag",
+        "--json",
+    ]);
+    let pr = &enz["survey"]["projection"];
+    assert!((f(pr, "azimuth_deg") - 137.0).abs() < 0.05, "{pr}");
+    // ±2 cm off the true line; measured from the fitted one.
+    assert!(f(pr, "cross_track_max_m") <= 0.025 && pr["fitted"] == true, "{pr}");
+    // The same points as x,y (along the line, elevation − the lip's).
+    let text = std::fs::read_to_string(example("survey-enz.csv")).unwrap();
+    let rows: Vec<(f64, f64, f64)> = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with('e'))
+        .map(|l| {
+            let c: Vec<f64> = l.split(',').map(|v| v.parse().unwrap()).collect();
+            (c[0], c[1], c[2])
+        })
+        .collect();
+    let (e0, n0, z0) = rows[15];
+    let az = 137f64.to_radians();
+    let xy: String =
+        rows.iter().map(|&(e, n, z)| format!("{},{}\n", (e - e0) * az.sin() + (n - n0) * az.cos(), z - z0)).collect();
+    let path = temp_file("enz-as-xy.csv", &xy);
+    let plain = json(&["analyze", path.to_str().unwrap(), "--takeoff-deg", "20", "--no-drag", "--json"]);
+    let (a, b) = (enz["stations"].as_array().unwrap(), plain["stations"].as_array().unwrap());
+    assert_eq!(a.len(), b.len());
+    for (s, t) in a.iter().zip(b) {
+        if let (Some(x), Some(y)) = (s["efh_m"].as_f64(), t["efh_m"].as_f64()) {
+            assert!((x - y).abs() < 0.01, "x = {}: {x} vs {y}", f(s, "x_m"));
+        }
+    }
+    fails(
+        &["analyze", &example("survey-enz.csv"), "--format", "enz", "--lip-row", "999", "--takeoff-deg", "20"],
+        "--lip-row",
+    );
+    fails(&["analyze", &example("survey-4-points.csv"), "--format", "enz", "--takeoff-deg", "20"], "elevation");
+}
+
+#[test]
+fn analyze_an_inclinometer_survey_whose_lip_is_not_the_first_reading() {
+    // Reading 9 is the lip: its angle is the takeoff angle, the readings
+    // before it are the ramp (drawn as surveyed, used for the inversion), the
+    // landing rises past the lip on a rounded top and is not refused.
+    let d = fresh_dir("dirtjump");
+    let svg = d.join("dirt.svg");
+    let v = json(&[
+        "analyze",
+        &example("dirt-jump-inclinometer.csv"),
+        "--format",
+        "distance-angle",
+        "--lip-row",
+        "9",
+        "--json",
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!((f(&v, "takeoff_deg") - 20.0).abs() < 1e-9);
+    assert_eq!(v["survey"]["lip_row"], 9);
+    assert_eq!(v["survey"]["ramp_points"], 8);
+    assert!(v["inversion"].is_object());
+    assert!(v["stations"].as_array().unwrap().iter().filter(|s| f(s, "x_m") > 4.0).all(|s| s["efh_m"].is_number()));
+    let figure = std::fs::read_to_string(&svg).unwrap();
+    assert!(figure.contains("takeoff ramp (surveyed)") && figure.contains("EFH range over the plausible surfaces"));
+}
+
+#[test]
+fn inversion_of_a_whole_jump_survey_uses_the_ramp() {
+    // The tabletop example surveys ramp, deck and landing: the takeoff angle
+    // is the ramp's 20°, not the −20.8° the deck bent it to.
+    let v = json(&[
+        "inversion",
+        "--profile",
+        &example("survey-tabletop.csv"),
+        "--takeoff-speed-m-s",
+        "10",
+        "--landing-deg",
+        "30",
+        "--jump-distance-m",
+        "10",
+        "--json",
+    ]);
+    assert!((f(&v, "takeoff_deg") - 20.0).abs() < 0.05, "{}", v["takeoff_deg"]);
 }

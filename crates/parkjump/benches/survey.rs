@@ -50,7 +50,9 @@ fn read_1m_points(b: divan::Bencher) {
 #[divan::bench(sample_count = 3)]
 fn represent_1m_points(b: divan::Bencher) {
     let pts = points();
-    b.bench(|| MeasuredProfile::fit(divan::black_box(&pts), &SmoothingOptions::default()).expect("fit").stations_m().len());
+    b.bench(|| {
+        MeasuredProfile::fit(divan::black_box(&pts), &SmoothingOptions::default()).expect("fit").stations_m().len()
+    });
 }
 
 #[divan::bench(sample_count = 3)]
@@ -78,9 +80,17 @@ fn read_represent_analyse_1m_points(b: divan::Bencher) {
     b.bench(|| {
         let pts = parse_text(divan::black_box(&text), Layout::Xy, Units::Metres).expect("survey").values;
         let survey = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).expect("fit");
-        survey_efh_profile(&survey, 20f64.to_radians(), 0.0, &Conditions::drag_free(), 0.6, 100.4, &LandingOptions::default())
-            .expect("profile")
-            .stations
-            .len()
+        survey_efh_profile(
+            &survey,
+            20f64.to_radians(),
+            0.0,
+            &Conditions::drag_free(),
+            0.6,
+            100.4,
+            &LandingOptions::default(),
+        )
+        .expect("profile")
+        .stations
+        .len()
     });
 }

@@ -5,8 +5,9 @@ use crate::output::{KeyValues, Run, Table};
 use crate::rider::RiderArgs;
 use anyhow::bail;
 use clap::Args;
-use parkjump::analysis::landing::{survey_efh_profile, EfhProfile, LandingOptions, DEFAULT_GAP_WARNING_M};
-use parkjump::motion::flight::{fly, FlightOptions, Launch};
+use parkjump::analysis::landing::{
+    station_flight, survey_efh_profile, EfhProfile, LandingOptions, DEFAULT_GAP_WARNING_M,
+};
 use parkjump::surfaces::measured::SmoothingChoice;
 use parkjump::surfaces::{MeasuredProfile, Profile};
 use parkjump::Conditions;
@@ -562,8 +563,7 @@ pub fn figure(
     for (j, k) in [0.2, 0.5, 0.8, 1.0].iter().enumerate() {
         let Some(s) = landed.get(((landed.len() as f64 - 1.0) * k).round() as usize) else { continue };
         let Some(v) = s.takeoff_speed_m_s else { continue };
-        let launch = Launch::from_lip(v, takeoff_rad).with_pop(p.pop_m_s);
-        if let Ok(f) = fly(&launch, c, surface, &FlightOptions::default()) {
+        if let Ok(f) = station_flight(surface, takeoff_rad, p.pop_m_s, c, v, &LandingOptions::default()) {
             let path = f.samples(80).iter().map(|q| (q.position_m[0], q.position_m[1])).collect();
             let label = format!("{v:.1} m/s: EFH {:.2} m", s.efh_m.unwrap_or(f64::NAN));
             top = top.with(Series::line(label, path, Color::palette(j + 1)).dashed(Dash::Dashed));
@@ -597,7 +597,7 @@ pub fn figure(
     };
     let (hi, lo) = (band(&|s| s.efh_high_m), band(&|s| s.efh_low_m));
     if hi.iter().zip(&lo).any(|(h, l)| h.1 - l.1 > 1e-3) {
-        bottom = bottom.band("EFH range over the plausible surfaces", hi, lo, Color::GREY);
+        bottom = bottom.band("EFH range over the plausible surfaces", hi, lo, Color::BLACK);
     }
     let unlandable: Vec<(f64, f64)> = p.stations.iter().filter(|s| s.efh_m.is_none()).map(|s| (s.x_m, 0.0)).collect();
     if !unlandable.is_empty() {

@@ -555,6 +555,26 @@ pub fn survey_efh_profile(
     Ok(profile)
 }
 
+/// The flight of a rider taking off at `takeoff_speed_m_s` (no-pop speed,
+/// pop added by Eq. 12) over `surface` as the EFH analysis sees it: a
+/// surface that starts past the lip has a pit before it, one that starts a
+/// little above the lip (within [`LandingOptions::lip_tolerance_m`]) is
+/// lowered onto it. Use it to draw the paths of reported stations.
+///
+/// # Errors
+/// As [`efh_profile`] for the inputs; the flight's own errors.
+pub fn station_flight(
+    surface: &impl Profile,
+    takeoff_angle_rad: f64,
+    pop_m_s: f64,
+    conditions: &Conditions,
+    takeoff_speed_m_s: f64,
+    opts: &LandingOptions,
+) -> Result<Flight> {
+    let solver = StationSolver::new(surface, takeoff_angle_rad, pop_m_s, conditions, opts)?;
+    fly(&solver.launch(takeoff_speed_m_s), conditions, &solver.surface, &opts.flight)
+}
+
 fn station_xs(surface: &impl Profile, x_from_m: f64, x_to_m: f64, opts: &LandingOptions) -> Result<Vec<f64>> {
     opts.validate()?;
     finite("x_from_m", x_from_m)?;
@@ -682,8 +702,11 @@ impl<P: Profile> Profile for Extended<'_, P> {
     fn eval(&self, x_m: f64) -> SurfacePoint {
         let start = self.inner.x_start_m();
         if x_m < start && start > 0.0 {
-            let y_m = self.inner.height_m(start) - FLOOR_DEPTH_M;
-            return SurfacePoint { y_m, slope: 0.0, curvature_per_m: 0.0 };
+            // The face at `start` is found as a sign change of the height,
+            // to rounding on either side of it: a landing there takes the
+            // surface angle at the survey's first point.
+            let first = self.inner.eval(start);
+            return SurfacePoint { y_m: first.y_m - FLOOR_DEPTH_M, slope: first.slope, curvature_per_m: 0.0 };
         }
         let mut p = self.inner.eval(x_m);
         if self.lip_excess_m > 0.0 && x_m < LIP_TAPER_M {

@@ -704,11 +704,7 @@ impl Profile for MeasuredProfile {
         let n = self.node_x_m.len();
         let tangent = |end: usize, piece: usize| {
             let at = self.eval_piece(piece, self.node_x_m[end]);
-            SurfacePoint {
-                y_m: at.y_m + at.slope * (x_m - self.node_x_m[end]),
-                slope: at.slope,
-                curvature_per_m: 0.0,
-            }
+            SurfacePoint { y_m: at.y_m + at.slope * (x_m - self.node_x_m[end]), slope: at.slope, curvature_per_m: 0.0 }
         };
         if x_m < self.node_x_m[0] {
             return tangent(0, 0);
@@ -885,7 +881,15 @@ fn bin_stations(m: &Merged, max: usize) -> (Merged, impl Fn(usize) -> usize) {
     let n = m.x.len();
     let interior = n.saturating_sub(2);
     let per = if n <= max { 1 } else { interior.div_ceil(max.saturating_sub(2).max(1)) };
-    let node = move |i: usize| if per == 1 || i == 0 { i } else if i == n - 1 { (n - 2).div_ceil(per) + 1 } else { (i - 1) / per + 1 };
+    let node = move |i: usize| {
+        if per == 1 || i == 0 {
+            i
+        } else if i == n - 1 {
+            (n - 2).div_ceil(per) + 1
+        } else {
+            (i - 1) / per + 1
+        }
+    };
     if per == 1 {
         return (Merged { x: m.x.clone(), y: m.y.clone(), w: m.w.clone() }, node);
     }
@@ -959,6 +963,7 @@ fn merge_stations(points_m: &[(f64, f64)]) -> Result<Merged> {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Projection {
     /// (distance along the centre line, elevation), m, in input order.
+    #[serde(skip)]
     pub points_m: Vec<(f64, f64)>,
     /// Azimuth of the centre line, rad clockwise from north in [0, 2π) (the
     /// direction of travel, downhill; serialized as `azimuth_deg`, degrees).
