@@ -1568,6 +1568,7 @@ fn feet_reach_tables_csv_headers_and_figures() {
     let si = json(&["design", "--json"]);
     let ft = json(&["design", "--units", "ft", "--json"]);
     assert_eq!(f(&si, "design_speed_m_s"), f(&ft, "design_speed_m_s"));
+}
 
 fn example(name: &str) -> String {
     format!("{}/../../examples/{name}", env!("CARGO_MANIFEST_DIR"))
