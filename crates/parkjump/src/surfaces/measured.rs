@@ -456,7 +456,7 @@ impl MeasuredProfile {
                     Some((b, stall, bf)) => Some((b, stall + 1, bf)),
                     None => Some((out, 0, f)),
                 };
-                if best.as_ref().is_some_and(|b| b.1 >= REWEIGHT_STALL_PASSES) {
+                if binned && best.as_ref().is_some_and(|b| b.1 >= REWEIGHT_STALL_PASSES) {
                     break;
                 }
             }
