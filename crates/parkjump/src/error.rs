@@ -321,6 +321,22 @@ pub enum Error {
         /// Where the design path meets the ground, from the lip, m.
         ground_x_from_lip_m: f64,
     },
+    /// A constant-EFH surface's boundary point on or above the ramp line.
+    #[error(
+        "the boundary point ({x_m} m, {y_m} m) is not below the line of the ramp (y = x tan θ_T = {ramp_y_m:.3} m at \
+         θ_T = {:.2}°): no jump without pop reaches it, with or without drag; lower the point",
+        .takeoff_angle_rad.to_degrees()
+    )]
+    BoundaryAboveRampLine {
+        /// x_F, m.
+        x_m: f64,
+        /// y_F, m.
+        y_m: f64,
+        /// The ramp line's height there, m.
+        ramp_y_m: f64,
+        /// θ_T, rad.
+        takeoff_angle_rad: f64,
+    },
     /// A search that scanned its whole interval without a solution.
     #[error("no {what} between {low:.4} and {high:.4} {unit} {goal}")]
     NoSolutionInBracket {

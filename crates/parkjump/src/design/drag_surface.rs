@@ -78,7 +78,7 @@ use std::f64::consts::FRAC_PI_2;
 
 use super::efh_surface::{
     first_x_at_pitch, sample_points, EdgeReason, EfhSurface, EfhSurfaceSpec, EfhTarget, ForwardEnd,
-    MAX_FORWARD_PITCH_RAD, MAX_TAKEOFF_ANGLE_RAD, SINGULAR_MARGIN,
+    MAX_FORWARD_PITCH_RAD, SINGULAR_MARGIN,
 };
 use crate::conditions::Conditions;
 use crate::design::extent::SurfaceExtent;
@@ -146,32 +146,11 @@ impl DragEfhSurfaceSpec {
     /// * [`Error::OutOfRange`]: θ_T outside (0°, 60°], an invalid h or h(x)
     ///   table, x_F ≤ 0, g ≤ 0 or different from the conditions' g,
     ///   `forward_to_x_m` ≤ x_F, pop outside ±20 m/s, invalid conditions;
-    /// * [`Error::Infeasible`]: without pop, a boundary point on or above the
-    ///   ramp line (no takeoff speed reaches it, with or without drag).
+    /// * [`Error::BoundaryAboveRampLine`]: without pop, a boundary point on or
+    ///   above the ramp line (no takeoff speed reaches it, with or without drag).
     pub fn validate(&self) -> Result<()> {
         let b = &self.base;
-        let t = finite("takeoff_angle_rad", b.takeoff_angle_rad)?;
-        if !(t > 0.0 && t <= MAX_TAKEOFF_ANGLE_RAD) {
-            return Err(Error::OutOfRange {
-                field: "takeoff_angle_rad",
-                value: t,
-                limit: format!("the takeoff angle {:.3}° must be above 0° and at most 60°", t.to_degrees()),
-            });
-        }
-        b.efh.validate()?;
-        let x = positive("end_x_m", b.end_x_m)?;
-        let y = finite("end_y_m", b.end_y_m)?;
-        positive("gravity_m_s2", b.gravity_m_s2)?;
-        if let Some(xf) = b.forward_to_x_m {
-            finite("forward_to_x_m", xf)?;
-            if xf <= x {
-                return Err(Error::OutOfRange {
-                    field: "forward_to_x_m",
-                    value: xf,
-                    limit: format!("must be beyond the boundary point x_F = {x} m"),
-                });
-            }
-        }
+        b.validate_inputs()?;
         self.conditions.validate()?;
         if b.gravity_m_s2 != self.conditions.gravity_m_s2 {
             return Err(Error::OutOfRange {
@@ -181,13 +160,8 @@ impl DragEfhSurfaceSpec {
             });
         }
         within("pop_m_s", self.pop_m_s, -20.0, 20.0, " m/s")?;
-        let ramp_y = x * t.tan();
-        if self.pop_m_s == 0.0 && ramp_y - y <= 0.0 {
-            return Err(Error::Infeasible(format!(
-                "the boundary point ({x} m, {y} m) is not below the line of the ramp (y = x tan θ_T = {ramp_y:.3} m \
-                 at θ_T = {:.2}°): no jump reaches it, with or without drag",
-                t.to_degrees()
-            )));
+        if self.pop_m_s == 0.0 {
+            b.check_below_ramp_line()?;
         }
         Ok(())
     }
@@ -1244,8 +1218,12 @@ mod tests {
         assert!(e.to_string().contains("70.000°"), "{e}");
         // Above the ramp line (y = 30 tan 25° = 13.99 m).
         let e = err_of(&with(base(25.0, 1.0, 30.0, 20.0)));
-        let m = e.to_string();
-        assert!(matches!(e, Error::Infeasible(_)) && m.contains("(30 m, 20 m)") && m.contains("13.989"), "{m}");
+        match e {
+            Error::BoundaryAboveRampLine { x_m, y_m, ramp_y_m, .. } => {
+                assert!(x_m == 30.0 && y_m == 20.0 && (ramp_y_m - 30.0 * 25f64.to_radians().tan()).abs() < 1e-12);
+            }
+            e => panic!("{e}"),
+        }
         // h too large for the drag landing at (30, −6) (v_J²/2g ≈ 19 m).
         let e = err_of(&with(base(25.0, 25.0, 30.0, -6.0)));
         let m = e.to_string();

@@ -185,18 +185,13 @@ pub struct EfhSurfaceSpec {
 }
 
 impl EfhSurfaceSpec {
-    /// Checks the inputs and that a constant-EFH surface can pass through the
-    /// boundary point.
+    /// The checks both constant-EFH surfaces share (the drag surface's spec
+    /// holds this one as its `base`): θ_T, h, the boundary point, g and the
+    /// forward end. Returns (θ_T, x_F, y_F).
     ///
     /// # Errors
-    /// * [`Error::NotFinite`] for any NaN/infinite number;
-    /// * [`Error::OutOfRange`]: θ_T outside (0°, 60°], h ≤ 0, x_F ≤ 0,
-    ///   g ≤ 0, `forward_to_x_m` ≤ x_F;
-    /// * [`Error::Infeasible`]: the boundary point is on or above the ramp
-    ///   line (x tanθ_T − y ≤ 0), or h(x_F) ≥ E(x_F, y_F) (√(h/E) ≥ 1, the
-    ///   arcsine of Eq. 20 is undefined), or the surface there would already
-    ///   be vertical.
-    pub fn validate(&self) -> Result<()> {
+    /// As [`Self::validate`], without the checks that depend on the model.
+    pub(crate) fn validate_inputs(&self) -> Result<(f64, f64, f64)> {
         let t = finite("takeoff_angle_rad", self.takeoff_angle_rad)?;
         if !(t > 0.0 && t <= MAX_TAKEOFF_ANGLE_RAD) {
             return Err(Error::OutOfRange {
@@ -219,14 +214,42 @@ impl EfhSurfaceSpec {
                 });
             }
         }
-        let ramp_y = x * t.tan();
-        if ramp_y - y <= 0.0 {
-            return Err(Error::Infeasible(format!(
-                "the boundary point ({x} m, {y} m) is not below the line of the ramp (y = x tan θ_T = {ramp_y:.3} m \
-                 at θ_T = {:.2}°): no drag-free jump reaches it",
-                t.to_degrees()
-            )));
+        Ok((t, x, y))
+    }
+
+    /// The boundary point must lie below the ramp line (x tanθ_T − y > 0): no
+    /// jump without pop reaches a point on or above it, with or without drag.
+    ///
+    /// # Errors
+    /// [`Error::BoundaryAboveRampLine`].
+    pub(crate) fn check_below_ramp_line(&self) -> Result<()> {
+        let ramp_y_m = self.end_x_m * self.takeoff_angle_rad.tan();
+        if ramp_y_m - self.end_y_m <= 0.0 {
+            return Err(Error::BoundaryAboveRampLine {
+                x_m: self.end_x_m,
+                y_m: self.end_y_m,
+                ramp_y_m,
+                takeoff_angle_rad: self.takeoff_angle_rad,
+            });
         }
+        Ok(())
+    }
+
+    /// Checks the inputs and that a constant-EFH surface can pass through the
+    /// boundary point.
+    ///
+    /// # Errors
+    /// * [`Error::NotFinite`] for any NaN/infinite number;
+    /// * [`Error::OutOfRange`]: θ_T outside (0°, 60°], h ≤ 0, x_F ≤ 0,
+    ///   g ≤ 0, `forward_to_x_m` ≤ x_F;
+    /// * [`Error::BoundaryAboveRampLine`]: the boundary point is on or above
+    ///   the ramp line (x tanθ_T − y ≤ 0);
+    /// * [`Error::Infeasible`]: h(x_F) ≥ E(x_F, y_F) (√(h/E) ≥ 1, the
+    ///   arcsine of Eq. 20 is undefined), or the surface there would already
+    ///   be vertical.
+    pub fn validate(&self) -> Result<()> {
+        let (t, x, y) = self.validate_inputs()?;
+        self.check_below_ramp_line()?;
         let h = self.efh.at(x);
         let e = energy_height_m(x, y, t.tan(), t.cos().powi(2));
         if h >= e {
@@ -981,8 +1004,12 @@ mod tests {
         assert!(matches!(e, Error::OutOfRange { field: "end_x_m", .. }), "{e}");
         // Above the ramp line (y = 30 tan 25° = 13.99 m).
         let e = err_of(spec(25.0, 1.0, 30.0, 20.0));
-        let msg = e.to_string();
-        assert!(matches!(e, Error::Infeasible(_)) && msg.contains("(30 m, 20 m)") && msg.contains("13.989"), "{msg}");
+        match e {
+            Error::BoundaryAboveRampLine { x_m, y_m, ramp_y_m, .. } => {
+                assert!(x_m == 30.0 && y_m == 20.0 && (ramp_y_m - 30.0 * 25f64.to_radians().tan()).abs() < 1e-12);
+            }
+            e => panic!("{e}"),
+        }
         let e = err_of(EfhSurfaceSpec { forward_to_x_m: Some(30.0), ..fig9() });
         assert!(matches!(e, Error::OutOfRange { field: "forward_to_x_m", .. }), "{e}");
         let e = err_of(EfhSurfaceSpec { gravity_m_s2: 0.0, ..fig9() });
