@@ -1565,6 +1565,9 @@ fn feet_reach_tables_csv_headers_and_figures() {
     let o = parkjump(&["design", "--units", "ft", "--svg", svg.to_str().unwrap()]);
     assert!(String::from_utf8_lossy(&o.stdout).contains(" mph"));
     assert!(std::fs::read_to_string(&svg).unwrap().contains("x from the start of the approach (ft)"));
+    let o = parkjump(&["design", "--units", "ft", "--csv", csv.to_str().unwrap()]);
+    assert!(o.status.success());
+    assert!(csv_body(&csv).starts_with("x_ft,ground_y_ft,surface_y_ft,snow_depth_ft,pitch_deg"));
     let si = json(&["design", "--json"]);
     let ft = json(&["design", "--units", "ft", "--json"]);
     assert_eq!(f(&si, "design_speed_m_s"), f(&ft, "design_speed_m_s"));

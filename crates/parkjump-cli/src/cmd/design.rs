@@ -388,7 +388,7 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
     let Designed { spec, design: d, criteria: checks, notes } = compute(a, rider, run)?;
     let ft = units_ft(&a.format)?;
     if let Some(path) = &a.csv {
-        write_profile_csv(&d, path, run)?;
+        write_profile_csv(&d, path, run, units_ft(&a.format)?)?;
     }
     if let Some(path) = &a.svg {
         let disp = crate::units::Display { ft: units_ft(&a.format)? };
@@ -637,14 +637,18 @@ pub fn design_json(
     Ok(v)
 }
 
-fn write_profile_csv(d: &JumpDesign, path: &Path, run: &mut Run) -> anyhow::Result<()> {
+fn write_profile_csv(d: &JumpDesign, path: &Path, run: &mut Run, ft: bool) -> anyhow::Result<()> {
+    let disp = crate::units::Display { ft };
     let (a, b) = (0.0, d.snow_end_x_m() + 10.0);
     let n = ((b - a) / 0.1).ceil() as usize;
     let rows = (0..=n).map(|i| a + (b - a) * i as f64 / n as f64).map(|x| {
         let s = d.surface.height_m(x);
-        vec![x, d.ground_y_m(x), s, (s - d.ground_y_m(x)).max(0.0), -d.surface.angle_rad(x).to_degrees()]
+        let l = |v: f64| disp.len(v);
+        vec![l(x), l(d.ground_y_m(x)), l(s), l((s - d.ground_y_m(x)).max(0.0)), -d.surface.angle_rad(x).to_degrees()]
     });
-    run.csv_numbers(path, &["x_m", "ground_y_m", "surface_y_m", "snow_depth_m", "pitch_deg"], rows)
+    let u = disp.len_unit();
+    let header = [format!("x_{u}"), format!("ground_y_{u}"), format!("surface_y_{u}"), format!("snow_depth_{u}")];
+    run.csv_numbers(path, &[&header[0], &header[1], &header[2], &header[3], "pitch_deg"], rows)
 }
 
 /// The jump drawn to scale with trajectories, and the EFH along the landing.
