@@ -305,3 +305,33 @@ fn a_spec_with_rider_keys_is_the_same_design_as_the_flags() {
     let bad = super::temp_file("serve-rider-bad.toml", "slope_deg = 12\nfriction = 3\n");
     super::fails(&["design", "--spec", bad.to_str().unwrap()], "friction");
 }
+
+/// An uploaded terrain (`terrain_csv`) is the same design as `--terrain FILE`.
+#[test]
+fn a_terrain_upload_is_the_cli_terrain() {
+    let server = Server::start();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/ground.csv");
+    let text = std::fs::read_to_string(path).unwrap();
+    let body = json!({"terrain_csv": text, "start_height_m": 12, "takeoff_deg": 20, "efh_m": 1});
+    let api = ok_json(&server, "/api/design", &body);
+    let mut cli = super::json(&[
+        "design",
+        "--terrain",
+        path,
+        "--start-height-m",
+        "12",
+        "--takeoff-deg",
+        "20",
+        "--efh-m",
+        "1",
+        "--json",
+    ]);
+    assert_eq!(cli["inputs"]["terrain"], json!(path));
+    cli["inputs"]["terrain"] = json!("terrain_csv");
+    assert_eq!(api, cli);
+    // A terrain and a straight slope are alternatives, named by their keys.
+    let (status, text) = server.post("/api/design", &json!({"terrain_csv": text, "slope_deg": 15}));
+    assert_eq!(status, 422, "{text}");
+    let e = error_of(&text);
+    assert!(e.contains("slope_deg") && e.contains("terrain") && !e.contains("--"), "{e}");
+}
