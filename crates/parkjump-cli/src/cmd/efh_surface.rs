@@ -110,7 +110,7 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
     };
     let difference = drag.as_ref().map(|d| d.max_difference_from_m(&free));
     let pts = s.points(a.spacing_m);
-    let x30 = s.x_where_angle_reaches(a.buildable_deg.to_radians());
+    let x30 = s.x_where_angle_reaches(a.buildable_deg.to_radians())?;
     let points: Vec<_> = pts
         .iter()
         .map(|&(x, y)| {
@@ -203,7 +203,7 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
 /// What the command needs of either surface (drag-free Eq. 20, or with drag).
 trait EfhLike: Profile {
     fn points(&self, spacing_m: f64) -> Vec<(f64, f64)>;
-    fn x_where_angle_reaches(&self, pitch_rad: f64) -> Option<f64>;
+    fn x_where_angle_reaches(&self, pitch_rad: f64) -> parkjump::Result<Option<f64>>;
     fn takeoff_speed_m_s(&self, x_m: f64) -> Option<f64>;
     fn edge(&self) -> (f64, f64);
     fn end_x_m(&self) -> f64;
@@ -215,7 +215,7 @@ macro_rules! efh_like {
             fn points(&self, spacing_m: f64) -> Vec<(f64, f64)> {
                 <$t>::points(self, spacing_m)
             }
-            fn x_where_angle_reaches(&self, pitch_rad: f64) -> Option<f64> {
+            fn x_where_angle_reaches(&self, pitch_rad: f64) -> parkjump::Result<Option<f64>> {
                 <$t>::x_where_angle_reaches(self, pitch_rad)
             }
             fn takeoff_speed_m_s(&self, x_m: f64) -> Option<f64> {

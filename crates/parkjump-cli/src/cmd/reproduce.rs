@@ -298,7 +298,7 @@ fn figs7_8(out: &Out, _ev: &mut Evaluator) -> anyhow::Result<()> {
             let fam = efh_surface_family(theta.to_radians(), h, 30.0, (-12.0, -6.0), 7, g, &setups::tight_ode())?;
             let mut chart = Chart::new(format!("h = {h} m"), "x from the lip (m)", "y (m)").with_equal_aspect();
             for (j, s) in fam.iter().enumerate() {
-                let x30 = s.x_where_angle_reaches(30f64.to_radians());
+                let x30 = s.x_where_angle_reaches(30f64.to_radians())?;
                 let pts = s.points(0.25);
                 for &(x, y) in &pts {
                     rows.push(vec![h, s.end_y_m(), x, y]);
@@ -560,7 +560,7 @@ fn fig10(out: &Out, ev: &mut Evaluator) -> anyhow::Result<()> {
                 gravity_m_s2: g,
             };
             let Ok(s) = constant_efh_surface(&spec, &setups::tight_ode()) else { continue };
-            let x30 = s.x_where_angle_reaches(30f64.to_radians());
+            let x30 = s.x_where_angle_reaches(30f64.to_radians())?;
             let pts = s.points(0.25);
             for &(x, y) in &pts {
                 rows.push(vec![theta, xf, x, y]);

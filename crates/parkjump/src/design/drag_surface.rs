@@ -903,8 +903,13 @@ impl DragEfhSurface {
     /// positive downhill; e.g. 30° for the grooming limit), i.e. where the
     /// slope equals −tan(pitch). Returns the edge if the surface is already
     /// at least that steep there, and `None` if it never gets that steep
-    /// within its extent or the pitch is not in (−90°, 90°).
-    pub fn x_where_angle_reaches(&self, pitch_rad: f64) -> Option<f64> {
+    /// within its extent.
+    ///
+    /// # Errors
+    /// [`Error::NotFinite`]/[`Error::OutOfRange`] (`buildable_pitch_deg`) for
+    /// a pitch that is not finite or not in (−90°, 90°): never a silent
+    /// "never that steep".
+    pub fn x_where_angle_reaches(&self, pitch_rad: f64) -> Result<Option<f64>> {
         first_x_at_pitch(self.extent.edge_x_m, self.pieces.iter().map(|p| p.x_hi), |x| self.slope(x), pitch_rad)
     }
 
@@ -1279,11 +1284,15 @@ mod tests {
             let (a, b) = (w[0].eval(w[0].x_hi), w[1].eval(w[1].x_lo));
             assert!((a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-9, "at x = {}: {a:?} vs {b:?}", w[0].x_hi);
         }
-        let x30 = s.x_where_angle_reaches(deg(30.0)).expect("reaches 30°");
+        let x30 = s.x_where_angle_reaches(deg(30.0)).unwrap().expect("reaches 30°");
         assert!((s.slope(x30) + deg(30.0).tan()).abs() < 1e-9 && x30 > 10.0 && x30 < 40.0, "{x30}");
-        assert_eq!(s.x_where_angle_reaches(deg(60.0)), None);
-        assert_eq!(s.x_where_angle_reaches(deg(-60.0)), Some(s.edge_x_m()));
-        assert_eq!(s.x_where_angle_reaches(f64::NAN), None);
+        assert_eq!(s.x_where_angle_reaches(deg(60.0)).unwrap(), None);
+        assert_eq!(s.x_where_angle_reaches(deg(-60.0)).unwrap(), Some(s.edge_x_m()));
+        assert!(matches!(
+            s.x_where_angle_reaches(f64::NAN),
+            Err(Error::NotFinite { field: "buildable_pitch_deg", .. })
+        ));
+        assert!(s.x_where_angle_reaches(deg(90.0)).is_err());
     }
 
     /// The tangent argument of the field at an arbitrary (x, y), rad.

@@ -619,8 +619,13 @@ impl EfhSurface {
     /// slope equals −tan(pitch). The surface steepens monotonically with x
     /// (Sec. V), so beyond this x it is steeper. Returns the edge if the
     /// surface is already at least that steep there, and `None` if it never
-    /// gets that steep within its extent or the pitch is not in (−90°, 90°).
-    pub fn x_where_angle_reaches(&self, pitch_rad: f64) -> Option<f64> {
+    /// gets that steep within its extent.
+    ///
+    /// # Errors
+    /// [`Error::NotFinite`]/[`Error::OutOfRange`] (`buildable_pitch_deg`) for
+    /// a pitch that is not finite or not in (−90°, 90°): never a silent
+    /// "never that steep".
+    pub fn x_where_angle_reaches(&self, pitch_rad: f64) -> Result<Option<f64>> {
         first_x_at_pitch(self.extent.edge_x_m, self.pieces.iter().map(|p| p.x_hi), |x| self.slope(x), pitch_rad)
     }
 
@@ -663,31 +668,36 @@ pub(crate) fn sample_points(a: f64, b: f64, spacing_m: f64, height: impl Fn(f64)
 /// First x where `slope(x)` reaches −tan(pitch) on a surface that steepens
 /// with x: the edge if it is already that steep there, else Brent on the first
 /// piece (ends `piece_ends`, ascending) where the sign changes; `None` if it
-/// never gets that steep or the pitch is not in (−90°, 90°).
+/// never gets that steep; an error for a pitch not finite or not in (−90°, 90°).
 pub(crate) fn first_x_at_pitch(
     edge_x_m: f64,
     piece_ends: impl Iterator<Item = f64>,
     slope: impl Fn(f64) -> f64,
     pitch_rad: f64,
-) -> Option<f64> {
-    if !(pitch_rad.is_finite() && pitch_rad.abs() < FRAC_PI_2) {
-        return None;
+) -> Result<Option<f64>> {
+    let deg = finite("buildable_pitch_deg", pitch_rad.to_degrees())?;
+    if deg.abs() >= 90.0 {
+        return Err(Error::OutOfRange {
+            field: "buildable_pitch_deg",
+            value: deg,
+            limit: "must be between -90° and 90° (exclusive)".into(),
+        });
     }
     let target = -pitch_rad.tan();
     let g = |x: f64| slope(x) - target;
     let g0 = g(edge_x_m);
     if g0 <= 0.0 {
-        return Some(edge_x_m);
+        return Ok(Some(edge_x_m));
     }
     let mut lo = (edge_x_m, g0);
     for x_hi in piece_ends {
         let hi = (x_hi, g(x_hi));
         if hi.1 <= 0.0 {
-            return brent(g, lo.0, hi.0, lo.1, hi.1, ANGLE_X_TOL_M).ok();
+            return brent(g, lo.0, hi.0, lo.1, hi.1, ANGLE_X_TOL_M).map(Some);
         }
         lo = hi;
     }
-    None
+    Ok(None)
 }
 
 /// The extent's accessors (`edge_x_m()`, `end_x_m()`, …), shared with the
@@ -883,14 +893,18 @@ mod tests {
         // Brent on the slope to 1e-12 m: the slope there matches −tan 30°
         // to ~1e-12 (the slope changes by ~0.02 per m); held to 1e-6.
         let s = constant_efh_surface(&fig9(), &tight()).unwrap();
-        let x30 = s.x_where_angle_reaches(deg(30.0)).expect("reaches 30°");
+        let x30 = s.x_where_angle_reaches(deg(30.0)).unwrap().expect("reaches 30°");
         assert!((s.slope(x30) + deg(30.0).tan()).abs() < 1e-6, "slope {} at x = {x30}", s.slope(x30));
         assert!(s.slope(x30 - 0.1) > -deg(30.0).tan());
         assert!(x30 > s.edge_x_m() && x30 < 40.0, "{x30}");
         // Never as steep as 60° before x_F; shallower than the edge is the edge.
-        assert_eq!(s.x_where_angle_reaches(deg(60.0)), None);
-        assert_eq!(s.x_where_angle_reaches(deg(-60.0)), Some(s.edge_x_m()));
-        assert_eq!(s.x_where_angle_reaches(f64::NAN), None);
+        assert_eq!(s.x_where_angle_reaches(deg(60.0)).unwrap(), None);
+        assert_eq!(s.x_where_angle_reaches(deg(-60.0)).unwrap(), Some(s.edge_x_m()));
+        assert!(matches!(
+            s.x_where_angle_reaches(f64::NAN),
+            Err(Error::NotFinite { field: "buildable_pitch_deg", .. })
+        ));
+        assert!(s.x_where_angle_reaches(deg(90.0)).is_err());
     }
 
     #[test]
