@@ -81,14 +81,18 @@ pub enum Error {
     },
     /// The rider cannot start moving from rest: the slope is too shallow for
     /// the friction.
-    #[error("a rider at rest at x = {x_m:.2} m does not start to slide: slope {slope_deg:.2}° is not steeper than the friction angle {friction_angle_deg:.2}°")]
+    #[error(
+        "a rider at rest at x = {x_m:.2} m does not start to slide: slope {:.2}° is not steeper than the friction \
+         angle {:.2}°",
+        .pitch_rad.to_degrees(), .friction_angle_rad.to_degrees()
+    )]
     CannotStart {
         /// Where, m.
         x_m: f64,
-        /// Pitch of the surface there, degrees (positive downhill).
-        slope_deg: f64,
-        /// atan(μ), degrees.
-        friction_angle_deg: f64,
+        /// Pitch of the surface there, rad (positive downhill).
+        pitch_rad: f64,
+        /// atan(μ), rad.
+        friction_angle_rad: f64,
     },
     /// No landing within the flight-time limit.
     #[error("no landing within the flight-time limit of {limit_s} s")]

@@ -275,8 +275,8 @@ pub fn slide(
         if tangential_accel(c, sin_a, cos_a, sp.curvature_per_m, 0.0) <= 0.0 {
             return Err(Error::CannotStart {
                 x_m: start_x_m,
-                slope_deg: -sp.slope.atan().to_degrees(),
-                friction_angle_deg: c.friction.atan().to_degrees(),
+                pitch_rad: -sp.slope.atan(),
+                friction_angle_rad: c.friction.atan(),
             });
         }
     }
