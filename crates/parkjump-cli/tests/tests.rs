@@ -1715,3 +1715,251 @@ fn inversion_of_a_whole_jump_survey_uses_the_ramp() {
     ]);
     assert!((f(&v, "takeoff_deg") - 20.0).abs() < 0.05, "{}", v["takeoff_deg"]);
 }
+
+// ---- Random flag combinations against the binary (issue 8.7) ----
+
+/// A small deterministic generator (xorshift64*), so a failing combination
+/// is reproducible from the printed arguments without a dependency.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+    fn unit(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// A value for a flag of range [lo, hi]: mostly inside (ends included),
+/// sometimes just outside, sometimes absurd.
+fn random_value(rng: &mut Rng, lo: f64, hi: f64) -> String {
+    match rng.below(20) {
+        0 => "nan".into(),
+        1 => "inf".into(),
+        2 => "-1e308".into(),
+        3 => "1e-308".into(),
+        4 => "abc".into(),
+        5 => format!("{}", lo - (hi - lo) * 0.01 - 1e-3),
+        6 => format!("{}", hi + (hi - lo) * 0.01 + 1e-3),
+        7 => format!("{lo}"),
+        8 => format!("{hi}"),
+        _ => format!("{:.4}", lo + (hi - lo) * rng.unit()),
+    }
+}
+
+/// Text that only a leaked Rust value would print.
+fn leaks_internals(text: &str) -> Option<&'static str> {
+    ["panicked", "Some(", "None", "Arc {", "Err(", "Ok(", "::", "RUST_BACKTRACE", "NaN", "inf "]
+        .into_iter()
+        .find(|n| text.contains(n))
+}
+
+#[test]
+fn random_flag_combinations_exit_0_with_finite_output_or_2_with_a_message() {
+    let rider: &[(&str, f64, f64)] = &[
+        ("--mass-kg", 10.0, 300.0),
+        ("--cda-m2", 0.0, 2.0),
+        ("--friction", 0.0, 1.0),
+        ("--lift-drag-ratio", 0.0, 1.0),
+        ("--wind-m-s", -60.0, 60.0),
+        ("--air-density", 0.3, 2.0),
+    ];
+    type Flags = &'static [(&'static str, f64, f64)];
+    let commands: &[(&[&str], Flags)] = &[
+        (
+            &["fly", "--speed-m-s", "12", "--takeoff-deg", "20"],
+            &[
+                ("--speed-m-s", 1.0, 60.0),
+                ("--takeoff-deg", 1.0, 60.0),
+                ("--pop-m-s", -3.0, 3.0),
+                ("--lateral-m-s", -10.0, 10.0),
+                ("--lip-height-m", 0.0, 20.0),
+                ("--deck-m", 0.0, 100.0),
+                ("--landing-deg", 0.0, 60.0),
+                ("--landing-length-m", 0.1, 2000.0),
+                ("--max-flight-time-s", 0.1, 600.0),
+            ],
+        ),
+        (
+            &["takeoff", "--approach-deg", "15", "--takeoff-deg", "20", "--radius-m", "15"],
+            &[
+                ("--approach-deg", 0.5, 45.0),
+                ("--takeoff-deg", 1.0, 60.0),
+                ("--radius-m", 1.0, 200.0),
+                ("--takeoff-length-m", 0.0, 50.0),
+                ("--approach-length-m", 0.1, 2000.0),
+            ],
+        ),
+        (
+            &["approach", "--slope-deg", "15", "--length-m", "100"],
+            &[
+                ("--slope-deg", 0.5, 45.0),
+                ("--length-m", 0.1, 2000.0),
+                ("--start-speed-m-s", 0.0, 60.0),
+                ("--sample-m", 0.01, 100.0),
+            ],
+        ),
+        (
+            &["tabletop", "--takeoff-deg", "20"],
+            &[
+                ("--takeoff-deg", 1.0, 60.0),
+                ("--lip-height-m", 0.0, 20.0),
+                ("--deck-m", 0.0, 100.0),
+                ("--landing-deg", 0.0, 60.0),
+                ("--landing-length-m", 0.1, 2000.0),
+                ("--spacing-m", 0.01, 100.0),
+                ("--criterion-m", 0.05, 5.0),
+                ("--pop-m-s", -3.0, 3.0),
+                ("--max-takeoff-speed-m-s", 1.0, 100.0),
+            ],
+        ),
+        (
+            &[
+                "inversion",
+                "--takeoff-speed-m-s",
+                "12",
+                "--takeoff-deg",
+                "20",
+                "--landing-deg",
+                "30",
+                "--jump-distance-m",
+                "10",
+            ],
+            &[
+                ("--takeoff-speed-m-s", 1.0, 60.0),
+                ("--radius-m", 1.0, 200.0),
+                ("--takeoff-deg", 1.0, 60.0),
+                ("--landing-deg", 0.0, 60.0),
+                ("--jump-distance-m", 0.1, 500.0),
+                ("--straight-length-m", 0.0, 50.0),
+                ("--warn-deg", 1.0, 360.0),
+                ("--danger-deg", 1.0, 360.0),
+            ],
+        ),
+        (
+            &["efh-surface", "--takeoff-deg", "20", "--efh-m", "1", "--end-x-m", "20", "--end-y-m", "-8", "--no-drag"],
+            &[
+                ("--takeoff-deg", 1.0, 60.0),
+                ("--efh-m", 0.05, 5.0),
+                ("--end-x-m", 0.1, 500.0),
+                ("--end-y-m", -500.0, 500.0),
+                ("--spacing-m", 0.01, 100.0),
+                ("--buildable-deg", 5.0, 60.0),
+            ],
+        ),
+        (
+            &["design", "--no-drag"],
+            &[
+                ("--slope-deg", 0.5, 45.0),
+                ("--approach-length-m", 0.1, 2000.0),
+                ("--takeoff-deg", 1.0, 60.0),
+                ("--efh-m", 0.05, 5.0),
+                ("--radius-m", 1.0, 200.0),
+                ("--buildable-deg", 5.0, 60.0),
+                ("--bucket-max-g", 1.2, 10.0),
+                ("--takeoff-width-m", 0.1, 50.0),
+                ("--design-pop-m-s", -3.0, 3.0),
+            ],
+        ),
+        (
+            &["sweep", "--takeoff-deg", "20", "--speeds-m-s", "8:16:5"],
+            &[
+                ("--takeoff-deg", 1.0, 60.0),
+                ("--criterion-m", 0.05, 5.0),
+                ("--lip-height-m", 0.0, 20.0),
+                ("--deck-m", 0.0, 100.0),
+                ("--landing-deg", 0.0, 60.0),
+            ],
+        ),
+    ];
+    let dir = fresh_dir("random");
+    let seed = std::env::var("PARKJUMP_FUZZ_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(0x9E37_79B9_7F4A_7C15);
+    let mut rng = Rng(seed);
+    let (mut ok, mut refused) = (0, 0);
+    for case in 0..300 {
+        let (base, flags) = commands[case % commands.len()];
+        let mut args: Vec<String> = base.iter().map(|s| s.to_string()).collect();
+        for _ in 0..1 + rng.below(3) {
+            let (flag, lo, hi) = flags[rng.below(flags.len())];
+            // Drop an earlier value of the same flag so clap does not refuse a repeat.
+            if let Some(i) = args.iter().position(|a| a == flag) {
+                args.drain(i..i + 2);
+            }
+            args.push(flag.into());
+            args.push(random_value(&mut rng, lo, hi));
+        }
+        if rng.below(3) == 0 {
+            let (flag, lo, hi) = rider[rng.below(rider.len())];
+            if !(flag == "--cda-m2" && args.iter().any(|a| a == "--no-drag")) {
+                args.push(flag.into());
+                args.push(random_value(&mut rng, lo, hi));
+            }
+        }
+        let csv = dir.join(format!("case{case}.csv"));
+        let writes_csv = matches!(base[0], "tabletop" | "efh-surface" | "design" | "sweep") && rng.below(2) == 0;
+        if writes_csv {
+            args.push("--csv".into());
+            args.push(csv.to_str().unwrap().into());
+        }
+        let json_out = rng.below(2) == 0;
+        if json_out {
+            args.push("--json".into());
+        }
+        let child = Command::new(env!("CARGO_BIN_EXE_parkjump"))
+            .args(&args)
+            .env_remove("RUST_BACKTRACE")
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        // Never a hang: every combination answers within a minute even in a debug
+        // build (the output is read by a thread, so a full pipe cannot block it).
+        let pid = child.id();
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || tx.send(child.wait_with_output()));
+        let o = match rx.recv_timeout(std::time::Duration::from_secs(60)) {
+            Ok(o) => o.unwrap(),
+            Err(_) => {
+                let _ = Command::new("kill").arg(pid.to_string()).status();
+                panic!("{args:?} did not finish within 60 s");
+            }
+        };
+        let (out, err) = (String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+        match o.status.code() {
+            Some(0) => {
+                ok += 1;
+                assert!(err.is_empty(), "{args:?}: exit 0 with stderr {err}");
+                if json_out {
+                    let v: Value =
+                        serde_json::from_str(&out).unwrap_or_else(|e| panic!("{args:?}: bad JSON ({e}): {out}"));
+                    assert!(v["warnings"].is_array() && v["parkjump_version"].is_string(), "{args:?}");
+                } else if let Some(leak) = leaks_internals(&out) {
+                    panic!("{args:?}: '{leak}' in the output:\n{out}");
+                }
+                if writes_csv {
+                    let text = std::fs::read_to_string(&csv).unwrap_or_else(|e| panic!("{args:?}: no CSV: {e}"));
+                    assert!(!text.contains("NaN") && !text.contains("inf"), "{args:?}: non-finite cell in the CSV");
+                }
+            }
+            Some(2) => {
+                refused += 1;
+                assert!(err.starts_with("error: "), "{args:?}: stderr does not start with 'error: ': {err}");
+                assert!(err.lines().next().unwrap_or("").len() > 12, "{args:?}: no message: {err}");
+                if let Some(leak) = leaks_internals(&err) {
+                    panic!("{args:?}: '{leak}' in the message: {err}");
+                }
+                assert!(!csv.exists(), "{args:?}: a file was written by a failed command");
+            }
+            other => panic!("{args:?}: exit code {other:?}; stderr: {err}"),
+        }
+    }
+    // Both outcomes are exercised.
+    assert!(ok > 60 && refused > 60, "{ok} succeeded, {refused} refused");
+}

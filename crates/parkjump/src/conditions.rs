@@ -127,12 +127,13 @@ impl Conditions {
 
     /// Terminal speed on a straight slope of pitch `pitch_rad` (positive
     /// downhill), Eq. 6: v_T = sqrt(2mg(sin θ − μ cos θ) / (C_dA ρ)). Without
-    /// wind. Returns `None` when there is no drag (no terminal speed) or the
+    /// wind. Returns `None` when there is no drag (no terminal speed), the
+    /// drag is so small that the terminal speed is not a finite number, or the
     /// slope is too shallow to keep the rider moving.
     pub fn terminal_speed_m_s(&self, pitch_rad: f64) -> Option<f64> {
         let a = self.gravity_m_s2 * (pitch_rad.sin() - self.friction * pitch_rad.cos());
         let eta = self.eta_per_m();
-        (eta > 0.0 && a > 0.0).then(|| (a / eta).sqrt())
+        (eta > 0.0 && a > 0.0).then(|| (a / eta).sqrt()).filter(|v| v.is_finite())
     }
 
     /// Squared speed after sliding `distance_m` along a straight slope of
@@ -158,7 +159,7 @@ impl Conditions {
         if !(0.0..1.0).contains(&fraction) {
             return None;
         }
-        Some(-(1.0 - fraction * fraction).ln() / (2.0 * self.eta_per_m()))
+        Some(-(1.0 - fraction * fraction).ln() / (2.0 * self.eta_per_m())).filter(|d| d.is_finite())
     }
 }
 
@@ -216,6 +217,13 @@ mod tests {
         }
         assert!(air_density_kg_m3(f64::NAN, 0.0).is_err());
         assert!(air_density_kg_m3(0.0, -300.0).unwrap_err().to_string().contains("temperature_c"));
+    }
+
+    #[test]
+    fn a_vanishing_drag_has_no_terminal_speed_rather_than_an_infinite_one() {
+        let c = Conditions { cda_m2: 1e-308, ..Conditions::default() };
+        assert_eq!(c.terminal_speed_m_s(15f64.to_radians()), None);
+        assert_eq!(c.distance_to_terminal_fraction_m(15f64.to_radians(), 0.8), None);
     }
 
     #[test]

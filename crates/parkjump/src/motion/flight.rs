@@ -202,7 +202,7 @@ impl Flight {
         } else {
             match &self.path {
                 Path::Parabola { v0, g, .. } => v0[1] / g,
-                Path::Numeric { .. } => brent(vy, 0.0, t_end, vy(0.0), vy(t_end), 1e-12).unwrap_or(0.0),
+                Path::Numeric { .. } => crate::numerics::root::monotone_root(vy, 0.0, t_end, 1e-12),
             }
         };
         let s = self.sample_at(t_apex);

@@ -15,7 +15,6 @@ use super::flight::{fly, FlightOptions, Launch};
 use crate::conditions::Conditions;
 use crate::error::{within, Error, Result};
 use crate::numerics::ode::{integrate, DenseStep, OdeOptions, Stop};
-use crate::numerics::root::brent;
 use crate::surfaces::Profile;
 
 /// Settings for a slide.
@@ -114,7 +113,7 @@ impl Slide {
         if f1 <= 0.0 {
             return t1;
         }
-        brent(f, t0, t1, f0, f1, 1e-12).unwrap_or(t1)
+        crate::numerics::root::monotone_root(f, t0, t1, 1e-12)
     }
     /// Samples every `spacing_m` of distance along the surface, plus the end.
     pub fn samples_every_m(&self, profile: &impl Profile, spacing_m: f64) -> Vec<SlideSample> {
@@ -124,8 +123,7 @@ impl Slide {
         for i in 0..=n {
             let target = i as f64 * spacing_m;
             let f = |t: f64| self.state(t)[2] - target;
-            let t =
-                if i == 0 { 0.0 } else { brent(f, 0.0, self.last.t_s, f(0.0), f(self.last.t_s), 1e-12).unwrap_or(0.0) };
+            let t = if i == 0 { 0.0 } else { crate::numerics::root::monotone_root(f, 0.0, self.last.t_s, 1e-12) };
             out.push(self.sample_at_time(profile, t));
         }
         if out.last().is_none_or(|s| s.s_m < total - 1e-9) {

@@ -160,7 +160,8 @@ pub enum Stop<const N: usize> {
 ///
 /// # Errors
 /// [`Error::StepLimit`] after `max_steps`; [`Error::NoSolution`] if the
-/// derivative turns NaN.
+/// derivative turns NaN, or the span is empty, reversed or not finite, or
+/// the initial state is not finite (never an `Ok` that integrated nothing).
 pub fn integrate<const N: usize, const M: usize>(
     mut f: impl FnMut(f64, &[f64; N]) -> [f64; N],
     t0: f64,
@@ -171,8 +172,25 @@ pub fn integrate<const N: usize, const M: usize>(
     mut on_step: impl FnMut(&DenseStep<N>),
 ) -> Result<Stop<N>> {
     let span = t_end - t0;
-    if span <= 0.0 || !span.is_finite() {
-        return Ok(Stop::End { t: t0, y: y0 });
+    if !span.is_finite() || y0.iter().any(|v| !v.is_finite()) {
+        return Err(Error::NoSolution {
+            what: "integration",
+            reason: format!(
+                "the span {} to {} or the initial state is not a finite number",
+                crate::ranges::readable(t0),
+                crate::ranges::readable(t_end)
+            ),
+        });
+    }
+    if span <= 0.0 {
+        return Err(Error::NoSolution {
+            what: "integration",
+            reason: format!(
+                "an empty span: the end {} is not after the start {}",
+                crate::ranges::readable(t_end),
+                crate::ranges::readable(t0)
+            ),
+        });
     }
     let mut t = t0;
     let mut y = y0;
@@ -346,6 +364,24 @@ fn dense<const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn empty_reversed_or_nan_spans_are_errors() {
+        let opts = OdeOptions::default();
+        let run =
+            |t0: f64, t1: f64, y0: f64| integrate(|_, y: &[f64; 1]| [-y[0]], t0, [y0], t1, &opts, |_, _| [1.0], |_| {});
+        for (t0, t1, y0, needle) in [
+            (1.0, 1.0, 1.0, "empty span"),
+            (2.0, 1.0, 1.0, "empty span"),
+            (0.0, f64::NAN, 1.0, "not a finite number"),
+            (0.0, f64::INFINITY, 1.0, "not a finite number"),
+            (0.0, 1.0, f64::NAN, "not a finite number"),
+        ] {
+            let e = run(t0, t1, y0).unwrap_err();
+            assert!(matches!(e, Error::NoSolution { what: "integration", .. }), "{e}");
+            assert!(e.to_string().contains(needle), "{e}");
+        }
+    }
 
     #[test]
     fn exponential_decay_to_tolerance() {

@@ -5,6 +5,7 @@
 //! dependency's generic machinery would cost more than the root itself.
 
 use crate::error::{Error, Result};
+use crate::ranges::readable;
 
 /// Iteration cap for [`brent`]: Brent converges superlinearly and bisects at
 /// worst, so 200 iterations shrink any f64 bracket to nothing.
@@ -14,11 +15,16 @@ pub const MAX_BRENT_ITERATIONS: usize = 200;
 /// one of them zero). Stops when the bracket is narrower than `x_tol`.
 ///
 /// # Errors
-/// `NoSolution` when the ends do not bracket a root or a value is NaN.
+/// `NoSolution` when the ends do not bracket a root, a value is NaN, or the
+/// bracket has not shrunk to `x_tol` within [`MAX_BRENT_ITERATIONS`] (never
+/// the last guess returned as if it had converged).
 pub fn brent(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, fa: f64, fb: f64, x_tol: f64) -> Result<f64> {
     let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
     if fa.is_nan() || fb.is_nan() {
-        return Err(Error::NoSolution { what: "root", reason: format!("NaN at bracket [{a}, {b}]") });
+        return Err(Error::NoSolution {
+            what: "root",
+            reason: format!("the function is not a number at an end of [{}, {}]", readable(a), readable(b)),
+        });
     }
     if fa == 0.0 {
         return Ok(a);
@@ -29,7 +35,13 @@ pub fn brent(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, fa: f64, fb: f64, x_
     if fa.signum() == fb.signum() {
         return Err(Error::NoSolution {
             what: "root",
-            reason: format!("[{a}, {b}] does not bracket a sign change (f = {fa}, {fb})"),
+            reason: format!(
+                "[{}, {}] does not bracket a sign change (f = {}, {})",
+                readable(a),
+                readable(b),
+                readable(fa),
+                readable(fb)
+            ),
         });
     }
     let (mut c, mut fc) = (a, fa);
@@ -88,10 +100,56 @@ pub fn brent(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, fa: f64, fb: f64, x_
         b += if d.abs() > tol { d } else { tol.copysign(m) };
         fb = f(b);
         if fb.is_nan() {
-            return Err(Error::NoSolution { what: "root", reason: format!("NaN at x = {b}") });
+            return Err(Error::NoSolution {
+                what: "root",
+                reason: format!("the function is not a number at x = {}", readable(b)),
+            });
         }
     }
-    Ok(b)
+    Err(Error::NoSolution {
+        what: "root",
+        reason: format!(
+            "no convergence within {MAX_BRENT_ITERATIONS} iterations (bracket [{}, {}], tolerance {})",
+            readable(b.min(c)),
+            readable(b.max(c)),
+            readable(x_tol)
+        ),
+    })
+}
+
+/// Bisection steps of [`monotone_root`]'s fallback: 2⁻¹⁰⁰ of any bracket is below f64 resolution.
+const BISECTION_STEPS: usize = 100;
+
+/// The crossing of a continuous function that is known to change sign on
+/// [a, b] (a monotone quantity along a computed trajectory: distance, x, a
+/// decreasing vertical speed), with f(a) < 0 < f(b) or the reverse. Brent
+/// first; should it fail (it cannot on finite values, but a NaN inside the
+/// bracket would stop it), plain bisection on the sign of f, treating a NaN
+/// value as "not yet crossed", so the answer is always a point of the
+/// bracket where f was evaluated next to the sign change, never a made-up
+/// value.
+pub fn monotone_root(f: impl Fn(f64) -> f64, a: f64, b: f64, x_tol: f64) -> f64 {
+    let (fa, fb) = (f(a), f(b));
+    if let Ok(x) = brent(&f, a, b, fa, fb, x_tol) {
+        return x;
+    }
+    // "Above" is f > 0; NaN counts as not above (not yet crossed).
+    let above = |v: f64| v > 0.0;
+    let above_at_a = above(fa);
+    let (mut lo, mut hi) = (a, b);
+    for _ in 0..BISECTION_STEPS {
+        let m = 0.5 * (lo + hi);
+        if (hi - lo).abs() <= x_tol || m == lo || m == hi {
+            break;
+        }
+        let fm = f(m);
+        if above(fm) == above_at_a {
+            lo = m;
+        } else {
+            hi = m;
+        }
+    }
+    0.5 * (lo + hi)
 }
 
 /// Golden-section iterations in [`maximize`]: 0.618⁴⁰ ≈ 4e-9 of the sampling interval.
@@ -135,6 +193,45 @@ pub fn maximize(f: impl Fn(f64) -> f64, a: f64, b: f64, samples: usize) -> (f64,
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn monotone_root_survives_a_nan_inside_the_bracket() {
+        // x³ − 0.5 with a hole of NaN around 0.2: Brent stops, bisection finds the crossing.
+        let f = |x: f64| if (0.19..0.21).contains(&x) { f64::NAN } else { x * x * x - 0.5 };
+        let x = monotone_root(f, 0.0, 1.0, 1e-12);
+        assert!((x - 0.5f64.cbrt()).abs() < 1e-9, "{x}");
+        assert!((monotone_root(|x| x - 0.25, 0.0, 1.0, 1e-12) - 0.25).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_root_that_does_not_converge_is_an_error_not_a_guess() {
+        // A zero tolerance cannot be met below f64 resolution around a
+        // discontinuous sign change at an irrational point within the cap.
+        let mut calls = 0;
+        let r = brent(
+            |x| {
+                calls += 1;
+                if x < std::f64::consts::FRAC_1_SQRT_2 {
+                    -1.0
+                } else {
+                    1.0
+                }
+            },
+            0.0,
+            1.0,
+            -1.0,
+            1.0,
+            0.0,
+        );
+        // Either it met the (f64-resolution) tolerance or it says it did not: never silent.
+        match r {
+            Ok(x) => assert!((x - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-15, "{x}"),
+            Err(e) => assert!(e.to_string().contains("no convergence"), "{e}"),
+        }
+        assert!(calls <= MAX_BRENT_ITERATIONS);
+        let e = brent(|x| x, 1.0, 2.0, 1.0, 2.0, 1e-9).unwrap_err().to_string();
+        assert_eq!(e, "root: [1, 2] does not bracket a sign change (f = 1, 2)");
+    }
 
     #[test]
     fn finds_roots_to_tolerance() {
