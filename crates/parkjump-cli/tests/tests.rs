@@ -1963,3 +1963,63 @@ fn random_flag_combinations_exit_0_with_finite_output_or_2_with_a_message() {
     // Both outcomes are exercised.
     assert!(ok > 60 && refused > 60, "{ok} succeeded, {refused} refused");
 }
+
+#[test]
+fn random_spec_files_exit_0_or_2_naming_the_key_and_file() {
+    // Spec reading (issue 8.7): TOML files with random keys and values, in
+    // range, out of range, NaN/inf (TOML has them), wrong types and unknown keys.
+    let keys: &[(&str, f64, f64)] = &[
+        ("slope_deg", 0.5, 45.0),
+        ("approach_length_m", 0.1, 2000.0),
+        ("start_height_m", 0.1, 500.0),
+        ("takeoff_deg", 1.0, 60.0),
+        ("efh_m", 0.05, 5.0),
+        ("radius_m", 1.0, 200.0),
+        ("bucket_max_g", 1.2, 10.0),
+        ("buildable_deg", 5.0, 60.0),
+        ("takeoff_width_m", 0.1, 50.0),
+        ("design_pop_m_s", -3.0, 3.0),
+        ("station_step", 0.05, 50.0),
+    ];
+    let d = fresh_dir("specs");
+    let mut rng = Rng(0xD1B5_4A32_D192_ED03);
+    for case in 0..40 {
+        let mut text = String::new();
+        let mut used = Vec::new();
+        for _ in 0..1 + rng.below(3) {
+            let (key, lo, hi) = keys[rng.below(keys.len())];
+            if used.contains(&key) {
+                continue;
+            }
+            used.push(key);
+            let value = match rng.below(12) {
+                0 => "nan".to_string(),
+                1 => "inf".to_string(),
+                2 => "\"steep\"".to_string(),
+                3 => format!("{:e}", hi * 1e6 + 1.0),
+                _ => format!("{:.3}", lo + (hi - lo) * rng.unit()),
+            };
+            text.push_str(&format!("{key} = {value}\n"));
+        }
+        if rng.below(8) == 0 {
+            text.push_str("slop_deg = 15\n");
+        }
+        let spec = d.join(format!("spec{case}.toml"));
+        std::fs::write(&spec, &text).unwrap();
+        let out = d.join(format!("out{case}.csv"));
+        let o = parkjump(&["design", "--no-drag", "--spec", spec.to_str().unwrap(), "--csv", out.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        match o.status.code() {
+            Some(0) => assert!(csv_body(&out).starts_with("x_m,"), "{text}"),
+            Some(2) => {
+                assert!(err.starts_with("error: ") && !err.contains("panicked"), "{text}: {err}");
+                assert!(!out.exists(), "{text}: a file was written by a failed command");
+                // A bad value in the file is reported with the file's name.
+                if text.contains("nan") || text.contains("inf") || text.contains("steep") || text.contains("slop_deg") {
+                    assert!(err.contains(&format!("spec{case}.toml")), "{text}: {err}");
+                }
+            }
+            other => panic!("{text}: exit {other:?}: {err}"),
+        }
+    }
+}

@@ -225,13 +225,15 @@ pub fn design_inputs(args: &DesignInputs, spec_file: Option<&Path>) -> anyhow::R
     let Some(p) = spec_file else { return Ok(args.clone()) };
     let text = parkjump_io::read_text(p)?;
     let (file, _) = parse_spec(&text, p)?;
-    if let serde_json::Value::Object(keys) = serde_json::to_value(&file)? {
-        for (key, value) in keys {
+    // Checked on the TOML values themselves (JSON has no NaN or infinity),
+    // rider keys included.
+    if let Ok(table) = text.parse::<toml::Table>() {
+        for (key, value) in table {
             let Some(range) = crate::limits::range_for("design", &key) else { continue };
+            let number = |v: &toml::Value| v.as_float().or_else(|| v.as_integer().map(|i| i as f64));
             let values: Vec<f64> = match &value {
-                serde_json::Value::Number(n) => n.as_f64().into_iter().collect(),
-                serde_json::Value::Array(a) => a.iter().filter_map(|v| v.as_f64()).collect(),
-                _ => Vec::new(),
+                toml::Value::Array(a) => a.iter().filter_map(number).collect(),
+                v => number(v).into_iter().collect(),
             };
             for v in values {
                 crate::limits::check(&format!("{key} in {}", p.display()), v, range)?;
