@@ -118,7 +118,7 @@ proptest! {
                 finite("knuckle deck", a.knuckle_efh_deck_m)?;
                 finite("knuckle landing", a.knuckle_efh_landing_m)?;
                 for s in &a.profile.stations {
-                    for x in [s.takeoff_speed_m_s, s.efh_m, s.impact_speed_m_s, s.landing_angle_deg].into_iter().flatten() {
+                    for x in [s.takeoff_speed_m_s, s.efh_m, s.impact_speed_m_s, s.landing_angle_rad].into_iter().flatten() {
                         finite("station value", x)?;
                     }
                     prop_assert!(s.efh_m.is_some() || s.reason.is_some(), "a station without EFH says why");
