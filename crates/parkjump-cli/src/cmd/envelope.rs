@@ -721,7 +721,7 @@ fn map_figure(env: &Envelope, title: &str) -> Figure {
         let mut lines = Chart::new("", m.x.name(), "worst EFH (m)").hline(
             m.criterion_m,
             format!("{} m criterion", m.criterion_m),
-            Color::BLACK,
+            Color::CRITERION,
         );
         let step = (m.y_values.len() / 6).max(1);
         for (j, iy) in (0..m.y_values.len()).step_by(step).enumerate() {
@@ -752,7 +752,7 @@ fn map_figure(env: &Envelope, title: &str) -> Figure {
             .markers("EFH within the criterion, another criterion fails", efh_ok, Color(230, 150, 30))
             .markers(format!("worst EFH over {} m", m.criterion_m), over, Color(200, 40, 40));
         if !contour.is_empty() {
-            plane = plane.line(format!("worst EFH = {} m", m.criterion_m), contour, Color::BLACK);
+            plane = plane.line(format!("worst EFH = {} m", m.criterion_m), contour, Color::CRITERION);
         }
         charts.push(lines);
         charts.push(plane);

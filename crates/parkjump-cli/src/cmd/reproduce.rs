@@ -452,7 +452,7 @@ fn figs5_6(out: &Out, ev: &mut Evaluator) -> anyhow::Result<()> {
     let mut efh = Chart::new("(b) EFH at landing", "approach length L_A (m)", "EFH (m)").hline(
         1.5,
         "1.5 m criterion",
-        Color::BLACK,
+        Color::CRITERION,
     );
     let mut rows = Vec::new();
     for (j, curve) in study.curves.iter().enumerate() {
@@ -521,7 +521,7 @@ fn sec4(out: &Out, _ev: &mut Evaluator) -> anyhow::Result<()> {
     let chart = Chart::new("", "jump distance x_L (m)", "angle (°)")
         .line("rotation in the air φ (Eq. 18)", rows.iter().map(|r| (r[0], r[1])).collect(), Color::palette(0))
         .line("total backward angle Φ (Eq. 19)", rows.iter().map(|r| (r[0], r[2])).collect(), Color::palette(1))
-        .hline(90.0, "90°: landing on the back", Color::BLACK);
+        .hline(90.0, "90°: landing on the back", Color::CRITERION);
     out.svg(
         "sec4_inversion.svg",
         &Figure::new(
