@@ -416,7 +416,7 @@ fn tangent_argument_rate(x: f64, y: f64, h: f64, h_slope: f64, tan_t: f64, cos2_
 /// let h = parkjump::impact::efh_eq14_m(x, p.y_m, p.slope, spec.takeoff_angle_rad).unwrap();
 /// assert!((h - 1.0).abs() < 1e-9);
 /// // Beyond this x the surface is too steep to groom without a winch.
-/// let x30 = surface.x_where_angle_reaches(30f64.to_radians()).unwrap();
+/// let x30 = surface.x_where_angle_reaches(30f64.to_radians())?.expect("the surface reaches 30°");
 /// assert!(x30 > 20.0 && x30 < 40.0);
 /// # Ok::<(), parkjump::Error>(())
 /// ```
