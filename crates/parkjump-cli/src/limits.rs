@@ -241,3 +241,61 @@ mod tests {
         }
     }
 }
+
+/// The command-line flag that sets a library input, by the field name a
+/// [`parkjump::Error::field`] gives (the library speaks of its spec fields;
+/// the user typed flags).
+fn flag_for_field(field: &str) -> Option<&'static str> {
+    Some(match field {
+        "efh_m" => "--efh-m",
+        "takeoff_deg" | "takeoff_angle_rad" => "--takeoff-deg",
+        "landing_transition_max_normal_g" => "--bucket-max-g",
+        "space_box.max_x_m" => "--space-x-m",
+        "design_speed_override_m_s" => "--design-speed-m-s",
+        "start_height_above_lip_m" => "--start-height-m",
+        "approach_length_m" => "--approach-length-m",
+        "takeoff_radius_m" => "--radius-m",
+        "takeoff_length_m" => "--takeoff-length-m",
+        "buildable_pitch_deg" | "buildable_pitch_rad" => "--buildable-deg",
+        "design_pop_m_s" => "--design-pop-m-s",
+        _ => return None,
+    })
+}
+
+/// Names the flag behind a library error: when the error chain holds a
+/// [`parkjump::Error`] about an input that `command` takes as a flag, and
+/// the message does not name that flag yet, the flag is added to the
+/// message, so a failure reads in the user's own terms (`--bucket-max-g`,
+/// not a spec field).
+pub fn name_the_flag(cli: &Command, command: &str, e: anyhow::Error) -> anyhow::Error {
+    let Some(field) = e.chain().find_map(|c| c.downcast_ref::<parkjump::Error>()).and_then(|le| le.field()) else {
+        return e;
+    };
+    let Some(flag) = flag_for_field(field) else { return e };
+    let takes_it = cli
+        .find_subcommand(command)
+        .is_some_and(|sc| sc.get_arguments().any(|a| a.get_long() == flag.strip_prefix("--")));
+    let text = format!("{e:#}");
+    if !takes_it || text.contains(flag) {
+        return e;
+    }
+    anyhow::anyhow!("{text} (the input to change: {flag})")
+}
+
+#[cfg(test)]
+mod flag_naming_tests {
+    use super::*;
+
+    #[test]
+    fn a_library_error_is_told_in_flags() {
+        let cli = Command::new("parkjump")
+            .subcommand(Command::new("design").arg(Arg::new("bucket_max_g").long("bucket-max-g")));
+        let e = anyhow::Error::new(parkjump::Error::BucketCannotJoinTerrain { near_x_from_lip_m: 3.0, radius_m: 20.0 });
+        let text = format!("{:#}", name_the_flag(&cli, "design", e));
+        assert!(text.ends_with("(the input to change: --bucket-max-g)"), "{text}");
+        assert!(!text.contains("landing_transition_max_normal_g"), "{text}");
+        // A command without that flag is left as it was.
+        let e = anyhow::Error::new(parkjump::Error::BucketCannotJoinTerrain { near_x_from_lip_m: 3.0, radius_m: 20.0 });
+        assert!(!format!("{:#}", name_the_flag(&cli, "fly", e)).contains("--"));
+    }
+}

@@ -147,5 +147,6 @@ fn run(cli: &Cli) -> anyhow::Result<()> {
         Command::Report(a) => cmd::report::run(a, &cli.rider, r),
         Command::Serve(a) => cmd::serve::run(a),
     }
+    .map_err(|e| limits::name_the_flag(&Cli::command(), name, e))
     .and_then(|()| run.finish())
 }

@@ -24,6 +24,9 @@ fn fails(args: &[&str], needle: &str) {
     assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
     assert!(err.contains(needle), "{args:?}: expected '{needle}' in: {err}");
     assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
+    for field in ["landing_transition_max_normal_g", "design_speed_override_m_s", "max_x_m"] {
+        assert!(!err.contains(field), "{args:?}: a library field name reached the user: {err}");
+    }
 }
 
 fn f(v: &Value, key: &str) -> f64 {
@@ -797,7 +800,10 @@ fn design_bad_input_fails_fast_with_the_value() {
     fails(&["design", "--slope-deg", "5", "--approach-length-m", "5", "--friction-range", "0.08,0.12"], "stops");
     fails(&["design", "--efh-m", "0"], "--efh-m");
     fails(&["design", "--efh-m", "4.9", "--approach-length-m", "40", "--takeoff-deg", "10"], "too large for the slope");
-    fails(&["design", "--space-x-m", "3"], "max_x_m = 3");
+    fails(&["design", "--space-x-m", "3"], "x limit of 3 m");
+    fails(&["design", "--space-x-m", "3"], "(the input to change: --space-x-m)");
+    // The library's spec fields never reach the user: the flag does (issue 8).
+    fails(&["design", "--slope-deg", "30", "--bucket-max-g", "1.3"], "(the input to change: --bucket-max-g)");
     fails(&["design", "--friction-range", "0.1"], "friction-range");
     fails(&["design", "--slope-deg", "NaN"], "--slope-deg");
 }

@@ -121,7 +121,7 @@ pub enum Error {
     #[error(
         "the design rider leaves the snow at x = {x_m:.2} m, {before_lip_m:.2} m before the lip, at {speed_m_s:.2} m/s \
          (a crest of the approach taken fast): the design speed would depend on how they land again; smooth the \
-         approach there, start lower, or give the design speed (design_speed_override_m_s)"
+         approach there, start lower, or give the design speed"
     )]
     LeavesSnowBeforeLip {
         /// Where the rider leaves the snow, ground-frame x, m.
@@ -200,7 +200,7 @@ pub enum Error {
     #[error(
         "the bucket does not fit after any landing between the lip and x = {up_to_x_from_lip_m:.2} m: the design EFH \
          h = {efh_m} m puts the landing too close to the ground below the lip at {design_speed_m_s:.2} m/s; lower h, \
-         lower the takeoff angle or raise landing_transition_max_normal_g ({max_normal_g} g)"
+         lower the takeoff angle or raise the landing transition's g limit (now {max_normal_g} g)"
     )]
     BucketDoesNotFit {
         /// The farthest landing tried, from the lip, m.
@@ -230,7 +230,7 @@ pub enum Error {
     #[error(
         "the landing transition cannot be joined tangentially to the terrain near x = {near_x_from_lip_m:.2} m from \
          the lip (the terrain curves too much there for a {radius_m:.1} m bucket radius); smooth the terrain there or \
-         change landing_transition_max_normal_g"
+         change the landing transition's g limit"
     )]
     BucketCannotJoinTerrain {
         /// Where, from the lip, m.
@@ -292,7 +292,7 @@ pub enum Error {
     /// Lowering the takeoff angle to fit the space box made the design fail.
     #[error(
         "at a takeoff angle of {:.1}° the landing needs x up to {needed_x_m:.2} m from the lip against the space box's \
-         max_x_m = {max_x_m} m (snow depth {snow_depth_m:.2} m); lowering the takeoff angle to {:.1}° does not help \
+         x limit of {max_x_m} m (snow depth {snow_depth_m:.2} m); lowering the takeoff angle to {:.1}° does not help \
          ({cause}): enlarge the space box or shorten the approach (now {approach_length_m} m)",
         .takeoff_angle_rad.to_degrees(), .lowered_to_rad.to_degrees()
     )]
@@ -377,11 +377,13 @@ fn space_box_shortfall(needed_x_m: f64, max_x_m: f64, snow_depth_m: f64, max_sno
     if over_x > 0.0 {
         what.push(format!(
             "the landing needs x up to {needed_x_m:.2} m from the lip, {over_x:.2} m more than the space box's \
-             max_x_m = {max_x_m} m"
+             x limit of {max_x_m} m"
         ));
     }
     if let Some(over) = max_snow_depth_m.map(|m| snow_depth_m - m).filter(|&o| o > 0.0) {
-        what.push(format!("the snow is {snow_depth_m:.2} m deep, {over:.2} m more than max_snow_depth_m"));
+        what.push(format!(
+            "the snow is {snow_depth_m:.2} m deep, {over:.2} m more than the space box's snow-depth limit"
+        ));
     }
     what.join(" and ")
 }
