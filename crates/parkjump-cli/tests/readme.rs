@@ -118,7 +118,10 @@ fn every_readme_command_runs() {
 fn every_readme_link_and_example_file_exists() {
     let root = repo_root();
     let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
-    assert!(!readme.contains("../shared"), "README points outside the repository");
+    // The folder beside the repository that users do not have (spelt in two
+    // parts so that this test is not itself such a pointer).
+    let outside = concat!("..", "/", "shared");
+    assert!(!readme.contains(outside), "README points outside the repository");
     for word in readme.split(|c: char| c.is_whitespace() || "()`[]".contains(c)) {
         let word = word.trim_end_matches([',', '.', ':']);
         if (word.starts_with("examples/") || word.starts_with("docs/")) && !word.ends_with('/') {
@@ -128,7 +131,7 @@ fn every_readme_link_and_example_file_exists() {
     for doc in ["docs/conventions.md", "docs/modelling.md", "docs/file-formats.md"] {
         assert!(readme.contains(doc), "README does not link {doc}");
         let text = std::fs::read_to_string(root.join(doc)).unwrap();
-        assert!(!text.contains("../shared"), "{doc} points outside the repository");
+        assert!(!text.contains(outside), "{doc} points outside the repository");
     }
 }
 
