@@ -341,6 +341,97 @@ pub enum Error {
         /// θ_T, rad.
         takeoff_angle_rad: f64,
     },
+    /// The design EFH cannot be met at a constant-EFH surface's boundary
+    /// point: the landing there has too little energy height to give.
+    #[error(
+        "EFH h = {efh_m} m is too large for the boundary point ({x_m} m, {y_m} m): a landing there arrives with an \
+         energy height v²/2g of only {energy_height_m:.4} m, and h must be less than that (the point is at or past \
+         the edge of the constant-EFH region); lower h, or move the boundary point lower or farther out"
+    )]
+    EfhTooLargeAtBoundary {
+        /// h at the boundary point, m.
+        efh_m: f64,
+        /// x_F, m.
+        x_m: f64,
+        /// y_F, m.
+        y_m: f64,
+        /// v_J²/2g of the landing there (Eq. 13's E(x, y) without drag), m.
+        energy_height_m: f64,
+    },
+    /// A constant-EFH surface would already be vertical at its boundary point.
+    #[error(
+        "the constant-EFH surface through ({x_m} m, {y_m} m) with h = {efh_m} m would be vertical there (tangent \
+         angle {:.4}°, at least 90°); lower h or the boundary point",
+        .tangent_angle_rad.to_degrees()
+    )]
+    SurfaceVerticalAtBoundary {
+        /// x_F, m.
+        x_m: f64,
+        /// y_F, m.
+        y_m: f64,
+        /// h there, m.
+        efh_m: f64,
+        /// The tangent argument of the surface equation there, rad.
+        tangent_angle_rad: f64,
+    },
+    /// No takeoff within the speed limit flies (with drag) through a point.
+    #[error(
+        "the point ({x_m} m, {y_m} m) cannot be reached with drag by a takeoff of at most {max_takeoff_speed_m_s} \
+         m/s (at that speed the path passes {short_by_m:.3} m below it): lower the point or raise the takeoff-speed \
+         limit"
+    )]
+    PointOutOfReach {
+        /// The point, m from the lip.
+        x_m: f64,
+        /// Its height, m.
+        y_m: f64,
+        /// The fastest takeoff tried, m/s.
+        max_takeoff_speed_m_s: f64,
+        /// How far below the point that takeoff's path passes, m.
+        short_by_m: f64,
+    },
+    /// Every path from the lip, even the slowest takeoff's, passes below a point.
+    #[error(
+        "the point ({x_m} m, {y_m} m) is above the path of even the slowest takeoff ({min_takeoff_speed_m_s:.3e} m/s): \
+         no jump from the lip passes through it; lower the point"
+    )]
+    PointAboveSlowestPath {
+        /// The point, m from the lip.
+        x_m: f64,
+        /// Its height, m.
+        y_m: f64,
+        /// The slowest takeoff tried, m/s.
+        min_takeoff_speed_m_s: f64,
+    },
+    /// The landing surface lies above the lip at x = 0 by more than allowed.
+    #[error(
+        "the landing surface at the lip (x = 0) is at y = {surface_y_m:.3} m, above the lip by more than \
+         {tolerance_m} m; the rider would start inside the snow: lower the landing near the lip, or start it \
+         downhill of the lip"
+    )]
+    LipInsideLandingSurface {
+        /// The surface's height at x = 0, m (NaN if it has none there).
+        surface_y_m: f64,
+        /// How far above the lip it may lie, m.
+        tolerance_m: f64,
+    },
+    /// Approach lengths swept for a jump that has none (its takeoff speeds are given).
+    #[error(
+        "approach lengths were given, but this jump has no approach (its takeoff speeds are given): give takeoff \
+         speeds or a jump with an approach, not both"
+    )]
+    ApproachLengthsWithoutApproach,
+    /// A design search given approach lengths to sweep.
+    #[error("a design search starts every rider at the top of each candidate's approach: give no approach lengths")]
+    ApproachLengthsInDesignSearch,
+    /// An envelope map whose axes are the same parameter or one the jump's space does not sweep.
+    #[error("cannot map {x} against {y}: each map needs two different parameters of this jump's space")]
+    MapNeedsTwoParameters {
+        /// The map's x parameter, by name.
+        x: &'static str,
+        /// Its y parameter.
+        y: &'static str,
+    },
     /// A search that scanned its whole interval without a solution.
     #[error("no {what} between {low:.4} and {high:.4} {unit} {goal}")]
     NoSolutionInBracket {
@@ -365,9 +456,6 @@ pub enum Error {
         /// Why it failed, with the numbers.
         reason: String,
     },
-    /// Inconsistent geometry or design constraints.
-    #[error("{0}")]
-    Infeasible(String),
 }
 
 /// The space-box shortfall in words: by how much x and/or depth are over.
@@ -397,9 +485,10 @@ impl Error {
             Self::NotFinite { field, .. } | Self::OutOfRange { field, .. } => field,
             Self::NoSolutionInBracket { field, .. } => field,
             Self::TakeoffBelowSlope { .. } | Self::MembersSteeperThanBuildable { .. } => "takeoff_deg",
-            Self::EfhTooLargeForLip { .. } | Self::LandingBelowGround { .. } | Self::DesignPathTooSlowForEfh { .. } => {
-                "efh_m"
-            }
+            Self::EfhTooLargeForLip { .. }
+            | Self::LandingBelowGround { .. }
+            | Self::DesignPathTooSlowForEfh { .. }
+            | Self::EfhTooLargeAtBoundary { .. } => "efh_m",
             Self::BucketDoesNotFit { .. } | Self::BucketCannotJoinTerrain { .. } => "landing_transition_max_normal_g",
             Self::SpaceBoxNotMet { .. } | Self::SpaceBoxLoweringFails { .. } => "space_box.max_x_m",
             Self::LeavesSnowBeforeLip { .. } => "design_speed_override_m_s",

@@ -115,7 +115,7 @@ pub struct LandingOptions {
     /// together). Default 60.
     pub max_iterations: usize,
     /// How far the landing surface at the lip (x = 0) may lie above the lip,
-    /// m, before the analysis refuses it ([`Error::Infeasible`]: the rider
+    /// m, before the analysis refuses it ([`Error::LipInsideLandingSurface`]: the rider
     /// would start inside the snow). Within it the surface is lowered by
     /// that excess, tapering to nothing over [`LIP_TAPER_M`]: a survey that
     /// starts at the lip honours the lip point only to its survey error, and
@@ -377,7 +377,7 @@ pub struct EfhProfile {
 /// # Errors
 /// Invalid options, conditions, angle (outside ±80°) or pop (outside
 /// ±20 m/s); a range that is not finite, reversed or outside the surface;
-/// more than [`MAX_STATIONS`] stations; [`Error::Infeasible`] when the lip is
+/// more than [`MAX_STATIONS`] stations; [`Error::LipInsideLandingSurface`] when the lip is
 /// below the surface. Stations that cannot be landed on are not errors: they
 /// carry a [`StationIssue`].
 ///
@@ -767,10 +767,7 @@ impl<'a, P: Profile> StationSolver<'a, P> {
         // the rider's path (or not) station by station.
         let y0 = if surface.x_start_m() <= 0.0 { surface.height_m(0.0) } else { f64::NEG_INFINITY };
         if y0.is_nan() || y0 > opts.lip_tolerance_m {
-            return Err(Error::Infeasible(format!(
-                "the landing surface at the lip (x = 0) is at y = {y0:.3} m, above the lip by more than {} m; the rider would start inside the snow",
-                opts.lip_tolerance_m
-            )));
+            return Err(Error::LipInsideLandingSurface { surface_y_m: y0, tolerance_m: opts.lip_tolerance_m });
         }
         Ok(Self {
             surface: Extended { inner: surface, end_m: surface.x_end_m() + END_MARGIN_M, lip_excess_m: y0.max(0.0) },
@@ -1339,7 +1336,7 @@ mod tests {
         assert!(e.to_string().contains("mass_kg"), "{e}");
         // The lip inside the snow.
         let high = PiecewiseBuilder::new(0.0, 1.0, 0.0).line(10.0).build().unwrap();
-        assert!(matches!(efh_profile(&high, 0.35, 0.0, &c, 0.2, 5.0, &o), Err(Error::Infeasible(_))));
+        assert!(matches!(efh_profile(&high, 0.35, 0.0, &c, 0.2, 5.0, &o), Err(Error::LipInsideLandingSurface { .. })));
         // A single station at the lip itself is reported, not an error.
         let s = efh_at(&p, 0.35, 0.0, &c, 0.0, &o).unwrap();
         assert_eq!(s.reason, Some(StationIssue::Unreachable));

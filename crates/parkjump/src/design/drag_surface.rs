@@ -53,9 +53,9 @@
 //! # Where the surface starts
 //! As for Eq. 20, the family funnels into the neighbourhood of (0, −h): the
 //! backward integration ends where 2gh/v_J² reaches 1 − [`SINGULAR_MARGIN`]
-//! (a landing there has only h of energy height, [`EdgeReason::SingularPoint`]),
+//! (a landing there has only h of energy height, [`EdgeReason::SingularPoint`](super::efh_surface::EdgeReason::SingularPoint)),
 //! where the surface would reach the ramp line or overturn, or at
-//! [`X_LIP_MIN_M`] ([`EdgeReason::NearLip`]).
+//! [`X_LIP_MIN_M`] ([`EdgeReason::NearLip`](super::efh_surface::EdgeReason::NearLip)).
 //!
 //! # What a [`Profile`] query costs
 //! Heights, slopes and curvatures come from the integrator's continuous
@@ -74,19 +74,16 @@
 //! (y'' = ∂f/∂x + f ∂f/∂y).
 
 use std::cell::{Cell, RefCell};
-use std::f64::consts::FRAC_PI_2;
 
-use super::efh_surface::{
-    first_x_at_pitch, sample_points, EdgeReason, EfhSurface, EfhSurfaceSpec, EfhTarget, ForwardEnd,
-    MAX_FORWARD_PITCH_RAD, SINGULAR_MARGIN,
-};
+use super::efh_surface::{EfhSurface, EfhSurfaceSpec, EfhTarget, SINGULAR_MARGIN};
 use crate::conditions::Conditions;
-use crate::design::extent::SurfaceExtent;
+use crate::design::extent::{integrate_surface, slope_of, ConstantEfhSurface, Limits, SlopeField, Step, SurfaceKind};
 use crate::error::{finite, positive, within, Error, Result};
 use crate::impact;
 use crate::motion::flight::AirForces;
 use crate::motion::flight::FlightOptions;
-use crate::numerics::ode::{integrate, DenseStep, OdeOptions, Stop};
+use crate::numerics::ode::{integrate, OdeOptions, Stop};
+use crate::numerics::root::maximize;
 use crate::surfaces::{Profile, SurfacePoint};
 
 /// Closest approach to the lip, m: the backward integration ends here at the
@@ -110,12 +107,6 @@ const SPEED_REL_TOL: f64 = 1e-14;
 /// Two solves closer than this in x, m, do not update the warm start's
 /// ratio rate (the difference quotient would be mostly shooting noise).
 const RATE_MIN_DX_M: f64 = 1e-4;
-
-/// As Eq. 20's: stop when the tangent argument comes within this of π/2, rad.
-const OVERTURN_MARGIN_RAD: f64 = 1e-6;
-
-/// As Eq. 20's: stop this close to the ramp line y = x tanθ_T, m.
-const RAMP_LINE_MARGIN_M: f64 = 1e-9;
 
 /// Samples of |Δy| over the common range in
 /// [`DragEfhSurface::max_difference_from_m`] before the largest is refined
@@ -183,7 +174,7 @@ pub struct DragSurfaceOptions {
     /// takes 2, rarely 3; from a cold start about 5).
     pub max_shots: usize,
     /// Fastest takeoff tried, m/s; a point that needs more is
-    /// [`Error::Infeasible`]. Default 40 (as
+    /// [`Error::PointOutOfReach`]. Default 40 (as
     /// [`crate::analysis::landing::LandingOptions`]); at most 100.
     pub max_takeoff_speed_m_s: f64,
     /// Each trial flight (time integration, s). Default rtol 1e-9, atol
@@ -424,19 +415,11 @@ impl Shooter {
         Ok((Shot { v0: v, vx, vy }, warm, shots))
     }
 
-    fn unreachable(&self, x: f64, y: f64, r: f64) -> Error {
+    fn unreachable(&self, x_m: f64, y_m: f64, r: f64) -> Error {
         if r < 0.0 {
-            Error::Infeasible(format!(
-                "the point ({x} m, {y} m) cannot be reached with drag by a takeoff of at most {} m/s \
-                 (at that speed the path passes {:.3} m below it): lower the point or raise max_takeoff_speed_m_s",
-                self.v_max, -r
-            ))
+            Error::PointOutOfReach { x_m, y_m, max_takeoff_speed_m_s: self.v_max, short_by_m: -r }
         } else {
-            Error::Infeasible(format!(
-                "the point ({x} m, {y} m) is above the path of even the slowest takeoff ({:.3e} m/s): \
-                 no jump from the lip passes through it",
-                self.v_min
-            ))
+            Error::PointAboveSlowestPath { x_m, y_m, min_takeoff_speed_m_s: self.v_min }
         }
     }
 }
@@ -449,7 +432,7 @@ impl Shooter {
 ///
 /// # Errors
 /// Invalid options or conditions; x ≤ 0 or a non-finite point
-/// ([`Error::OutOfRange`] / [`Error::NotFinite`]); [`Error::Infeasible`] if
+/// ([`Error::OutOfRange`] / [`Error::NotFinite`]); [`Error::PointOutOfReach`] if
 /// no takeoff up to `opts.max_takeoff_speed_m_s` reaches the point;
 /// [`Error::NoSolution`] if the shooting does not converge within
 /// `opts.max_shots` flights.
@@ -486,22 +469,31 @@ fn cold_start(sh: &Shooter, x: f64, y: f64) -> Warm {
 #[derive(Debug, Clone, Copy)]
 struct Local {
     shot: Shot,
-    /// 2 g h / v_J² (clamped to ≤ 1 in `arg`).
-    ratio: f64,
-    /// θ_J + asin √min(ratio, 1), rad: the surface tangent angle.
+    /// v_J²/2g at the point, m.
+    energy_height_m: f64,
+    /// θ_J + asin √min(2gh/v_J², 1), rad: the surface tangent angle.
     arg: f64,
 }
 
-/// The slope field y' = tan θ_L(x, y) during an integration: the warm start
-/// and a one-entry memo live in cells because the integrator's right-hand
-/// side, event function and step callback all read them; a shooting failure
-/// is parked in `error` and surfaces as NaN, which stops the integration.
+fn local(shot: Shot, h: f64, g: f64) -> Local {
+    let v2 = shot.vx * shot.vx + shot.vy * shot.vy;
+    let ratio = if v2 > 0.0 { 2.0 * g * h / v2 } else { f64::INFINITY };
+    let arg = shot.vy.atan2(shot.vx) + ratio.clamp(0.0, 1.0).sqrt().asin();
+    Local { shot, energy_height_m: v2 / (2.0 * g), arg }
+}
+
+/// The slope field y' = tan θ_L(x, y) during an integration: the warm start,
+/// a one-entry memo and the warm starts kept at step ends live in cells
+/// because the integrator's right-hand side, event function and step
+/// callback all read them; a shooting failure is parked in `error` and
+/// surfaces as NaN, which stops the integration.
 struct Field<'a> {
     sh: Shooter,
     efh: &'a EfhTarget,
-    tan_t: f64,
     warm: Cell<Warm>,
+    boundary_warm: Cell<Warm>,
     memo: Cell<Option<(f64, f64, Local)>>,
+    knots: RefCell<Vec<(f64, Warm)>>,
     shots: Cell<usize>,
     error: RefCell<Option<Error>>,
 }
@@ -521,28 +513,13 @@ impl Field<'_> {
         Ok(l)
     }
 
-    fn park<T>(&self, r: Result<T>) -> Option<T> {
-        r.map_err(|e| {
-            self.error.borrow_mut().get_or_insert(e);
-        })
-        .ok()
-    }
-
-    /// Surface slope at (x, y), NaN if the shooting failed.
-    fn slope(&self, x: f64, y: f64) -> f64 {
-        self.park(self.at(x, y)).map_or(f64::NAN, |l| slope_of(l.arg))
-    }
-
-    /// [singular point, ramp line, overturn], each > 0 on the usable side.
-    fn edges(&self, x: f64, y: f64) -> [f64; 3] {
-        match self.park(self.at(x, y)) {
-            Some(l) => [
-                1.0 - l.ratio - SINGULAR_MARGIN,
-                x * self.tan_t - y - RAMP_LINE_MARGIN_M,
-                FRAC_PI_2 - OVERTURN_MARGIN_RAD - l.arg,
-            ],
-            None => [f64::NAN; 3],
-        }
+    /// The shooting at (x, y), or `None` with its error parked.
+    fn parked(&self, x: f64, y: f64) -> Option<Local> {
+        self.at(x, y)
+            .map_err(|e| {
+                self.error.borrow_mut().get_or_insert(e);
+            })
+            .ok()
     }
 
     /// The parked shooting error if there is one, else `e`.
@@ -551,85 +528,95 @@ impl Field<'_> {
     }
 }
 
-fn local(shot: Shot, h: f64, g: f64) -> Local {
-    let v2 = shot.vx * shot.vx + shot.vy * shot.vy;
-    let ratio = if v2 > 0.0 { 2.0 * g * h / v2 } else { f64::INFINITY };
-    let arg = shot.vy.atan2(shot.vx) + ratio.clamp(0.0, 1.0).sqrt().asin();
-    Local { shot, ratio, arg }
-}
-
-/// tan of the tangent argument, kept short of ±π/2 so trial stages stay finite.
-fn slope_of(arg: f64) -> f64 {
-    arg.clamp(-FRAC_PI_2 + OVERTURN_MARGIN_RAD, FRAC_PI_2 - OVERTURN_MARGIN_RAD).tan()
-}
-
-/// Nodes (in the step's unit interval) at which each step's quartic is sampled.
-const NODES: [f64; 5] = [0.0, 0.25, 0.5, 0.75, 1.0];
-
-/// One accepted step's continuous extension (a quartic in x), in Newton form
-/// on s = (x − x_lo)/(x_hi − x_lo) at [`NODES`], so that y, y' and y'' are
-/// exact polynomial evaluations.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Piece {
-    x_lo: f64,
-    x_hi: f64,
-    d: [f64; 5],
-}
-
-impl Piece {
-    /// Refits `step` (in t = ±x, `backward` for t = −x) onto [x_lo, x_hi].
-    fn fit(step: &DenseStep<1>, backward: bool, x_lo: f64, x_hi: f64) -> Self {
-        let w = x_hi - x_lo;
-        let mut d = NODES.map(|s| {
-            let x = x_lo + s * w;
-            step.eval(if backward { -x } else { x })[0]
-        });
-        for j in 1..5 {
-            for i in (j..5).rev() {
-                d[i] = (d[i] - d[i - 1]) / (NODES[i] - NODES[i - j]);
-            }
-        }
-        Self { x_lo, x_hi, d }
+impl SlopeField for Field<'_> {
+    fn tangent_argument(&self, x: f64, y: f64) -> f64 {
+        self.parked(x, y).map_or(f64::NAN, |l| l.arg)
     }
-
-    /// (y, y', y'') at x.
-    fn eval(&self, x: f64) -> (f64, f64, f64) {
-        let w = self.x_hi - self.x_lo;
-        let s = (x - self.x_lo) / w;
-        let (mut p, mut dp, mut ddp) = (self.d[4], 0.0, 0.0);
-        for k in (0..4).rev() {
-            let u = s - NODES[k];
-            ddp = ddp * u + 2.0 * dp;
-            dp = dp * u + p;
-            p = p * u + self.d[k];
-        }
-        (p, dp / w, ddp / (w * w))
+    fn energy_height_m(&self, x: f64, y: f64) -> f64 {
+        self.parked(x, y).map_or(f64::NAN, |l| l.energy_height_m)
+    }
+    /// The last right-hand side of a DP5 step is at its end: the warm start
+    /// now belongs to x.
+    fn step_done(&self, x: f64) {
+        self.knots.borrow_mut().push((x, self.warm.get()));
+    }
+    fn restart_at_boundary(&self) {
+        self.warm.set(self.boundary_warm.get());
     }
 }
 
-/// A constant-EFH landing surface for a rider *with drag*, y_L(x) over
-/// [edge, end], m; implements [`Profile`]. Built by
-/// [`constant_efh_surface_with_drag`]. Heights, slopes and curvature come
-/// from the integrator's continuous extension (see the module docs); outside
-/// [edge, end] it continues along the end tangents, as every [`Profile`] does.
+/// The kind of [`ConstantEfhSurface`] designed for a rider with drag: its
+/// heights, slopes and curvature come from the steps' quartics (see the
+/// module docs); queries that need the flight shoot from the warm starts
+/// kept at every step end.
 #[derive(Debug, Clone)]
-pub struct DragEfhSurface {
+pub struct WithDrag {
     spec: DragEfhSurfaceSpec,
     opts: DragSurfaceOptions,
-    pieces: Vec<Piece>,
     /// (x, warm start) at every step end, ascending x: queries that shoot
     /// start from the nearest.
     knots: Vec<(f64, Warm)>,
-    extent: SurfaceExtent,
     shots: usize,
+}
+
+/// A constant-EFH landing surface for a rider *with drag*, built by
+/// [`constant_efh_surface_with_drag`].
+pub type DragEfhSurface = ConstantEfhSurface<WithDrag>;
+
+impl WithDrag {
+    /// Warm start for a shooting at x: the ratios interpolated between the
+    /// neighbouring step ends.
+    fn warm_at(&self, x: f64) -> Warm {
+        let k = &self.knots;
+        let i = k.partition_point(|p| p.0 < x).clamp(1, k.len().max(2) - 1);
+        let (Some(a), Some(b)) = (k.get(i - 1), k.get(i)) else {
+            return k.first().map_or(Warm { x, v0: 10.0, ratio: 1.0, ratio_dx: 0.0, dratio: 1.0 }, |p| p.1);
+        };
+        let f = if b.0 > a.0 { ((x - a.0) / (b.0 - a.0)).clamp(0.0, 1.0) } else { 0.0 };
+        let mix = |p: f64, q: f64| p + f * (q - p);
+        // The interpolation already follows the ratio's x-dependence.
+        Warm {
+            x,
+            v0: mix(a.1.v0, b.1.v0),
+            ratio: mix(a.1.ratio, b.1.ratio),
+            ratio_dx: 0.0,
+            dratio: mix(a.1.dratio, b.1.dratio),
+        }
+    }
+
+    /// The shooting through (x, y) from the nearest warm start.
+    fn shoot(&self, x: f64, y: f64) -> Result<Local> {
+        let sh = Shooter::new(self.spec.base.takeoff_angle_rad, self.spec.pop_m_s, &self.spec.conditions, &self.opts);
+        let (shot, _, _) = sh.solve(x, y, self.warm_at(x))?;
+        Ok(local(shot, self.spec.base.efh.at(x), sh.g))
+    }
+}
+
+impl SurfaceKind for WithDrag {
+    type Spec = DragEfhSurfaceSpec;
+    fn spec(&self) -> &DragEfhSurfaceSpec {
+        &self.spec
+    }
+    fn base(&self) -> &EfhSurfaceSpec {
+        &self.spec.base
+    }
+    /// The step's quartic: y, y' and κ = y''/(1+y'²)^{3/2}.
+    fn point(&self, step: &Step, x: f64) -> SurfacePoint {
+        let (y, dy, ddy) = step.eval(x);
+        SurfacePoint { y_m: y, slope: dy, curvature_per_m: ddy / (1.0 + dy * dy).powf(1.5) }
+    }
+    /// By shooting; `None` if the shooting fails.
+    fn takeoff_speed_through_m_s(&self, x_m: f64, y_m: f64) -> Option<f64> {
+        self.shoot(x_m, y_m).ok().map(|l| l.shot.v0)
+    }
 }
 
 /// Designs a constant-EFH landing surface for a rider with drag (and lift,
 /// wind and pop as given): integrates y' = tan(θ_J + asin √(2gh/v_J²))
 /// backward from (x_F, y_F) toward the lip, with (θ_J, v_J) of the drag
 /// flight through each point found by shooting, until the edge
-/// ([`EdgeReason`]); then, if `forward_to_x_m` is set, forward from x_F until
-/// there or until the surface is steeper than 89° ([`ForwardEnd`]).
+/// ([`EdgeReason`](super::efh_surface::EdgeReason)); then, if `forward_to_x_m` is set, forward from x_F until
+/// there or until the surface is steeper than 89° ([`ForwardEnd`](super::efh_surface::ForwardEnd)).
 ///
 /// # Example
 /// The Fig. 9 boundary (θ_T = 25°, h = 1 m, through (40 m, −10 m)) for the
@@ -665,9 +652,11 @@ pub struct DragEfhSurface {
 ///
 /// # Errors
 /// As [`DragEfhSurfaceSpec::validate`] and [`DragSurfaceOptions::validate`];
-/// [`Error::Infeasible`] if no takeoff up to the speed limit reaches the
-/// boundary point, if h ≥ v_J²/2g there (no surface angle gives that much
-/// EFH) or if the surface would already be vertical there; any shooting
+/// [`Error::PointOutOfReach`] if no takeoff up to the speed limit reaches
+/// the boundary point; [`Error::EfhTooLargeAtBoundary`] if h ≥ v_J²/2g
+/// there (no surface angle gives that much EFH);
+/// [`Error::SurfaceVerticalAtBoundary`] if the surface would already be
+/// vertical there; any shooting
 /// failure during the integration (naming the point); [`Error::StepLimit`]
 /// past `opts.ode.max_steps`.
 pub fn constant_efh_surface_with_drag(spec: &DragEfhSurfaceSpec, opts: &DragSurfaceOptions) -> Result<DragEfhSurface> {
@@ -676,205 +665,39 @@ pub fn constant_efh_surface_with_drag(spec: &DragEfhSurfaceSpec, opts: &DragSurf
     let b = &spec.base;
     let sh = Shooter::new(b.takeoff_angle_rad, spec.pop_m_s, &spec.conditions, opts);
     let (xf, yf) = (b.end_x_m, b.end_y_m);
+    let cold = cold_start(&sh, xf, yf);
     let field = Field {
         sh,
         efh: &b.efh,
-        tan_t: sh.tan_t,
-        warm: Cell::new(cold_start(&sh, xf, yf)),
+        warm: Cell::new(cold),
+        boundary_warm: Cell::new(cold),
         memo: Cell::new(None),
+        knots: RefCell::new(Vec::new()),
         shots: Cell::new(0),
         error: RefCell::new(None),
     };
-
-    // The boundary point: reachable, EFH attainable, surface not vertical.
-    // Events that start ≤ 0 are disarmed by the integrator, so a point already
-    // at an edge must be refused here, not integrated through.
-    let l = field.at(xf, yf)?;
-    let h = b.efh.at(xf);
-    let v_j = l.shot.vx.hypot(l.shot.vy);
-    if l.ratio >= 1.0 - SINGULAR_MARGIN {
-        return Err(Error::Infeasible(format!(
-            "EFH h = {h} m is too large for the boundary point ({xf} m, {yf} m): the drag flight landing there \
-             (takeoff {:.3} m/s) arrives with v_J²/2g = {:.4} m to give, and h must be less than that \
-             (2gh/v_J² = {:.6}); lower h or the boundary point",
-            l.shot.v0,
-            v_j * v_j / (2.0 * sh.g),
-            l.ratio
-        )));
-    }
-    let [_, ramp, overturn] = field.edges(xf, yf);
-    if ramp <= 0.0 || overturn <= 0.0 {
-        return Err(Error::Infeasible(format!(
-            "the constant-EFH surface through ({xf} m, {yf} m) with h = {h} m would be vertical there, or the point \
-             is at the ramp line (tangent argument {:.4}°, {:.3e} m below the ramp line)",
-            l.arg.to_degrees(),
-            ramp + RAMP_LINE_MARGIN_M
-        )));
-    }
-    let boundary_warm = field.warm.get();
-
-    // Backward: t = −x from −x_F up to −X_LIP_MIN_M; dy/dt = −y'(x).
-    let mut back: Vec<(DenseStep<1>, f64, f64)> = Vec::new();
-    let mut knots: Vec<(f64, Warm)> = vec![(xf, boundary_warm)];
-    let stop = integrate::<1, 3>(
-        |t, y| [-field.slope(-t, y[0])],
-        -xf,
-        [yf],
-        -X_LIP_MIN_M,
-        &opts.ode,
-        |t, y| field.edges(-t, y[0]),
-        |s| {
-            // The last right-hand side of a DP5 step is at its end: the warm
-            // start now belongs to x = −t1.
-            back.push((*s, -s.t1(), -s.t0));
-            knots.push((-s.t1(), field.warm.get()));
-        },
-    )
-    .map_err(|e| field.explain(e))?;
-    let (edge_x, edge_y, edge_reason) = match stop {
-        Stop::End { t, y } => (-t, y[0], EdgeReason::NearLip),
-        Stop::Event { index, t, y } => {
-            let reason = match index {
-                0 => EdgeReason::SingularPoint,
-                1 => EdgeReason::RampLine,
-                _ => EdgeReason::Overturned,
-            };
-            (-t, y[0], reason)
-        }
-    };
-    // The last step was cut by the event: clip it at the edge.
-    let mut pieces: Vec<Piece> = back
-        .iter()
-        .rev()
-        .map(|(s, lo, hi)| (s, lo.max(edge_x), *hi))
-        .filter(|(_, lo, hi)| hi > lo)
-        .map(|(s, lo, hi)| Piece::fit(s, true, lo, hi))
-        .collect();
-    if pieces.is_empty() {
-        return Err(Error::NoSolution {
-            what: "constant-EFH surface with drag",
-            reason: format!(
-                "the backward integration from ({xf} m, {yf} m) stopped at once ({edge_reason:?} at x = {edge_x} m)"
-            ),
-        });
-    }
-    knots.retain(|k| k.0 >= edge_x);
-    knots.reverse();
-
-    let (mut end_x, mut end_y, mut forward_end) = (xf, yf, None);
-    let steep = -MAX_FORWARD_PITCH_RAD;
-    if let Some(x_to) = b.forward_to_x_m {
-        if l.arg <= steep {
-            // Already steeper than 89° at x_F: nothing to continue.
-            forward_end = Some(ForwardEnd::TooSteep);
-        } else {
-            field.warm.set(boundary_warm);
-            let mut fwd: Vec<(DenseStep<1>, f64, f64)> = Vec::new();
-            let stop = integrate::<1, 4>(
-                |x, y| [field.slope(x, y[0])],
-                xf,
-                [yf],
-                x_to,
-                &opts.ode,
-                |x, y| {
-                    let [s, r, o] = field.edges(x, y[0]);
-                    let a = field.park(field.at(x, y[0])).map_or(f64::NAN, |l| l.arg);
-                    [a - steep, s, r, o]
-                },
-                |s| {
-                    fwd.push((*s, s.t0, s.t1()));
-                    knots.push((s.t1(), field.warm.get()));
-                },
-            )
-            .map_err(|e| field.explain(e))?;
-            let (x, y, how) = match stop {
-                Stop::End { t, y } => (t, y[0], ForwardEnd::Reached),
-                Stop::Event { index, t, y } => {
-                    let how = match index {
-                        0 => ForwardEnd::TooSteep,
-                        1 => ForwardEnd::SingularPoint,
-                        2 => ForwardEnd::RampLine,
-                        _ => ForwardEnd::Overturned,
-                    };
-                    (t, y[0], how)
-                }
-            };
-            pieces.extend(
-                fwd.iter()
-                    .map(|(s, lo, hi)| (s, *lo, hi.min(x)))
-                    .filter(|(_, lo, hi)| hi > lo)
-                    .map(|(s, lo, hi)| Piece::fit(s, false, lo, hi)),
-            );
-            knots.retain(|k| k.0 <= x);
-            (end_x, end_y, forward_end) = (x, y, Some(how));
-        }
-    }
-
-    Ok(DragEfhSurface {
-        spec: spec.clone(),
-        opts: *opts,
-        pieces,
-        knots,
-        extent: SurfaceExtent {
-            edge_x_m: edge_x,
-            edge_y_m: edge_y,
-            edge_reason,
-            end_x_m: end_x,
-            end_y_m: end_y,
-            forward_end,
-        },
-        shots: field.shots.get(),
-    })
+    // The boundary point must be reachable (this error names it and the
+    // speed limit); its edges are checked by the shared driver.
+    field.at(xf, yf)?;
+    field.boundary_warm.set(field.warm.get());
+    field.step_done(xf);
+    let limits = Limits { x_lip_min_m: X_LIP_MIN_M, singular_margin: SINGULAR_MARGIN, tan_t: sh.tan_t };
+    let (steps, extent) = integrate_surface(&field, b, &opts.ode, limits).map_err(|e| field.explain(e))?;
+    let mut knots = field.knots.take();
+    knots.retain(|k| extent.contains(k.0));
+    knots.sort_by(|p, q| p.0.total_cmp(&q.0));
+    let kind = WithDrag { spec: spec.clone(), opts: *opts, knots, shots: field.shots.get() };
+    Ok(ConstantEfhSurface { kind, steps, extent })
 }
 
 impl DragEfhSurface {
-    /// The specification it was designed from.
-    pub fn spec(&self) -> &DragEfhSurfaceSpec {
-        &self.spec
-    }
     /// The options it was designed with (queries that shoot use them too).
     pub fn options(&self) -> &DragSurfaceOptions {
-        &self.opts
+        &self.kind.opts
     }
     /// Trial flights the design took (a cost measure).
     pub fn shots(&self) -> usize {
-        self.shots
-    }
-
-    /// Warm start for a shooting at x: the ratios interpolated between the
-    /// neighbouring step ends.
-    fn warm_at(&self, x: f64) -> Warm {
-        let k = &self.knots;
-        let i = k.partition_point(|p| p.0 < x).clamp(1, k.len().max(2) - 1);
-        let (Some(a), Some(b)) = (k.get(i - 1), k.get(i)) else {
-            return k.first().map_or(Warm { x, v0: 10.0, ratio: 1.0, ratio_dx: 0.0, dratio: 1.0 }, |p| p.1);
-        };
-        let f = if b.0 > a.0 { ((x - a.0) / (b.0 - a.0)).clamp(0.0, 1.0) } else { 0.0 };
-        let mix = |p: f64, q: f64| p + f * (q - p);
-        // The interpolation already follows the ratio's x-dependence.
-        Warm {
-            x,
-            v0: mix(a.1.v0, b.1.v0),
-            ratio: mix(a.1.ratio, b.1.ratio),
-            ratio_dx: 0.0,
-            dratio: mix(a.1.dratio, b.1.dratio),
-        }
-    }
-
-    fn shoot(&self, x: f64) -> Result<Local> {
-        let sh = Shooter::new(self.spec.base.takeoff_angle_rad, self.spec.pop_m_s, &self.spec.conditions, &self.opts);
-        let (shot, _, _) = sh.solve(x, self.height_m(x), self.warm_at(x))?;
-        Ok(local(shot, self.spec.base.efh.at(x), sh.g))
-    }
-
-    /// No-pop takeoff speed v₀ (the spec's pop is added on top, Eq. 12) whose
-    /// drag flight lands at `x_m` on this surface, m/s, by shooting; `None`
-    /// outside [edge, end] or if the shooting fails.
-    pub fn takeoff_speed_m_s(&self, x_m: f64) -> Option<f64> {
-        if !(self.extent.edge_x_m..=self.extent.end_x_m).contains(&x_m) {
-            return None;
-        }
-        self.shoot(x_m).ok().map(|l| l.shot.v0)
+        self.kind.shots
     }
 
     /// The surface equation's own slope at (x, y(x)): tan(θ_J + asin √(2gh/v_J²))
@@ -885,111 +708,25 @@ impl DragEfhSurface {
     /// # Errors
     /// [`Error::OutsideProfile`] outside [edge, end]; a shooting failure.
     pub fn slope_from_field(&self, x_m: f64) -> Result<f64> {
-        if !(self.extent.edge_x_m..=self.extent.end_x_m).contains(&x_m) {
+        if !self.extent.contains(x_m) {
             return Err(Error::OutsideProfile { x_m, start_m: self.extent.edge_x_m, end_m: self.extent.end_x_m });
         }
-        Ok(slope_of(self.shoot(x_m)?.arg))
-    }
-
-    /// Points (x, y), m, at x = edge, edge + `spacing_m`, edge + 2·`spacing_m`, …
-    /// (all short of the end) and then the end itself. A non-positive or
-    /// non-finite spacing gives just the two ends; the spacing is widened if
-    /// it would give more than [`MAX_POINTS`](super::efh_surface::MAX_POINTS) points.
-    pub fn points(&self, spacing_m: f64) -> Vec<(f64, f64)> {
-        sample_points(self.extent.edge_x_m, self.extent.end_x_m, spacing_m, |x| self.height_m(x))
-    }
-
-    /// First x, m, where the surface descends at pitch `pitch_rad` (rad,
-    /// positive downhill; e.g. 30° for the grooming limit), i.e. where the
-    /// slope equals −tan(pitch). Returns the edge if the surface is already
-    /// at least that steep there, and `None` if it never gets that steep
-    /// within its extent.
-    ///
-    /// # Errors
-    /// [`Error::NotFinite`]/[`Error::OutOfRange`] (`buildable_pitch_deg`) for
-    /// a pitch that is not finite or not in (−90°, 90°): never a silent
-    /// "never that steep".
-    pub fn x_where_angle_reaches(&self, pitch_rad: f64) -> Result<Option<f64>> {
-        first_x_at_pitch(self.extent.edge_x_m, self.pieces.iter().map(|p| p.x_hi), |x| self.slope(x), pitch_rad)
+        Ok(slope_of(self.kind.shoot(x_m, self.height_m(x_m))?.arg))
     }
 
     /// Largest height difference |y_drag(x) − y_other(x)|, m, over the x-range
     /// both surfaces cover, and the x where it occurs, m: sampled at
-    /// 4000 evenly spaced x and refined by golden section around the
-    /// largest sample. (NaN, NaN) if the ranges do not overlap.
+    /// 4000 evenly spaced x and refined by golden section
+    /// around the largest sample ([`maximize`]). (NaN, NaN) if the ranges do
+    /// not overlap.
     pub fn max_difference_from_m(&self, other: &EfhSurface) -> (f64, f64) {
         let a = self.extent.edge_x_m.max(other.edge_x_m());
         let b = self.extent.end_x_m.min(other.end_x_m());
         if a.is_nan() || b.is_nan() || b < a {
             return (f64::NAN, f64::NAN);
         }
-        let diff = |x: f64| (self.height_m(x) - other.height_m(x)).abs();
-        let n = DIFFERENCE_SAMPLES;
-        let dx = (b - a) / n as f64;
-        let (mut best_x, mut best) = (a, diff(a));
-        for i in 1..=n {
-            let x = if i == n { b } else { a + dx * i as f64 };
-            let d = diff(x);
-            if d > best {
-                (best_x, best) = (x, d);
-            }
-        }
-        let (mut lo, mut hi) = ((best_x - dx).max(a), (best_x + dx).min(b));
-        let r = 0.5 * (5f64.sqrt() - 1.0);
-        for _ in 0..60 {
-            let (c, d) = (hi - r * (hi - lo), lo + r * (hi - lo));
-            if diff(c) > diff(d) {
-                hi = d;
-            } else {
-                lo = c;
-            }
-        }
-        let x = 0.5 * (lo + hi);
-        if diff(x) > best {
-            (diff(x), x)
-        } else {
-            (best, best_x)
-        }
-    }
-
-    /// The piece covering `x` (clamped to the extent).
-    fn piece(&self, x: f64) -> &Piece {
-        let i = self.pieces.partition_point(|p| p.x_hi < x).min(self.pieces.len() - 1);
-        &self.pieces[i]
-    }
-
-    fn eval_inside(&self, x: f64) -> SurfacePoint {
-        let (y, dy, ddy) = self.piece(x).eval(x);
-        SurfacePoint { y_m: y, slope: dy, curvature_per_m: ddy / (1.0 + dy * dy).powf(1.5) }
-    }
-}
-
-/// The extent's accessors (`edge_x_m()`, `end_x_m()`, …), shared with the
-/// other constant-EFH surface.
-impl std::ops::Deref for DragEfhSurface {
-    type Target = SurfaceExtent;
-    fn deref(&self) -> &SurfaceExtent {
-        &self.extent
-    }
-}
-
-impl Profile for DragEfhSurface {
-    fn x_start_m(&self) -> f64 {
-        self.extent.edge_x_m
-    }
-    fn x_end_m(&self) -> f64 {
-        self.extent.end_x_m
-    }
-    fn eval(&self, x_m: f64) -> SurfacePoint {
-        crate::surfaces::with_end_tangents(x_m, self.extent.edge_x_m, self.extent.end_x_m, |x| self.eval_inside(x))
-    }
-    fn breakpoints_m(&self) -> Vec<f64> {
-        match &self.spec.base.efh {
-            EfhTarget::Constant(_) => Vec::new(),
-            EfhTarget::Table(k) => {
-                k.iter().map(|p| p.0).filter(|&x| x > self.extent.edge_x_m && x < self.extent.end_x_m).collect()
-            }
-        }
+        let (x, d) = maximize(|x: f64| (self.height_m(x) - other.height_m(x)).abs(), a, b, DIFFERENCE_SAMPLES);
+        (d, x)
     }
 }
 
@@ -998,22 +735,12 @@ mod tests {
     use super::*;
     use crate::analysis::landing::{efh_profile, LandingOptions};
     use crate::conditions::G_M_S2;
-    use crate::design::efh_surface::constant_efh_surface;
+    use crate::design::efh_surface::tests::spec as base;
+    use crate::design::efh_surface::{constant_efh_surface, EdgeReason, ForwardEnd};
     use crate::motion::flight::Launch;
 
     fn deg(d: f64) -> f64 {
         d.to_radians()
-    }
-
-    fn base(theta_deg: f64, h: f64, x_f: f64, y_f: f64) -> EfhSurfaceSpec {
-        EfhSurfaceSpec {
-            takeoff_angle_rad: deg(theta_deg),
-            efh: EfhTarget::Constant(h),
-            end_x_m: x_f,
-            end_y_m: y_f,
-            forward_to_x_m: None,
-            gravity_m_s2: G_M_S2,
-        }
     }
 
     /// The Fig. 9 boundary with the paper's Sec. III.B rider (m 75 kg,
@@ -1199,7 +926,7 @@ mod tests {
         // limit, not a loop.
         spec.base.forward_to_x_m = Some(1e4);
         let e = constant_efh_surface_with_drag(&spec, &DragSurfaceOptions::default()).unwrap_err();
-        assert!(matches!(e, Error::Infeasible(ref m) if m.contains("at most 40 m/s")), "{e}");
+        assert!(matches!(e, Error::PointOutOfReach { max_takeoff_speed_m_s: 40.0, x_m, .. } if x_m > 40.0), "{e}");
     }
 
     fn err_of(spec: &DragEfhSurfaceSpec) -> Error {
@@ -1229,15 +956,20 @@ mod tests {
             }
             e => panic!("{e}"),
         }
-        // h too large for the drag landing at (30, −6) (v_J²/2g ≈ 19 m).
+        // h too large for the drag landing at (30, −6): v_J²/2g = 17.85 m,
+        // below the drag-free E = 19.7 m (drag slows the rider).
         let e = err_of(&with(base(25.0, 25.0, 30.0, -6.0)));
-        let m = e.to_string();
-        assert!(matches!(e, Error::Infeasible(_)) && m.contains("h = 25 m"), "{m}");
+        assert!(
+            matches!(e, Error::EfhTooLargeAtBoundary { efh_m: 25.0, energy_height_m, .. } if (17.0..19.7).contains(&energy_height_m)),
+            "{e}"
+        );
         // Not reachable within the speed limit: (40, −10) needs ~19.3 m/s.
         let slow = DragSurfaceOptions { max_takeoff_speed_m_s: 12.0, ..DragSurfaceOptions::default() };
         let e = constant_efh_surface_with_drag(&fig9_drag(), &slow).unwrap_err();
-        let m = e.to_string();
-        assert!(matches!(e, Error::Infeasible(_)) && m.contains("(40 m, -10 m)") && m.contains("12 m/s"), "{m}");
+        assert!(
+            matches!(e, Error::PointOutOfReach { x_m: 40.0, y_m: -10.0, max_takeoff_speed_m_s: 12.0, short_by_m } if short_by_m > 0.0),
+            "{e}"
+        );
         // Inconsistent g, bad pop, bad rider, bad options.
         let e = err_of(&with(EfhSurfaceSpec { gravity_m_s2: 9.8, ..fig9_drag().base }));
         assert!(matches!(e, Error::OutOfRange { field: "gravity_m_s2", value, .. } if value == 9.8), "{e}");
@@ -1280,25 +1012,18 @@ mod tests {
         let p = s.eval(45.0);
         assert!((p.y_m - (-10.0 + 5.0 * s.slope(40.0))).abs() < 1e-12);
         // Continuous across step ends (the extension is C¹ there).
-        for w in s.pieces.windows(2) {
-            let (a, b) = (w[0].eval(w[0].x_hi), w[1].eval(w[1].x_lo));
-            assert!((a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-9, "at x = {}: {a:?} vs {b:?}", w[0].x_hi);
+        for w in s.steps().windows(2) {
+            let (a, b) = (w[0].eval(w[0].x_hi()), w[1].eval(w[1].x_lo()));
+            assert!((a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-9, "at x = {}: {a:?} vs {b:?}", w[0].x_hi());
         }
         let x30 = s.x_where_angle_reaches(deg(30.0)).unwrap().expect("reaches 30°");
         assert!((s.slope(x30) + deg(30.0).tan()).abs() < 1e-9 && x30 > 10.0 && x30 < 40.0, "{x30}");
+        // The pitch argument's checks are the shared accessor's, tested on Eq. 20's surface.
         assert_eq!(s.x_where_angle_reaches(deg(60.0)).unwrap(), None);
-        assert_eq!(s.x_where_angle_reaches(deg(-60.0)).unwrap(), Some(s.edge_x_m()));
-        assert!(matches!(
-            s.x_where_angle_reaches(f64::NAN),
-            Err(Error::NotFinite { field: "buildable_pitch_deg", .. })
-        ));
-        assert!(s.x_where_angle_reaches(deg(90.0)).is_err());
     }
 
     /// The tangent argument of the field at an arbitrary (x, y), rad.
     fn field_arg(s: &DragEfhSurface, x: f64, y: f64) -> f64 {
-        let sh = Shooter::new(s.spec.base.takeoff_angle_rad, s.spec.pop_m_s, &s.spec.conditions, &s.opts);
-        let (shot, _, _) = sh.solve(x, y, s.warm_at(x)).unwrap();
-        local(shot, s.spec.base.efh.at(x), sh.g).arg
+        s.kind.shoot(x, y).unwrap().arg
     }
 }

@@ -44,13 +44,14 @@
 //! amplify the dense output's ~1e-10 m error by 1/step², and near the edge
 //! y'' grows like 1/√(1 − h/E), which a fixed difference step straddles.
 
-use crate::design::extent::SurfaceExtent;
+use crate::design::extent::{
+    check_boundary, integrate_surface, slope_of, ConstantEfhSurface, Limits, SlopeField, Step, SurfaceKind,
+    RAMP_LINE_MARGIN_M,
+};
 use crate::error::{finite, positive, Error, Result};
 use crate::impact;
-use crate::numerics::ode::{integrate, DenseStep, OdeOptions, Stop};
-use crate::numerics::root::brent;
-use crate::surfaces::{Profile, SurfacePoint};
-use std::f64::consts::FRAC_PI_2;
+use crate::numerics::ode::OdeOptions;
+use crate::surfaces::SurfacePoint;
 
 /// Largest takeoff angle accepted, rad (60°): steeper ramps are outside the
 /// paper's design range and the funnel near the lip becomes extremely narrow.
@@ -64,14 +65,6 @@ pub const MAX_TAKEOFF_ANGLE_RAD: f64 = std::f64::consts::FRAC_PI_3;
 /// further on).
 pub const SINGULAR_MARGIN: f64 = 1e-9;
 
-/// The backward integration stops when the Eq. 20 tangent argument comes
-/// within this of π/2 (the surface would turn vertical and overhang), rad.
-const OVERTURN_MARGIN_RAD: f64 = 1e-6;
-
-/// Stops when the surface comes this close to the ramp line y = x tanθ_T, m:
-/// on the line the required takeoff speed is infinite.
-const RAMP_LINE_MARGIN_M: f64 = 1e-9;
-
 /// Closest approach to the lip, m: x = 0 divides in Eq. 20, so the backward
 /// integration ends here at the latest.
 const X_LIP_MIN_M: f64 = 1e-6;
@@ -84,9 +77,6 @@ pub const MAX_FORWARD_PITCH_RAD: f64 = 89.0 * std::f64::consts::PI / 180.0;
 /// tiny spacing allocating without bound).
 pub const MAX_POINTS: usize = 1_000_000;
 
-/// Root-finding width for [`EfhSurface::x_where_angle_reaches`], m.
-const ANGLE_X_TOL_M: f64 = 1e-12;
-
 /// The design equivalent fall height h, m, as a constant or a function of x.
 #[derive(Debug, Clone, PartialEq)]
 pub enum EfhTarget {
@@ -96,7 +86,7 @@ pub enum EfhTarget {
     /// linearly between knots and held at the first/last value before/after
     /// them. Eq. 20 with h(x) gives EFH = h(x) at each x (Sec. V: "h could in
     /// fact be a (smooth) function of x"); kinks at the knots make the
-    /// curvature jump there (reported as [`Profile::breakpoints_m`]).
+    /// curvature jump there (reported as [`Profile::breakpoints_m`](crate::surfaces::Profile::breakpoints_m)).
     Table(Vec<(f64, f64)>),
 }
 
@@ -157,7 +147,7 @@ impl EfhTarget {
     }
 
     /// Knot x positions (where dh/dx jumps), m.
-    fn knots_m(&self) -> Vec<f64> {
+    pub(crate) fn knots_m(&self) -> Vec<f64> {
         match self {
             Self::Constant(_) => Vec::new(),
             Self::Table(k) => k.iter().map(|p| p.0).collect(),
@@ -244,31 +234,21 @@ impl EfhSurfaceSpec {
     ///   g ≤ 0, `forward_to_x_m` ≤ x_F;
     /// * [`Error::BoundaryAboveRampLine`]: the boundary point is on or above
     ///   the ramp line (x tanθ_T − y ≤ 0);
-    /// * [`Error::Infeasible`]: h(x_F) ≥ E(x_F, y_F) (√(h/E) ≥ 1, the
-    ///   arcsine of Eq. 20 is undefined), or the surface there would already
-    ///   be vertical.
+    /// * [`Error::EfhTooLargeAtBoundary`]: h(x_F) ≥ E(x_F, y_F) to within
+    ///   [`SINGULAR_MARGIN`] (√(h/E) ≥ 1, the arcsine of Eq. 20 is
+    ///   undefined: the point is at or past the edge of the funnel);
+    /// * [`Error::SurfaceVerticalAtBoundary`]: the surface there would
+    ///   already be vertical.
     pub fn validate(&self) -> Result<()> {
-        let (t, x, y) = self.validate_inputs()?;
+        let (t, _, _) = self.validate_inputs()?;
         self.check_below_ramp_line()?;
-        let h = self.efh.at(x);
-        let e = energy_height_m(x, y, t.tan(), t.cos().powi(2));
-        if h >= e {
-            return Err(Error::Infeasible(format!(
-                "EFH h = {h} m is too large for the boundary point ({x} m, {y} m): a drag-free landing there \
-                 has at most E = v²/2g = {e:.4} m to give, and h must be less than E (√(h/E) = {:.4} must be < 1); \
-                 lower h or the boundary point",
-                (h / e).sqrt()
-            )));
-        }
-        let a = tangent_argument(x, y, h, t.tan(), t.cos().powi(2));
-        if a >= FRAC_PI_2 - OVERTURN_MARGIN_RAD {
-            return Err(Error::Infeasible(format!(
-                "the constant-EFH surface through ({x} m, {y} m) with h = {h} m would be vertical there \
-                 (Eq. 20 tangent argument {:.4}° ≥ 90°)",
-                a.to_degrees()
-            )));
-        }
-        Ok(())
+        let kind = DragFree { spec: self.clone(), tan_t: t.tan(), cos2_t: t.cos().powi(2) };
+        check_boundary(&kind, self, Self::limits(t))
+    }
+
+    /// Where Eq. 20's integration ends and how close to each edge it stops.
+    fn limits(takeoff_angle_rad: f64) -> Limits {
+        Limits { x_lip_min_m: X_LIP_MIN_M, singular_margin: SINGULAR_MARGIN, tan_t: takeoff_angle_rad.tan() }
     }
 }
 
@@ -306,36 +286,20 @@ pub enum ForwardEnd {
     Overturned,
 }
 
-/// One accepted integration step, mapped to x. Backward steps use t = −x.
-#[derive(Debug, Clone, Copy)]
-struct Piece {
-    x_lo: f64,
-    x_hi: f64,
-    step: DenseStep<1>,
-    backward: bool,
-}
-
-impl Piece {
-    fn y(&self, x: f64) -> f64 {
-        self.step.eval(if self.backward { -x } else { x })[0]
-    }
-}
-
-/// A constant-EFH landing surface y_L(x) over [edge, end], m; implements
-/// [`Profile`]. Built by [`constant_efh_surface`].
-///
+/// The drag-free kind of [`ConstantEfhSurface`]: Eq. 20's slope field.
 /// Heights come from the integrator's dense output; slopes from Eq. 20 at
 /// (x, y(x)) (so Eq. 14 gives h back to rounding), curvature from Eq. 20
-/// differentiated analytically along the solution. Outside [edge, end] it
-/// continues along the end tangents, as every [`Profile`] does.
+/// differentiated analytically along the solution.
 #[derive(Debug, Clone)]
-pub struct EfhSurface {
+pub struct DragFree {
     spec: EfhSurfaceSpec,
-    pieces: Vec<Piece>,
-    extent: SurfaceExtent,
     tan_t: f64,
     cos2_t: f64,
 }
+
+/// A constant-EFH landing surface by Eq. 20 (no drag), built by
+/// [`constant_efh_surface`].
+pub type EfhSurface = ConstantEfhSurface<DragFree>;
 
 /// E(x, y) = x²/(4cos²θ (x tanθ − y)) − y: the landing speed²/2g of the
 /// drag-free jump through (x, y), m. Guarded for the integrator's trial stages
@@ -364,8 +328,7 @@ fn tangent_argument(x: f64, y: f64, h: f64, tan_t: f64, cos2_t: f64) -> f64 {
 
 /// Eq. 20 slope; the argument is kept short of ±π/2 so trial stages stay finite.
 fn eq20_slope(x: f64, y: f64, h: f64, tan_t: f64, cos2_t: f64) -> f64 {
-    let a = tangent_argument(x, y, h, tan_t, cos2_t);
-    a.clamp(-FRAC_PI_2 + OVERTURN_MARGIN_RAD, FRAC_PI_2 - OVERTURN_MARGIN_RAD).tan()
+    slope_of(tangent_argument(x, y, h, tan_t, cos2_t))
 }
 
 /// dA/dx along a solution of Eq. 20 (A the tangent argument), 1/m, with
@@ -427,126 +390,10 @@ fn tangent_argument_rate(x: f64, y: f64, h: f64, h_slope: f64, tan_t: f64, cos2_
 /// if the integration produced no step or a NaN.
 pub fn constant_efh_surface(spec: &EfhSurfaceSpec, opts: &OdeOptions) -> Result<EfhSurface> {
     spec.validate()?;
-    let (tan_t, cos2_t) = (spec.takeoff_angle_rad.tan(), spec.takeoff_angle_rad.cos().powi(2));
-    let efh = &spec.efh;
-    let (xf, yf) = (spec.end_x_m, spec.end_y_m);
-
-    // The three edge conditions of the brief, as functions that are > 0 on
-    // the usable side (events fire on > 0 → ≤ 0).
-    let edge_events = |x: f64, y: f64| -> [f64; 3] {
-        let h = efh.at(x);
-        let e = energy_height_m(x, y, tan_t, cos2_t);
-        let singular = if e > 0.0 { 1.0 - h / e - SINGULAR_MARGIN } else { -1.0 };
-        let ramp = x * tan_t - y - RAMP_LINE_MARGIN_M;
-        let overturn = FRAC_PI_2 - OVERTURN_MARGIN_RAD - tangent_argument(x, y, h, tan_t, cos2_t);
-        [singular, ramp, overturn]
-    };
-
-    // Events that start ≤ 0 are disarmed by the integrator, so a boundary
-    // point already at an edge must be refused here, not integrated through.
-    let at_end = edge_events(xf, yf);
-    if at_end.iter().any(|&g| g <= 0.0) {
-        return Err(Error::Infeasible(format!(
-            "the boundary point ({xf} m, {yf} m) is already at the edge of the constant-EFH region \
-             (h/E = {:.12}, distance below the ramp line {:.3e} m): lower the point or h",
-            efh.at(xf) / energy_height_m(xf, yf, tan_t, cos2_t),
-            xf * tan_t - yf
-        )));
-    }
-
-    // Backward: t = −x runs from −x_F up to −X_LIP_MIN_M; dy/dt = −y'(x).
-    let mut back: Vec<Piece> = Vec::new();
-    let stop = integrate::<1, 3>(
-        |t, y| [-eq20_slope(-t, y[0], efh.at(-t), tan_t, cos2_t)],
-        -xf,
-        [yf],
-        -X_LIP_MIN_M,
-        opts,
-        |t, y| edge_events(-t, y[0]),
-        |s| back.push(Piece { x_lo: -s.t1(), x_hi: -s.t0, step: *s, backward: true }),
-    )?;
-    let (edge_x, edge_y, edge_reason) = match stop {
-        Stop::End { t, y } => (-t, y[0], EdgeReason::NearLip),
-        Stop::Event { index, t, y } => {
-            let reason = match index {
-                0 => EdgeReason::SingularPoint,
-                1 => EdgeReason::RampLine,
-                _ => EdgeReason::Overturned,
-            };
-            (-t, y[0], reason)
-        }
-    };
-    back.reverse();
-    // The last step was cut by the event: clip it at the edge.
-    if let Some(p) = back.first_mut() {
-        p.x_lo = edge_x;
-    }
-    back.retain(|p| p.x_hi > p.x_lo);
-    if back.is_empty() {
-        return Err(Error::NoSolution {
-            what: "constant-EFH surface",
-            reason: format!(
-                "the backward integration from ({xf} m, {yf} m) stopped at once ({edge_reason:?} at x = {edge_x} m)"
-            ),
-        });
-    }
-
-    let mut pieces = back;
-    let (mut end_x, mut end_y, mut forward_end) = (xf, yf, None);
-    let steep = -MAX_FORWARD_PITCH_RAD;
-    let steep_at_end = tangent_argument(xf, yf, efh.at(xf), tan_t, cos2_t) <= steep;
-    if let (Some(_), true) = (spec.forward_to_x_m, steep_at_end) {
-        // Already steeper than 89° at x_F: nothing to continue.
-        forward_end = Some(ForwardEnd::TooSteep);
-    } else if let Some(x_to) = spec.forward_to_x_m {
-        let mut fwd: Vec<Piece> = Vec::new();
-        let stop = integrate::<1, 4>(
-            |x, y| [eq20_slope(x, y[0], efh.at(x), tan_t, cos2_t)],
-            xf,
-            [yf],
-            x_to,
-            opts,
-            |x, y| {
-                let [s, r, o] = edge_events(x, y[0]);
-                let a = tangent_argument(x, y[0], efh.at(x), tan_t, cos2_t);
-                [a - steep, s, r, o]
-            },
-            |s| fwd.push(Piece { x_lo: s.t0, x_hi: s.t1(), step: *s, backward: false }),
-        )?;
-        let (x, y, how) = match stop {
-            Stop::End { t, y } => (t, y[0], ForwardEnd::Reached),
-            Stop::Event { index, t, y } => {
-                let how = match index {
-                    0 => ForwardEnd::TooSteep,
-                    1 => ForwardEnd::SingularPoint,
-                    2 => ForwardEnd::RampLine,
-                    _ => ForwardEnd::Overturned,
-                };
-                (t, y[0], how)
-            }
-        };
-        if let Some(p) = fwd.last_mut() {
-            p.x_hi = x;
-        }
-        fwd.retain(|p| p.x_hi > p.x_lo);
-        pieces.extend(fwd);
-        (end_x, end_y, forward_end) = (x, y, Some(how));
-    }
-
-    Ok(EfhSurface {
-        spec: spec.clone(),
-        pieces,
-        extent: SurfaceExtent {
-            edge_x_m: edge_x,
-            edge_y_m: edge_y,
-            edge_reason,
-            end_x_m: end_x,
-            end_y_m: end_y,
-            forward_end,
-        },
-        tan_t,
-        cos2_t,
-    })
+    let t = spec.takeoff_angle_rad;
+    let kind = DragFree { spec: spec.clone(), tan_t: t.tan(), cos2_t: t.cos().powi(2) };
+    let (steps, extent) = integrate_surface(&kind, spec, opts, EfhSurfaceSpec::limits(t))?;
+    Ok(ConstantEfhSurface { kind, steps, extent })
 }
 
 /// The "leaves of a book" of Figs. 7–8: `count` constant-EFH surfaces for one
@@ -591,143 +438,44 @@ pub fn efh_surface_family(
         .collect()
 }
 
-impl EfhSurface {
-    /// The specification it was designed from.
-    pub fn spec(&self) -> &EfhSurfaceSpec {
+impl SlopeField for DragFree {
+    fn tangent_argument(&self, x: f64, y: f64) -> f64 {
+        tangent_argument(x, y, self.spec.efh.at(x), self.tan_t, self.cos2_t)
+    }
+    fn energy_height_m(&self, x: f64, y: f64) -> f64 {
+        energy_height_m(x, y, self.tan_t, self.cos2_t)
+    }
+}
+
+impl SurfaceKind for DragFree {
+    type Spec = EfhSurfaceSpec;
+    fn spec(&self) -> &EfhSurfaceSpec {
         &self.spec
     }
-
-    /// Drag-free takeoff speed (Eq. 13, the spec's g) that lands at `x_m` on
-    /// this surface, m/s; `None` outside the surface.
-    pub fn takeoff_speed_m_s(&self, x_m: f64) -> Option<f64> {
-        if !(self.extent.edge_x_m..=self.extent.end_x_m).contains(&x_m) {
-            return None;
-        }
-        impact::takeoff_speed_through_m_s(x_m, self.height_m(x_m), self.spec.takeoff_angle_rad, self.spec.gravity_m_s2)
+    fn base(&self) -> &EfhSurfaceSpec {
+        &self.spec
     }
-
-    /// Points (x, y), m, at x = edge, edge + `spacing_m`, edge + 2·`spacing_m`, …
-    /// (all short of the end) and then the end itself. A non-positive or
-    /// non-finite spacing gives just the two ends; the spacing is widened if
-    /// it would give more than [`MAX_POINTS`] points.
-    pub fn points(&self, spacing_m: f64) -> Vec<(f64, f64)> {
-        sample_points(self.extent.edge_x_m, self.extent.end_x_m, spacing_m, |x| self.height_m(x))
-    }
-
-    /// First x, m, where the surface descends at pitch `pitch_rad` (rad,
-    /// positive downhill; e.g. 30° for the grooming limit), i.e. where the
-    /// slope equals −tan(pitch). The surface steepens monotonically with x
-    /// (Sec. V), so beyond this x it is steeper. Returns the edge if the
-    /// surface is already at least that steep there, and `None` if it never
-    /// gets that steep within its extent.
-    ///
-    /// # Errors
-    /// [`Error::NotFinite`]/[`Error::OutOfRange`] (`buildable_pitch_deg`) for
-    /// a pitch that is not finite or not in (−90°, 90°): never a silent
-    /// "never that steep".
-    pub fn x_where_angle_reaches(&self, pitch_rad: f64) -> Result<Option<f64>> {
-        first_x_at_pitch(self.extent.edge_x_m, self.pieces.iter().map(|p| p.x_hi), |x| self.slope(x), pitch_rad)
-    }
-
-    /// The piece covering `x` (clamped to the extent).
-    fn piece(&self, x: f64) -> &Piece {
-        let i = self.pieces.partition_point(|p| p.x_hi < x).min(self.pieces.len() - 1);
-        &self.pieces[i]
-    }
-
-    /// Height, slope and curvature inside the extent.
-    fn eval_inside(&self, x: f64) -> SurfacePoint {
-        let y = self.piece(x).y(x);
+    /// Height from the step; slope from Eq. 20 at (x, y(x)); curvature
+    /// κ = cos A · dA/dx from Eq. 20 differentiated along the solution.
+    fn point(&self, step: &Step, x: f64) -> SurfacePoint {
+        let y = step.height_m(x);
         let (h, dh) = self.spec.efh.value_and_slope(x);
-        let slope = eq20_slope(x, y, h, self.tan_t, self.cos2_t);
         let a = tangent_argument(x, y, h, self.tan_t, self.cos2_t);
         let curvature = a.cos() * tangent_argument_rate(x, y, h, dh, self.tan_t, self.cos2_t);
-        SurfacePoint { y_m: y, slope, curvature_per_m: curvature }
+        SurfacePoint { y_m: y, slope: slope_of(a), curvature_per_m: curvature }
     }
-}
-
-/// Points (x, y(x)) at a, a + dx, a + 2dx, … (all short of b) and then b;
-/// a non-positive or non-finite spacing gives just the two ends, and the
-/// spacing is widened if it would give more than [`MAX_POINTS`] points.
-/// Shared by the drag-free and the drag surfaces.
-pub(crate) fn sample_points(a: f64, b: f64, spacing_m: f64, height: impl Fn(f64) -> f64) -> Vec<(f64, f64)> {
-    let span = b - a;
-    let mut dx = if spacing_m.is_finite() && spacing_m > 0.0 { spacing_m } else { span };
-    let most = (MAX_POINTS - 1) as f64;
-    if span / dx > most {
-        dx = span / most;
-    }
-    // i·dx < span for i < ceil(span/dx), so every interior x is short of b;
-    // the cap guards against ceil rounding up past MAX_POINTS − 1.
-    let n = ((span / dx).ceil() as usize).min(MAX_POINTS - 1);
-    let mut out: Vec<(f64, f64)> = (0..n).map(|i| a + dx * i as f64).map(|x| (x, height(x))).collect();
-    out.push((b, height(b)));
-    out
-}
-
-/// First x where `slope(x)` reaches −tan(pitch) on a surface that steepens
-/// with x: the edge if it is already that steep there, else Brent on the first
-/// piece (ends `piece_ends`, ascending) where the sign changes; `None` if it
-/// never gets that steep; an error for a pitch not finite or not in (−90°, 90°).
-pub(crate) fn first_x_at_pitch(
-    edge_x_m: f64,
-    piece_ends: impl Iterator<Item = f64>,
-    slope: impl Fn(f64) -> f64,
-    pitch_rad: f64,
-) -> Result<Option<f64>> {
-    let deg = finite("buildable_pitch_deg", pitch_rad.to_degrees())?;
-    if deg.abs() >= 90.0 {
-        return Err(Error::OutOfRange {
-            field: "buildable_pitch_deg",
-            value: deg,
-            limit: "must be between -90° and 90° (exclusive)".into(),
-        });
-    }
-    let target = -pitch_rad.tan();
-    let g = |x: f64| slope(x) - target;
-    let g0 = g(edge_x_m);
-    if g0 <= 0.0 {
-        return Ok(Some(edge_x_m));
-    }
-    let mut lo = (edge_x_m, g0);
-    for x_hi in piece_ends {
-        let hi = (x_hi, g(x_hi));
-        if hi.1 <= 0.0 {
-            return brent(g, lo.0, hi.0, lo.1, hi.1, ANGLE_X_TOL_M).map(Some);
-        }
-        lo = hi;
-    }
-    Ok(None)
-}
-
-/// The extent's accessors (`edge_x_m()`, `end_x_m()`, …), shared with the
-/// other constant-EFH surface.
-impl std::ops::Deref for EfhSurface {
-    type Target = SurfaceExtent;
-    fn deref(&self) -> &SurfaceExtent {
-        &self.extent
-    }
-}
-
-impl Profile for EfhSurface {
-    fn x_start_m(&self) -> f64 {
-        self.extent.edge_x_m
-    }
-    fn x_end_m(&self) -> f64 {
-        self.extent.end_x_m
-    }
-    fn eval(&self, x_m: f64) -> SurfacePoint {
-        crate::surfaces::with_end_tangents(x_m, self.extent.edge_x_m, self.extent.end_x_m, |x| self.eval_inside(x))
-    }
-    fn breakpoints_m(&self) -> Vec<f64> {
-        self.spec.efh.knots_m().into_iter().filter(|&k| k > self.extent.edge_x_m && k < self.extent.end_x_m).collect()
+    /// Eq. 13 inverted, with the spec's g.
+    fn takeoff_speed_through_m_s(&self, x_m: f64, y_m: f64) -> Option<f64> {
+        impact::takeoff_speed_through_m_s(x_m, y_m, self.spec.takeoff_angle_rad, self.spec.gravity_m_s2)
     }
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::conditions::G_M_S2;
+    use crate::numerics::root::brent;
+    use crate::surfaces::Profile;
 
     fn deg(d: f64) -> f64 {
         d.to_radians()
@@ -738,7 +486,8 @@ mod tests {
         OdeOptions { rtol: 1e-10, atol: 1e-12, ..Default::default() }
     }
 
-    fn spec(theta_deg: f64, h: f64, x_f: f64, y_f: f64) -> EfhSurfaceSpec {
+    /// θ_T (degrees), constant h, (x_F, y_F), no forward continuation, standard g.
+    pub(crate) fn spec(theta_deg: f64, h: f64, x_f: f64, y_f: f64) -> EfhSurfaceSpec {
         EfhSurfaceSpec {
             takeoff_angle_rad: deg(theta_deg),
             efh: EfhTarget::Constant(h),
@@ -1001,8 +750,13 @@ mod tests {
         assert!(e.to_string().contains("-1"), "{e}");
         // E(30, −6) at 25° is 19.7 m: h = 25 m cannot be met.
         let e = err_of(spec(25.0, 25.0, 30.0, -6.0));
-        let msg = e.to_string();
-        assert!(matches!(e, Error::Infeasible(_)) && msg.contains("h = 25 m") && msg.contains("19.7"), "{msg}");
+        match e {
+            Error::EfhTooLargeAtBoundary { efh_m, x_m, y_m, energy_height_m } => {
+                assert_eq!((efh_m, x_m, y_m), (25.0, 30.0, -6.0));
+                assert!((energy_height_m - 19.7).abs() < 0.05, "E = {energy_height_m}");
+            }
+            e => panic!("{e}"),
+        }
         for theta in [0.0, 70.0, -5.0] {
             let e = err_of(spec(theta, 1.0, 30.0, -6.0));
             assert!(matches!(e, Error::OutOfRange { field: "takeoff_angle_rad", .. }), "{e}");
@@ -1039,7 +793,7 @@ mod tests {
         let th = deg(25.0);
         let e_max = energy_height_m(30.0, -6.0, th.tan(), th.cos().powi(2));
         let e = err_of(spec(25.0, e_max * (1.0 - 1e-12), 30.0, -6.0));
-        assert!(matches!(e, Error::Infeasible(ref m) if m.contains("edge")), "{e}");
+        assert!(matches!(e, Error::EfhTooLargeAtBoundary { efh_m, .. } if efh_m < e_max), "{e}");
         let e = efh_surface_family(deg(25.0), 1.0, 30.0, (-12.0, -6.0), 0, G_M_S2, &OdeOptions::default());
         assert!(e.is_err());
         // The step cap is an error, not a hang.

@@ -583,11 +583,7 @@ pub fn run_envelope(
             slide_axes.friction = Axis::fixed(space.conditions.friction.lo);
             (*s, false, Vec::new())
         }
-        (RunUp::Speeds(_), Some(_)) => {
-            return Err(Error::Infeasible(
-                "approach lengths were given, but this jump has no approach (its takeoff speeds are given)".into(),
-            ))
-        }
+        (RunUp::Speeds(_), Some(_)) => return Err(Error::ApproachLengthsWithoutApproach),
         (RunUp::Approach(a), lengths) => {
             let axis = lengths.unwrap_or(Axis::fixed(a.own_length_m));
             let starts = (0..axis.count).map(|i| a.start_x_m(axis.value(i))).collect::<Vec<_>>();
@@ -629,10 +625,7 @@ pub fn run_envelope(
             _ => true,
         };
         if m.x == m.y || !ok(m.x) || !ok(m.y) {
-            return Err(Error::Infeasible(format!(
-                "cannot map {} against {}: each map needs two different parameters of this jump's space",
-                m.x, m.y
-            )));
+            return Err(Error::MapNeedsTwoParameters { x: m.x.name(), y: m.y.name() });
         }
     }
     let sizes: Vec<usize> = maps.iter().map(|m| ctx.axis_count(m.x) * ctx.axis_count(m.y)).collect();
@@ -762,11 +755,7 @@ pub fn case_count(jump: &EnvelopeJump, space: &Space) -> Result<usize> {
             axes.friction = Axis::fixed(0.0);
             s.count
         }
-        (RunUp::Speeds(_), Some(_)) => {
-            return Err(Error::Infeasible(
-                "approach lengths were given, but this jump has no approach (its takeoff speeds are given)".into(),
-            ))
-        }
+        (RunUp::Speeds(_), Some(_)) => return Err(Error::ApproachLengthsWithoutApproach),
         (RunUp::Approach(_), l) => l.map_or(1, |a| a.count),
     };
     let n = axes.count().saturating_mul(run_up).saturating_mul(space.flights_per_takeoff());

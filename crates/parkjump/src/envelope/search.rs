@@ -298,10 +298,7 @@ pub fn design_for_envelope(
         positive("snow_budget_m3", b)?;
     }
     if space.approach_length_m.is_some() {
-        return Err(Error::Infeasible(
-            "a design search starts every rider at the top of each candidate's approach: give no approach lengths"
-                .into(),
-        ));
+        return Err(Error::ApproachLengthsInDesignSearch);
     }
     let specs = candidates(spec, space, options)?;
     let all = evaluate(&specs, space, criteria, options)?;
