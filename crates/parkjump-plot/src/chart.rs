@@ -1,5 +1,6 @@
 //! One set of axes: data types, autoscaling, layout and rendering.
 
+use crate::cells::{Cells, MISSING_COLOR};
 use crate::color::Color;
 use crate::svg::{self, num, text, text_width, Anchor};
 use crate::ticks::{nice_ticks, widen_degenerate, Ticks};
@@ -37,6 +38,10 @@ const MUTED_TEXT_COLOR: &str = "#555555";
 /// Landmark triangles and their names: dark grey, away from every data colour.
 const MARK_COLOR: &str = "#333333";
 const MARK_FONT_PX: f64 = 10.0;
+/// Colour bar of a heat map (px): gap from the plot, bar width, slices of its gradient.
+const COLORBAR_GAP_PX: f64 = 14.0;
+const COLORBAR_W_PX: f64 = 14.0;
+const COLORBAR_SLICES: usize = 60;
 
 /// Stroke pattern of a line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -237,6 +242,9 @@ pub struct Chart {
     /// Named points (landmarks: lip, knuckle, landing point, bucket), drawn
     /// over the data as a small triangle with the name above it.
     pub marks: Vec<Mark>,
+    /// A heat map drawn under the series, with its colour bar at the right
+    /// of the plot (the legend then goes below).
+    pub cells: Option<Cells>,
 }
 
 /// A named point of a chart, in data units of the left axis.
@@ -264,7 +272,14 @@ impl Chart {
             x_range: None,
             y_range: None,
             marks: Vec::new(),
+            cells: None,
         }
+    }
+
+    /// Draws `cells` as a heat map under the series, with a colour bar.
+    pub fn with_cells(mut self, cells: Cells) -> Self {
+        self.cells = Some(cells);
+        self
     }
 
     /// The chart in other display units: every x multiplied by `kx`, every
@@ -291,6 +306,10 @@ impl Chart {
         }
         for m in &mut self.marks {
             (m.x, m.y) = (m.x * kx, m.y * ky);
+        }
+        if let Some(c) = &mut self.cells {
+            c.xs.iter_mut().for_each(|x| *x *= kx);
+            c.ys.iter_mut().for_each(|y| *y *= ky);
         }
         self.x_range = self.x_range.map(|(a, b)| (a * kx, b * kx));
         self.y_range = self.y_range.map(|(a, b)| (a * ky, b * ky));
@@ -372,6 +391,85 @@ impl Chart {
         out
     }
 
+    /// The colour bar's ticks (values inside the scale).
+    fn colorbar_ticks(&self, target: usize) -> Option<Ticks> {
+        let c = self.cells.as_ref()?;
+        let (lo, hi) = widen_degenerate(c.scale.lo, c.scale.hi);
+        let mut t = nice_ticks(lo, hi, target);
+        let eps = (hi - lo) * 1e-9;
+        t.values.retain(|v| *v >= lo - eps && *v <= hi + eps);
+        Some(t)
+    }
+
+    /// Room the colour bar takes right of the plot (px), 0 without cells.
+    fn colorbar_width(&self) -> f64 {
+        let Some(t) = self.colorbar_ticks(5) else { return 0.0 };
+        let labels = t.labels().iter().map(|l| text_width(l, TICK_FONT_PX)).fold(0.0, f64::max);
+        COLORBAR_GAP_PX + COLORBAR_W_PX + TICK_LEN_PX + 2.0 + labels + 6.0 + LABEL_FONT_PX + PAD_PX
+    }
+
+    /// The colour bar right of the plot frame `f`: the gradient (bottom = the
+    /// scale's low end), its ticks and label, and the level as a line in the
+    /// criterion colour.
+    fn render_colorbar(&self, out: &mut String, f: Rect) {
+        let (Some(c), Some(t)) = (&self.cells, self.colorbar_ticks(y_tick_target(f.h).min(6))) else { return };
+        let (lo, hi) = widen_degenerate(c.scale.lo, c.scale.hi);
+        let x0 = f.x + f.w + COLORBAR_GAP_PX;
+        let map = |v: f64| f.y + f.h - (v - lo) / (hi - lo) * f.h;
+        out.push_str("<g class=\"colorbar\" stroke-width=\"0.6\">\n");
+        let slice_h = f.h / COLORBAR_SLICES as f64;
+        for i in 0..COLORBAR_SLICES {
+            let v = lo + (hi - lo) * (i as f64 + 0.5) / COLORBAR_SLICES as f64;
+            out.push_str(&format!(
+                "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{4}\" stroke=\"{4}\"/>\n",
+                num(x0),
+                num(f.y + f.h - (i + 1) as f64 * slice_h),
+                num(COLORBAR_W_PX),
+                num(slice_h),
+                c.scale.color(v).hex()
+            ));
+        }
+        out.push_str("</g>\n");
+        out.push_str(&format!(
+            "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"{FRAME_COLOR}\" stroke-width=\"1\"/>\n",
+            num(x0),
+            num(f.y),
+            num(COLORBAR_W_PX),
+            num(f.h)
+        ));
+        let mut labels_w: f64 = 0.0;
+        let right = x0 + COLORBAR_W_PX;
+        for (v, label) in t.values.iter().zip(t.labels()) {
+            let py = map(*v);
+            tick_mark(out, right, py, right + TICK_LEN_PX, py);
+            labels_w = labels_w.max(text_width(&label, TICK_FONT_PX));
+            text(out, right + TICK_LEN_PX + 2.0, py + TICK_FONT_PX * 0.35, TICK_FONT_PX, Anchor::Start, "", &label);
+        }
+        if (lo..=hi).contains(&c.scale.level) {
+            let py = map(c.scale.level);
+            out.push_str(&format!(
+                "<line class=\"colorbar-level\" x1=\"{}\" y1=\"{2}\" x2=\"{}\" y2=\"{2}\" stroke=\"{3}\" stroke-width=\"2.50\"/>\n",
+                num(x0 - 3.0),
+                num(right + 3.0),
+                num(py),
+                Color::CRITERION.hex()
+            ));
+        }
+        if !c.label.is_empty() {
+            let lx = right + TICK_LEN_PX + 2.0 + labels_w + 6.0 + LABEL_FONT_PX * 0.8;
+            let cy = f.y + f.h / 2.0;
+            text(
+                out,
+                lx,
+                cy,
+                LABEL_FONT_PX,
+                Anchor::Middle,
+                &format!("transform=\"rotate(-90 {} {})\"", num(lx), num(cy)),
+                &c.label,
+            );
+        }
+    }
+
     fn has_right_axis(&self) -> bool {
         self.y2_label.is_some()
             || self.series.iter().any(|s| s.axis == Axis::Right)
@@ -390,6 +488,12 @@ impl Chart {
                 }
             };
             entries.push(LegendEntry { label: s.label.clone(), swatch });
+        }
+        if let Some(c) = self.cells.as_ref().filter(|c| c.has_missing() && !c.missing_label.is_empty()) {
+            entries.push(LegendEntry {
+                label: c.missing_label.clone(),
+                swatch: Swatch::Rect { color: MISSING_COLOR, opacity: 1.0 },
+            });
         }
         for h in self.hlines.iter().filter(|h| !h.label.is_empty()) {
             entries.push(LegendEntry {
@@ -447,7 +551,21 @@ impl Chart {
             x.add(m.x);
             left.add(m.y);
         }
+        if let Some(((x0, x1), (y0, y1))) = self.cells.as_ref().and_then(Cells::extent) {
+            x.add(x0);
+            x.add(x1);
+            left.add(y0);
+            left.add(y1);
+            x.tight = true;
+            left.tight = true;
+        }
         (x, left, right)
+    }
+
+    /// The x and left-y ranges before any equal-aspect widening (data units).
+    pub(crate) fn base_ranges(&self) -> ((f64, f64), (f64, f64)) {
+        let (x_ext, left_ext, _) = self.data_extents();
+        (resolve_range(self.x_range, &x_ext), resolve_range(self.y_range, &left_ext))
     }
 
     /// Computes where everything goes for a `w` × `h` px chart.
@@ -474,7 +592,9 @@ impl Chart {
             entries.iter().map(|e| SWATCH_PX + SWATCH_GAP_PX + text_width(&e.label, LEGEND_FONT_PX)).collect();
         let right_legend_w = entry_widths.iter().cloned().fold(0.0, f64::max) + 2.0 * PAD_PX;
         let right_legend_h = entries.len() as f64 * LEGEND_ROW_PX + PAD_PX;
+        let colorbar_w = self.colorbar_width();
         let legend_at_right = !entries.is_empty()
+            && colorbar_w == 0.0
             && right_legend_w <= w * LEGEND_RIGHT_MAX_FRACTION
             && right_legend_h <= h - top - PAD_PX;
         let (legend_right_w, legend_below_h, below_rows) = if entries.is_empty() {
@@ -498,7 +618,7 @@ impl Chart {
         // and the aspect is applied last with the final plot size so it is
         // exact.
         let mut left = PAD_PX + 60.0;
-        let mut right = PAD_PX + 30.0 + legend_right_w;
+        let mut right = PAD_PX + 30.0 + legend_right_w + colorbar_w;
         if let Some((l, r)) = margins {
             (left, right) = (l, r);
         }
@@ -509,8 +629,8 @@ impl Chart {
             let ph = (h - top - bottom).max(MIN_PLOT_PX);
             ranges = if self.equal_aspect { equalize(x_base, y_base, pw, ph) } else { (x_base, y_base) };
             let xt = x_ticks(ranges.0, pw);
-            let yt = nice_ticks(ranges.1 .0, ranges.1 .1, y_tick_target(ph));
-            let y2t = right_axis.then(|| nice_ticks(y2_range.0, y2_range.1, y_tick_target(ph)));
+            let yt = y_ticks(ranges.1, ph);
+            let y2t = right_axis.then(|| y_ticks(y2_range, ph));
             if pass == 2 {
                 ticks = (xt, yt, y2t);
                 break;
@@ -527,7 +647,8 @@ impl Chart {
                     PAD_PX + y2_label_w + max_label(t) + TICK_LEN_PX + 4.0
                 }
                 None => PAD_PX + x_overhang,
-            } + legend_right_w;
+            } + legend_right_w
+                + colorbar_w;
             if let Some((l, r)) = margins {
                 (left, right) = (l, r);
             }
@@ -622,6 +743,22 @@ impl Chart {
             num(f.h)
         ));
         out.push_str(&format!("<g clip-path=\"url(#{id}-plot)\">\n"));
+        if let Some(c) = &self.cells {
+            // Each cell stroked in its own colour, so neighbours overlap and no seam shows in print.
+            out.push_str("<g class=\"cells\" stroke-width=\"0.6\">\n");
+            for (x0, x1, y0, y1, color) in c.rects() {
+                let (px0, px1, py0, py1) = (l.x.map(x0), l.x.map(x1), l.y.map(y0), l.y.map(y1));
+                out.push_str(&format!(
+                    "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{4}\" stroke=\"{4}\"/>\n",
+                    num(px0.min(px1)),
+                    num(py0.min(py1)),
+                    num((px1 - px0).abs()),
+                    num((py1 - py0).abs()),
+                    color.hex()
+                ));
+            }
+            out.push_str("</g>\n");
+        }
         for s in &self.series {
             let ys = match (s.axis, &l.y2) {
                 (Axis::Right, Some(y2)) => y2,
@@ -675,6 +812,8 @@ impl Chart {
                 text(out, right + TICK_LEN_PX + 2.0, py + TICK_FONT_PX * 0.35, TICK_FONT_PX, Anchor::Start, "", &label);
             }
         }
+
+        self.render_colorbar(out, f);
 
         // Axis labels.
         if !self.x_label.is_empty() {
@@ -744,15 +883,30 @@ impl Chart {
                 num(py - 8.0)
             ));
             let half = text_width(&m.label, MARK_FONT_PX) / 2.0;
-            let mut ty = py - 11.0;
-            while placed
-                .iter()
-                .any(|&(x, hw, y)| (x - px).abs() < hw + half + 2.0 && (y - ty).abs() < MARK_FONT_PX + 1.0)
-            {
-                ty -= MARK_FONT_PX + 2.0;
-            }
+            // Above the point; if that overlaps a name placed before, a line
+            // higher, then below the point, then lower still: the first place
+            // free and inside the plot (else the first place).
+            let candidates =
+                [py - 11.0, py - 13.0 - MARK_FONT_PX, py + 8.0 + MARK_FONT_PX, py + 10.0 + 2.0 * MARK_FONT_PX];
+            let free = |ty: f64| {
+                ty - MARK_FONT_PX >= f.y - 0.5
+                    && ty <= f.y + f.h + 0.5
+                    && !placed
+                        .iter()
+                        .any(|&(x, hw, y)| (x - px).abs() < hw + half + 2.0 && (y - ty).abs() < MARK_FONT_PX + 1.0)
+            };
+            let ty = candidates.iter().copied().find(|&ty| free(ty)).unwrap_or(candidates[0]);
             placed.push((px, half, ty));
-            text(out, px, ty, MARK_FONT_PX, Anchor::Middle, &format!("fill=\"{MARK_COLOR}\""), &m.label);
+            // A white halo keeps the name legible over lines and fills.
+            text(
+                out,
+                px,
+                ty,
+                MARK_FONT_PX,
+                Anchor::Middle,
+                &format!("fill=\"{MARK_COLOR}\" stroke=\"#ffffff\" stroke-width=\"3\" stroke-linejoin=\"round\" paint-order=\"stroke\""),
+                &m.label,
+            );
         }
 
         if let Some(legend) = &l.legend {
@@ -776,6 +930,8 @@ struct Extent {
     max: Option<f64>,
     /// Bars start at 0: no autoscale margin beyond a bound that is exactly 0.
     pinned_zero: bool,
+    /// Heat-map cells fill the plot: no autoscale margin at all.
+    tight: bool,
 }
 
 impl Extent {
@@ -800,7 +956,7 @@ fn resolve_range(user: Option<(f64, f64)>, ext: &Extent) -> (f64, f64) {
         None => (0.0, 1.0),
         Some((lo, hi)) => {
             let (lo, hi) = widen_degenerate(lo, hi);
-            let m = (hi - lo) * AUTOSCALE_MARGIN;
+            let m = if ext.tight { 0.0 } else { (hi - lo) * AUTOSCALE_MARGIN };
             let lo = if ext.pinned_zero && lo == 0.0 { lo } else { lo - m };
             let hi = if ext.pinned_zero && hi == 0.0 { hi } else { hi + m };
             (lo, hi)
@@ -826,6 +982,19 @@ fn equalize(x: (f64, f64), y: (f64, f64), pw: f64, ph: f64) -> ((f64, f64), (f64
 
 fn y_tick_target(ph: f64) -> usize {
     ((ph / Y_TICK_SPACING_PX).floor() as usize).clamp(2, 10)
+}
+
+/// y ticks for a `ph` px tall plot: about one per [`Y_TICK_SPACING_PX`],
+/// but at least two labelled values (a short axis with one label cannot be read).
+fn y_ticks(range: (f64, f64), ph: f64) -> Ticks {
+    let mut target = y_tick_target(ph);
+    loop {
+        let t = nice_ticks(range.0, range.1, target);
+        if t.values.len() >= 2 || target >= 10 {
+            return t;
+        }
+        target += 1;
+    }
 }
 
 /// x ticks for a `pw` px wide plot, thinned until the labels do not overlap.

@@ -11,6 +11,10 @@ const SUBTITLE_LINE_PX: f64 = 16.0;
 const SUBTITLE_GLYPH_EM: f64 = 0.58;
 const MIN_WIDTH_PX: f64 = 160.0;
 const MIN_CHART_HEIGHT_PX: f64 = 120.0;
+/// Bounds on the height of a side view fitted to its data (px): a long flat
+/// jump is not squeezed into a sliver, a tall one does not run off a page.
+const MIN_FITTED_HEIGHT_PX: f64 = 200.0;
+const MAX_FITTED_HEIGHT_PX: f64 = 620.0;
 /// Height of the "no charts" note when `charts` is empty (px).
 const EMPTY_BODY_PX: f64 = 40.0;
 
@@ -27,8 +31,9 @@ pub struct Figure {
     pub charts: Vec<Chart>,
     /// Width of the figure and of every chart (px), at least 160.
     pub width_px: f64,
-    /// Height of each chart (px), at least 120. The figure is as tall as the
-    /// header plus `charts.len()` × this.
+    /// Height of each chart (px), at least 120, except an equal-aspect chart
+    /// (a side view), which is as tall as its data need at the figure's width
+    /// (200 to 620 px). The figure is as tall as the header plus its charts.
     pub height_px_per_chart: f64,
     /// The charts share one x axis: the same x range (the union of theirs,
     /// widened for an equal-aspect chart) and the same plot width and left
@@ -55,32 +60,38 @@ impl Figure {
         self
     }
 
-    /// The charts with a common x range, and the common margins, when shared.
-    fn shared(&self, w: f64, h: f64) -> (Vec<Chart>, Option<(f64, f64)>) {
-        if !self.share_x || self.charts.len() < 2 {
-            return (self.charts.clone(), None);
-        }
-        let union = |ranges: &mut dyn Iterator<Item = (f64, f64)>| {
-            ranges.fold(None, |acc: Option<(f64, f64)>, (a, b)| Some(acc.map_or((a, b), |(c, d)| (c.min(a), d.max(b)))))
-        };
-        // 1. The union of the charts' own x ranges; 2. margins that fit every chart;
-        // 3. an equal-aspect chart may widen x with those margins: take that too.
-        let own = union(&mut self.charts.iter().map(|c| {
-            let l = c.layout(w, h);
-            (l.x.lo, l.x.hi)
-        }));
-        let Some(mut range) = own else { return (self.charts.clone(), None) };
+    /// The charts as drawn (with the common x range when shared), the height
+    /// of each (px) and the common margins when shared.
+    fn plan(&self, w: f64, ch: f64) -> (Vec<Chart>, Vec<f64>, Option<(f64, f64)>) {
+        let share = self.share_x && self.charts.len() >= 2;
         let with_range =
             |r: (f64, f64)| -> Vec<Chart> { self.charts.iter().cloned().map(|c| c.with_x_range(r.0, r.1)).collect() };
-        let margins = with_range(range).iter().fold((0.0_f64, 0.0_f64), |m, c| {
-            let l = c.layout(w, h);
-            (m.0.max(l.frame.x), m.1.max(w - l.frame.x - l.frame.w))
-        });
-        for c in with_range(range).iter().filter(|c| c.equal_aspect) {
-            let l = c.layout_with(w, h, Some(margins));
-            range = (range.0.min(l.x.lo), range.1.max(l.x.hi));
+        // 1. The union of the charts' own x ranges; 2. margins that fit every chart.
+        let mut range = None;
+        let mut margins = None;
+        let mut charts = self.charts.clone();
+        if share {
+            range = self.charts.iter().map(|c| c.base_ranges().0).reduce(|a, b| (a.0.min(b.0), a.1.max(b.1)));
+            if let Some(r) = range {
+                charts = with_range(r);
+                margins = Some(charts.iter().fold((0.0_f64, 0.0_f64), |m, c| {
+                    let l = c.layout(w, ch);
+                    (m.0.max(l.frame.x), m.1.max(w - l.frame.x - l.frame.w))
+                }));
+            }
         }
-        (with_range(range), Some(margins))
+        // 3. An equal-aspect chart (a side view) is as tall as its data at that width.
+        let heights: Vec<f64> =
+            charts.iter().map(|c| if c.equal_aspect { fit_height(c, w, ch, margins) } else { ch }).collect();
+        // 4. Where its height was clamped, the side view widens x: every chart takes that.
+        if let Some(mut r) = range {
+            for (c, &h) in charts.iter().zip(&heights).filter(|(c, _)| c.equal_aspect) {
+                let l = c.layout_with(w, h, margins);
+                r = (r.0.min(l.x.lo), r.1.max(l.x.hi));
+            }
+            charts = with_range(r);
+        }
+        (charts, heights, margins)
     }
 
     /// A standalone SVG document of the whole figure.
@@ -105,7 +116,8 @@ impl Figure {
             line_ys.push(y - 4.0);
         }
         let header = if title_y.is_none() && lines.is_empty() { 0.0 } else { y + PAD_PX };
-        let body = if self.charts.is_empty() { EMPTY_BODY_PX } else { ch * self.charts.len() as f64 };
+        let (charts, heights, margins) = self.plan(w, ch);
+        let body = if self.charts.is_empty() { EMPTY_BODY_PX } else { heights.iter().sum() };
         let h = header + body;
 
         let mut out = String::new();
@@ -127,15 +139,33 @@ impl Figure {
                 "no data",
             );
         }
-        let (charts, margins) = self.shared(w, ch);
-        for (i, chart) in charts.iter().enumerate() {
-            out.push_str(&format!("<g transform=\"translate(0,{})\">\n", svg::num(header + i as f64 * ch)));
-            chart.render_into_with(&mut out, w, ch, &format!("c{i}"), margins);
+        let mut top = header;
+        for (i, (chart, &h)) in charts.iter().zip(&heights).enumerate() {
+            out.push_str(&format!("<g transform=\"translate(0,{})\">\n", svg::num(top)));
+            chart.render_into_with(&mut out, w, h, &format!("c{i}"), margins);
             out.push_str("</g>\n");
+            top += h;
         }
         svg::close_document(&mut out);
         out
     }
+}
+
+/// The height (px) at which an equal-aspect chart `w` px wide shows its data
+/// ranges at one scale without widening either, within
+/// [`MIN_FITTED_HEIGHT_PX`, `MAX_FITTED_HEIGHT_PX`] (outside, the aspect is
+/// kept by widening a range).
+fn fit_height(c: &Chart, w: f64, ch: f64, margins: Option<(f64, f64)>) -> f64 {
+    let ((x0, x1), (y0, y1)) = c.base_ranges();
+    let mut h = ch;
+    // Twice: the height can move the legend (right or below), which changes the plot width.
+    for _ in 0..2 {
+        let l = c.layout_with(w, h, margins);
+        let ph = l.frame.w * (y1 - y0) / (x1 - x0);
+        let fitted = ph + (h - l.frame.h);
+        h = if fitted.is_finite() { fitted.clamp(MIN_FITTED_HEIGHT_PX, MAX_FITTED_HEIGHT_PX) } else { ch };
+    }
+    h
 }
 
 fn size(v: f64, min: f64) -> f64 {
@@ -236,11 +266,16 @@ mod tests {
             .bars("EFH", vec![(5.0, 0.5), (12.0, 1.6)], Color::palette(1), 0.5)
             .line("a long legend label that goes to the right or below", vec![(5.0, 1.0)], Color::palette(2));
         let f = Figure::new("t", "s", vec![top, bottom]).with_shared_x();
-        let (charts, margins) = f.shared(800.0, 320.0);
-        let l: Vec<_> = charts.iter().map(|c| c.layout_with(800.0, 320.0, margins)).collect();
+        let (charts, heights, margins) = f.plan(800.0, 320.0);
+        let l: Vec<_> = charts.iter().zip(&heights).map(|(c, &h)| c.layout_with(800.0, h, margins)).collect();
         assert_eq!(l[0].frame.x, l[1].frame.x);
         assert_eq!(l[0].frame.w, l[1].frame.w);
         assert!((l[0].x.lo - l[1].x.lo).abs() < 1e-9 && (l[0].x.hi - l[1].x.hi).abs() < 1e-9);
         assert!(l[0].x.lo <= 0.0 && l[0].x.hi >= 30.0);
+        // The side view is to scale and as tall as its 10 m need at that width: x is not widened.
+        let px_m = |s: &crate::chart::Scale| (s.map(1.0) - s.map(0.0)).abs();
+        assert!((px_m(&l[0].x) - px_m(&l[0].y)).abs() < 1e-6 * px_m(&l[0].x));
+        assert!(l[0].x.lo > -2.0 && l[0].x.hi < 32.0, "x {}..{}", l[0].x.lo, l[0].x.hi);
+        assert!(heights[0] < 320.0 && heights[1] == 320.0, "{heights:?}");
     }
 }

@@ -12,12 +12,14 @@
 //!   and sits outside the plot area (right, or below when it is wide).
 #![warn(missing_docs)]
 
+mod cells;
 mod chart;
 mod color;
 mod figure;
 mod svg;
 pub mod ticks;
 
+pub use cells::{Cells, ColorScale};
 pub use chart::{Axis, Chart, Dash, HLine, Mark, Series, Style};
 pub use color::{Color, PALETTE};
 pub use figure::Figure;

@@ -111,6 +111,7 @@ pub fn run(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
         an.extra.clone(),
         run,
         disp,
+        &[],
     )
 }
 
@@ -310,6 +311,7 @@ pub fn emit(
     extra: serde_json::Value,
     run: &mut Run,
     disp: crate::units::Display,
+    landmarks: &[(f64, &str)],
 ) -> anyhow::Result<()> {
     let over: Vec<_> = p.stations.iter().filter(|s| s.efh_m.is_some_and(|e| e > p.criterion_m)).collect();
     if let (Some(first), Some(last)) = (over.first(), over.last()) {
@@ -327,7 +329,8 @@ pub fn emit(
         write_csv(p, path, run, disp)?;
     }
     if let Some(path) = &r.svg {
-        let svg = crate::units::figure_in(disp, figure(p, surface, survey, ramp, takeoff_rad, c, title)).to_svg();
+        let fig = figure(p, surface, survey, ramp, takeoff_rad, c, title, landmarks);
+        let svg = crate::units::figure_in(disp, fig).to_svg();
         run.file(path, svg.as_bytes())?;
     }
     if r.json {
@@ -520,7 +523,10 @@ fn write_csv(p: &EfhProfile, path: &Path, run: &mut Run, disp: crate::units::Dis
     )
 }
 
-/// Profile with a few trajectories, and EFH bars with the criterion line.
+/// Profile (to scale) with a few trajectories, and EFH bars with the
+/// criterion line. The lip is marked, and each of `landmarks` (x from the
+/// lip, m, and its name) on the surface.
+#[allow(clippy::too_many_arguments)]
 pub fn figure(
     p: &EfhProfile,
     surface: &impl Profile,
@@ -529,6 +535,7 @@ pub fn figure(
     takeoff_rad: f64,
     c: &Conditions,
     title: &str,
+    landmarks: &[(f64, &str)],
 ) -> Figure {
     let (a, b) = (surface.x_start_m(), surface.x_end_m());
     let pts: Vec<(f64, f64)> =
@@ -559,6 +566,9 @@ pub fn figure(
             .with(Series { label: "surveyed landing (smoothed)".into(), ..line });
     }
     top = top.mark(0.0, 0.0, "lip");
+    for &(x, name) in landmarks {
+        top = top.mark(x, surface.height_m(x), name);
+    }
     let landed: Vec<_> = p.stations.iter().filter(|s| s.takeoff_speed_m_s.is_some()).collect();
     for (j, k) in [0.2, 0.5, 0.8, 1.0].iter().enumerate() {
         let Some(s) = landed.get(((landed.len() as f64 - 1.0) * k).round() as usize) else { continue };
@@ -569,7 +579,8 @@ pub fn figure(
             top = top.with(Series::line(label, path, Color::palette(j + 1)).dashed(Dash::Dashed));
         }
     }
-    // Not to scale: an equal-aspect profile of a long shallow landing would squeeze the shared x axis of the EFH bars.
+    // A side view to scale: the figure makes it as tall as the landing needs at the shared width.
+    let top = top.with_equal_aspect();
     let spacing = if p.stations.len() > 1 { p.stations[1].x_m - p.stations[0].x_m } else { 0.2 };
     let bar = |keep: &dyn Fn(f64) -> bool| -> Vec<(f64, f64)> {
         p.stations.iter().map(|s| (s.x_m, s.efh_m.filter(|&e| keep(e)).unwrap_or(f64::NAN))).collect()

@@ -683,15 +683,15 @@ pub fn drawing(d: &JumpDesign) -> Figure {
             top = top.with(Series::line(label, path, Color::palette(j + 1)).dashed(Dash::Dashed));
         }
     }
-    // Landmarks, on the finished surface.
-    let on = |x: f64| (x, d.surface.height_m(x));
-    let xl = lx + d.jump_length_m;
-    top = top
-        .mark(lx, ly, "lip")
-        .mark(on(lx + d.efh_edge_x_from_lip_m).0, on(lx + d.efh_edge_x_from_lip_m).1, "knuckle")
-        .mark(xl, on(xl).1, "design landing")
-        .mark(lx + d.bucket_start_x_from_lip_m, on(lx + d.bucket_start_x_from_lip_m).1, "bucket")
-        .with_equal_aspect();
+    // Landmarks, on the finished surface. A constant-EFH landing has no
+    // knuckle: it starts at the foot of the short drop below the lip.
+    for (m, x) in parkjump::design::stakes::landmarks(d) {
+        if let Some(name) = landmark_figure_name(m) {
+            let y = if m == Landmark::Lip { ly } else { d.surface.height_m(x) };
+            top = top.mark(x, y, name);
+        }
+    }
+    let top = top.with_equal_aspect();
     // The same x as the drawing above (from the start of the approach), so a landing reads down to its EFH.
     let mut bottom = Chart::new("", "landing point x from the start of the approach (m)", "EFH (m)")
         .hline(criteria::USTPC_EFH_M, "1.5 m USTPC criterion", Color::CRITERION)
@@ -858,6 +858,20 @@ fn part_key(p: parkjump::design::snow::JumpPart) -> String {
     serde_json::to_value(p).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default()
 }
 
+/// The name of a landmark in a figure; `None` for those left unmarked there
+/// (the takeoff start, the end of the constant-EFH part and the run-out,
+/// which the build sheet stakes, would crowd the side view).
+fn landmark_figure_name(m: Landmark) -> Option<&'static str> {
+    match m {
+        Landmark::TransitionStart => Some("transition"),
+        Landmark::Lip => Some("lip"),
+        Landmark::LandingStart => Some("landing starts"),
+        Landmark::DesignLandingPoint => Some("design landing"),
+        Landmark::Bucket => Some("bucket"),
+        _ => None,
+    }
+}
+
 fn landmark_key(m: Landmark) -> String {
     serde_json::to_value(m).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default()
 }
@@ -877,8 +891,12 @@ pub fn build_sheet_html(dz: &Designed, a: &DesignArgs) -> anyhow::Result<String>
         xs.iter().map(|&x| (x * k, d.surface.height_m(x).max(d.ground_y_m(x)) * k)).collect();
     let stakes: Vec<(f64, f64)> =
         sheet.iter().filter(|r| r.landmarks.is_empty()).map(|r| (r.x_m * k, r.ground_y_m * k)).collect();
-    let marks: Vec<(f64, f64)> =
-        sheet.iter().filter(|r| !r.landmarks.is_empty()).map(|r| (r.x_m * k, r.surface_y_m * k)).collect();
+    let marks: Vec<(f64, f64, &str)> = sheet
+        .iter()
+        .filter_map(|r| {
+            Some((r.x_m * k, r.surface_y_m * k, r.landmarks.iter().find_map(|m| landmark_figure_name(*m))?))
+        })
+        .collect();
     let side = Chart::new("", format!("x from the start of the approach ({u})"), format!("height ({u})"))
         .band("snow to build", surface.clone(), ground.clone(), Color(120, 170, 230))
         .with(Series::line("parent ground", ground, Color(140, 90, 40)))
@@ -888,8 +906,8 @@ pub fn build_sheet_html(dz: &Designed, a: &DesignArgs) -> anyhow::Result<String>
             stakes,
             parkjump_plot::Style::Markers { color: Color::palette(6), radius: 1.6 },
         ))
-        .with(Series::new("landmarks", marks, parkjump_plot::Style::Markers { color: Color::palette(1), radius: 3.5 }))
         .with_equal_aspect();
+    let side = marks.into_iter().fold(side, |c, (x, y, name)| c.mark(x, y, name));
     let stake_name = match a.stake.as_str() {
         "start" => "the start of the approach",
         "takeoff" => "the foot of the takeoff (where the transition leaves the approach)",

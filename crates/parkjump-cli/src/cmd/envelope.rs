@@ -15,14 +15,14 @@ use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use parkjump::design::jump::{design_jump, JumpSpec};
 use parkjump::envelope::{
-    case_count, design_for_envelope, run_envelope, Criteria, Envelope, EnvelopeJump, EnvelopeOptions, Map, MapSpec,
+    case_count, design_for_envelope, run_envelope, Criteria, Envelope, EnvelopeJump, EnvelopeOptions, MapSpec,
     Parameter, Parameters, SearchOptions, SearchOutcome, Space,
 };
 use parkjump::ranges::{self, Range};
 use parkjump::surfaces::StandardTakeoff;
 use parkjump::sweep::Axis;
 use parkjump::Error;
-use parkjump_plot::{Chart, Color, Figure};
+use parkjump_plot::{Cells, Chart, Color, ColorScale, Dash, Figure, Series, Style};
 use serde_json::{json, Value};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -695,26 +695,9 @@ fn criteria_table(env: &Envelope) -> Table {
     t
 }
 
-/// For one row of a map, the x where the worst EFH crosses the criterion
-/// (linear between cells), in order.
-fn crossings(m: &Map, iy: usize) -> Vec<f64> {
-    let c = m.criterion_m;
-    let row = &m.worst_efh_m[iy];
-    let mut out = Vec::new();
-    for ix in 1..row.len() {
-        if let (Some(a), Some(b)) = (row[ix - 1], row[ix]) {
-            if (a - c) * (b - c) < 0.0 {
-                let (x0, x1) = (m.x_values[ix - 1], m.x_values[ix]);
-                out.push(x0 + (x1 - x0) * (c - a) / (b - a));
-            }
-        }
-    }
-    out
-}
-
 /// Each map: the worst EFH against the x parameter for every y value, with
-/// the criterion; and the (x, y) plane with each cell's verdict and the
-/// contour where the worst EFH reaches the criterion.
+/// the criterion; and the (x, y) plane as a heat map of the worst EFH, with
+/// the contour where it reaches the criterion.
 fn map_figure(env: &Envelope, title: &str) -> Figure {
     let mut charts = Vec::new();
     for m in &env.maps {
@@ -729,30 +712,43 @@ fn map_figure(env: &Envelope, title: &str) -> Figure {
                 m.x_values.iter().zip(&m.worst_efh_m[iy]).filter_map(|(x, e)| e.map(|e| (*x, e))).collect();
             lines = lines.line(format!("{} = {:.3}", m.y, m.y_values[iy]), pts, Color::palette(j));
         }
-        let mut pass = Vec::new();
-        let mut efh_ok = Vec::new();
-        let mut over = Vec::new();
-        for (iy, y) in m.y_values.iter().enumerate() {
-            for (ix, x) in m.x_values.iter().enumerate() {
-                let p = (*x, *y);
-                match m.worst_efh_m[iy][ix] {
-                    _ if m.pass_fraction[iy][ix] == 1.0 => pass.push(p),
-                    Some(e) if e <= m.criterion_m => efh_ok.push(p),
-                    _ => over.push(p),
-                }
-            }
-        }
-        let contour: Vec<(f64, f64)> = (0..m.y_values.len())
-            .flat_map(|iy| crossings(m, iy).into_iter().map(move |x| (x, iy)))
-            .map(|(x, iy)| (x, m.y_values[iy]))
+        // The plane as a heat map of the worst EFH (within / over the criterion by the
+        // text's rule), the criterion contour, and a dot where another criterion fails.
+        let other_fails: Vec<(f64, f64)> = m
+            .y_values
+            .iter()
+            .enumerate()
+            .flat_map(|(iy, y)| m.x_values.iter().enumerate().map(move |(ix, x)| (ix, iy, *x, *y)))
+            .filter(|&(ix, iy, ..)| {
+                m.pass_fraction[iy][ix] < 1.0 && m.worst_efh_m[iy][ix].is_some_and(|e| e <= m.criterion_m)
+            })
+            .map(|(.., x, y)| (x, y))
             .collect();
+        let max_efh = m.worst_efh_m.iter().flatten().flatten().copied().fold(m.criterion_m, f64::max);
+        let cells = Cells {
+            xs: m.x_values.clone(),
+            ys: m.y_values.clone(),
+            values: m.worst_efh_m.clone(),
+            scale: ColorScale::criterion(0.0, m.criterion_m, max_efh),
+            label: "worst EFH (m)".into(),
+            missing_label: "no case landed".into(),
+        };
+        let contour = cells.contour(m.criterion_m);
         let verdict = format!("{} cases, {:.1} % pass every criterion", env.cases, 100.0 * env.pass_fraction);
-        let mut plane = Chart::new(verdict, m.x.name(), m.y.name())
-            .markers("every case passes", pass, Color(40, 150, 60))
-            .markers("EFH within the criterion, another criterion fails", efh_ok, Color(230, 150, 30))
-            .markers(format!("worst EFH over {} m", m.criterion_m), over, Color(200, 40, 40));
+        let mut plane = Chart::new(verdict, m.x.name(), m.y.name()).with_cells(cells);
         if !contour.is_empty() {
-            plane = plane.line(format!("worst EFH = {} m", m.criterion_m), contour, Color::CRITERION);
+            plane = plane.with(Series::new(
+                format!("worst EFH = {} m (criterion)", m.criterion_m),
+                contour,
+                Style::Line { color: Color::CRITERION, width: 2.0, dash: Dash::Dashed },
+            ));
+        }
+        if !other_fails.is_empty() {
+            plane = plane.with(Series::new(
+                "EFH within the criterion, another criterion fails",
+                other_fails,
+                Style::Markers { color: Color::BLACK, radius: 2.5 },
+            ));
         }
         charts.push(lines);
         charts.push(plane);

@@ -248,6 +248,7 @@ fn analyze_report(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::
             an.takeoff_rad,
             &an.conditions,
             &an.title,
+            &[],
         ),
     )
     .to_svg();

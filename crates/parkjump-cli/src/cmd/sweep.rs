@@ -363,61 +363,53 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
 }
 
 /// The speed × pop map: the largest EFH at each (takeoff speed, pop) over
-/// every other swept value, as a marker coloured by the criterion's class,
-/// and the criterion contour: for each pop, where the largest EFH crosses the
-/// criterion between two neighbouring speeds (linear interpolation).
+/// every other swept value, as a heat map (cells coloured within / over the
+/// criterion by the same rule as the text, `classify_efh`: a value equal to
+/// the criterion is within), with the criterion contour drawn by marching
+/// squares on the grid of cell centres.
 fn efh_map(points: &[(f64, f64, f64)], criterion_m: f64, takeoff_deg: f64) -> parkjump_plot::Figure {
-    use parkjump::criteria::{classify_efh, EfhClass};
-    use parkjump_plot::{Chart, Color, Figure, Series, Style};
+    use parkjump_plot::{Cells, Chart, Color, ColorScale, Dash, Figure, Series, Style};
     use std::collections::BTreeMap;
     // Largest EFH per (speed, pop), keyed by the values' bits (they come from the same grid).
-    let mut worst: BTreeMap<(u64, u64), (f64, f64, f64)> = BTreeMap::new();
+    let key = |v: f64| (v + 0.0).to_bits();
+    let mut worst: BTreeMap<(u64, u64), f64> = BTreeMap::new();
     for &(v, p, e) in points {
-        let key = ((p + 0.0).to_bits(), (v + 0.0).to_bits());
-        let w = worst.entry(key).or_insert((v, p, e));
-        w.2 = w.2.max(e);
+        let w = worst.entry((key(v), key(p))).or_insert(e);
+        *w = w.max(e);
     }
-    let mut by_pop: BTreeMap<u64, Vec<(f64, f64, f64)>> = BTreeMap::new();
-    for w in worst.values() {
-        by_pop.entry((w.1 + 0.0).to_bits()).or_default().push(*w);
+    let mut speeds: Vec<f64> = points.iter().map(|p| p.0).collect();
+    let mut pops: Vec<f64> = points.iter().map(|p| p.1).collect();
+    for v in [&mut speeds, &mut pops] {
+        v.sort_by(f64::total_cmp);
+        v.dedup();
     }
-    let (mut within, mut over, mut contour) = (Vec::new(), Vec::new(), Vec::new());
-    for row in by_pop.values_mut() {
-        row.sort_by(|a, b| a.0.total_cmp(&b.0));
-        for w in row.iter() {
-            match classify_efh(w.2, criterion_m) {
-                EfhClass::Within => within.push((w.0, w.1)),
-                EfhClass::Over => over.push((w.0, w.1)),
-            }
-        }
-        for pair in row.windows(2) {
-            let (a, b) = (pair[0], pair[1]);
-            if (a.2 <= criterion_m) != (b.2 <= criterion_m) && (b.2 - a.2).abs() > 0.0 {
-                let t = (criterion_m - a.2) / (b.2 - a.2);
-                contour.push((a.0 + t * (b.0 - a.0), a.1));
-            }
-        }
-    }
-    contour.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.total_cmp(&b.0)));
-    let chart = Chart::new("", "takeoff speed at the lip (m/s)", "pop (m/s)")
-        .with(Series::new(
-            format!("largest EFH within {criterion_m} m"),
-            within,
-            Style::Markers { color: Color::palette(2), radius: 2.6 },
-        ))
-        .with(Series::new(
-            format!("largest EFH over {criterion_m} m"),
-            over,
-            Style::Markers { color: Color::palette(1), radius: 2.6 },
-        ))
-        .with(Series::new(
-            format!("{criterion_m} m criterion contour"),
+    let values: Vec<Vec<Option<f64>>> =
+        pops.iter().map(|&p| speeds.iter().map(|&v| worst.get(&(key(v), key(p))).copied()).collect()).collect();
+    let max_efh = worst.values().copied().fold(criterion_m, f64::max);
+    let cells = Cells {
+        xs: speeds,
+        ys: pops,
+        values,
+        scale: ColorScale::criterion(0.0, criterion_m, max_efh),
+        label: "largest EFH (m)".into(),
+        missing_label: "no landing".into(),
+    };
+    let contour = cells.contour(criterion_m);
+    let mut chart = Chart::new("", "takeoff speed at the lip (m/s)", "pop (m/s)").with_cells(cells);
+    if !contour.is_empty() {
+        chart = chart.with(Series::new(
+            format!("EFH = {criterion_m} m (criterion)"),
             contour,
-            Style::Markers { color: Color::CRITERION, radius: 1.8 },
+            Style::Line { color: Color::CRITERION, width: 2.0, dash: Dash::Dashed },
         ));
+    }
     Figure::new(
-        format!("EFH over takeoff speed and pop (takeoff {takeoff_deg}°)"),
-        format!("{} landings; the largest EFH at each speed and pop over every other swept value", points.len()),
+        format!("Largest EFH over takeoff speed and pop (takeoff {takeoff_deg}°)"),
+        format!(
+            "{} landings; each cell: the largest EFH at that speed and pop over every other swept value; \
+             green within the {criterion_m} m criterion, orange to brown over it",
+            points.len()
+        ),
         vec![chart],
     )
 }

@@ -118,6 +118,7 @@ pub fn run(a: &TabletopCmdArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
             extra,
             run,
             crate::units::Display { ft: false },
+            &[(t.deck_m, "knuckle")],
         );
     }
     emit(
@@ -132,6 +133,7 @@ pub fn run(a: &TabletopCmdArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
         json!({}),
         run,
         crate::units::Display { ft: false },
+        &[(t.deck_m, "knuckle")],
     )?;
     let mut kv = KeyValues::new();
     kv.num("EFH at the knuckle, deck side", an.knuckle_efh_deck_m, 2, "m")
