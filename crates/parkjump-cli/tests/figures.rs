@@ -1,6 +1,7 @@
-//! Visual regression test: every figure parkjump draws is rendered and
-//! compared, element by element, with a reviewed reference SVG in
-//! `tests/figures/`. Numbers may differ by [`COORD_TOL_PX`]; everything else
+//! Visual regression test: every figure parkjump draws (every command's
+//! `--svg`, the folder of `reproduce`, the inline figures of `report`) is
+//! rendered and compared, element by element, with a reviewed reference SVG
+//! in `tests/figures/`. Numbers may differ by [`COORD_TOL_PX`]; everything else
 //! (elements, attributes, colours, text) must be identical.
 //!
 //! A deliberate change is blessed by regenerating the references:
@@ -17,8 +18,18 @@ use std::process::Command;
 /// `--workspace` sum in a different order).
 const COORD_TOL_PX: f64 = 0.25;
 
-/// (reference name, command); `OUT` is replaced by the SVG path.
+/// (reference name, command); `OUT` is replaced by the SVG path. A name
+/// ending in `.html` is a report: each of its inline figures is compared
+/// with `NAME-N.svg`; a name ending in `/` is a folder of figures, each
+/// compared with `NAME-FILE.svg`.
 const FIGURES: &[(&str, &[&str])] = &[
+    ("envelope", &["envelope", "design", "--map", "pop_m_s,friction", "--svg", "OUT", "--quiet"]),
+    ("reproduce/", &["reproduce", "--out", "OUT"]),
+    ("report-design.html", &["report", "design", "--out", "OUT"]),
+    (
+        "report-analyze.html",
+        &["report", "analyze", "examples/survey-tabletop.csv", "--takeoff-deg", "20", "--out", "OUT"],
+    ),
     ("design", &["design", "--svg", "OUT"]),
     ("analyze", &["analyze", "examples/survey-tabletop.csv", "--takeoff-deg", "20", "--svg", "OUT"]),
     (
@@ -210,6 +221,38 @@ fn difference(reference: &str, actual: &str) -> Option<String> {
     (r.len() != a.len()).then(|| format!("{} elements became {}", r.len(), a.len()))
 }
 
+/// The figures one command wrote to `out`, each with its reference name.
+fn figures_of(name: &str, out: &Path) -> Vec<(String, String)> {
+    let read =
+        |p: &Path| std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{name}: no figure {}: {e}", p.display()));
+    if let Some(stem) = name.strip_suffix('/') {
+        let mut files: Vec<PathBuf> = std::fs::read_dir(out)
+            .unwrap_or_else(|e| panic!("{name}: no folder: {e}"))
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|x| x == "svg"))
+            .collect();
+        files.sort();
+        assert!(!files.is_empty(), "{name}: no figures in {}", out.display());
+        return files
+            .iter()
+            .map(|p| (format!("{stem}-{}", p.file_stem().unwrap().to_string_lossy()), read(p)))
+            .collect();
+    }
+    if let Some(stem) = name.strip_suffix(".html") {
+        let html = read(out);
+        let svgs: Vec<String> = html
+            .match_indices("<svg")
+            .map(|(i, _)| {
+                let end = html[i..].find("</svg>").expect("a closed inline figure") + i + "</svg>".len();
+                html[i..end].to_string()
+            })
+            .collect();
+        assert!(!svgs.is_empty(), "{name}: no inline figure");
+        return svgs.into_iter().enumerate().map(|(i, s)| (format!("{stem}-{}", i + 1), s)).collect();
+    }
+    vec![(name.to_string(), read(out))]
+}
+
 #[test]
 fn every_figure_matches_its_reviewed_reference() {
     let bless = std::env::var_os("PARKJUMP_BLESS_FIGURES").is_some();
@@ -218,8 +261,13 @@ fn every_figure_matches_its_reviewed_reference() {
     std::fs::create_dir_all(&scratch).unwrap();
     let mut failures = Vec::new();
     for (name, args) in FIGURES {
-        let out = scratch.join(format!("{name}.svg"));
+        let out = match name {
+            n if n.ends_with('/') => scratch.join(n.trim_end_matches('/')),
+            n if n.ends_with(".html") => scratch.join(n),
+            n => scratch.join(format!("{n}.svg")),
+        };
         let _ = std::fs::remove_file(&out);
+        let _ = std::fs::remove_dir_all(&out);
         let args: Vec<String> =
             args.iter().map(|a| if *a == "OUT" { out.to_string_lossy().into_owned() } else { a.to_string() }).collect();
         let o = Command::new(env!("CARGO_BIN_EXE_parkjump"))
@@ -229,18 +277,19 @@ fn every_figure_matches_its_reviewed_reference() {
             .output()
             .unwrap();
         assert!(o.status.success(), "{name}: {}", String::from_utf8_lossy(&o.stderr));
-        let actual = std::fs::read_to_string(&out).unwrap_or_else(|e| panic!("{name}: no figure: {e}"));
-        let path = refs.join(format!("{name}.svg"));
-        if bless {
-            std::fs::create_dir_all(&refs).unwrap();
-            std::fs::write(&path, &actual).unwrap();
-            continue;
-        }
-        match std::fs::read_to_string(&path) {
-            Err(_) => failures.push(format!("{name}: no reference {}", path.display())),
-            Ok(reference) => {
-                if let Some(d) = difference(&reference, &actual) {
-                    failures.push(format!("{name}: {d} (new figure: {})", out.display()));
+        for (reference_name, actual) in figures_of(name, &out) {
+            let path = refs.join(format!("{reference_name}.svg"));
+            if bless {
+                std::fs::create_dir_all(&refs).unwrap();
+                std::fs::write(&path, &actual).unwrap();
+                continue;
+            }
+            match std::fs::read_to_string(&path) {
+                Err(_) => failures.push(format!("{reference_name}: no reference {}", path.display())),
+                Ok(reference) => {
+                    if let Some(d) = difference(&reference, &actual) {
+                        failures.push(format!("{reference_name}: {d} (new figure in {})", out.display()));
+                    }
                 }
             }
         }

@@ -23,6 +23,9 @@ const LEGEND_ROW_PX: f64 = 16.0;
 const LEGEND_RIGHT_MAX_FRACTION: f64 = 0.3;
 /// Autoscale margin on each side, as a fraction of the data span.
 const AUTOSCALE_MARGIN: f64 = 0.05;
+/// Extra margin above the data of a chart with landmarks, as a fraction of
+/// the span: room for a name over a landmark at the top (a lip).
+const MARK_HEADROOM: f64 = 0.1;
 /// Smallest drawable chart (px); smaller or non-finite sizes are raised to it.
 const MIN_WIDTH_PX: f64 = 160.0;
 const MIN_HEIGHT_PX: f64 = 120.0;
@@ -550,6 +553,7 @@ impl Chart {
         for m in self.marks.iter().filter(|m| m.x.is_finite() && m.y.is_finite()) {
             x.add(m.x);
             left.add(m.y);
+            left.headroom = true;
         }
         if let Some(((x0, x1), (y0, y1))) = self.cells.as_ref().and_then(Cells::extent) {
             x.add(x0);
@@ -932,6 +936,8 @@ struct Extent {
     pinned_zero: bool,
     /// Heat-map cells fill the plot: no autoscale margin at all.
     tight: bool,
+    /// Landmarks carry their names above them: more margin at the top.
+    headroom: bool,
 }
 
 impl Extent {
@@ -959,6 +965,7 @@ fn resolve_range(user: Option<(f64, f64)>, ext: &Extent) -> (f64, f64) {
             let m = if ext.tight { 0.0 } else { (hi - lo) * AUTOSCALE_MARGIN };
             let lo = if ext.pinned_zero && lo == 0.0 { lo } else { lo - m };
             let hi = if ext.pinned_zero && hi == 0.0 { hi } else { hi + m };
+            let hi = if ext.headroom { hi + (hi - lo) * MARK_HEADROOM } else { hi };
             (lo, hi)
         }
     }
