@@ -212,11 +212,11 @@ mod tests {
         ];
         let fields = ["mass_kg", "friction", "air_density_kg_m3", "cda_m2", "mass_kg"];
         for (c, f) in bad.iter().zip(fields) {
-            let e = c.validate().unwrap_err().to_string();
-            assert!(e.contains(f), "{e}");
+            let e = c.validate().unwrap_err();
+            assert_eq!(e.field(), Some(f), "{e}");
         }
         assert!(air_density_kg_m3(f64::NAN, 0.0).is_err());
-        assert!(air_density_kg_m3(0.0, -300.0).unwrap_err().to_string().contains("temperature_c"));
+        assert!(air_density_kg_m3(0.0, -300.0).unwrap_err().field() == Some("temperature_c"));
     }
 
     #[test]

@@ -643,17 +643,17 @@ mod tests {
         let f = |speeds: Axis| {
             sweep_flights(0.3, speeds, Axis::fixed(0.0), &axes, &table(), 1.5, &FlightOptions::default())
         };
-        assert!(f(Axis { lo: 1.0, hi: 2.0, count: 0 }).unwrap_err().to_string().contains("speed_m_s"));
+        assert!(f(Axis { lo: 1.0, hi: 2.0, count: 0 }).unwrap_err().field() == Some("speed_m_s"));
         assert!(f(Axis { lo: f64::NAN, hi: 2.0, count: 2 }).is_err());
         let mut bad = axes.clone();
         bad.mass_kg = Axis { lo: 75.0, hi: -1.0, count: 3 };
         let e = sweep_flights(0.3, Axis::fixed(10.0), Axis::fixed(0.0), &bad, &table(), 1.5, &FlightOptions::default());
-        assert!(e.unwrap_err().to_string().contains("mass_kg"));
+        assert!(e.unwrap_err().field() == Some("mass_kg"));
         let big = Axis { lo: 1.0, hi: 2.0, count: 100_000 };
         let mut many = axes.clone();
         many.cda_m2 = big;
         let e = sweep_flights(0.3, big, Axis::fixed(0.0), &many, &table(), 1.5, &FlightOptions::default());
-        assert!(e.unwrap_err().to_string().contains("number of cases"));
+        assert!(matches!(e.unwrap_err(), Error::OutOfRange { field: "number of cases", .. }));
         // A product that overflows usize is caught, not a panic.
         let mut huge = many.clone();
         huge.air_density_kg_m3 = Axis { lo: 0.9, hi: 1.0, count: 100_000 };
@@ -661,6 +661,6 @@ mod tests {
         huge.wind_x_m_s = Axis { lo: 0.0, hi: 1.0, count: 100_000 };
         huge.lift_drag_ratio = Axis { lo: 0.0, hi: 0.1, count: 100_000 };
         let e = sweep_flights(0.3, big, big, &huge, &table(), 1.5, &FlightOptions::default());
-        assert!(e.unwrap_err().to_string().contains("number of cases"));
+        assert!(matches!(e.unwrap_err(), Error::OutOfRange { field: "number of cases", .. }));
     }
 }

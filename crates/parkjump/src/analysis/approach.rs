@@ -988,11 +988,12 @@ mod tests {
             ),
         ];
         for (spec, field) in cases {
-            let e = approach_study(&spec, &ApproachOptions::default()).unwrap_err().to_string();
-            assert!(e.contains(field), "{field}: {e}");
+            // The list's length is reported as "approach_lengths_m (count)".
+            let e = approach_study(&spec, &ApproachOptions::default()).unwrap_err();
+            assert!(e.field().is_some_and(|f| f.starts_with(field)), "{field}: {e}");
         }
         let bad = ApproachOptions { length_tol_m: 0.0, ..ApproachOptions::default() };
-        assert!(approach_study(&base, &bad).unwrap_err().to_string().contains("length_tol_m"));
+        assert!(approach_study(&base, &bad).unwrap_err().field() == Some("length_tol_m"));
         let g = paper_geometry(f64::NAN, 15.0);
         assert!(approach_point(&g, &paper_tabletop(), &Conditions::default(), &Default::default()).is_err());
     }

@@ -565,11 +565,12 @@ mod tests {
             ),
         ];
         for (s, field) in cases {
-            let e = inversion(&s).unwrap_err().to_string();
-            assert!(e.contains(field), "{field}: {e}");
+            let e = inversion(&s).unwrap_err();
+            assert_eq!(e.field(), Some(field), "{field}: {e}");
         }
         // The message carries the value.
-        assert!(inversion(&InversionSpec { takeoff_radius_m: -8.0, ..ok }).unwrap_err().to_string().contains("-8"));
+        let e = inversion(&InversionSpec { takeoff_radius_m: -8.0, ..ok }).unwrap_err();
+        assert!(matches!(e, Error::OutOfRange { value, .. } if value == -8.0), "{e}");
     }
 
     /// Points every 0.1 m on the last `arc_x_m` (horizontal) of an arc of
@@ -609,7 +610,7 @@ mod tests {
         // Errors: outside the survey, too short a stretch.
         assert!(matches!(takeoff_radius_from_profile(&p, lip, 10.0), Err(Error::OutsideProfile { .. })));
         assert!(matches!(takeoff_radius_from_profile(&p, lip, 0.15), Err(Error::TooFewPoints { .. })));
-        assert!(takeoff_radius_from_profile(&p, f64::NAN, 3.0).unwrap_err().to_string().contains("lip_x_m"));
+        assert!(takeoff_radius_from_profile(&p, f64::NAN, 3.0).unwrap_err().field() == Some("lip_x_m"));
     }
 
     #[test]
@@ -675,8 +676,8 @@ mod tests {
             assert!(l > straight - half_window && l < straight + 0.05, "{straight} m, ±{half_window} m window: {l}");
         }
         // Bad input.
-        assert!(straight_length_before_lip_m(&p, f64::NAN, 0.01).unwrap_err().to_string().contains("lip_x_m"));
-        assert!(straight_length_before_lip_m(&p, lip, 0.0).unwrap_err().to_string().contains("curvature_tol"));
+        assert!(straight_length_before_lip_m(&p, f64::NAN, 0.01).unwrap_err().field() == Some("lip_x_m"));
+        assert!(straight_length_before_lip_m(&p, lip, 0.0).unwrap_err().field() == Some("curvature_tol_per_m"));
         assert!(matches!(straight_length_before_lip_m(&p, lip + 5.0, 0.01), Err(Error::OutsideProfile { .. })));
     }
 

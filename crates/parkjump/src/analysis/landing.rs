@@ -1333,7 +1333,7 @@ mod tests {
         assert!(run(0.35, 0.0, 0.2, 10.0, &LandingOptions { max_iterations: 0, ..o }).is_err());
         assert!(run(0.35, 0.0, 0.2, 10.0, &LandingOptions { max_takeoff_speed_m_s: f64::NAN, ..o }).is_err());
         let e = efh_profile(&p, 0.35, 0.0, &Conditions { mass_kg: -1.0, ..c }, 0.2, 10.0, &o).unwrap_err();
-        assert!(e.to_string().contains("mass_kg"), "{e}");
+        assert_eq!(e.field(), Some("mass_kg"), "{e}");
         // The lip inside the snow.
         let high = PiecewiseBuilder::new(0.0, 1.0, 0.0).line(10.0).build().unwrap();
         assert!(matches!(efh_profile(&high, 0.35, 0.0, &c, 0.2, 5.0, &o), Err(Error::LipInsideLandingSurface { .. })));

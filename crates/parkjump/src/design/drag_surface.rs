@@ -939,7 +939,7 @@ mod tests {
         let e = err_of(&with(base(25.0, 0.0, 40.0, -10.0)));
         assert!(matches!(e, Error::OutOfRange { value, .. } if value == 0.0), "{e}");
         let e = err_of(&with(base(25.0, -1.0, 40.0, -10.0)));
-        assert!(e.to_string().contains("-1"), "{e}");
+        assert!(matches!(e, Error::OutOfRange { value, .. } if value == -1.0), "{e}");
         let e = err_of(&with(base(25.0, f64::NAN, 40.0, -10.0)));
         assert!(matches!(e, Error::NotFinite { .. }), "{e}");
         let e = err_of(&with(base(25.0, 1.0, 40.0, f64::NAN)));
@@ -947,7 +947,7 @@ mod tests {
         let e = err_of(&with(base(f64::NAN, 1.0, 40.0, -10.0)));
         assert!(matches!(e, Error::NotFinite { field: "takeoff_angle_rad", .. }), "{e}");
         let e = err_of(&with(base(70.0, 1.0, 40.0, -10.0)));
-        assert!(e.to_string().contains("70.000°"), "{e}");
+        assert!(matches!(e, Error::OutOfRange { field: "takeoff_angle_rad", value, .. } if value == deg(70.0)), "{e}");
         // Above the ramp line (y = 30 tan 25° = 13.99 m).
         let e = err_of(&with(base(25.0, 1.0, 30.0, 20.0)));
         match e {
@@ -979,9 +979,9 @@ mod tests {
             conditions: Conditions { mass_kg: 0.0, ..Conditions::default() },
             ..fig9_drag()
         });
-        assert!(e.to_string().contains("mass_kg"), "{e}");
+        assert_eq!(e.field(), Some("mass_kg"), "{e}");
         let bad = DragSurfaceOptions { shooting_tol: f64::NAN, ..DragSurfaceOptions::default() };
-        assert!(constant_efh_surface_with_drag(&fig9_drag(), &bad).unwrap_err().to_string().contains("shooting_tol"));
+        assert!(constant_efh_surface_with_drag(&fig9_drag(), &bad).unwrap_err().field() == Some("shooting_tol"));
         // Every loop is bounded: the step cap and the shot cap are errors.
         let few = DragSurfaceOptions {
             ode: OdeOptions { max_steps: 5, ..DragSurfaceOptions::default().ode },

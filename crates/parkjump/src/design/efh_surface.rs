@@ -747,7 +747,7 @@ pub(crate) mod tests {
         let e = err_of(EfhSurfaceSpec { efh: EfhTarget::Constant(0.0), ..fig9() });
         assert!(matches!(e, Error::OutOfRange { value, .. } if value == 0.0), "{e}");
         let e = err_of(EfhSurfaceSpec { efh: EfhTarget::Constant(-1.0), ..fig9() });
-        assert!(e.to_string().contains("-1"), "{e}");
+        assert!(matches!(e, Error::OutOfRange { value, .. } if value == -1.0), "{e}");
         // E(30, −6) at 25° is 19.7 m: h = 25 m cannot be met.
         let e = err_of(spec(25.0, 25.0, 30.0, -6.0));
         match e {
@@ -786,9 +786,9 @@ pub(crate) mod tests {
         let e = err_of(EfhSurfaceSpec { efh: EfhTarget::Table(vec![]), ..fig9() });
         assert!(matches!(e, Error::InvalidProfile { .. }), "{e}");
         let e = err_of(EfhSurfaceSpec { efh: EfhTarget::Table(vec![(5.0, 1.0), (5.0, 1.2)]), ..fig9() });
-        assert!(e.to_string().contains("knot 2"), "{e}");
+        assert!(matches!(e, Error::OutOfRange { field: "EFH table x_m", value, .. } if value == 5.0), "{e}");
         let e = err_of(EfhSurfaceSpec { efh: EfhTarget::Table(vec![(5.0, 1.0), (9.0, -0.5)]), ..fig9() });
-        assert!(e.to_string().contains("-0.5"), "{e}");
+        assert!(matches!(e, Error::OutOfRange { field: "EFH table h_m", value, .. } if value == -0.5), "{e}");
         // On the limit curve to within the edge margin: refused, not integrated through.
         let th = deg(25.0);
         let e_max = energy_height_m(30.0, -6.0, th.tan(), th.cos().powi(2));

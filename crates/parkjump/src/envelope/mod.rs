@@ -223,11 +223,11 @@ mod tests {
         };
         let mut s = Space::paper();
         s.rider_height_m = Axis { lo: 0.5, hi: 4.0, count: 2 };
-        assert!(run(&s, &[]).unwrap_err().to_string().contains("rider_height_m"));
+        assert!(run(&s, &[]).unwrap_err().field() == Some("rider_height_m"));
         let mut s = Space::paper();
         s.approach_length_m = Some(Axis { lo: 50.0, hi: 150.0, count: 3 });
         // Longer than the approach modelled (the jump was built for 100 m).
-        assert!(run(&s, &[]).unwrap_err().to_string().contains("approach_length_m"));
+        assert!(run(&s, &[]).unwrap_err().field() == Some("approach_length_m"));
         let s = Space::paper();
         let same = [MapSpec { x: Parameter::PopMS, y: Parameter::PopMS }];
         assert!(run(&s, &same).is_err());

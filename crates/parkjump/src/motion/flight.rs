@@ -493,8 +493,8 @@ mod tests {
         assert!(matches!(fly(&l, &Conditions::default(), &above, &o), Err(Error::StartsBelowSurface { .. })));
         let quick = FlightOptions { max_flight_time_s: 0.1, ..o };
         let e = fly(&l, &Conditions::default(), &tabletop(), &quick).unwrap_err();
-        assert!(e.to_string().contains("0.1 s"), "{e}");
+        assert!(matches!(e, Error::NoLanding { limit_s } if limit_s == 0.1), "{e}");
         let bad = Launch { speed_m_s: f64::NAN, ..l };
-        assert!(fly(&bad, &Conditions::default(), &tabletop(), &o).unwrap_err().to_string().contains("speed_m_s"));
+        assert!(fly(&bad, &Conditions::default(), &tabletop(), &o).unwrap_err().field() == Some("speed_m_s"));
     }
 }

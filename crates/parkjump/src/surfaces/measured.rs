@@ -702,19 +702,11 @@ impl Profile for MeasuredProfile {
 
     fn eval(&self, x_m: f64) -> SurfacePoint {
         let n = self.node_x_m.len();
-        let tangent = |end: usize, piece: usize| {
-            let at = self.eval_piece(piece, self.node_x_m[end]);
-            SurfacePoint { y_m: at.y_m + at.slope * (x_m - self.node_x_m[end]), slope: at.slope, curvature_per_m: 0.0 }
-        };
-        if x_m < self.node_x_m[0] {
-            return tangent(0, 0);
-        }
-        if x_m > self.node_x_m[n - 1] {
-            return tangent(n - 1, n - 2);
-        }
-        // First station > x, minus one; NaN gives 0 and evaluates to NaN.
-        let i = self.node_x_m.partition_point(|&s| s <= x_m).saturating_sub(1).min(n - 2);
-        self.eval_piece(i, x_m)
+        super::with_end_tangents(x_m, self.node_x_m[0], self.node_x_m[n - 1], |x| {
+            // First station > x, minus one; NaN gives 0 and evaluates to NaN.
+            let i = self.node_x_m.partition_point(|&s| s <= x).saturating_sub(1).min(n - 2);
+            self.eval_piece(i, x)
+        })
     }
 
     fn breakpoints_m(&self) -> Vec<f64> {

@@ -89,7 +89,8 @@ pub trait Profile: Send + Sync + std::fmt::Debug {
 
 /// A profile evaluated by `inside` on [a, b] and continued beyond its ends
 /// along the tangent line there (the [`Profile`] convention), curvature 0
-/// outside: the one end-tangent extension of the computed surfaces.
+/// outside: the one end-tangent extension of every surface (piecewise,
+/// measured and computed).
 pub(crate) fn with_end_tangents(x_m: f64, a: f64, b: f64, inside: impl Fn(f64) -> SurfacePoint) -> SurfacePoint {
     let end = if x_m < a {
         a

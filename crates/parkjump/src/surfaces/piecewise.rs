@@ -245,13 +245,7 @@ impl Profile for Piecewise {
         self.segments[self.segments.len() - 1].x1()
     }
     fn eval(&self, x_m: f64) -> SurfacePoint {
-        let (a, b) = (self.x_start_m(), self.x_end_m());
-        if x_m < a || x_m > b {
-            let e = if x_m < a { a } else { b };
-            let p = self.eval(e);
-            return SurfacePoint { y_m: p.y_m + p.slope * (x_m - e), slope: p.slope, curvature_per_m: 0.0 };
-        }
-        self.segments[self.index(x_m)].eval(x_m)
+        super::with_end_tangents(x_m, self.x_start_m(), self.x_end_m(), |x| self.segments[self.index(x)].eval(x))
     }
     fn breakpoints_m(&self) -> Vec<f64> {
         self.segments.iter().skip(1).map(Segment::x0).collect()
