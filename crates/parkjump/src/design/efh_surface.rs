@@ -326,28 +326,50 @@ fn tangent_argument(x: f64, y: f64, h: f64, tan_t: f64, cos2_t: f64) -> f64 {
     impact::path_angle_through_rad(x, y, tan_t) + efh_ratio(x, y, h, tan_t, cos2_t).sqrt().asin()
 }
 
-/// Eq. 20 slope; the argument is kept short of ±π/2 so trial stages stay finite.
-fn eq20_slope(x: f64, y: f64, h: f64, tan_t: f64, cos2_t: f64) -> f64 {
-    slope_of(tangent_argument(x, y, h, tan_t, cos2_t))
+/// Eq. 20 at one point of a solution, each part computed once: the
+/// surface's slope and curvature need E, h/E and the tangent argument A,
+/// and evaluating the curvature through the slope, [`efh_ratio`] and
+/// [`energy_height_m`] separately repeated the arctangent, the arcsine and
+/// the energy height (the design's hottest function). Same arithmetic, same bits.
+struct Eq20Point {
+    /// x floored at [`X_LIP_MIN_M`], m.
+    x: f64,
+    y: f64,
+    h: f64,
+    /// E(x, y), m.
+    e: f64,
+    /// h/E clamped to [0, 1] (E ≤ 0 counts as 1).
+    r: f64,
+    /// The tangent argument A = θ_J + asin √(h/E), rad.
+    a: f64,
+    /// y' = tan A, with A kept short of ±π/2.
+    slope: f64,
 }
 
-/// dA/dx along a solution of Eq. 20 (A the tangent argument), 1/m, with
-/// `h_slope` = dh/dx. y'' = (1 + y'²) dA/dx and κ = cos A · dA/dx.
-fn tangent_argument_rate(x: f64, y: f64, h: f64, h_slope: f64, tan_t: f64, cos2_t: f64) -> f64 {
-    let x = x.max(X_LIP_MIN_M);
-    let f = eq20_slope(x, y, h, tan_t, cos2_t);
-    let u = 2.0 * y / x - tan_t;
-    let du = 2.0 * (f - y / x) / x;
-    let dphi = du / (1.0 + u * u);
-    let d = (x * tan_t - y).max(RAMP_LINE_MARGIN_M);
-    let dd = tan_t - f;
-    let e = energy_height_m(x, y, tan_t, cos2_t);
-    let de = (2.0 * x * d - x * x * dd) / (4.0 * cos2_t * d * d) - f;
-    let r = efh_ratio(x, y, h, tan_t, cos2_t);
-    let dr = (h_slope * e - h * de) / (e * e);
-    // dψ/dr = 1/(2√r √(1−r)); floors keep it finite at the (excluded) limits.
-    let dpsi = dr / (2.0 * r.max(f64::MIN_POSITIVE).sqrt() * (1.0 - r).max(f64::EPSILON).sqrt());
-    dphi + dpsi
+impl Eq20Point {
+    fn at(x: f64, y: f64, h: f64, tan_t: f64, cos2_t: f64) -> Self {
+        let x = x.max(X_LIP_MIN_M);
+        let e = energy_height_m(x, y, tan_t, cos2_t);
+        let r = if e > 0.0 { (h / e).clamp(0.0, 1.0) } else { 1.0 };
+        let a = impact::path_angle_through_rad(x, y, tan_t) + r.sqrt().asin();
+        Self { x, y, h, e, r, a, slope: slope_of(a) }
+    }
+
+    /// dA/dx along a solution of Eq. 20, 1/m, with `h_slope` = dh/dx.
+    /// y'' = (1 + y'²) dA/dx and κ = cos A · dA/dx.
+    fn argument_rate(&self, h_slope: f64, tan_t: f64, cos2_t: f64) -> f64 {
+        let Self { x, y, h, e, r, slope: f, .. } = *self;
+        let u = 2.0 * y / x - tan_t;
+        let du = 2.0 * (f - y / x) / x;
+        let dphi = du / (1.0 + u * u);
+        let d = (x * tan_t - y).max(RAMP_LINE_MARGIN_M);
+        let dd = tan_t - f;
+        let de = (2.0 * x * d - x * x * dd) / (4.0 * cos2_t * d * d) - f;
+        let dr = (h_slope * e - h * de) / (e * e);
+        // dψ/dr = 1/(2√r √(1−r)); floors keep it finite at the (excluded) limits.
+        let dpsi = dr / (2.0 * r.max(f64::MIN_POSITIVE).sqrt() * (1.0 - r).max(f64::EPSILON).sqrt());
+        dphi + dpsi
+    }
 }
 
 /// Designs a constant-EFH landing surface: integrates Eq. 20 backward from
@@ -460,9 +482,9 @@ impl SurfaceKind for DragFree {
     fn point(&self, step: &Step, x: f64) -> SurfacePoint {
         let y = step.height_m(x);
         let (h, dh) = self.spec.efh.value_and_slope(x);
-        let a = tangent_argument(x, y, h, self.tan_t, self.cos2_t);
-        let curvature = a.cos() * tangent_argument_rate(x, y, h, dh, self.tan_t, self.cos2_t);
-        SurfacePoint { y_m: y, slope: slope_of(a), curvature_per_m: curvature }
+        let p = Eq20Point::at(x, y, h, self.tan_t, self.cos2_t);
+        let curvature = p.a.cos() * p.argument_rate(dh, self.tan_t, self.cos2_t);
+        SurfacePoint { y_m: y, slope: p.slope, curvature_per_m: curvature }
     }
     /// Eq. 13 inverted, with the spec's g.
     fn takeoff_speed_through_m_s(&self, x_m: f64, y_m: f64) -> Option<f64> {
@@ -838,5 +860,14 @@ pub(crate) mod tests {
         // Arc length exceeds the chord.
         let chord = (40.0 - s.edge_x_m()).hypot(-10.0 - s.edge_y_m());
         assert!(s.arc_length_m(s.edge_x_m(), 40.0) > chord);
+        // The height-only path (no Eq. 20 slope) is the height of `eval`, to the bit,
+        // inside, at the ends and outside; and so through a joined, shifted profile.
+        let mut j = crate::surfaces::JoinedProfile::new();
+        j.push(s.edge_x_m() + 3.0, 43.0, 3.0, -2.0, std::sync::Arc::new(s.clone()));
+        for i in -20..=900 {
+            let x = s.edge_x_m() + 0.05 * i as f64;
+            assert_eq!(s.height_m(x), s.eval(x).y_m, "x = {x}");
+            assert_eq!(j.height_m(x + 3.0), j.eval(x + 3.0).y_m, "x = {x}");
+        }
     }
 }

@@ -276,6 +276,17 @@ impl<K: SurfaceKind> Profile for ConstantEfhSurface<K> {
         let (a, b) = (self.extent.edge_x_m, self.extent.end_x_m);
         crate::surfaces::with_end_tangents(x_m, a, b, |x| self.kind.point(self.step(x), x))
     }
+    /// The step's polynomial alone inside the extent (no slope or
+    /// curvature, which for Eq. 20 cost an arctangent, an arcsine and a
+    /// tangent): flights and snow integrals ask only for heights. Every
+    /// kind's `point` takes its height from the same polynomial.
+    fn height_m(&self, x_m: f64) -> f64 {
+        if (self.extent.edge_x_m..=self.extent.end_x_m).contains(&x_m) {
+            self.step(x_m).height_m(x_m)
+        } else {
+            self.eval(x_m).y_m
+        }
+    }
     /// The knots of an EFH table h(x) inside the extent (where dh/dx jumps).
     fn breakpoints_m(&self) -> Vec<f64> {
         let (a, b) = (self.extent.edge_x_m, self.extent.end_x_m);

@@ -15,7 +15,7 @@
 
 use super::spec::Parent;
 use crate::error::{Error, Result};
-use crate::numerics::quadrature::simpson;
+use crate::numerics::quadrature::simpson_pair;
 use crate::surfaces::{JoinedProfile, Profile};
 use serde::Serialize;
 
@@ -203,8 +203,16 @@ impl Outline<'_> {
         let knots = self.knots();
         let (mut area_m2, mut volume_m3) = (0.0, 0.0);
         for w in knots.windows(2) {
-            area_m2 += simpson(|x| self.depth_m(x), w[0], w[1]);
-            volume_m3 += simpson(|x| self.depth_m(x) * self.width_m(x), w[0], w[1]);
+            let (a, v) = simpson_pair(
+                |x| {
+                    let d = self.depth_m(x);
+                    (d, d * self.width_m(x))
+                },
+                w[0],
+                w[1],
+            );
+            area_m2 += a;
+            volume_m3 += v;
         }
         let n = DEPTH_SAMPLES_PER_PIECE;
         let depths: Vec<(f64, f64)> = knots

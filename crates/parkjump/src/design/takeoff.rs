@@ -143,15 +143,26 @@ pub struct LeftSnow {
     pub speed_m_s: f64,
 }
 
-/// The design rider's run to the lip.
+/// The design rider's run to the lip. The transition's peaks are measured
+/// only when asked for ([`LipRun::peaks_g`]): the takeoff-length search
+/// slides about ten times and needs only the lip speed, and each peak
+/// search samples the slide 800 times.
 struct LipRun {
     speed_m_s: f64,
-    /// Peak N/(mg) in the transition.
-    peak_normal_g: f64,
-    /// Peak radial acceleration v²κ/g in the transition.
-    peak_radial_g: f64,
+    /// The slide phases (one, unless the rider left the snow before the lip).
+    slides: Vec<Slide>,
     /// Where the rider first left the snow before the lip, if anywhere.
     left_snow: Option<LeftSnow>,
+}
+
+impl LipRun {
+    /// Peak N/(mg) and peak radial acceleration v²κ/g in the transition.
+    ///
+    /// # Errors
+    /// As [`transition_peaks_g`].
+    fn peaks_g(&self, t: &Takeoff) -> Result<(f64, f64)> {
+        transition_peaks_g(&self.slides.iter().collect::<Vec<_>>(), t)
+    }
 }
 
 /// Slides the design rider to the lip. A rider who leaves the snow before
@@ -164,8 +175,7 @@ fn lip_run(spec: &JumpSpec, t: &Takeoff) -> Result<LipRun> {
     let c = spec.design_conditions();
     let s = slide(&t.profile, 0.0, 0.0, &c, &SlideOptions::default())?;
     if s.end == SlideEnd::ReachedEnd {
-        let (peak_normal_g, peak_radial_g) = transition_peaks_g(&[&s], t)?;
-        return Ok(LipRun { speed_m_s: s.end_speed_m_s(), peak_normal_g, peak_radial_g, left_snow: None });
+        return Ok(LipRun { speed_m_s: s.end_speed_m_s(), slides: vec![s], left_snow: None });
     }
     let left = LeftSnow { x_m: s.last.x_m, before_lip_m: t.lip.0 - s.last.x_m, speed_m_s: s.last.speed_m_s };
     if spec.design_speed_override_m_s.is_none() {
@@ -176,11 +186,10 @@ fn lip_run(spec: &JumpSpec, t: &Takeoff) -> Result<LipRun> {
         });
     }
     let r = ride(&t.profile, 0.0, 0.0, &c, &SlideOptions::default(), &FlightOptions::default())?;
-    let slides: Vec<&Slide> =
-        r.phases.iter().filter_map(|p| if let Phase::Slide(s) = p { Some(s) } else { None }).collect();
+    let slides: Vec<Slide> =
+        r.phases.into_iter().filter_map(|p| if let Phase::Slide(s) = p { Some(s) } else { None }).collect();
     let last = slides.last().map_or(0.0, |s| s.end_speed_m_s());
-    let (peak_normal_g, peak_radial_g) = transition_peaks_g(&slides, t)?;
-    Ok(LipRun { speed_m_s: last, peak_normal_g, peak_radial_g, left_snow: Some(left) })
+    Ok(LipRun { speed_m_s: last, slides, left_snow: Some(left) })
 }
 
 /// Peak N/(mg) and peak v²κ/g over the transition and takeoff, from the
@@ -247,10 +256,14 @@ fn settle_transition(spec: &JumpSpec, theta: f64, length: f64, radius: &mut f64)
             TransitionSpec::Circular { .. } => return Ok((t, run)),
             // N/mg ≈ cosα + v²/(gR): scale R by the excess of the radial part.
             TransitionSpec::ClothoidCircleClothoid { max_normal_accel_g: n } => {
-                (run.peak_normal_g, n, (run.peak_normal_g - 1.0).max(MIN_RADIAL_G) / (n - 1.0))
+                let (normal, _) = run.peaks_g(&t)?;
+                (normal, n, (normal - 1.0).max(MIN_RADIAL_G) / (n - 1.0))
             }
             // v²/(gR) with v nearly independent of R: scale R by the excess.
-            TransitionSpec::CircularRadialLimit { max_radial_g: n } => (run.peak_radial_g, n, run.peak_radial_g / n),
+            TransitionSpec::CircularRadialLimit { max_radial_g: n } => {
+                let (_, radial) = run.peaks_g(&t)?;
+                (radial, n, radial / n)
+            }
         };
         if value <= limit * (1.0 + RADIUS_OVER_LIMIT_TOL) && value >= limit * (1.0 - RADIUS_UNDER_LIMIT_TOL) {
             return Ok((t, run));
@@ -299,7 +312,8 @@ pub(crate) fn size_takeoff(spec: &JumpSpec, theta: f64) -> Result<SizedTakeoff> 
     };
     let (takeoff, run) = settle_transition(spec, theta, length, &mut radius)?;
     let design_speed_m_s = spec.design_speed_override_m_s.unwrap_or(run.speed_m_s);
-    Ok(SizedTakeoff { takeoff, design_speed_m_s, peak_normal_g: run.peak_normal_g, left_snow: run.left_snow })
+    let (peak_normal_g, _) = run.peaks_g(&takeoff)?;
+    Ok(SizedTakeoff { takeoff, design_speed_m_s, peak_normal_g, left_snow: run.left_snow })
 }
 
 /// The approach length whose start stands `start_height_m` above the lip

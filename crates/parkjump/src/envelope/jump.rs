@@ -33,6 +33,9 @@ impl Profile for Window {
     fn eval(&self, x_m: f64) -> SurfacePoint {
         self.base.eval(x_m)
     }
+    fn height_m(&self, x_m: f64) -> f64 {
+        self.base.height_m(x_m)
+    }
     fn breakpoints_m(&self) -> Vec<f64> {
         let mut b: Vec<f64> = Vec::new();
         let s = self.base.x_start_m();

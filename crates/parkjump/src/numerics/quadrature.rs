@@ -54,6 +54,28 @@ pub(crate) fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
     s * h / 3.0
 }
 
+/// [`simpson`] of two integrands that share their costly part, each node
+/// evaluated once: `f(x)` returns both values (the snow depth and depth ×
+/// width). The same panels and the same arithmetic as two calls of
+/// [`simpson`], so the same bits, for half the evaluations.
+pub(crate) fn simpson_pair(f: impl Fn(f64) -> (f64, f64), a: f64, b: f64) -> (f64, f64) {
+    if b <= a {
+        return (0.0, 0.0);
+    }
+    let n = (((b - a) * SIMPSON_PANELS_PER_UNIT).ceil() as usize).clamp(2, SIMPSON_MAX_PANELS);
+    let n = n + n % 2;
+    let h = (b - a) / n as f64;
+    let (fa, fb) = (f(a), f(b));
+    let (mut s0, mut s1) = (fa.0 + fb.0, fa.1 + fb.1);
+    for i in 1..n {
+        let w = if i % 2 == 1 { 4.0 } else { 2.0 };
+        let v = f(a + h * i as f64);
+        s0 += v.0 * w;
+        s1 += v.1 * w;
+    }
+    (s0 * h / 3.0, s1 * h / 3.0)
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
@@ -71,5 +93,15 @@ mod tests {
         let v = super::simpson(|x| x * x * x - x, 0.0, 2.0);
         assert!((v - 2.0).abs() < 1e-12, "{v}");
         assert_eq!(super::simpson(|x| x, 1.0, 1.0), 0.0);
+    }
+
+    #[test]
+    fn simpson_pair_is_two_simpsons_to_the_bit() {
+        let (f, g) = (|x: f64| (x * 3.0).sin().abs(), |x: f64| x.exp() * (x - 1.3).abs());
+        let (a, b) = (0.2, 7.31);
+        let (p, q) = super::simpson_pair(|x| (f(x), g(x)), a, b);
+        assert_eq!(p, super::simpson(f, a, b));
+        assert_eq!(q, super::simpson(g, a, b));
+        assert_eq!(super::simpson_pair(|x| (x, x), 1.0, 1.0), (0.0, 0.0));
     }
 }

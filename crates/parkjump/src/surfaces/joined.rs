@@ -96,6 +96,10 @@ impl Profile for JoinedProfile {
         s.y_m += p.dy;
         s
     }
+    fn height_m(&self, x: f64) -> f64 {
+        let p = self.part(x);
+        p.profile.height_m(x - p.dx) + p.dy
+    }
     fn breakpoints_m(&self) -> Vec<f64> {
         let mut out = Vec::new();
         for (i, p) in self.parts.iter().enumerate() {

@@ -113,6 +113,9 @@ impl<P: Profile + ?Sized> Profile for &P {
     fn eval(&self, x_m: f64) -> SurfacePoint {
         (**self).eval(x_m)
     }
+    fn height_m(&self, x_m: f64) -> f64 {
+        (**self).height_m(x_m)
+    }
     fn breakpoints_m(&self) -> Vec<f64> {
         (**self).breakpoints_m()
     }
@@ -130,6 +133,9 @@ impl<P: Profile + ?Sized> Profile for Box<P> {
     }
     fn eval(&self, x_m: f64) -> SurfacePoint {
         (**self).eval(x_m)
+    }
+    fn height_m(&self, x_m: f64) -> f64 {
+        (**self).height_m(x_m)
     }
     fn breakpoints_m(&self) -> Vec<f64> {
         (**self).breakpoints_m()

@@ -240,6 +240,12 @@ impl<P: Profile> Profile for OffsetProfile<P> {
         }
         self.best(x_m).0
     }
+    fn height_m(&self, x_m: f64) -> f64 {
+        if self.height_m == 0.0 {
+            return self.base.height_m(x_m);
+        }
+        self.best(x_m).0.y_m
+    }
     fn breakpoints_m(&self) -> Vec<f64> {
         let mut out: Vec<f64> = self
             .pieces

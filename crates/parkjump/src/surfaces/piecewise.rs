@@ -163,6 +163,23 @@ impl Segment {
             }
         }
     }
+    /// Height alone (no slope division, no clothoid tangent), m: the same
+    /// arithmetic as [`Self::eval`]'s `y_m`.
+    fn height_m(&self, x: f64) -> f64 {
+        match self {
+            Segment::Line { x0, y0, slope, .. } => y0 + slope * (x - x0),
+            Segment::Arc { xc, yc, radius, concave_up, .. } => {
+                let dx = x - xc;
+                let root = (radius * radius - dx * dx).max(0.0).sqrt();
+                if *concave_up {
+                    yc - root
+                } else {
+                    yc + root
+                }
+            }
+            Segment::Clothoid(_) => self.eval(x).y_m,
+        }
+    }
     /// Arc length from the segment's start to x, m.
     fn arc_length_to(&self, x: f64) -> f64 {
         match self {
@@ -246,6 +263,12 @@ impl Profile for Piecewise {
     }
     fn eval(&self, x_m: f64) -> SurfacePoint {
         super::with_end_tangents(x_m, self.x_start_m(), self.x_end_m(), |x| self.segments[self.index(x)].eval(x))
+    }
+    fn height_m(&self, x_m: f64) -> f64 {
+        if x_m < self.x_start_m() || x_m > self.x_end_m() {
+            return self.eval(x_m).y_m;
+        }
+        self.segments[self.index(x_m)].height_m(x_m)
     }
     fn breakpoints_m(&self) -> Vec<f64> {
         self.segments.iter().skip(1).map(Segment::x0).collect()
