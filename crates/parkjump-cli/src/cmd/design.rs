@@ -763,6 +763,21 @@ pub fn run_compare(a: &CompareArgs, rider: &RiderArgs, run: &mut Run) -> anyhow:
             )
             .line("tabletop", c.rows.iter().map(|r| (r.x_from_lip_m, r.efh_tabletop_m)).collect(), Color::palette(3))
             .hline(a.criterion_m, format!("{} m criterion", a.criterion_m), Color::CRITERION);
+        // Landmarks: the tabletop's knuckle (where its EFH drops, landing side) and the design landing.
+        let after_knuckle = c.rows.iter().find(|r| r.x_from_lip_m >= a.deck_m);
+        // The constant-EFH jump's EFH at x (the nearest row; NaN leaves the mark out).
+        let efh_at = |x: f64| {
+            c.rows
+                .iter()
+                .min_by(|p, q| (p.x_from_lip_m - x).abs().total_cmp(&(q.x_from_lip_m - x).abs()))
+                .and_then(|r| r.efh_constant_m)
+                .unwrap_or(f64::NAN)
+        };
+        let chart = match after_knuckle {
+            Some(r) => chart.mark(a.deck_m, r.efh_tabletop_m, "tabletop knuckle"),
+            None => chart,
+        }
+        .mark(d.jump_length_m, efh_at(d.jump_length_m), "design landing");
         let fig = Figure::new(
             "Constant-EFH jump vs tabletop on the same slope (Fig. 11)",
             format!(
@@ -889,8 +904,12 @@ pub fn build_sheet_html(dz: &Designed, a: &DesignArgs) -> anyhow::Result<String>
     let ground: Vec<(f64, f64)> = xs.iter().map(|&x| (x * k, d.ground_y_m(x) * k)).collect();
     let surface: Vec<(f64, f64)> =
         xs.iter().map(|&x| (x * k, d.surface.height_m(x).max(d.ground_y_m(x)) * k)).collect();
-    let stakes: Vec<(f64, f64)> =
-        sheet.iter().filter(|r| r.landmarks.is_empty()).map(|r| (r.x_m * k, r.ground_y_m * k)).collect();
+    // Each stake as a post from the ground up to the finished surface: its height is the snow to build there.
+    let stakes: Vec<(f64, f64)> = sheet
+        .iter()
+        .filter(|r| r.landmarks.is_empty())
+        .flat_map(|r| [(r.x_m * k, r.ground_y_m * k), (r.x_m * k, r.surface_y_m * k), (f64::NAN, f64::NAN)])
+        .collect();
     let marks: Vec<(f64, f64, &str)> = sheet
         .iter()
         .filter_map(|r| {
@@ -902,9 +921,9 @@ pub fn build_sheet_html(dz: &Designed, a: &DesignArgs) -> anyhow::Result<String>
         .with(Series::line("parent ground", ground, Color(140, 90, 40)))
         .line("finished snow surface", surface, Color::palette(0))
         .with(Series::new(
-            "stakes (on the ground)",
+            "stakes (ground to finished surface)",
             stakes,
-            parkjump_plot::Style::Markers { color: Color::palette(6), radius: 1.6 },
+            parkjump_plot::Style::Line { color: Color::palette(6), width: 0.7, dash: Dash::Solid },
         ))
         .with_equal_aspect();
     let side = marks.into_iter().fold(side, |c, (x, y, name)| c.mark(x, y, name));

@@ -403,7 +403,7 @@ table { border-collapse: collapse; width: 100%; margin: 2mm 0; font-size: 8.5pt;
 thead { display: table-header-group; }
 tr { break-inside: avoid; page-break-inside: avoid; }
 th, td { border: 0.25mm solid #999; padding: 0.8mm 1.2mm; text-align: left; vertical-align: top;
-         overflow-wrap: break-word; }
+         overflow-wrap: anywhere; }
 td.nowrap { white-space: nowrap; }
 td.num, th.num { text-align: right; font-variant-numeric: tabular-nums; }
 td.num { white-space: nowrap; }
@@ -590,7 +590,21 @@ fn inputs_table(v: &Value) -> String {
             Value::Null => {}
             Value::String(s) => out.push((prefix.into(), s.clone())),
             Value::Number(n) => out.push((prefix.into(), n.as_f64().map_or(n.to_string(), number))),
+            Value::Array(items) => out.push((prefix.into(), items.iter().map(plain).collect::<Vec<_>>().join("; "))),
             other => out.push((prefix.into(), other.to_string())),
+        }
+    }
+    /// A value as words for paper: an object as `key value, …`, numbers rounded
+    /// (a JSON array of objects is one unbreakable word a page cannot hold).
+    fn plain(v: &Value) -> String {
+        match v {
+            Value::Object(m) => {
+                m.iter().map(|(k, x)| format!("{} {}", k.replace('_', " "), plain(x))).collect::<Vec<_>>().join(", ")
+            }
+            Value::Array(items) => items.iter().map(plain).collect::<Vec<_>>().join(", "),
+            Value::Number(n) => n.as_f64().map_or(n.to_string(), number),
+            Value::String(s) => s.clone(),
+            other => other.to_string(),
         }
     }
     let mut rows = Vec::new();
