@@ -403,6 +403,39 @@ pub enum Error {
         /// The slowest takeoff tried, m/s.
         min_takeoff_speed_m_s: f64,
     },
+    /// A shooting for the takeoff speed through a point used up its trial flights.
+    #[error(
+        "no takeoff speed found whose path passes through ({x_m} m, {y_m} m) within {trials} trial flights (the \
+         closest passed {miss_m:.3e} m from it; the last was at {takeoff_speed_m_s:.6} m/s): raise the trial-flight \
+         limit or loosen the shooting tolerance"
+    )]
+    ShootingDidNotConverge {
+        /// The point, m from the lip.
+        x_m: f64,
+        /// Its height, m.
+        y_m: f64,
+        /// Trial flights flown.
+        trials: usize,
+        /// The last takeoff speed tried, m/s.
+        takeoff_speed_m_s: f64,
+        /// The smallest miss, m (NaN if no trial gave one).
+        miss_m: f64,
+    },
+    /// The path height at a point jumps across it as the takeoff speed changes.
+    #[error(
+        "the path height at x = {x_m} m jumps across y = {y_m} m near a takeoff of {takeoff_speed_m_s:.9} m/s (the \
+         closest path missed by {miss_m:.3e} m): no takeoff speed passes smoothly through the point; move the point"
+    )]
+    PathJumpsAcrossPoint {
+        /// The point, m from the lip.
+        x_m: f64,
+        /// Its height, m.
+        y_m: f64,
+        /// Where the jump is, m/s.
+        takeoff_speed_m_s: f64,
+        /// The smallest miss, m.
+        miss_m: f64,
+    },
     /// The landing surface lies above the lip at x = 0 by more than allowed.
     #[error(
         "the landing surface at the lip (x = 0) is at y = {surface_y_m:.3} m, above the lip by more than \

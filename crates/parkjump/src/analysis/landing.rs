@@ -17,8 +17,11 @@
 //!   matching slope dv0/dx. The first flight then usually lands within a few
 //!   micrometres, and a linearised Newton step moves it onto the station
 //!   ([`LandingOptions::correction_window_m`]): most stations cost one
-//!   flight (the 45 m benchmark: 235 flights for 225 stations). When the
-//!   secant steps fail the solver brackets the root and falls back to Brent.
+//!   flight (the 45 m benchmark: 235 flights for 225 stations). The
+//!   shooting is the library's one safeguarded secant
+//!   ([`crate::numerics::shoot`]): steps that leave the bracket bisect it,
+//!   and it ends at the speed limits, on a jump in x_land(v0) (a shadowed
+//!   station) or at the flight budget.
 //!
 //! A station that cannot be landed on is kept, with a [`StationIssue`] that
 //! says why, never dropped.
@@ -35,7 +38,7 @@ use crate::conditions::Conditions;
 use crate::error::{finite, positive, within, Error, Result};
 use crate::impact;
 use crate::motion::flight::{fly, Flight, FlightOptions, Launch};
-use crate::numerics::root::brent;
+use crate::numerics::shoot::{shoot, Missed, ShootOptions, Start, Trial};
 use crate::surfaces::measured::Shape;
 use crate::surfaces::{MeasuredProfile, PiecewiseBuilder, Profile, SurfacePoint};
 
@@ -76,8 +79,10 @@ const BRACKET_GROWTH: f64 = 1.15;
 /// Relative step for the backward difference of the drag-free speed, dvf/dx.
 const DERIVATIVE_STEP_M: f64 = 1e-6;
 
-/// Secant steps tried from the extrapolated guess before bracketing.
-const SECANT_STEPS: usize = 5;
+/// An unbracketed secant step changes the trial speed by at most this factor
+/// (the drag-free first guess is within a few per cent, so a larger step is
+/// a bad slope, not a far answer).
+const MAX_STEP_FACTOR: f64 = 2.0;
 
 /// Depth of the floor used to measure the path height at a station without
 /// the surface in the way, m below the station.
@@ -111,8 +116,7 @@ pub struct LandingOptions {
     /// saves about one flight per station; 0 disables it (every reported
     /// station is then a flight landing within `landing_tol_m`). Default 1e-5.
     pub correction_window_m: f64,
-    /// Most flights flown per station (secant, bracketing and Brent steps
-    /// together). Default 60.
+    /// Most flights flown per station (every step of the shooting). Default 60.
     pub max_iterations: usize,
     /// How far the landing surface at the lip (x = 0) may lie above the lip,
     /// m, before the analysis refuses it ([`Error::LipInsideLandingSurface`]: the rider
@@ -847,7 +851,9 @@ impl<'a, P: Profile> StationSolver<'a, P> {
         }
     }
 
-    /// With drag: shoot on m(v0) = x_land(v0) − x.
+    /// With drag: shoot on m(v0) = x_land(v0) − x with the shared shooting
+    /// ([`shoot`]); a flight past the end of the (extended) surface counts
+    /// as landing beyond the station.
     fn shoot(
         &mut self,
         x: f64,
@@ -860,11 +866,11 @@ impl<'a, P: Profile> StationSolver<'a, P> {
             // which without a positive pop is the ramp line or below it.
             return Err(StationIssue::Unreachable);
         }
-        let (v_max, tol) = (self.opts.max_takeoff_speed_m_s, self.opts.landing_tol_m);
-        let budget = self.opts.max_iterations;
+        let o = &self.opts;
+        let (v_max, tol, window) = (o.max_takeoff_speed_m_s, o.landing_tol_m, o.correction_window_m);
         let g = self.conditions.gravity_m_s2;
         // Without neighbours, the drag-free speed is within a few per cent.
-        let (v_start, mut slope) = guess.unwrap_or_else(|| {
+        let (v_start, dv0_dx) = guess.unwrap_or_else(|| {
             let v = drag_free_speeds_through(x, y, self.takeoff_angle_rad, self.pop_m_s, g)
                 .into_iter()
                 .flatten()
@@ -872,154 +878,43 @@ impl<'a, P: Profile> StationSolver<'a, P> {
                 .unwrap_or_else(|| (g * x.abs()).sqrt().max(1.0));
             (v, None)
         });
-        let mut v = if v_start.is_finite() { v_start.clamp(MIN_SPEED_M_S, v_max) } else { v_max };
-        let mut lo: Option<(f64, f64)> = None; // (v0, miss < 0)
-        let mut hi: Option<(f64, f64)> = None; // (v0, miss > 0; +inf when beyond the end)
-        let mut prev: Option<(f64, f64)> = None;
-        let mut best: Option<(f64, Flight)> = None;
-        let mut used = 0usize;
-
-        // Phase 1: secant from the extrapolated guess.
-        for _ in 0..SECANT_STEPS.min(budget) {
-            used += 1;
-            let m = match self.shot(v) {
-                Shot::Landed(f) => {
-                    let m = f.landing.x_m - x;
-                    if m.abs() <= tol {
-                        return Ok(Solved::Exact(f));
-                    }
-                    if let (true, Some(s)) = (can_correct && m.abs() <= self.opts.correction_window_m, slope) {
-                        return Ok(Solved::Near { flight: f, miss_m: m, dv0_dx: s });
-                    }
-                    if best.as_ref().is_none_or(|(b, _)| m.abs() < b.abs()) {
-                        best = Some((m, f));
-                    }
-                    m
-                }
-                Shot::Beyond => {
-                    hi = Some((v, f64::INFINITY));
-                    break;
-                }
-                Shot::Failed(e) => return Err(StationIssue::FlightFailed { message: e.to_string() }),
-            };
-            if m < 0.0 {
-                lo = Some((v, m));
-            } else {
-                hi = Some((v, m));
-            }
-            let next = match prev {
-                Some((vp, mp)) if mp != m => {
-                    slope = Some((v - vp) / (m - mp));
-                    v - m * (v - vp) / (m - mp)
-                }
-                _ => match slope {
-                    Some(s) => v - m * s,
-                    // Landing distance grows roughly as v0²: aim by that.
-                    None => v * (x / (x + m).max(1e-3 * x)).sqrt(),
-                },
-            };
-            prev = Some((v, m));
-            let inside = |w: f64| {
-                lo.is_none_or(|(a, _)| w > a) && hi.is_none_or(|(b, _)| w < b) && w > MIN_SPEED_M_S && w <= v_max
-            };
-            if !next.is_finite() || !inside(next) || next == v {
-                break;
-            }
-            v = next;
-        }
-
-        // Phase 2: bracket the root.
-        while lo.is_none() || hi.is_none() {
-            if used >= budget {
-                return Err(not_converged(used, best.as_ref().map(|b| b.0)));
-            }
-            let w = match (lo, hi) {
-                (None, Some((b, _))) => {
-                    if b <= MIN_SPEED_M_S {
-                        // Even the slowest roll-off lands beyond the station.
-                        return Err(StationIssue::Unreachable);
-                    }
-                    (b / BRACKET_GROWTH).max(MIN_SPEED_M_S)
-                }
-                (Some((a, _)), None) => {
-                    if a >= v_max {
-                        return Err(self.classify_short(x, y));
-                    }
-                    (a * BRACKET_GROWTH).min(v_max)
-                }
-                _ => v,
-            };
-            used += 1;
-            match self.shot(w) {
-                Shot::Landed(f) => {
-                    let m = f.landing.x_m - x;
-                    if m.abs() <= tol {
-                        return Ok(Solved::Exact(f));
-                    }
-                    if m < 0.0 {
-                        lo = Some((w, m));
-                    } else {
-                        hi = Some((w, m));
-                    }
-                    if best.as_ref().is_none_or(|(b, _)| m.abs() < b.abs()) {
-                        best = Some((m, f));
-                    }
-                }
-                Shot::Beyond => hi = Some((w, f64::INFINITY)),
-                Shot::Failed(e) => return Err(StationIssue::FlightFailed { message: e.to_string() }),
-            }
-        }
-        let ((a, ma), (b, mb)) = (lo.unwrap_or_default(), hi.unwrap_or_default());
-
-        // Phase 3: Brent on the bracket; a flight past the end counts as a
-        // landing at the end of the extended surface.
-        let beyond_m = self.surface.x_end_m() - x;
-        let mut failure: Option<Error> = None;
-        let mut done: Option<Flight> = None;
-        let mb = if mb.is_finite() { mb } else { beyond_m };
-        let speed_tol = self.opts.speed_tol_m_s;
-        let root = brent(
-            |w| {
-                if used >= budget || done.is_some() || failure.is_some() {
-                    return f64::NAN;
-                }
-                used += 1;
-                match self.shot(w) {
-                    Shot::Landed(f) => {
-                        let m = f.landing.x_m - x;
-                        if m.abs() <= tol {
-                            done = Some(f);
-                            return 0.0;
-                        }
-                        if best.as_ref().is_none_or(|(bm, _)| m.abs() < bm.abs()) {
-                            best = Some((m, f));
-                        }
-                        m
-                    }
-                    Shot::Beyond => beyond_m,
-                    Shot::Failed(e) => {
-                        failure = Some(e);
-                        f64::NAN
-                    }
-                }
-            },
-            a,
-            b,
-            ma,
-            mb,
-            speed_tol,
-        );
-        if let Some(f) = done {
-            return Ok(Solved::Exact(f));
-        }
-        if let Some(e) = failure {
-            return Err(StationIssue::FlightFailed { message: e.to_string() });
-        }
-        let miss = best.as_ref().map(|b| b.0);
-        match root {
+        let start = Start {
+            param: if v_start.is_finite() { v_start } else { v_max },
+            slope: dv0_dx.map(f64::recip).filter(|s| s.is_finite() && *s > 0.0),
+        };
+        let shooting = ShootOptions {
+            min: MIN_SPEED_M_S,
+            max: v_max,
+            max_trials: o.max_iterations,
+            growth: BRACKET_GROWTH,
+            max_step_factor: MAX_STEP_FACTOR,
+            collapse: o.speed_tol_m_s,
+        };
+        // A miss within the correction window is moved onto the station by
+        // the slope, when one is known (from the neighbours or a secant).
+        let accept =
+            |m: f64, slope: Option<f64>| m.abs() <= tol || (can_correct && m.abs() <= window && slope.is_some());
+        // Landing distance grows roughly as v0²: dm/dv0 ≈ 2 x_land / v0.
+        let rough_slope = |v: f64, m: f64| 2.0 * (x + m).max(1e-3 * x) / v;
+        let trial = |v: f64| match self.shot(v) {
+            Shot::Landed(f) => Ok(Trial::Miss(f.landing.x_m - x, f)),
+            Shot::Beyond => Ok(Trial::Beyond),
+            Shot::Failed(e) => Err(e),
+        };
+        match shoot(trial, start, accept, rough_slope, &shooting) {
+            Ok(h) if h.miss.abs() <= tol => Ok(Solved::Exact(h.value)),
+            Ok(h) => Ok(Solved::Near { flight: h.value, miss_m: h.miss, dv0_dx: h.slope.map_or(f64::NAN, f64::recip) }),
+            Err(Missed::Trial(e)) => Err(StationIssue::FlightFailed { message: e.to_string() }),
+            Err(Missed::AtMax { .. }) => Err(self.classify_short(x, y)),
+            // Even the slowest roll-off lands beyond the station.
+            Err(Missed::AtMin { .. }) => Err(StationIssue::Unreachable),
             // The bracket collapsed onto a jump in x_land(v0).
-            Ok(_) if miss.is_none_or(|m| m.abs() > SHADOW_JUMP_M) => Err(StationIssue::ShadowedByUpstreamSurface),
-            _ => Err(not_converged(used, miss)),
+            Err(Missed::Jump { best_miss, .. }) if best_miss.is_nan() || best_miss.abs() > SHADOW_JUMP_M => {
+                Err(StationIssue::ShadowedByUpstreamSurface)
+            }
+            Err(Missed::Jump { best_miss, trials, .. } | Missed::Budget { best_miss, trials, .. }) => {
+                Err(StationIssue::NotConverged { flights: trials, miss_m: best_miss })
+            }
         }
     }
 
@@ -1043,10 +938,6 @@ impl<'a, P: Profile> StationSolver<'a, P> {
             _ => StationIssue::NeedsTooMuchSpeed { limit_m_s: v_max },
         }
     }
-}
-
-fn not_converged(flights: usize, miss: Option<f64>) -> StationIssue {
-    StationIssue::NotConverged { flights, miss_m: miss.unwrap_or(f64::NAN) }
 }
 
 /// Drag-free no-pop takeoff speeds, m/s, ascending, whose path from the lip

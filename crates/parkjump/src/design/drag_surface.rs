@@ -35,7 +35,8 @@
 //! of flying on for the whole time limit. For points below the ramp line the
 //! miss increases with v₀.
 //!
-//! The root is found by a safeguarded secant. The first guess is the Eq. 13
+//! The root is found by the shared shooting ([`crate::numerics::shoot`], a
+//! safeguarded secant). The first guess is the Eq. 13
 //! speed of the point times the ratio v₀ / v_Eq13, extrapolated linearly in x
 //! from the last two solves: the ratio is smooth and close to 1 (drag adds a
 //! few per cent, growing with x), and the backward integration's stage
@@ -84,6 +85,7 @@ use crate::motion::flight::AirForces;
 use crate::motion::flight::FlightOptions;
 use crate::numerics::ode::{integrate, OdeOptions, Stop};
 use crate::numerics::root::maximize;
+use crate::numerics::shoot::{shoot, Missed, ShootOptions, Start, Trial};
 use crate::surfaces::{Profile, SurfacePoint};
 
 /// Closest approach to the lip, m: the backward integration ends here at the
@@ -333,76 +335,31 @@ impl Shooter {
         Ok((s[1] - y_p + ext, s[2], s[3]))
     }
 
-    /// The takeoff speed whose drag flight passes through (x, y), by
-    /// safeguarded secant from `warm`; returns the shot, the new warm start
-    /// and the number of flights.
+    /// The takeoff speed whose drag flight passes through (x, y), by the
+    /// shared shooting ([`shoot`]) from `warm`; returns the shot, the new warm
+    /// start and the number of flights.
     fn solve(&self, x: f64, y: f64, warm: Warm) -> Result<(Shot, Warm, usize)> {
         let vref = self.v_eq13(x, y);
         let guess = match vref {
             Some(vr) if warm.ratio.is_finite() => (warm.ratio + warm.ratio_dx * (x - warm.x)) * vr,
             _ => warm.v0,
         };
-        let mut v = if guess.is_finite() { guess.clamp(self.v_min, self.v_max) } else { self.v_max.min(10.0) };
-        let (mut r, mut vx, mut vy) = self.miss(v, x, y)?;
-        let mut shots = 1;
+        let v = if guess.is_finite() { guess.clamp(self.v_min, self.v_max) } else { self.v_max.min(10.0) };
         let dr = if warm.dratio.is_finite() { warm.dratio.clamp(0.1, 10.0) } else { 1.0 };
-        let mut d = dr * self.d_free(x, y, v);
-        // Speeds known to pass below (lo) and above (hi) the point.
-        let (mut lo, mut hi): (Option<f64>, Option<f64>) = (None, None);
-        let note = |v: f64, r: f64, lo: &mut Option<f64>, hi: &mut Option<f64>| {
-            if r < 0.0 {
-                *lo = Some(lo.map_or(v, |l: f64| l.max(v)));
-            } else {
-                *hi = Some(hi.map_or(v, |h: f64| h.min(v)));
-            }
+        let start = Start { param: v, slope: Some(dr * self.d_free(x, y, v)) };
+        let opts = ShootOptions {
+            min: self.v_min,
+            max: self.v_max,
+            max_trials: self.max_shots,
+            growth: STEP_FACTOR,
+            max_step_factor: STEP_FACTOR,
+            collapse: SPEED_REL_TOL * self.v_max,
         };
-        note(v, r, &mut lo, &mut hi);
-        while r.abs() > self.tol {
-            if shots >= self.max_shots {
-                return Err(Error::NoSolution {
-                    what: "takeoff speed with drag",
-                    reason: format!(
-                        "no path through ({x} m, {y} m) within {} trial flights; the last, at {v:.6} m/s, missed \
-                         by {r:.3e} m",
-                        self.max_shots
-                    ),
-                });
-            }
-            let (a, b) = (lo.unwrap_or(self.v_min), hi.unwrap_or(self.v_max));
-            let mut vn = v - r / d;
-            if !(d > 0.0 && vn.is_finite() && vn > a && vn < b) {
-                vn = match (lo, hi) {
-                    (Some(_), Some(_)) => 0.5 * (a + b),
-                    _ if r < 0.0 => v * STEP_FACTOR,
-                    _ => v / STEP_FACTOR,
-                };
-            }
-            if lo.is_none() || hi.is_none() {
-                vn = vn.clamp(v / STEP_FACTOR, v * STEP_FACTOR);
-            }
-            vn = vn.clamp(self.v_min, self.v_max);
-            if vn == v {
-                return Err(self.unreachable(x, y, r));
-            }
-            let (rn, vxn, vyn) = self.miss(vn, x, y)?;
-            shots += 1;
-            let dn = (rn - r) / (vn - v);
-            if dn.is_finite() && dn > 0.0 {
-                d = dn;
-            }
-            (v, r, vx, vy) = (vn, rn, vxn, vyn);
-            note(v, r, &mut lo, &mut hi);
-            if let (Some(a), Some(b)) = (lo, hi) {
-                if b - a <= SPEED_REL_TOL * v && r.abs() > self.tol {
-                    return Err(Error::NoSolution {
-                        what: "takeoff speed with drag",
-                        reason: format!(
-                            "the path height at x = {x} m jumps across y = {y} m near v0 = {v:.9} m/s (miss {r:.3e} m)"
-                        ),
-                    });
-                }
-            }
-        }
+        let trial = |v: f64| self.miss(v, x, y).map(|(r, vx, vy)| Trial::Miss(r, (vx, vy)));
+        let hit = shoot(trial, start, |r, _| r.abs() <= self.tol, |v, _| self.d_free(x, y, v), &opts)
+            .map_err(|e| self.missed(x, y, e))?;
+        let (v, (vx, vy)) = (hit.param, hit.value);
+        let d = hit.slope.unwrap_or_else(|| self.d_free(x, y, v));
         let ratio = vref.map_or(f64::NAN, |vr| v / vr);
         // The ratio's x-rate from this solve and the previous one, if they are
         // far enough apart in x for the difference to mean something.
@@ -412,14 +369,23 @@ impl Shooter {
             warm.ratio_dx
         };
         let warm = Warm { x, v0: v, ratio, ratio_dx, dratio: d / self.d_free(x, y, v) };
-        Ok((Shot { v0: v, vx, vy }, warm, shots))
+        Ok((Shot { v0: v, vx, vy }, warm, hit.trials))
     }
 
-    fn unreachable(&self, x_m: f64, y_m: f64, r: f64) -> Error {
-        if r < 0.0 {
-            Error::PointOutOfReach { x_m, y_m, max_takeoff_speed_m_s: self.v_max, short_by_m: -r }
-        } else {
-            Error::PointAboveSlowestPath { x_m, y_m, min_takeoff_speed_m_s: self.v_min }
+    /// A shooting that ended without a path through (x_m, y_m), as an error with its values.
+    fn missed(&self, x_m: f64, y_m: f64, e: Missed<Error>) -> Error {
+        match e {
+            Missed::Trial(e) => e,
+            Missed::AtMax { miss } => {
+                Error::PointOutOfReach { x_m, y_m, max_takeoff_speed_m_s: self.v_max, short_by_m: -miss }
+            }
+            Missed::AtMin { .. } => Error::PointAboveSlowestPath { x_m, y_m, min_takeoff_speed_m_s: self.v_min },
+            Missed::Jump { param, best_miss, .. } => {
+                Error::PathJumpsAcrossPoint { x_m, y_m, takeoff_speed_m_s: param, miss_m: best_miss }
+            }
+            Missed::Budget { param, best_miss, trials } => {
+                Error::ShootingDidNotConverge { x_m, y_m, trials, takeoff_speed_m_s: param, miss_m: best_miss }
+            }
         }
     }
 }
@@ -434,8 +400,9 @@ impl Shooter {
 /// Invalid options or conditions; x ≤ 0 or a non-finite point
 /// ([`Error::OutOfRange`] / [`Error::NotFinite`]); [`Error::PointOutOfReach`] if
 /// no takeoff up to `opts.max_takeoff_speed_m_s` reaches the point;
-/// [`Error::NoSolution`] if the shooting does not converge within
-/// `opts.max_shots` flights.
+/// [`Error::ShootingDidNotConverge`] if the shooting does not converge within
+/// `opts.max_shots` flights; [`Error::PathJumpsAcrossPoint`] if the path
+/// height there jumps with the takeoff speed.
 pub fn takeoff_through_with_drag(
     x_m: f64,
     y_m: f64,
@@ -991,7 +958,7 @@ mod tests {
         assert!(matches!(e, Error::StepLimit { max_steps: 5, .. }), "{e}");
         let two = DragSurfaceOptions { max_shots: 2, ..DragSurfaceOptions::default() };
         let e = takeoff_through_with_drag(40.0, -10.0, deg(25.0), 0.0, &Conditions::default(), &two).unwrap_err();
-        assert!(matches!(e, Error::NoSolution { ref reason, .. } if reason.contains("2 trial flights")), "{e}");
+        assert!(matches!(e, Error::ShootingDidNotConverge { trials: 2, x_m: 40.0, .. }), "{e}");
         let o = DragSurfaceOptions::default();
         let e = takeoff_through_with_drag(0.0, -1.0, deg(25.0), 0.0, &Conditions::default(), &o).unwrap_err();
         assert!(matches!(e, Error::OutOfRange { field: "x_m", .. }), "{e}");
