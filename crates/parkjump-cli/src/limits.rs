@@ -244,42 +244,115 @@ mod tests {
 
 /// The command-line flag that sets a library input, by the field name a
 /// [`parkjump::Error::field`] gives (the library speaks of its spec fields;
-/// the user typed flags).
+/// the user typed flags), where the two names differ. A field whose name is
+/// a flag's (`deck_m`, `--deck-m`) needs no entry: see [`same_named_flag`].
 fn flag_for_field(field: &str) -> Option<&'static str> {
     Some(match field {
-        "efh_m" => "--efh-m",
-        "takeoff_deg" | "takeoff_angle_rad" => "--takeoff-deg",
+        "takeoff_angle_rad" => "--takeoff-deg",
         "landing_transition_max_normal_g" => "--bucket-max-g",
         "space_box.max_x_m" => "--space-x-m",
         "design_speed_override_m_s" => "--design-speed-m-s",
         "start_height_above_lip_m" => "--start-height-m",
-        "approach_length_m" => "--approach-length-m",
         "takeoff_radius_m" => "--radius-m",
-        "takeoff_length_m" => "--takeoff-length-m",
         "buildable_pitch_deg" | "buildable_pitch_rad" => "--buildable-deg",
-        "design_pop_m_s" => "--design-pop-m-s",
+        "landing_pitch_rad" => "--landing-deg",
+        "approach_pitch_rad" => "--approach-deg",
         _ => return None,
     })
 }
 
-/// Names the flag behind a library error: when the error chain holds a
-/// [`parkjump::Error`] about an input that `command` takes as a flag, and
-/// the message does not name that flag yet, the flag is added to the
-/// message, so a failure reads in the user's own terms (`--bucket-max-g`,
-/// not a spec field).
-pub fn name_the_flag(cli: &Command, command: &str, e: anyhow::Error) -> anyhow::Error {
-    let Some(field) = e.chain().find_map(|c| c.downcast_ref::<parkjump::Error>()).and_then(|le| le.field()) else {
-        return e;
-    };
-    let Some(flag) = flag_for_field(field) else { return e };
-    let takes_it = cli
-        .find_subcommand(command)
-        .is_some_and(|sc| sc.get_arguments().any(|a| a.get_long() == flag.strip_prefix("--")));
-    let text = format!("{e:#}");
-    if !takes_it || text.contains(flag) {
-        return e;
+/// The flag spelt like a field (`deck_m` → `--deck-m`): same name, same unit.
+fn same_named_flag(field: &str) -> String {
+    format!("--{}", field.replace('_', "-"))
+}
+
+/// The flags that set the inputs behind a library error that is not about
+/// one field (a rider who stops depends on the slope and the snow), in the
+/// order to try them; only those the command takes are named.
+fn flags_for_outcome(e: &parkjump::Error) -> &'static [&'static str] {
+    use parkjump::Error as E;
+    match e {
+        E::CannotStart { .. } => &["--friction", "--slope-deg", "--approach-deg", "--start-speed-m-s"],
+        E::RiderStops { .. } => &[
+            "--friction",
+            "--slope-deg",
+            "--approach-deg",
+            "--start-speed-m-s",
+            "--approach-length-m",
+            "--start-height-m",
+            "--length-m",
+        ],
+        E::FlewPastEnd { .. } => {
+            &["--landing-length-m", "--speed-m-s", "--takeoff-speed-m-s", "--speeds-m-s", "--landing-profile"]
+        }
+        E::NoLanding { .. } => &["--max-flight-time-s"],
+        E::StartsBelowSurface { .. } => &["--lip-height-m", "--landing-profile", "--profile"],
+        E::BoundaryAboveRampLine { .. } => &["--end-y-m", "--end-x-m", "--takeoff-deg"],
+        E::TabletopDoesNotFit { .. } => &["--deck-m", "--lip-height-m"],
+        E::NoSolution { what: "EFH at the knuckle", .. } => &["--max-takeoff-speed-m-s", "--deck-m"],
+        E::LandingNotSteeperThanGround { .. } => &["--efh-m", "--takeoff-deg"],
+        _ => &[],
     }
-    anyhow::anyhow!("{text} (the input to change: {flag})")
+}
+
+/// Whether `command` (or one of its own subcommands, or the global rider
+/// flags) takes the long flag `flag`.
+fn takes_flag(cli: &Command, command: &str, flag: &str) -> bool {
+    fn has(c: &Command, long: &str) -> bool {
+        c.get_arguments().any(|a| a.get_long() == Some(long)) || c.get_subcommands().any(|s| has(s, long))
+    }
+    let Some(long) = flag.strip_prefix("--") else { return false };
+    cli.get_arguments().any(|a| a.get_long() == Some(long))
+        || cli.find_subcommand(command).is_some_and(|sc| has(sc, long))
+}
+
+/// Names the flag behind a library error, so that every refusal reads in
+/// the user's own terms: when the error chain holds a [`parkjump::Error`],
+/// a field name in its text that is spelt like one of the command's flags
+/// (`deck_m`, `warn_deg`) becomes that flag (`--deck-m`), and when the text
+/// then names none of the flags that set the inputs behind it (by
+/// [`parkjump::Error::field`], or the inputs of an outcome such as a rider
+/// who stops), they are added: "(the input to change: --bucket-max-g)".
+pub fn name_the_flag(cli: &Command, command: &str, e: anyhow::Error) -> anyhow::Error {
+    let Some(le) = e.chain().find_map(|c| c.downcast_ref::<parkjump::Error>()) else { return e };
+    let takes = |flag: &str| takes_flag(cli, command, flag);
+    let own = le.to_string();
+    // Field names spelt like a flag of this command become the flag.
+    let mut told = String::with_capacity(own.len());
+    let mut word = String::new();
+    let flush = |word: &mut String, told: &mut String| {
+        let flag = same_named_flag(word);
+        if word.contains('_') && takes(&flag) {
+            told.push_str(&flag);
+        } else {
+            told.push_str(word);
+        }
+        word.clear();
+    };
+    for ch in own.chars() {
+        if ch.is_ascii_lowercase() || ch.is_ascii_digit() || ch == '_' {
+            word.push(ch);
+        } else {
+            flush(&mut word, &mut told);
+            told.push(ch);
+        }
+    }
+    flush(&mut word, &mut told);
+    let text = format!("{e:#}").replace(&own, &told);
+    let mut flags: Vec<String> = Vec::new();
+    if let Some(field) = le.field() {
+        flags.extend(flag_for_field(field).map(String::from));
+        flags.push(same_named_flag(field));
+    }
+    flags.extend(flags_for_outcome(le).iter().map(|f| f.to_string()));
+    flags.retain(|f| takes(f));
+    flags.dedup();
+    if flags.is_empty() || flags.iter().any(|f| text.contains(f.as_str())) {
+        return if text == format!("{e:#}") { e } else { anyhow::anyhow!("{text}") };
+    }
+    let list = flags.join(", ");
+    let inputs = if flags.len() == 1 { "input" } else { "inputs" };
+    anyhow::anyhow!("{text} (the {inputs} to change: {list})")
 }
 
 #[cfg(test)]
@@ -297,5 +370,28 @@ mod flag_naming_tests {
         // A command without that flag is left as it was.
         let e = anyhow::Error::new(parkjump::Error::BucketCannotJoinTerrain { near_x_from_lip_m: 3.0, radius_m: 20.0 });
         assert!(!format!("{:#}", name_the_flag(&cli, "fly", e)).contains("--"));
+    }
+
+    #[test]
+    fn field_names_become_flags_and_outcomes_name_their_inputs() {
+        use clap::CommandFactory;
+        let cli = apply(crate::Cli::command());
+        let e = anyhow::Error::new(parkjump::Error::OutOfRange {
+            field: "danger_deg",
+            value: 41.0,
+            limit: "must not be below warn_deg = 70°".into(),
+        });
+        let text = format!("{:#}", name_the_flag(&cli, "inversion", e));
+        assert_eq!(text, "--danger-deg = 41 is out of range: must not be below --warn-deg = 70°");
+        // A rider who cannot start: the snow (a global flag) and the slope of this command.
+        let e =
+            anyhow::Error::new(parkjump::Error::CannotStart { x_m: 0.0, pitch_rad: 0.02, friction_angle_rad: 0.04 })
+                .context("approach");
+        let text = format!("{:#}", name_the_flag(&cli, "approach", e));
+        assert!(text.ends_with("(the inputs to change: --friction, --slope-deg, --start-speed-m-s)"), "{text}");
+        // A flag the command does not take is not named.
+        let e = anyhow::Error::new(parkjump::Error::FlewPastEnd { end_x_m: 69.1, height_above_m: 4.0 });
+        let text = format!("{:#}", name_the_flag(&cli, "fly", e));
+        assert!(text.ends_with("(the inputs to change: --landing-length-m, --speed-m-s, --landing-profile)"), "{text}");
     }
 }

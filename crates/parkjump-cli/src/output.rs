@@ -36,6 +36,12 @@ pub fn write_stdout(args: std::fmt::Arguments<'_>) {
     }
 }
 
+/// The warning for a figure that leaves out example flights which failed:
+/// how many of how many, and why the first one failed (never dropped quietly).
+pub fn omitted_flights(failed: usize, of: usize, first_reason: &str) -> String {
+    format!("the figure leaves out {failed} of its {of} example flights, which fail (first: {first_reason})")
+}
+
 thread_local! {
     /// `Some` while [`capture_json`] runs on this thread: what `print_json` printed.
     static CAPTURED: RefCell<Option<Option<Value>>> = const { RefCell::new(None) };

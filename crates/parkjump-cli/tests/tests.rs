@@ -1760,6 +1760,47 @@ fn random_value(rng: &mut Rng, lo: f64, hi: f64) -> String {
     }
 }
 
+/// The release binary, as issue 8.7 asks the random flags to be run against
+/// (built once per test run: `cargo build --release --bin parkjump`, a no-op
+/// when `.ci/run` has built it already or nothing changed, so it is never
+/// stale). Under `cargo test --release` it is the binary under test itself.
+fn release_binary() -> PathBuf {
+    static BUILT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    BUILT
+        .get_or_init(|| {
+            let under_test = PathBuf::from(env!("CARGO_BIN_EXE_parkjump"));
+            let profile_dir = under_test.parent().expect("the binary's folder");
+            if profile_dir.file_name().is_some_and(|n| n == "release") {
+                return under_test;
+            }
+            let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+            let status = Command::new(cargo)
+                .args(["build", "--release", "--bin", "parkjump", "-p", "parkjump-cli"])
+                .current_dir(env!("CARGO_MANIFEST_DIR"))
+                .env("CARGO_TARGET_DIR", profile_dir.parent().expect("the target folder"))
+                .status()
+                .expect("run cargo build --release");
+            assert!(status.success(), "cargo build --release --bin parkjump failed");
+            let release = profile_dir.parent().unwrap().join("release").join(under_test.file_name().unwrap());
+            assert!(release.is_file(), "no release binary at {}", release.display());
+            release
+        })
+        .clone()
+}
+
+/// Whether a refusal names what to change: a flag as typed (`--x`) or a
+/// file (the spec, survey or output path).
+fn names_a_flag_or_file(message: &str, args: &[String]) -> bool {
+    let typed = |a: &String| a.starts_with("--") && message.contains(a.as_str());
+    let file = |a: &String| a.contains('/') && message.contains(a.as_str());
+    args.iter().any(|a| typed(a) || file(a))
+        || message.split(|c: char| !(c.is_ascii_alphanumeric() || c == '-')).any(|w| {
+            w.len() > 2
+                && w.starts_with("--")
+                && w[2..].chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
+        })
+}
+
 /// Text that only a leaked Rust value would print.
 fn leaks_internals(text: &str) -> Option<&'static str> {
     ["panicked", "Some(", "None", "Arc {", "Err(", "Ok(", "::", "RUST_BACKTRACE", "NaN", "inf "]
@@ -1888,7 +1929,9 @@ fn random_flag_combinations_exit_0_with_finite_output_or_2_with_a_message() {
     let dir = fresh_dir("random");
     let seed = std::env::var("PARKJUMP_FUZZ_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(0x9E37_79B9_7F4A_7C15);
     let mut rng = Rng(seed);
+    let binary = release_binary();
     let (mut ok, mut refused) = (0, 0);
+    let mut unnamed = Vec::new();
     for case in 0..300 {
         let (base, flags) = commands[case % commands.len()];
         let mut args: Vec<String> = base.iter().map(|s| s.to_string()).collect();
@@ -1918,15 +1961,15 @@ fn random_flag_combinations_exit_0_with_finite_output_or_2_with_a_message() {
         if json_out {
             args.push("--json".into());
         }
-        let child = Command::new(env!("CARGO_BIN_EXE_parkjump"))
+        let child = Command::new(&binary)
             .args(&args)
             .env_remove("RUST_BACKTRACE")
             .stdout(std::process::Stdio::piped())
             .stderr(std::process::Stdio::piped())
             .spawn()
             .unwrap();
-        // Never a hang: every combination answers within a minute even in a debug
-        // build (the output is read by a thread, so a full pipe cannot block it).
+        // Never a hang: every combination answers within a minute (the
+        // output is read by a thread, so a full pipe cannot block it).
         let pid = child.id();
         let (tx, rx) = std::sync::mpsc::channel();
         std::thread::spawn(move || tx.send(child.wait_with_output()));
@@ -1962,10 +2005,15 @@ fn random_flag_combinations_exit_0_with_finite_output_or_2_with_a_message() {
                     panic!("{args:?}: '{leak}' in the message: {err}");
                 }
                 assert!(!csv.exists(), "{args:?}: a file was written by a failed command");
+                // Every refusal names what to change, physics ones ("no solution", the rider stops) too.
+                if !names_a_flag_or_file(&err, &args) {
+                    unnamed.push(format!("{args:?}\n    {}", err.trim()));
+                }
             }
             other => panic!("{args:?}: exit code {other:?}; stderr: {err}"),
         }
     }
+    assert!(unnamed.is_empty(), "{} refusals name no flag or file:\n{}", unnamed.len(), unnamed.join("\n"));
     // Both outcomes are exercised.
     assert!(ok > 60 && refused > 60, "{ok} succeeded, {refused} refused");
 }

@@ -136,7 +136,10 @@ pub fn distance_to_80pct_terminal_m(c: &crate::Conditions, pitch_rad: f64) -> Op
 /// start under `c`.
 ///
 /// # Errors
-/// The slide's errors (the rider stops, bad conditions).
+/// The slide's errors (the rider stops, bad conditions);
+/// [`crate::Error::NotANumberInside`] from the peak search;
+/// [`crate::Error::NoSolution`] when the slide does not cross the range (no
+/// made-up 0 g).
 pub fn peak_radial_g(
     profile: &impl crate::surfaces::Profile,
     c: &crate::Conditions,
@@ -144,7 +147,15 @@ pub fn peak_radial_g(
     x_to_m: f64,
 ) -> Result<f64> {
     let s = slide(profile, profile.x_start_m(), 0.0, c, &SlideOptions::default())?;
-    Ok(s.peak_between(profile, x_from_m, x_to_m, |p| p.radial_accel_g).map_or(0.0, |p| p.radial_accel_g))
+    let peak = s.peak_between(profile, x_from_m, x_to_m, "the peak radial acceleration", |p| p.radial_accel_g)?;
+    peak.map(|p| p.radial_accel_g).ok_or_else(|| crate::Error::NoSolution {
+        what: "peak radial acceleration",
+        reason: format!(
+            "the slide does not cross the transition from x = {} m to {} m",
+            crate::ranges::readable(x_from_m),
+            crate::ranges::readable(x_to_m)
+        ),
+    })
 }
 
 /// The EFH lines of the checklist from EFH values along a landing: the

@@ -489,6 +489,18 @@ pub enum Error {
         /// Why it failed, with the numbers.
         reason: String,
     },
+    /// A sampled search met a value that is not a number (a failed
+    /// evaluation inside a sample, e.g. a state outside its profile): never
+    /// skipped, since the answer might be hiding behind it.
+    #[error("{what} could not be computed: it is not a number at {} {unit}", crate::ranges::readable(*.at))]
+    NotANumberInside {
+        /// What was being searched for, in the user's words ("the peak radial acceleration").
+        what: &'static str,
+        /// Where the value was not a number, in the search variable.
+        at: f64,
+        /// The search variable's unit and meaning ("s into the flight", "m from the lip").
+        unit: &'static str,
+    },
 }
 
 /// The space-box shortfall in words: by how much x and/or depth are over.

@@ -67,7 +67,7 @@ proptest! {
                     Ok(f) => {
                         let l = &f.landing;
                         for (n, x) in [("x", l.x_m), ("y", l.y_m), ("z", l.z_m), ("efh", l.efh_m()), ("speed", l.speed_m_s()),
-                                       ("time", f.flight_time_s()), ("apex", f.apex().2), ("air", f.air_height_m(&p).0)] {
+                                       ("time", f.flight_time_s()), ("apex", f.apex().2), ("air", f.air_height_m(&p).map_err(|e| TestCaseError::fail(e.to_string()))?.0)] {
                             finite(n, x)?;
                         }
                         prop_assert!(l.efh_m() >= 0.0);

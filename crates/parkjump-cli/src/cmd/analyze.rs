@@ -267,11 +267,13 @@ fn lip_inversion(
     if ramp.len() < 5 || span < 1.0 {
         return Ok(None);
     }
-    let Some(fast) = p.stations.iter().rev().find(|s| s.takeoff_speed_m_s.is_some()) else { return Ok(None) };
+    let Some((fast, fast_speed_m_s)) = p.stations.iter().rev().find_map(|s| s.takeoff_speed_m_s.map(|v| (s, v))) else {
+        return Ok(None);
+    };
     let t = takeoff_from_survey(points, 0.0, DEFAULT_FIT_LENGTH_M, smoothing, DEFAULT_STRAIGHT_CURVATURE_TOL_PER_M)?;
     let (fit, straight) = (t.radius, t.straight_length_m);
     let spec = InversionSpec {
-        takeoff_speed_m_s: fast.takeoff_speed_m_s.unwrap_or(0.0),
+        takeoff_speed_m_s: fast_speed_m_s,
         takeoff_radius_m: fit.takeoff_radius_m(),
         takeoff_angle_rad: takeoff_rad,
         landing_pitch_rad: (-landing.angle_rad(fast.x_m)).clamp(0.0, 80f64.to_radians()),
@@ -314,7 +316,8 @@ pub fn emit(
     landmarks: &[(f64, &str)],
 ) -> anyhow::Result<()> {
     let over: Vec<_> = p.stations.iter().filter(|s| s.efh_m.is_some_and(|e| e > p.criterion_m)).collect();
-    if let (Some(first), Some(last)) = (over.first(), over.last()) {
+    let largest = over.iter().filter_map(|s| s.efh_m).reduce(f64::max);
+    if let (Some(first), Some(last), Some(largest)) = (over.first(), over.last(), largest) {
         run.warn(format!(
             "{} of {} stations have an EFH above the {} m criterion (from x = {:.2} m to {:.2} m, largest {:.2} m)",
             over.len(),
@@ -322,16 +325,17 @@ pub fn emit(
             p.criterion_m,
             first.x_m,
             last.x_m,
-            p.max_efh_m.unwrap_or(0.0)
+            largest
         ));
     }
     if let Some(path) = &r.csv {
         write_csv(p, path, run, disp)?;
     }
     if let Some(path) = &r.svg {
-        let fig = figure(p, surface, survey, ramp, takeoff_rad, c, title, landmarks);
-        let svg = crate::units::figure_in(disp, fig).to_svg();
-        run.file(path, svg.as_bytes())?;
+        let mut omitted = Vec::new();
+        let fig = figure(p, surface, survey, ramp, takeoff_rad, c, title, landmarks, &mut omitted);
+        omitted.into_iter().for_each(|w| run.warn(w));
+        run.file(path, crate::units::figure_in(disp, fig).to_svg().as_bytes())?;
     }
     if r.json {
         let mut v = serde_json::to_value(p)?;
@@ -359,42 +363,44 @@ pub fn emit(
     for z in &p.soft_zones {
         kv.text("soft-landing zone", format!("{:.2} m to {:.2} m ({:.2} m long)", z.start_x_m, z.end_x_m, z.length_m));
     }
+    // The numbers below come from the JSON just built; one that is missing
+    // prints as "–", never as NaN.
+    let n = |v: &serde_json::Value, digits: usize| v.as_f64().map_or("–".to_string(), |x| format!("{x:.digits$}"));
     let sv = &extra["survey"];
     if sv.is_object() {
-        let num = |k: &str| sv[k].as_f64().unwrap_or(f64::NAN);
         kv.text(
             "survey",
             format!(
-                "{} points over x = {:.2} … {:.2} m, median spacing {:.2} m, largest gap {:.2} m (x = {:.2} … {:.2} m)",
+                "{} points over x = {} … {} m, median spacing {} m, largest gap {} m (x = {} … {} m)",
                 sv["points"],
-                sv["extent"]["from_x_m"].as_f64().unwrap_or(f64::NAN),
-                sv["extent"]["to_x_m"].as_f64().unwrap_or(f64::NAN),
-                num("median_spacing_m"),
-                sv["largest_gap"]["length_m"].as_f64().unwrap_or(f64::NAN),
-                sv["largest_gap"]["from_x_m"].as_f64().unwrap_or(f64::NAN),
-                sv["largest_gap"]["to_x_m"].as_f64().unwrap_or(f64::NAN)
+                n(&sv["extent"]["from_x_m"], 2),
+                n(&sv["extent"]["to_x_m"], 2),
+                n(&sv["median_spacing_m"], 2),
+                n(&sv["largest_gap"]["length_m"], 2),
+                n(&sv["largest_gap"]["from_x_m"], 2),
+                n(&sv["largest_gap"]["to_x_m"], 2)
             ),
         )
         .text(
             "survey representation",
             format!(
-                "smoothing spline, bandwidth {:.2} m ({}), estimated noise {:.3} m; passes within {:.3} m of every point (survey error {} m)",
-                sv["smoothing"]["bandwidth_m"].as_f64().unwrap_or(f64::NAN),
-                sv["smoothing"]["chosen_by"].as_str().unwrap_or("?"),
-                num("estimated_noise_m"),
-                num("max_residual_m"),
-                num("survey_sigma_m")
+                "smoothing spline, bandwidth {} m ({}), estimated noise {} m; passes within {} m of every point (survey error {} m)",
+                n(&sv["smoothing"]["bandwidth_m"], 2),
+                sv["smoothing"]["chosen_by"].as_str().unwrap_or("–"),
+                n(&sv["estimated_noise_m"], 3),
+                n(&sv["max_residual_m"], 3),
+                sv["survey_sigma_m"].as_f64().map_or("–".to_string(), |x| format!("{x}"))
             ),
         );
         if let Some(far) = sv["farthest_points"].as_array().and_then(|f| f.first()) {
+            let off = far["residual_m"].as_f64().map_or("–".to_string(), |r| format!("{:+.3}", -r));
             kv.text(
                 "farthest point",
                 format!(
-                    "row {}: ({:.2}, {:.3}) m, surface {:+.3} m from it",
+                    "row {}: ({}, {}) m, surface {off} m from it",
                     far["row"],
-                    far["x_m"].as_f64().unwrap_or(f64::NAN),
-                    far["y_m"].as_f64().unwrap_or(f64::NAN),
-                    -far["residual_m"].as_f64().unwrap_or(f64::NAN)
+                    n(&far["x_m"], 2),
+                    n(&far["y_m"], 3)
                 ),
             );
         }
@@ -403,11 +409,11 @@ pub fn emit(
             kv.text(
                 "centre line (enz)",
                 format!(
-                    "azimuth {:.2}° ({}), cross-track scatter {:.3} m rms, {:.3} m largest",
-                    pr["azimuth_deg"].as_f64().unwrap_or(f64::NAN),
+                    "azimuth {}° ({}), cross-track scatter {} m rms, {} m largest",
+                    n(&pr["azimuth_deg"], 2),
                     if pr["fitted"].as_bool() == Some(true) { "fitted" } else { "given" },
-                    pr["cross_track_rms_m"].as_f64().unwrap_or(f64::NAN),
-                    pr["cross_track_max_m"].as_f64().unwrap_or(f64::NAN)
+                    n(&pr["cross_track_rms_m"], 3),
+                    n(&pr["cross_track_max_m"], 3)
                 ),
             );
         }
@@ -418,28 +424,28 @@ pub fn emit(
         kv.text(
             "takeoff curvature at the lip",
             format!(
-                "radius {r}, fitted over x = {:.2} … {:.2} m",
-                inv["radius_fit_from_x_m"].as_f64().unwrap_or(f64::NAN),
-                inv["radius_fit_to_x_m"].as_f64().unwrap_or(f64::NAN)
+                "radius {r}, fitted over x = {} … {} m",
+                n(&inv["radius_fit_from_x_m"], 2),
+                n(&inv["radius_fit_to_x_m"], 2)
             ),
         )
         .text(
             "inversion (Sec. IV, rigid rider)",
             format!(
-                "{:.0}° in the air, {:.0}° total backward angle: {} (fastest landing: {:.1} m/s to x = {:.1} m)",
-                inv["rotation_deg"].as_f64().unwrap_or(f64::NAN),
-                inv["total_backward_angle_deg"].as_f64().unwrap_or(f64::NAN),
-                inv["risk"].as_str().unwrap_or("?"),
-                inv["for_takeoff_speed_m_s"].as_f64().unwrap_or(f64::NAN),
-                inv["for_jump_distance_m"].as_f64().unwrap_or(f64::NAN)
+                "{}° in the air, {}° total backward angle: {} (fastest landing: {} m/s to x = {} m)",
+                n(&inv["rotation_deg"], 0),
+                n(&inv["total_backward_angle_deg"], 0),
+                inv["risk"].as_str().unwrap_or("–"),
+                n(&inv["for_takeoff_speed_m_s"], 1),
+                n(&inv["for_jump_distance_m"], 1)
             ),
         )
         .text(
             "straight takeoff before the lip",
             format!(
-                "{:.2} m (USTPC asks {:.2} m at that speed)",
-                inv["straight_length_m"].as_f64().unwrap_or(f64::NAN),
-                inv["ustpc_straight"]["required_m"].as_f64().unwrap_or(f64::NAN)
+                "{} m (USTPC asks {} m at that speed)",
+                n(&inv["straight_length_m"], 2),
+                n(&inv["ustpc_straight"]["required_m"], 2)
             ),
         );
     }
@@ -526,6 +532,8 @@ fn write_csv(p: &EfhProfile, path: &Path, run: &mut Run, disp: crate::units::Dis
 /// Profile (to scale) with a few trajectories, and EFH bars with the
 /// criterion line. The lip is marked, and each of `landmarks` (x from the
 /// lip, m, and its name) on the surface.
+/// A trajectory that cannot be drawn (its flight fails) is left out and
+/// said so in `omitted` (a warning for the caller to show).
 #[allow(clippy::too_many_arguments)]
 pub fn figure(
     p: &EfhProfile,
@@ -536,6 +544,7 @@ pub fn figure(
     c: &Conditions,
     title: &str,
     landmarks: &[(f64, &str)],
+    omitted: &mut Vec<String>,
 ) -> Figure {
     let (a, b) = (surface.x_start_m(), surface.x_end_m());
     let pts: Vec<(f64, f64)> =
@@ -570,14 +579,23 @@ pub fn figure(
         top = top.mark(x, surface.height_m(x), name);
     }
     let landed: Vec<_> = p.stations.iter().filter(|s| s.takeoff_speed_m_s.is_some()).collect();
+    let mut failed = Vec::new();
+    let mut tried = 0;
     for (j, k) in [0.2, 0.5, 0.8, 1.0].iter().enumerate() {
         let Some(s) = landed.get(((landed.len() as f64 - 1.0) * k).round() as usize) else { continue };
-        let Some(v) = s.takeoff_speed_m_s else { continue };
-        if let Ok(f) = station_flight(surface, takeoff_rad, p.pop_m_s, c, v, &LandingOptions::default()) {
-            let path = f.samples(80).iter().map(|q| (q.position_m[0], q.position_m[1])).collect();
-            let label = format!("{v:.1} m/s: EFH {:.2} m", s.efh_m.unwrap_or(f64::NAN));
-            top = top.with(Series::line(label, path, Color::palette(j + 1)).dashed(Dash::Dashed));
+        let (Some(v), Some(efh)) = (s.takeoff_speed_m_s, s.efh_m) else { continue };
+        tried += 1;
+        match station_flight(surface, takeoff_rad, p.pop_m_s, c, v, &LandingOptions::default()) {
+            Ok(f) => {
+                let path = f.samples(80).iter().map(|q| (q.position_m[0], q.position_m[1])).collect();
+                let label = format!("{v:.1} m/s: EFH {efh:.2} m");
+                top = top.with(Series::line(label, path, Color::palette(j + 1)).dashed(Dash::Dashed));
+            }
+            Err(e) => failed.push(format!("{v:.1} m/s: {e}")),
         }
+    }
+    if !failed.is_empty() {
+        omitted.push(crate::output::omitted_flights(failed.len(), tried, &failed[0]));
     }
     // A side view to scale: the figure makes it as tall as the landing needs at the shared width.
     let top = top.with_equal_aspect();

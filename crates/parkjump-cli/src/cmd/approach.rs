@@ -74,8 +74,8 @@ pub fn run(a: &ApproachArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result
                 parkjump_plot::Color::CRITERION,
             );
         }
-        if let Some(d) = d80.filter(|&d| d <= s.last.s_m) {
-            chart = chart.mark(d, USTPC_TERMINAL_FRACTION * terminal.unwrap_or(0.0), format!("80 % at {d:.0} m"));
+        if let (Some(d), Some(vt)) = (d80.filter(|&d| d <= s.last.s_m), terminal) {
+            chart = chart.mark(d, USTPC_TERMINAL_FRACTION * vt, format!("80 % at {d:.0} m"));
         }
         let fig = parkjump_plot::Figure::new(
             "Speed down the approach",

@@ -394,7 +394,10 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
     }
     if let Some(path) = &a.svg {
         let disp = crate::units::Display { ft: units_ft(&a.format)? };
-        run.file(path, crate::units::figure_in(disp, drawing(&d)).to_svg().as_bytes())?;
+        let mut omitted = Vec::new();
+        let fig = drawing(&d, &mut omitted);
+        omitted.into_iter().for_each(|w| run.warn(w));
+        run.file(path, crate::units::figure_in(disp, fig).to_svg().as_bytes())?;
     }
     let sheet = build_sheet(&d, a, &spec)?;
     if let Some(path) = &a.build_sheet {
@@ -567,13 +570,15 @@ pub fn compute(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
 
 /// One failed checklist line as a sentence.
 pub fn criterion_warning(c: &Criterion) -> String {
-    let v = c.value.unwrap_or(f64::NAN);
     let (cmp, side) = match c.bound {
         criteria::Bound::AtMost => (">", "above"),
         criteria::Bound::AtLeast => ("<", "below"),
     };
     let unit = if c.unit.is_empty() { String::new() } else { format!(" {}", c.unit) };
-    format!("{}: {v:.2}{unit} {cmp} {:.2}{unit}, {side} the limit ({})", c.name, c.limit, c.basis)
+    match c.value {
+        Some(v) => format!("{}: {v:.2}{unit} {cmp} {:.2}{unit}, {side} the limit ({})", c.name, c.limit, c.basis),
+        None => format!("{}: could not be measured against the limit {:.2}{unit} ({})", c.name, c.limit, c.basis),
+    }
 }
 
 /// The design's checks against the USTPC limits, as warnings (lengths in metres).
@@ -654,7 +659,8 @@ fn write_profile_csv(d: &JumpDesign, path: &Path, run: &mut Run, ft: bool) -> an
 }
 
 /// The jump drawn to scale with trajectories, and the EFH along the landing.
-pub fn drawing(d: &JumpDesign) -> Figure {
+/// A trajectory whose flight fails is left out and said so in `omitted`.
+pub fn drawing(d: &JumpDesign, omitted: &mut Vec<String>) -> Figure {
     let (lx, ly) = d.lip_m;
     let x0 = (d.transition_start_x_m - 10.0).max(0.0);
     let x1 = d.snow_end_x_m() + 15.0;
@@ -666,14 +672,20 @@ pub fn drawing(d: &JumpDesign) -> Figure {
         .with(Series::line("parent ground", ground, Color(140, 90, 40)))
         .line("finished snow surface", surface, Color::palette(0));
     let theta = d.takeoff_angle_rad;
-    for (j, (frac, pop)) in [(0.6, 0.0), (0.8, 0.0), (1.0, 0.0), (1.0, 1.2)].iter().enumerate() {
+    let examples = [(0.6, 0.0), (0.8, 0.0), (1.0, 0.0), (1.0, 1.2)];
+    let mut failed = Vec::new();
+    for (j, (frac, pop)) in examples.iter().enumerate() {
         let v = d.design_speed_m_s * frac;
-        if let Ok(f) = fly(
+        let flight = fly(
             &Launch::from_lip(v, theta).with_pop(*pop),
             &parkjump::Conditions::drag_free(),
             &d.landing_from_lip,
             &FlightOptions::default(),
-        ) {
+        );
+        if let Err(e) = &flight {
+            failed.push(format!("{v:.1} m/s, pop {pop} m/s: {e}"));
+        }
+        if let Ok(f) = flight {
             let path = f.samples(60).iter().map(|p| (p.position_m[0] + lx, p.position_m[1] + ly)).collect();
             let label = if *pop == 0.0 {
                 format!("{v:.1} m/s: EFH {:.2} m", f.landing.efh_m())
@@ -682,6 +694,9 @@ pub fn drawing(d: &JumpDesign) -> Figure {
             };
             top = top.with(Series::line(label, path, Color::palette(j + 1)).dashed(Dash::Dashed));
         }
+    }
+    if !failed.is_empty() {
+        omitted.push(crate::output::omitted_flights(failed.len(), examples.len(), &failed[0]));
     }
     // Landmarks, on the finished surface. A constant-EFH landing has no
     // knuckle: it starts at the foot of the short drop below the lip.

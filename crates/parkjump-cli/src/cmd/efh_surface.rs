@@ -83,11 +83,10 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
             EfhTarget::Table(knots)
         }
     };
-    let efh_label = match &efh {
-        EfhTarget::Table(k) => {
-            format!("{}…{}", k.first().map_or(f64::NAN, |p| p.1), k.last().map_or(f64::NAN, |p| p.1))
-        }
-        _ => format!("{}", a.efh_m.unwrap_or(f64::NAN)),
+    let efh_label = match (&efh, a.efh_m) {
+        (EfhTarget::Table(k), _) if !k.is_empty() => format!("{}…{}", k[0].1, k[k.len() - 1].1),
+        (_, Some(h)) => format!("{h}"),
+        _ => "–".to_string(),
     };
     let spec = EfhSurfaceSpec {
         takeoff_angle_rad: a.takeoff_deg.to_radians(),
@@ -108,7 +107,7 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
         Some(d) => d,
         None => &free,
     };
-    let difference = drag.as_ref().map(|d| d.max_difference_from_m(&free));
+    let difference = drag.as_ref().map(|d| d.max_difference_from_m(&free)).transpose()?;
     let pts = s.points(a.spacing_m);
     let x30 = s.x_where_angle_reaches(a.buildable_deg.to_radians())?;
     let points: Vec<_> = pts
@@ -137,15 +136,25 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
                     .dashed(Dash::Dashed),
             );
         }
-        for (j, frac) in [0.25, 0.5, 0.75, 1.0].iter().enumerate() {
+        let fractions = [0.25, 0.5, 0.75, 1.0];
+        let mut failed = Vec::new();
+        for (j, frac) in fractions.iter().enumerate() {
             let x = s.edge().0 + frac * (s.end_x_m() - s.edge().0);
-            if let Some(v) = s.takeoff_speed_m_s(x) {
-                if let Ok(f) = fly(&Launch::from_lip(v, spec.takeoff_angle_rad), &c, &s, &FlightOptions::default()) {
+            let Some(v) = s.takeoff_speed_m_s(x) else {
+                failed.push(format!("no takeoff speed lands at x = {x:.2} m"));
+                continue;
+            };
+            match fly(&Launch::from_lip(v, spec.takeoff_angle_rad), &c, &s, &FlightOptions::default()) {
+                Ok(f) => {
                     let path: Vec<_> = f.samples(60).iter().map(|p| (p.position_m[0], p.position_m[1])).collect();
                     chart = chart
                         .with(Series::line(format!("{v:.1} m/s"), path, Color::palette(j + 1)).dashed(Dash::Dotted));
                 }
+                Err(e) => failed.push(format!("{v:.1} m/s: {e}")),
             }
+        }
+        if !failed.is_empty() {
+            run.warn(crate::output::omitted_flights(failed.len(), fractions.len(), &failed[0]));
         }
         let fig = Figure::new(
             "Constant-EFH landing surface",

@@ -594,6 +594,17 @@ fn report(
         if env.maps.is_empty() {
             bail!("--svg draws the maps: give at least one --map X,Y");
         }
+        for m in &env.maps {
+            let cells = m.x_values.len() * m.y_values.len();
+            let empty = m.worst_efh_m.iter().flatten().filter(|e| e.is_none()).count();
+            if empty > 0 {
+                run.warn(format!(
+                    "the {} × {} map has {empty} of {cells} cells where no case lands: the figure marks them \
+                     'no case landed' and its worst-EFH lines skip them",
+                    m.x, m.y
+                ));
+            }
+        }
         run.file(path, map_figure(env, title).to_svg().as_bytes())?;
     }
     if out.json {

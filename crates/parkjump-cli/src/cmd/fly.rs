@@ -94,7 +94,7 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
     let opts = FlightOptions { max_flight_time_s: a.max_flight_time_s, ..FlightOptions::default() };
     let f = fly(&launch, &c, &surface, &opts)?;
     let l = f.landing;
-    let (air, air_x) = f.air_height_m(&surface);
+    let (air, air_x) = f.air_height_m(&surface)?;
     let (t_apex, x_apex, y_apex) = f.apex();
     let efh = l.efh_m();
     let disp = crate::units::Display { ft: a.format.units.trim().eq_ignore_ascii_case("ft") };

@@ -114,14 +114,20 @@ pub fn run(a: &InversionArgs, _rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
         run.check_outputs(&[Some(path.as_path())])?;
         use parkjump_plot::{Chart, Color, Figure};
         // The same takeoff for shorter and longer jumps: the angle grows with the flight time (Eq. 17–19).
-        let curve: Vec<(f64, f64)> = (1..=60)
-            .map(|i| a.jump_distance_m * 2.0 * i as f64 / 60.0)
-            .filter_map(|x| {
-                inversion(&InversionSpec { jump_distance_m: x, ..spec })
-                    .ok()
-                    .map(|r| (x, r.total_backward_angle_rad.to_degrees()))
-            })
-            .collect();
+        let (mut curve, mut failed) = (Vec::new(), Vec::new());
+        for i in 1..=60 {
+            let x = a.jump_distance_m * 2.0 * i as f64 / 60.0;
+            match inversion(&InversionSpec { jump_distance_m: x, ..spec }) {
+                Ok(r) => curve.push((x, r.total_backward_angle_rad.to_degrees())),
+                Err(e) => failed.push(format!("jump distance {x:.2} m: {e}")),
+            }
+        }
+        if let Some(first) = failed.first() {
+            run.warn(format!(
+                "the figure's curve leaves out {} of its 60 jump distances, which cannot be computed (first: {first})",
+                failed.len()
+            ));
+        }
         let chart = Chart::new("", "jump distance x_L (m)", "total backward angle Φ (°)")
             .line("total backward angle (Eq. 19)", curve, Color::palette(0))
             .hline(a.warn_deg, format!("warning from {}°", a.warn_deg), Color::CRITERION)

@@ -238,20 +238,20 @@ fn analyze_report(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::
         run.warn(design::criterion_warning(c));
     }
     let disp = crate::units::Display { ft: a.format.units.trim().eq_ignore_ascii_case("ft") };
-    let svg = crate::units::figure_in(
-        disp,
-        analyze::figure(
-            &an.profile,
-            &an.surface,
-            Some(&an.landing),
-            (an.ramp_points.len() >= 2).then_some(an.ramp_points.as_slice()),
-            an.takeoff_rad,
-            &an.conditions,
-            &an.title,
-            &[],
-        ),
-    )
-    .to_svg();
+    let mut omitted = Vec::new();
+    let fig = analyze::figure(
+        &an.profile,
+        &an.surface,
+        Some(&an.landing),
+        (an.ramp_points.len() >= 2).then_some(an.ramp_points.as_slice()),
+        an.takeoff_rad,
+        &an.conditions,
+        &an.title,
+        &[],
+        &mut omitted,
+    );
+    omitted.into_iter().for_each(|w| run.warn(w));
+    let svg = crate::units::figure_in(disp, fig).to_svg();
     let header = ["x (m)", "y (m)", "takeoff (m/s)", "impact (m/s)", "landing angle (°)", "EFH (m)", "note"];
     let stride = (an.profile.stations.len() / 80).max(1);
     let f = |v: Option<f64>, d: usize| v.map_or("–".to_string(), |x| format!("{x:.d$}"));
@@ -315,7 +315,10 @@ fn design_report(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Re
     }
     common_provenance(&mut provenance);
     let disp = crate::units::Display { ft: a.format.units.trim().eq_ignore_ascii_case("ft") };
-    let svg = crate::units::figure_in(disp, design::drawing(d)).to_svg();
+    let mut omitted = Vec::new();
+    let fig = design::drawing(d, &mut omitted);
+    omitted.into_iter().for_each(|w| run.warn(w));
+    let svg = crate::units::figure_in(disp, fig).to_svg();
     let header =
         ["design speed share", "speed (m/s)", "pop (m/s)", "landing x from the lip (m)", "EFH (m)", "within 1.5 m"];
     let rows = d

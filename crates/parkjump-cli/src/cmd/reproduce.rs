@@ -559,7 +559,10 @@ fn fig10(out: &Out, ev: &mut Evaluator) -> anyhow::Result<()> {
                 forward_to_x_m: None,
                 gravity_m_s2: g,
             };
-            let Ok(s) = constant_efh_surface(&spec, &setups::tight_ode()) else { continue };
+            // The paper's own members: one that cannot be computed is an error, never a gap in the figure.
+            let s = constant_efh_surface(&spec, &setups::tight_ode()).map_err(|e| {
+                anyhow::anyhow!("Fig. 10: the member through x = {xf} m (θT = {theta}°) cannot be computed: {e}")
+            })?;
             let x30 = s.x_where_angle_reaches(30f64.to_radians())?;
             let pts = s.points(0.25);
             for &(x, y) in &pts {

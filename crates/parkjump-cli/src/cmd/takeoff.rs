@@ -63,8 +63,14 @@ pub fn run(a: &TakeoffArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
         let p = geo.profile()?;
         let s = slide(&p, 0.0, 0.0, &c, &SlideOptions::default())?;
         let (x0, x1) = geo.transition_x_range_m();
-        let radial = s.peak_between(&p, x0, x1, |s| s.radial_accel_g).map(|s| s.radial_accel_g).unwrap_or(0.0);
-        let normal = s.peak_between(&p, x0, x1, |s| s.normal_accel_g).map(|s| s.normal_accel_g).unwrap_or(0.0);
+        // A slide that does not cross the transition has no peak: an error, never a made-up 0 g.
+        let peak = |what: &'static str, f: fn(&parkjump::motion::slide::SlideSample) -> f64| {
+            s.peak_between(&p, x0, x1, what, f)?.map(|s| f(&s)).ok_or_else(|| {
+                anyhow::anyhow!("{what}: the slide does not cross the transition (x = {x0:.2} m to {x1:.2} m)")
+            })
+        };
+        let radial = peak("the peak radial acceleration", |s| s.radial_accel_g)?;
+        let normal = peak("the peak normal acceleration", |s| s.normal_accel_g)?;
         let v = s.end_speed_m_s();
         let need = USTPC_STRAIGHT_S * v;
         let (lx, ly) = geo.lip_m();

@@ -115,8 +115,12 @@ fn takeoff(geometry: &StandardTakeoff, conditions: &Conditions, opts: &ApproachO
     let (x0, x1) = geometry.transition_x_range_m();
     let no_transition =
         || Error::NoSolution { what: "transition peak", reason: format!("empty transition {x0} m to {x1} m") };
-    let radial = s.peak_between(&profile, x0, x1, |p| p.radial_accel_g).ok_or_else(no_transition)?;
-    let normal = s.peak_between(&profile, x0, x1, |p| p.normal_accel_g).ok_or_else(no_transition)?;
+    let radial = s
+        .peak_between(&profile, x0, x1, "the peak radial acceleration", |p| p.radial_accel_g)?
+        .ok_or_else(no_transition)?;
+    let normal = s
+        .peak_between(&profile, x0, x1, "the peak normal acceleration", |p| p.normal_accel_g)?
+        .ok_or_else(no_transition)?;
     Ok(Takeoff {
         speed_m_s: s.end_speed_m_s(),
         peak_radial_accel_g: radial.radial_accel_g,

@@ -189,8 +189,9 @@ pub enum StationIssue {
     NotConverged {
         /// Flights flown.
         flights: usize,
-        /// Closest landing, m from the station (signed, positive beyond it).
-        miss_m: f64,
+        /// Closest landing, m from the station (signed, positive beyond it);
+        /// `None` when no flight landed at all.
+        miss_m: Option<f64>,
     },
     /// A flight failed for a reason other than where it landed (e.g. the
     /// integrator's step limit).
@@ -231,10 +232,13 @@ impl fmt::Display for StationIssue {
             Self::ShadowedByUpstreamSurface => {
                 write!(f, "every path that would reach this point hits the snow earlier, upstream of it")
             }
-            Self::NotConverged { flights, miss_m } => write!(
+            Self::NotConverged { flights, miss_m: Some(miss_m) } => write!(
                 f,
                 "the takeoff-speed search stopped after {flights} flights; the closest landed {miss_m:.2e} m from here"
             ),
+            Self::NotConverged { flights, miss_m: None } => {
+                write!(f, "the takeoff-speed search stopped after {flights} flights, none of which landed")
+            }
             Self::FlightFailed { message } => write!(f, "the flight could not be computed: {message}"),
         }
     }
@@ -913,7 +917,7 @@ impl<'a, P: Profile> StationSolver<'a, P> {
                 Err(StationIssue::ShadowedByUpstreamSurface)
             }
             Err(Missed::Jump { best_miss, trials, .. } | Missed::Budget { best_miss, trials, .. }) => {
-                Err(StationIssue::NotConverged { flights: trials, miss_m: best_miss })
+                Err(StationIssue::NotConverged { flights: trials, miss_m: best_miss.is_finite().then_some(best_miss) })
             }
         }
     }
@@ -1241,7 +1245,7 @@ mod tests {
             StationIssue::Unreachable,
             StationIssue::NeedsTooMuchSpeed { limit_m_s: 40.0 },
             StationIssue::ShadowedByUpstreamSurface,
-            StationIssue::NotConverged { flights: 60, miss_m: 0.01 },
+            StationIssue::NotConverged { flights: 60, miss_m: Some(0.01) },
             StationIssue::FlightFailed { message: "step limit".into() },
         ];
         let codes: Vec<&str> = all.iter().map(StationIssue::code).collect();

@@ -684,16 +684,23 @@ impl DragEfhSurface {
     /// Largest height difference |y_drag(x) − y_other(x)|, m, over the x-range
     /// both surfaces cover, and the x where it occurs, m: sampled at
     /// 4000 evenly spaced x and refined by golden section
-    /// around the largest sample ([`maximize`]). (NaN, NaN) if the ranges do
-    /// not overlap.
-    pub fn max_difference_from_m(&self, other: &EfhSurface) -> (f64, f64) {
+    /// around the largest sample ([`maximize`]).
+    ///
+    /// # Errors
+    /// [`Error::NoSolution`] when the x-ranges do not overlap;
+    /// [`Error::NotANumberInside`] when a height is not a number at a sample.
+    pub fn max_difference_from_m(&self, other: &EfhSurface) -> Result<(f64, f64)> {
         let a = self.extent.edge_x_m.max(other.edge_x_m());
         let b = self.extent.end_x_m.min(other.end_x_m());
         if a.is_nan() || b.is_nan() || b < a {
-            return (f64::NAN, f64::NAN);
+            return Err(Error::NoSolution {
+                what: "difference between the surfaces",
+                reason: format!("they cover no common x (the one with drag from {a:.2} m to {b:.2} m)"),
+            });
         }
-        let (x, d) = maximize(|x: f64| (self.height_m(x) - other.height_m(x)).abs(), a, b, DIFFERENCE_SAMPLES);
-        (d, x)
+        let diff = |x: f64| (self.height_m(x) - other.height_m(x)).abs();
+        let (x, d) = maximize(diff, a, b, DIFFERENCE_SAMPLES, "the difference between the surfaces", "m from the lip")?;
+        Ok((d, x))
     }
 }
 
@@ -741,7 +748,7 @@ mod tests {
         let s = designed(&spec);
         let tight = OdeOptions { rtol: 1e-10, atol: 1e-12, ..OdeOptions::default() };
         let free = constant_efh_surface(&spec.base, &tight).unwrap();
-        let (dy, at) = s.max_difference_from_m(&free);
+        let (dy, at) = s.max_difference_from_m(&free).unwrap();
         assert!(dy < 1e-6, "max |Δy| = {dy} m at x = {at} m");
         assert_eq!(s.edge_reason(), free.edge_reason());
         assert!((s.edge_x_m() - free.edge_x_m()).abs() < 1e-4, "edges {} vs {}", s.edge_x_m(), free.edge_x_m());
@@ -783,7 +790,7 @@ mod tests {
         // "These differ only marginally" (Sec. V): the drag surface sits
         // 0.217 m above the Eq. 20 one at most, at x ≈ 25.5 m (both pass
         // through (40, −10)). Held to (0.1, 0.4) m.
-        let (dy, at) = s.max_difference_from_m(&free);
+        let (dy, at) = s.max_difference_from_m(&free).unwrap();
         assert!((0.1..0.4).contains(&dy) && at > 10.0 && at < 40.0, "max |Δy| = {dy} m at x = {at} m");
         assert!(s.height_m(at) > free.height_m(at), "the drag surface is the higher one");
     }

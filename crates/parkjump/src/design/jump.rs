@@ -371,7 +371,7 @@ fn design_at(spec: &JumpSpec, theta: f64, steps: usize) -> Result<JumpDesign> {
     let g = spec.rider.gravity_m_s2;
     let flight =
         fly(&Launch::from_lip(v, theta), &Conditions::drag_free_with_g(g), &l.profile, &FlightOptions::default())?;
-    let (air, _) = flight.air_height_m(&l.profile);
+    let (air, _) = flight.air_height_m(&l.profile)?;
     let marks = landmarks(&t, theta, &l, c.member_end.0);
     let snow = snow(spec, theta, &t, &c, &l, &surface, &marks)?;
     Ok(JumpDesign {

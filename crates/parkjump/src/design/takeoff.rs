@@ -188,7 +188,10 @@ fn lip_run(spec: &JumpSpec, t: &Takeoff) -> Result<LipRun> {
     let r = ride(&t.profile, 0.0, 0.0, &c, &SlideOptions::default(), &FlightOptions::default())?;
     let slides: Vec<Slide> =
         r.phases.into_iter().filter_map(|p| if let Phase::Slide(s) = p { Some(s) } else { None }).collect();
-    let last = slides.last().map_or(0.0, |s| s.end_speed_m_s());
+    let last = slides.last().map(|s| s.end_speed_m_s()).ok_or(Error::NoSolution {
+        what: "lip speed",
+        reason: "the design rider never slides on the approach".into(),
+    })?;
     Ok(LipRun { speed_m_s: last, slides, left_snow: Some(left) })
 }
 
@@ -198,15 +201,17 @@ fn lip_run(spec: &JumpSpec, t: &Takeoff) -> Result<LipRun> {
 /// # Errors
 /// No slide phase crosses the transition (the rider flies over all of it).
 fn transition_peaks_g(slides: &[&Slide], t: &Takeoff) -> Result<(f64, f64)> {
-    let peak = |f: fn(&SlideSample) -> f64| {
-        slides
-            .iter()
-            .filter_map(|s| s.peak_between(&t.profile, t.transition_start_x, t.lip.0, f))
-            .map(|p| f(&p))
-            .reduce(f64::max)
+    let peak = |what: &'static str, f: fn(&SlideSample) -> f64| -> Result<Option<f64>> {
+        let mut best: Option<f64> = None;
+        for s in slides {
+            if let Some(p) = s.peak_between(&t.profile, t.transition_start_x, t.lip.0, what, f)? {
+                best = Some(best.map_or(f(&p), |b| b.max(f(&p))));
+            }
+        }
+        Ok(best)
     };
-    let normal = peak(|p| p.normal_accel_g);
-    let radial = peak(|p| p.radial_accel_g);
+    let normal = peak("the peak normal acceleration", |p| p.normal_accel_g)?;
+    let radial = peak("the peak radial acceleration", |p| p.radial_accel_g)?;
     normal.zip(radial).ok_or(Error::NoSolution {
         what: "transition peak",
         reason: format!(

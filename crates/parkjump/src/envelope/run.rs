@@ -369,9 +369,25 @@ impl Ctx<'_> {
                         reason: format!("the rider left the snow at x = {:.2} m, before the lip", s.last.x_m),
                     });
                 }
-                let peak = s
-                    .peak_between(&a.profile, a.transition_start_x_m, a.straight_start_x_m, |p| p.radial_accel_g)
-                    .map_or(0.0, |p| p.radial_accel_g);
+                let peak = match s.peak_between(
+                    &a.profile,
+                    a.transition_start_x_m,
+                    a.straight_start_x_m,
+                    "the peak radial acceleration",
+                    |p| p.radial_accel_g,
+                ) {
+                    Ok(Some(p)) => p.radial_accel_g,
+                    Ok(None) => {
+                        return fail(Error::NoSolution {
+                            what: "approach slide",
+                            reason: format!(
+                                "the slide does not cross the transition (x = {:.2} m to {:.2} m)",
+                                a.transition_start_x_m, a.straight_start_x_m
+                            ),
+                        })
+                    }
+                    Err(e) => return fail(e),
+                };
                 let straight = a.straight_length_m() / s.end_speed_m_s();
                 Takeoff {
                     speed_m_s: Some(s.end_speed_m_s()),

@@ -210,13 +210,18 @@ impl Flight {
     }
     /// Air height (Sec. V): the largest vertical distance between the path and
     /// `surface` during the flight, m, and the x where it occurs.
-    pub fn air_height_m(&self, surface: &impl Profile) -> (f64, f64) {
+    ///
+    /// # Errors
+    /// [`Error::NotANumberInside`] when the gap is not a number at a sampled
+    /// time (the path over a part `surface` does not define).
+    pub fn air_height_m(&self, surface: &impl Profile) -> Result<(f64, f64)> {
         let gap = |t: f64| {
             let p = self.sample_at(t).position_m;
             p[1] - surface.height_m(p[0])
         };
-        let (t, g) = crate::numerics::root::maximize(gap, 0.0, self.landing.t_s, 200);
-        (g, self.sample_at(t).position_m[0])
+        let (t, g) =
+            crate::numerics::root::maximize(gap, 0.0, self.landing.t_s, 200, "the air height", "s into the flight")?;
+        Ok((g, self.sample_at(t).position_m[0]))
     }
 }
 
@@ -477,7 +482,7 @@ mod tests {
         let h = 100.0 * 0.25 / (2.0 * 9.81);
         let (_, _, ya) = f.apex();
         assert!((ya - h).abs() < 1e-12);
-        let (air, x_air) = f.air_height_m(&flat);
+        let (air, x_air) = f.air_height_m(&flat).unwrap();
         assert!((air - h).abs() < 1e-9, "{air} vs {h}");
         assert!((x_air - 0.5 * f.landing.x_m).abs() < 1e-3);
     }

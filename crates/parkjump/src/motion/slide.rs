@@ -132,21 +132,27 @@ impl Slide {
         out
     }
     /// Largest value of `f(sample)` for x in [x0, x1], with the sample where it
-    /// occurs: 400 samples in time and a golden-section refinement.
+    /// occurs: 400 samples in time and a golden-section refinement. `None`
+    /// when the slide does not cross [x0, x1] (it ends before x0, or x1 ≤ x0).
+    ///
+    /// # Errors
+    /// [`Error::NotANumberInside`] naming `what` when `f` is not a number at
+    /// a sampled time (never skipped: the peak could be there).
     pub fn peak_between(
         &self,
         profile: &impl Profile,
         x0_m: f64,
         x1_m: f64,
+        what: &'static str,
         f: impl Fn(&SlideSample) -> f64,
-    ) -> Option<SlideSample> {
+    ) -> Result<Option<SlideSample>> {
         let (ta, tb) = (self.time_at_x(x0_m), self.time_at_x(x1_m));
         if tb <= ta {
-            return None;
+            return Ok(None);
         }
         let val = |t: f64| f(&self.sample_at_time(profile, t));
-        let (t, _) = crate::numerics::root::maximize(val, ta, tb, 400);
-        Some(self.sample_at_time(profile, t))
+        let (t, _) = crate::numerics::root::maximize(val, ta, tb, 400, what, "s into the slide")?;
+        Ok(Some(self.sample_at_time(profile, t)))
     }
 }
 

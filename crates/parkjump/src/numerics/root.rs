@@ -159,12 +159,33 @@ const GOLDEN_ITERATIONS: usize = 40;
 /// golden-section refinement around the best one. Returns (x, f(x)). Finds the
 /// global maximum when no other peak is narrower than the sample spacing;
 /// exact for a maximum at an end or at a kink that falls on a sample.
-pub fn maximize(f: impl Fn(f64) -> f64, a: f64, b: f64, samples: usize) -> (f64, f64) {
+///
+/// # Errors
+/// [`Error::NotANumberInside`] naming `what` and the x (in `unit`, e.g.
+/// "s into the flight") of the first sample
+/// (or refinement point) where `f` was not a number: a NaN is never skipped,
+/// since the peak might be hiding behind it.
+pub fn maximize(
+    f: impl Fn(f64) -> f64,
+    a: f64,
+    b: f64,
+    samples: usize,
+    what: &'static str,
+    unit: &'static str,
+) -> Result<(f64, f64)> {
+    let eval = |x: f64| {
+        let v = f(x);
+        if v.is_nan() {
+            Err(Error::NotANumberInside { what, at: x, unit })
+        } else {
+            Ok(v)
+        }
+    };
     let n = samples.max(2);
-    let (mut best_x, mut best) = (a, f(a));
+    let (mut best_x, mut best) = (a, eval(a)?);
     for i in 1..=n {
         let x = a + (b - a) * i as f64 / n as f64;
-        let v = f(x);
+        let v = eval(x)?;
         if v > best {
             best = v;
             best_x = x;
@@ -175,19 +196,15 @@ pub fn maximize(f: impl Fn(f64) -> f64, a: f64, b: f64, samples: usize) -> (f64,
     let r = 0.5 * (5f64.sqrt() - 1.0);
     for _ in 0..GOLDEN_ITERATIONS {
         let (c, d) = (hi - r * (hi - lo), lo + r * (hi - lo));
-        if f(c) > f(d) {
+        if eval(c)? > eval(d)? {
             hi = d;
         } else {
             lo = c;
         }
     }
     let x = 0.5 * (lo + hi);
-    let v = f(x);
-    if v > best {
-        (x, v)
-    } else {
-        (best_x, best)
-    }
+    let v = eval(x)?;
+    Ok(if v > best { (x, v) } else { (best_x, best) })
 }
 
 #[cfg(test)]
@@ -245,10 +262,26 @@ mod tests {
 
     #[test]
     fn maximize_finds_interior_and_end_maxima() {
-        let (x, v) = maximize(|x| -(x - 0.3).powi(2) + 2.0, 0.0, 1.0, 20);
+        let (x, v) = maximize(|x| -(x - 0.3).powi(2) + 2.0, 0.0, 1.0, 20, "test", "s").unwrap();
         assert!((x - 0.3).abs() < 1e-6 && (v - 2.0).abs() < 1e-12);
-        let (x, _) = maximize(|x| x, 0.0, 1.0, 20);
+        let (x, _) = maximize(|x| x, 0.0, 1.0, 20, "test", "s").unwrap();
         assert_eq!(x, 1.0);
+    }
+
+    #[test]
+    fn a_nan_sample_is_an_error_that_says_where_not_a_skipped_point() {
+        // The true peak (at 0.5) sits behind a hole of NaN: skipping it would report 0.45's value.
+        let f = |x: f64| if (0.48..0.52).contains(&x) { f64::NAN } else { -(x - 0.5).abs() };
+        match maximize(f, 0.0, 1.0, 20, "the air height", "s into the flight") {
+            Err(Error::NotANumberInside { what, at, .. }) => {
+                assert_eq!(what, "the air height");
+                assert!((0.48..0.52).contains(&at), "{at}");
+            }
+            other => panic!("{other:?}"),
+        }
+        // NaN only where the refinement looks (between samples 0.45 and 0.5 there is none; here it is at 0.31).
+        let g = |x: f64| if (0.305..0.315).contains(&x) { f64::NAN } else { -(x - 0.31).powi(2) };
+        assert!(matches!(maximize(g, 0.0, 1.0, 10, "g", "s"), Err(Error::NotANumberInside { .. })));
     }
 
     #[test]

@@ -201,7 +201,7 @@ impl Evaluator {
                     &DragEfhSurfaceSpec { base: spec, conditions: base, pop_m_s: 0.0 },
                     &DragSurfaceOptions::default(),
                 )?;
-                let (dy, at_x) = drag.max_difference_from_m(&self.fig9()?.surface);
+                let (dy, at_x) = drag.max_difference_from_m(&self.fig9()?.surface)?;
                 ModelResult { value: ModelValue::Number(dy), detail: Some(format!("{dy:.3} m at x = {at_x:.1} m")) }
             }
             Q::PopEfh { pop_m_s, extreme } => {
