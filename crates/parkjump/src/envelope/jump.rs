@@ -36,6 +36,9 @@ impl Profile for Window {
     fn height_m(&self, x_m: f64) -> f64 {
         self.base.height_m(x_m)
     }
+    fn straight_between(&self, x0_m: f64, x1_m: f64) -> Option<crate::surfaces::Line> {
+        self.base.straight_between(x0_m, x1_m)
+    }
     fn breakpoints_m(&self) -> Vec<f64> {
         let mut b: Vec<f64> = Vec::new();
         let s = self.base.x_start_m();

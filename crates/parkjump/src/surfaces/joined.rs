@@ -27,6 +27,9 @@ impl Profile for Line {
     fn eval(&self, x: f64) -> SurfacePoint {
         SurfacePoint { y_m: self.y0 + self.slope * (x - self.x0), slope: self.slope, curvature_per_m: 0.0 }
     }
+    fn straight_between(&self, _x0_m: f64, _x1_m: f64) -> Option<Line> {
+        Some(*self)
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -99,6 +102,15 @@ impl Profile for JoinedProfile {
     fn height_m(&self, x: f64) -> f64 {
         let p = self.part(x);
         p.profile.height_m(x - p.dx) + p.dy
+    }
+    /// Straight where one piece covers [x0, x1] and is straight there.
+    fn straight_between(&self, x0_m: f64, x1_m: f64) -> Option<Line> {
+        let p = self.part(x0_m);
+        if !std::ptr::eq(p, self.part(x1_m)) {
+            return None;
+        }
+        let l = p.profile.straight_between(x0_m - p.dx, x1_m - p.dx)?;
+        Some(Line { x0: l.x0 + p.dx, x1: l.x1 + p.dx, y0: l.y0 + p.dy, slope: l.slope })
     }
     fn breakpoints_m(&self) -> Vec<f64> {
         let mut out = Vec::new();

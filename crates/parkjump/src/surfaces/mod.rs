@@ -72,6 +72,15 @@ pub trait Profile: Send + Sync + std::fmt::Debug {
     fn curvature_per_m(&self, x_m: f64) -> f64 {
         self.eval(x_m).curvature_per_m
     }
+    /// The straight line this surface is on over all of [`x0_m`, `x1_m`]
+    /// (ends may be infinite: the end tangents), when the surface knows it
+    /// is one there (a line piece of a [`Piecewise`]); `None` (the default)
+    /// says nothing. The mass-centre surface ([`OffsetProfile`]) offsets such
+    /// a piece in closed form instead of searching for the foot point at
+    /// every height a flight asks for.
+    fn straight_between(&self, _x0_m: f64, _x1_m: f64) -> Option<Line> {
+        None
+    }
     /// Interior x positions (ascending) where slope or curvature may jump:
     /// joints between pieces. Integrators restart there.
     fn breakpoints_m(&self) -> Vec<f64> {
@@ -116,6 +125,9 @@ impl<P: Profile + ?Sized> Profile for &P {
     fn height_m(&self, x_m: f64) -> f64 {
         (**self).height_m(x_m)
     }
+    fn straight_between(&self, x0_m: f64, x1_m: f64) -> Option<Line> {
+        (**self).straight_between(x0_m, x1_m)
+    }
     fn breakpoints_m(&self) -> Vec<f64> {
         (**self).breakpoints_m()
     }
@@ -136,6 +148,9 @@ impl<P: Profile + ?Sized> Profile for Box<P> {
     }
     fn height_m(&self, x_m: f64) -> f64 {
         (**self).height_m(x_m)
+    }
+    fn straight_between(&self, x0_m: f64, x1_m: f64) -> Option<Line> {
+        (**self).straight_between(x0_m, x1_m)
     }
     fn breakpoints_m(&self) -> Vec<f64> {
         (**self).breakpoints_m()

@@ -23,7 +23,7 @@
 //!
 //! With h = 0 the offset surface is the snow itself.
 
-use super::{Profile, SurfacePoint};
+use super::{Line, Profile, SurfacePoint};
 use crate::error::{within, Result};
 
 /// Most Newton iterations for the foot point of one x (each one evaluation of
@@ -43,8 +43,11 @@ const SIDE_M: f64 = 1e-9;
 #[derive(Debug, Clone, Copy)]
 enum Piece {
     /// Parallel curve of the snow between feet `a..b` (the foot is kept in
-    /// `a..b`, inset from a breakpoint so the piece's own slope is read).
-    Parallel { a: f64, b: f64, xa: f64, xb: f64 },
+    /// `a..b`, inset from a breakpoint so the piece's own slope is read);
+    /// `line` when the snow is straight there ([`Profile::straight_between`]):
+    /// the foot is then x + h sin α in closed form, which is where the Newton
+    /// search stops after its second evaluation, so the same point to rounding.
+    Parallel { a: f64, b: f64, xa: f64, xb: f64, line: Option<Line> },
     /// Arc of radius h round a convex corner at snow point (cx, cy).
     Corner { cx: f64, cy: f64, xa: f64, xb: f64 },
     /// The takeoff ramp through the lip (0, 0) at slope `slope`, offset by h,
@@ -101,7 +104,8 @@ impl<P: Profile> OffsetProfile<P> {
             // Feet past the surface's ends follow its end tangents; at a joint, stay on this piece.
             let foot_a = if first { f64::NEG_INFINITY } else { a + SIDE_M };
             let foot_b = if last { f64::INFINITY } else { b - SIDE_M };
-            pieces.push(Piece::Parallel { a: foot_a, b: foot_b, xa, xb });
+            let line = base.straight_between(foot_a, foot_b);
+            pieces.push(Piece::Parallel { a: foot_a, b: foot_b, xa, xb, line });
         }
         Ok(Self { base, height_m, pieces })
     }
@@ -173,8 +177,14 @@ impl<P: Profile> OffsetProfile<P> {
         let mut best: Option<(SurfacePoint, f64)> = None;
         for piece in &self.pieces {
             let cand = match *piece {
-                Piece::Parallel { a, b, xa, xb } if x >= xa && x <= xb => {
-                    let (f, p) = self.foot(a, b, x);
+                Piece::Parallel { a, b, xa, xb, line } if x >= xa && x <= xb => {
+                    let (f, p) = match line {
+                        Some(l) => {
+                            let f = (x + h * slope_sin(l.slope)).clamp(a, b);
+                            (f, SurfacePoint { y_m: l.y0 + l.slope * (f - l.x0), slope: l.slope, curvature_per_m: 0.0 })
+                        }
+                        None => self.foot(a, b, x),
+                    };
                     let k = p.curvature_per_m;
                     let c = 1.0 / (1.0 + p.slope * p.slope).sqrt();
                     let point = SurfacePoint {
@@ -359,6 +369,58 @@ mod tests {
             let y = o.height_m(x);
             assert!(((x - cx).hypot(y - cy) - 19.1).abs() < 1e-9);
             assert!((o.curvature_per_m(x) - 1.0 / 19.1).abs() < 1e-9);
+        }
+    }
+
+    /// A surface that hides its straight pieces (only `eval`): the offset
+    /// then searches every foot point by Newton.
+    #[derive(Debug)]
+    struct Opaque<P>(P);
+
+    impl<P: Profile> Profile for Opaque<P> {
+        fn x_start_m(&self) -> f64 {
+            self.0.x_start_m()
+        }
+        fn x_end_m(&self) -> f64 {
+            self.0.x_end_m()
+        }
+        fn eval(&self, x_m: f64) -> SurfacePoint {
+            self.0.eval(x_m)
+        }
+        fn breakpoints_m(&self) -> Vec<f64> {
+            self.0.breakpoints_m()
+        }
+    }
+
+    #[test]
+    fn straight_pieces_in_closed_form_are_the_newton_feet() {
+        // A tabletop (lines and a knuckle) behind a lip, and a landing with a
+        // curved piece between lines: the closed-form feet on the straight
+        // pieces give the Newton search's surface, foot and slope to rounding.
+        let t = Tabletop {
+            lip_height_m: 1.5,
+            deck_m: 9.1,
+            landing_pitch_rad: 30f64.to_radians(),
+            landing_length_x_m: 40.0,
+        };
+        let bent =
+            PiecewiseBuilder::new(0.0, -1.0, -0.2).line(5.0).arc_to_angle(12.0, -0.6).line(20.0).build().unwrap();
+        for snow in [t.profile().unwrap(), bent] {
+            let (h, tt) = (0.9, 20f64.to_radians());
+            let fast = OffsetProfile::behind_lip(&snow, h, tt).unwrap();
+            let slow = OffsetProfile::behind_lip(Opaque(&snow), h, tt).unwrap();
+            assert!(fast.pieces.iter().any(|p| matches!(p, Piece::Parallel { line: Some(_), .. })));
+            assert!(slow
+                .pieces
+                .iter()
+                .all(|p| matches!(p, Piece::Parallel { line: None, .. } | Piece::Corner { .. } | Piece::Ramp { .. })));
+            for i in 0..=900 {
+                let x = -1.0 + 0.05 * i as f64;
+                let (a, b) = (fast.eval(x), slow.eval(x));
+                assert!((a.y_m - b.y_m).abs() < 1e-12, "x = {x}: {a:?} vs {b:?}");
+                assert!((a.slope - b.slope).abs() < 1e-12 && (a.curvature_per_m - b.curvature_per_m).abs() < 1e-12);
+                assert!((fast.foot_x_m(x) - slow.foot_x_m(x)).abs() < 1e-12, "x = {x}");
+            }
         }
     }
 }

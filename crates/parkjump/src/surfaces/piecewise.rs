@@ -1,7 +1,7 @@
 //! Analytic profiles built from straight lines, circular arcs and clothoids
 //! joined end to end.
 
-use super::{Profile, SurfacePoint};
+use super::{Line, Profile, SurfacePoint};
 use crate::error::{finite, positive, Error, Result};
 use crate::numerics::quadrature;
 
@@ -263,6 +263,18 @@ impl Profile for Piecewise {
     }
     fn eval(&self, x_m: f64) -> SurfacePoint {
         super::with_end_tangents(x_m, self.x_start_m(), self.x_end_m(), |x| self.segments[self.index(x)].eval(x))
+    }
+    /// Straight where one line segment covers [x0, x1] (beyond the ends,
+    /// where the profile follows its end tangents, the end segment's line).
+    fn straight_between(&self, x0_m: f64, x1_m: f64) -> Option<Line> {
+        let i = self.index(x0_m);
+        if i != self.index(x1_m) {
+            return None;
+        }
+        match self.segments[i] {
+            Segment::Line { x0, y0, x1, slope } => Some(Line { x0, x1, y0, slope }),
+            _ => None,
+        }
     }
     fn height_m(&self, x_m: f64) -> f64 {
         if x_m < self.x_start_m() || x_m > self.x_end_m() {
