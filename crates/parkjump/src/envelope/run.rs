@@ -43,11 +43,26 @@ pub struct EnvelopeOptions {
 /// and the EFH by about 1e-4 m, with about half the integration steps.
 pub const ENVELOPE_FLIGHT_TOL: f64 = 1e-6;
 
+/// First integration step of an envelope flight, s. The integrator's own
+/// guess (0.01 |y|/|y'|, about 1 ms for a mass centre a metre from the lip
+/// at 15 m/s) then takes three steps to grow to the 0.5 s cap, a quarter of
+/// a typical flight's steps. At [`ENVELOPE_FLIGHT_TOL`] a 0.1 s first step
+/// is accepted; were it not, the step controller rejects and shortens it,
+/// so the tolerance holds whatever the first step.
+pub const ENVELOPE_FIRST_STEP_S: f64 = 0.1;
+
+/// Width to which an envelope flight's landing time is refined, s: 1e-9 s
+/// is 3e-8 m of path at 30 m/s, far inside [`ENVELOPE_FLIGHT_TOL`]'s
+/// landing error (a single flight refines to 1e-12 s).
+pub const ENVELOPE_EVENT_TOL_S: f64 = 1e-9;
+
 impl Default for EnvelopeOptions {
     fn default() -> Self {
         let mut flight = FlightOptions::default();
         flight.ode.rtol = ENVELOPE_FLIGHT_TOL;
         flight.ode.atol = ENVELOPE_FLIGHT_TOL;
+        flight.ode.first_step = ENVELOPE_FIRST_STEP_S;
+        flight.ode.event_tol = ENVELOPE_EVENT_TOL_S;
         Self { slide: SlideOptions::default(), flight }
     }
 }
