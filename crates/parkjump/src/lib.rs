@@ -1,5 +1,10 @@
 #![doc = include_str!("../README.md")]
 #![warn(missing_docs)]
+// No function of the library over 80 lines (clippy.toml's threshold; clippy
+// counts code lines, not blank lines or comments), so that each does one job
+// (issue 9.2). Library code only: the unit tests' test build is exempt, where
+// a long table of published numbers in one test is clearer than split parts.
+#![cfg_attr(not(test), warn(clippy::too_many_lines))]
 
 pub mod analysis;
 pub mod conditions;

@@ -307,6 +307,14 @@ impl Acc {
             schedule: vec![(0, 0); schedule_size],
         }
     }
+    /// `n` as a fraction of the cases (0 when there are none).
+    fn fraction(&self, n: usize) -> f64 {
+        if self.cases == 0 {
+            0.0
+        } else {
+            n as f64 / self.cases as f64
+        }
+    }
     #[cfg_attr(not(feature = "parallel"), allow(dead_code))]
     fn merge(mut self, mut o: Acc) -> Acc {
         self.cases += o.cases;
@@ -483,58 +491,90 @@ impl Ctx<'_> {
         ix: &Indices,
         acc: &mut Acc,
     ) {
-        let lim = self.criteria;
-        let mut checks: [Check; 6] = [None; 6];
-        let mut failure: Option<&Error> = t.failure.as_ref();
-        let flight_err;
-        let r = &mut acc.ranges;
-        let mut efh = None;
-        if let Some(v) = t.speed_m_s {
-            checks[0] = Some((v, 0.0, v));
-            widen(&mut r[0], v);
-            if let Some(g) = t.peak_g {
-                let limit = lim.transition_radial_max_g;
-                checks[1] = Some((g, limit, limit * (1.0 + TRANSITION_G_TOL_REL) - g));
-                widen(&mut r[1], g);
-            }
-            if let Some(s) = t.straight_s {
-                checks[2] =
-                    Some((s, lim.straight_takeoff_min_s, s - lim.straight_takeoff_min_s + STRAIGHT_TAKEOFF_TOL_S));
-                widen(&mut r[2], s);
-            }
-            let (x0, y0) = mass_centre_at_lip_m(p.rider_height_m, theta);
-            let launch = Launch {
-                x_m: x0,
-                y_m: y0,
-                speed_m_s: v,
-                takeoff_angle_rad: theta,
-                pop_m_s: p.pop_m_s,
-                lateral_m_s: p.lateral_speed_m_s,
-            };
-            match fly(&launch, c, landing, &self.opts.flight) {
-                Ok(fl) => {
-                    let l = &fl.landing;
-                    let x = landing.foot_x_m(l.x_m);
-                    let (lo, hi) = self.jump.landing_zone_m;
-                    let zone_limit = if x - lo < hi - x { lo } else { hi };
-                    checks[3] = Some((x, zone_limit, (x - lo).min(hi - x)));
-                    let e = l.efh_m();
-                    efh = Some(e);
-                    checks[4] = Some((e, lim.efh_max_m, lim.efh_max_m - e));
-                    let half = 0.5 * self.jump.width.at(x);
-                    let z = l.z_m.abs();
-                    checks[5] = Some((z, half, half - z));
-                    widen(&mut r[3], x);
-                    widen(&mut r[4], e);
-                    widen(&mut r[5], z);
-                    widen(&mut r[6], fl.flight_time_s());
+        let (checks, efh, flight_err) = match t.speed_m_s {
+            Some(v) => {
+                let [reach, g, straight] = self.takeoff_checks(t, v);
+                match self.landing_checks(v, c, p, landing, theta) {
+                    Ok((landed, flight_time_s)) => {
+                        widen(&mut acc.ranges[6], flight_time_s);
+                        let efh = landed[1].map(|e| e.0);
+                        ([reach, g, straight, landed[0], landed[1], landed[2]], efh, None)
+                    }
+                    Err(e) => ([reach, g, straight, None, None, None], None, Some(e)),
                 }
-                Err(e) => {
-                    flight_err = e;
-                    failure = Some(&flight_err);
-                }
+            }
+            None => ([None; 6], None, None),
+        };
+        for (r, ch) in acc.ranges.iter_mut().zip(&checks) {
+            if let Some(ch) = ch {
+                widen(r, ch.0);
             }
         }
+        let failure = flight_err.as_ref().or(t.failure.as_ref());
+        let all = self.record_criteria(&checks, failure, p, case, acc);
+        self.record_cells(all, efh, ix, acc);
+    }
+
+    /// The criteria measured at the lip (reaches the lip, transition g,
+    /// straight takeoff) for a rider leaving it at `v` m/s.
+    fn takeoff_checks(&self, t: &Takeoff, v: f64) -> [Check; 3] {
+        let lim = self.criteria;
+        let g = t.peak_g.map(|g| {
+            let limit = lim.transition_radial_max_g;
+            (g, limit, limit * (1.0 + TRANSITION_G_TOL_REL) - g)
+        });
+        let straight = t
+            .straight_s
+            .map(|s| (s, lim.straight_takeoff_min_s, s - lim.straight_takeoff_min_s + STRAIGHT_TAKEOFF_TOL_S));
+        [Some((v, 0.0, v)), g, straight]
+    }
+
+    /// Flies the case from the lip at `v` m/s and measures the landing
+    /// criteria (landing zone, EFH, landing width), with the flight time, s.
+    fn landing_checks(
+        &self,
+        v: f64,
+        c: &Conditions,
+        p: &Parameters,
+        landing: &OffsetProfile<&dyn Profile>,
+        theta: f64,
+    ) -> Result<([Check; 3], f64)> {
+        let (x0, y0) = mass_centre_at_lip_m(p.rider_height_m, theta);
+        let launch = Launch {
+            x_m: x0,
+            y_m: y0,
+            speed_m_s: v,
+            takeoff_angle_rad: theta,
+            pop_m_s: p.pop_m_s,
+            lateral_m_s: p.lateral_speed_m_s,
+        };
+        let fl = fly(&launch, c, landing, &self.opts.flight)?;
+        let l = &fl.landing;
+        let x = landing.foot_x_m(l.x_m);
+        let (lo, hi) = self.jump.landing_zone_m;
+        let zone_limit = if x - lo < hi - x { lo } else { hi };
+        let e = l.efh_m();
+        let lim = self.criteria;
+        let half = 0.5 * self.jump.width.at(x);
+        let z = l.z_m.abs();
+        let checks = [
+            Some((x, zone_limit, (x - lo).min(hi - x))),
+            Some((e, lim.efh_max_m, lim.efh_max_m - e)),
+            Some((z, half, half - z)),
+        ];
+        Ok((checks, fl.flight_time_s()))
+    }
+
+    /// Counts the case against every criterion that applies and keeps it as
+    /// the worst when it has the least margin; true when it meets them all.
+    fn record_criteria(
+        &self,
+        checks: &[Check; 6],
+        failure: Option<&Error>,
+        p: &Parameters,
+        case: u64,
+        acc: &mut Acc,
+    ) -> bool {
         let mut all = true;
         for (i, ch) in checks.iter().enumerate() {
             if !self.applies[i] {
@@ -556,6 +596,12 @@ impl Ctx<'_> {
         }
         acc.cases += 1;
         acc.passed += usize::from(all);
+        all
+    }
+
+    /// Adds the case (passed every criterion: `all`; its EFH, m) to its cell
+    /// of every map and of the start schedule.
+    fn record_cells(&self, all: bool, efh: Option<f64>, ix: &Indices, acc: &mut Acc) {
         for (m, cells) in self.maps.iter().zip(acc.maps.iter_mut()) {
             let nx = self.axis_count(m.x);
             let cell = &mut cells[ix[idx(m.x)] + nx * ix[idx(m.y)]];
@@ -606,145 +652,184 @@ pub fn run_envelope(
 ) -> Result<Envelope> {
     space.validate()?;
     criteria.validate()?;
-    let mut slide_axes = space.conditions.clone();
-    slide_axes.lift_drag_ratio = Axis::fixed(space.conditions.base.lift_drag_ratio);
-    let (run_up, run_up_is_length, starts_x_m) = match (&jump.run_up, space.approach_length_m) {
-        (RunUp::Speeds(s), None) => {
-            // Friction acts only on the snow: a jump given by its takeoff speeds has none.
-            slide_axes.friction = Axis::fixed(space.conditions.friction.lo);
-            (*s, false, Vec::new())
-        }
-        (RunUp::Speeds(_), Some(_)) => return Err(Error::ApproachLengthsWithoutApproach),
+    let ctx = Ctx::new(jump, space, criteria, maps, opts)?;
+    let sizes: Vec<usize> = maps.iter().map(|m| ctx.axis_count(m.x) * ctx.axis_count(m.y)).collect();
+    let schedule_size = if ctx.run_up_is_length { ctx.slide_axes.friction.count * ctx.run_up.count } else { 0 };
+    let acc = fold_groups(
+        ctx.groups(),
+        || Acc::new(&sizes, schedule_size),
+        |acc, g| {
+            ctx.group(g, acc);
+            progress(ctx.nf);
+        },
+    );
+    ctx.envelope(&acc)
+}
+
+/// The conditions a rider slides in: the space's, with lift fixed (it does
+/// not act on the snow) and, for a jump given by its takeoff speeds, friction
+/// fixed too (friction acts only on the snow: such a jump has none).
+fn slide_axes(jump: &EnvelopeJump, space: &Space) -> ConditionAxes {
+    let mut axes = space.conditions.clone();
+    axes.lift_drag_ratio = Axis::fixed(space.conditions.base.lift_drag_ratio);
+    if let RunUp::Speeds(_) = jump.run_up {
+        axes.friction = Axis::fixed(space.conditions.friction.lo);
+    }
+    axes
+}
+
+/// The run-up axis: the takeoff speeds of a jump given by them, or the
+/// approach lengths (the jump's own when not swept), whether they were swept,
+/// and each length's start point.
+fn run_up_axis(jump: &EnvelopeJump, space: &Space) -> Result<(Axis, bool, Vec<Result<f64>>)> {
+    match (&jump.run_up, space.approach_length_m) {
+        (RunUp::Speeds(s), None) => Ok((*s, false, Vec::new())),
+        (RunUp::Speeds(_), Some(_)) => Err(Error::ApproachLengthsWithoutApproach),
         (RunUp::Approach(a), lengths) => {
             let axis = lengths.unwrap_or(Axis::fixed(a.own_length_m));
             let starts = (0..axis.count).map(|i| a.start_x_m(axis.value(i))).collect::<Vec<_>>();
             if let Some(Err(e)) = starts.iter().find(|s| s.is_err()) {
                 return Err(e.clone());
             }
-            (axis, lengths.is_some(), starts)
-        }
-    };
-    let applies = match jump.run_up {
-        RunUp::Approach(_) => [true; 6],
-        RunUp::Speeds(_) => [false, false, false, true, true, true],
-    };
-    let nf = space.flights_per_takeoff();
-    let groups = slide_axes.count().saturating_mul(run_up.count);
-    check_cases(groups.saturating_mul(nf))?;
-    let base: &dyn Profile = jump.landing.as_ref();
-    let landings = (0..space.rider_height_m.count)
-        .map(|i| OffsetProfile::behind_lip(base, space.rider_height_m.value(i), jump.takeoff_angle_rad))
-        .collect::<Result<Vec<_>>>()?;
-    let ctx = Ctx {
-        jump,
-        space,
-        criteria,
-        opts,
-        slide_axes,
-        run_up,
-        run_up_is_length,
-        starts_x_m,
-        landings,
-        applies,
-        maps,
-        nf,
-    };
-    for m in maps {
-        let ok = |p: Parameter| match p {
-            Parameter::ApproachLengthM => run_up_is_length,
-            Parameter::TakeoffSpeedMS => matches!(jump.run_up, RunUp::Speeds(_)),
-            _ => true,
-        };
-        if m.x == m.y || !ok(m.x) || !ok(m.y) {
-            return Err(Error::MapNeedsTwoParameters { x: m.x.name(), y: m.y.name() });
+            Ok((axis, lengths.is_some(), starts))
         }
     }
-    let sizes: Vec<usize> = maps.iter().map(|m| ctx.axis_count(m.x) * ctx.axis_count(m.y)).collect();
-    let schedule_size = if run_up_is_length { ctx.slide_axes.friction.count * run_up.count } else { 0 };
-    let acc = fold_groups(
-        groups,
-        || Acc::new(&sizes, schedule_size),
-        |acc, g| {
-            ctx.group(g, acc);
-            progress(nf);
-        },
-    );
-    let cases = acc.cases;
-    let frac = |n: usize| if cases == 0 { 0.0 } else { n as f64 / cases as f64 };
-    let criteria_out = ALL_CRITERIA
-        .iter()
-        .enumerate()
-        .filter(|(i, _)| applies[*i])
-        .map(|(i, &name)| CriterionResult {
-            name,
-            unit: name.unit(),
-            passed: acc.crit_passed[i],
-            pass_fraction: frac(acc.crit_passed[i]),
-            worst: acc.worst[i].as_ref().map(|w| Worst {
-                value: w.value.map(|v| v.0),
-                limit: w.value.map(|v| v.1).filter(|_| name != Criterion::ReachesLip),
-                margin: w.value.map(|_| w.margin),
-                parameters: w.parameters,
-                failure: w.failure.clone(),
-            }),
-        })
-        .collect();
-    let r = acc.ranges;
-    let maps_out = maps
-        .iter()
-        .zip(&acc.maps)
-        .map(|(m, cells)| {
-            let (ax, ay) = (ctx.axis(m.x), ctx.axis(m.y));
-            let values = |a: Axis| (0..a.count).map(|i| a.value(i)).collect::<Vec<_>>();
-            let cell = |ix: usize, iy: usize| &cells[ix + ax.count * iy];
-            Map {
-                x: m.x,
-                y: m.y,
-                x_values: values(ax),
-                y_values: values(ay),
-                worst_efh_m: (0..ay.count)
-                    .map(|iy| (0..ax.count).map(|ix| Some(cell(ix, iy).max_efh).filter(|e| e.is_finite())).collect())
-                    .collect(),
-                pass_fraction: (0..ay.count)
-                    .map(|iy| {
-                        (0..ax.count)
-                            .map(|ix| {
-                                let c = cell(ix, iy);
-                                if c.n == 0 {
-                                    0.0
-                                } else {
-                                    f64::from(c.passed) / f64::from(c.n)
-                                }
-                            })
-                            .collect()
-                    })
-                    .collect(),
-                criterion_m: criteria.efh_max_m,
+}
+
+impl<'a> Ctx<'a> {
+    /// Everything fixed for a run of `jump` over `space`, checked: the
+    /// run-up, the number of cases, the landings per rider height, the maps.
+    fn new(
+        jump: &'a EnvelopeJump,
+        space: &'a Space,
+        criteria: &'a Criteria,
+        maps: &'a [MapSpec],
+        opts: &'a EnvelopeOptions,
+    ) -> Result<Self> {
+        let slide_axes = slide_axes(jump, space);
+        let (run_up, run_up_is_length, starts_x_m) = run_up_axis(jump, space)?;
+        let applies = match jump.run_up {
+            RunUp::Approach(_) => [true; 6],
+            RunUp::Speeds(_) => [false, false, false, true, true, true],
+        };
+        let nf = space.flights_per_takeoff();
+        check_cases(slide_axes.count().saturating_mul(run_up.count).saturating_mul(nf))?;
+        let base: &dyn Profile = jump.landing.as_ref();
+        let landings = (0..space.rider_height_m.count)
+            .map(|i| OffsetProfile::behind_lip(base, space.rider_height_m.value(i), jump.takeoff_angle_rad))
+            .collect::<Result<Vec<_>>>()?;
+        let ctx = Self {
+            jump,
+            space,
+            criteria,
+            opts,
+            slide_axes,
+            run_up,
+            run_up_is_length,
+            starts_x_m,
+            landings,
+            applies,
+            maps,
+            nf,
+        };
+        ctx.check_maps()?;
+        Ok(ctx)
+    }
+
+    /// Every map's two axes are distinct parameters of this jump.
+    fn check_maps(&self) -> Result<()> {
+        let ok = |p: Parameter| match p {
+            Parameter::ApproachLengthM => self.run_up_is_length,
+            Parameter::TakeoffSpeedMS => matches!(self.jump.run_up, RunUp::Speeds(_)),
+            _ => true,
+        };
+        match self.maps.iter().find(|m| m.x == m.y || !ok(m.x) || !ok(m.y)) {
+            Some(m) => Err(Error::MapNeedsTwoParameters { x: m.x.name(), y: m.y.name() }),
+            None => Ok(()),
+        }
+    }
+
+    /// Slide groups: one slide (or given speed) each, flown `nf` ways.
+    fn groups(&self) -> usize {
+        self.slide_axes.count().saturating_mul(self.run_up.count)
+    }
+
+    /// The envelope from the folded results of every case.
+    fn envelope(&self, acc: &Acc) -> Result<Envelope> {
+        let schedule = match (&self.jump.run_up, self.run_up_is_length) {
+            (RunUp::Approach(a), true) => {
+                Some(start_schedule(self.slide_axes.friction, self.run_up, &acc.schedule, a)?)
             }
+            _ => None,
+        };
+        let r = acc.ranges;
+        Ok(Envelope {
+            cases: acc.cases,
+            passed: acc.passed,
+            pass_fraction: acc.fraction(acc.passed),
+            criteria: self.criterion_results(acc),
+            limits: *self.criteria,
+            ranges: OutcomeRanges {
+                takeoff_speed_m_s: r[0],
+                transition_g: r[1],
+                straight_takeoff_s: r[2],
+                landing_x_m: r[3],
+                efh_m: r[4],
+                lateral_offset_m: r[5],
+                flight_time_s: r[6],
+            },
+            maps: self.maps.iter().zip(&acc.maps).map(|(m, cells)| self.map(m, cells)).collect(),
+            start_schedule: schedule,
         })
-        .collect();
-    let schedule = match (&jump.run_up, run_up_is_length) {
-        (RunUp::Approach(a), true) => Some(start_schedule(ctx.slide_axes.friction, run_up, &acc.schedule, a)?),
-        _ => None,
-    };
-    Ok(Envelope {
-        cases,
-        passed: acc.passed,
-        pass_fraction: frac(acc.passed),
-        criteria: criteria_out,
-        limits: *criteria,
-        ranges: OutcomeRanges {
-            takeoff_speed_m_s: r[0],
-            transition_g: r[1],
-            straight_takeoff_s: r[2],
-            landing_x_m: r[3],
-            efh_m: r[4],
-            lateral_offset_m: r[5],
-            flight_time_s: r[6],
-        },
-        maps: maps_out,
-        start_schedule: schedule,
-    })
+    }
+
+    /// Every criterion that applies: cases passed and the worst case.
+    fn criterion_results(&self, acc: &Acc) -> Vec<CriterionResult> {
+        ALL_CRITERIA
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| self.applies[*i])
+            .map(|(i, &name)| CriterionResult {
+                name,
+                unit: name.unit(),
+                passed: acc.crit_passed[i],
+                pass_fraction: acc.fraction(acc.crit_passed[i]),
+                worst: acc.worst[i].as_ref().map(|w| Worst {
+                    value: w.value.map(|v| v.0),
+                    limit: w.value.map(|v| v.1).filter(|_| name != Criterion::ReachesLip),
+                    margin: w.value.map(|_| w.margin),
+                    parameters: w.parameters,
+                    failure: w.failure.clone(),
+                }),
+            })
+            .collect()
+    }
+
+    /// Map `m` from its folded cells.
+    fn map(&self, m: &MapSpec, cells: &[CellAcc]) -> Map {
+        let (ax, ay) = (self.axis(m.x), self.axis(m.y));
+        let values = |a: Axis| (0..a.count).map(|i| a.value(i)).collect::<Vec<_>>();
+        Map {
+            x: m.x,
+            y: m.y,
+            x_values: values(ax),
+            y_values: values(ay),
+            worst_efh_m: cell_grid(cells, ax.count, ay.count, |c| Some(c.max_efh).filter(|e| e.is_finite())),
+            pass_fraction: cell_grid(cells, ax.count, ay.count, |c| {
+                if c.n == 0 {
+                    0.0
+                } else {
+                    f64::from(c.passed) / f64::from(c.n)
+                }
+            }),
+            criterion_m: self.criteria.efh_max_m,
+        }
+    }
+}
+
+/// `f` of every cell of an `nx` × `ny` map, `[iy][ix]`.
+fn cell_grid<T>(cells: &[CellAcc], nx: usize, ny: usize, f: impl Fn(&CellAcc) -> T) -> Vec<Vec<T>> {
+    (0..ny).map(|iy| (0..nx).map(|ix| f(&cells[ix + nx * iy])).collect()).collect()
 }
 
 /// Folds `step` over groups `0..n` into accumulators from `new`, merged:

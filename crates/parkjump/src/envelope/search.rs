@@ -11,7 +11,7 @@
 //! the whole grid (≈100 designs) runs in about a second.
 
 use super::jump::EnvelopeJump;
-use super::run::{relative_margin, run_envelope, Criterion, Envelope, EnvelopeOptions};
+use super::run::{relative_margin, run_envelope, Criterion, CriterionResult, Envelope, EnvelopeOptions};
 use super::space::{Criteria, Space};
 use crate::design::jump::{design_jump, JumpDesign, JumpSpec, TransitionSpec};
 use crate::error::{positive, Error, Result};
@@ -291,15 +291,7 @@ pub fn design_for_envelope(
     criteria: &Criteria,
     options: &SearchOptions,
 ) -> Result<DesignSearch> {
-    spec.validate()?;
-    space.validate()?;
-    criteria.validate()?;
-    if let Some(b) = options.snow_budget_m3 {
-        positive("snow_budget_m3", b)?;
-    }
-    if space.approach_length_m.is_some() {
-        return Err(Error::ApproachLengthsInDesignSearch);
-    }
+    validate_search(spec, space, criteria, options)?;
     let specs = candidates(spec, space, options)?;
     let all = evaluate(&specs, space, criteria, options)?;
     let budget = options.snow_budget_m3.unwrap_or(f64::INFINITY);
@@ -314,85 +306,16 @@ pub fn design_for_envelope(
             built,
         });
     }
-    let binding = if let Some(p) = cheapest(all.iter().filter(|c| c.passes())) {
-        let over = p.snow_volume_m3 - budget;
-        Binding {
-            name: "snow_budget_m3".into(),
-            shortfall: Some(over),
-            unit: "m³",
-            message: format!(
-                "the snow budget binds: the cheapest design that passes every case needs {:.0} m³, {over:.0} m³ more \
-                 than the budget of {budget:.0} m³ (takeoff {:.1}°, EFH {} m)",
-                p.snow_volume_m3,
-                p.takeoff_angle_rad.to_degrees(),
-                p.efh_m
-            ),
-            nearest: Some(Box::new(p.clone())),
-        }
-    } else {
-        // The candidate closest to passing, and its weakest criterion.
-        let best = all.iter().max_by(|a, b| a.score().total_cmp(&b.score()));
-        let nearest = if spec.space_box.is_some() {
-            let relaxed = JumpSpec { space_box: None, ..spec.clone() };
-            let specs = candidates(&relaxed, space, options)?;
-            let all = evaluate(&specs, space, criteria, options)?;
-            cheapest(all.iter().filter(|c| c.passes())).cloned().map(Box::new)
-        } else {
-            None
-        };
-        match best.and_then(|b| b.envelope.binding().map(|c| (b, c))) {
-            Some((b, c)) => {
-                let w = c.worst.as_ref();
-                let shortfall = w.and_then(|w| w.margin).map(|m| -m);
-                let how = match (w.and_then(|w| w.value), w.and_then(|w| w.limit), shortfall) {
-                    (Some(v), Some(l), Some(s)) => format!(
-                        "its worst case reaches {v:.3} {u} against a limit of {l:.3} {u}: {s:.3} {u} short",
-                        u = c.name.unit()
-                    ),
-                    _ => format!(
-                        "in its worst case it cannot be measured ({})",
-                        w.and_then(|w| w.failure.clone()).unwrap_or_else(|| "no landing".into())
-                    ),
-                };
-                let relax = match &nearest {
-                    Some(n) => format!(
-                        "; without the space box the cheapest passing design is takeoff {:.1}°, EFH {} m, {:.0} m³, \
-                         ending {:.1} m from the lip",
-                        n.takeoff_angle_rad.to_degrees(), n.efh_m, n.snow_volume_m3, n.design.bucket_end_x_from_lip_m
-                    ),
-                    None => String::new(),
-                };
-                Binding {
-                    name: c.name.name().into(),
-                    shortfall,
-                    unit: c.name.unit(),
-                    message: format!(
-                        "no design passes every case: {} binds. The closest candidate (takeoff {:.1}°, EFH {} m, \
-                         design pop {} m/s, {:.0} m³) passes {:.1} % of the cases; {how}{relax}",
-                        c.name.name(),
-                        b.takeoff_angle_rad.to_degrees(),
-                        b.efh_m,
-                        b.design_pop_m_s,
-                        b.snow_volume_m3,
-                        100.0 * b.pass_fraction
-                    ),
-                    nearest,
-                }
+    let binding = match cheapest(all.iter().filter(|c| c.passes())) {
+        Some(p) => budget_binding(p, budget),
+        None => {
+            let nearest = nearest_without_space_box(spec, space, criteria, options)?;
+            // The candidate closest to passing, and its weakest criterion.
+            let best = all.iter().max_by(|a, b| a.score().total_cmp(&b.score()));
+            match best.and_then(|b| b.envelope.binding().map(|c| (b, c))) {
+                Some((b, c)) => criterion_binding(b, c, nearest),
+                None => unbuildable_binding(tried, nearest),
             }
-            None => Binding {
-                name: "space_box".into(),
-                shortfall: None,
-                unit: "m",
-                message: format!(
-                    "none of the {tried} candidate designs can be built on this site (the bucket or the space box \
-                     does not fit){}",
-                    nearest.as_ref().map_or(String::new(), |n| format!(
-                        "; without the space box the cheapest passing design takes {:.0} m³ and ends {:.1} m from the lip",
-                        n.snow_volume_m3, n.design.bucket_end_x_from_lip_m
-                    ))
-                ),
-                nearest,
-            },
         }
     };
     Ok(DesignSearch {
@@ -402,6 +325,116 @@ pub fn design_for_envelope(
         tried,
         built,
     })
+}
+
+/// The inputs of [`design_for_envelope`] are valid together.
+fn validate_search(spec: &JumpSpec, space: &Space, criteria: &Criteria, options: &SearchOptions) -> Result<()> {
+    spec.validate()?;
+    space.validate()?;
+    criteria.validate()?;
+    if let Some(b) = options.snow_budget_m3 {
+        positive("snow_budget_m3", b)?;
+    }
+    if space.approach_length_m.is_some() {
+        return Err(Error::ApproachLengthsInDesignSearch);
+    }
+    Ok(())
+}
+
+/// The cheapest passing design without the spec's space box (`None` when
+/// it has none, or nothing passes without it either).
+fn nearest_without_space_box(
+    spec: &JumpSpec,
+    space: &Space,
+    criteria: &Criteria,
+    options: &SearchOptions,
+) -> Result<Option<Box<Candidate>>> {
+    if spec.space_box.is_none() {
+        return Ok(None);
+    }
+    let relaxed = JumpSpec { space_box: None, ..spec.clone() };
+    let specs = candidates(&relaxed, space, options)?;
+    let all = evaluate(&specs, space, criteria, options)?;
+    Ok(cheapest(all.iter().filter(|c| c.passes())).cloned().map(Box::new))
+}
+
+/// Designs pass, but none within the snow budget (m³): `p` is the cheapest.
+fn budget_binding(p: &Candidate, budget: f64) -> Binding {
+    let over = p.snow_volume_m3 - budget;
+    Binding {
+        name: "snow_budget_m3".into(),
+        shortfall: Some(over),
+        unit: "m³",
+        message: format!(
+            "the snow budget binds: the cheapest design that passes every case needs {:.0} m³, {over:.0} m³ more \
+             than the budget of {budget:.0} m³ (takeoff {:.1}°, EFH {} m)",
+            p.snow_volume_m3,
+            p.takeoff_angle_rad.to_degrees(),
+            p.efh_m
+        ),
+        nearest: Some(Box::new(p.clone())),
+    }
+}
+
+/// No design passes: `b`, the closest, misses criterion `c`.
+fn criterion_binding(b: &Candidate, c: &CriterionResult, nearest: Option<Box<Candidate>>) -> Binding {
+    let w = c.worst.as_ref();
+    let shortfall = w.and_then(|w| w.margin).map(|m| -m);
+    let how = match (w.and_then(|w| w.value), w.and_then(|w| w.limit), shortfall) {
+        (Some(v), Some(l), Some(s)) => format!(
+            "its worst case reaches {v:.3} {u} against a limit of {l:.3} {u}: {s:.3} {u} short",
+            u = c.name.unit()
+        ),
+        _ => format!(
+            "in its worst case it cannot be measured ({})",
+            w.and_then(|w| w.failure.clone()).unwrap_or_else(|| "no landing".into())
+        ),
+    };
+    let relax = match &nearest {
+        Some(n) => format!(
+            "; without the space box the cheapest passing design is takeoff {:.1}°, EFH {} m, {:.0} m³, \
+             ending {:.1} m from the lip",
+            n.takeoff_angle_rad.to_degrees(),
+            n.efh_m,
+            n.snow_volume_m3,
+            n.design.bucket_end_x_from_lip_m
+        ),
+        None => String::new(),
+    };
+    Binding {
+        name: c.name.name().into(),
+        shortfall,
+        unit: c.name.unit(),
+        message: format!(
+            "no design passes every case: {} binds. The closest candidate (takeoff {:.1}°, EFH {} m, \
+             design pop {} m/s, {:.0} m³) passes {:.1} % of the cases; {how}{relax}",
+            c.name.name(),
+            b.takeoff_angle_rad.to_degrees(),
+            b.efh_m,
+            b.design_pop_m_s,
+            b.snow_volume_m3,
+            100.0 * b.pass_fraction
+        ),
+        nearest,
+    }
+}
+
+/// None of the `tried` candidates could be built on the site.
+fn unbuildable_binding(tried: usize, nearest: Option<Box<Candidate>>) -> Binding {
+    Binding {
+        name: "space_box".into(),
+        shortfall: None,
+        unit: "m",
+        message: format!(
+            "none of the {tried} candidate designs can be built on this site (the bucket or the space box \
+             does not fit){}",
+            nearest.as_ref().map_or(String::new(), |n| format!(
+                "; without the space box the cheapest passing design takes {:.0} m³ and ends {:.1} m from the lip",
+                n.snow_volume_m3, n.design.bucket_end_x_from_lip_m
+            ))
+        ),
+        nearest,
+    }
 }
 
 #[cfg(test)]

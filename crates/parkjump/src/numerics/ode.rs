@@ -103,6 +103,9 @@ const D7: f64 = 69997945.0 / 29380423.0;
 const SAFETY: f64 = 0.9;
 const FAC_MIN: f64 = 0.2;
 const FAC_MAX: f64 = 10.0;
+/// Exponent of the error norm in the step-size update, −1/(q + 1) with q = 4
+/// the order of the embedded error estimate.
+const ERROR_EXPONENT: f64 = -0.2;
 
 /// One accepted step with its 4th-order continuous extension.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -171,27 +174,8 @@ pub fn integrate<const N: usize, const M: usize>(
     mut events: impl FnMut(f64, &[f64; N]) -> [f64; M],
     mut on_step: impl FnMut(&DenseStep<N>),
 ) -> Result<Stop<N>> {
+    check_span(t0, &y0, t_end)?;
     let span = t_end - t0;
-    if !span.is_finite() || y0.iter().any(|v| !v.is_finite()) {
-        return Err(Error::NoSolution {
-            what: "integration",
-            reason: format!(
-                "the span {} to {} or the initial state is not a finite number",
-                crate::ranges::readable(t0),
-                crate::ranges::readable(t_end)
-            ),
-        });
-    }
-    if span <= 0.0 {
-        return Err(Error::NoSolution {
-            what: "integration",
-            reason: format!(
-                "an empty span: the end {} is not after the start {}",
-                crate::ranges::readable(t_end),
-                crate::ranges::readable(t0)
-            ),
-        });
-    }
     let mut t = t0;
     let mut y = y0;
     let mut k1 = f(t, &y);
@@ -220,36 +204,7 @@ pub fn integrate<const N: usize, const M: usize>(
             let step = dense(t, h, &y, &y_new, &k1, &k7, &dense_k);
             on_step(&step);
             let g_new = events(t_new, &y_new);
-            let mut first: Option<(usize, f64)> = None;
-            // Sub-intervals [ta, tb] of the step on which to look for sign changes.
-            let n_sub = opts.event_samples + 1;
-            let mut ga = g_prev;
-            let mut ta = t;
-            for j in 1..=n_sub {
-                let (tb, gb) = if j == n_sub {
-                    (t_new, g_new)
-                } else {
-                    let tb = t + h * j as f64 / n_sub as f64;
-                    (tb, events(tb, &step.eval(tb)))
-                };
-                for i in 0..M {
-                    if armed[i] && ga[i] > 0.0 && gb[i] <= 0.0 {
-                        let te = brent(|tt| events(tt, &step.eval(tt))[i], ta, tb, ga[i], gb[i], opts.event_tol)?;
-                        if first.is_none_or(|(_, tf)| te < tf) {
-                            first = Some((i, te));
-                        }
-                    }
-                    if gb[i] > 0.0 {
-                        armed[i] = true;
-                    }
-                }
-                if first.is_some() {
-                    break;
-                }
-                ta = tb;
-                ga = gb;
-            }
-            if let Some((index, te)) = first {
+            if let Some((index, te)) = first_event(&mut events, &step, t_new, g_prev, g_new, &mut armed, opts)? {
                 return Ok(Stop::Event { index, t: te, y: step.eval(te) });
             }
             if last {
@@ -259,16 +214,88 @@ pub fn integrate<const N: usize, const M: usize>(
             y = y_new;
             k1 = k7;
             g_prev = g_new;
-            let fac = if err == 0.0 { FAC_MAX } else { (SAFETY * err.powf(-0.2)).clamp(FAC_MIN, FAC_MAX) };
+            let fac = if err == 0.0 { FAC_MAX } else { (SAFETY * err.powf(ERROR_EXPONENT)).clamp(FAC_MIN, FAC_MAX) };
             h = (h * fac).min(max_step);
         } else {
-            let fac = (SAFETY * err.powf(-0.2)).clamp(FAC_MIN, 1.0);
+            let fac = (SAFETY * err.powf(ERROR_EXPONENT)).clamp(FAC_MIN, 1.0);
             h *= fac;
             if h.abs() < MIN_RELATIVE_STEP * span.max(t.abs()) {
                 return Err(Error::StepSizeUnderflow { step: h, at: t });
             }
         }
     }
+}
+
+/// [`integrate`]'s checks of its span and start: finite, and the end after the start.
+fn check_span<const N: usize>(t0: f64, y0: &[f64; N], t_end: f64) -> Result<()> {
+    let span = t_end - t0;
+    if !span.is_finite() || y0.iter().any(|v| !v.is_finite()) {
+        return Err(Error::NoSolution {
+            what: "integration",
+            reason: format!(
+                "the span {} to {} or the initial state is not a finite number",
+                crate::ranges::readable(t0),
+                crate::ranges::readable(t_end)
+            ),
+        });
+    }
+    if span <= 0.0 {
+        return Err(Error::NoSolution {
+            what: "integration",
+            reason: format!(
+                "an empty span: the end {} is not after the start {}",
+                crate::ranges::readable(t_end),
+                crate::ranges::readable(t0)
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// The earliest event in the accepted `step` (ending at `t_new`, where the
+/// event functions are `g_new`; `g_prev` at its start): the first of its
+/// `event_samples + 1` sub-intervals in which an armed component goes
+/// from positive to ≤ 0, refined by Brent on the dense output. Arms every
+/// component that is positive at a sub-interval's end on the way.
+fn first_event<const N: usize, const M: usize>(
+    events: &mut impl FnMut(f64, &[f64; N]) -> [f64; M],
+    step: &DenseStep<N>,
+    t_new: f64,
+    g_prev: [f64; M],
+    g_new: [f64; M],
+    armed: &mut [bool; M],
+    opts: &OdeOptions,
+) -> Result<Option<(usize, f64)>> {
+    let (t, h) = (step.t0, step.h);
+    let mut first: Option<(usize, f64)> = None;
+    let n_sub = opts.event_samples + 1;
+    let mut ga = g_prev;
+    let mut ta = t;
+    for j in 1..=n_sub {
+        let (tb, gb) = if j == n_sub {
+            (t_new, g_new)
+        } else {
+            let tb = t + h * j as f64 / n_sub as f64;
+            (tb, events(tb, &step.eval(tb)))
+        };
+        for i in 0..M {
+            if armed[i] && ga[i] > 0.0 && gb[i] <= 0.0 {
+                let te = brent(|tt| events(tt, &step.eval(tt))[i], ta, tb, ga[i], gb[i], opts.event_tol)?;
+                if first.is_none_or(|(_, tf)| te < tf) {
+                    first = Some((i, te));
+                }
+            }
+            if gb[i] > 0.0 {
+                armed[i] = true;
+            }
+        }
+        if first.is_some() {
+            break;
+        }
+        ta = tb;
+        ga = gb;
+    }
+    Ok(first)
 }
 
 fn check_nan<const N: usize>(k: &[f64; N], t: f64) -> Result<()> {
@@ -279,6 +306,22 @@ fn check_nan<const N: usize>(k: &[f64; N], t: f64) -> Result<()> {
     }
 }
 
+/// [`initial_step`]: a squared scaled norm of y or y′ below this (Hairer's
+/// 1e-5 on the norm) is too small for ‖y‖/‖y′‖ to mean a time scale.
+const TINY_SCALED_NORM_SQ: f64 = 1e-10;
+/// [`initial_step`]'s first step, as a fraction of the span, when y or y′ is
+/// too small to give a time scale (Hairer's 1e-6).
+const FALLBACK_FIRST_STEP_REL: f64 = 1e-6;
+/// [`initial_step`]: the first step is this fraction of the time scale
+/// ‖y‖/‖y′‖, so that an explicit Euler step would change y by about 1 %.
+const FIRST_STEP_FACTOR: f64 = 0.01;
+/// [`initial_step`]'s bounds as fractions of the span: not so small that
+/// error control needs many growth steps (×10 each) to reach a useful size,
+/// not so large that the first trial step is likely rejected.
+const MIN_FIRST_STEP_REL: f64 = 1e-9;
+/// Upper bound of [`initial_step`]: see [`MIN_FIRST_STEP_REL`].
+const MAX_FIRST_STEP_REL: f64 = 0.1;
+
 /// Hairer's starting-step heuristic, simplified: h = 0.01·‖y‖/‖y'‖ bounded by the span.
 fn initial_step<const N: usize>(y: &[f64; N], k: &[f64; N], span: f64, opts: &OdeOptions) -> f64 {
     let mut d0 = 0.0;
@@ -288,8 +331,12 @@ fn initial_step<const N: usize>(y: &[f64; N], k: &[f64; N], span: f64, opts: &Od
         d0 += (y[i] / sc).powi(2);
         d1 += (k[i] / sc).powi(2);
     }
-    let h = if d0 < 1e-10 || d1 < 1e-10 { 1e-6 * span } else { 0.01 * (d0 / d1).sqrt() };
-    h.clamp(1e-9 * span, 0.1 * span)
+    let h = if d0 < TINY_SCALED_NORM_SQ || d1 < TINY_SCALED_NORM_SQ {
+        FALLBACK_FIRST_STEP_REL * span
+    } else {
+        FIRST_STEP_FACTOR * (d0 / d1).sqrt()
+    };
+    h.clamp(MIN_FIRST_STEP_REL * span, MAX_FIRST_STEP_REL * span)
 }
 
 type DenseK<const N: usize> = [[f64; N]; 4]; // k3, k4, k5, k6

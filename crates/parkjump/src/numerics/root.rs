@@ -19,7 +19,43 @@ pub const MAX_BRENT_ITERATIONS: usize = 200;
 /// bracket has not shrunk to `x_tol` within [`MAX_BRENT_ITERATIONS`] (never
 /// the last guess returned as if it had converged).
 pub fn brent(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, fa: f64, fb: f64, x_tol: f64) -> Result<f64> {
-    let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
+    if let Some(root) = check_bracket(a, b, fa, fb)? {
+        return Ok(root);
+    }
+    let mut s = BrentState { a, b, c: a, fa, fb, fc: fa, d: b - a, e: b - a };
+    for _ in 0..MAX_BRENT_ITERATIONS {
+        s.keep_bracket();
+        let tol = 2.0 * f64::EPSILON * s.b.abs() + 0.5 * x_tol;
+        let m = 0.5 * (s.c - s.b);
+        if m.abs() <= tol || s.fb == 0.0 {
+            return Ok(s.b);
+        }
+        s.choose_step(m, tol);
+        s.a = s.b;
+        s.fa = s.fb;
+        s.b += if s.d.abs() > tol { s.d } else { tol.copysign(m) };
+        s.fb = f(s.b);
+        if s.fb.is_nan() {
+            return Err(Error::NoSolution {
+                what: "root",
+                reason: format!("the function is not a number at x = {}", readable(s.b)),
+            });
+        }
+    }
+    Err(Error::NoSolution {
+        what: "root",
+        reason: format!(
+            "no convergence within {MAX_BRENT_ITERATIONS} iterations (bracket [{}, {}], tolerance {})",
+            readable(s.b.min(s.c)),
+            readable(s.b.max(s.c)),
+            readable(x_tol)
+        ),
+    })
+}
+
+/// [`brent`]'s checks of its bracket: `Some` end that is already a root,
+/// `None` when [a, b] holds a sign change to refine.
+fn check_bracket(a: f64, b: f64, fa: f64, fb: f64) -> Result<Option<f64>> {
     if fa.is_nan() || fb.is_nan() {
         return Err(Error::NoSolution {
             what: "root",
@@ -27,10 +63,10 @@ pub fn brent(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, fa: f64, fb: f64, x_
         });
     }
     if fa == 0.0 {
-        return Ok(a);
+        return Ok(Some(a));
     }
     if fb == 0.0 {
-        return Ok(b);
+        return Ok(Some(b));
     }
     if fa.signum() == fb.signum() {
         return Err(Error::NoSolution {
@@ -44,30 +80,47 @@ pub fn brent(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, fa: f64, fb: f64, x_
             ),
         });
     }
-    let (mut c, mut fc) = (a, fa);
-    let mut d = b - a;
-    let mut e = d;
-    for _ in 0..MAX_BRENT_ITERATIONS {
-        if fb.signum() == fc.signum() {
-            c = a;
-            fc = fa;
-            d = b - a;
-            e = d;
+    Ok(None)
+}
+
+/// Brent's iterate: `b` the best estimate, `c` the other end of the
+/// bracket, `a` the previous `b`; `d` the last step and `e` the one before.
+struct BrentState {
+    a: f64,
+    b: f64,
+    c: f64,
+    fa: f64,
+    fb: f64,
+    fc: f64,
+    d: f64,
+    e: f64,
+}
+
+impl BrentState {
+    /// Keeps the root between `b` and `c`, with `b` the end nearer zero.
+    fn keep_bracket(&mut self) {
+        if self.fb.signum() == self.fc.signum() {
+            self.c = self.a;
+            self.fc = self.fa;
+            self.d = self.b - self.a;
+            self.e = self.d;
         }
-        if fc.abs() < fb.abs() {
-            a = b;
-            b = c;
-            c = a;
-            fa = fb;
-            fb = fc;
-            fc = fa;
+        if self.fc.abs() < self.fb.abs() {
+            self.a = self.b;
+            self.b = self.c;
+            self.c = self.a;
+            self.fa = self.fb;
+            self.fb = self.fc;
+            self.fc = self.fa;
         }
-        let tol = 2.0 * f64::EPSILON * b.abs() + 0.5 * x_tol;
-        let m = 0.5 * (c - b);
-        if m.abs() <= tol || fb == 0.0 {
-            return Ok(b);
-        }
-        if e.abs() >= tol && fa.abs() > fb.abs() {
+    }
+
+    /// Sets the step `d`: inverse quadratic (or secant) interpolation when
+    /// it lands well inside the bracket and the steps are shrinking, else
+    /// bisection (`m` the half bracket, `tol` the step floor).
+    fn choose_step(&mut self, m: f64, tol: f64) {
+        let (a, b, c, fa, fb, fc) = (self.a, self.b, self.c, self.fa, self.fb, self.fc);
+        if self.e.abs() >= tol && fa.abs() > fb.abs() {
             let s = fb / fa;
             let (mut p, mut q);
             if a == c {
@@ -84,37 +137,15 @@ pub fn brent(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, fa: f64, fb: f64, x_
             } else {
                 p = -p;
             }
-            if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs()) {
-                e = d;
-                d = p / q;
-            } else {
-                d = m;
-                e = m;
+            if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((self.e * q).abs()) {
+                self.e = self.d;
+                self.d = p / q;
+                return;
             }
-        } else {
-            d = m;
-            e = m;
         }
-        a = b;
-        fa = fb;
-        b += if d.abs() > tol { d } else { tol.copysign(m) };
-        fb = f(b);
-        if fb.is_nan() {
-            return Err(Error::NoSolution {
-                what: "root",
-                reason: format!("the function is not a number at x = {}", readable(b)),
-            });
-        }
+        self.d = m;
+        self.e = m;
     }
-    Err(Error::NoSolution {
-        what: "root",
-        reason: format!(
-            "no convergence within {MAX_BRENT_ITERATIONS} iterations (bracket [{}, {}], tolerance {})",
-            readable(b.min(c)),
-            readable(b.max(c)),
-            readable(x_tol)
-        ),
-    })
 }
 
 /// Bisection steps of [`monotone_root`]'s fallback: 2⁻¹⁰⁰ of any bracket is below f64 resolution.

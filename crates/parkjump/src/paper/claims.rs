@@ -209,6 +209,11 @@ fn figs3_4() -> Vec<Claim> {
 }
 
 fn figs5_6() -> Vec<Claim> {
+    [figs5_6_clearing_approach(), fig5b_landing_distance(), fig6_radial_limit_and_dilemma()].concat()
+}
+
+/// Figs. 5–6: the approach that reaches the landing (clears the knuckle).
+fn figs5_6_clearing_approach() -> Vec<Claim> {
     use FrictionEnd::{High, Low};
     vec![
         num(
@@ -254,6 +259,13 @@ fn figs5_6() -> Vec<Claim> {
                  is inconsistent with it",
             ),
         ),
+    ]
+}
+
+/// Fig. 5(b): the landing distance after a 100 m approach.
+fn fig5b_landing_distance() -> Vec<Claim> {
+    use FrictionEnd::{High, Low};
+    vec![
         num(
             "Fig. 5(b)",
             "landing distance after a 100 m approach, μ = 0.04",
@@ -277,6 +289,12 @@ fn figs5_6() -> Vec<Claim> {
                  at 9.1 m, so 100 m cannot carry 18 m; the model gives 18 m at μ ≈ 0.09",
             ),
         ),
+    ]
+}
+
+/// Fig. 6: the approach at the radial limit, and the dilemma.
+fn fig6_radial_limit_and_dilemma() -> Vec<Claim> {
+    vec![
         num(
             "Fig. 6(a)",
             "approach at which v²/R reaches 2 g, R = 15 m, μ = 0.04",
@@ -465,6 +483,11 @@ fn fig10() -> Vec<Claim> {
 }
 
 fn fig11() -> Vec<Claim> {
+    [fig11_geometry(), fig11_snow_and_drag()].concat()
+}
+
+/// Fig. 11: where the two jumps' surfaces run and the tabletop's EFH.
+fn fig11_geometry() -> Vec<Claim> {
     vec![
         num(
             "Fig. 11",
@@ -519,6 +542,12 @@ fn fig11() -> Vec<Claim> {
             "",
             AGREES,
         ),
+    ]
+}
+
+/// Fig. 11: the snow of both jumps, and the EFH with drag.
+fn fig11_snow_and_drag() -> Vec<Claim> {
+    vec![
         num(
             "Fig. 11",
             "snow per metre of width of the landing, tabletop (lip to where it meets the parent slope)",

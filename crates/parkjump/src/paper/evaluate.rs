@@ -52,6 +52,11 @@ pub struct Evaluator {
     designs: Vec<(f64, JumpDesign)>,
 }
 
+/// How close, m, a claim's approach length (a round number such as 100 m)
+/// must be to a length of the study's grid to be that point: the grid's
+/// lengths are computed, so they may differ from it by float rounding.
+const GRID_MATCH_TOL_M: f64 = 1e-9;
+
 /// `cell`'s value, computed by `make` the first time.
 fn cached<T>(cell: &mut Option<T>, make: impl FnOnce() -> Result<T>) -> Result<&T> {
     if cell.is_none() {
@@ -166,15 +171,7 @@ impl Evaluator {
                     .unwrap_or(f64::NAN),
             ),
             Q::LandingDistanceAfterApproach { friction, approach_length_m } => {
-                let curve = friction_curve(self.approach_study(15.0)?, friction);
-                number(
-                    curve
-                        .grid
-                        .iter()
-                        .filter_map(GridPoint::point)
-                        .find(|p| (p.approach_length_m - approach_length_m).abs() < 1e-9)
-                        .map_or(f64::NAN, |p| p.landing_x_m),
-                )
+                number(self.landing_distance_after_approach_m(friction, approach_length_m)?)
             }
             Q::ApproachAtRadialLimit { radius_m } => {
                 let study = self.approach_study(radius_m)?;
@@ -195,35 +192,15 @@ impl Evaluator {
                     .unwrap_or(f64::NAN),
             ),
             Q::PopDragRangeResidual => self.pop_drag_residual()?,
-            Q::DragSurfaceDifference => {
-                let spec = EfhSurfaceSpec { forward_to_x_m: None, ..setups::fig9_surface_spec() };
-                let drag = constant_efh_surface_with_drag(
-                    &DragEfhSurfaceSpec { base: spec, conditions: base, pop_m_s: 0.0 },
-                    &DragSurfaceOptions::default(),
-                )?;
-                let (dy, at_x) = drag.max_difference_from_m(&self.fig9()?.surface)?;
-                ModelResult { value: ModelValue::Number(dy), detail: Some(format!("{dy:.3} m at x = {at_x:.1} m")) }
-            }
-            Q::PopEfh { pop_m_s, extreme } => {
-                let k = setups::FIG9_POPS_M_S.iter().position(|&p| p == pop_m_s).unwrap_or(usize::MAX);
-                let efhs = self.fig9()?.rows.iter().filter_map(|r| r.landings.get(k)).map(|l| l.1);
-                number(match extreme {
-                    Extreme::Min => efhs.fold(f64::INFINITY, f64::min),
-                    Extreme::Max => efhs.fold(f64::NEG_INFINITY, f64::max),
-                })
-            }
+            Q::DragSurfaceDifference => self.drag_surface_difference()?,
+            Q::PopEfh { pop_m_s, extreme } => number(self.pop_efh_m(pop_m_s, extreme)?),
             Q::DesignSpeed { takeoff_angle_rad } => number(self.sec5_design(takeoff_angle_rad)?.design_speed_m_s),
             Q::Fig11TabletopLandingPitch => number(self.fig11()?.comparison.tabletop_landing_pitch_rad.to_degrees()),
             Q::Fig11LandingEnd => number(self.fig11()?.comparison.design_path_ground_x_m),
             Q::Fig11TabletopSoftUntil => {
                 number(self.fig11()?.comparison.tabletop_under_criterion_m.first().map_or(f64::NAN, |z| z.1))
             }
-            Q::Fig11TabletopEfhAt { x_m } => {
-                let f = self.fig11()?;
-                let t = TabletopSpec::default();
-                let pitch = f.comparison.tabletop_landing_pitch_rad;
-                number(tabletop_efh_eq16_m(x_m, t.lip_height_m, t.deck_m, pitch, f.design.takeoff_angle_rad))
-            }
+            Q::Fig11TabletopEfhAt { x_m } => number(self.fig11_tabletop_efh_m(x_m)?),
             Q::Fig11EfhSurfaceEnd => number(self.fig11()?.design.efh_end_x_from_lip_m),
             Q::Fig11TabletopLandingSnow => {
                 let c = &self.fig11()?.comparison;
@@ -233,16 +210,59 @@ impl Evaluator {
                 let c = &self.fig11()?.comparison;
                 number(c.constant_snow_area_m2 - c.takeoff_snow_area_m2)
             }
-            Q::Fig11MaxEfhWithDrag => {
-                let f = self.fig11()?;
-                // The constant-EFH part (with the buildable-line rule the straight
-                // part after it, where the EFH rises by design, is not this claim).
-                let up_to = f.design.efh_end_x_from_lip_m;
-                number(
-                    f.with_drag.stations.iter().filter(|s| s.x_m <= up_to).filter_map(|s| s.efh_m).fold(0.0, f64::max),
-                )
-            }
+            Q::Fig11MaxEfhWithDrag => number(self.fig11_max_efh_with_drag_m()?),
         })
+    }
+
+    /// Fig. 5's landing distance, m, after the approach of `approach_length_m`
+    /// on its grid with the `friction` end's snow.
+    fn landing_distance_after_approach_m(&mut self, friction: FrictionEnd, approach_length_m: f64) -> Result<f64> {
+        let curve = friction_curve(self.approach_study(15.0)?, friction);
+        Ok(curve
+            .grid
+            .iter()
+            .filter_map(GridPoint::point)
+            .find(|p| (p.approach_length_m - approach_length_m).abs() < GRID_MATCH_TOL_M)
+            .map_or(f64::NAN, |p| p.landing_x_m))
+    }
+
+    /// Fig. 9's largest height difference between the drag and drag-free
+    /// constant-EFH surfaces, m, with where it is.
+    fn drag_surface_difference(&mut self) -> Result<ModelResult> {
+        let spec = EfhSurfaceSpec { forward_to_x_m: None, ..setups::fig9_surface_spec() };
+        let drag = constant_efh_surface_with_drag(
+            &DragEfhSurfaceSpec { base: spec, conditions: Conditions::default(), pop_m_s: 0.0 },
+            &DragSurfaceOptions::default(),
+        )?;
+        let (dy, at_x) = drag.max_difference_from_m(&self.fig9()?.surface)?;
+        Ok(ModelResult { value: ModelValue::Number(dy), detail: Some(format!("{dy:.3} m at x = {at_x:.1} m")) })
+    }
+
+    /// Fig. 9's smallest or largest EFH, m, over the speeds with pop `pop_m_s`.
+    fn pop_efh_m(&mut self, pop_m_s: f64, extreme: Extreme) -> Result<f64> {
+        let k = setups::FIG9_POPS_M_S.iter().position(|&p| p == pop_m_s).unwrap_or(usize::MAX);
+        let efhs = self.fig9()?.rows.iter().filter_map(|r| r.landings.get(k)).map(|l| l.1);
+        Ok(match extreme {
+            Extreme::Min => efhs.fold(f64::INFINITY, f64::min),
+            Extreme::Max => efhs.fold(f64::NEG_INFINITY, f64::max),
+        })
+    }
+
+    /// Fig. 11's tabletop EFH (Eq. 16), m, at `x_m` from the lip.
+    fn fig11_tabletop_efh_m(&mut self, x_m: f64) -> Result<f64> {
+        let f = self.fig11()?;
+        let t = TabletopSpec::default();
+        let pitch = f.comparison.tabletop_landing_pitch_rad;
+        Ok(tabletop_efh_eq16_m(x_m, t.lip_height_m, t.deck_m, pitch, f.design.takeoff_angle_rad))
+    }
+
+    /// Fig. 11's largest EFH with drag, m, over the constant-EFH part (with
+    /// the buildable-line rule the straight part after it, where the EFH
+    /// rises by design, is not this claim).
+    fn fig11_max_efh_with_drag_m(&mut self) -> Result<f64> {
+        let f = self.fig11()?;
+        let up_to = f.design.efh_end_x_from_lip_m;
+        Ok(f.with_drag.stations.iter().filter(|s| s.x_m <= up_to).filter_map(|s| s.efh_m).fold(0.0, f64::max))
     }
 
     /// Fig. 9's "the drag effect nearly cancels the effect on range from the

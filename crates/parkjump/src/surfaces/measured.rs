@@ -115,6 +115,14 @@ pub const MAX_NODES: usize = 20_000;
 /// survey error no weight can help, and 5 passes are ≈0.2 s on 10⁶ points.
 const REWEIGHT_STALL_PASSES: usize = 5;
 
+/// A node the surface misses by more than σ has its weight raised to aim
+/// this far inside the bound (0.8 σ), so that the next refit is unlikely to
+/// land just outside it again.
+const REWEIGHT_AIM_SIGMAS: f64 = 0.8;
+/// Least factor a missed node's weight grows by per refit (doubling), so
+/// that a node just outside σ still moves the fit.
+const REWEIGHT_MIN_FACTOR: f64 = 2.0;
+
 /// Points listed in [`SurveyReport::farthest_points`].
 pub const FARTHEST_POINTS: usize = 5;
 
@@ -390,86 +398,19 @@ impl MeasuredProfile {
         // The nodes: the stations, or on a very dense survey their means over
         // bins of equal count (see MAX_NODES).
         let (nodes, bin_of) = bin_stations(&merged, MAX_NODES);
-        let (x, y, w) = (&nodes.x, &nodes.y, &nodes.w);
+        let x = &nodes.x;
         let nn = x.len();
         let mut node_spacings: Vec<f64> = x.windows(2).map(|p| p[1] - p[0]).collect();
         let node_spacing_m = median(&mut node_spacings);
         let sigma = options.survey_sigma_m;
-        let spline_failed = || Error::InvalidProfile {
-            reason:
-                "the survey's spline could not be computed (values too large, or stations too close for their heights?)"
-                    .into(),
+        let (choice, bandwidth_m) = choose_bandwidth(&nodes, node_spacing_m, noise, median_spacing_m, options);
+        let honoured = match choice {
+            SmoothingChoice::Interpolated => None,
+            _ => honour_stations(&merged, &nodes, &bin_of, bandwidth_m.powi(4) / node_spacing_m, sigma)?,
         };
-        let alpha_of = |b: f64| b.powi(4) / node_spacing_m;
-        let (mut choice, mut bandwidth_m) = match options.bandwidth_m {
-            _ if nn == 2 => (SmoothingChoice::Interpolated, 0.0),
-            Some(b) => (SmoothingChoice::Given, b),
-            None => {
-                let mut b = gcv_bandwidth(x, y, w, node_spacing_m);
-                // GCV's choice scatters by a factor of two between noise
-                // draws; on a dense noisy survey a bandwidth of a couple of
-                // spacings leaves the slope noisy: floor it there.
-                let dense_noisy = nn >= DENSE_MIN_STATIONS
-                    && std::f64::consts::SQRT_2 * noise / median_spacing_m > DENSE_CHORD_SLOPE_NOISE;
-                if dense_noisy {
-                    b = b.max(DENSE_MIN_BANDWIDTH_SPACINGS * node_spacing_m);
-                }
-                (SmoothingChoice::Gcv, b)
-            }
-        };
-        // Fit, then raise the weight of every node whose stations the
-        // surface misses by more than the survey error until none is (or
-        // give up and interpolate the nodes).
-        let mut weights = w.clone();
-        let mut reweighted = vec![false; nn];
-        let mut fit = None;
-        let binned = nn < n;
-        // (violating nodes, passes since that number last fell, the fit)
-        let mut best: Option<(usize, usize, super::spline::Fit)> = None;
-        if choice != SmoothingChoice::Interpolated {
-            for _ in 0..=MAX_REWEIGHT_PASSES {
-                let f = smoothing_spline(x, y, &weights, alpha_of(bandwidth_m), false).ok_or_else(spline_failed)?;
-                let mut worst = vec![0.0_f64; nn];
-                for (i, (&sx, &sy)) in merged.x.iter().zip(&merged.y).enumerate() {
-                    let k = bin_of(i);
-                    let miss = (sy - eval_nodes(x, &f.values, &f.slopes, sx)).abs();
-                    worst[k] = worst[k].max(miss);
-                }
-                let mut out = 0;
-                for k in 0..nn {
-                    if worst[k] > sigma {
-                        out += 1;
-                        reweighted[k] = true;
-                        // Aim inside the bound (0.8 σ), at least doubling.
-                        weights[k] *= (worst[k] / (0.8 * sigma)).powi(2).max(2.0);
-                    }
-                }
-                if out == 0 {
-                    fit = Some(f);
-                    break;
-                }
-                // A bin whose own stations spread over more than 2σ cannot
-                // be honoured by any surface: stop when the refits stop
-                // helping and keep the best (the report gives the misses).
-                best = match best {
-                    Some((b, _, _)) if out < b => Some((out, 0, f)),
-                    Some((b, stall, bf)) => Some((b, stall + 1, bf)),
-                    None => Some((out, 0, f)),
-                };
-                if binned && best.as_ref().is_some_and(|b| b.1 >= REWEIGHT_STALL_PASSES) {
-                    break;
-                }
-            }
-        }
-        let fit = match (fit, best) {
-            (Some(f), _) => f,
-            (None, Some((_, _, f))) if binned => f,
-            _ => {
-                choice = SmoothingChoice::Interpolated;
-                bandwidth_m = 0.0;
-                reweighted.iter_mut().for_each(|r| *r = false);
-                smoothing_spline(x, y, w, 0.0, false).ok_or_else(spline_failed)?
-            }
+        let (choice, bandwidth_m, fit, reweighted) = match honoured {
+            Some((fit, reweighted)) => (choice, bandwidth_m, fit, reweighted),
+            None => (SmoothingChoice::Interpolated, 0.0, fit_spline(&nodes, 0.0)?, vec![false; nn]),
         };
         let node_y_m = fit.values;
         let mut node_slope = fit.slopes;
@@ -483,8 +424,14 @@ impl MeasuredProfile {
             shape_limited_nodes: limited.iter().filter(|&&l| l).count(),
             nodes: nn,
         };
+        let residuals = Residuals::of(points_m, |at| {
+            super::with_end_tangents(at, x[0], x[nn - 1], |at| {
+                cubic_piece(x, &node_y_m, &node_slope, piece_index(x, at), at)
+            })
+            .y_m
+        });
         let extent = Span::new(merged.x[0], merged.x[n - 1]);
-        let mut profile = Self {
+        Ok(Self {
             stations_m: merged.x,
             raw_y_m: merged.y,
             node_x_m: nodes.x,
@@ -501,33 +448,12 @@ impl MeasuredProfile {
                 estimated_noise_m: noise,
                 survey_sigma_m: sigma,
                 smoothing,
-                residual_rms_m: 0.0,
-                max_residual_m: 0.0,
-                farthest_points: Vec::new(),
+                residual_rms_m: residuals.rms_m,
+                max_residual_m: residuals.max_m,
+                farthest_points: residuals.farthest,
                 extent,
             },
-        };
-        profile.report_residuals(points_m);
-        Ok(profile)
-    }
-
-    /// Residuals of every input point: RMS, largest, farthest points.
-    fn report_residuals(&mut self, points_m: &[(f64, f64)]) {
-        let mut sum2 = 0.0;
-        let mut far: Vec<PointResidual> = Vec::with_capacity(FARTHEST_POINTS + 1);
-        for (i, &(x, y)) in points_m.iter().enumerate() {
-            let s = self.height_m(x);
-            let r = y - s;
-            sum2 += r * r;
-            if far.len() < FARTHEST_POINTS || r.abs() > far[far.len() - 1].residual_m.abs() {
-                far.push(PointResidual { point: i + 1, x_m: x, y_m: y, surface_y_m: s, residual_m: r });
-                far.sort_by(|a, b| b.residual_m.abs().total_cmp(&a.residual_m.abs()));
-                far.truncate(FARTHEST_POINTS);
-            }
-        }
-        self.report.residual_rms_m = (sum2 / points_m.len().max(1) as f64).sqrt();
-        self.report.max_residual_m = far.first().map_or(0.0, |p| p.residual_m.abs());
-        self.report.farthest_points = far;
+        })
     }
 
     /// Distinct station x, ascending, m.
@@ -677,17 +603,15 @@ impl MeasuredProfile {
             SurfacePoint { y_m: y0 + t * (y1 - y0), slope, curvature_per_m: 0.0 }
         };
         match self.lines {
-            Lines::Cubic => {}
-            Lines::Chord => return chord(),
+            Lines::Cubic => cubic_piece(&self.node_x_m, &self.node_y_m, &self.node_slope, i, x_m),
+            Lines::Chord => chord(),
             Lines::Corner => {
                 let Some(xc) = self.corner_x(i) else { return chord() };
                 let (xa, ya, m) =
                     if x_m < xc { (x0, y0, self.node_slope[i]) } else { (x1, y1, self.node_slope[i + 1]) };
-                return SurfacePoint { y_m: ya + m * (x_m - xa), slope: m, curvature_per_m: 0.0 };
+                SurfacePoint { y_m: ya + m * (x_m - xa), slope: m, curvature_per_m: 0.0 }
             }
         }
-        let (y_m, slope, d2) = hermite(t, h, y0, self.node_slope[i], y1, self.node_slope[i + 1]);
-        SurfacePoint { y_m, slope, curvature_per_m: curvature(slope, d2) }
     }
 }
 
@@ -703,9 +627,7 @@ impl Profile for MeasuredProfile {
     fn eval(&self, x_m: f64) -> SurfacePoint {
         let n = self.node_x_m.len();
         super::with_end_tangents(x_m, self.node_x_m[0], self.node_x_m[n - 1], |x| {
-            // First station > x, minus one; NaN gives 0 and evaluates to NaN.
-            let i = self.node_x_m.partition_point(|&s| s <= x).saturating_sub(1).min(n - 2);
-            self.eval_piece(i, x)
+            self.eval_piece(piece_index(&self.node_x_m, x), x)
         })
     }
 
@@ -900,11 +822,151 @@ fn bin_stations(m: &Merged, max: usize) -> (Merged, impl Fn(usize) -> usize) {
     (b, node)
 }
 
+/// How the penalty is chosen for `nodes` (median spacing `node_spacing_m`;
+/// `noise_m` the estimated noise, `median_spacing_m` the stations' median
+/// spacing): interpolated with two nodes, the given bandwidth, or GCV's
+/// (floored on a dense noisy survey); with the bandwidth, m.
+fn choose_bandwidth(
+    nodes: &Merged,
+    node_spacing_m: f64,
+    noise_m: f64,
+    median_spacing_m: f64,
+    options: &SmoothingOptions,
+) -> (SmoothingChoice, f64) {
+    let nn = nodes.x.len();
+    match options.bandwidth_m {
+        _ if nn == 2 => (SmoothingChoice::Interpolated, 0.0),
+        Some(b) => (SmoothingChoice::Given, b),
+        None => {
+            let mut b = gcv_bandwidth(&nodes.x, &nodes.y, &nodes.w, node_spacing_m);
+            // GCV's choice scatters by a factor of two between noise
+            // draws; on a dense noisy survey a bandwidth of a couple of
+            // spacings leaves the slope noisy: floor it there.
+            let dense_noisy = nn >= DENSE_MIN_STATIONS
+                && std::f64::consts::SQRT_2 * noise_m / median_spacing_m > DENSE_CHORD_SLOPE_NOISE;
+            if dense_noisy {
+                b = b.max(DENSE_MIN_BANDWIDTH_SPACINGS * node_spacing_m);
+            }
+            (SmoothingChoice::Gcv, b)
+        }
+    }
+}
+
+/// The smoothing spline through `nodes` with their own weights and penalty `alpha`.
+fn fit_spline(nodes: &Merged, alpha: f64) -> Result<super::spline::Fit> {
+    smoothing_spline(&nodes.x, &nodes.y, &nodes.w, alpha, false).ok_or_else(spline_failed)
+}
+
+fn spline_failed() -> Error {
+    Error::InvalidProfile {
+        reason:
+            "the survey's spline could not be computed (values too large, or stations too close for their heights?)"
+                .into(),
+    }
+}
+
+/// Fits the spline with penalty `alpha`, then raises the weight of every
+/// node whose stations (`bin_of` gives a station's node) the surface misses
+/// by more than `sigma_m` until none is: the fit and which nodes were
+/// reweighted. `None` when the refits do not get there (the caller then
+/// interpolates), except on a binned survey, whose best fit is kept.
+fn honour_stations(
+    merged: &Merged,
+    nodes: &Merged,
+    bin_of: &impl Fn(usize) -> usize,
+    alpha: f64,
+    sigma_m: f64,
+) -> Result<Option<(super::spline::Fit, Vec<bool>)>> {
+    let (x, y) = (&nodes.x, &nodes.y);
+    let nn = x.len();
+    let binned = nn < merged.x.len();
+    let mut weights = nodes.w.clone();
+    let mut reweighted = vec![false; nn];
+    // (violating nodes, passes since that number last fell, the fit)
+    let mut best: Option<(usize, usize, super::spline::Fit)> = None;
+    for _ in 0..=MAX_REWEIGHT_PASSES {
+        let f = smoothing_spline(x, y, &weights, alpha, false).ok_or_else(spline_failed)?;
+        let mut worst = vec![0.0_f64; nn];
+        for (i, (&sx, &sy)) in merged.x.iter().zip(&merged.y).enumerate() {
+            let k = bin_of(i);
+            let miss = (sy - eval_nodes(x, &f.values, &f.slopes, sx)).abs();
+            worst[k] = worst[k].max(miss);
+        }
+        let mut out = 0;
+        for k in 0..nn {
+            if worst[k] > sigma_m {
+                out += 1;
+                reweighted[k] = true;
+                weights[k] *= (worst[k] / (REWEIGHT_AIM_SIGMAS * sigma_m)).powi(2).max(REWEIGHT_MIN_FACTOR);
+            }
+        }
+        if out == 0 {
+            return Ok(Some((f, reweighted)));
+        }
+        // A bin whose own stations spread over more than 2σ cannot
+        // be honoured by any surface: stop when the refits stop
+        // helping and keep the best (the report gives the misses).
+        best = match best {
+            Some((b, _, _)) if out < b => Some((out, 0, f)),
+            Some((b, stall, bf)) => Some((b, stall + 1, bf)),
+            None => Some((out, 0, f)),
+        };
+        if binned && best.as_ref().is_some_and(|b| b.1 >= REWEIGHT_STALL_PASSES) {
+            break;
+        }
+    }
+    Ok(best.filter(|_| binned).map(|(_, _, f)| (f, reweighted)))
+}
+
+/// The residuals of the input points from a surface.
+struct Residuals {
+    rms_m: f64,
+    max_m: f64,
+    /// The [`FARTHEST_POINTS`] farthest, largest first.
+    farthest: Vec<PointResidual>,
+}
+
+impl Residuals {
+    /// Residuals of every point of `points_m` from the surface of height `height_m(x)`.
+    fn of(points_m: &[(f64, f64)], height_m: impl Fn(f64) -> f64) -> Self {
+        let mut sum2 = 0.0;
+        let mut far: Vec<PointResidual> = Vec::with_capacity(FARTHEST_POINTS + 1);
+        for (i, &(x, y)) in points_m.iter().enumerate() {
+            let s = height_m(x);
+            let r = y - s;
+            sum2 += r * r;
+            if far.len() < FARTHEST_POINTS || r.abs() > far[far.len() - 1].residual_m.abs() {
+                far.push(PointResidual { point: i + 1, x_m: x, y_m: y, surface_y_m: s, residual_m: r });
+                far.sort_by(|a, b| b.residual_m.abs().total_cmp(&a.residual_m.abs()));
+                far.truncate(FARTHEST_POINTS);
+            }
+        }
+        Self {
+            rms_m: (sum2 / points_m.len().max(1) as f64).sqrt(),
+            max_m: far.first().map_or(0.0, |p| p.residual_m.abs()),
+            farthest: far,
+        }
+    }
+}
+
+/// Height, slope and curvature at `at` of piece `i` of the cubic Hermite
+/// through nodes `x` with values `y` and slopes `m`.
+fn cubic_piece(x: &[f64], y: &[f64], m: &[f64], i: usize, at: f64) -> SurfacePoint {
+    let h = x[i + 1] - x[i];
+    let (y_m, slope, d2) = hermite((at - x[i]) / h, h, y[i], m[i], y[i + 1], m[i + 1]);
+    SurfacePoint { y_m, slope, curvature_per_m: curvature(slope, d2) }
+}
+
+/// The piece of nodes `x` that holds `at`: the first node > `at`, minus one,
+/// within the pieces (a NaN gives 0 and evaluates to NaN).
+fn piece_index(x: &[f64], at: f64) -> usize {
+    x.partition_point(|&v| v <= at).saturating_sub(1).min(x.len() - 2)
+}
+
 /// The cubic Hermite through nodes `x` with values `y` and slopes `m`, at
 /// `at` (binary search; the end tangents outside).
 fn eval_nodes(x: &[f64], y: &[f64], m: &[f64], at: f64) -> f64 {
-    let n = x.len();
-    let i = x.partition_point(|&v| v <= at).saturating_sub(1).min(n - 2);
+    let i = piece_index(x, at);
     let h = x[i + 1] - x[i];
     hermite((at - x[i]) / h, h, y[i], m[i], y[i + 1], m[i + 1]).0
 }

@@ -65,60 +65,110 @@ pub(crate) fn smoothing_spline(x: &[f64], y: &[f64], w: &[f64], alpha: f64, trac
     }
     let m = n - 2;
     let h = |i: usize| x[i + 1] - x[i];
-    let [b0, b1, b2] = qtwq(x, w);
-    // A = R + α B, factorised as L D Lᵀ with L unit lower, sub-diagonals e, f.
-    let mut d = vec![0.0; m];
-    let mut e = vec![0.0; m];
-    let mut f = vec![0.0; m];
-    for j in 0..m {
-        let a0 = (h(j) + h(j + 1)) / 3.0 + alpha * b0[j];
-        let a1 = if j + 1 < m { h(j + 1) / 6.0 + alpha * b1[j] } else { 0.0 };
-        let a2 = if j + 2 < m { alpha * b2[j] } else { 0.0 };
-        let mut dj = a0;
-        if j >= 1 {
-            dj -= e[j - 1] * e[j - 1] * d[j - 1];
-        }
-        if j >= 2 {
-            dj -= f[j - 2] * f[j - 2] * d[j - 2];
-        }
-        if !(dj.is_finite() && dj > 0.0) {
-            return None;
-        }
-        d[j] = dj;
-        let mut ej = a1;
-        if j >= 1 {
-            ej -= f[j - 1] * e[j - 1] * d[j - 1];
-        }
-        e[j] = ej / dj;
-        f[j] = a2 / dj;
-    }
-    // Qᵀ y, then forward and back substitution.
-    let mut z: Vec<f64> =
-        (0..m).map(|j| (y[j + 1] - y[j]) / h(j) - (y[j + 2] - y[j + 1]) / h(j + 1)).map(|v| -v).collect();
-    for j in 0..m {
-        if j >= 1 {
-            z[j] -= e[j - 1] * z[j - 1];
-        }
-        if j >= 2 {
-            z[j] -= f[j - 2] * z[j - 2];
-        }
-    }
-    for j in 0..m {
-        z[j] /= d[j];
-    }
-    for j in (0..m).rev() {
-        if j + 1 < m {
-            z[j] -= e[j] * z[j + 1];
-        }
-        if j + 2 < m {
-            z[j] -= f[j] * z[j + 2];
-        }
-    }
-    let gamma_inner = z;
+    let band = qtwq(x, w);
+    let ldl = Ldl::factor(x, &band, alpha)?;
+    // Qᵀ y, then the inner knots' second derivatives.
+    let qty = (0..m).map(|j| (y[j + 1] - y[j]) / h(j) - (y[j + 2] - y[j + 1]) / h(j + 1)).map(|v| -v).collect();
+    let gamma_inner = ldl.solve(qty);
     // Second derivatives at all knots (natural ends).
     let mut gamma = vec![0.0; n];
     gamma[1..=m].copy_from_slice(&gamma_inner);
-    // g = y − α W⁻¹ Q γ.
+    let values = smoothed_values(x, y, w, alpha, &gamma_inner);
+    let slopes = knot_slopes(x, &values, &gamma);
+    if !values.iter().chain(&slopes).all(|v| v.is_finite()) {
+        return None;
+    }
+    let residual_dof = trace.then(|| ldl.residual_dof(alpha, &band));
+    Some(Fit { values, slopes, residual_dof })
+}
+
+/// A = R + α B factorised as L D Lᵀ, L unit lower with sub-diagonals `e`, `f`.
+struct Ldl {
+    d: Vec<f64>,
+    e: Vec<f64>,
+    f: Vec<f64>,
+}
+
+impl Ldl {
+    /// Factorises R + α `band` for knots `x`; `None` at a non-positive pivot.
+    fn factor(x: &[f64], band: &[Vec<f64>; 3], alpha: f64) -> Option<Self> {
+        let [b0, b1, b2] = band;
+        let m = x.len() - 2;
+        let h = |i: usize| x[i + 1] - x[i];
+        let mut d = vec![0.0; m];
+        let mut e = vec![0.0; m];
+        let mut f = vec![0.0; m];
+        for j in 0..m {
+            let a0 = (h(j) + h(j + 1)) / 3.0 + alpha * b0[j];
+            let a1 = if j + 1 < m { h(j + 1) / 6.0 + alpha * b1[j] } else { 0.0 };
+            let a2 = if j + 2 < m { alpha * b2[j] } else { 0.0 };
+            let mut dj = a0;
+            if j >= 1 {
+                dj -= e[j - 1] * e[j - 1] * d[j - 1];
+            }
+            if j >= 2 {
+                dj -= f[j - 2] * f[j - 2] * d[j - 2];
+            }
+            if !(dj.is_finite() && dj > 0.0) {
+                return None;
+            }
+            d[j] = dj;
+            let mut ej = a1;
+            if j >= 1 {
+                ej -= f[j - 1] * e[j - 1] * d[j - 1];
+            }
+            e[j] = ej / dj;
+            f[j] = a2 / dj;
+        }
+        Some(Self { d, e, f })
+    }
+
+    /// A⁻¹ `z`: forward substitution, diagonal, back substitution.
+    fn solve(&self, mut z: Vec<f64>) -> Vec<f64> {
+        let (d, e, f) = (&self.d, &self.e, &self.f);
+        let m = d.len();
+        for j in 0..m {
+            if j >= 1 {
+                z[j] -= e[j - 1] * z[j - 1];
+            }
+            if j >= 2 {
+                z[j] -= f[j - 2] * z[j - 2];
+            }
+        }
+        for j in 0..m {
+            z[j] /= d[j];
+        }
+        for j in (0..m).rev() {
+            if j + 1 < m {
+                z[j] -= e[j] * z[j + 1];
+            }
+            if j + 2 < m {
+                z[j] -= f[j] * z[j + 2];
+            }
+        }
+        z
+    }
+
+    /// tr(I − H) = α tr(A⁻¹ B) = α Σ over the band of Σ ∘ B, with the band
+    /// Σ of A⁻¹ from Takahashi's recurrences on L D Lᵀ.
+    fn residual_dof(&self, alpha: f64, band: &[Vec<f64>; 3]) -> f64 {
+        let (d, e, f) = (&self.d, &self.e, &self.f);
+        let [b0, b1, b2] = band;
+        let m = d.len();
+        let (mut s0, mut s1, mut s2) = (vec![0.0; m + 2], vec![0.0; m + 2], vec![0.0; m + 2]);
+        for j in (0..m).rev() {
+            s2[j] = -e[j] * s1[j + 1] - f[j] * s0[j + 2];
+            s1[j] = -e[j] * s0[j + 1] - f[j] * s1[j + 1];
+            s0[j] = 1.0 / d[j] - e[j] * s1[j] - f[j] * s2[j];
+        }
+        alpha * (0..m).map(|j| s0[j] * b0[j] + 2.0 * s1[j] * b1[j] + 2.0 * s2[j] * b2[j]).sum::<f64>()
+    }
+}
+
+/// The spline's knot values g = y − α W⁻¹ Q γ (`gamma_inner`: γ at the inner knots).
+fn smoothed_values(x: &[f64], y: &[f64], w: &[f64], alpha: f64, gamma_inner: &[f64]) -> Vec<f64> {
+    let m = gamma_inner.len();
+    let h = |i: usize| x[i + 1] - x[i];
     let mut values = y.to_vec();
     if alpha > 0.0 {
         for (i, v) in values.iter_mut().enumerate() {
@@ -135,26 +185,19 @@ pub(crate) fn smoothing_spline(x: &[f64], y: &[f64], w: &[f64], alpha: f64, trac
             *v -= alpha * qg / w[i];
         }
     }
+    values
+}
+
+/// The cubic's slopes at the knots from its values and second derivatives `gamma`.
+fn knot_slopes(x: &[f64], values: &[f64], gamma: &[f64]) -> Vec<f64> {
+    let n = x.len();
+    let h = |i: usize| x[i + 1] - x[i];
     let mut slopes = vec![0.0; n];
     for i in 0..n - 1 {
         slopes[i] = (values[i + 1] - values[i]) / h(i) - h(i) * (2.0 * gamma[i] + gamma[i + 1]) / 6.0;
     }
     slopes[n - 1] = (values[n - 1] - values[n - 2]) / h(n - 2) + h(n - 2) * (gamma[n - 2] + 2.0 * gamma[n - 1]) / 6.0;
-    if !values.iter().chain(&slopes).all(|v| v.is_finite()) {
-        return None;
-    }
-    let residual_dof = trace.then(|| {
-        // Band of A⁻¹ (Takahashi's recurrences on L D Lᵀ), then
-        // tr(I − H) = α tr(A⁻¹ B) = α Σ over the band of Σ ∘ B.
-        let (mut s0, mut s1, mut s2) = (vec![0.0; m + 2], vec![0.0; m + 2], vec![0.0; m + 2]);
-        for j in (0..m).rev() {
-            s2[j] = -e[j] * s1[j + 1] - f[j] * s0[j + 2];
-            s1[j] = -e[j] * s0[j + 1] - f[j] * s1[j + 1];
-            s0[j] = 1.0 / d[j] - e[j] * s1[j] - f[j] * s2[j];
-        }
-        alpha * (0..m).map(|j| s0[j] * b0[j] + 2.0 * s1[j] * b1[j] + 2.0 * s2[j] * b2[j]).sum::<f64>()
-    });
-    Some(Fit { values, slopes, residual_dof })
+    slopes
 }
 
 /// Steffen's (1990) monotone slopes for the values `y` at knots `x`: the
