@@ -12,9 +12,9 @@ use std::path::Path;
 #[derive(Debug, Clone, Args, serde::Serialize)]
 #[command(next_help_heading = "Reading profile files")]
 pub struct ProfileFormatArgs {
-    /// Length unit of the file: m or ft (angles are always degrees)
-    #[arg(long, default_value = "m", value_name = "UNIT", global = true)]
-    pub units: String,
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub units: crate::units::UnitsArgs,
     /// Layout: xy (x, y columns), distance-angle (distance along the surface, surface angle in degrees
     /// from the horizontal, positive where it rises in the direction of travel: a takeoff reads positive,
     /// a landing negative) or enz (easting, northing, elevation: projected onto the jump's centre line)
@@ -65,7 +65,7 @@ impl LoadedProfile {
 
 impl ProfileFormatArgs {
     fn parsed(&self) -> anyhow::Result<(Layout, Units)> {
-        let units: Units = self.units.parse().map_err(|e| anyhow!("--units: {e}"))?;
+        let units: Units = self.units.file_units()?;
         let layout: Layout = self.format.parse().map_err(|e| anyhow!("--format: {e}"))?;
         Ok((layout, units))
     }

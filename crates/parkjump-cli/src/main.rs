@@ -125,6 +125,8 @@ fn run(cli: &Cli) -> anyhow::Result<()> {
         Command::Report(a) => ("report", serde_json::to_value(a).unwrap_or_default()),
         Command::Serve(a) => return cmd::serve::run(a),
     };
+    // Every human output of this command in its --units (JSON stays SI).
+    let _units = units::scoped(units::Display::of_inputs(&inputs)?);
     let mut run = output::Run::new(name, &inputs);
     run.inputs_from(&cli.rider);
     if let Ok(c) = cli.rider.conditions() {

@@ -26,7 +26,21 @@ pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 /// reader of its output has gone away (`parkjump … | head`: the write fails
 /// with a broken pipe, as Rust ignores SIGPIPE), instead of std's panic. Any
 /// other write failure (a full disk) is an error: message, exit code 2.
+///
+/// Text is printed in the display units of the running command (see
+/// [`crate::units`]: `--units ft` turns "1.50 m" into "4.92 ft"); JSON goes
+/// through [`write_stdout_raw`] and stays SI.
 pub fn write_stdout(args: std::fmt::Arguments<'_>) {
+    let d = crate::units::current();
+    if d.ft {
+        write_stdout_raw(format_args!("{}", d.text(&args.to_string())));
+    } else {
+        write_stdout_raw(args);
+    }
+}
+
+/// [`write_stdout`] without any unit conversion (for JSON).
+pub fn write_stdout_raw(args: std::fmt::Arguments<'_>) {
     if let Err(e) = std::io::stdout().lock().write_fmt(args) {
         if e.kind() == std::io::ErrorKind::BrokenPipe {
             std::process::exit(0);
@@ -57,7 +71,7 @@ pub fn print_json(value: &Value) {
         None => false,
     });
     if !captured {
-        println!("{}", serde_json::to_string_pretty(value).unwrap_or_else(|_| "null".into()));
+        write_stdout_raw(format_args!("{}\n", serde_json::to_string_pretty(value).unwrap_or_else(|_| "null".into())));
     }
 }
 
@@ -216,9 +230,26 @@ impl Run {
     ///
     /// # Errors
     /// The path is refused (an input file, given twice, not a regular file).
+    ///
+    /// Columns whose key ends in `_m` or `_m_s` are written in the display
+    /// units (`_ft`, `_mph`; see [`crate::units::Display::column`]).
     pub fn csv(&mut self, path: &Path, header: &[&str], rows: Vec<Vec<String>>) -> anyhow::Result<()> {
         self.check_path(path)?;
-        self.csvs.push(PendingCsv { path: path.into(), header: header.iter().map(|h| h.to_string()).collect(), rows });
+        let d = crate::units::current();
+        let (header, factors): (Vec<String>, Vec<f64>) = header.iter().map(|h| d.column(h)).unzip();
+        let rows = rows
+            .into_iter()
+            .map(|r| {
+                r.into_iter()
+                    .enumerate()
+                    .map(|(i, c)| match (factors.get(i), c.parse::<f64>()) {
+                        (Some(&k), Ok(v)) if k != 1.0 => parkjump_io::csv_number(Some(v * k)),
+                        _ => c,
+                    })
+                    .collect()
+            })
+            .collect();
+        self.csvs.push(PendingCsv { path: path.into(), header, rows });
         Ok(())
     }
 
@@ -236,6 +267,15 @@ impl Run {
         let rows =
             rows.into_iter().map(|r| r.into_iter().map(|v| parkjump_io::csv_number(Some(v))).collect()).collect();
         self.csv(path, header, rows)
+    }
+
+    /// Stages a figure as SVG, in the display units (see [`crate::units::figure_in`]).
+    ///
+    /// # Errors
+    /// As [`Run::file`].
+    pub fn figure(&mut self, path: &Path, figure: parkjump_plot::Figure) -> anyhow::Result<()> {
+        let svg = crate::units::figure_in(crate::units::current(), figure).to_svg();
+        self.file(path, svg.as_bytes())
     }
 
     /// Stages a file with the given content (an SVG, a report).
@@ -295,8 +335,10 @@ impl KeyValues {
     pub fn new() -> Self {
         Self::default()
     }
-    /// Adds a row with a number printed to `decimals`, and a unit.
+    /// Adds a row with a number printed to `decimals`, and its SI unit
+    /// (shown in the display units: `m` in ft, `m/s` in mph with `--units ft`).
     pub fn num(&mut self, name: &str, value: f64, decimals: usize, unit: &str) -> &mut Self {
+        let (value, unit) = crate::units::current().quantity(value, unit);
         self.rows.push((name.into(), format!("{value:.decimals$} {unit}").trim_end().into()));
         self
     }
@@ -307,7 +349,8 @@ impl KeyValues {
             None => self.text(name, "n/a"),
         }
     }
-    /// Adds a text row.
+    /// Adds a text row (its lengths and speeds are shown in the display
+    /// units when printed: see [`write_stdout`]).
     pub fn text(&mut self, name: &str, value: impl Into<String>) -> &mut Self {
         self.rows.push((name.into(), value.into()));
         self
@@ -336,7 +379,25 @@ impl Table {
     pub fn row(&mut self, cells: Vec<String>) {
         self.rows.push(cells);
     }
+    /// Renders with aligned columns; a column whose header has `(m)` or
+    /// `(m/s)` is shown in the display units (its numbers converted).
     pub fn render(&self) -> String {
+        let d = crate::units::current();
+        let (header, factors): (Vec<String>, Vec<f64>) = self.header.iter().map(|h| d.label(h)).unzip();
+        let rows: Vec<Vec<String>> = self
+            .rows
+            .iter()
+            .map(|r| {
+                r.iter()
+                    .enumerate()
+                    .map(|(i, c)| crate::units::scale_cell(c, factors.get(i).copied().unwrap_or(1.0)))
+                    .collect()
+            })
+            .collect();
+        Table { header, rows }.render_as_is()
+    }
+
+    fn render_as_is(&self) -> String {
         let n = self.header.len();
         let mut w: Vec<usize> = self.header.iter().map(|h| h.chars().count()).collect();
         for r in &self.rows {

@@ -97,7 +97,7 @@ pub fn run(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
     run.input_file(&a.file);
     run.check_outputs(&[a.report.csv.as_deref(), a.report.svg.as_deref()])?;
     let an = compute(a, rider, run)?;
-    let disp = crate::units::Display { ft: a.format.units.trim().eq_ignore_ascii_case("ft") };
+    let disp = crate::units::current();
     let ramp = (an.ramp_points.len() >= 2).then_some(an.ramp_points.as_slice());
     emit(
         &an.profile,
@@ -335,7 +335,7 @@ pub fn emit(
         let mut omitted = Vec::new();
         let fig = figure(p, surface, survey, ramp, takeoff_rad, c, title, landmarks, &mut omitted);
         omitted.into_iter().for_each(|w| run.warn(w));
-        run.file(path, crate::units::figure_in(disp, fig).to_svg().as_bytes())?;
+        run.figure(path, fig)?;
     }
     if r.json {
         let mut v = serde_json::to_value(p)?;

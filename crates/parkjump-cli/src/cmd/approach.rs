@@ -34,6 +34,9 @@ pub struct ApproachArgs {
     /// Print JSON instead of a table
     #[arg(long)]
     pub json: bool,
+    /// Write the samples (every --sample-m along the surface) to a CSV file
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
     /// Write a figure (speed along the approach, terminal speed, the USTPC 80 % line) to an SVG file
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
@@ -57,10 +60,17 @@ pub fn run(a: &ApproachArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result
     let samples = s.samples_every_m(&profile, a.sample_m);
     let terminal = pitch.and_then(|p| c.terminal_speed_m_s(p));
     let d80 = pitch.and_then(|p| c.distance_to_terminal_fraction_m(p, USTPC_TERMINAL_FRACTION));
-    let disp = crate::units::Display { ft: a.format.units.trim().eq_ignore_ascii_case("ft") };
     let check = pitch.map(|p| parkjump::criteria::straight_approach_criterion(&c, p, s.last.s_m));
+    if let Some(p) = &a.profile {
+        run.input_file(p);
+    }
+    run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref()])?;
+    if let Some(path) = &a.csv {
+        let rows =
+            samples.iter().map(|p| vec![p.s_m, p.x_m, p.y_m, p.t_s, p.speed_m_s, p.radial_accel_g, p.normal_accel_g]);
+        run.csv_numbers(path, &["s_m", "x_m", "y_m", "t_s", "speed_m_s", "radial_accel_g", "normal_accel_g"], rows)?;
+    }
     if let Some(path) = &a.svg {
-        run.check_outputs(&[Some(path.as_path())])?;
         let fine = s.samples_every_m(&profile, (s.last.s_m / 300.0).max(0.05));
         let mut chart = parkjump_plot::Chart::new("", "distance along the approach (m)", "speed (m/s)").line(
             "speed",
@@ -90,7 +100,7 @@ pub fn run(a: &ApproachArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result
             ),
             vec![chart],
         );
-        run.file(path, crate::units::figure_in(disp, fig).to_svg().as_bytes())?;
+        run.figure(path, fig)?;
     }
     for k in check.iter().filter(|k| k.pass == Some(false)) {
         run.warn(crate::cmd::design::criterion_warning(k));
@@ -100,9 +110,6 @@ pub fn run(a: &ApproachArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result
             "the rider leaves the snow at x = {:.2} m ({:.1} m along the surface) and flies from there",
             s.last.x_m, s.last.s_m
         ));
-    }
-    if let Some(p) = &a.profile {
-        run.input_file(p);
     }
     if a.json {
         run.print_json(json!({
@@ -118,14 +125,12 @@ pub fn run(a: &ApproachArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result
             "samples": samples,
         }));
     } else {
-        let (l, v) = (|x: f64| disp.len(x), |x: f64| disp.speed(x));
-        let (lu, vu) = (disp.len_unit(), disp.speed_unit());
         let mut kv = KeyValues::new();
-        kv.num("speed at the end", v(s.end_speed_m_s()), 2, vu)
-            .num("distance along the surface", l(s.last.s_m), 1, lu)
+        kv.num("speed at the end", s.end_speed_m_s(), 2, "m/s")
+            .num("distance along the surface", s.last.s_m, 1, "m")
             .num("time", s.duration_s(), 2, "s")
-            .opt("terminal speed (Eq. 6)", terminal.map(v), 2, vu)
-            .opt("distance to 80 % of terminal (USTPC)", d80.map(l), 1, lu)
+            .opt("terminal speed (Eq. 6)", terminal, 2, "m/s")
+            .opt("distance to 80 % of terminal (USTPC)", d80, 1, "m")
             .num("air density", c.air_density_kg_m3, 3, "kg/m³")
             .num("friction μ", c.friction, 3, "");
         println!(
@@ -133,15 +138,14 @@ pub fn run(a: &ApproachArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result
             pitch.map_or(String::new(), |p| format!(" ({:.1}° slope)", p.to_degrees())),
             kv.render()
         );
-        let h = [format!("s ({lu})"), format!("x ({lu})"), format!("y ({lu})"), format!("v ({vu})")];
-        let mut t = Table::new(&[&h[0], &h[1], &h[2], "t (s)", &h[3], "v²κ (g)", "normal (g)"]);
+        let mut t = Table::new(&["s (m)", "x (m)", "y (m)", "t (s)", "v (m/s)", "v²κ (g)", "normal (g)"]);
         for p in &samples {
             t.row(vec![
-                format!("{:.1}", l(p.s_m)),
-                format!("{:.2}", l(p.x_m)),
-                format!("{:.2}", l(p.y_m)),
+                format!("{:.1}", p.s_m),
+                format!("{:.2}", p.x_m),
+                format!("{:.2}", p.y_m),
                 format!("{:.2}", p.t_s),
-                format!("{:.2}", v(p.speed_m_s)),
+                format!("{:.2}", p.speed_m_s),
                 format!("{:.2}", p.radial_accel_g),
                 format!("{:.2}", p.normal_accel_g),
             ]);

@@ -211,8 +211,7 @@ fn pair(name: &str, v: &Option<Vec<f64>>, default: (f64, f64)) -> anyhow::Result
 }
 
 fn units_ft(format: &ProfileFormatArgs) -> anyhow::Result<bool> {
-    let u: parkjump_io::Units = format.units.parse().map_err(|e| anyhow::anyhow!("--units: {e}"))?;
-    Ok(u == parkjump_io::Units::Feet)
+    Ok(format.units.display()?.ft)
 }
 
 /// The spec file's values, each checked against its flag's range (naming
@@ -393,11 +392,10 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
         write_profile_csv(&d, path, run, units_ft(&a.format)?)?;
     }
     if let Some(path) = &a.svg {
-        let disp = crate::units::Display { ft: units_ft(&a.format)? };
         let mut omitted = Vec::new();
         let fig = drawing(&d, &mut omitted);
         omitted.into_iter().for_each(|w| run.warn(w));
-        run.file(path, crate::units::figure_in(disp, fig).to_svg().as_bytes())?;
+        run.figure(path, fig)?;
     }
     let sheet = build_sheet(&d, a, &spec)?;
     if let Some(path) = &a.build_sheet {
@@ -807,7 +805,7 @@ pub fn run_compare(a: &CompareArgs, rider: &RiderArgs, run: &mut Run) -> anyhow:
             ),
             vec![chart],
         );
-        run.file(path, fig.to_svg().as_bytes())?;
+        run.figure(path, fig)?;
     }
     if a.json {
         let mut v = serde_json::to_value(&c)?;
@@ -961,7 +959,10 @@ pub fn build_sheet_html(dz: &Designed, a: &DesignArgs) -> anyhow::Result<String>
          from {}; negative stations are uphill of it. Heights are to the centimetre. Landmark rows are named.</p>\n",
         esc(stake_name)
     ));
-    h.push_str(&format!("<figure>\n{}\n</figure>\n", inline_svg(&fig.to_svg())));
+    h.push_str(&format!(
+        "<figure>\n{}\n</figure>\n",
+        inline_svg(&crate::units::figure_in(crate::units::current(), fig).to_svg())
+    ));
     h.push_str(&format!(
         "<p><b>The short steep drop after the lip.</b> A constant-EFH landing (Eq. 20) holds the same EFH for every \
          takeoff speed, down to a rider who barely leaves the lip. Such a rider has almost no forward speed, so \

@@ -21,6 +21,9 @@ const KNOT_X_M: parkjump::ranges::Range = parkjump::ranges::Range { min: 0.0, ..
 #[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct EfhSurfaceArgs {
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub units: crate::units::UnitsArgs,
     /// Takeoff angle θ_T, degrees (positive: rising to the lip)
     #[arg(long, value_name = "DEG")]
     pub takeoff_deg: f64,
@@ -167,7 +170,7 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
             ),
             vec![chart],
         );
-        run.file(path, fig.to_svg().as_bytes())?;
+        run.figure(path, fig)?;
     }
     if a.json {
         run.print_json(json!({

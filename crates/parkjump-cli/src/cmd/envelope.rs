@@ -286,10 +286,13 @@ impl EnvelopeOutputArgs {
 #[derive(Debug, Args, serde::Serialize)]
 pub struct EnvelopeArgs {
     #[command(subcommand)]
+    #[serde(flatten)]
     pub form: EnvelopeForm,
 }
 
+/// In `inputs`: `"form": "design"` beside the form's flags.
 #[derive(Debug, Subcommand, serde::Serialize)]
+#[serde(tag = "form", rename_all = "snake_case")]
 #[allow(clippy::large_enum_variant)] // parsed once per run
 pub enum EnvelopeForm {
     /// A constant-EFH jump designed by the `design` flags
@@ -323,6 +326,9 @@ pub struct EnvelopeDesignArgs {
 #[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct EnvelopeTabletopArgs {
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub units: crate::units::UnitsArgs,
     /// Takeoff angle θ_T, degrees (positive: rising)
     #[arg(long, default_value_t = 20.0, value_name = "DEG")]
     pub takeoff_deg: f64,
@@ -573,15 +579,18 @@ fn report(
     }
     if let Some(path) = &out.csv {
         let mut rows = Vec::new();
+        // A parameter's values in the display units, its name saying so (`pop_m_s` → `pop_mph`).
+        let d = crate::units::current();
         for (i, m) in env.maps.iter().enumerate() {
+            let ((xn, kx), (yn, ky)) = (d.column(m.x.name()), d.column(m.y.name()));
             for (iy, y) in m.y_values.iter().enumerate() {
                 for (ix, x) in m.x_values.iter().enumerate() {
                     rows.push(vec![
                         (i + 1).to_string(),
-                        m.x.name().to_string(),
-                        parkjump_io::csv_number(Some(*x)),
-                        m.y.name().to_string(),
-                        parkjump_io::csv_number(Some(*y)),
+                        xn.clone(),
+                        parkjump_io::csv_number(Some(*x * kx)),
+                        yn.clone(),
+                        parkjump_io::csv_number(Some(*y * ky)),
                         parkjump_io::csv_number(m.worst_efh_m[iy][ix]),
                         parkjump_io::csv_number(Some(m.pass_fraction[iy][ix])),
                     ]);
@@ -605,7 +614,7 @@ fn report(
                 ));
             }
         }
-        run.file(path, map_figure(env, title).to_svg().as_bytes())?;
+        run.figure(path, map_figure(env, title))?;
     }
     if out.json {
         let mut v = envelope_json(env, space)?;

@@ -66,6 +66,9 @@ pub struct FlyArgs {
     /// Print JSON instead of a table
     #[arg(long)]
     pub json: bool,
+    /// Write the flight path (41 samples from the lip to the landing: time, position, velocity) to a CSV file
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
     /// Write a figure (the flight over the landing, the landing point and its EFH) to an SVG file
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
@@ -97,9 +100,19 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
     let (air, air_x) = f.air_height_m(&surface)?;
     let (t_apex, x_apex, y_apex) = f.apex();
     let efh = l.efh_m();
-    let disp = crate::units::Display { ft: a.format.units.trim().eq_ignore_ascii_case("ft") };
+    run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref()])?;
+    if let Some(path) = &a.csv {
+        let rows: Vec<Vec<f64>> = f
+            .samples(41)
+            .iter()
+            .map(|s| {
+                let (p, v) = (s.position_m, s.velocity_m_s);
+                vec![s.t_s, p[0], p[1], p[2], v[0], v[1], v[2]]
+            })
+            .collect();
+        run.csv_numbers(path, &["t_s", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s"], rows)?;
+    }
     if let Some(path) = &a.svg {
-        run.check_outputs(&[Some(path.as_path())])?;
         use parkjump_plot::{Chart, Color, Dash, Figure, Series};
         let x1 = (l.x_m * 1.3).max(surface.x_start_m() + 1.0).min(surface.x_end_m());
         let x0 = surface.x_start_m().max(0.0);
@@ -142,7 +155,7 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
             ),
             vec![chart.with_equal_aspect()],
         );
-        run.file(path, crate::units::figure_in(disp, fig).to_svg().as_bytes())?;
+        run.figure(path, fig)?;
     }
     let path: Vec<_> = f
         .samples(41)
@@ -173,18 +186,17 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
             "path": path,
         }));
     } else {
-        let (lu, vu) = (disp.len_unit(), disp.speed_unit());
         let mut kv = KeyValues::new();
-        kv.num("landing x", disp.len(l.x_m), 2, lu)
-            .num("landing y", disp.len(l.y_m), 2, lu)
-            .num("lateral offset", disp.len(l.z_m), 2, lu)
-            .num("impact speed", disp.speed(l.speed_m_s()), 2, vu)
+        kv.num("landing x", l.x_m, 2, "m")
+            .num("landing y", l.y_m, 2, "m")
+            .num("lateral offset", l.z_m, 2, "m")
+            .num("impact speed", l.speed_m_s(), 2, "m/s")
             .num("angle between path and snow", l.landing_angle_rad().to_degrees(), 1, "°")
-            .num("equivalent fall height (EFH)", disp.len(efh), 2, lu)
-            .num("energy bound (Eq. 8) as a height", disp.len(energy_bound_height_m(efh, c.friction)), 2, lu)
+            .num("equivalent fall height (EFH)", efh, 2, "m")
+            .num("energy bound (Eq. 8) as a height", energy_bound_height_m(efh, c.friction), 2, "m")
             .num("flight time", f.flight_time_s(), 2, "s")
-            .num("air height", disp.len(air), 2, lu)
-            .num("apex height above the lip", disp.len(y_apex), 2, lu);
+            .num("air height", air, 2, "m")
+            .num("apex height above the lip", y_apex, 2, "m");
         // The one classification the figures and the checklist use.
         let verdict = match parkjump::criteria::classify_efh(efh, parkjump::criteria::USTPC_EFH_M) {
             parkjump::criteria::EfhClass::Over => "above the 1.5 m USTPC criterion",

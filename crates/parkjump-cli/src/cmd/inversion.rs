@@ -152,7 +152,7 @@ pub fn run(a: &InversionArgs, _rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
             ),
             vec![chart],
         );
-        run.file(path, fig.to_svg().as_bytes())?;
+        run.figure(path, fig)?;
     }
     if inv.risk != parkjump::analysis::inversion::InversionRisk::Ok {
         run.warn(format!(

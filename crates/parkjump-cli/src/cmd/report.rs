@@ -18,8 +18,9 @@ use sha2::{Digest, Sha256};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-/// Which report.
+/// Which report (in `inputs`: `"report": "design"` beside the command's flags).
 #[derive(Debug, Subcommand, serde::Serialize)]
+#[serde(tag = "report", rename_all = "snake_case")]
 pub enum ReportCommand {
     /// A surveyed jump: the flags of `parkjump analyze`, plus --out
     Analyze(Box<ReportAnalyzeArgs>),
@@ -230,14 +231,14 @@ fn analyze_report(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::
         ),
         ("survey SHA-256".to_string(), sha256_hex(&a.file)?),
         ("survey points".to_string(), an.points_in_file.to_string()),
-        ("file units and layout".to_string(), format!("{}, {}", a.format.units, a.format.format)),
+        ("file units and layout".to_string(), format!("{}, {}", a.format.units.units, a.format.format)),
     ];
     common_provenance(&mut provenance);
     let criteria = parkjump::criteria::survey_criteria(&an.profile, an.ramp);
     for c in criteria.iter().filter(|c| c.pass == Some(false)) {
         run.warn(design::criterion_warning(c));
     }
-    let disp = crate::units::Display { ft: a.format.units.trim().eq_ignore_ascii_case("ft") };
+    let disp = crate::units::current();
     let mut omitted = Vec::new();
     let fig = analyze::figure(
         &an.profile,
@@ -314,7 +315,7 @@ fn design_report(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Re
         provenance.push(("spec SHA-256".into(), sha256_hex(s)?));
     }
     common_provenance(&mut provenance);
-    let disp = crate::units::Display { ft: a.format.units.trim().eq_ignore_ascii_case("ft") };
+    let disp = crate::units::current();
     let mut omitted = Vec::new();
     let fig = design::drawing(d, &mut omitted);
     omitted.into_iter().for_each(|w| run.warn(w));
@@ -428,13 +429,17 @@ li { margin: 0.5mm 0; }
 "#;
 
 fn render_html(r: &Report, envelope: &Value, warnings: &[String]) -> String {
+    // Lengths and speeds in the --units of the command (the inputs appendix keeps the flags' SI).
+    let d = crate::units::current();
+    let title = d.text(&r.title);
+    let warnings: Vec<String> = warnings.iter().map(|w| d.text(w)).collect();
     let mut h = String::new();
     let _ = write!(
         h,
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n<style>{CSS}</style>\n</head>\n<body>\n",
-        esc(&r.title)
+        esc(&title)
     );
-    let _ = writeln!(h, "<h1>{}</h1>", esc(&r.title));
+    let _ = writeln!(h, "<h1>{}</h1>", esc(&title));
     let pass = r.criteria.iter().filter(|c| c.pass == Some(true)).count();
     let fail = r.criteria.iter().filter(|c| c.pass == Some(false)).count();
     let na = r.criteria.len() - pass - fail;
@@ -459,8 +464,9 @@ fn render_html(r: &Report, envelope: &Value, warnings: &[String]) -> String {
 
     h.push_str("<h2>2. Criteria</h2>\n<table>\n<thead><tr><th>criterion</th><th class=\"num\">value</th><th class=\"num\">limit</th><th>result</th><th>how it was found</th></tr></thead>\n<tbody>\n");
     for c in &r.criteria {
-        let unit = if c.unit.is_empty() { String::new() } else { format!(" {}", c.unit) };
-        let value = c.value.map_or("–".into(), |v| {
+        let (k, shown_unit) = d.quantity(1.0, &c.unit);
+        let unit = if c.unit.is_empty() { String::new() } else { format!(" {shown_unit}") };
+        let value = c.value.map(|v| v * k).map_or("–".into(), |v| {
             if c.unit.is_empty() && c.name.contains("fraction") {
                 format!("{:.0} %", 100.0 * v)
             } else {
@@ -476,7 +482,7 @@ fn render_html(r: &Report, envelope: &Value, warnings: &[String]) -> String {
         } else if c.unit.is_empty() && c.name.contains("fraction") {
             format!("{cmp} {:.0} %", 100.0 * c.limit)
         } else {
-            format!("{cmp} {}{unit}", number(c.limit))
+            format!("{cmp} {}{unit}", number(c.limit * k))
         };
         let result = match c.pass {
             Some(true) => "<span class=\"pass\">PASS</span>",
@@ -489,7 +495,7 @@ fn render_html(r: &Report, envelope: &Value, warnings: &[String]) -> String {
             esc(&c.name),
             esc(&value),
             esc(&limit),
-            esc(&c.basis)
+            esc(&d.text(&c.basis))
         );
     }
     h.push_str("</tbody>\n</table>\n");
@@ -499,7 +505,7 @@ fn render_html(r: &Report, envelope: &Value, warnings: &[String]) -> String {
         h.push_str("<p>None.</p>\n");
     } else {
         h.push_str("<ul>\n");
-        for w in warnings {
+        for w in &warnings {
             let _ = writeln!(h, "<li>{}</li>", esc(w));
         }
         h.push_str("</ul>\n");
@@ -507,7 +513,7 @@ fn render_html(r: &Report, envelope: &Value, warnings: &[String]) -> String {
     if !r.notes.is_empty() {
         h.push_str("<h3>Notes</h3>\n<ul>\n");
         for n in &r.notes {
-            let _ = writeln!(h, "<li>{}</li>", esc(n));
+            let _ = writeln!(h, "<li>{}</li>", esc(&d.text(n)));
         }
         h.push_str("</ul>\n");
     }
@@ -519,7 +525,7 @@ fn render_html(r: &Report, envelope: &Value, warnings: &[String]) -> String {
             "<figure>\n{}\n<figcaption>Figure {}. {}</figcaption>\n</figure>",
             inline_svg(svg),
             i + 1,
-            esc(caption)
+            esc(&d.text(caption))
         );
     }
 
@@ -531,7 +537,7 @@ fn render_html(r: &Report, envelope: &Value, warnings: &[String]) -> String {
 
     h.push_str("<h2>6. Survey quality</h2>\n");
     match &r.survey {
-        Some(v) => h.push_str(&inputs_table(v)),
+        Some(v) => h.push_str(&inputs_table(v, d)),
         None if r.kind == "design" => {
             h.push_str("<p>No survey: a designed jump (the parent slope is the input).</p>\n")
         }
@@ -549,21 +555,25 @@ fn render_html(r: &Report, envelope: &Value, warnings: &[String]) -> String {
     h.push_str("</tbody>\n</table>\n");
     h.push_str(&r.extra_html);
     h.push_str("<section class=\"page\">\n<h2>Appendix: effective inputs (defaults included)</h2>\n");
-    h.push_str(&inputs_table(&envelope["inputs"]));
+    h.push_str(&inputs_table(&envelope["inputs"], crate::units::Display::default()));
     h.push_str("</section>\n</body>\n</html>\n");
     h
 }
 
-/// A plain table; numeric-looking cells right-aligned.
+/// A plain table; numeric-looking cells right-aligned; a column whose
+/// header has `(m)` or `(m/s)` in the display units (as [`crate::output::Table`]).
 pub fn html_table(header: &[String], rows: &[Vec<String>]) -> String {
+    let d = crate::units::current();
+    let (header, factors): (Vec<String>, Vec<f64>) = header.iter().map(|c| d.label(c)).unzip();
     let mut h = String::from("<table>\n<thead><tr>");
-    for c in header {
+    for c in &header {
         let _ = write!(h, "<th class=\"num\">{}</th>", esc(c));
     }
     h.push_str("</tr></thead>\n<tbody>\n");
     for r in rows {
         h.push_str("<tr>");
-        for c in r {
+        for (i, c) in r.iter().enumerate() {
+            let c = &crate::units::scale_cell(c, factors.get(i).copied().unwrap_or(1.0));
             let numeric = c.chars().next().is_some_and(|ch| ch.is_ascii_digit() || "-+–.".contains(ch));
             let _ = write!(h, "<td{}>{}</td>", if numeric { " class=\"num\"" } else { "" }, esc(c));
         }
@@ -573,9 +583,10 @@ pub fn html_table(header: &[String], rows: &[Vec<String>]) -> String {
     h
 }
 
-/// A JSON object as a two-column table (nested objects flattened with dots).
-fn inputs_table(v: &Value) -> String {
-    fn walk(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
+/// A JSON object as a two-column table (nested objects flattened with dots),
+/// keys ending in `_m`/`_m_s` and their numbers in the display units `d`.
+fn inputs_table(v: &Value, d: crate::units::Display) -> String {
+    fn walk(prefix: &str, v: &Value, out: &mut Vec<(String, String)>, d: crate::units::Display) {
         match v {
             Value::Object(m) => {
                 for (k, x) in m {
@@ -587,31 +598,43 @@ fn inputs_table(v: &Value) -> String {
                     } else {
                         format!("{prefix}.{k}")
                     };
-                    walk(&key, x, out);
+                    walk(&key, x, out, d);
                 }
             }
             Value::Null => {}
             Value::String(s) => out.push((prefix.into(), s.clone())),
-            Value::Number(n) => out.push((prefix.into(), n.as_f64().map_or(n.to_string(), number))),
-            Value::Array(items) => out.push((prefix.into(), items.iter().map(plain).collect::<Vec<_>>().join("; "))),
+            Value::Number(n) => {
+                let (key, k) = d.column(prefix);
+                out.push((key, n.as_f64().map_or(n.to_string(), |x| number(x * k))))
+            }
+            Value::Array(items) => {
+                let (key, k) = d.column(prefix);
+                out.push((key, items.iter().map(|x| plain(x, d, k)).collect::<Vec<_>>().join("; ")))
+            }
             other => out.push((prefix.into(), other.to_string())),
         }
     }
     /// A value as words for paper: an object as `key value, …`, numbers rounded
     /// (a JSON array of objects is one unbreakable word a page cannot hold).
-    fn plain(v: &Value) -> String {
+    /// Keys and numbers in the display units `d`; `k` the factor of a number's own key.
+    fn plain(v: &Value, d: crate::units::Display, k: f64) -> String {
         match v {
-            Value::Object(m) => {
-                m.iter().map(|(k, x)| format!("{} {}", k.replace('_', " "), plain(x))).collect::<Vec<_>>().join(", ")
-            }
-            Value::Array(items) => items.iter().map(plain).collect::<Vec<_>>().join(", "),
-            Value::Number(n) => n.as_f64().map_or(n.to_string(), number),
+            Value::Object(m) => m
+                .iter()
+                .map(|(key, x)| {
+                    let (key, k) = d.column(key);
+                    format!("{} {}", key.replace('_', " "), plain(x, d, k))
+                })
+                .collect::<Vec<_>>()
+                .join(", "),
+            Value::Array(items) => items.iter().map(|x| plain(x, d, k)).collect::<Vec<_>>().join(", "),
+            Value::Number(n) => n.as_f64().map_or(n.to_string(), |x| number(x * k)),
             Value::String(s) => s.clone(),
             other => other.to_string(),
         }
     }
     let mut rows = Vec::new();
-    walk("", v, &mut rows);
+    walk("", v, &mut rows, d);
     if rows.is_empty() {
         return "<p>–</p>\n".into();
     }

@@ -123,23 +123,28 @@ const CSV_COLUMNS: [&str; 13] = [
     "reason",
 ];
 
-fn csv_row(c: &Case) -> Vec<String> {
-    use parkjump_io::csv_number as n;
-    vec![
-        n(c.takeoff_speed_m_s),
-        n(Some(c.pop_m_s)),
-        n(Some(c.conditions.friction)),
-        n(Some(c.conditions.cda_m2)),
-        n(Some(c.conditions.air_density_kg_m3)),
-        n(Some(c.conditions.wind_x_m_s)),
-        n(Some(c.conditions.lift_drag_ratio)),
-        n(Some(c.conditions.mass_kg)),
-        n(c.landing_x_m),
-        n(c.efh_m),
-        n(c.impact_speed_m_s),
-        n(c.flight_time_s),
-        c.failure.clone().unwrap_or_default(),
-    ]
+/// A case's CSV cells, each number times its column's display factor
+/// (see [`crate::units::Display::column`]).
+fn csv_row(c: &Case, factors: &[f64]) -> Vec<String> {
+    let cell =
+        |i: usize, v: Option<f64>| parkjump_io::csv_number(v.map(|v| v * factors.get(i).copied().unwrap_or(1.0)));
+    let values = [
+        c.takeoff_speed_m_s,
+        Some(c.pop_m_s),
+        Some(c.conditions.friction),
+        Some(c.conditions.cda_m2),
+        Some(c.conditions.air_density_kg_m3),
+        Some(c.conditions.wind_x_m_s),
+        Some(c.conditions.lift_drag_ratio),
+        Some(c.conditions.mass_kg),
+        c.landing_x_m,
+        c.efh_m,
+        c.impact_speed_m_s,
+        c.flight_time_s,
+    ];
+    let mut row: Vec<String> = values.iter().enumerate().map(|(i, v)| cell(i, *v)).collect();
+    row.push(c.failure.clone().unwrap_or_default());
+    row
 }
 
 /// Where the cases go while they are computed: a staged CSV file and/or
@@ -153,6 +158,8 @@ struct Sinks {
     /// Cases kept for `parkjump serve`, which takes the JSON as one value.
     captured: Option<Vec<serde_json::Value>>,
     error: Option<anyhow::Error>,
+    /// The display factor of each CSV column.
+    csv_factors: Vec<f64>,
     /// (takeoff speed, pop, EFH) of every landing, for the --svg map.
     map: Option<Vec<(f64, f64, f64)>>,
 }
@@ -163,7 +170,7 @@ impl Sinks {
             m.push((v, c.pop_m_s, e));
         }
         if let Some(w) = &mut self.csv {
-            if let Err(e) = w.write_record(csv_row(c)) {
+            if let Err(e) = w.write_record(csv_row(c, &self.csv_factors)) {
                 self.error = Some(anyhow::anyhow!("cannot write the CSV: {e}"));
                 return ControlFlow::Break(());
             }
@@ -233,9 +240,13 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
         captured: (a.json && crate::output::capturing()).then(Vec::new),
         map: a.svg.is_some().then(Vec::new),
         error: None,
+        csv_factors: Vec::new(),
     };
     if let Some(w) = &mut sinks.csv {
-        w.write_record(CSV_COLUMNS).context("cannot write the CSV")?;
+        let (columns, factors): (Vec<String>, Vec<f64>) =
+            CSV_COLUMNS.iter().map(|k| crate::units::current().column(k)).unzip();
+        sinks.csv_factors = factors;
+        w.write_record(columns).context("cannot write the CSV")?;
     }
     if let Some(out) = &mut sinks.json {
         out.write_all(b"{\"cases\": [")?;
@@ -292,7 +303,7 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
         run.warn(format!("{} of {} landings have an EFH above {} m", m.over_criterion, m.landed, m.criterion_m));
     }
     if let (Some(path), Some(points)) = (&a.svg, sinks.map.take()) {
-        run.file(path, efh_map(&points, a.criterion_m, a.takeoff_deg).to_svg().as_bytes())?;
+        run.figure(path, efh_map(&points, a.criterion_m, a.takeoff_deg))?;
     }
     if let Some(w) = sinks.csv.take() {
         let mut f = w.into_inner().map_err(|e| anyhow::anyhow!("cannot write the CSV: {}", e.error()))?;

@@ -29,6 +29,9 @@ pub enum SweepParam {
 #[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct TabletopCmdArgs {
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub units: crate::units::UnitsArgs,
     /// Takeoff angle θ_T, degrees (positive: rising)
     #[arg(long, value_name = "DEG")]
     pub takeoff_deg: f64,

@@ -13,6 +13,9 @@ pub const USTPC_STRAIGHT_S: f64 = 0.3;
 #[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct TakeoffArgs {
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub units: crate::units::UnitsArgs,
     /// Approach pitch θ_A, degrees (positive: descending)
     #[arg(long, value_name = "DEG")]
     pub approach_deg: f64,
@@ -119,7 +122,7 @@ pub fn run(a: &TakeoffArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
                 vec![side, acc],
             )
             .with_shared_x();
-            run.file(path, fig.to_svg().as_bytes())?;
+            run.figure(path, fig)?;
         }
         let checks = [
             parkjump::criteria::radial_criterion(radial, "peak v²/R in the transition"),
