@@ -19,7 +19,7 @@ use serde_json::json;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-const M_PER_FT: f64 = 0.3048;
+use crate::units::M_PER_FT;
 
 /// What the park wants. Every flag can also be given in a TOML file
 /// (`--spec`), with the flag's name in snake_case as the key
@@ -408,22 +408,16 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
         run.print_json(design_json(&spec, &d, &checks, &notes, ft)?);
         return Ok(());
     }
-    let (u, k) = if ft { ("ft", 1.0 / M_PER_FT) } else { ("m", 1.0) };
     let mut kv = KeyValues::new();
-    kv.num("approach length", d.approach_length_m * k, 2, u)
-        .num("start above the lip", d.start_height_above_lip_m * k, 2, u)
-        .num(
-            "design speed (fastest snow and air)",
-            crate::units::Display { ft }.speed(d.design_speed_m_s),
-            2,
-            crate::units::Display { ft }.speed_unit(),
-        )
+    kv.num("approach length", d.approach_length_m, 2, "m")
+        .num("start above the lip", d.start_height_above_lip_m, 2, "m")
+        .num("design speed (fastest snow and air)", d.design_speed_m_s, 2, "m/s")
         .num("takeoff angle built", d.takeoff_angle_rad.to_degrees(), 1, "°");
     if d.takeoff_angle_steps_lowered > 0 {
         kv.text("note", format!("takeoff angle lowered by {}° to fit the space box", d.takeoff_angle_steps_lowered));
     }
-    kv.num("takeoff length (straight)", d.takeoff_length_m * k, 2, u)
-        .num("transition radius", d.transition_radius_m * k, 2, u)
+    kv.num("takeoff length (straight)", d.takeoff_length_m, 2, "m")
+        .num("transition radius", d.transition_radius_m, 2, "m")
         .opt(
             "peak radial acceleration v²/R in the transition",
             checks.iter().find(|c| c.name == criteria::names::RADIAL).and_then(|c| c.value),
@@ -431,26 +425,26 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
             "g",
         )
         .num("peak normal acceleration in the transition", d.transition_peak_normal_g, 2, "g")
-        .num("lip height above the ground", d.lip_height_m * k, 2, u)
+        .num("lip height above the ground", d.lip_height_m, 2, "m")
         .num(
             &if spec.design_pop_m_s == 0.0 {
                 "jump length at the design speed".to_string()
             } else {
                 format!("jump length at the design speed with pop {} m/s", spec.design_pop_m_s)
             },
-            d.jump_length_m * k,
+            d.jump_length_m,
             2,
-            u,
+            "m",
         )
         .num("flight time at the design speed", d.flight_time_s, 2, "s")
-        .num("air height at the design speed", d.air_height_m * k, 2, u)
-        .num("constant-EFH landing from", d.efh_edge_x_from_lip_m * k, 2, u)
-        .num("constant-EFH landing to", d.efh_end_x_from_lip_m * k, 2, u)
-        .num("bucket radius", d.bucket_radius_m * k, 2, u)
-        .num("landing rejoins the ground at", d.bucket_end_x_from_lip_m * k, 2, u)
-        .num("snow cross-section", d.snow_area_m2 * k * k, 1, &format!("{u}² per {u} of width"))
-        .num("snow volume", d.snow_volume_m3 * k * k * k, 0, &format!("{u}³"))
-        .num("deepest snow", d.max_snow_depth_m * k, 2, u);
+        .num("air height at the design speed", d.air_height_m, 2, "m")
+        .num("constant-EFH landing from", d.efh_edge_x_from_lip_m, 2, "m")
+        .num("constant-EFH landing to", d.efh_end_x_from_lip_m, 2, "m")
+        .num("bucket radius", d.bucket_radius_m, 2, "m")
+        .num("landing rejoins the ground at", d.bucket_end_x_from_lip_m, 2, "m")
+        .text("snow cross-section", format!("{:.1} m² per m of width", d.snow_area_m2))
+        .text("snow volume", format!("{:.0} m³", d.snow_volume_m3))
+        .num("deepest snow", d.max_snow_depth_m, 2, "m");
     let efh_max = d.efh_along_landing.iter().map(|s| s.efh_m).fold(0.0, f64::max);
     kv.num("largest EFH over speeds and pops (drag-free)", efh_max, 2, "m");
     for n in &notes {
@@ -462,24 +456,18 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
         kv.render()
     );
     println!(
-        "Build sheet: height of snow above the ground at each station (every {} {u}, plus each landmark)",
-        if ft { 1.0 } else { spec.station_spacing_m }
+        "Build sheet: height of snow above the ground at each station (every {} {}, plus each landmark)",
+        if ft { 1.0 } else { spec.station_spacing_m },
+        if ft { "ft" } else { "m" }
     );
-    let mut t = Table::new(&[
-        &format!("x ({u})"),
-        &format!("ground ({u})"),
-        &format!("surface ({u})"),
-        &format!("snow depth ({u})"),
-        &format!("width ({u})"),
-        "part",
-    ]);
+    let mut t = Table::new(&["x (m)", "ground (m)", "surface (m)", "snow depth (m)", "width (m)", "part"]);
     for r in &d.build_sheet {
         t.row(vec![
-            format!("{:.2}", r.x_m * k),
-            format!("{:.2}", r.ground_y_m * k),
-            format!("{:.2}", r.surface_y_m * k),
-            format!("{:.2}", r.snow_depth_m * k),
-            format!("{:.1}", r.width_m * k),
+            format!("{:.2}", r.x_m),
+            format!("{:.2}", r.ground_y_m),
+            format!("{:.2}", r.surface_y_m),
+            format!("{:.2}", r.snow_depth_m),
+            format!("{:.1}", r.width_m),
             r.part.to_string(),
         ]);
     }
@@ -553,7 +541,7 @@ pub fn compute(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
             let after = safe.design.snow_area_m2;
             notes.push(format!(
                 "designed for pop up to {:+} m/s (the paper's rule, --design-pop-m-s 0, lets a rider who pops it \
-                 land above 1.5 m EFH): snow {after:.1} m² per m of width instead of {before:.1} (+{:.0} %)",
+                 land above 1.5 m EFH): snow {after:.1} m² per m of width instead of {before:.1} m² per m of width (+{:.0} %)",
                 safe.spec.design_pop_m_s,
                 100.0 * (after / before - 1.0)
             ));
@@ -851,7 +839,7 @@ pub fn build_sheet(d: &JumpDesign, a: &DesignArgs, spec: &JumpSpec) -> anyhow::R
 
 /// A length rounded to the centimetre (or to 0.01 ft), without `-0.00`.
 pub fn cm(v_m: f64, ft: bool) -> String {
-    let v = if ft { v_m / M_PER_FT } else { v_m };
+    let v = crate::units::Display { ft }.len(v_m);
     let r = (v * 100.0).round() / 100.0 + 0.0;
     format!("{r:.2}")
 }
@@ -911,25 +899,24 @@ pub fn build_sheet_html(dz: &Designed, a: &DesignArgs) -> anyhow::Result<String>
     let d = &dz.design;
     let ft = units_ft(&a.format)?;
     let sheet = build_sheet(d, a, &dz.spec)?;
-    let (u, k) = if ft { ("ft", 1.0 / M_PER_FT) } else { ("m", 1.0) };
+    // The side view in SI, converted with the figure; the text's numbers in the display units.
+    let disp = crate::units::current();
+    let (u, k) = (disp.len_unit(), disp.len(1.0));
     let (x0, x1) = (d.transition_start_x_m - 3.0, d.snow_end_x_m() + 3.0);
     let xs: Vec<f64> = (0..=500).map(|i| x0 + (x1 - x0) * i as f64 / 500.0).collect();
-    let ground: Vec<(f64, f64)> = xs.iter().map(|&x| (x * k, d.ground_y_m(x) * k)).collect();
-    let surface: Vec<(f64, f64)> =
-        xs.iter().map(|&x| (x * k, d.surface.height_m(x).max(d.ground_y_m(x)) * k)).collect();
+    let ground: Vec<(f64, f64)> = xs.iter().map(|&x| (x, d.ground_y_m(x))).collect();
+    let surface: Vec<(f64, f64)> = xs.iter().map(|&x| (x, d.surface.height_m(x).max(d.ground_y_m(x)))).collect();
     // Each stake as a post from the ground up to the finished surface: its height is the snow to build there.
     let stakes: Vec<(f64, f64)> = sheet
         .iter()
         .filter(|r| r.landmarks.is_empty())
-        .flat_map(|r| [(r.x_m * k, r.ground_y_m * k), (r.x_m * k, r.surface_y_m * k), (f64::NAN, f64::NAN)])
+        .flat_map(|r| [(r.x_m, r.ground_y_m), (r.x_m, r.surface_y_m), (f64::NAN, f64::NAN)])
         .collect();
     let marks: Vec<(f64, f64, &str)> = sheet
         .iter()
-        .filter_map(|r| {
-            Some((r.x_m * k, r.surface_y_m * k, r.landmarks.iter().find_map(|m| landmark_figure_name(*m))?))
-        })
+        .filter_map(|r| Some((r.x_m, r.surface_y_m, r.landmarks.iter().find_map(|m| landmark_figure_name(*m))?)))
         .collect();
-    let side = Chart::new("", format!("x from the start of the approach ({u})"), format!("height ({u})"))
+    let side = Chart::new("", "x from the start of the approach (m)", "height (m)")
         .band("snow to build", surface.clone(), ground.clone(), Color(120, 170, 230))
         .with(Series::line("parent ground", ground, Color(140, 90, 40)))
         .line("finished snow surface", surface, Color::palette(0))
@@ -945,7 +932,7 @@ pub fn build_sheet_html(dz: &Designed, a: &DesignArgs) -> anyhow::Result<String>
         "takeoff" => "the foot of the takeoff (where the transition leaves the approach)",
         _ => "the lip (on the ground below it)",
     };
-    let step = dz.spec.station_spacing_m * k;
+    let step = disp.len(dz.spec.station_spacing_m);
     let fig = Figure::new(
         "Build sheet: side view",
         format!("stakes every {step:.2} {u} along the slope from {stake_name}; landmarks marked"),
@@ -959,10 +946,7 @@ pub fn build_sheet_html(dz: &Designed, a: &DesignArgs) -> anyhow::Result<String>
          from {}; negative stations are uphill of it. Heights are to the centimetre. Landmark rows are named.</p>\n",
         esc(stake_name)
     ));
-    h.push_str(&format!(
-        "<figure>\n{}\n</figure>\n",
-        inline_svg(&crate::units::figure_in(crate::units::current(), fig).to_svg())
-    ));
+    h.push_str(&format!("<figure>\n{}\n</figure>\n", inline_svg(&crate::units::figure_in(disp, fig).to_svg())));
     h.push_str(&format!(
         "<p><b>The short steep drop after the lip.</b> A constant-EFH landing (Eq. 20) holds the same EFH for every \
          takeoff speed, down to a rider who barely leaves the lip. Such a rider has almost no forward speed, so \
