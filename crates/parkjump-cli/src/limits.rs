@@ -30,7 +30,7 @@ pub fn range_for(command: &str, id: &str) -> Option<Range> {
     Some(match (command, id) {
         (_, "mass_kg") => r::MASS_KG,
         (_, "cda_m2" | "cda_range_m2") => r::CDA_M2,
-        (_, "air_density") => r::AIR_DENSITY_KG_M3,
+        (_, "air_density_kg_m3" | "air_density") => r::AIR_DENSITY_KG_M3,
         (_, "altitude_m") => r::ALTITUDE_M,
         (_, "temperature_c") => r::TEMPERATURE_C,
         (_, "friction" | "friction_range") => r::FRICTION,

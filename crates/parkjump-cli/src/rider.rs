@@ -15,9 +15,11 @@ pub struct RiderArgs {
     /// Drag area C_dA, m² (0.279 tucked, 0.557 sideways, 0.836 standing forward) [default: 0.557]
     #[arg(long, value_name = "M2", global = true)]
     pub cda_m2: Option<f64>,
-    /// Air density, kg/m³ [default: 0.90]; or give --altitude-m and --temperature-c (Eq. 3)
-    #[arg(long, value_name = "KG_M3", global = true, conflicts_with = "altitude_m")]
-    pub air_density: Option<f64>,
+    /// Air density, kg/m³ [default: 0.90]; or give --altitude-m and --temperature-c (Eq. 3). Also
+    /// --air-density (and `air_density` in a spec file)
+    #[arg(long, value_name = "KG_M3", global = true, conflicts_with = "altitude_m", visible_alias = "air-density")]
+    #[serde(alias = "air_density")]
+    pub air_density_kg_m3: Option<f64>,
     /// Altitude above sea level, m, for the air density of Eq. 3 (needs --temperature-c)
     #[arg(long, value_name = "M", global = true, requires = "temperature_c")]
     pub altitude_m: Option<f64>,
@@ -43,6 +45,7 @@ impl RiderArgs {
     pub const SPEC_KEYS: &'static [&'static str] = &[
         "mass_kg",
         "cda_m2",
+        "air_density_kg_m3",
         "air_density",
         "altitude_m",
         "temperature_c",
@@ -57,7 +60,7 @@ impl RiderArgs {
         RiderArgs {
             mass_kg: self.mass_kg.or(file.mass_kg),
             cda_m2: self.cda_m2.or(file.cda_m2),
-            air_density: self.air_density.or(file.air_density),
+            air_density_kg_m3: self.air_density_kg_m3.or(file.air_density_kg_m3),
             altitude_m: self.altitude_m.or(file.altitude_m),
             temperature_c: self.temperature_c.or(file.temperature_c),
             friction: self.friction.or(file.friction),
@@ -70,7 +73,7 @@ impl RiderArgs {
     /// The conditions these flags describe, validated.
     pub fn conditions(&self) -> anyhow::Result<Conditions> {
         let d = Conditions::default();
-        let air = match (self.air_density, self.altitude_m, self.temperature_c) {
+        let air = match (self.air_density_kg_m3, self.altitude_m, self.temperature_c) {
             (Some(rho), _, _) => rho,
             (None, Some(alt), Some(t)) => parkjump::air_density_kg_m3(alt, t)?,
             _ => d.air_density_kg_m3,

@@ -371,7 +371,7 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
             bail!("--for-envelope prints the chosen design; run `design` on it for --csv and --svg");
         }
         let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
-        run.input("effective", spec_inputs(&spec));
+        record_effective(&spec, &a.inputs, a.spec.as_deref(), rider, run)?;
         let ft = units_ft(&a.format)?;
         return crate::cmd::envelope::run_for_envelope(
             &spec,
@@ -505,6 +505,41 @@ fn spec_inputs(s: &JumpSpec) -> serde_json::Value {
     v
 }
 
+/// Records what the design used in the run's `inputs`: every flag's key
+/// holds its effective value (the command line over the `--spec` file over
+/// the defaults), the rider keys and `conditions` those of the spec's rider,
+/// and `effective` the whole library spec.
+///
+/// # Errors
+/// The spec file cannot be read (already reported by [`spec_from`]).
+pub fn record_effective(
+    spec: &JumpSpec,
+    flags: &DesignInputs,
+    spec_file: Option<&Path>,
+    rider: &RiderArgs,
+    run: &mut Run,
+) -> anyhow::Result<()> {
+    let all = spec_inputs(spec);
+    let given = serde_json::to_value(design_inputs(flags, spec_file)?)?;
+    if let Some(given) = given.as_object() {
+        for (key, value) in given {
+            // A flag (or spec key) as given; else the value the library used, when it has the flag's key.
+            let v =
+                if value.is_null() { all.get(key).cloned().unwrap_or(serde_json::Value::Null) } else { value.clone() };
+            run.input(key, v);
+        }
+    }
+    if flags.station_step.is_none() {
+        // In the --units unit, as the flag.
+        run.input("station_step", crate::units::current().len(spec.station_spacing_m));
+    }
+    let merged = spec_rider(rider, spec_file)?;
+    run.inputs_from(&merged);
+    run.input("conditions", spec.rider);
+    run.input("effective", all);
+    Ok(())
+}
+
 /// Registers the design's input files (terrain, spec) so no output overwrites them.
 fn register_inputs(inputs: &DesignInputs, spec: Option<&Path>, run: &mut Run) {
     if let Some(p) = spec {
@@ -548,7 +583,10 @@ pub fn compute(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
         }
         (safe.spec, safe.design, notes)
     };
-    run.input("effective", spec_inputs(&spec));
+    record_effective(&spec, &a.inputs, a.spec.as_deref(), rider, run)?;
+    if spec.takeoff_length_m.is_none() {
+        run.input("takeoff_length_m", d.takeoff_length_m);
+    }
     let checks = criteria::design_criteria(&spec, &d)?;
     design_warnings(&d, &checks, run);
     Ok(Designed { spec, design: d, criteria: checks, notes })
@@ -613,11 +651,9 @@ pub fn design_json(
     notes: &[String],
     ft: bool,
 ) -> anyhow::Result<serde_json::Value> {
-    let mut v = serde_json::to_value(d)?;
-    v["takeoff_deg"] = json!(d.takeoff_angle_rad.to_degrees());
+    let mut v = design_result_json(spec, d)?;
     // The largest EFH over the speeds and pops of `efh_along_landing` (drag-free).
     v["max_efh_m"] = json!(d.efh_along_landing.iter().map(|s| s.efh_m).fold(0.0, f64::max));
-    v["design_pop_m_s"] = json!(spec.design_pop_m_s);
     v["criteria"] = json!(checks);
     v["notes"] = json!(notes);
     if ft {
@@ -627,6 +663,22 @@ pub fn design_json(
             .map(|r| json!({"x_ft": r.x_m / M_PER_FT, "ground_y_ft": r.ground_y_m / M_PER_FT, "surface_y_ft": r.surface_y_m / M_PER_FT, "snow_depth_ft": r.snow_depth_m / M_PER_FT, "part": r.part}))
             .collect::<Vec<_>>());
     }
+    Ok(v)
+}
+
+/// The design's own keys: the library's design with its angles in degrees
+/// under the flags' names (`takeoff_deg`, not `takeoff_angle_rad`), shared by
+/// `design --json` and `report design --json`.
+pub fn design_result_json(spec: &JumpSpec, d: &JumpDesign) -> anyhow::Result<serde_json::Value> {
+    let mut v = serde_json::to_value(d)?;
+    if let Some(o) = v.as_object_mut() {
+        o.remove("takeoff_angle_rad");
+        if let Some(p) = o.remove("continuation_pitch_rad").and_then(|p| p.as_f64()) {
+            o.insert("continuation_pitch_deg".into(), json!(p.to_degrees()));
+        }
+    }
+    v["takeoff_deg"] = json!(d.takeoff_angle_rad.to_degrees());
+    v["design_pop_m_s"] = json!(spec.design_pop_m_s);
     Ok(v)
 }
 
@@ -749,7 +801,7 @@ pub fn run_compare(a: &CompareArgs, rider: &RiderArgs, run: &mut Run) -> anyhow:
     register_inputs(&a.inputs, a.spec.as_deref(), run);
     run.check_outputs(&[a.svg.as_deref()])?;
     let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
-    run.input("effective", spec_inputs(&spec));
+    record_effective(&spec, &a.inputs, a.spec.as_deref(), rider, run)?;
     let d = design_jump(&spec)?;
     let c = compare_with_tabletop(
         &d,
@@ -797,6 +849,9 @@ pub fn run_compare(a: &CompareArgs, rider: &RiderArgs, run: &mut Run) -> anyhow:
     }
     if a.json {
         let mut v = serde_json::to_value(&c)?;
+        if let Some(o) = v.as_object_mut() {
+            o.remove("tabletop_landing_pitch_rad");
+        }
         v["tabletop_landing_deg"] = json!(c.tabletop_landing_pitch_rad.to_degrees());
         v["design_speed_m_s"] = json!(d.design_speed_m_s);
         v["jump_length_m"] = json!(d.jump_length_m);

@@ -172,7 +172,7 @@ impl SpaceArgs {
             Ok(())
         };
         let cda_pin = if rider.no_drag { Some(0.0) } else { rider.cda_m2 };
-        let air_pin = (rider.air_density.is_some() || rider.altitude_m.is_some()).then_some(c.air_density_kg_m3);
+        let air_pin = (rider.air_density_kg_m3.is_some() || rider.altitude_m.is_some()).then_some(c.air_density_kg_m3);
         pick(&self.frictions, "frictions", ranges::FRICTION, rider.friction, &mut s.conditions.friction)?;
         pick(&self.cdas_m2, "cdas-m2", ranges::CDA_M2, cda_pin, &mut s.conditions.cda_m2)?;
         pick(
@@ -456,6 +456,7 @@ fn run_design(a: &EnvelopeDesignArgs, rider: &RiderArgs, run: &mut Run) -> anyho
     let criteria = a.space.criteria()?;
     let maps = a.out.maps()?;
     let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
+    crate::cmd::design::record_effective(&spec, &a.inputs, a.spec.as_deref(), rider, run)?;
     let d = design_jump(&spec)?;
     let jump = EnvelopeJump::design(&d, longest(&space)).map_err(flag_error)?;
     let title = format!(
@@ -526,6 +527,18 @@ fn run_profile(a: &EnvelopeProfileArgs, rider: &RiderArgs, run: &mut Run) -> any
 /// The envelope as JSON: the library's result with degrees and names added.
 pub fn envelope_json(env: &Envelope, space: &Space) -> anyhow::Result<Value> {
     let mut v = serde_json::to_value(env)?;
+    // The limits under the flags' names, as every other command spells them.
+    if let Some(l) = v.get_mut("limits").and_then(Value::as_object_mut) {
+        for (lib, flag) in [
+            ("efh_max_m", "criterion_m"),
+            ("transition_radial_max_g", "radial_limit_g"),
+            ("straight_takeoff_min_s", "straight_takeoff_s"),
+        ] {
+            if let Some(x) = l.remove(lib) {
+                l.insert(flag.into(), x);
+            }
+        }
+    }
     v["space"] = serde_json::to_value(space)?;
     if let Some(s) = &env.start_schedule {
         v["start_schedule"] = serde_json::to_value(&s.bands)?;

@@ -173,7 +173,15 @@ pub fn run(a: &InversionArgs, _rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
         v["takeoff_radius_m"] = if radius.is_finite() { json!(radius) } else { json!(null) };
         v["takeoff_deg"] = json!(takeoff_rad.to_degrees());
         v["straight_length_m"] = json!(straight);
-        v["fitted_radius"] = serde_json::to_value(fitted)?;
+        // The fitted radius and where it was fitted, flat and with units (as `analyze`'s `radius_fit_*`).
+        if let Some(f) = &fitted {
+            v["fitted_radius_m"] = json!(f.radius_m);
+            v["radius_fit_from_x_m"] = json!(f.from_x_m);
+            v["radius_fit_to_x_m"] = json!(f.to_x_m);
+            v["radius_fit_length_along_m"] = json!(f.fit_length_along_m);
+            v["radius_fit_length_x_m"] = json!(f.fit_length_x_m);
+            v["radius_fit_station_count"] = json!(f.stations);
+        }
         run.print_json(v);
         return Ok(());
     }

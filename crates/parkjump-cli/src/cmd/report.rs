@@ -338,9 +338,7 @@ fn design_report(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Re
             ]
         })
         .collect();
-    let mut result = serde_json::to_value(d)?;
-    result["takeoff_deg"] = json!(d.takeoff_angle_rad.to_degrees());
-    result["design_pop_m_s"] = json!(dz.spec.design_pop_m_s);
+    let result = design::design_result_json(&dz.spec, d)?;
     Ok(Report {
         title: format!(
             "Constant-EFH jump: EFH {} m, takeoff {:.1}°, design speed {:.1} m/s",

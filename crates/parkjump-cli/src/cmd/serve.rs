@@ -102,9 +102,14 @@ fn read_flags(command: &str) -> Option<Vec<Flag>> {
                 match INPUT_FILES.iter().find(|(f, _)| *f == key) {
                     Some((_, stem)) => (Some(*stem), long.to_string()),
                     None => {
-                        if !out.iter().any(|f| f.key == key) {
-                            let switch = matches!(arg.get_action(), ArgAction::SetTrue);
-                            out.push(Flag { key, long: long.to_string(), value_name, switch, upload: None });
+                        let switch = matches!(arg.get_action(), ArgAction::SetTrue);
+                        // A flag's aliases (`--air-density` for `--air-density-kg-m3`) are keys too.
+                        let aliases = arg.get_all_aliases().unwrap_or_default();
+                        for key in std::iter::once(key).chain(aliases.iter().map(|a| a.replace('-', "_"))) {
+                            if !out.iter().any(|f| f.key == key) {
+                                let value_name = value_name.clone();
+                                out.push(Flag { key, long: long.to_string(), value_name, switch, upload: None });
+                            }
                         }
                         continue;
                     }

@@ -314,7 +314,7 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
     }
     if let Some(mut out) = sinks.json.take() {
         // The rest of the envelope after the streamed cases, in one object.
-        let rest = run.envelope(json!({ "summary": m, "max_efh_case": stats.max_efh }));
+        let rest = run.envelope(json!({ "summary": summary_json(m), "max_efh_case": stats.max_efh }));
         let text = serde_json::to_string_pretty(&rest)?;
         out.write_all(b"\n],\n")?;
         out.write_all(text.trim_start_matches('{').as_bytes())?;
@@ -323,7 +323,7 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
         run.json_done();
     }
     if let Some(cases) = sinks.captured.take() {
-        run.print_json(json!({ "cases": cases, "summary": m, "max_efh_case": stats.max_efh }));
+        run.print_json(json!({ "cases": cases, "summary": summary_json(m), "max_efh_case": stats.max_efh }));
     }
     if none_landed {
         // Exit 2: the sweep found nothing to report. Any CSV is discarded.
@@ -371,6 +371,18 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
     }
     println!("Sweep of rider, snow and air (takeoff {}°)\n{}", a.takeoff_deg, kv.render());
     Ok(())
+}
+
+/// The summary as JSON: the library's keys, the index of the worst case
+/// named `max_efh_case_index` (`max_efh_case` is the case itself).
+fn summary_json(m: &parkjump::sweep::Summary) -> serde_json::Value {
+    let mut v = json!(m);
+    if let Some(o) = v.as_object_mut() {
+        if let Some(i) = o.remove("max_efh_case") {
+            o.insert("max_efh_case_index".into(), i);
+        }
+    }
+    v
 }
 
 /// The speed × pop map: the largest EFH at each (takeoff speed, pop) over
