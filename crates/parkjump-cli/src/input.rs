@@ -15,6 +15,10 @@ pub struct ProfileFormatArgs {
     #[command(flatten)]
     #[serde(flatten)]
     pub units: crate::units::UnitsArgs,
+    /// Length unit of the input files when it differs from --units: m or ft (e.g. a survey in metres,
+    /// shown in feet: --units ft --file-units m) [default: the --units unit]
+    #[arg(long, value_name = "UNIT", global = true)]
+    pub file_units: Option<String>,
     /// Layout: xy (x, y columns), distance-angle (distance along the surface, surface angle in degrees
     /// from the horizontal, positive where it rises in the direction of travel: a takeoff reads positive,
     /// a landing negative) or enz (easting, northing, elevation: projected onto the jump's centre line)
@@ -65,7 +69,10 @@ impl LoadedProfile {
 
 impl ProfileFormatArgs {
     fn parsed(&self) -> anyhow::Result<(Layout, Units)> {
-        let units: Units = self.units.file_units()?;
+        let units: Units = match &self.file_units {
+            Some(u) => u.parse().map_err(|e| anyhow!("--file-units: {e}"))?,
+            None => self.units.file_units()?,
+        };
         let layout: Layout = self.format.parse().map_err(|e| anyhow!("--format: {e}"))?;
         Ok((layout, units))
     }

@@ -91,6 +91,7 @@ pub const NOT_A_RANGED_NUMBER: &[&str] = &[
     "file",
     "out",
     "units",
+    "file_units",
     "format",
     "sweep",
     "values",

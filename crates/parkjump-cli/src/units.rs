@@ -26,9 +26,10 @@ pub const M_PER_FT: f64 = parkjump_io::METRES_PER_FOOT;
 pub const MPH_PER_M_S: f64 = 3600.0 / 1609.344;
 
 /// The help of `--units`, the same on every command.
-const UNITS_HELP: &str = "Length unit of the input files (surveys, terrain) and of every table, CSV column, figure \
-                          and report: m, or ft (speeds then in mph). JSON stays SI (its keys name the unit); flags \
-                          keep the unit in their names (--lip-height-m is metres), except --station-step";
+const UNITS_HELP: &str = "Length unit of every table, CSV column, figure and report, and of the input files \
+                          (surveys, terrain; see --file-units): m, or ft (speeds then in mph). JSON stays SI (its \
+                          keys name the unit); flags keep the unit in their names (--lip-height-m is metres), \
+                          except --station-step";
 
 /// The `--units` flag, shared by every command.
 #[derive(Debug, Clone, clap::Args, serde::Serialize)]
@@ -38,7 +39,7 @@ pub struct UnitsArgs {
 }
 
 impl UnitsArgs {
-    /// The unit of lengths in input files.
+    /// The unit of lengths in input files, unless `--file-units` says otherwise.
     ///
     /// # Errors
     /// The flag is neither m nor ft.

@@ -5,6 +5,7 @@ use serde_json::Value;
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
+mod outputs;
 mod serve;
 
 fn parkjump(args: &[&str]) -> Output {

@@ -344,8 +344,6 @@ pub fn emit(
                 o.insert(k.clone(), val.clone());
             }
             o.insert("conditions".into(), json!(c));
-            // One spelling across commands (design, takeoff, inversion): `takeoff_deg`.
-            o.remove("takeoff_angle_deg");
             o.insert("takeoff_deg".into(), json!(takeoff_rad.to_degrees()));
         }
         run.print_json(v);

@@ -231,7 +231,10 @@ fn analyze_report(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::
         ),
         ("survey SHA-256".to_string(), sha256_hex(&a.file)?),
         ("survey points".to_string(), an.points_in_file.to_string()),
-        ("file units and layout".to_string(), format!("{}, {}", a.format.units.units, a.format.format)),
+        (
+            "file units and layout".to_string(),
+            format!("{}, {}", a.format.file_units.as_deref().unwrap_or(&a.format.units.units), a.format.format),
+        ),
     ];
     common_provenance(&mut provenance);
     let criteria = parkjump::criteria::survey_criteria(&an.profile, an.ramp);
@@ -276,7 +279,6 @@ fn analyze_report(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::
     let mut result = serde_json::to_value(&an.profile)?;
     if let (Some(o), Some(e)) = (result.as_object_mut(), an.extra.as_object()) {
         o.extend(e.clone());
-        o.remove("takeoff_angle_deg");
         o.insert("takeoff_deg".into(), json!(an.takeoff_rad.to_degrees()));
     }
     Ok(Report {
@@ -462,7 +464,7 @@ fn render_html(r: &Report, envelope: &Value, warnings: &[String]) -> String {
 
     h.push_str("<h2>2. Criteria</h2>\n<table>\n<thead><tr><th>criterion</th><th class=\"num\">value</th><th class=\"num\">limit</th><th>result</th><th>how it was found</th></tr></thead>\n<tbody>\n");
     for c in &r.criteria {
-        let (k, shown_unit) = d.quantity(1.0, &c.unit);
+        let (k, shown_unit) = d.quantity(1.0, c.unit);
         let unit = if c.unit.is_empty() { String::new() } else { format!(" {shown_unit}") };
         let value = c.value.map(|v| v * k).map_or("–".into(), |v| {
             if c.unit.is_empty() && c.name.contains("fraction") {
@@ -544,7 +546,7 @@ fn render_html(r: &Report, envelope: &Value, warnings: &[String]) -> String {
 
     h.push_str("<h2>7. Modelling assumptions and the paper's equations</h2>\n<p>McNeil, Hubbard &amp; Swedberg, <i>Designing tomorrow's snow park jump</i>. The conventions and assumptions are described in full in the repository's <code>docs/conventions.md</code> and <code>docs/modelling.md</code>.</p>\n<ul>\n");
     for a in ASSUMPTIONS {
-        let _ = writeln!(h, "<li>{}</li>", esc(a));
+        let _ = writeln!(h, "<li>{}</li>", esc(&d.text(a)));
     }
     h.push_str("</ul>\n<table>\n<thead><tr><th>equation</th><th>used for</th></tr></thead>\n<tbody>\n");
     for (n, w) in r.equations {
@@ -562,7 +564,8 @@ fn render_html(r: &Report, envelope: &Value, warnings: &[String]) -> String {
 /// header has `(m)` or `(m/s)` in the display units (as [`crate::output::Table`]).
 pub fn html_table(header: &[String], rows: &[Vec<String>]) -> String {
     let d = crate::units::current();
-    let (header, factors): (Vec<String>, Vec<f64>) = header.iter().map(|c| d.label(c)).unzip();
+    let (header, factors): (Vec<String>, Vec<f64>) =
+        header.iter().map(|c| d.label(c)).map(|(h, k)| (d.text(&h), k)).unzip();
     let mut h = String::from("<table>\n<thead><tr>");
     for c in &header {
         let _ = write!(h, "<th class=\"num\">{}</th>", esc(c));

@@ -290,7 +290,12 @@ fn sweep(a: &TabletopCmdArgs, p: SweepParam, c: &parkjump::Conditions, run: &mut
     let runs =
         sweep_tabletop(&a.table.tabletop(), a.takeoff_deg.to_radians(), param, &a.values, c, &a.report.options())?;
     if a.report.json {
-        run.print_json(json!({ "parameter": param, "values": a.values, "runs": runs }));
+        // The values' unit in their key, as everywhere: metres for the lengths, degrees for the angles.
+        let key = match p {
+            SweepParam::LipHeight | SweepParam::Deck => "values_m",
+            SweepParam::Takeoff | SweepParam::Landing => "values_deg",
+        };
+        run.print_json(json!({ "parameter": param, key: a.values, "runs": runs }));
         return Ok(());
     }
     let mut t = Table::new(&[

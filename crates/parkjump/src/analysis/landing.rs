@@ -28,7 +28,7 @@
 //!
 //! Conventions (`conventions.md`): origin at the takeoff lip, x downhill, y
 //! up, SI units, angles in radians (serialized under the contract keys
-//! `landing_angle_deg` and `takeoff_angle_deg`, in degrees).
+//! `landing_angle_deg` and `takeoff_deg`, in degrees).
 
 use std::fmt;
 
@@ -364,8 +364,8 @@ pub struct EfhProfile {
     /// The soft-landing criterion used, m.
     pub criterion_m: f64,
     /// Takeoff angle θ_T, rad (positive rising; serialized as
-    /// `takeoff_angle_deg`, degrees).
-    #[serde(rename = "takeoff_angle_deg", serialize_with = "crate::conventions::serialize_deg")]
+    /// `takeoff_deg`, degrees, the flag's name).
+    #[serde(rename = "takeoff_deg", serialize_with = "crate::conventions::serialize_deg")]
     pub takeoff_angle_rad: f64,
     /// Pop speed, m/s.
     pub pop_m_s: f64,

@@ -36,12 +36,12 @@ pub struct TabletopAnalysis {
     /// Deck length D, m.
     pub deck_m: f64,
     /// Landing pitch θ_L, rad (positive descending; serialized as
-    /// `landing_pitch_deg`, degrees).
-    #[serde(rename = "landing_pitch_deg", serialize_with = "crate::conventions::serialize_deg")]
+    /// `landing_deg`, degrees, the flag's name).
+    #[serde(rename = "landing_deg", serialize_with = "crate::conventions::serialize_deg")]
     pub landing_pitch_rad: f64,
     /// Takeoff angle θ_T, rad (positive rising; serialized as
-    /// `takeoff_angle_deg`, degrees).
-    #[serde(rename = "takeoff_angle_deg", serialize_with = "crate::conventions::serialize_deg")]
+    /// `takeoff_deg`, degrees, the flag's name).
+    #[serde(rename = "takeoff_deg", serialize_with = "crate::conventions::serialize_deg")]
     pub takeoff_angle_rad: f64,
     /// EFH at every station from one spacing after the lip to the end of the landing.
     pub profile: EfhProfile,
