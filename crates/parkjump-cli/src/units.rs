@@ -335,7 +335,8 @@ pub fn scale_cell(cell: &str, factor: f64) -> String {
 
 /// The figure in the display units: an axis whose label has `(m)` is
 /// scaled to feet, `(m/s)` to mph, and the labels say so; the title,
-/// subtitle and every legend and landmark text read in the same units.
+/// subtitle and every legend and landmark text read in the same units; a
+/// heat map's values follow its colour bar's label (`largest EFH (m)`).
 pub fn figure_in(d: Display, mut f: Figure) -> Figure {
     if !d.ft {
         return f;
@@ -361,6 +362,15 @@ pub fn figure_in(d: Display, mut f: Figure) -> Figure {
             }
             for m in &mut c.marks {
                 m.label = d.text(&m.label);
+            }
+            // A heat map's values (and its colour scale) in the unit of its colour bar's label.
+            if let Some(cells) = &mut c.cells {
+                let (label, k) = d.label(&cells.label);
+                cells.label = label;
+                cells.missing_label = d.text(&cells.missing_label);
+                cells.values.iter_mut().flatten().flatten().for_each(|v| *v *= k);
+                let sc = &mut cells.scale;
+                (sc.lo, sc.level, sc.hi) = (sc.lo * k, sc.level * k, sc.hi * k);
             }
             c
         })
