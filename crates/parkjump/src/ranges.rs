@@ -238,6 +238,27 @@ ranges! {
 /// of producing millions of identical rows.
 pub const MAX_ROWS: usize = 100_000;
 
+/// Largest |takeoff angle| the library's flights and analyses accept, °:
+/// wider than [`TAKEOFF_DEG`] (the input range at the edges) so that a
+/// surveyed lip or a ramp rising or falling steeply can be studied, yet short
+/// of ±90°, where the takeoff direction is vertical and the paper's
+/// formulas (tan θ, 1/cos θ) break down.
+pub const MAX_ABS_TAKEOFF_DEG: f64 = 80.0;
+/// Steepest landing pitch the library's analyses accept, °: the same bound
+/// as [`MAX_ABS_TAKEOFF_DEG`], short of a vertical wall.
+pub const MAX_LANDING_PITCH_DEG: f64 = 80.0;
+/// Largest |pop| the library accepts, m/s: several times McNeil's field
+/// range (−2.6 to +1.2 m/s) and [`POP_M_S`], so that studies may go beyond
+/// it; anything larger is a units mistake, not a rider.
+pub const MAX_ABS_POP_M_S: f64 = 20.0;
+/// Largest |sideways takeoff speed| the library accepts, m/s: five times
+/// [`LATERAL_M_S`]; anything larger is a units mistake, not a rider.
+pub const MAX_ABS_LATERAL_M_S: f64 = 50.0;
+/// Fastest speed (takeoff, start of a slide) the library accepts, m/s:
+/// beyond [`SPEED_M_S`] and [`MAX_TAKEOFF_SPEED_M_S`]' top (100 m/s,
+/// 360 km/h, faster than any skier has gone), so searches can bracket.
+pub const MAX_SPEED_M_S: f64 = 100.0;
+
 /// Most cases a sweep may have: 10⁷ flights take about ten seconds on two
 /// cores, and the cases are streamed, never held in memory.
 pub const MAX_SWEEP_CASES: usize = 10_000_000;

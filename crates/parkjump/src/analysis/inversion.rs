@@ -26,6 +26,7 @@
 use serde::Serialize;
 
 use crate::error::{finite, non_negative, positive, within, Error, Result};
+use crate::ranges::{MAX_ABS_TAKEOFF_DEG, MAX_LANDING_PITCH_DEG, MAX_SPEED_M_S};
 use crate::surfaces::{MeasuredProfile, Profile, SmoothingOptions};
 
 /// USTPC straight-takeoff rule: 1.5 human reaction times, s (Sec. IV).
@@ -59,6 +60,13 @@ const STRAIGHT_SCAN_STEP_M: f64 = 0.01;
 const MAX_STRAIGHT_SCAN_STEPS: usize = 1_000_000;
 /// Width to which the end of the straight is bisected, m.
 const STRAIGHT_BISECTION_TOL_M: f64 = 1e-6;
+/// Bound on the bisection that finds where the straight takeoff begins:
+/// it needs 14 halvings from the scan step to [`STRAIGHT_BISECTION_TOL_M`];
+/// 60 only guards against a tolerance below f64 resolution.
+const MAX_STRAIGHT_BISECTIONS: usize = 60;
+/// A lip or fit start this close outside the profile, m, is on its end
+/// (rounding of a computed x), not outside it.
+const PROFILE_END_TOL_M: f64 = 1e-9;
 
 /// Risk bands on the total backward angle Φ of Eq. 19, rad.
 ///
@@ -163,7 +171,7 @@ impl InversionSpec {
     /// thresholds.
     pub fn validate(&self) -> Result<()> {
         positive("takeoff_speed_m_s", self.takeoff_speed_m_s)?;
-        within("takeoff_speed_m_s", self.takeoff_speed_m_s, 0.0, 100.0, " m/s")?;
+        within("takeoff_speed_m_s", self.takeoff_speed_m_s, 0.0, MAX_SPEED_M_S, " m/s")?;
         if self.takeoff_radius_m.is_nan() {
             return Err(Error::NotFinite { field: "takeoff_radius_m", value: self.takeoff_radius_m });
         }
@@ -174,8 +182,14 @@ impl InversionSpec {
                 limit: "must be > 0 (f64::INFINITY for a straight takeoff)".into(),
             });
         }
-        within("takeoff_angle_deg", self.takeoff_angle_rad.to_degrees(), -80.0, 80.0, "°")?;
-        within("landing_pitch_deg", self.landing_pitch_rad.to_degrees(), 0.0, 80.0, "°")?;
+        within(
+            "takeoff_angle_deg",
+            self.takeoff_angle_rad.to_degrees(),
+            -MAX_ABS_TAKEOFF_DEG,
+            MAX_ABS_TAKEOFF_DEG,
+            "°",
+        )?;
+        within("landing_pitch_deg", self.landing_pitch_rad.to_degrees(), 0.0, MAX_LANDING_PITCH_DEG, "°")?;
         positive("jump_distance_m", self.jump_distance_m)?;
         if let Some(l) = self.straight_length_m {
             non_negative("straight_length_m", l)?;
@@ -318,7 +332,7 @@ pub fn takeoff_radius_from_profile(profile: &MeasuredProfile, lip_x_m: f64, fit_
     let (start, end) = (profile.x_start_m(), profile.x_end_m());
     let from_x_m = lip_x_m - fit_length_m;
     for x in [lip_x_m, from_x_m] {
-        if x < start - 1e-9 || x > end + 1e-9 {
+        if x < start - PROFILE_END_TOL_M || x > end + PROFILE_END_TOL_M {
             return Err(Error::OutsideProfile { x_m: x, start_m: start, end_m: end });
         }
     }
@@ -447,8 +461,8 @@ pub fn straight_length_before_lip_m(profile: &impl Profile, lip_x_m: f64, curvat
         return Ok(profile.arc_length_m(straight_x, lip_x_m));
     };
     let mut hi = straight_x;
-    // Bisection: the step (1 cm) shrinks to 1e-6 m in 14 halvings; 60 bounds it.
-    for _ in 0..60 {
+    // Bisection: the step (1 cm) shrinks to 1e-6 m in 14 halvings.
+    for _ in 0..MAX_STRAIGHT_BISECTIONS {
         if hi - lo <= STRAIGHT_BISECTION_TOL_M {
             break;
         }

@@ -39,6 +39,7 @@ use crate::error::{finite, positive, within, Error, Result};
 use crate::impact;
 use crate::motion::flight::{fly, Flight, FlightOptions, Launch};
 use crate::numerics::shoot::{shoot, Missed, ShootOptions, Start, Trial};
+use crate::ranges::{MAX_ABS_POP_M_S, MAX_ABS_TAKEOFF_DEG};
 use crate::surfaces::measured::Shape;
 use crate::surfaces::{MeasuredProfile, PiecewiseBuilder, Profile, SurfacePoint};
 
@@ -87,6 +88,35 @@ const MAX_STEP_FACTOR: f64 = 2.0;
 /// Depth of the floor used to measure the path height at a station without
 /// the surface in the way, m below the station.
 const FLOOR_DEPTH_M: f64 = 1000.0;
+
+/// Widest [`LandingOptions::correction_window_m`], m: the linearised step's
+/// error is second order in the miss (below 1e-9 m at the default 1e-5 m),
+/// so at 1 mm it reaches about 1e-5 m, the most a station's EFH should carry.
+const MAX_CORRECTION_WINDOW_M: f64 = 1e-3;
+
+/// Most flights per station [`LandingOptions::validate`] accepts (a guard
+/// against typos: a station takes a handful).
+const MAX_SHOOTING_ITERATIONS: f64 = 10_000.0;
+
+/// Largest [`LandingOptions::lip_tolerance_m`], m: a survey error of more
+/// than a metre at the lip is no survey of this lip.
+const MAX_LIP_TOLERANCE_M: f64 = 1.0;
+
+/// Relative slack for rounding in station placement and kink tests: a
+/// station or kink within 1e-9 of a length (relative, at least of 1 m) is on
+/// it. Far above f64 rounding of sums of a few thousand spacings (≈1e-13),
+/// far below any spacing a survey or a design uses.
+const ROUNDING_REL: f64 = 1e-9;
+
+/// The first guess of ∂(landing x)/∂v₀ (≈ 2 x/v₀) uses a landing distance of
+/// at least this fraction of the station's x, so that a first shot landing
+/// near the lip does not give a zero slope (a secant that goes nowhere).
+const ROUGH_SLOPE_FLOOR_REL: f64 = 1e-3;
+
+/// The inverted Eq. 13 with pop is a quadratic in v₀; its leading
+/// coefficient below this fraction of |x| + |y| counts as zero (the linear
+/// case), where dividing by it would amplify rounding.
+const QUADRATIC_DEGENERATE_REL: f64 = 1e-12;
 
 /// Settings for an EFH profile. Every tolerance of the analysis lives here.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -161,9 +191,9 @@ impl LandingOptions {
         crate::ranges::MAX_TAKEOFF_SPEED_M_S.check("max_takeoff_speed_m_s", self.max_takeoff_speed_m_s)?;
         positive("speed_tol_m_s", self.speed_tol_m_s)?;
         positive("landing_tol_m", self.landing_tol_m)?;
-        within("correction_window_m", self.correction_window_m, 0.0, 1e-3, " m")?;
-        within("max_iterations", self.max_iterations as f64, 2.0, 10_000.0, "")?;
-        within("lip_tolerance_m", self.lip_tolerance_m, 0.0, 1.0, " m")?;
+        within("correction_window_m", self.correction_window_m, 0.0, MAX_CORRECTION_WINDOW_M, " m")?;
+        within("max_iterations", self.max_iterations as f64, 2.0, MAX_SHOOTING_ITERATIONS, "")?;
+        within("lip_tolerance_m", self.lip_tolerance_m, 0.0, MAX_LIP_TOLERANCE_M, " m")?;
         positive("max_flight_time_s", self.flight.max_flight_time_s)?;
         Ok(())
     }
@@ -591,8 +621,8 @@ fn station_xs(surface: &impl Profile, x_from_m: f64, x_to_m: f64, opts: &Landing
     within("x_from_m", x_from_m, a, b, " m (the surface's extent)")?;
     within("x_to_m", x_to_m, x_from_m, b, " m (from x_from_m to the surface's end)")?;
     let span = x_to_m - x_from_m;
-    // The 1e-9 keeps a station that rounding would put a hair past the end.
-    let steps = (span / opts.spacing_m + 1e-9).floor();
+    // The slack keeps a station that rounding would put a hair past the end.
+    let steps = (span / opts.spacing_m + ROUNDING_REL).floor();
     if steps >= MAX_STATIONS as f64 {
         return Err(Error::OutOfRange {
             field: "spacing_m",
@@ -602,7 +632,7 @@ fn station_xs(surface: &impl Profile, x_from_m: f64, x_to_m: f64, opts: &Landing
     }
     let n = steps as usize;
     let mut xs: Vec<f64> = (0..=n).map(|i| x_from_m + i as f64 * opts.spacing_m).collect();
-    if x_to_m - xs[n] > 1e-9 * opts.spacing_m.max(1.0) {
+    if x_to_m - xs[n] > ROUNDING_REL * opts.spacing_m.max(1.0) {
         xs.push(x_to_m);
     } else {
         xs[n] = xs[n].min(x_to_m);
@@ -650,7 +680,7 @@ pub fn soft_zones(stations: &[Station], criterion_m: f64, breakpoints_m: &[f64])
         let Some(e_out) = out.efh_m else { return inside.x_m };
         // A kink strictly past the soft station and up to the hard one (a
         // hard station placed on the kink itself, to rounding, counts).
-        let slack = 1e-9 * out.x_m.abs().max(1.0);
+        let slack = ROUNDING_REL * out.x_m.abs().max(1.0);
         let (lo, hi) = if out.x_m > inside.x_m { (inside.x_m, out.x_m + slack) } else { (out.x_m - slack, inside.x_m) };
         let kinks = breakpoints_m.iter().copied().filter(|&b| b > lo && b < hi);
         // The kink nearest the soft station bounds the soft side.
@@ -768,8 +798,8 @@ impl<'a, P: Profile> StationSolver<'a, P> {
     ) -> Result<Self> {
         opts.validate()?;
         conditions.validate()?;
-        within("takeoff_deg", takeoff_angle_rad.to_degrees(), -80.0, 80.0, "°")?;
-        within("pop_m_s", pop_m_s, -20.0, 20.0, " m/s")?;
+        within("takeoff_deg", takeoff_angle_rad.to_degrees(), -MAX_ABS_TAKEOFF_DEG, MAX_ABS_TAKEOFF_DEG, "°")?;
+        within("pop_m_s", pop_m_s, -MAX_ABS_POP_M_S, MAX_ABS_POP_M_S, " m/s")?;
         // The start check: only a surface that is there at the lip can put
         // the lip inside the snow; one that starts downhill of it is met by
         // the rider's path (or not) station by station.
@@ -899,7 +929,7 @@ impl<'a, P: Profile> StationSolver<'a, P> {
         let accept =
             |m: f64, slope: Option<f64>| m.abs() <= tol || (can_correct && m.abs() <= window && slope.is_some());
         // Landing distance grows roughly as v0²: dm/dv0 ≈ 2 x_land / v0.
-        let rough_slope = |v: f64, m: f64| 2.0 * (x + m).max(1e-3 * x) / v;
+        let rough_slope = |v: f64, m: f64| 2.0 * (x + m).max(ROUGH_SLOPE_FLOOR_REL * x) / v;
         let trial = |v: f64| match self.shot(v) {
             Shot::Landed(f) => Ok(Trial::Miss(f.landing.x_m - x, f)),
             Shot::Beyond => Ok(Trial::Beyond),
@@ -969,7 +999,7 @@ pub fn drag_free_speeds_through(
     let b = -vp * (y_m * (2.0 * takeoff_angle_rad).sin() + x_m * (2.0 * takeoff_angle_rad).cos());
     let cc = vp * vp * s * (y_m * s + x_m * c) + 0.5 * g_m_s2 * x_m * x_m;
     let mut roots = [None, None];
-    if a.abs() < 1e-12 * (x_m.abs() + y_m.abs()) {
+    if a.abs() < QUADRATIC_DEGENERATE_REL * (x_m.abs() + y_m.abs()) {
         if b != 0.0 {
             roots[0] = Some(-cc / b);
         }

@@ -86,6 +86,7 @@ use crate::motion::flight::FlightOptions;
 use crate::numerics::ode::{integrate, OdeOptions, Stop};
 use crate::numerics::root::maximize;
 use crate::numerics::shoot::{shoot, Missed, ShootOptions, Start, Trial};
+use crate::ranges::{MAX_ABS_POP_M_S, MAX_ABS_TAKEOFF_DEG, MAX_SPEED_M_S};
 use crate::surfaces::{Profile, SurfacePoint};
 
 /// Closest approach to the lip, m: the backward integration ends here at the
@@ -114,6 +115,37 @@ const RATE_MIN_DX_M: f64 = 1e-4;
 /// [`DragEfhSurface::max_difference_from_m`] before the largest is refined
 /// by golden section (heights are cheap, so be generous).
 const DIFFERENCE_SAMPLES: usize = 4000;
+
+/// Most integration steps [`DragSurfaceOptions::validate`] accepts (a
+/// typo guard: a flight takes hundreds).
+const MAX_ODE_STEPS: f64 = 1e9;
+
+/// Most shots per point [`DragSurfaceOptions::validate`] accepts (a typo
+/// guard: a point takes a handful).
+const MAX_SHOTS: f64 = 10_000.0;
+
+/// Relative margin above v_p tanθ_T for the slowest trial with pop, so that
+/// rounding cannot put the trial exactly at the speed where the popped rider
+/// leaves the lip vertically.
+const UPHILL_MARGIN_REL: f64 = 1e-9;
+
+/// Floor of the drag-free ∂y/∂v₀ numerator as a fraction of x, for points
+/// above the ramp line (reachable only with pop), where 2(x tanθ − y)
+/// would be zero or negative and give the secant no direction.
+const D_FREE_FLOOR_REL: f64 = 1e-3;
+
+/// The miss, m, given to a rider still moving uphill in x at the time limit:
+/// larger than any real miss, so the shooting reads "far too slow".
+const UPHILL_MISS_M: f64 = 1e6;
+
+/// First trial speed, m/s (capped by the search's fastest), when the warm
+/// start has no finite guess: a mid-range park speed.
+const FALLBACK_GUESS_M_S: f64 = 10.0;
+
+/// The warm start's ratio of the drag to the drag-free ∂y/∂v₀ is kept
+/// within [1/this, this]: drag changes the slope by tens of per cent, so a
+/// ratio outside is noise of a nearly failed solve.
+const DRATIO_MAX: f64 = 10.0;
 
 /// What to design: the drag-free specification (θ_T, h, boundary point,
 /// optional forward continuation, g) plus the rider and air, and the pop.
@@ -152,7 +184,7 @@ impl DragEfhSurfaceSpec {
                 limit: format!("must equal the conditions' g = {} m/s²", self.conditions.gravity_m_s2),
             });
         }
-        within("pop_m_s", self.pop_m_s, -20.0, 20.0, " m/s")?;
+        within("pop_m_s", self.pop_m_s, -MAX_ABS_POP_M_S, MAX_ABS_POP_M_S, " m/s")?;
         if self.pop_m_s == 0.0 {
             b.check_below_ramp_line()?;
         }
@@ -214,11 +246,11 @@ impl DragSurfaceOptions {
         positive("ode.rtol", self.ode.rtol)?;
         positive("ode.atol", self.ode.atol)?;
         positive("ode.event_tol", self.ode.event_tol)?;
-        within("ode.max_steps", self.ode.max_steps as f64, 1.0, 1e9, "")?;
+        within("ode.max_steps", self.ode.max_steps as f64, 1.0, MAX_ODE_STEPS, "")?;
         positive("shooting_tol", self.shooting_tol)?;
-        within("max_shots", self.max_shots as f64, 2.0, 10_000.0, "")?;
+        within("max_shots", self.max_shots as f64, 2.0, MAX_SHOTS, "")?;
         positive("max_takeoff_speed_m_s", self.max_takeoff_speed_m_s)?;
-        within("max_takeoff_speed_m_s", self.max_takeoff_speed_m_s, 0.0, 100.0, " m/s")?;
+        within("max_takeoff_speed_m_s", self.max_takeoff_speed_m_s, 0.0, MAX_SPEED_M_S, " m/s")?;
         positive("flight.ode.rtol", self.flight.ode.rtol)?;
         positive("flight.ode.atol", self.flight.ode.atol)?;
         positive("max_flight_time_s", self.flight.max_flight_time_s)?;
@@ -280,7 +312,8 @@ impl Shooter {
         let (sin_t, cos_t) = takeoff_angle_rad.sin_cos();
         let tan_t = sin_t / cos_t;
         // A popped rider slower than v_p tanθ_T leaves the lip moving uphill.
-        let v_min = if pop_m_s > 0.0 { pop_m_s * tan_t * (1.0 + 1e-9) + MIN_SPEED_M_S } else { MIN_SPEED_M_S };
+        let v_min =
+            if pop_m_s > 0.0 { pop_m_s * tan_t * (1.0 + UPHILL_MARGIN_REL) + MIN_SPEED_M_S } else { MIN_SPEED_M_S };
         Self {
             sin_t,
             cos_t,
@@ -306,7 +339,7 @@ impl Shooter {
     /// 2(x tanθ − y)/v (floored for points above the ramp line, reachable
     /// only with pop).
     fn d_free(&self, x: f64, y: f64, v: f64) -> f64 {
-        (2.0 * (x * self.tan_t - y)).max(1e-3 * x) / v
+        (2.0 * (x * self.tan_t - y)).max(D_FREE_FLOOR_REL * x) / v
     }
 
     /// One trial flight with takeoff speed `v0`: the miss at (x_p, y_p), m
@@ -331,7 +364,7 @@ impl Shooter {
         // At x = x_P the second term vanishes; otherwise it extends the path
         // along its tangent to x_P (a rider still moving uphill in x at the
         // time limit counts as far too slow).
-        let ext = if s[2] > 0.0 { s[3] / s[2] * (x_p - s[0]) } else { -1e6 };
+        let ext = if s[2] > 0.0 { s[3] / s[2] * (x_p - s[0]) } else { -UPHILL_MISS_M };
         Ok((s[1] - y_p + ext, s[2], s[3]))
     }
 
@@ -344,8 +377,9 @@ impl Shooter {
             Some(vr) if warm.ratio.is_finite() => (warm.ratio + warm.ratio_dx * (x - warm.x)) * vr,
             _ => warm.v0,
         };
-        let v = if guess.is_finite() { guess.clamp(self.v_min, self.v_max) } else { self.v_max.min(10.0) };
-        let dr = if warm.dratio.is_finite() { warm.dratio.clamp(0.1, 10.0) } else { 1.0 };
+        let v =
+            if guess.is_finite() { guess.clamp(self.v_min, self.v_max) } else { self.v_max.min(FALLBACK_GUESS_M_S) };
+        let dr = if warm.dratio.is_finite() { warm.dratio.clamp(1.0 / DRATIO_MAX, DRATIO_MAX) } else { 1.0 };
         let start = Start { param: v, slope: Some(dr * self.d_free(x, y, v)) };
         let opts = ShootOptions {
             min: self.v_min,
@@ -415,8 +449,14 @@ pub fn takeoff_through_with_drag(
     conditions.validate()?;
     positive("x_m", x_m)?;
     finite("y_m", y_m)?;
-    within("takeoff_deg", finite("takeoff_angle_rad", takeoff_angle_rad)?.to_degrees(), -80.0, 80.0, "°")?;
-    within("pop_m_s", pop_m_s, -20.0, 20.0, " m/s")?;
+    within(
+        "takeoff_deg",
+        finite("takeoff_angle_rad", takeoff_angle_rad)?.to_degrees(),
+        -MAX_ABS_TAKEOFF_DEG,
+        MAX_ABS_TAKEOFF_DEG,
+        "°",
+    )?;
+    within("pop_m_s", pop_m_s, -MAX_ABS_POP_M_S, MAX_ABS_POP_M_S, " m/s")?;
     let sh = Shooter::new(takeoff_angle_rad, pop_m_s, conditions, opts);
     let (shot, _, shots) = sh.solve(x_m, y_m, cold_start(&sh, x_m, y_m))?;
     Ok(PassThrough {

@@ -4,6 +4,9 @@
 
 use crate::conditions::Conditions;
 use crate::error::{finite, positive, within, Error, Result};
+use crate::ranges::{
+    ACCEL_G, BUILDABLE_DEG, POP_M_S, RADIUS_M, SLOPE_DEG, SPEED_M_S, TAKEOFF_DEG, TAKEOFF_LENGTH_M, WIDTH_M,
+};
 use crate::surfaces::Profile;
 use serde::Serialize;
 use std::sync::Arc;
@@ -170,6 +173,29 @@ impl Default for JumpSpec {
     }
 }
 
+// The design's own bounds where they differ from the input ranges of
+// [`crate::ranges`] (which the CLI enforces, and which [`JumpSpec::validate`]
+// uses for every other field).
+
+/// Start height above the lip, m: from a small pile to any park's drop.
+const START_HEIGHT_M: (f64, f64) = (0.1, 500.0);
+/// Radial limit of a transition sized by it, g: a guard against typos,
+/// wider below than the input range (0.5–10 g); 10 g injures.
+const RADIAL_G: (f64, f64) = (0.2, 10.0);
+/// Design EFH, m: a guard against typos, from 1 cm (below the input range's
+/// 0.05 m) to its 5 m, a fall from two storeys.
+const EFH_M: (f64, f64) = (0.01, 5.0);
+/// C_dA range, m²: a guard against typos, up to 5 m², far beyond any rider
+/// (Table I: 0.279 tucked to 0.836 standing).
+const CDA_M2: (f64, f64) = (0.0, 5.0);
+/// Largest |pop| of the pop range, m/s: a guard against typos, wider than
+/// the design pop's input range (±3 m/s; McNeil's field range is −2.6 to
+/// +1.2 m/s).
+const POP_RANGE_M_S: f64 = 5.0;
+/// Build-sheet station spacing, m: from 5 cm (finer than any staking) to
+/// 50 m (one station per jump part).
+const STATION_SPACING_M: (f64, f64) = (0.05, 50.0);
+
 fn range(field: &'static str, r: (f64, f64), lo: f64, hi: f64, unit: &str) -> Result<()> {
     within(field, r.0, lo, hi, unit)?;
     within(field, r.1, lo, hi, unit)?;
@@ -191,19 +217,19 @@ impl JumpSpec {
     /// [`Error::TakeoffBelowSlope`] if the takeoff does not rise relative to the approach.
     pub fn validate(&self) -> Result<()> {
         if let Parent::Slope { pitch_rad } = self.parent {
-            within("parent pitch_deg", pitch_rad.to_degrees(), 0.5, 45.0, "°")?;
+            SLOPE_DEG.check("parent pitch_deg", pitch_rad.to_degrees())?;
         }
         positive("approach_length_m", self.approach_length_m)?;
         if let Some(h) = self.start_height_above_lip_m {
-            within("start_height_above_lip_m", h, 0.1, 500.0, " m")?;
+            within("start_height_above_lip_m", h, START_HEIGHT_M.0, START_HEIGHT_M.1, " m")?;
         }
         match self.transition {
-            TransitionSpec::Circular { radius_m } => within("transition radius_m", radius_m, 1.0, 200.0, " m")?,
+            TransitionSpec::Circular { radius_m } => RADIUS_M.check("transition radius_m", radius_m)?,
             TransitionSpec::ClothoidCircleClothoid { max_normal_accel_g } => {
-                within("transition max_normal_accel_g", max_normal_accel_g, 1.2, 10.0, " g")?
+                ACCEL_G.check("transition max_normal_accel_g", max_normal_accel_g)?
             }
             TransitionSpec::CircularRadialLimit { max_radial_g } => {
-                within("transition max_radial_g", max_radial_g, 0.2, 10.0, " g")?
+                within("transition max_radial_g", max_radial_g, RADIAL_G.0, RADIAL_G.1, " g")?
             }
         };
         // One name for the takeoff angle in every error: the value in degrees, as people give it.
@@ -216,28 +242,28 @@ impl JumpSpec {
         if t <= -approach {
             return Err(Error::TakeoffBelowSlope { takeoff_angle_rad: t, approach_pitch_rad: approach });
         }
-        within("takeoff_deg", t.to_degrees(), 1.0, 60.0, "°")?;
+        TAKEOFF_DEG.check("takeoff_deg", t.to_degrees())?;
         if let Some(l) = self.takeoff_length_m {
-            within("takeoff_length_m", l, 0.0, 50.0, " m")?;
+            TAKEOFF_LENGTH_M.check("takeoff_length_m", l)?;
         }
-        within("efh_m", self.efh_m, 0.01, 5.0, " m")?;
+        within("efh_m", self.efh_m, EFH_M.0, EFH_M.1, " m")?;
         range("friction_range", self.friction_range, 0.0, 1.0, "")?;
-        range("cda_range_m2", self.cda_range_m2, 0.0, 5.0, " m²")?;
+        range("cda_range_m2", self.cda_range_m2, CDA_M2.0, CDA_M2.1, " m²")?;
         self.rider.validate()?;
-        within("buildable_pitch_deg", self.buildable_pitch_rad.to_degrees(), 5.0, 60.0, "°")?;
-        within("landing_transition_max_normal_g", self.landing_transition_max_normal_g, 1.2, 10.0, " g")?;
-        within("takeoff_width_m", self.takeoff_width_m, 0.1, 50.0, " m")?;
+        BUILDABLE_DEG.check("buildable_pitch_deg", self.buildable_pitch_rad.to_degrees())?;
+        ACCEL_G.check("landing_transition_max_normal_g", self.landing_transition_max_normal_g)?;
+        WIDTH_M.check("takeoff_width_m", self.takeoff_width_m)?;
         if let Some(b) = self.space_box {
             positive("space_box max_x_m", b.max_x_m)?;
             if let Some(d) = b.max_snow_depth_m {
                 positive("space_box max_snow_depth_m", d)?;
             }
         }
-        range("pop_range_m_s", self.pop_range_m_s, -5.0, 5.0, " m/s")?;
-        within("design_pop_m_s", self.design_pop_m_s, -3.0, 3.0, " m/s")?;
-        within("station_spacing_m", self.station_spacing_m, 0.05, 50.0, " m")?;
+        range("pop_range_m_s", self.pop_range_m_s, -POP_RANGE_M_S, POP_RANGE_M_S, " m/s")?;
+        POP_M_S.check("design_pop_m_s", self.design_pop_m_s)?;
+        within("station_spacing_m", self.station_spacing_m, STATION_SPACING_M.0, STATION_SPACING_M.1, " m")?;
         if let Some(v) = self.design_speed_override_m_s {
-            within("design_speed_override_m_s", v, 1.0, 60.0, " m/s")?;
+            SPEED_M_S.check("design_speed_override_m_s", v)?;
         }
         Ok(())
     }

@@ -113,6 +113,8 @@ fn build_takeoff(spec: &JumpSpec, theta: f64, radius: f64, length: f64) -> Resul
         }
         TransitionSpec::ClothoidCircleClothoid { .. } => {
             let turn = theta - a0;
+            // Each clothoid (curvature 0 ↔ 1/R over lc = R·turn/2) turns
+            // lc/(2R), a quarter of the turn; the arc turns the middle half.
             let lc = radius * turn / 2.0;
             b = b.clothoid(lc, 1.0 / radius).arc_to_angle(radius, a0 + 0.75 * turn).clothoid(lc, 0.0);
         }

@@ -9,7 +9,9 @@ use crate::surfaces::{Profile, StandardTakeoff, SurfacePoint, Tabletop};
 use crate::sweep::Axis;
 use std::sync::Arc;
 
-/// Start-point solve tolerance, m along the approach.
+/// Start-point solve tolerance, m along the approach; also the slack within
+/// which a requested approach length equals the modelled approach's whole
+/// length (arc-length quadrature rounding, not a longer approach).
 const START_TOL_M: f64 = 1e-9;
 
 /// A profile restricted to (or extended beyond its start to) `x0..x1`.
@@ -81,14 +83,14 @@ impl Approach {
         let f = |x: f64| self.profile.arc_length_m(x, ts) - length_m;
         let a = self.profile.x_start_m();
         let fa = f(a);
-        if fa < -1e-9 {
+        if fa < -START_TOL_M {
             return Err(Error::OutOfRange {
                 field: "approach_length_m",
                 value: length_m,
                 limit: format!("must be at most {:.2} m (the approach modelled)", length_m + fa),
             });
         }
-        if fa.abs() <= 1e-9 {
+        if fa.abs() <= START_TOL_M {
             return Ok(a);
         }
         brent(f, a, ts, fa, f(ts), START_TOL_M)

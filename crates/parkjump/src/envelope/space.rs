@@ -3,6 +3,7 @@
 
 use crate::conditions::Conditions;
 use crate::error::{positive, within, Error, Result};
+use crate::ranges::{MAX_ABS_LATERAL_M_S, MAX_ABS_POP_M_S};
 use crate::surfaces::offset::MAX_RIDER_HEIGHT_M;
 use crate::sweep::{Axis, ConditionAxes, MAX_CASES};
 use serde::Serialize;
@@ -195,10 +196,10 @@ impl Space {
             within("rider_height_m", h, 0.0, MAX_RIDER_HEIGHT_M, " m")?;
         }
         for v in [self.pop_m_s.lo, self.pop_m_s.hi] {
-            within("pop_m_s", v, -20.0, 20.0, " m/s")?;
+            within("pop_m_s", v, -MAX_ABS_POP_M_S, MAX_ABS_POP_M_S, " m/s")?;
         }
         for v in [self.lateral_speed_m_s.lo, self.lateral_speed_m_s.hi] {
-            within("lateral_speed_m_s", v, -50.0, 50.0, " m/s")?;
+            within("lateral_speed_m_s", v, -MAX_ABS_LATERAL_M_S, MAX_ABS_LATERAL_M_S, " m/s")?;
         }
         if let Some(a) = self.approach_length_m {
             a.validate("approach_length_m")?;

@@ -8,6 +8,7 @@ use crate::error::{finite, within, Error, Result};
 use crate::impact;
 use crate::numerics::ode::{integrate, DenseStep, OdeOptions, Stop};
 use crate::numerics::root::brent;
+use crate::ranges::{MAX_ABS_LATERAL_M_S, MAX_ABS_POP_M_S, MAX_ABS_TAKEOFF_DEG, MAX_SPEED_M_S};
 use crate::surfaces::Profile;
 
 /// Horizontal scan step for the closed-form (drag-free) landing search, m:
@@ -16,6 +17,19 @@ use crate::surfaces::Profile;
 /// the path between two checks could be missed (none of the paper's shapes,
 /// nor a groomed landing, has one).
 pub const DRAG_FREE_SCAN_STEP_M: f64 = 0.25;
+
+/// Width to which the apex time (vertical speed zero) of a numeric flight is
+/// refined, s: 1e-12 s is far below the integrator's own error.
+const APEX_TIME_TOL_S: f64 = 1e-12;
+
+/// How far below the surface a launch may start before it is an error, m:
+/// a launch placed on the surface by a computation sits within rounding
+/// (≈1e-12 m at park scale) of it; 1 nm separates that from a real mistake.
+const START_DEPTH_TOL_M: f64 = 1e-9;
+
+/// Width to which a drag-free landing x is refined, m (far below any
+/// survey's or design's precision; Brent gets there in a few steps).
+const LANDING_X_TOL_M: f64 = 1e-12;
 
 /// Settings for a flight.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,6 +48,7 @@ impl Default for FlightOptions {
             // Four interior checks per step keep the landing search at
             // sub-metre resolution even when steps grow long.
             ode: OdeOptions { rtol: 1e-8, atol: 1e-9, event_samples: 3, max_step: 0.5, ..OdeOptions::default() },
+            // A park flight lasts 1–4 s; 30 s is a free fall of over 4 km.
             max_flight_time_s: 30.0,
         }
     }
@@ -78,10 +93,10 @@ impl Launch {
     fn validate(&self) -> Result<()> {
         finite("lip x_m", self.x_m)?;
         finite("lip y_m", self.y_m)?;
-        within("speed_m_s", self.speed_m_s, 0.0, 100.0, " m/s")?;
-        within("takeoff_deg", self.takeoff_angle_rad.to_degrees(), -80.0, 80.0, "°")?;
-        within("pop_m_s", self.pop_m_s, -20.0, 20.0, " m/s")?;
-        within("lateral_m_s", self.lateral_m_s, -50.0, 50.0, " m/s")?;
+        within("speed_m_s", self.speed_m_s, 0.0, MAX_SPEED_M_S, " m/s")?;
+        within("takeoff_deg", self.takeoff_angle_rad.to_degrees(), -MAX_ABS_TAKEOFF_DEG, MAX_ABS_TAKEOFF_DEG, "°")?;
+        within("pop_m_s", self.pop_m_s, -MAX_ABS_POP_M_S, MAX_ABS_POP_M_S, " m/s")?;
+        within("lateral_m_s", self.lateral_m_s, -MAX_ABS_LATERAL_M_S, MAX_ABS_LATERAL_M_S, " m/s")?;
         Ok(())
     }
 }
@@ -202,7 +217,7 @@ impl Flight {
         } else {
             match &self.path {
                 Path::Parabola { v0, g, .. } => v0[1] / g,
-                Path::Numeric { .. } => crate::numerics::root::monotone_root(vy, 0.0, t_end, 1e-12),
+                Path::Numeric { .. } => crate::numerics::root::monotone_root(vy, 0.0, t_end, APEX_TIME_TOL_S),
             }
         };
         let s = self.sample_at(t_apex);
@@ -244,7 +259,7 @@ pub fn fly(launch: &Launch, conditions: &Conditions, surface: &impl Profile, opt
 
 fn check_start(launch: &Launch, surface: &impl Profile) -> Result<()> {
     let depth = surface.height_m(launch.x_m) - launch.y_m;
-    if depth > 1e-9 {
+    if depth > START_DEPTH_TOL_M {
         return Err(Error::StartsBelowSurface { x_m: launch.x_m, depth_m: depth });
     }
     Ok(())
@@ -360,7 +375,7 @@ pub fn fly_drag_free(launch: &Launch, g: f64, surface: &impl Profile, opts: &Fli
         let xb = (xa + DRAG_FREE_SCAN_STEP_M).min(x_end).min(x_limit);
         let gb = gap(xb);
         if armed && ga > 0.0 && gb <= 0.0 {
-            x_land = Some(brent(gap, xa, xb, ga, gb, 1e-12)?);
+            x_land = Some(brent(gap, xa, xb, ga, gb, LANDING_X_TOL_M)?);
             break;
         }
         armed |= gb > 0.0;

@@ -15,7 +15,24 @@ use super::flight::{fly, FlightOptions, Launch};
 use crate::conditions::Conditions;
 use crate::error::{within, Error, Result};
 use crate::numerics::ode::{integrate, DenseStep, OdeOptions, Stop};
+use crate::ranges::{MAX_ROWS, MAX_SPEED_M_S};
 use crate::surfaces::Profile;
+
+/// Width to which the time of a sample (a distance or x along the slide) is
+/// refined, s: 1e-12 s is far below the integrator's own error.
+const SAMPLE_TIME_TOL_S: f64 = 1e-12;
+
+/// A regular sample closer than this to the end of the slide, m, is the
+/// end itself (rounding of the distance), so the end is not listed twice.
+const END_SAMPLE_TOL_M: f64 = 1e-9;
+
+/// Surface breakpoints within this of the slide's start or end, m, are that
+/// start or end (rounding), not a knot of their own: no zero-length phases.
+const KNOT_MARGIN_M: f64 = 1e-12;
+
+/// Bisection steps on the missing start speed of a rider who stops: 40
+/// halvings of a bracket within 0…100 m/s leave under 1e-10 m/s.
+const START_SPEED_BISECTIONS: usize = 40;
 
 /// Settings for a slide.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,7 +51,9 @@ impl Default for SlideOptions {
             // rtol 1e-10: energy conserved to ~1e-9 relative on curved profiles (the
             // test asks 1e-8; at rtol 1e-9 the drift reaches 9e-8).
             ode: OdeOptions { rtol: 1e-10, atol: 1e-10, event_samples: 1, ..OdeOptions::default() },
+            // Ten minutes on the snow: longer than any park run at a crawl.
             max_time_s: 600.0,
+            // Up to ten flights over bumps between eleven slides.
             max_phases: 21,
         }
     }
@@ -113,20 +132,24 @@ impl Slide {
         if f1 <= 0.0 {
             return t1;
         }
-        crate::numerics::root::monotone_root(f, t0, t1, 1e-12)
+        crate::numerics::root::monotone_root(f, t0, t1, SAMPLE_TIME_TOL_S)
     }
     /// Samples every `spacing_m` of distance along the surface, plus the end.
     pub fn samples_every_m(&self, profile: &impl Profile, spacing_m: f64) -> Vec<SlideSample> {
         let total = self.last.s_m;
-        let n = if spacing_m > 0.0 { (total / spacing_m).floor() as usize } else { 0 }.min(100_000);
+        let n = if spacing_m > 0.0 { (total / spacing_m).floor() as usize } else { 0 }.min(MAX_ROWS);
         let mut out = Vec::with_capacity(n + 2);
         for i in 0..=n {
             let target = i as f64 * spacing_m;
             let f = |t: f64| self.state(t)[2] - target;
-            let t = if i == 0 { 0.0 } else { crate::numerics::root::monotone_root(f, 0.0, self.last.t_s, 1e-12) };
+            let t = if i == 0 {
+                0.0
+            } else {
+                crate::numerics::root::monotone_root(f, 0.0, self.last.t_s, SAMPLE_TIME_TOL_S)
+            };
             out.push(self.sample_at_time(profile, t));
         }
-        if out.last().is_none_or(|s| s.s_m < total - 1e-9) {
+        if out.last().is_none_or(|s| s.s_m < total - END_SAMPLE_TOL_M) {
             out.push(self.last);
         }
         out
@@ -205,7 +228,7 @@ enum Outcome {
 fn run(p: &impl Profile, x0: f64, v0: f64, c: &Conditions, opts: &SlideOptions) -> Result<Outcome> {
     let x_end = p.x_end_m();
     let mut knots: Vec<f64> = vec![x0];
-    knots.extend(p.breakpoints_m().into_iter().filter(|&b| b > x0 + 1e-12 && b < x_end - 1e-12));
+    knots.extend(p.breakpoints_m().into_iter().filter(|&b| b > x0 + KNOT_MARGIN_M && b < x_end - KNOT_MARGIN_M));
     knots.push(x_end);
     let mut steps: Vec<DenseStep<3>> = Vec::with_capacity(64);
     let (mut t, mut state) = (0.0, [x0, v0, 0.0]);
@@ -268,7 +291,7 @@ pub fn slide(
     opts: &SlideOptions,
 ) -> Result<Slide> {
     c.validate()?;
-    within("start_speed_m_s", start_speed_m_s, 0.0, 100.0, " m/s")?;
+    within("start_speed_m_s", start_speed_m_s, 0.0, MAX_SPEED_M_S, " m/s")?;
     let (a, b) = (profile.x_start_m(), profile.x_end_m());
     if !(a..b).contains(&start_x_m) {
         return Err(Error::OutsideProfile { x_m: start_x_m, start_m: a, end_m: b });
@@ -287,14 +310,14 @@ pub fn slide(
     match run(profile, start_x_m, start_speed_m_s, c, opts)? {
         Outcome::Done(s) => Ok(s),
         Outcome::Stopped { x_m, s_m } => {
-            // Bisect on the start speed (bounded: 40 halvings of 0…100 m/s ≈ 1e-10 m/s).
+            // Bisect on the start speed (see START_SPEED_BISECTIONS).
             let reaches = |v: f64| matches!(run(profile, start_x_m, v, c, opts), Ok(Outcome::Done(_)));
             let (mut lo, mut hi) = (start_speed_m_s, (start_speed_m_s * 2.0).max(1.0));
-            while !reaches(hi) && hi < 100.0 {
+            while !reaches(hi) && hi < MAX_SPEED_M_S {
                 lo = hi;
                 hi *= 2.0;
             }
-            for _ in 0..40 {
+            for _ in 0..START_SPEED_BISECTIONS {
                 let mid = 0.5 * (lo + hi);
                 if reaches(mid) {
                     hi = mid;

@@ -46,6 +46,10 @@ pub struct OdeOptions {
 }
 
 impl Default for OdeOptions {
+    /// rtol 1e-9 and atol 1e-10 (states in m and m/s: sub-micrometre over a
+    /// park flight or slide), events refined to 1e-12, no step limits, and
+    /// 100 000 steps (a flight takes tens, a long slide a few thousand: the
+    /// cap only stops a runaway integration).
     fn default() -> Self {
         Self {
             rtol: 1e-9,

@@ -1,7 +1,7 @@
 //! The claims themselves: one record per number or statement of the paper
 //! that parkjump checks, in paper order (as `parkjump reproduce` reports them).
 
-use super::setups::{parent_pitch_rad, SEC5_AIR_DENSITY_KG_M3};
+use super::setups::{parent_pitch_rad, FIG6A_WIDE_RADIUS_M, FIGS5_6_RADIUS_M, SEC5_AIR_DENSITY_KG_M3};
 use super::{Claim, Expected, Extreme, FrictionEnd, PaperValue, Quantity, TabletopCase, Tolerance};
 
 /// Figure-reading precision of the paper's distances in Figs. 3–4, m.
@@ -300,7 +300,7 @@ fn fig6_radial_limit_and_dilemma() -> Vec<Claim> {
             "approach at which v²/R reaches 2 g, R = 15 m, μ = 0.04",
             90.0,
             "m",
-            Quantity::ApproachAtRadialLimit { radius_m: 15.0 },
+            Quantity::ApproachAtRadialLimit { radius_m: FIGS5_6_RADIUS_M },
             APPROACH_READING_M,
             "figure reading ±5 m",
             AGREES,
@@ -310,7 +310,7 @@ fn fig6_radial_limit_and_dilemma() -> Vec<Claim> {
             "approach at which v²/R reaches 2 g, R = 20 m, μ = 0.04",
             150.0,
             "m",
-            Quantity::ApproachAtRadialLimit { radius_m: 20.0 },
+            Quantity::ApproachAtRadialLimit { radius_m: FIG6A_WIDE_RADIUS_M },
             APPROACH_READING_M,
             "",
             disagrees(

@@ -81,7 +81,7 @@ impl Evaluator {
     /// # Errors
     /// As [`approach_study`].
     pub fn approach_study(&mut self, radius_m: f64) -> Result<&ApproachStudy> {
-        let r20 = radius_m == 20.0;
+        let r20 = radius_m == setups::FIG6A_WIDE_RADIUS_M;
         let cell = if r20 { &mut self.approach_r20 } else { &mut self.approach };
         cached(cell, || approach_study(&setups::approach_study_spec(radius_m, r20), &ApproachOptions::default()))
     }
@@ -165,7 +165,7 @@ impl Evaluator {
             Q::TabletopKnuckleEfhDeck(t) => number(tabletop(t)?.knuckle_efh_deck_m),
             Q::TabletopKnuckleEfhLanding(t) => number(tabletop(t)?.knuckle_efh_landing_m),
             Q::ApproachToClearKnuckle(end) => number(
-                friction_curve(self.approach_study(15.0)?, end)
+                friction_curve(self.approach_study(setups::FIGS5_6_RADIUS_M)?, end)
                     .approach_to_clear_knuckle
                     .length_m()
                     .unwrap_or(f64::NAN),
@@ -178,7 +178,7 @@ impl Evaluator {
                 number(study.curves[0].approach_at_radial_limit.length_m().unwrap_or(f64::NAN))
             }
             Q::ApproachDilemma => {
-                let study = self.approach_study(15.0)?;
+                let study = self.approach_study(setups::FIGS5_6_RADIUS_M)?;
                 ModelResult { value: ModelValue::Flag(study.dilemma), detail: Some(study.message.clone()) }
             }
             Q::InversionRotation => number(sec4()?.rotation_rad.to_degrees()),
@@ -217,7 +217,7 @@ impl Evaluator {
     /// Fig. 5's landing distance, m, after the approach of `approach_length_m`
     /// on its grid with the `friction` end's snow.
     fn landing_distance_after_approach_m(&mut self, friction: FrictionEnd, approach_length_m: f64) -> Result<f64> {
-        let curve = friction_curve(self.approach_study(15.0)?, friction);
+        let curve = friction_curve(self.approach_study(setups::FIGS5_6_RADIUS_M)?, friction);
         Ok(curve
             .grid
             .iter()

@@ -207,6 +207,14 @@ pub const FRICTIONS: [f64; 3] = [0.04, 0.08, 0.12];
 /// to come within 1 % of its terminal speed).
 pub const FIG2_SLOPE_LENGTH_M: f64 = 300.0;
 
+/// Transition radius of the Figs. 5–6 approach study, m (Sec. III.A's
+/// standard takeoff, R = 15 m).
+pub const FIGS5_6_RADIUS_M: f64 = 15.0;
+
+/// The wider transition radius of Fig. 6(a)'s second v²/R curve, m
+/// (computed for μ = 0.04 only).
+pub const FIG6A_WIDE_RADIUS_M: f64 = 20.0;
+
 /// The Fig. 2 straight slope: [`parent_pitch_rad`], from the origin, [`FIG2_SLOPE_LENGTH_M`] long.
 ///
 /// # Errors

@@ -1256,9 +1256,13 @@ pub fn inclinometer_to_xy(distance_m: &[f64], angle_deg: &[f64], start_m: (f64, 
     Ok(out)
 }
 
-/// sin(z)/z, with its series below 1e-4 (error < z⁴/120 ≈ 1e-18).
+/// Below this |z| [`sinc`] uses its series 1 − z²/6 (error < z⁴/120 ≈ 1e-18,
+/// where the quotient sin z / z would lose digits to cancellation).
+const SINC_SERIES_BELOW: f64 = 1e-4;
+
+/// sin(z)/z, with its series below [`SINC_SERIES_BELOW`].
 fn sinc(z: f64) -> f64 {
-    if z.abs() < 1e-4 {
+    if z.abs() < SINC_SERIES_BELOW {
         1.0 - z * z / 6.0
     } else {
         z.sin() / z

@@ -38,6 +38,12 @@ const MIN_STRETCH: f64 = 0.1;
 pub const MAX_RIDER_HEIGHT_M: f64 = 3.0;
 /// Offset of a breakpoint used to read the tangent just before/after it, m.
 const SIDE_M: f64 = 1e-9;
+/// A snow surface whose start is this close to the origin (x and y), m,
+/// starts at the lip (rounding of a computed start, not a gap).
+const AT_LIP_TOL_M: f64 = 1e-9;
+/// Least height of the arc round a corner above its centre, m, so that its
+/// slope −d/r stays finite at the arc's ends.
+const MIN_ARC_HEIGHT_M: f64 = 1e-12;
 
 /// One piece of the offset surface, in offset-frame x (`xa..xb`).
 #[derive(Debug, Clone, Copy)]
@@ -129,7 +135,7 @@ impl<P: Profile> OffsetProfile<P> {
             *a = x0;
             *xa = x0 - h * slope_sin(s0);
         }
-        let starts_at_lip = x0.abs() < 1e-9 && o.base.height_m(x0).abs() < 1e-9;
+        let starts_at_lip = x0.abs() < AT_LIP_TOL_M && o.base.height_m(x0).abs() < AT_LIP_TOL_M;
         let arc_end = if starts_at_lip { -h * slope_sin(s0) } else { h };
         let (leave_x, _) = mass_centre_at_lip_m(h, takeoff_angle_rad);
         o.pieces.push(Piece::Ramp { slope: takeoff_angle_rad.tan(), xb: leave_x });
@@ -196,7 +202,7 @@ impl<P: Profile> OffsetProfile<P> {
                 }
                 Piece::Corner { cx, cy, xa, xb } if x >= xa && x <= xb => {
                     let d = x - cx;
-                    let r = (h * h - d * d).max(0.0).sqrt().max(1e-12);
+                    let r = (h * h - d * d).max(0.0).sqrt().max(MIN_ARC_HEIGHT_M);
                     (SurfacePoint { y_m: cy + r, slope: -d / r, curvature_per_m: -1.0 / h }, cx)
                 }
                 Piece::Ramp { slope, xb } if x <= xb => {

@@ -15,6 +15,16 @@ const CLOTHOID_PANEL_M: f64 = 0.25;
 /// Newton iterations cap when inverting x(s) on a clothoid (quadratic
 /// convergence from a first-order guess needs 3–4).
 const CLOTHOID_NEWTON_MAX: usize = 30;
+/// Newton step below which x(s) on a clothoid counts as inverted, m (the
+/// table's quadrature is exact to ~1e-15 m; 1e-13 m is a few ulps at 100 m).
+const CLOTHOID_NEWTON_TOL_M: f64 = 1e-13;
+/// Largest gap in x between one segment's end and the next one's start, m:
+/// a builder's computed ends agree to rounding; more is a broken profile.
+const JOIN_X_TOL_M: f64 = 1e-9;
+/// Largest jump in height where two segments join, m: an arc or clothoid's
+/// end height comes from a quadrature (exact to ~1e-12 m); a micrometre
+/// step is no surface a rider feels, a larger one is a broken profile.
+const JOIN_Y_TOL_M: f64 = 1e-6;
 
 /// One analytic piece of a [`Piecewise`] profile.
 #[derive(Debug, Clone, PartialEq)]
@@ -120,7 +130,7 @@ impl Clothoid {
             let fx = xi + quadrature::gauss_legendre(|u| self.angle(u).cos(), si, s, 1.0) - x;
             let ds = fx / self.angle(s).cos();
             s -= ds;
-            if ds.abs() < 1e-13 {
+            if ds.abs() < CLOTHOID_NEWTON_TOL_M {
                 break;
             }
         }
@@ -217,7 +227,7 @@ impl Piecewise {
         }
         for (i, w) in segments.windows(2).enumerate() {
             let (a, b) = (&w[0], &w[1]);
-            if (a.x1() - b.x0()).abs() > 1e-9 {
+            if (a.x1() - b.x0()).abs() > JOIN_X_TOL_M {
                 return Err(Error::InvalidProfile {
                     reason: format!(
                         "segment {} ends at x = {} m but segment {} starts at x = {} m",
@@ -229,7 +239,7 @@ impl Piecewise {
                 });
             }
             let (ya, yb) = (a.eval(a.x1()).y_m, b.eval(b.x0()).y_m);
-            if (ya - yb).abs() > 1e-6 {
+            if (ya - yb).abs() > JOIN_Y_TOL_M {
                 return Err(Error::InvalidProfile {
                     reason: format!("height jumps from {ya} m to {yb} m at x = {} m", a.x1()),
                 });

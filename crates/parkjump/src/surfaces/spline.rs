@@ -253,6 +253,11 @@ pub(crate) fn hermite(t: f64, h: f64, f0: f64, d0: f64, f1: f64, d1: f64) -> (f6
     (y, dy, d2y)
 }
 
+/// [`overshoot`]: the quadratic p′ whose leading coefficient is below this
+/// fraction of the others' is linear (a few ulps: dividing by it would only
+/// amplify rounding).
+const QUADRATIC_DEGENERATE_REL: f64 = 1e-14;
+
 /// How far the cubic Hermite on one interval goes beyond the range of its
 /// end values (0 when it stays within it).
 pub(crate) fn overshoot(h: f64, f0: f64, d0: f64, f1: f64, d1: f64) -> f64 {
@@ -263,7 +268,7 @@ pub(crate) fn overshoot(h: f64, f0: f64, d0: f64, f1: f64, d1: f64) -> f64 {
     // p′(t) = m0 + 2 c2 t + 3 c3 t².
     let (a, b, c) = (3.0 * c3, 2.0 * c2, m0);
     let mut ts = [f64::NAN; 2];
-    if a.abs() <= 1e-14 * (b.abs() + c.abs()) {
+    if a.abs() <= QUADRATIC_DEGENERATE_REL * (b.abs() + c.abs()) {
         if b != 0.0 {
             ts[0] = -c / b;
         }
