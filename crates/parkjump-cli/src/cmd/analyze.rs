@@ -91,6 +91,15 @@ pub struct Analysis {
     pub ramp: Option<parkjump::criteria::SurveyedRamp>,
     /// Points read from the file.
     pub points_in_file: usize,
+    /// The knuckle of the surveyed landing (x from the lip, m), if it has one.
+    pub knuckle_x_m: Option<f64>,
+}
+
+impl Analysis {
+    /// The landmarks the survey shows besides the lip, for the figure.
+    pub fn landmarks(&self) -> Vec<(f64, &'static str)> {
+        self.knuckle_x_m.map(|x| (x, "knuckle")).into_iter().collect()
+    }
 }
 
 pub fn run(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
@@ -111,7 +120,7 @@ pub fn run(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
         an.extra.clone(),
         run,
         disp,
-        &[],
+        &an.landmarks(),
     )
 }
 
@@ -147,7 +156,9 @@ pub fn compute(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
         extra["inversion"] = inv;
         ramp_check = Some(check);
     }
+    let knuckle_x_m = parkjump::analysis::landmarks::knuckle_x_m(&surface, &Default::default());
     Ok(Analysis {
+        knuckle_x_m,
         conditions: c,
         profile: p,
         surface,

@@ -124,7 +124,7 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
         run.csv_numbers(path, &["x_m", "y_m", "pitch_deg"], rows)?;
     }
     if let Some(path) = &a.svg {
-        let mut chart = Chart::new("", "x from the lip (m)", "y (m)").with_equal_aspect();
+        let mut chart = Chart::new("", "x from the lip (m)", "y (m)").with_equal_aspect().mark(0.0, 0.0, "lip");
         let fine = s.points(0.1);
         let mut buildable: Vec<_> = fine.iter().copied().filter(|p| x30.is_none_or(|x| p.0 <= x)).collect();
         let mut beyond: Vec<_> = fine.iter().copied().filter(|p| x30.is_some_and(|x| p.0 >= x)).collect();

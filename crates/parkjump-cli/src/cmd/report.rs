@@ -251,7 +251,7 @@ fn analyze_report(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::
         an.takeoff_rad,
         &an.conditions,
         &an.title,
-        &[],
+        &an.landmarks(),
         &mut omitted,
     );
     omitted.into_iter().for_each(|w| run.warn(w));
