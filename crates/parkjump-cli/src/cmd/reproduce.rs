@@ -296,7 +296,9 @@ fn figs7_8(out: &Out, _ev: &mut Evaluator) -> anyhow::Result<()> {
         let mut rows = Vec::new();
         for h in [1.0, 1.5] {
             let fam = efh_surface_family(theta.to_radians(), h, 30.0, (-12.0, -6.0), 7, g, &setups::tight_ode())?;
-            let mut chart = Chart::new(format!("h = {h} m"), "x from the lip (m)", "y (m)").with_equal_aspect().mark(0.0, 0.0, "lip");
+            let mut chart = Chart::new(format!("h = {h} m"), "x from the lip (m)", "y (m)")
+                .with_equal_aspect()
+                .mark(0.0, 0.0, "lip");
             for (j, s) in fam.iter().enumerate() {
                 let x30 = s.x_where_angle_reaches(30f64.to_radians())?;
                 let pts = s.points(0.25);
@@ -545,7 +547,9 @@ fn fig10(out: &Out, ev: &mut Evaluator) -> anyhow::Result<()> {
         let (lx, ly) = d.lip_m;
         let ground = |x: f64| d.ground_y_m(lx + x) - ly;
         let v = d.design_speed_m_s;
-        let mut chart = Chart::new(format!("(θT = {theta}°)"), "x from the lip (m)", "y (m)").with_equal_aspect().mark(0.0, 0.0, "lip");
+        let mut chart = Chart::new(format!("(θT = {theta}°)"), "x from the lip (m)", "y (m)")
+            .with_equal_aspect()
+            .mark(0.0, 0.0, "lip");
         let gx: Vec<(f64, f64)> = (0..=50).map(|i| -5.0 + i as f64).map(|x| (x, ground(x))).collect();
         chart = chart.with(Series::line("parent slope (15°)", gx, Color(140, 90, 40)));
         // Ten members through points of the parent slope 20–38 m from the lip.
