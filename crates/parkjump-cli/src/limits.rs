@@ -130,7 +130,17 @@ fn parser(range: Range) -> ValueParser {
     })
 }
 
+/// The flags (by id) and positionals that name a file the command reads.
+pub const INPUT_FILES: &[&str] = &["file", "profile", "terrain", "spec", "landing_profile"];
+
 fn with_range(a: Arg, command: &str) -> Arg {
+    if INPUT_FILES.contains(&a.get_id().as_str()) {
+        let help = a.get_help().map(|h| h.to_string()).unwrap_or_default();
+        return a.help(format!(
+            "{help} [at most {} MB; FIFOs, devices and other special files are refused]",
+            parkjump_io::MAX_INPUT_BYTES / 1_000_000
+        ));
+    }
     let Some(range) = range_for(command, a.get_id().as_str()) else { return a };
     let help = a.get_help().map(|h| h.to_string()).unwrap_or_default();
     a.value_parser(parser(range)).help(format!("{help} [range: {}]", range.bounds()))
@@ -206,6 +216,19 @@ mod tests {
             }
         }
         assert!(checked > 80, "only {checked} flags checked");
+        // Every input file states the size cap (issue 8.4).
+        let mut files = 0;
+        for (name, c) in &commands {
+            for a in c.get_arguments().filter(|a| INPUT_FILES.contains(&a.get_id().as_str())) {
+                assert!(
+                    a.get_help().unwrap().to_string().contains("at most 200 MB"),
+                    "{name} {}: no size cap",
+                    a.get_id()
+                );
+                files += 1;
+            }
+        }
+        assert!(files >= 8, "only {files} input-file arguments found");
     }
 
     #[test]

@@ -988,6 +988,70 @@ fn warnings_are_the_same_in_json_and_text() {
     assert!(w[0].as_str().unwrap().contains("shorter than the USTPC"), "{w:?}");
 }
 
+/// Issue 8.2: the warnings are one list. For every command, an input that
+/// warns: the text output's `WARNING:` lines are exactly the JSON `warnings`
+/// list, in order, and the list is not empty (so the case really warns).
+#[test]
+fn every_commands_text_warnings_are_its_json_warnings() {
+    let d = fresh_dir("warnings-everywhere");
+    let survey = d.join("survey.csv");
+    std::fs::write(&survey, SURVEY).unwrap();
+    let s = survey.to_str().unwrap();
+    let report = d.join("report.html");
+    let runs: Vec<Vec<&str>> = vec![
+        vec!["approach", "--slope-deg", "15", "--length-m", "300"],
+        vec![
+            "takeoff",
+            "--approach-deg",
+            "15",
+            "--takeoff-deg",
+            "20",
+            "--radius-m",
+            "10",
+            "--approach-length-m",
+            "60",
+            "--takeoff-length-m",
+            "1",
+        ],
+        vec!["fly", "--speed-m-s", "20", "--takeoff-deg", "20"],
+        vec!["analyze", s, "--takeoff-deg", "20"],
+        vec!["tabletop", "--takeoff-deg", "20"],
+        vec!["design", "--efh-m", "2"],
+        vec!["efh-surface", "--takeoff-deg", "20", "--efh-m", "2", "--end-x-m", "20", "--end-y-m", "-8"],
+        vec!["sweep", "--takeoff-deg", "20", "--speeds-m-s", "5:30:6"],
+        vec!["envelope", "tabletop", "--takeoff-deg", "20", "--frictions", "0.04:0.12:3"],
+        vec![
+            "inversion",
+            "--takeoff-speed-m-s",
+            "12",
+            "--takeoff-deg",
+            "20",
+            "--landing-deg",
+            "30",
+            "--jump-distance-m",
+            "10",
+            "--radius-m",
+            "3",
+        ],
+        vec!["report", "design", "--efh-m", "2", "--out", report.to_str().unwrap()],
+    ];
+    for args in runs {
+        let text = String::from_utf8(parkjump(&args).stdout).unwrap();
+        let text_warnings: Vec<&str> = text.lines().filter_map(|l| l.strip_prefix("WARNING: ")).collect();
+        let mut with_json = args.clone();
+        with_json.push("--json");
+        let v = json(&with_json);
+        let json_warnings: Vec<&str> = v["warnings"]
+            .as_array()
+            .unwrap_or_else(|| panic!("{args:?}: no warnings"))
+            .iter()
+            .map(|w| w.as_str().unwrap())
+            .collect();
+        assert!(!json_warnings.is_empty(), "{args:?}: this input should warn");
+        assert_eq!(text_warnings, json_warnings, "{args:?}");
+    }
+}
+
 #[test]
 fn csv_outputs_carry_version_inputs_and_warnings() {
     let d = fresh_dir("csvheader");

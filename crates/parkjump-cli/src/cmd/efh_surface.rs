@@ -62,6 +62,27 @@ pub struct EfhSurfaceArgs {
     pub json: bool,
 }
 
+/// A target EFH above the USTPC criterion is a warning naming the flag: the
+/// surface is built to be that hard everywhere (issue 11.6, as `design` does).
+fn efh_criterion_warnings(efh: &EfhTarget, run: &mut Run) {
+    use parkjump::criteria::{classify_efh, EfhClass, USTPC_EFH_M};
+    match efh {
+        EfhTarget::Constant(h) if classify_efh(*h, USTPC_EFH_M) == EfhClass::Over => run.warn(format!(
+            "the target EFH {h} m is above the {USTPC_EFH_M} m USTPC criterion: every landing on this surface is \
+             harder than the criterion (--efh-m)"
+        )),
+        EfhTarget::Table(knots) => {
+            for (x, h) in knots.iter().filter(|(_, h)| classify_efh(*h, USTPC_EFH_M) == EfhClass::Over) {
+                run.warn(format!(
+                    "--efh-table {x}:{h}: the target EFH {h} m at x = {x} m is above the {USTPC_EFH_M} m USTPC \
+                     criterion"
+                ));
+            }
+        }
+        _ => {}
+    }
+}
+
 pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let c = rider.conditions()?;
     run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref()])?;
@@ -86,6 +107,7 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
             EfhTarget::Table(knots)
         }
     };
+    efh_criterion_warnings(&efh, run);
     let efh_label = match (&efh, a.efh_m) {
         (EfhTarget::Table(k), _) if !k.is_empty() => format!("{}…{}", k[0].1, k[k.len() - 1].1),
         (_, Some(h)) => format!("{h}"),
