@@ -20,6 +20,8 @@ pub mod paper;
 pub mod ranges;
 pub mod surfaces;
 pub mod sweep;
+#[cfg(test)]
+mod test_support;
 
 pub use conditions::{air_density_kg_m3, Conditions};
 pub use error::{Error, Result};

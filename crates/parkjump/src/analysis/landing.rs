@@ -1295,6 +1295,7 @@ mod tests {
 mod survey_tests {
     use super::*;
     use crate::surfaces::measured::{inclinometer_to_xy, project_enz, SmoothingOptions};
+    use crate::test_support::Rng;
     use proptest::prelude::*;
 
     const TT_DEG: f64 = 20.0;
@@ -1323,18 +1324,6 @@ mod survey_tests {
                 let (lo, hi) = (s.efh_low_m.unwrap(), s.efh_high_m.unwrap());
                 assert!(lo <= e && e <= hi, "x = {}: {lo} ≤ {e} ≤ {hi}", s.x_m);
             }
-        }
-    }
-
-    /// Uniform in [−1, 1), deterministic (xorshift64*).
-    struct Rng(u64);
-    impl Rng {
-        fn unit(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            let r = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
-            (r >> 11) as f64 / (1u64 << 52) as f64 - 1.0
         }
     }
 
@@ -1493,7 +1482,7 @@ mod survey_tests {
         // 2 EFH / tan(θ_L − θ_J) reaches 25 m/rad far down this landing),
         // plus 1 cm; and the exact value lies within 1 cm of the band.
         for seed in 1..=5u64 {
-            let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
+            let mut rng = Rng::new(seed);
             let pts: Vec<(f64, f64)> =
                 (0..=300).map(|i| 0.1 * i as f64).map(|x| (x, smooth(x).0 + 0.01 * rng.unit())).collect();
             let (survey, p) = analyse(&pts, 1.0);

@@ -1272,23 +1272,7 @@ fn sinc(z: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// xorshift64*: a tiny deterministic PRNG for survey noise.
-    struct Rng(u64);
-
-    impl Rng {
-        fn new(seed: u64) -> Self {
-            Self(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
-        }
-        /// Uniform in [−1, 1).
-        fn unit(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            let r = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
-            (r >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-        }
-    }
+    use crate::test_support::Rng;
 
     /// Concave-up circle of radius 10 m, lowest at x = 6: y, slope.
     fn circle(x: f64) -> (f64, f64) {

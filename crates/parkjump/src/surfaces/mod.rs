@@ -112,50 +112,36 @@ pub(crate) fn with_end_tangents(x_m: f64, a: f64, b: f64, inside: impl Fn(f64) -
     SurfacePoint { y_m: p.y_m + p.slope * (x_m - end), slope: p.slope, curvature_per_m: 0.0 }
 }
 
-impl<P: Profile + ?Sized> Profile for &P {
-    fn x_start_m(&self) -> f64 {
-        (**self).x_start_m()
-    }
-    fn x_end_m(&self) -> f64 {
-        (**self).x_end_m()
-    }
-    fn eval(&self, x_m: f64) -> SurfacePoint {
-        (**self).eval(x_m)
-    }
-    fn height_m(&self, x_m: f64) -> f64 {
-        (**self).height_m(x_m)
-    }
-    fn straight_between(&self, x0_m: f64, x1_m: f64) -> Option<Line> {
-        (**self).straight_between(x0_m, x1_m)
-    }
-    fn breakpoints_m(&self) -> Vec<f64> {
-        (**self).breakpoints_m()
-    }
-    fn arc_length_m(&self, x0_m: f64, x1_m: f64) -> f64 {
-        (**self).arc_length_m(x0_m, x1_m)
-    }
+/// Profiles behind a reference or a box: every method goes to the pointee,
+/// so its overrides (a height without the slope, its straight pieces) are
+/// kept. One macro for both, so a method added to [`Profile`] is forwarded
+/// by both or neither.
+macro_rules! forward_profile {
+    ($($pointer:ty),*) => {$(
+        impl<P: Profile + ?Sized> Profile for $pointer {
+            fn x_start_m(&self) -> f64 {
+                (**self).x_start_m()
+            }
+            fn x_end_m(&self) -> f64 {
+                (**self).x_end_m()
+            }
+            fn eval(&self, x_m: f64) -> SurfacePoint {
+                (**self).eval(x_m)
+            }
+            fn height_m(&self, x_m: f64) -> f64 {
+                (**self).height_m(x_m)
+            }
+            fn straight_between(&self, x0_m: f64, x1_m: f64) -> Option<Line> {
+                (**self).straight_between(x0_m, x1_m)
+            }
+            fn breakpoints_m(&self) -> Vec<f64> {
+                (**self).breakpoints_m()
+            }
+            fn arc_length_m(&self, x0_m: f64, x1_m: f64) -> f64 {
+                (**self).arc_length_m(x0_m, x1_m)
+            }
+        }
+    )*};
 }
 
-impl<P: Profile + ?Sized> Profile for Box<P> {
-    fn x_start_m(&self) -> f64 {
-        (**self).x_start_m()
-    }
-    fn x_end_m(&self) -> f64 {
-        (**self).x_end_m()
-    }
-    fn eval(&self, x_m: f64) -> SurfacePoint {
-        (**self).eval(x_m)
-    }
-    fn height_m(&self, x_m: f64) -> f64 {
-        (**self).height_m(x_m)
-    }
-    fn straight_between(&self, x0_m: f64, x1_m: f64) -> Option<Line> {
-        (**self).straight_between(x0_m, x1_m)
-    }
-    fn breakpoints_m(&self) -> Vec<f64> {
-        (**self).breakpoints_m()
-    }
-    fn arc_length_m(&self, x0_m: f64, x1_m: f64) -> f64 {
-        (**self).arc_length_m(x0_m, x1_m)
-    }
-}
+forward_profile!(&P, Box<P>);

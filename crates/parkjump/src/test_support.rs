@@ -1,0 +1,21 @@
+//! Helpers shared by the unit tests (compiled only for them).
+
+/// xorshift64*: a tiny deterministic PRNG for survey noise and random cases
+/// (the state is the tuple field; [`Rng::new`] mixes a seed into it).
+pub(crate) struct Rng(pub(crate) u64);
+
+impl Rng {
+    /// A generator from `seed` (any value: it is mixed and made odd).
+    pub(crate) fn new(seed: u64) -> Self {
+        Self(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
+    }
+
+    /// Uniform in [−1, 1).
+    pub(crate) fn unit(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let r = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
+        (r >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+    }
+}
