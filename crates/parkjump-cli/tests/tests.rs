@@ -958,6 +958,9 @@ fn every_json_has_version_inputs_and_warnings() {
     let v = json(&["design", "--no-drag", "--json"]);
     assert_eq!(v["inputs"]["effective"]["bucket_max_g"], 3.0);
     assert!((v["inputs"]["effective"]["takeoff_deg"].as_f64().unwrap() - 25.0).abs() < 1e-9);
+    // Angles read back as given, not as their radian round trip (14.999999999999998).
+    assert_eq!(v["inputs"]["slope_deg"], 15.0);
+    assert_eq!(v["inputs"]["buildable_deg"], 30.0);
 }
 
 #[test]

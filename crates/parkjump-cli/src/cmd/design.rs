@@ -482,13 +482,13 @@ fn spec_inputs(s: &JumpSpec) -> serde_json::Value {
         "approach_length_m": s.approach_length_m,
         "start_height_m": s.start_height_above_lip_m,
         "transition": s.transition,
-        "takeoff_deg": s.takeoff_angle_rad.to_degrees(),
+        "takeoff_deg": input_deg(s.takeoff_angle_rad),
         "takeoff_length_m": s.takeoff_length_m,
         "efh_m": s.efh_m,
         "friction_range": [s.friction_range.0, s.friction_range.1],
         "cda_range_m2": [s.cda_range_m2.0, s.cda_range_m2.1],
         "pop_range_m_s": [s.pop_range_m_s.0, s.pop_range_m_s.1],
-        "buildable_deg": s.buildable_pitch_rad.to_degrees(),
+        "buildable_deg": input_deg(s.buildable_pitch_rad),
         "bucket_max_g": s.landing_transition_max_normal_g,
         "takeoff_width_m": s.takeoff_width_m,
         "space_box": s.space_box,
@@ -499,10 +499,18 @@ fn spec_inputs(s: &JumpSpec) -> serde_json::Value {
         "rider": s.rider,
     });
     match &s.parent {
-        Parent::Slope { pitch_rad } => v["slope_deg"] = json!(pitch_rad.to_degrees()),
+        Parent::Slope { pitch_rad } => v["slope_deg"] = json!(input_deg(*pitch_rad)),
         Parent::Terrain(_) => v["parent"] = json!("terrain"),
     }
     v
+}
+
+/// An input angle of the spec (held in radians) back in the degrees it was
+/// given in: 15° goes to radians and back as 14.999999999999998°, so the
+/// provenance rounds to 1e-9° (2e-11 rad, far below any tolerance) and a
+/// flag's value reads as typed.
+fn input_deg(angle_rad: f64) -> f64 {
+    (angle_rad.to_degrees() * 1e9).round() / 1e9
 }
 
 /// Records what the design used in the run's `inputs`: every flag's key
