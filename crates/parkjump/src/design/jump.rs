@@ -207,7 +207,7 @@ impl JumpDesign {
     fn outline(&self) -> Outline<'_> {
         Outline {
             surface: &self.surface,
-            parent: &self.parent,
+            ground: self.parent.ground(),
             start_x_m: self.transition_start_x_m,
             lip_x_m: self.lip_m.0,
             jump_length_m: self.jump_length_m,
@@ -338,7 +338,7 @@ fn snow(
     let lip = t.takeoff.lip;
     let outline = Outline {
         surface,
-        parent: &spec.parent,
+        ground: spec.parent.ground(),
         start_x_m: t.takeoff.transition_start_x,
         lip_x_m: lip.0,
         jump_length_m: c.jump_length,

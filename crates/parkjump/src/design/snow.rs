@@ -13,7 +13,7 @@
 //! * beyond x_L to the end of the bucket: 3 w_T + 2 (x − x_L) tan 10° (the
 //!   guideline's 10° outward taper on each side).
 
-use super::spec::Parent;
+use super::spec::Ground;
 use crate::error::{Error, Result};
 use crate::numerics::quadrature::simpson_pair;
 use crate::surfaces::{JoinedProfile, Profile};
@@ -92,7 +92,7 @@ pub(crate) struct Outline<'a> {
     /// The jump surface.
     pub surface: &'a JoinedProfile,
     /// The ground.
-    pub parent: &'a Parent,
+    pub ground: Ground<'a>,
     /// Where the snow starts (the transition), m.
     pub start_x_m: f64,
     /// The lip's x, m.
@@ -120,7 +120,7 @@ pub(crate) struct Snow {
 impl Outline<'_> {
     /// Snow depth (surface − ground) at x, m.
     pub fn depth_m(&self, x_m: f64) -> f64 {
-        self.surface.height_m(x_m) - self.parent.y(x_m)
+        self.surface.height_m(x_m) - self.ground.y(x_m)
     }
     /// Width of the snow at x, m (see the module docs).
     pub fn width_m(&self, x_m: f64) -> f64 {
@@ -155,7 +155,7 @@ impl Outline<'_> {
         }
         xs.push(self.end_x_m);
         let mut pts: Vec<(f64, f64)> = xs.iter().map(|&x| (x, self.surface.height_m(x))).collect();
-        pts.extend(xs.iter().rev().map(|&x| (x, self.parent.y(x))));
+        pts.extend(xs.iter().rev().map(|&x| (x, self.ground.y(x))));
         let mut a = 0.0;
         for i in 0..pts.len() {
             let (p, q) = (pts[i], pts[(i + 1) % pts.len()]);
@@ -175,7 +175,7 @@ impl Outline<'_> {
         rows.dedup_by(|x, y| (*x - *y).abs() < STATION_MERGE_M);
         rows.into_iter()
             .map(|x| {
-                let (gy, sy) = (self.parent.y(x), self.surface.height_m(x));
+                let (gy, sy) = (self.ground.y(x), self.surface.height_m(x));
                 let part =
                     marks.iter().rev().find(|m| x >= m.1 - STATION_MERGE_M).map_or(JumpPart::Transition, |m| m.0);
                 BuildRow {

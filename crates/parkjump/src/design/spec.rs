@@ -28,12 +28,41 @@ pub enum Parent {
     Terrain(Arc<dyn Profile>),
 }
 
-impl Parent {
+/// The parent ground as a height function, a slope's tan θ_P computed once:
+/// the snow accounting asks for the ground about 8 000 times a design, and
+/// the tangent was a tenth of a design's time. The same heights, to the bit,
+/// as [`Parent`]'s.
+#[derive(Clone, Copy)]
+pub(crate) enum Ground<'a> {
+    /// y = −x tan θ_P.
+    Slope {
+        /// tan θ_P.
+        tan_pitch: f64,
+    },
+    /// The terrain's heights.
+    Terrain(&'a dyn Profile),
+}
+
+impl Ground<'_> {
     /// Ground height at ground-frame x, m.
     pub(crate) fn y(&self, x: f64) -> f64 {
         match self {
-            Self::Slope { pitch_rad } => -x * pitch_rad.tan(),
+            Self::Slope { tan_pitch } => -x * tan_pitch,
             Self::Terrain(p) => p.height_m(x),
+        }
+    }
+}
+
+impl Parent {
+    /// Ground height at ground-frame x, m.
+    pub(crate) fn y(&self, x: f64) -> f64 {
+        self.ground().y(x)
+    }
+    /// The ground as a height function for many heights.
+    pub(crate) fn ground(&self) -> Ground<'_> {
+        match self {
+            Self::Slope { pitch_rad } => Ground::Slope { tan_pitch: pitch_rad.tan() },
+            Self::Terrain(p) => Ground::Terrain(p.as_ref()),
         }
     }
     /// Ground slope dy/dx at ground-frame x.

@@ -11,7 +11,10 @@ use super::spec::{JumpSpec, Parent, TransitionSpec};
 use super::X_TOL_M;
 use crate::error::{Error, Result};
 use crate::motion::flight::FlightOptions;
-use crate::motion::slide::{ride, slide, Phase, Slide, SlideEnd, SlideOptions, SlideSample};
+use crate::motion::slide::{
+    continue_slide, ride, slide, slide_to_last_joint, Continued, Phase, Slide, SlideEnd, SlideOptions, SlidePrefix,
+    SlideSample,
+};
 use crate::numerics::root::brent;
 use crate::surfaces::{JoinedProfile, Piecewise, PiecewiseBuilder, Profile};
 use serde::Serialize;
@@ -306,7 +309,13 @@ pub(crate) fn size_takeoff(spec: &JumpSpec, theta: f64) -> Result<SizedTakeoff> 
             let (_, run0) = settle_transition(spec, theta, 0.0, &mut radius)?;
             let hi = TAKEOFF_TIME_S * run0.speed_m_s;
             let start_radius = radius;
+            let prefix = approach_prefix(spec, theta, radius, hi);
             let r = |l: f64| -> f64 {
+                match prefix.as_ref().map(|p| ramp_run(spec, theta, start_radius, l, p)) {
+                    Some(Ok(Some((_, Some(run))))) => return TAKEOFF_TIME_S * run.speed_m_s - l,
+                    Some(Ok(Some((_, None)))) => return -l,
+                    _ => {}
+                }
                 let mut radius = start_radius;
                 match settle_transition(spec, theta, l, &mut radius) {
                     Ok((_, run)) => TAKEOFF_TIME_S * run.speed_m_s - l,
@@ -314,13 +323,66 @@ pub(crate) fn size_takeoff(spec: &JumpSpec, theta: f64) -> Result<SizedTakeoff> 
                     Err(_) => f64::NAN,
                 }
             };
-            brent(r, 0.0, hi, hi, r(hi), TAKEOFF_LENGTH_TOL_M)?
+            let length = brent(r, 0.0, hi, hi, r(hi), TAKEOFF_LENGTH_TOL_M)?;
+            if let Some(Ok(Some((takeoff, Some(run))))) =
+                prefix.as_ref().map(|p| ramp_run(spec, theta, radius, length, p))
+            {
+                return sized(spec, takeoff, run);
+            }
+            length
         }
     };
     let (takeoff, run) = settle_transition(spec, theta, length, &mut radius)?;
+    sized(spec, takeoff, run)
+}
+
+/// Step 1's result from the takeoff and the design rider's run to its lip.
+fn sized(spec: &JumpSpec, takeoff: Takeoff, run: LipRun) -> Result<SizedTakeoff> {
     let design_speed_m_s = spec.design_speed_override_m_s.unwrap_or(run.speed_m_s);
     let (peak_normal_g, _) = run.peaks_g(&takeoff)?;
     Ok(SizedTakeoff { takeoff, design_speed_m_s, peak_normal_g, left_snow: run.left_snow })
+}
+
+/// The design rider's slide over the approach and a circular transition (of
+/// the spec, which does not depend on the ramp length), stopped where the
+/// ramp starts: the part of every run to the lip that the takeoff-length
+/// search shares. Slid on the longest ramp searched (`longest_ramp_m`), so
+/// that wherever the integrator looks past the transition it sees the ramp,
+/// as it does on every shorter ramp it can be reused on. `None` for a sized
+/// transition (its radius changes with the ramp) or a rider who does not
+/// slide all the way onto the ramp, or a takeoff or slide that fails (the
+/// whole runs say what happens, and why).
+fn approach_prefix(spec: &JumpSpec, theta: f64, radius: f64, longest_ramp_m: f64) -> Option<SlidePrefix> {
+    if !matches!(spec.transition, TransitionSpec::Circular { .. }) || longest_ramp_m <= 0.0 {
+        return None;
+    }
+    let t = build_takeoff(spec, theta, radius, longest_ramp_m).ok()?;
+    slide_to_last_joint(&t.profile, 0.0, 0.0, &spec.design_conditions(), &SlideOptions::default()).ok()?
+}
+
+/// The run to the lip of the ramp of length `length` (m) continued from the
+/// shared `prefix`: the takeoff and the run (`None` if the rider stops on the
+/// ramp), the same to the bit as [`settle_transition`]'s for a circular
+/// transition. `Ok(None)` when the prefix cannot be reused here (the rider
+/// leaves the snow, or the ramp is shorter than where the prefix looked):
+/// use [`settle_transition`].
+fn ramp_run(
+    spec: &JumpSpec,
+    theta: f64,
+    radius: f64,
+    length: f64,
+    prefix: &SlidePrefix,
+) -> Result<Option<(Takeoff, Option<LipRun>)>> {
+    let t = build_takeoff(spec, theta, radius, length)?;
+    let c = spec.design_conditions();
+    Ok(match continue_slide(&t.profile, prefix, &c, &SlideOptions::default())? {
+        Some(Continued::Done(s)) if s.end == SlideEnd::ReachedEnd => {
+            let run = LipRun { speed_m_s: s.end_speed_m_s(), slides: vec![s], left_snow: None };
+            Some((t, Some(run)))
+        }
+        Some(Continued::Stopped) => Some((t, None)),
+        _ => None,
+    })
 }
 
 /// The approach length whose start stands `start_height_m` above the lip
@@ -375,4 +437,45 @@ pub fn approach_length_for_start_height_m(spec: &JumpSpec, start_height_m: f64) 
         });
     }
     brent(f, lo, hi, flo, fhi, APPROACH_LENGTH_TOL_M)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The takeoff-length search continues one shared slide over the
+    /// approach and transition onto each ramp: the run to the lip must be
+    /// the whole slide's, to the bit (the design's printed numbers depend on
+    /// it), and the shortcut must be taken for the ramps the search tries.
+    #[test]
+    fn continued_ramp_runs_are_the_whole_slides_to_the_bit() {
+        for spec in [
+            JumpSpec::default(),
+            JumpSpec { approach_length_m: 40.0, efh_m: 0.5, ..JumpSpec::default() },
+            JumpSpec { parent: Parent::Slope { pitch_rad: 10f64.to_radians() }, ..JumpSpec::default() },
+        ] {
+            let theta = spec.takeoff_angle_rad;
+            let mut radius = first_radius_m(&spec);
+            let (_, run0) = settle_transition(&spec, theta, 0.0, &mut radius).unwrap();
+            let hi = TAKEOFF_TIME_S * run0.speed_m_s;
+            let prefix = approach_prefix(&spec, theta, radius, hi).expect("a shared approach slide");
+            let mut continued = 0;
+            for l in [1e-6, 0.01, 0.3, 1.0, 2.5, 0.9 * hi, hi] {
+                // The integrator's last step over the transition looks up to about 1 m
+                // onto the ramp: shorter ramps slide whole; the ramps near the answer
+                // (0.3 s × the lip speed, a little under `hi`) must not.
+                let Some((t, run)) = ramp_run(&spec, theta, radius, l, &prefix).unwrap() else {
+                    assert!(l < 0.5 * hi, "no shortcut for L = {l} m (hi = {hi} m)");
+                    continue;
+                };
+                continued += 1;
+                let run = run.expect("the rider reaches the lip");
+                let (whole_t, whole) = settle_transition(&spec, theta, l, &mut radius.clone()).unwrap();
+                assert_eq!(t.lip, whole_t.lip, "lip at L = {l} m");
+                assert_eq!(run.speed_m_s.to_bits(), whole.speed_m_s.to_bits(), "lip speed at L = {l} m");
+                assert_eq!(run.slides, whole.slides, "the slide at L = {l} m");
+            }
+            assert!(continued >= 3, "the shortcut was taken for only {continued} of 7 ramps");
+        }
+    }
 }

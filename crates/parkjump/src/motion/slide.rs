@@ -221,27 +221,76 @@ fn tangential_accel(c: &Conditions, sin_a: f64, cos_a: f64, kappa: f64, v: f64) 
 }
 
 enum Outcome {
-    Done(Slide),
-    Stopped { x_m: f64, s_m: f64 },
+    /// Reached the last knot on the snow.
+    Reached(SlidePrefix),
+    LeftSnow(Slide),
+    Stopped {
+        x_m: f64,
+        s_m: f64,
+    },
 }
 
-fn run(p: &impl Profile, x0: f64, v0: f64, c: &Conditions, opts: &SlideOptions) -> Result<Outcome> {
+/// A slide stopped at a joint of the profile it ran on, to be continued
+/// ([`continue_slide`]) on profiles that differ from that one only after
+/// it: a takeoff ramp of another length after the same approach and
+/// transition. The continued slide is the one a whole [`slide`] on the
+/// other profile gives, to the bit, provided the other profile agrees with
+/// the first wherever this part of the slide evaluated it.
+#[derive(Debug, Clone)]
+pub(crate) struct SlidePrefix {
+    t_s: f64,
+    /// x, v, s at the joint.
+    state: [f64; 3],
+    steps: Vec<DenseStep<3>>,
+    /// Largest x at which the profile was evaluated (the integrator's
+    /// stages overshoot the joint), m.
+    max_x_evaluated_m: f64,
+}
+
+impl SlidePrefix {
+    fn into_slide(self, p: &impl Profile, c: &Conditions) -> Slide {
+        let [x, v, s] = self.state;
+        let last = sample(p, c, self.t_s, x, v, s);
+        Slide { steps: self.steps, end: SlideEnd::ReachedEnd, last, conditions: *c }
+    }
+}
+
+/// The knots a slide from `x0` integrates between: the start, the profile's
+/// joints after it, the end.
+fn knots(p: &impl Profile, x0: f64) -> Vec<f64> {
     let x_end = p.x_end_m();
     let mut knots: Vec<f64> = vec![x0];
     knots.extend(p.breakpoints_m().into_iter().filter(|&b| b > x0 + KNOT_MARGIN_M && b < x_end - KNOT_MARGIN_M));
     knots.push(x_end);
-    let mut steps: Vec<DenseStep<3>> = Vec::with_capacity(64);
-    let (mut t, mut state) = (0.0, [x0, v0, 0.0]);
+    knots
+}
+
+/// Integrates from `start` (t, and the state x, v, s at `knots[0]`) piece
+/// by piece to the last of `knots`, appending to `steps`.
+fn run(
+    p: &impl Profile,
+    start: (f64, [f64; 3]),
+    mut steps: Vec<DenseStep<3>>,
+    knots: &[f64],
+    c: &Conditions,
+    opts: &SlideOptions,
+) -> Result<Outcome> {
+    let max_x = std::cell::Cell::new(f64::NEG_INFINITY);
+    let eval = |x: f64| {
+        max_x.set(max_x.get().max(x));
+        p.eval(x)
+    };
+    let (mut t, mut state) = start;
     for w in knots.windows(2) {
         let b = w[1];
         let rhs = |_t: f64, y: &[f64; 3]| {
-            let sp = p.eval(y[0]);
+            let sp = eval(y[0]);
             let (sin_a, cos_a) = sin_cos_of_slope(sp.slope);
             let v = y[1];
             [v * cos_a, tangential_accel(c, sin_a, cos_a, sp.curvature_per_m, v), v]
         };
         let events = |_t: f64, y: &[f64; 3]| {
-            let sp = p.eval(y[0]);
+            let sp = eval(y[0]);
             let (sin_a, cos_a) = sin_cos_of_slope(sp.slope);
             [b - y[0], y[1], normal_per_mass(c, sin_a, cos_a, sp.curvature_per_m, y[1])]
         };
@@ -261,7 +310,7 @@ fn run(p: &impl Profile, x0: f64, v0: f64, c: &Conditions, opts: &SlideOptions) 
             Stop::Event { t: te, y, .. } => {
                 steps.retain(|s| s.t0 < te);
                 let last = sample(p, c, te, y[0], y[1], y[2]);
-                return Ok(Outcome::Done(Slide { steps, end: SlideEnd::LeftSnow, last, conditions: *c }));
+                return Ok(Outcome::LeftSnow(Slide { steps, end: SlideEnd::LeftSnow, last, conditions: *c }));
             }
             Stop::End { .. } => {
                 return Err(Error::NoSolution {
@@ -272,24 +321,73 @@ fn run(p: &impl Profile, x0: f64, v0: f64, c: &Conditions, opts: &SlideOptions) 
         }
         steps.retain(|s| s.t0 < t);
     }
-    let last = sample(p, c, t, state[0], state[1], state[2]);
-    Ok(Outcome::Done(Slide { steps, end: SlideEnd::ReachedEnd, last, conditions: *c }))
+    Ok(Outcome::Reached(SlidePrefix { t_s: t, state, steps, max_x_evaluated_m: max_x.get() }))
 }
 
-/// Slides from `start_x_m` at `start_speed_m_s` (0 = from rest) to the end of
-/// `profile`, or until the rider leaves the snow.
+/// Slides from rest or `start_speed_m_s` at `start_x_m` up to the last
+/// joint of `profile` (the start of its last piece) and stops there.
+/// `None` when the profile has no joint after the start, or the rider stops
+/// or leaves the snow before it (a whole [`slide`] says what happens then).
 ///
 /// # Errors
-/// Invalid conditions; [`Error::CannotStart`] from rest on too shallow a
-/// slope; [`Error::RiderStops`] with where and how much start speed was
-/// missing; time or step limits.
-pub fn slide(
+/// As [`slide`].
+pub(crate) fn slide_to_last_joint(
     profile: &impl Profile,
     start_x_m: f64,
     start_speed_m_s: f64,
     c: &Conditions,
     opts: &SlideOptions,
-) -> Result<Slide> {
+) -> Result<Option<SlidePrefix>> {
+    check_start(profile, start_x_m, start_speed_m_s, c)?;
+    let mut k = knots(profile, start_x_m);
+    k.pop();
+    if k.len() < 2 {
+        return Ok(None);
+    }
+    match run(profile, (0.0, [start_x_m, start_speed_m_s, 0.0]), Vec::with_capacity(64), &k, c, opts)? {
+        Outcome::Reached(p) => Ok(Some(p)),
+        _ => Ok(None),
+    }
+}
+
+/// How a [`continue_slide`] ended.
+pub(crate) enum Continued {
+    /// The whole slide, as [`slide`] on the profile would return it.
+    Done(Slide),
+    /// The rider stopped (where [`slide`] would return [`Error::RiderStops`]).
+    Stopped,
+}
+
+/// Continues `prefix` on `profile` from its joint to the end: the slide a
+/// whole [`slide`] on `profile` gives, bit for bit, when `profile` is the
+/// one the prefix ran on up to that joint (the caller's promise) and it is
+/// evaluated nowhere the prefix used an end-tangent extension. `None` when
+/// that cannot be promised (the prefix evaluated past the end of `profile`,
+/// or the joint is not before its end): slide the whole profile instead.
+///
+/// # Errors
+/// As [`slide`], except that a stop is [`Continued::Stopped`].
+pub(crate) fn continue_slide(
+    profile: &impl Profile,
+    prefix: &SlidePrefix,
+    c: &Conditions,
+    opts: &SlideOptions,
+) -> Result<Option<Continued>> {
+    let end = profile.x_end_m();
+    if prefix.max_x_evaluated_m > end || prefix.state[0] >= end - KNOT_MARGIN_M {
+        return Ok(None);
+    }
+    let k = knots(profile, prefix.state[0]);
+    match run(profile, (prefix.t_s, prefix.state), prefix.steps.clone(), &k, c, opts)? {
+        Outcome::Reached(p) => Ok(Some(Continued::Done(p.into_slide(profile, c)))),
+        Outcome::LeftSnow(s) => Ok(Some(Continued::Done(s))),
+        Outcome::Stopped { .. } => Ok(Some(Continued::Stopped)),
+    }
+}
+
+/// The checks of a slide's start: valid conditions and start speed, a start
+/// on the profile, and (from rest) a slope steep enough to start on.
+fn check_start(profile: &impl Profile, start_x_m: f64, start_speed_m_s: f64, c: &Conditions) -> Result<()> {
     c.validate()?;
     within("start_speed_m_s", start_speed_m_s, 0.0, MAX_SPEED_M_S, " m/s")?;
     let (a, b) = (profile.x_start_m(), profile.x_end_m());
@@ -307,11 +405,33 @@ pub fn slide(
             });
         }
     }
-    match run(profile, start_x_m, start_speed_m_s, c, opts)? {
-        Outcome::Done(s) => Ok(s),
+    Ok(())
+}
+
+/// Slides from `start_x_m` at `start_speed_m_s` (0 = from rest) to the end of
+/// `profile`, or until the rider leaves the snow.
+///
+/// # Errors
+/// Invalid conditions; [`Error::CannotStart`] from rest on too shallow a
+/// slope; [`Error::RiderStops`] with where and how much start speed was
+/// missing; time or step limits.
+pub fn slide(
+    profile: &impl Profile,
+    start_x_m: f64,
+    start_speed_m_s: f64,
+    c: &Conditions,
+    opts: &SlideOptions,
+) -> Result<Slide> {
+    check_start(profile, start_x_m, start_speed_m_s, c)?;
+    let b = profile.x_end_m();
+    let k = knots(profile, start_x_m);
+    let whole = |v: f64| run(profile, (0.0, [start_x_m, v, 0.0]), Vec::with_capacity(64), &k, c, opts);
+    match whole(start_speed_m_s)? {
+        Outcome::Reached(p) => Ok(p.into_slide(profile, c)),
+        Outcome::LeftSnow(s) => Ok(s),
         Outcome::Stopped { x_m, s_m } => {
             // Bisect on the start speed (see START_SPEED_BISECTIONS).
-            let reaches = |v: f64| matches!(run(profile, start_x_m, v, c, opts), Ok(Outcome::Done(_)));
+            let reaches = |v: f64| !matches!(whole(v), Ok(Outcome::Stopped { .. }) | Err(_));
             let (mut lo, mut hi) = (start_speed_m_s, (start_speed_m_s * 2.0).max(1.0));
             while !reaches(hi) && hi < MAX_SPEED_M_S {
                 lo = hi;
@@ -436,6 +556,29 @@ mod tests {
             let e = 0.5 * smp.speed_m_s.powi(2) + 9.81 * smp.y_m;
             assert!(e.abs() <= 1e-8 * 9.81 * 20.0, "energy drift {e} at x={}", smp.x_m);
         }
+    }
+
+    #[test]
+    fn a_slide_continued_from_a_joint_is_the_whole_slide() {
+        // Slid to the ramp of a 6 m takeoff, continued onto 4 m and 5 m ramps:
+        // the same slide, to the bit, as sliding the shorter takeoffs whole.
+        let geo = |takeoff_length_m| StandardTakeoff {
+            approach_pitch_rad: deg(15.0),
+            approach_length_m: 60.0,
+            radius_m: 15.0,
+            takeoff_angle_rad: deg(20.0),
+            takeoff_length_m,
+        };
+        let (c, o) = (Conditions::default(), SlideOptions::default());
+        let prefix = slide_to_last_joint(&geo(6.0).profile().unwrap(), 0.0, 0.0, &c, &o).unwrap().unwrap();
+        assert_eq!(prefix.state[0], geo(6.0).transition_x_range_m().1);
+        for l in [4.0, 5.0] {
+            let p = geo(l).profile().unwrap();
+            let Some(Continued::Done(s)) = continue_slide(&p, &prefix, &c, &o).unwrap() else { panic!("continued") };
+            assert_eq!(s, slide(&p, 0.0, 0.0, &c, &o).unwrap(), "ramp {l} m");
+        }
+        // A ramp shorter than where the prefix's last step looked is not continued.
+        assert!(continue_slide(&geo(0.01).profile().unwrap(), &prefix, &c, &o).unwrap().is_none());
     }
 
     #[test]
