@@ -53,12 +53,40 @@ enum Piece {
     /// `line` when the snow is straight there ([`Profile::straight_between`]):
     /// the foot is then x + h sin α in closed form, which is where the Newton
     /// search stops after its second evaluation, so the same point to rounding.
-    Parallel { a: f64, b: f64, xa: f64, xb: f64, line: Option<Line> },
+    Parallel { a: f64, b: f64, xa: f64, xb: f64, line: Option<Straight> },
     /// Arc of radius h round a convex corner at snow point (cx, cy).
     Corner { cx: f64, cy: f64, xa: f64, xb: f64 },
     /// The takeoff ramp through the lip (0, 0) at slope `slope`, offset by h,
-    /// for x up to `xb` (where the mass centre leaves).
-    Ramp { slope: f64, xb: f64 },
+    /// for x up to `xb` (where the mass centre leaves): y = h / cos α + x tan α
+    /// (`lift_m` = h / cos α), foot x + h sin α (`foot_shift_m`).
+    Ramp { slope: f64, xb: f64, lift_m: f64, foot_shift_m: f64 },
+}
+
+/// A straight snow piece and its offset's constants, computed once: a flight
+/// asks for the offset surface at every integration stage and event
+/// iteration (10⁶ envelope flights ask about 10⁷ times), and these are the
+/// same expressions, so the same bits, as the per-call formulas of a curved
+/// piece.
+#[derive(Debug, Clone, Copy)]
+struct Straight {
+    line: Line,
+    /// h sin α: the foot lies this far downhill of the mass centre's x, m.
+    foot_shift_m: f64,
+    /// h cos α: the mass centre lies this far above the foot, m.
+    rise_m: f64,
+}
+
+impl Straight {
+    fn new(line: Line, h: f64) -> Self {
+        let c = 1.0 / (1.0 + line.slope * line.slope).sqrt();
+        Self { line, foot_shift_m: h * slope_sin(line.slope), rise_m: h * c }
+    }
+}
+
+/// The ramp piece of slope `slope` up to `xb` (see [`Piece::Ramp`]).
+fn ramp(h: f64, slope: f64, xb: f64) -> Piece {
+    let c = 1.0 / (1.0 + slope * slope).sqrt();
+    Piece::Ramp { slope, xb, lift_m: h / c, foot_shift_m: h * slope * c }
 }
 
 /// The surface the rider's mass centre meets: `base` offset by `height_m`
@@ -110,7 +138,7 @@ impl<P: Profile> OffsetProfile<P> {
             // Feet past the surface's ends follow its end tangents; at a joint, stay on this piece.
             let foot_a = if first { f64::NEG_INFINITY } else { a + SIDE_M };
             let foot_b = if last { f64::INFINITY } else { b - SIDE_M };
-            let line = base.straight_between(foot_a, foot_b);
+            let line = base.straight_between(foot_a, foot_b).map(|l| Straight::new(l, h));
             pieces.push(Piece::Parallel { a: foot_a, b: foot_b, xa, xb, line });
         }
         Ok(Self { base, height_m, pieces })
@@ -138,7 +166,7 @@ impl<P: Profile> OffsetProfile<P> {
         let starts_at_lip = x0.abs() < AT_LIP_TOL_M && o.base.height_m(x0).abs() < AT_LIP_TOL_M;
         let arc_end = if starts_at_lip { -h * slope_sin(s0) } else { h };
         let (leave_x, _) = mass_centre_at_lip_m(h, takeoff_angle_rad);
-        o.pieces.push(Piece::Ramp { slope: takeoff_angle_rad.tan(), xb: leave_x });
+        o.pieces.push(ramp(h, takeoff_angle_rad.tan(), leave_x));
         o.pieces.push(Piece::Corner { cx: 0.0, cy: 0.0, xa: leave_x, xb: arc_end });
         Ok(o)
     }
@@ -183,14 +211,14 @@ impl<P: Profile> OffsetProfile<P> {
         let mut best: Option<(SurfacePoint, f64)> = None;
         for piece in &self.pieces {
             let cand = match *piece {
-                Piece::Parallel { a, b, xa, xb, line } if x >= xa && x <= xb => {
-                    let (f, p) = match line {
-                        Some(l) => {
-                            let f = (x + h * slope_sin(l.slope)).clamp(a, b);
-                            (f, SurfacePoint { y_m: l.y0 + l.slope * (f - l.x0), slope: l.slope, curvature_per_m: 0.0 })
-                        }
-                        None => self.foot(a, b, x),
-                    };
+                Piece::Parallel { a, b, xa, xb, line: Some(st) } if x >= xa && x <= xb => {
+                    // The curved case's arithmetic with κ = 0 and its constants precomputed.
+                    let (l, f) = (st.line, (x + st.foot_shift_m).clamp(a, b));
+                    let y_m = l.y0 + l.slope * (f - l.x0) + st.rise_m;
+                    (SurfacePoint { y_m, slope: l.slope, curvature_per_m: 0.0 }, f)
+                }
+                Piece::Parallel { a, b, xa, xb, line: None } if x >= xa && x <= xb => {
+                    let (f, p) = self.foot(a, b, x);
                     let k = p.curvature_per_m;
                     let c = 1.0 / (1.0 + p.slope * p.slope).sqrt();
                     let point = SurfacePoint {
@@ -205,9 +233,8 @@ impl<P: Profile> OffsetProfile<P> {
                     let r = (h * h - d * d).max(0.0).sqrt().max(MIN_ARC_HEIGHT_M);
                     (SurfacePoint { y_m: cy + r, slope: -d / r, curvature_per_m: -1.0 / h }, cx)
                 }
-                Piece::Ramp { slope, xb } if x <= xb => {
-                    let c = 1.0 / (1.0 + slope * slope).sqrt();
-                    (SurfacePoint { y_m: h / c + slope * x, slope, curvature_per_m: 0.0 }, x + h * slope * c)
+                Piece::Ramp { slope, xb, lift_m, foot_shift_m } if x <= xb => {
+                    (SurfacePoint { y_m: lift_m + slope * x, slope, curvature_per_m: 0.0 }, x + foot_shift_m)
                 }
                 _ => continue,
             };
