@@ -1441,6 +1441,19 @@ fn design_for_envelope_passes_its_own_envelope_or_names_what_binds() {
     }
     assert_eq!(f(&v["envelope"], "pass_fraction"), 1.0);
     assert!(!v["alternatives"].as_array().unwrap().is_empty());
+    // A choice on the edge of the searched grid says that the grid limits it, in
+    // `search.at_search_edges` and as a warning each (the default grid's shorter
+    // start, three quarters of the approach, is the cheapest here).
+    let edges = v["search"]["at_search_edges"].as_array().unwrap();
+    let warnings: Vec<&str> = v["warnings"].as_array().unwrap().iter().filter_map(Value::as_str).collect();
+    assert!(edges.iter().any(|e| e["variable"] == "approach_length_m" && e["lowest"] == true), "{edges:?}");
+    for e in edges {
+        let name = e["variable"].as_str().unwrap();
+        assert!(
+            warnings.iter().any(|w| w.contains(name) && w.contains("the search box limits")),
+            "no warning for {name}: {warnings:?}"
+        );
+    }
     // Re-run the chosen design's envelope through `envelope design`: it passes.
     let takeoff = format!("{}", f(&v, "takeoff_deg"));
     let efh = format!("{}", f(&v, "efh_m"));

@@ -818,6 +818,9 @@ pub fn run_for_envelope(
         (SearchOutcome::NothingPasses(b), _) => bail!("{}", b.message),
         (SearchOutcome::Chosen, None) => bail!("the design search chose nothing"),
     };
+    for e in &s.at_search_edges {
+        run.warn(e.to_string());
+    }
     if json {
         let mut v = design_json(&chosen.spec, &chosen.design)?;
         v["envelope"] = envelope_json(&chosen.envelope, &space)?;
@@ -828,6 +831,7 @@ pub fn run_for_envelope(
             "snow_budget_m3": snow_budget_m3,
             "computed_in_s": secs,
             "margins": chosen.margins,
+            "at_search_edges": s.at_search_edges,
         });
         run.print_json(v);
         return Ok(());

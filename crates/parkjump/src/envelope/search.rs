@@ -145,6 +145,78 @@ pub struct DesignSearch {
     pub tried: usize,
     /// Designs that could be built (within the space box).
     pub built: usize,
+    /// The design variables at which the chosen design sits on the edge of
+    /// the searched range (empty when nothing passes): a cheaper design may
+    /// lie beyond it, so the search box, not the criteria, limits the answer.
+    pub at_search_edges: Vec<SearchEdge>,
+}
+
+/// A design variable of the chosen design at the lowest or highest value
+/// searched, where more than one value was searched.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SearchEdge {
+    /// The variable, with its unit: `takeoff_deg`, `efh_m`, `design_pop_m_s`,
+    /// `transition_radius_m` or `approach_length_m`.
+    pub variable: &'static str,
+    /// The variable's unit (`deg`, `m`, `m_s`).
+    pub unit: &'static str,
+    /// The chosen design's value, in `unit`.
+    pub value: f64,
+    /// True at the lowest value searched, false at the highest.
+    pub lowest: bool,
+    /// The lowest and highest values searched, in `unit`.
+    pub searched: (f64, f64),
+}
+
+impl std::fmt::Display for SearchEdge {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (end, beyond) = if self.lowest { ("lowest", "lower") } else { ("highest", "higher") };
+        write!(
+            f,
+            "the chosen design's {} ({}) is the {end} value searched ({} to {}): the search box limits the \
+             answer, and a design with a {beyond} value may need less snow",
+            self.variable,
+            crate::ranges::readable(self.value),
+            crate::ranges::readable(self.searched.0),
+            crate::ranges::readable(self.searched.1),
+        )
+    }
+}
+
+/// Where `chosen` sits on an edge of the values searched in `specs`, per
+/// design variable. Not an edge: a variable searched at one value only; the
+/// full approach when no longer one was searched (the spec's approach is the
+/// top of the site, not of a search box); the design pop when the options
+/// left it to the space (0 and the space's top pop, the only meaningful
+/// values).
+fn search_edges(specs: &[JumpSpec], chosen: &JumpSpec, o: &SearchOptions, spec: &JumpSpec) -> Vec<SearchEdge> {
+    /// A design variable: its name, its unit, and its value in a spec.
+    type Variable = (&'static str, &'static str, fn(&JumpSpec) -> f64);
+    let variables: [Variable; 5] = [
+        ("takeoff_deg", "deg", |s| s.takeoff_angle_rad.to_degrees()),
+        ("efh_m", "m", |s| s.efh_m),
+        ("design_pop_m_s", "m_s", |s| s.design_pop_m_s),
+        ("transition_radius_m", "m", |s| match s.transition {
+            TransitionSpec::Circular { radius_m } => radius_m,
+            _ => f64::NAN,
+        }),
+        ("approach_length_m", "m", |s| s.approach_length_m),
+    ];
+    let mut out = Vec::new();
+    for (variable, unit, value) in variables {
+        if variable == "design_pop_m_s" && o.design_pops_m_s.is_empty() {
+            continue;
+        }
+        let (lo, hi) =
+            specs.iter().map(value).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+        let v = value(chosen);
+        let site_top = variable == "approach_length_m" && hi <= spec.approach_length_m;
+        let lowest = v == lo;
+        if lo < hi && (lowest || (v == hi && !site_top)) {
+            out.push(SearchEdge { variable, unit, value: v, lowest, searched: (lo, hi) });
+        }
+    }
+    out
 }
 
 fn candidates(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<Vec<JumpSpec>> {
@@ -304,6 +376,7 @@ pub fn design_for_envelope(
             alternatives: pareto(&passing),
             tried,
             built,
+            at_search_edges: search_edges(&specs, &best.spec, options, spec),
         });
     }
     let binding = match cheapest(all.iter().filter(|c| c.passes())) {
@@ -324,6 +397,7 @@ pub fn design_for_envelope(
         alternatives: Vec::new(),
         tried,
         built,
+        at_search_edges: Vec::new(),
     })
 }
 
@@ -479,6 +553,48 @@ mod tests {
         assert!(!s.alternatives.is_empty());
         assert!(s.alternatives.iter().all(|a| a.snow_volume_m3 >= c.snow_volume_m3 && a.pass_fraction == 1.0));
         assert_eq!(s.tried, 2 * 2 * 2 * 2);
+        // Two values searched for the angle, the EFH and the radius: the choice is on an
+        // edge of each; one approach, and the pops left to the space: no edge there.
+        let mut edges: Vec<&str> = s.at_search_edges.iter().map(|e| e.variable).collect();
+        edges.sort_unstable();
+        assert_eq!(edges, ["efh_m", "takeoff_deg", "transition_radius_m"], "{:?}", s.at_search_edges);
+    }
+
+    #[test]
+    fn edges_of_the_searched_grid_are_named_where_the_box_limits_the_choice() {
+        let base = JumpSpec::default();
+        let at = |deg: f64, h: f64, fraction: f64| JumpSpec {
+            takeoff_angle_rad: deg.to_radians(),
+            efh_m: h,
+            approach_length_m: base.approach_length_m * fraction,
+            ..base.clone()
+        };
+        let mut specs = Vec::new();
+        for deg in [10.0, 20.0, 30.0] {
+            for f in [0.5, 1.0] {
+                specs.push(at(deg, 1.0, f));
+            }
+        }
+        let o = SearchOptions::default();
+        let edges = |chosen: &JumpSpec, specs: &[JumpSpec]| search_edges(specs, chosen, &o, &base);
+        // Inside the angle range, on the site's full approach: nothing limits the choice.
+        assert!(edges(&at(20.0, 1.0, 1.0), &specs).is_empty());
+        // The lowest angle and the shorter start are edges, with the range searched.
+        let e = edges(&at(10.0, 1.0, 0.5), &specs);
+        assert_eq!(e.len(), 2, "{e:?}");
+        assert_eq!((e[0].variable, e[0].lowest), ("takeoff_deg", true));
+        assert!((e[0].value - 10.0).abs() < 1e-12 && (e[0].searched.1 - 30.0).abs() < 1e-12, "{e:?}");
+        assert_eq!((e[1].variable, e[1].lowest, e[1].value), ("approach_length_m", true, 50.0));
+        let text = e[0].to_string();
+        assert!(text.contains("takeoff_deg") && text.contains("lowest") && text.contains("limits"), "{text}");
+        // The highest angle is an edge; an approach longer than the spec's is a searched
+        // edge too (the site's top is the spec's approach, not a longer one).
+        specs.push(at(30.0, 1.0, 1.5));
+        let e = edges(&at(30.0, 1.0, 1.5), &specs);
+        assert_eq!(
+            e.iter().map(|e| (e.variable, e.lowest)).collect::<Vec<_>>(),
+            [("takeoff_deg", false), ("approach_length_m", false)]
+        );
     }
 
     #[test]
