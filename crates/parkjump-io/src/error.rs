@@ -61,6 +61,20 @@ pub enum ReadError {
         /// The cell's text, trimmed.
         text: String,
     },
+    /// A cell holds a number larger in magnitude than
+    /// [`crate::MAX_SURVEY_VALUE`]: no survey spans that (a wrong file or
+    /// column), and the spans computed from it would overflow.
+    #[error("row {row}, column {column}: '{text}' is beyond ±{limit:e}, larger than any survey; is this the right file and column?")]
+    TooFar {
+        /// 1-based row (line in a text file, row in a spreadsheet).
+        row: usize,
+        /// 1-based column (A = 1 in a spreadsheet).
+        column: usize,
+        /// The cell's text, trimmed.
+        text: String,
+        /// The limit, in the file's own unit.
+        limit: f64,
+    },
     /// One of the two used cells of a data row is empty while the other is not.
     #[error("row {row}, column {column} is empty; every data row needs two values")]
     EmptyCell {

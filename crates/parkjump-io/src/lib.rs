@@ -45,6 +45,12 @@ pub fn read_file(path: &Path, layout: Layout, units: Units) -> Result<Rows, Read
 /// while refusing a runaway one before it is read into memory.
 pub const MAX_INPUT_BYTES: u64 = 200_000_000;
 
+/// Largest magnitude of a survey value (a coordinate, distance or angle), in
+/// the file's own unit: 10⁸ is 100 000 km, beyond any easting or northing
+/// (UTM northings stay under 10⁷ m), so a larger value is a wrong file or
+/// column, and spans of 10³⁰⁸ would overflow every row count and integration.
+pub const MAX_SURVEY_VALUE: f64 = 1e8;
+
 /// Reads a whole input file, refusing what is not a regular file (checked
 /// without opening it, so a FIFO with no writer cannot block) and anything
 /// larger than [`MAX_INPUT_BYTES`] (checked before reading, and again while

@@ -35,15 +35,30 @@ pub(crate) enum Cell {
     Invalid(String),
 }
 
+/// Longest cell text quoted back in an error message, characters: enough to
+/// recognise any real cell (a date, `#DIV/0!`, a mistyped number).
+const QUOTED_CELL_CHARS: usize = 40;
+
 impl Cell {
     fn is_empty(&self) -> bool {
         matches!(self, Cell::Text(t) if t.is_empty())
     }
 
+    /// The cell as quoted back in an error: at most [`QUOTED_CELL_CHARS`]
+    /// characters (a file that is not a survey can hold a 5 MB "cell", which
+    /// would otherwise be echoed whole), control characters shown as U+FFFD.
     fn display(&self) -> String {
-        match self {
+        let full = match self {
             Cell::Number(v) => v.to_string(),
             Cell::Text(t) | Cell::Invalid(t) => t.clone(),
+        };
+        let n = full.chars().count();
+        let shown: String =
+            full.chars().take(QUOTED_CELL_CHARS).map(|c| if c.is_control() { '\u{FFFD}' } else { c }).collect();
+        if n > QUOTED_CELL_CHARS {
+            format!("{shown}… ({n} characters)")
+        } else {
+            shown
         }
     }
 }
@@ -94,6 +109,9 @@ fn number(cell: &Cell, row: usize, column: usize, decimal_comma: bool) -> Result
         Cell::Invalid(_) => None,
     };
     match value {
+        Some(v) if v.is_finite() && v.abs() > crate::MAX_SURVEY_VALUE => {
+            Err(ReadError::TooFar { row, column, text: cell.display(), limit: crate::MAX_SURVEY_VALUE })
+        }
         Some(v) if v.is_finite() => Ok(v),
         Some(_) => Err(ReadError::NotFinite { row, column, text: cell.display() }),
         None => Err(ReadError::NotANumber { row, column, text: cell.display() }),
@@ -180,6 +198,24 @@ mod tests {
         assert_eq!(parse_number("1,2,5", true), None);
         assert_eq!(parse_number("abc", true), None);
         assert!(parse_number("NaN", false).is_some_and(f64::is_nan));
+    }
+
+    #[test]
+    fn a_huge_cell_is_quoted_short_and_a_huge_value_refused() {
+        let long = "1".repeat(5_000_000) + "x";
+        let records = vec![Record { row: 2, first_column: 1, cells: vec![text(&long), text("2")] }];
+        let err = rows_from_records(records, Layout::Xy, Units::Metres, false).unwrap_err().to_string();
+        assert!(err.len() < 120 && err.contains("(5000001 characters)"), "{err}");
+        let records = vec![
+            Record { row: 1, first_column: 1, cells: vec![text("0"), text("0")] },
+            Record { row: 2, first_column: 1, cells: vec![text("1e308"), text("-1")] },
+        ];
+        let err = rows_from_records(records, Layout::Xy, Units::Metres, false).unwrap_err();
+        assert!(matches!(err, ReadError::TooFar { row: 2, column: 1, .. }), "{err:?}");
+        assert!(!err.to_string().contains("inf"), "{err}");
+        let bell = vec![Record { row: 3, first_column: 1, cells: vec![text("a\u{7}b"), text("2")] }];
+        let err = rows_from_records(bell, Layout::Xy, Units::Metres, false).unwrap_err().to_string();
+        assert!(!err.contains('\u{7}'), "{err}");
     }
 
     #[test]

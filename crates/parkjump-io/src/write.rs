@@ -104,12 +104,15 @@ pub enum WriteError {
         path: PathBuf,
     },
     /// The operating system refused.
-    #[error("cannot write '{}': {source}", path.display())]
+    // Not a `source` field: the message already holds the OS's words, and
+    // a source would print them twice after `{:#}` ("…: No such file or
+    // directory (os error 2): No such file or directory (os error 2)").
+    #[error("cannot write '{}': {error}", path.display())]
     Io {
         /// The output path, as given.
         path: PathBuf,
         /// What the operating system said.
-        source: io::Error,
+        error: io::Error,
     },
 }
 
@@ -237,7 +240,7 @@ impl OutputSet {
             _ => PathBuf::from("."),
         };
         let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "output".into());
-        let io_err = |source| WriteError::Io { path: target.to_path_buf(), source };
+        let io_err = |error| WriteError::Io { path: target.to_path_buf(), error };
         loop {
             let n = TEMP_COUNTER.fetch_add(1, Ordering::Relaxed);
             let temp = dir.join(format!(".{name}.{}-{n}.parkjump-tmp", std::process::id()));
@@ -258,9 +261,7 @@ impl OutputSet {
     /// As [`OutputSet::create`], or a failed write.
     pub fn write(&mut self, target: &Path, bytes: &[u8]) -> Result<(), WriteError> {
         let mut w = self.create(target)?;
-        w.write_all(bytes)
-            .and_then(|_| w.flush())
-            .map_err(|source| WriteError::Io { path: target.to_path_buf(), source })
+        w.write_all(bytes).and_then(|_| w.flush()).map_err(|error| WriteError::Io { path: target.to_path_buf(), error })
     }
 
     /// The targets staged so far, in order.
@@ -290,11 +291,11 @@ impl OutputSet {
         }
         let mut done = Vec::new();
         for (i, s) in staged.iter().enumerate() {
-            if let Err(source) = std::fs::rename(&s.temp, &s.target) {
+            if let Err(error) = std::fs::rename(&s.temp, &s.target) {
                 for s in &staged[i..] {
                     let _ = std::fs::remove_file(&s.temp);
                 }
-                return Err(WriteError::Io { path: s.target.clone(), source });
+                return Err(WriteError::Io { path: s.target.clone(), error });
             }
             done.push(s.target.clone());
         }
