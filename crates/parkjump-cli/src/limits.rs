@@ -133,7 +133,24 @@ fn parser(range: Range) -> ValueParser {
 /// The flags (by id) and positionals that name a file the command reads.
 pub const INPUT_FILES: &[&str] = &["file", "profile", "terrain", "spec", "landing_profile"];
 
+/// The flags (by id) that name a file the command writes: their values are
+/// never taken for a hyphen-led number.
+const OUTPUT_FILES: &[&str] = &["csv", "svg", "build_sheet", "out"];
+
 fn with_range(a: Arg, command: &str) -> Arg {
+    // A value such as `-inf`, `-1:0.5,3:0.5` or `-2.6,1.2` belongs to its flag
+    // (which then names it in its own error), not to clap as an unknown
+    // short flag (issue 8.1).
+    let id = a.get_id().as_str();
+    let a = if !a.is_positional()
+        && a.get_action().takes_values()
+        && !OUTPUT_FILES.contains(&id)
+        && !INPUT_FILES.contains(&id)
+    {
+        a.allow_hyphen_values(true)
+    } else {
+        a
+    };
     if INPUT_FILES.contains(&a.get_id().as_str()) {
         let help = a.get_help().map(|h| h.to_string()).unwrap_or_default();
         return a.help(format!(
@@ -161,7 +178,10 @@ pub fn apply(cli: Command) -> Command {
 /// tabletop`), ranged as flags of the top-level command `command`.
 fn apply_nested(sc: Command, command: &str) -> Command {
     let names: Vec<String> = sc.get_subcommands().map(|c| c.get_name().to_string()).collect();
-    let mut sc = sc.mut_args(|a| with_range(a, command));
+    // `--friction -0.1` must reach the flag's own range message, not clap's
+    // "unexpected argument '-0'" (issue 8.1): clap does not pass this setting
+    // from the top-level command on to its subcommands.
+    let mut sc = sc.allow_negative_numbers(true).mut_args(|a| with_range(a, command));
     for name in names {
         sc = sc.mut_subcommand(&name, |s| apply_nested(s, command));
     }

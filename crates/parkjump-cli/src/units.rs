@@ -245,8 +245,16 @@ fn number_at(c: &[char], i: usize) -> Option<usize> {
     if k == j {
         return None;
     }
-    if k + 1 < c.len() && c[k] == '.' && c[k + 1].is_ascii_digit() {
-        return Some(digits(k + 1));
+    let k = if k + 1 < c.len() && c[k] == '.' && c[k + 1].is_ascii_digit() { digits(k + 1) } else { k };
+    // An exponent (`1e-308 m`, as `ranges::readable` writes a tiny value):
+    // part of the number, so that it is scaled whole.
+    if k < c.len() && matches!(c[k], 'e' | 'E') {
+        let sign = usize::from(k + 1 < c.len() && matches!(c[k + 1], '-' | '+'));
+        let start = k + 1 + sign;
+        let end = digits(start);
+        if end > start && (end >= c.len() || !c[end].is_alphanumeric()) {
+            return Some(end);
+        }
     }
     Some(k)
 }
@@ -299,6 +307,9 @@ pub fn scale_number(text: &str, factor: f64) -> String {
     let Ok(v) = t.parse::<f64>() else { return text.into() };
     if factor == 1.0 {
         return text.into();
+    }
+    if t.contains(['e', 'E']) {
+        return parkjump::ranges::readable(v * factor);
     }
     let decimals = t.split_once('.').map_or(1, |(_, d)| d.len());
     let r = format!("{:.decimals$}", v * factor);
@@ -412,6 +423,9 @@ mod tests {
         assert_eq!(FT.text("an integer 4 m"), "an integer 13.1 ft");
         assert_eq!(FT.text("snow 3.048 m² per m of width, 1 m³"), "snow 10.000 ft² per ft of width, 35.3 ft³");
         assert_eq!(FT.text("x = -0.001 m"), "x = -0.003 ft");
+        // A tiny or huge value written with an exponent is scaled whole.
+        assert_eq!(FT.text("lip 1e-308 m above"), "lip 3.28084e-308 ft above");
+        assert_eq!(FT.text("pop 3e5 m/s"), "pop 671081 mph");
     }
 
     #[test]

@@ -2158,3 +2158,129 @@ fn random_spec_files_exit_0_or_2_naming_the_key_and_file() {
         }
     }
 }
+
+/// Issue 8.1: a negative value after a space (`--friction -0.1`, `-inf`, a
+/// list starting with a minus) reaches the flag's own range message on every
+/// command, not clap's "unexpected argument '-0' found".
+#[test]
+fn negative_values_after_a_space_name_their_flag() {
+    fails(&["approach", "--slope-deg", "15", "--length-m", "40", "--friction", "-0.1"], "--friction");
+    fails(&["approach", "--slope-deg", "15", "--length-m", "40", "--cda-m2", "-2e-06"], "--cda-m2");
+    fails(&["fly", "--speed-m-s", "10", "--takeoff-deg", "20", "--mass-kg", "-inf"], "--mass-kg");
+    fails(&["design", "--start-height-m", "-inf"], "--start-height-m");
+    fails(&["tabletop", "--takeoff-deg", "20", "--sweep", "deck", "--values", "-1,2"], "--values");
+    let o = parkjump(&["fly", "--speed-m-s", "10", "--takeoff-deg", "20", "--pop-m-s", "-1", "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // Without --sweep, --values would be ignored: it is an error instead.
+    fails(&["tabletop", "--takeoff-deg", "20", "--values", "nan"], "--sweep");
+}
+
+/// Issue 8.1: tiny values inside their ranges print readably (no 300-digit
+/// expansions), in metres and in feet, and build a profile.
+#[test]
+fn tiny_values_print_readably() {
+    for args in [
+        &["tabletop", "--takeoff-deg", "20", "--lip-height-m", "1e-308"][..],
+        &["fly", "--speed-m-s", "10", "--takeoff-deg", "20", "--pop-m-s", "1e-308"],
+        &[
+            "takeoff",
+            "--approach-deg",
+            "15",
+            "--takeoff-deg",
+            "20",
+            "--radius-m",
+            "15",
+            "--approach-length-m",
+            "30",
+            "--takeoff-length-m",
+            "1e-308",
+        ],
+    ] {
+        for units in ["m", "ft"] {
+            let mut a = args.to_vec();
+            a.extend(["--units", units]);
+            let o = parkjump(&a);
+            let text = String::from_utf8_lossy(&o.stdout).to_string() + &String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(0), "{a:?}: {text}");
+            assert!(!text.contains("0000000000"), "{a:?}: {text}");
+            assert!(!text.contains("Line {"), "{a:?}: {text}");
+        }
+    }
+    fails(&["design", "--station-step", "1e-308"], "got 1e-308 m");
+}
+
+/// Issue 8: a file that is not a survey is quoted back short, and a value
+/// no survey can hold is refused before it overflows a row count.
+#[test]
+fn absurd_survey_cells_are_refused_readably() {
+    let long = temp_file("long-cell.csv", &format!("x_m,y_m\n{},2\n", "1".repeat(100_000)));
+    let o = parkjump(&["analyze", long.to_str().unwrap(), "--takeoff-deg", "20"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(err.len() < 200 && err.contains("100000 characters"), "{err}");
+    let huge = temp_file("huge-values.csv", "x_m,y_m\n0,0\n1e308,-1e308\n");
+    for args in [
+        &["analyze", huge.to_str().unwrap(), "--takeoff-deg", "20"][..],
+        &["approach", "--profile", huge.to_str().unwrap()],
+    ] {
+        let o = parkjump(args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains("row 3, column 1") && !err.contains("inf") && !err.contains("NaN"), "{args:?}: {err}");
+    }
+}
+
+/// Issue 8.4: `report design --spec s.toml --out s.toml` refuses to overwrite
+/// the spec, and the commands' own output flags, which the report does not
+/// write, are refused rather than silently ignored.
+#[test]
+fn report_refuses_its_inputs_and_unwritten_outputs() {
+    let spec = temp_file("report-spec.toml", "slope_deg = 15\n");
+    let s = spec.to_str().unwrap();
+    fails(&["report", "design", "--spec", s, "--out", s], "input file");
+    assert_eq!(std::fs::read_to_string(&spec).unwrap(), "slope_deg = 15\n");
+    let out = spec.with_file_name("report-unwritten.html");
+    let o = out.to_str().unwrap();
+    fails(&["report", "design", "--out", o, "--build-sheet", "b.csv"], "--build-sheet");
+    fails(&["report", "design", "--out", o, "--csv", "c.csv"], "--csv");
+    fails(
+        &[
+            "report",
+            "analyze",
+            "../../examples/survey-tabletop.csv",
+            "--takeoff-deg",
+            "20",
+            "--out",
+            o,
+            "--svg",
+            "s.svg",
+        ],
+        "--svg",
+    );
+    assert!(!out.exists());
+}
+
+/// Issue 8: spec-file type errors in the user's words, not Rust's (`f64`).
+#[test]
+fn spec_type_errors_name_no_rust_types() {
+    for (text, key) in [
+        ("slope_deg = \"15\"\n", "slope_deg"),
+        ("friction_range = 0.04\n", "friction_range"),
+        ("efh_m = [1]\n", "efh_m"),
+    ] {
+        let p = temp_file("typed-spec.toml", text);
+        let o = parkjump(&["design", "--spec", p.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{text}: {err}");
+        assert!(err.contains(key) && !err.contains("f64") && !err.contains("sequence"), "{text}: {err}");
+    }
+}
+
+/// An output in a missing directory: the OS's reason once, not twice.
+#[test]
+fn unwritable_output_says_why_once() {
+    let o = parkjump(&["approach", "--slope-deg", "15", "--length-m", "40", "--csv", "/nonexistent-dir/a.csv"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.matches("No such file").count(), 1, "{err}");
+}

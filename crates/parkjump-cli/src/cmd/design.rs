@@ -5,7 +5,7 @@
 use crate::input::ProfileFormatArgs;
 use crate::output::{KeyValues, Run, Table};
 use crate::rider::RiderArgs;
-use anyhow::{bail, Context};
+use anyhow::bail;
 use clap::Args;
 use parkjump::criteria::{self, Criterion};
 use parkjump::design::compare::{compare_with_tabletop, TabletopSpec};
@@ -254,16 +254,39 @@ pub fn design_inputs(args: &DesignInputs, spec_file: Option<&Path>) -> anyhow::R
 /// A spec file's design keys, and its rider keys (the rider flags' names:
 /// `friction = 0.06`, `cda_m2 = 0.3`, …), so that one file holds a whole design.
 fn parse_spec(text: &str, p: &Path) -> anyhow::Result<(DesignInputs, RiderArgs)> {
-    let mut design: toml::Table = toml::from_str(text).with_context(|| format!("in {}", p.display()))?;
+    let in_file = |e: &dyn std::fmt::Display| anyhow::anyhow!("in {}: {}", p.display(), plain_serde(&e.to_string()));
+    let mut design: toml::Table = toml::from_str(text).map_err(|e| in_file(&e))?;
     let mut rider = toml::Table::new();
     for key in RiderArgs::SPEC_KEYS {
         if let Some(v) = design.remove(*key) {
             rider.insert((*key).to_string(), v);
         }
     }
-    let design: DesignInputs = toml::Value::Table(design).try_into().with_context(|| format!("in {}", p.display()))?;
-    let rider: RiderArgs = toml::Value::Table(rider).try_into().with_context(|| format!("in {}", p.display()))?;
+    let design: DesignInputs = toml::Value::Table(design).try_into().map_err(|e| in_file(&e))?;
+    let rider: RiderArgs = toml::Value::Table(rider).try_into().map_err(|e| in_file(&e))?;
     Ok((design, rider))
+}
+
+/// A TOML/serde message in the user's words: "expected a number", not
+/// "expected f64" (issue 8: no Rust type names in messages).
+fn plain_serde(message: &str) -> String {
+    let mut m = message.to_string();
+    for (rust, plain) in [
+        ("expected f64", "expected a number"),
+        ("expected f32", "expected a number"),
+        ("expected u64", "expected a whole number"),
+        ("expected u32", "expected a whole number"),
+        ("expected usize", "expected a whole number"),
+        ("expected i64", "expected a whole number"),
+        ("expected a sequence", "expected a list such as [0.04, 0.12]"),
+        ("invalid type: sequence", "invalid type: a list"),
+        ("invalid type: floating point", "invalid type: number"),
+        ("invalid type: integer", "invalid type: number"),
+        ("invalid type: map", "invalid type: a table"),
+    ] {
+        m = m.replace(rust, plain);
+    }
+    m
 }
 
 /// The rider flags over the spec file's rider keys (range-checked like the flags).
@@ -318,7 +341,8 @@ pub fn spec_from(
         let m = if ft { step * M_PER_FT } else { step };
         if !(0.05..=50.0).contains(&m) {
             bail!(
-                "--station-step must give 0.05 m to 50 m between stations, got {step} {}",
+                "--station-step must give 0.05 m to 50 m between stations, got {} {}",
+                parkjump::ranges::readable(step),
                 if ft { "ft" } else { "m" }
             );
         }
@@ -430,7 +454,10 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
             &if spec.design_pop_m_s == 0.0 {
                 "jump length at the design speed".to_string()
             } else {
-                format!("jump length at the design speed with pop {} m/s", spec.design_pop_m_s)
+                format!(
+                    "jump length at the design speed with pop {} m/s",
+                    parkjump::ranges::readable(spec.design_pop_m_s)
+                )
             },
             d.jump_length_m,
             2,
@@ -549,7 +576,7 @@ pub fn record_effective(
 }
 
 /// Registers the design's input files (terrain, spec) so no output overwrites them.
-fn register_inputs(inputs: &DesignInputs, spec: Option<&Path>, run: &mut Run) {
+pub(crate) fn register_inputs(inputs: &DesignInputs, spec: Option<&Path>, run: &mut Run) {
     if let Some(p) = spec {
         run.input_file(p);
     }

@@ -7,6 +7,7 @@ use anyhow::bail;
 use clap::Args;
 use parkjump::impact::energy_bound_height_m;
 use parkjump::motion::flight::{fly, FlightOptions, Launch};
+use parkjump::ranges::readable as num;
 use parkjump::surfaces::{Profile, Tabletop};
 use serde_json::json;
 use std::path::PathBuf;
@@ -143,14 +144,14 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
             parkjump::criteria::EfhClass::Over => "over",
         };
         let fig = Figure::new(
-            format!("Flight at {} m/s: EFH {efh:.2} m, {class} the 1.5 m criterion", a.speed_m_s),
+            format!("Flight at {} m/s: EFH {efh:.2} m, {class} the 1.5 m criterion", num(a.speed_m_s)),
             format!(
                 "takeoff {}°, pop {} m/s; {}; m = {} kg, C_dA = {} m², ρ = {:.3} kg/m³",
-                a.takeoff_deg,
-                a.pop_m_s,
+                num(a.takeoff_deg),
+                num(a.pop_m_s),
                 if f.is_closed_form() { "no drag" } else { "with drag" },
-                c.mass_kg,
-                c.cda_m2,
+                num(c.mass_kg),
+                num(c.cda_m2),
                 c.air_density_kg_m3
             ),
             vec![chart.with_equal_aspect()],
@@ -208,9 +209,9 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
         }
         println!(
             "Flight at {} m/s, takeoff {}°, pop {} m/s ({})\n{}",
-            a.speed_m_s,
-            a.takeoff_deg,
-            a.pop_m_s,
+            num(a.speed_m_s),
+            num(a.takeoff_deg),
+            num(a.pop_m_s),
             if f.is_closed_form() { "no drag: closed form" } else { "with drag" },
             kv.render()
         );

@@ -124,13 +124,35 @@ const ASSUMPTIONS: &[&str] = &[
     "Every number is in SI units inside; degrees and feet are conversions at the edges.",
 ];
 
+/// The report writes one file, `--out`: an output flag of the command it
+/// reports on would otherwise be accepted and silently not written (issue 8).
+fn refuse_other_outputs(flags: &[(&str, bool)], command: &str) -> anyhow::Result<()> {
+    if let Some((flag, _)) = flags.iter().find(|(_, given)| *given) {
+        anyhow::bail!(
+            "{flag}: `report {command}` writes only the report (--out; its figures and tables are inside it); \
+             run `parkjump {command} … {flag} FILE` for that file"
+        );
+    }
+    Ok(())
+}
+
 pub fn run(cmd: &ReportCommand, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let (report, out, json_out) = match cmd {
         ReportCommand::Analyze(a) => {
+            let r = &a.analyze.report;
+            refuse_other_outputs(&[("--csv", r.csv.is_some()), ("--svg", r.svg.is_some())], "analyze")?;
+            run.input_file(&a.analyze.file);
             run.check_outputs(&[a.out.out.as_deref()])?;
             (analyze_report(&a.analyze, rider, run)?, &a.out, a.analyze.report.json)
         }
         ReportCommand::Design(a) => {
+            let d = &a.design;
+            let others =
+                [("--csv", d.csv.is_some()), ("--svg", d.svg.is_some()), ("--build-sheet", d.build_sheet.is_some())];
+            refuse_other_outputs(&others, "design")?;
+            // The spec and terrain before --out is checked: `--spec s.toml --out s.toml` must not
+            // overwrite the spec (issue 8.4).
+            design::register_inputs(&d.inputs, d.spec.as_deref(), run);
             run.check_outputs(&[a.out.out.as_deref()])?;
             (design_report(&a.design, rider, run)?, &a.out, a.design.json)
         }

@@ -10,6 +10,7 @@ use anyhow::bail;
 use clap::{Args, ValueEnum};
 use parkjump::analysis::approach::{approach_study, ApproachOptions, ApproachStudy, ApproachStudySpec, LengthCrossing};
 use parkjump::analysis::tabletop::{analyze_tabletop, sweep_tabletop, TabletopParameter};
+use parkjump::ranges::readable as num;
 use parkjump::surfaces::StandardTakeoff;
 use serde_json::json;
 
@@ -45,7 +46,8 @@ pub struct TabletopCmdArgs {
     #[arg(long, value_enum, requires = "values")]
     pub sweep: Option<SweepParam>,
     /// Values for --sweep, comma separated (m or degrees)
-    #[arg(long, value_delimiter = ',', value_name = "LIST")]
+    // Without --sweep they would be ignored in silence (issue 8.1).
+    #[arg(long, value_delimiter = ',', value_name = "LIST", requires = "sweep")]
     pub values: Vec<f64>,
     /// Approach pitch θ_A, degrees: with --radius-m, adds the approach-length study of Sec. III.B
     #[arg(long, value_name = "DEG", requires = "radius_m")]
@@ -106,7 +108,10 @@ pub fn run(a: &TabletopCmdArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
     }
     let title = format!(
         "Tabletop: lip {} m above a {} m deck, {}° landing, {}° takeoff",
-        t.lip_height_m, t.deck_m, a.table.landing_deg, a.takeoff_deg
+        num(t.lip_height_m),
+        num(t.deck_m),
+        num(a.table.landing_deg),
+        num(a.takeoff_deg)
     );
     if a.report.json {
         return emit(

@@ -4,6 +4,7 @@ use crate::output::{KeyValues, Run};
 use crate::rider::RiderArgs;
 use clap::Args;
 use parkjump::motion::slide::{slide, SlideOptions};
+use parkjump::ranges::readable as num;
 use parkjump::surfaces::{Profile, StandardTakeoff};
 use serde_json::json;
 
@@ -117,7 +118,10 @@ pub fn run(a: &TakeoffArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
                 format!("Takeoff: peak radial acceleration {radial:.2} g, takeoff speed {v:.1} m/s"),
                 format!(
                     "approach {}° × {len} m; transition R = {} m; takeoff {}° × {} m",
-                    a.approach_deg, a.radius_m, a.takeoff_deg, a.takeoff_length_m
+                    num(a.approach_deg),
+                    num(a.radius_m),
+                    num(a.takeoff_deg),
+                    num(a.takeoff_length_m)
                 ),
                 vec![side, acc],
             )
@@ -151,10 +155,10 @@ pub fn run(a: &TakeoffArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
     } else {
         println!(
             "Takeoff: approach {}°, transition R = {} m, takeoff {}° × {} m\n{}",
-            a.approach_deg,
-            a.radius_m,
-            a.takeoff_deg,
-            a.takeoff_length_m,
+            num(a.approach_deg),
+            num(a.radius_m),
+            num(a.takeoff_deg),
+            num(a.takeoff_length_m),
             kv.render()
         );
     }

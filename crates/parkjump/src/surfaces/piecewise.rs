@@ -246,7 +246,13 @@ impl Piecewise {
             }
         }
         if let Some(s) = segments.iter().find(|s| s.x1().is_nan() || s.x1() <= s.x0()) {
-            return Err(Error::InvalidProfile { reason: format!("a segment has no length ({s:?})") });
+            return Err(Error::InvalidProfile {
+                reason: format!(
+                    "a part of it has no length (from x = {} m to x = {} m)",
+                    crate::ranges::readable(s.x0()),
+                    crate::ranges::readable(s.x1())
+                ),
+            });
         }
         Ok(Self { segments })
     }

@@ -6,6 +6,12 @@ use super::Profile;
 use super::{Piecewise, PiecewiseBuilder};
 use crate::error::{non_negative, positive, within, Error, Result};
 
+/// Shortest straight (approach or takeoff) built as its own segment, m: a
+/// shorter one (`--takeoff-length-m 1e-308`) has no length in floating point
+/// once added to the transition's end x, and is left out (the same 1e-9 m
+/// as the joins of a piecewise profile are matched to).
+const MIN_STRAIGHT_M: f64 = 1e-9;
+
 /// Approach, transition and takeoff of `conventions.md`: a straight approach
 /// of `approach_length_m` (along the slope) at pitch `approach_pitch_rad`,
 /// starting at rest at (0, 0); a circular transition of `radius_m` turning
@@ -55,11 +61,11 @@ impl StandardTakeoff {
     pub fn profile(&self) -> Result<Piecewise> {
         self.validate()?;
         let mut b = PiecewiseBuilder::new(0.0, 0.0, -self.approach_pitch_rad);
-        if self.approach_length_m > 0.0 {
+        if self.approach_length_m > MIN_STRAIGHT_M {
             b = b.line(self.approach_length_m);
         }
         b = b.arc_to_angle(self.radius_m, self.takeoff_angle_rad);
-        if self.takeoff_length_m > 0.0 {
+        if self.takeoff_length_m > MIN_STRAIGHT_M {
             b = b.line(self.takeoff_length_m);
         }
         b.build()
@@ -155,6 +161,24 @@ fn pitch_deg_at(p: &impl Profile, x: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_straight_too_short_for_floating_point_is_left_out() {
+        // 1e-308 m after a transition ending near x = 38 m adds nothing to x:
+        // built as a segment it had no length and the profile was refused.
+        let s = StandardTakeoff {
+            approach_pitch_rad: 15f64.to_radians(),
+            approach_length_m: 30.0,
+            radius_m: 15.0,
+            takeoff_angle_rad: 20f64.to_radians(),
+            takeoff_length_m: 1e-308,
+        };
+        let p = s.profile().expect("a negligible takeoff straight is no error");
+        let zero = StandardTakeoff { takeoff_length_m: 0.0, ..s }.profile().unwrap();
+        assert_eq!(p.segments().len(), zero.segments().len());
+        let tiny_approach = StandardTakeoff { approach_length_m: 1e-300, ..s };
+        assert!(tiny_approach.profile().is_ok());
+    }
 
     #[test]
     fn table_ii_lip_heights_to_three_decimals() {
