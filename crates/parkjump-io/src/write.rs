@@ -318,7 +318,8 @@ mod tests {
 
     #[test]
     fn round_trips_through_parse_text() {
-        let values = vec![(0.1, 1.0 / 3.0), (-0.0, 1e-300), (1e10, -2.5)];
+        // Within MAX_SURVEY_VALUE (1e8), the largest a survey may hold.
+        let values = vec![(0.1, 1.0 / 3.0), (-0.0, 1e-300), (1e7, -2.5)];
         let mut out = Vec::new();
         write_csv(&mut out, &["x_m", "y_m"], values.iter().map(|&(a, b)| vec![a, b])).unwrap();
         let text = String::from_utf8(out).unwrap();
