@@ -1489,6 +1489,36 @@ fn design_for_envelope_passes_its_own_envelope_or_names_what_binds() {
     fails(&tight, "the snow budget binds");
     fails(&["design", "--for-envelope", "--approach-lengths-m", "50:100:3"], "--approach-lengths-m");
     fails(&["design", "--for-envelope", "--snow-budget-m3", "-5"], "--snow-budget-m3");
+    // The warning names the flag that widens the grid, and the grid is the user's:
+    // a one-value start (the top of the site) has no start edge, and the search
+    // tries exactly the grid given (2 angles × 1 EFH × 1 radius × 1 start).
+    assert!(warnings.iter().any(|w| w.contains("widen it with --search-approach-fractions")), "{warnings:?}");
+    let mut narrow = args.clone();
+    narrow.extend([
+        "--search-takeoff-deg",
+        "20:25:2",
+        "--search-efh-m",
+        "1",
+        "--search-radii-m",
+        "22.5",
+        "--search-approach-fractions",
+        "1",
+    ]);
+    let v = json(&narrow);
+    assert_eq!(v["search"]["tried"], 2, "{}", v["search"]);
+    let t = f(&v, "takeoff_deg");
+    assert!((t - 20.0).abs() < 1e-9 || (t - 25.0).abs() < 1e-9, "{t}");
+    assert!((f(&v, "efh_m") - 1.0).abs() < 1e-12);
+    let edges = v["search"]["at_search_edges"].as_array().unwrap();
+    assert!(edges.iter().all(|e| e["variable"] == "takeoff_deg"), "{edges:?}");
+    // Bad grids: exit 2 naming the flag; too many designs; only with --for-envelope.
+    fails(&["design", "--for-envelope", "--search-takeoff-deg", "20:90:3"], "--search-takeoff-deg");
+    fails(&["design", "--for-envelope", "--search-approach-fractions", "0:1:3"], "--search-approach-fractions");
+    fails(
+        &["design", "--for-envelope", "--search-efh-m", "0.5:1:100", "--search-takeoff-deg", "10:30:100"],
+        "at most 2000",
+    );
+    fails(&["design", "--search-efh-m", "1"], "--for-envelope");
 }
 
 #[test]

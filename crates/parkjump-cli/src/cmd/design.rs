@@ -187,6 +187,9 @@ pub struct DesignArgs {
     #[command(flatten)]
     #[serde(flatten)]
     pub envelope: crate::cmd::envelope::SpaceArgs,
+    #[command(flatten)]
+    #[serde(flatten)]
+    pub search: crate::cmd::envelope::SearchArgs,
 }
 
 /// Build-sheet station spacing (the library's limits): finer than 5 cm is
@@ -400,7 +403,7 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
         return crate::cmd::envelope::run_for_envelope(
             &spec,
             &a.envelope,
-            a.snow_budget_m3,
+            a.search.options(a.snow_budget_m3)?,
             rider,
             a.json,
             |spec, d| design_json(spec, d, &criteria::design_criteria(spec, d)?, &[], ft),

@@ -118,6 +118,95 @@ pub struct SpaceArgs {
     pub quiet: bool,
 }
 
+/// Starts searched by `design --for-envelope`, as fractions of the approach.
+const APPROACH_FRACTION: Range = Range {
+    quantity: "start as a fraction of the approach length",
+    min: 0.05,
+    max: 1.0,
+    unit: "",
+    reason: "1 is the top of the site; below a twentieth the approach is no approach.",
+};
+
+/// Most candidate designs `design --for-envelope` tries: each is a full
+/// design and a full envelope run (about 0.1 s for the default space), so
+/// 2 000 is a few minutes on two cores.
+pub const MAX_SEARCH_DESIGNS: usize = 2000;
+
+/// The grid of design variables `design --for-envelope` searches, each
+/// `LO:HI:N` or one value; a flag not given keeps the library's default
+/// ([`SearchOptions::default`]).
+#[derive(Debug, Clone, Default, Args, serde::Serialize)]
+#[command(next_help_heading = "Design search (with --for-envelope; LO:HI:N or one value)")]
+pub struct SearchArgs {
+    /// Takeoff angles θ_T searched, degrees [default: 12.5:32.5:5]
+    #[arg(long, value_name = "LO:HI:N", requires = "for_envelope")]
+    pub search_takeoff_deg: Option<String>,
+    /// Design EFHs searched, m [default: 0.5:1:3]
+    #[arg(long, value_name = "LO:HI:N", requires = "for_envelope")]
+    pub search_efh_m: Option<String>,
+    /// Circular transition radii searched, m (a clothoid transition is sized by its g limit instead)
+    /// [default: 15:30:3]
+    #[arg(long, value_name = "LO:HI:N", requires = "for_envelope")]
+    pub search_radii_m: Option<String>,
+    /// Starts searched, as fractions of the approach length (1: the top of the site) [default: 1 and 0.75]
+    #[arg(long, value_name = "LO:HI:N", requires = "for_envelope")]
+    pub search_approach_fractions: Option<String>,
+}
+
+impl SearchArgs {
+    /// The search options: the given grids over the library's defaults.
+    ///
+    /// # Errors
+    /// A grid that is not LO:HI:N or one value, a value out of its range,
+    /// or more than [`MAX_SEARCH_DESIGNS`] candidates.
+    pub fn options(&self, snow_budget_m3: Option<f64>) -> anyhow::Result<SearchOptions> {
+        let mut o = SearchOptions { snow_budget_m3, ..SearchOptions::default() };
+        let grid = |text: &Option<String>, flag: &str, range: Range, into: &mut Vec<f64>| -> anyhow::Result<()> {
+            if let Some(t) = text {
+                let a = axis(t, flag, range)?;
+                *into = (0..a.count).map(|i| a.value(i)).collect();
+            }
+            Ok(())
+        };
+        let mut takeoff_deg: Vec<f64> = o.takeoff_angles_rad.iter().map(|a| a.to_degrees()).collect();
+        grid(&self.search_takeoff_deg, "search-takeoff-deg", ranges::TAKEOFF_DEG, &mut takeoff_deg)?;
+        if self.search_takeoff_deg.is_some() {
+            o.takeoff_angles_rad = takeoff_deg.iter().map(|d| d.to_radians()).collect();
+        }
+        grid(&self.search_efh_m, "search-efh-m", ranges::EFH_M, &mut o.efh_m)?;
+        grid(&self.search_radii_m, "search-radii-m", ranges::RADIUS_M, &mut o.radii_m)?;
+        grid(
+            &self.search_approach_fractions,
+            "search-approach-fractions",
+            APPROACH_FRACTION,
+            &mut o.approach_fractions,
+        )?;
+        let designs = o.takeoff_angles_rad.len()
+            * o.efh_m.len()
+            * o.radii_m.len().max(1)
+            * o.approach_fractions.len()
+            * o.design_pops_m_s.len().max(1);
+        if designs > MAX_SEARCH_DESIGNS {
+            bail!(
+                "--search-takeoff-deg × --search-efh-m × --search-radii-m × --search-approach-fractions: {designs} \
+                 designs, at most {MAX_SEARCH_DESIGNS} (each is a full design and a full envelope run)"
+            );
+        }
+        Ok(o)
+    }
+}
+
+/// The flag that widens the search along `variable` (a [`parkjump::envelope::SearchEdge`]'s).
+fn search_flag(variable: &str) -> Option<&'static str> {
+    Some(match variable {
+        "takeoff_deg" => "--search-takeoff-deg",
+        "efh_m" => "--search-efh-m",
+        "transition_radius_m" => "--search-radii-m",
+        "approach_length_m" => "--search-approach-fractions",
+        _ => return None,
+    })
+}
+
 /// The flags of `SpaceArgs` that describe the space (not the criteria).
 const SPACE_FLAGS: [&str; 10] = [
     "frictions",
@@ -793,7 +882,7 @@ fn map_figure(env: &Envelope, title: &str) -> Figure {
 pub fn run_for_envelope(
     spec: &JumpSpec,
     space_args: &SpaceArgs,
-    snow_budget_m3: Option<f64>,
+    options: SearchOptions,
     rider: &RiderArgs,
     json: bool,
     design_json: impl Fn(&JumpSpec, &parkjump::design::jump::JumpDesign) -> anyhow::Result<Value>,
@@ -802,14 +891,13 @@ pub fn run_for_envelope(
     if space_args.approach_lengths_m.is_some() {
         bail!("--approach-lengths-m: a design search starts every rider at the top of each candidate's approach");
     }
-    if let Some(b) = snow_budget_m3 {
+    if let Some(b) = options.snow_budget_m3 {
         if !(b.is_finite() && b > 0.0) {
             bail!("--snow-budget-m3: {b} must be a number > 0");
         }
     }
     let space = space_args.space(rider)?;
     let criteria = space_args.criteria()?;
-    let options = SearchOptions { snow_budget_m3, ..SearchOptions::default() };
     let t0 = Instant::now();
     let s = design_for_envelope(spec, &space, &criteria, &options).map_err(flag_error)?;
     let secs = t0.elapsed().as_secs_f64();
@@ -819,7 +907,10 @@ pub fn run_for_envelope(
         (SearchOutcome::Chosen, None) => bail!("the design search chose nothing"),
     };
     for e in &s.at_search_edges {
-        run.warn(e.to_string());
+        match search_flag(e.variable) {
+            Some(flag) => run.warn(format!("{e} (widen it with {flag})")),
+            None => run.warn(e.to_string()),
+        }
     }
     if json {
         let mut v = design_json(&chosen.spec, &chosen.design)?;
@@ -828,7 +919,7 @@ pub fn run_for_envelope(
         v["search"] = json!({
             "tried": s.tried,
             "built": s.built,
-            "snow_budget_m3": snow_budget_m3,
+            "snow_budget_m3": options.snow_budget_m3,
             "computed_in_s": secs,
             "margins": chosen.margins,
             "at_search_edges": s.at_search_edges,
