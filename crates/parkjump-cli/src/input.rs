@@ -17,12 +17,12 @@ pub struct ProfileFormatArgs {
     pub units: crate::units::UnitsArgs,
     /// Length unit of the input files when it differs from --units: m or ft (e.g. a survey in metres,
     /// shown in feet: --units ft --file-units m) [default: the --units unit]
-    #[arg(long, value_name = "UNIT", global = true)]
+    #[arg(long, value_name = "UNIT", global = true, value_parser = checked::<Units>)]
     pub file_units: Option<String>,
     /// Layout: xy (x, y columns), distance-angle (distance along the surface, surface angle in degrees
     /// from the horizontal, positive where it rises in the direction of travel: a takeoff reads positive,
     /// a landing negative) or enz (easting, northing, elevation: projected onto the jump's centre line)
-    #[arg(long, default_value = "xy", value_name = "LAYOUT", global = true)]
+    #[arg(long, default_value = "xy", value_name = "LAYOUT", global = true, value_parser = checked::<Layout>)]
     pub format: String,
     /// 1-based data row of the takeoff lip (distance-angle and enz; also xy): readings before it are the
     /// ramp, after it the landing; the lip becomes the origin [default: the first row]
@@ -65,6 +65,16 @@ impl LoadedProfile {
         let p = subset.get(point.checked_sub(1)?)?;
         self.points_m.iter().position(|q| q == p).and_then(|i| self.rows.get(i).copied())
     }
+}
+
+/// A parser that checks a word flag (`--format`, `--units`, `--file-units`)
+/// when it is parsed, so a bad value is refused even when no file is read,
+/// and keeps the text as given.
+pub fn checked<T: std::str::FromStr>(text: &str) -> Result<String, String>
+where
+    T::Err: std::fmt::Display,
+{
+    text.parse::<T>().map(|_| text.to_string()).map_err(|e| e.to_string())
 }
 
 impl ProfileFormatArgs {

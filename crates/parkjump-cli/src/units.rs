@@ -34,7 +34,8 @@ const UNITS_HELP: &str = "Length unit of every table, CSV column, figure and rep
 /// The `--units` flag, shared by every command.
 #[derive(Debug, Clone, clap::Args, serde::Serialize)]
 pub struct UnitsArgs {
-    #[arg(long, default_value = "m", value_name = "UNIT", global = true, help = UNITS_HELP)]
+    #[arg(long, default_value = "m", value_name = "UNIT", global = true, help = UNITS_HELP,
+          value_parser = crate::input::checked::<parkjump_io::Units>)]
     pub units: String,
 }
 

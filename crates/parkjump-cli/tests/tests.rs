@@ -1519,6 +1519,22 @@ fn design_for_envelope_passes_its_own_envelope_or_names_what_binds() {
         "at most 2000",
     );
     fails(&["design", "--search-efh-m", "1"], "--for-envelope");
+    // The space's flags mean nothing to a single design: refused, not ignored.
+    fails(&["design", "--frictions", "nan"], "--frictions");
+    fails(&["design", "--pops-m-s", "-1:1:3"], "--pops-m-s describes the envelope's parameter space");
+    fails(&["report", "design", "--json", "--masses-kg", "abc"], "--masses-kg");
+    fails(&["report", "design", "--json", "--for-envelope"], "--for-envelope");
+}
+
+/// Word flags are checked when parsed, even when no file is read.
+#[test]
+fn word_flags_are_checked_without_a_file() {
+    fails(&["design", "--format", "abc"], "--format");
+    fails(&["design", "--file-units", "yards"], "--file-units");
+    fails(&["fly", "--speed-m-s", "12", "--takeoff-deg", "20", "--units", "furlong"], "--units");
+    // The accepted spellings still work.
+    let v = json(&["design", "--no-drag", "--units", "ft", "--format", "distance-angle", "--json"]);
+    assert!(v["design_speed_m_s"].as_f64().unwrap() > 0.0);
 }
 
 #[test]

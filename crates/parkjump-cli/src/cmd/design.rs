@@ -410,9 +410,6 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
             run,
         );
     }
-    if let Some(flag) = a.envelope.first_given() {
-        bail!("--{flag} describes an envelope: add --for-envelope, or use `parkjump envelope design`");
-    }
     let Designed { spec, design: d, criteria: checks, notes } = compute(a, rider, run)?;
     let ft = units_ft(&a.format)?;
     if let Some(path) = &a.csv {
@@ -602,6 +599,15 @@ pub struct Designed {
 /// paper's rule would leave popped riders above the criterion), records the
 /// effective inputs and warns about every failed check.
 pub fn compute(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<Designed> {
+    if a.for_envelope {
+        bail!("--for-envelope searches designs: run `parkjump design --for-envelope`, then report the chosen design");
+    }
+    if let Some(flag) = a.envelope.first_given() {
+        bail!(
+            "--{flag} describes the envelope's parameter space: give it with --for-envelope, or run \
+             `parkjump envelope design` for the envelope of this design"
+        );
+    }
     let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
     let pop_given = a.inputs.design_pop_m_s.is_some() || spec.design_pop_m_s != 0.0;
     let (spec, d, notes) = if pop_given {
