@@ -963,34 +963,6 @@ fn every_json_has_version_inputs_and_warnings() {
     assert_eq!(v["inputs"]["buildable_deg"], 30.0);
 }
 
-#[test]
-fn warnings_are_the_same_in_json_and_text() {
-    let args = [
-        "takeoff",
-        "--approach-deg",
-        "15",
-        "--takeoff-deg",
-        "20",
-        "--radius-m",
-        "10",
-        "--approach-length-m",
-        "60",
-        "--takeoff-length-m",
-        "1",
-    ];
-    let mut with_json = args.to_vec();
-    with_json.push("--json");
-    let v = json(&with_json);
-    let w = v["warnings"].as_array().unwrap();
-    assert!(!w.is_empty());
-    let text = String::from_utf8(parkjump(&args).stdout).unwrap();
-    for w in w {
-        let w = w.as_str().unwrap();
-        assert!(text.contains(&format!("WARNING: {w}")), "'{w}' not in the text output:\n{text}");
-    }
-    assert!(w[0].as_str().unwrap().contains("shorter than the USTPC"), "{w:?}");
-}
-
 /// Issue 8.2: the warnings are one list. For every command, an input that
 /// warns: the text output's `WARNING:` lines are exactly the JSON `warnings`
 /// list, in order, and the list is not empty (so the case really warns).
@@ -1052,6 +1024,9 @@ fn every_commands_text_warnings_are_its_json_warnings() {
             .collect();
         assert!(!json_warnings.is_empty(), "{args:?}: this input should warn");
         assert_eq!(text_warnings, json_warnings, "{args:?}");
+        if args[0] == "takeoff" {
+            assert!(json_warnings[0].contains("shorter than the USTPC"), "{json_warnings:?}");
+        }
     }
 }
 

@@ -53,6 +53,10 @@ impl Axis {
     pub fn fixed(v: f64) -> Self {
         Self { lo: v, hi: v, count: 1 }
     }
+    /// Every value, lowest index first.
+    pub fn values(&self) -> impl Iterator<Item = f64> + '_ {
+        (0..self.count).map(|i| self.value(i))
+    }
     /// The i-th value.
     pub fn value(&self, i: usize) -> f64 {
         if self.count <= 1 {

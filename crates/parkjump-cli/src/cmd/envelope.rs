@@ -164,14 +164,13 @@ impl SearchArgs {
         let grid = |text: &Option<String>, flag: &str, range: Range, into: &mut Vec<f64>| -> anyhow::Result<()> {
             if let Some(t) = text {
                 let a = axis(t, flag, range)?;
-                *into = (0..a.count).map(|i| a.value(i)).collect();
+                *into = a.values().collect();
             }
             Ok(())
         };
-        let mut takeoff_deg: Vec<f64> = o.takeoff_angles_rad.iter().map(|a| a.to_degrees()).collect();
-        grid(&self.search_takeoff_deg, "search-takeoff-deg", ranges::TAKEOFF_DEG, &mut takeoff_deg)?;
-        if self.search_takeoff_deg.is_some() {
-            o.takeoff_angles_rad = takeoff_deg.iter().map(|d| d.to_radians()).collect();
+        if let Some(t) = &self.search_takeoff_deg {
+            let a = axis(t, "search-takeoff-deg", ranges::TAKEOFF_DEG)?;
+            o.takeoff_angles_rad = a.values().map(f64::to_radians).collect();
         }
         grid(&self.search_efh_m, "search-efh-m", ranges::EFH_M, &mut o.efh_m)?;
         grid(&self.search_radii_m, "search-radii-m", ranges::RADIUS_M, &mut o.radii_m)?;

@@ -687,7 +687,7 @@ fn run_up_axis(jump: &EnvelopeJump, space: &Space) -> Result<(Axis, bool, Vec<Re
         (RunUp::Speeds(_), Some(_)) => Err(Error::ApproachLengthsWithoutApproach),
         (RunUp::Approach(a), lengths) => {
             let axis = lengths.unwrap_or(Axis::fixed(a.own_length_m));
-            let starts = (0..axis.count).map(|i| a.start_x_m(axis.value(i))).collect::<Vec<_>>();
+            let starts = axis.values().map(|l| a.start_x_m(l)).collect::<Vec<_>>();
             if let Some(Err(e)) = starts.iter().find(|s| s.is_err()) {
                 return Err(e.clone());
             }
@@ -808,7 +808,7 @@ impl<'a> Ctx<'a> {
     /// Map `m` from its folded cells.
     fn map(&self, m: &MapSpec, cells: &[CellAcc]) -> Map {
         let (ax, ay) = (self.axis(m.x), self.axis(m.y));
-        let values = |a: Axis| (0..a.count).map(|i| a.value(i)).collect::<Vec<_>>();
+        let values = |a: Axis| a.values().collect::<Vec<_>>();
         Map {
             x: m.x,
             y: m.y,
