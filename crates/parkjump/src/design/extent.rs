@@ -287,6 +287,20 @@ impl<K: SurfaceKind> Profile for ConstantEfhSurface<K> {
             self.eval(x_m).y_m
         }
     }
+    /// The step of each x found by walking forward from the last one's.
+    fn heights_ascending_m(&self, xs_m: &[f64], out: &mut Vec<f64>) {
+        let last = self.steps.len() - 1;
+        let mut i = 0;
+        out.extend(xs_m.iter().map(|&x| {
+            if !(self.extent.edge_x_m..=self.extent.end_x_m).contains(&x) {
+                return self.height_m(x);
+            }
+            while i < last && self.steps[i].x_hi < x {
+                i += 1;
+            }
+            self.steps[i].height_m(x)
+        }));
+    }
     /// The knots of an EFH table h(x) inside the extent (where dh/dx jumps).
     fn breakpoints_m(&self) -> Vec<f64> {
         let (a, b) = (self.extent.edge_x_m, self.extent.end_x_m);

@@ -641,6 +641,41 @@ mod tests {
     }
 
     #[test]
+    fn heights_read_along_a_run_are_the_heights_one_by_one_to_the_bit() {
+        // The snow accounting reads the surface with `heights_ascending_m`. Every
+        // kind of piece of a designed jump (approach line, arc, ramp, the lip's
+        // drop, the constant-EFH steps, the straight landing, the bucket), its
+        // joints and an ulp either side, repeated x, x beyond both ends and
+        // 20 000 random x must give what `height_m` gives, bit for bit.
+        let d = design_jump(&JumpSpec::default()).unwrap();
+        let s = &d.surface;
+        let (a, b) = (s.x_start_m(), s.x_end_m());
+        let mut xs: Vec<f64> = s.breakpoints_m();
+        let lip_x = d.lip_m.0;
+        xs.extend(d.efh_surface.steps().iter().flat_map(|st| [st.x_lo() + lip_x, st.x_hi() + lip_x]));
+        xs.extend([a, b, a - 3.0, b + 3.0, lip_x, lip_x]);
+        xs.extend(xs.clone().iter().flat_map(|&x| [x.next_up(), x.next_down()]));
+        let mut rng = crate::test_support::Rng::new(12);
+        xs.extend((0..20_000).map(|_| a + (b - a) * (0.5 + 0.55 * rng.unit())));
+        xs.sort_by(f64::total_cmp);
+        let mut along = Vec::new();
+        s.heights_ascending_m(&xs, &mut along);
+        assert_eq!(along.len(), xs.len());
+        for (&x, y) in xs.iter().zip(&along) {
+            assert_eq!(y.to_bits(), s.height_m(x).to_bits(), "x = {x}");
+        }
+        // In pieces, as the snow accounting asks, and for the lip-frame landing alone.
+        let mut in_pieces = Vec::new();
+        xs.chunks(777).for_each(|c| s.heights_ascending_m(c, &mut in_pieces));
+        assert_eq!(in_pieces, along);
+        let l = &d.landing_from_lip;
+        let lx: Vec<f64> = xs.iter().map(|x| x - lip_x).collect();
+        let mut landing = Vec::new();
+        l.heights_ascending_m(&lx, &mut landing);
+        assert!(lx.iter().zip(&landing).all(|(&x, y)| y.to_bits() == l.height_m(x).to_bits()));
+    }
+
+    #[test]
     fn terrain_parent_equals_the_same_straight_slope() {
         // A measured terrain that is the 15° line must give the straight-slope design.
         use crate::surfaces::{MeasuredProfile, SmoothingOptions};

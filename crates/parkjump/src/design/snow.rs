@@ -15,7 +15,7 @@
 
 use super::spec::Ground;
 use crate::error::{Error, Result};
-use crate::numerics::quadrature::simpson_pair;
+use crate::numerics::quadrature::simpson_pair_batched;
 use crate::surfaces::{JoinedProfile, Profile};
 use serde::Serialize;
 
@@ -122,6 +122,14 @@ impl Outline<'_> {
     pub fn depth_m(&self, x_m: f64) -> f64 {
         self.surface.height_m(x_m) - self.ground.y(x_m)
     }
+    /// Snow depths at the ascending `xs_m`, m: [`Outline::depth_m`] at each,
+    /// to the bit, with the surface and the ground read along the run.
+    fn depths_ascending_m(&self, xs_m: &[f64]) -> Vec<f64> {
+        let (mut surface, mut ground) = (Vec::with_capacity(xs_m.len()), Vec::with_capacity(xs_m.len()));
+        self.surface.heights_ascending_m(xs_m, &mut surface);
+        self.ground.heights_ascending_m(xs_m, &mut ground);
+        surface.iter().zip(ground).map(|(s, g)| s - g).collect()
+    }
     /// Width of the snow at x, m (see the module docs).
     pub fn width_m(&self, x_m: f64) -> f64 {
         let w = self.takeoff_width_m;
@@ -203,22 +211,21 @@ impl Outline<'_> {
         let knots = self.knots();
         let (mut area_m2, mut volume_m3) = (0.0, 0.0);
         for w in knots.windows(2) {
-            let (a, v) = simpson_pair(
-                |x| {
-                    let d = self.depth_m(x);
-                    (d, d * self.width_m(x))
-                },
-                w[0],
-                w[1],
-            );
+            let (a, v) = simpson_pair_batched(w[0], w[1], |xs, out| {
+                out.extend(self.depths_ascending_m(xs).into_iter().zip(xs).map(|(d, &x)| (d, d * self.width_m(x))));
+            });
             area_m2 += a;
             volume_m3 += v;
         }
         let n = DEPTH_SAMPLES_PER_PIECE;
+        // Piece by piece: a piece's last sample may round an ulp past the next one's first.
         let depths: Vec<(f64, f64)> = knots
             .windows(2)
-            .flat_map(|w| (0..=n).map(move |i| w[0] + (w[1] - w[0]) * i as f64 / n as f64))
-            .map(|x| (x, self.depth_m(x)))
+            .flat_map(|w| {
+                let xs: Vec<f64> = (0..=n).map(|i| w[0] + (w[1] - w[0]) * i as f64 / n as f64).collect();
+                let d = self.depths_ascending_m(&xs);
+                xs.into_iter().zip(d)
+            })
             .collect();
         let max_depth_m = depths.iter().map(|p| p.1).fold(0.0, f64::max);
         // A snow jump is built on the ground: a surface below it would be a cut.

@@ -51,6 +51,14 @@ impl Ground<'_> {
             Self::Terrain(p) => p.height_m(x),
         }
     }
+    /// Ground heights at the ascending `xs_m`, appended to `out`, m: [`Ground::y`]
+    /// at each, to the bit (a terrain read along the run).
+    pub(crate) fn heights_ascending_m(&self, xs_m: &[f64], out: &mut Vec<f64>) {
+        match self {
+            Self::Slope { .. } => out.extend(xs_m.iter().map(|&x| self.y(x))),
+            Self::Terrain(p) => p.heights_ascending_m(xs_m, out),
+        }
+    }
 }
 
 impl Parent {

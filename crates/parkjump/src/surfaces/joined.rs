@@ -103,6 +103,27 @@ impl Profile for JoinedProfile {
         let p = self.part(x);
         p.profile.height_m(x - p.dx) + p.dy
     }
+    /// The parts in turn, each asked for the heights of its run of `xs_m`
+    /// (the part is the one [`JoinedProfile::height_m`] picks for each x).
+    fn heights_ascending_m(&self, xs_m: &[f64], out: &mut Vec<f64>) {
+        debug_assert!(xs_m.windows(2).all(|w| !(w[1] < w[0])), "heights_ascending_m needs ascending x");
+        let last = self.parts.len() - 1;
+        let (mut i, mut rest, mut shifted) = (0, xs_m, Vec::new());
+        while let Some(&x) = rest.first() {
+            while i < last && self.parts[i].x1 < x {
+                i += 1;
+            }
+            let p = &self.parts[i];
+            // At least one x per turn, so a NaN (which no part covers) cannot stall it.
+            let n = if i == last { rest.len() } else { rest.partition_point(|&x| x <= p.x1).max(1) };
+            shifted.clear();
+            shifted.extend(rest[..n].iter().map(|&x| x - p.dx));
+            let start = out.len();
+            p.profile.heights_ascending_m(&shifted, out);
+            out[start..].iter_mut().for_each(|y| *y += p.dy);
+            rest = &rest[n..];
+        }
+    }
     /// Straight where one piece covers [x0, x1] and is straight there.
     fn straight_between(&self, x0_m: f64, x1_m: f64) -> Option<Line> {
         let p = self.part(x0_m);

@@ -60,6 +60,14 @@ pub trait Profile: Send + Sync + std::fmt::Debug {
     fn height_m(&self, x_m: f64) -> f64 {
         self.eval(x_m).y_m
     }
+    /// Heights at `xs_m` (ascending, m), one per x appended to `out`: to the
+    /// bit [`Profile::height_m`] at each. Profiles made of many pieces
+    /// override it to walk their pieces once along the run instead of
+    /// searching for the piece of every x (a design's snow accounting reads
+    /// about 10 000 heights in order).
+    fn heights_ascending_m(&self, xs_m: &[f64], out: &mut Vec<f64>) {
+        out.extend(xs_m.iter().map(|&x| self.height_m(x)));
+    }
     /// Slope dy/dx.
     fn slope(&self, x_m: f64) -> f64 {
         self.eval(x_m).slope
@@ -130,6 +138,9 @@ macro_rules! forward_profile {
             }
             fn height_m(&self, x_m: f64) -> f64 {
                 (**self).height_m(x_m)
+            }
+            fn heights_ascending_m(&self, xs_m: &[f64], out: &mut Vec<f64>) {
+                (**self).heights_ascending_m(xs_m, out)
             }
             fn straight_between(&self, x0_m: f64, x1_m: f64) -> Option<Line> {
                 (**self).straight_between(x0_m, x1_m)

@@ -298,6 +298,20 @@ impl Profile for Piecewise {
         }
         self.segments[self.index(x_m)].height_m(x_m)
     }
+    /// The segment of each x found by walking forward from the last one's.
+    fn heights_ascending_m(&self, xs_m: &[f64], out: &mut Vec<f64>) {
+        let (a, b, last) = (self.x_start_m(), self.x_end_m(), self.segments.len() - 1);
+        let mut i = 0;
+        out.extend(xs_m.iter().map(|&x| {
+            if !(a..=b).contains(&x) {
+                return self.height_m(x);
+            }
+            while i < last && self.segments[i].x1() < x {
+                i += 1;
+            }
+            self.segments[i].height_m(x)
+        }));
+    }
     fn breakpoints_m(&self) -> Vec<f64> {
         self.segments.iter().skip(1).map(Segment::x0).collect()
     }
