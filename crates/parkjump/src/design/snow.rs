@@ -15,7 +15,7 @@
 
 use super::spec::Ground;
 use crate::error::{Error, Result};
-use crate::numerics::quadrature::simpson_pair_batched;
+use crate::numerics::quadrature::gauss_legendre_pair_batched;
 use crate::surfaces::{JoinedProfile, Profile};
 use serde::Serialize;
 
@@ -26,6 +26,12 @@ pub const LANDING_TAPER_RAD: f64 = 10.0 * std::f64::consts::PI / 180.0;
 /// Deepest the designed surface may dip below the ground before the design is
 /// refused as needing a cut, m (1 cm: grooming tolerance, not excavation).
 const MAX_CUT_M: f64 = 0.01;
+/// Longest Gauss–Legendre panel of the snow integrals, m. Between the knots
+/// (every joint of the surface and of a terrain, the lip, x_L) depth and
+/// width are smooth, and 5 points on 0.5 m panels agree with 1 cm Simpson
+/// panels to 5e-10 relative (the Sec. V design: 2e-7 m² in 414 m², 8e-7 m³
+/// in 3955 m³), for a tenth of the heights.
+const SNOW_PANEL_M: f64 = 0.5;
 /// Samples per piece between knots for the deepest snow and the cut check
 /// (a piece is at most tens of metres: 200 samples is ≤ 10 cm apart).
 const DEPTH_SAMPLES_PER_PIECE: usize = 200;
@@ -142,11 +148,13 @@ impl Outline<'_> {
             LANDING_WIDTH_FACTOR * w + 2.0 * (x_m - xl) * LANDING_TAPER_RAD.tan()
         }
     }
-    /// Knots for piecewise integration: the surface's joints inside the snow.
+    /// Knots for piecewise integration: the joints of the surface and of the
+    /// ground inside the snow, and x_L (where the width's growth stops).
     fn knots(&self) -> Vec<f64> {
         let (a, b) = (self.start_x_m, self.end_x_m);
         let mut k = vec![a];
         k.extend(self.surface.breakpoints_m().into_iter().filter(|&x| x > a && x < b));
+        k.extend(self.ground.breakpoints_m().into_iter().filter(|&x| x > a && x < b));
         k.push(self.lip_x_m + self.jump_length_m);
         k.push(b);
         k.sort_by(f64::total_cmp);
@@ -211,7 +219,7 @@ impl Outline<'_> {
         let knots = self.knots();
         let (mut area_m2, mut volume_m3) = (0.0, 0.0);
         for w in knots.windows(2) {
-            let (a, v) = simpson_pair_batched(w[0], w[1], |xs, out| {
+            let (a, v) = gauss_legendre_pair_batched(w[0], w[1], SNOW_PANEL_M, |xs, out| {
                 out.extend(self.depths_ascending_m(xs).into_iter().zip(xs).map(|(d, &x)| (d, d * self.width_m(x))));
             });
             area_m2 += a;

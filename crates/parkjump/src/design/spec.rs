@@ -51,6 +51,13 @@ impl Ground<'_> {
             Self::Terrain(p) => p.height_m(x),
         }
     }
+    /// Where the ground's slope or curvature may jump, m (a terrain's joints).
+    pub(crate) fn breakpoints_m(&self) -> Vec<f64> {
+        match self {
+            Self::Slope { .. } => Vec::new(),
+            Self::Terrain(p) => p.breakpoints_m(),
+        }
+    }
     /// Ground heights at the ascending `xs_m`, appended to `out`, m: [`Ground::y`]
     /// at each, to the bit (a terrain read along the run).
     pub(crate) fn heights_ascending_m(&self, xs_m: &[f64], out: &mut Vec<f64>) {

@@ -29,6 +29,10 @@ const MAX_FIXED_POINT_ITERATIONS: usize = 30;
 /// precision; tight enough that the lip moves by < 1e-8 m, so reported
 /// positions do not depend on where in the tolerance the search stopped).
 const TAKEOFF_LENGTH_TOL_M: f64 = 1e-8;
+/// Ramp after the transition while the takeoff-length search slides the
+/// part all its trials share, m: the longest ramp the 0.3 s rule can ask for
+/// (at the fastest speed a slide accepts), so no trial ramp is longer.
+const SHARED_PREFIX_RAMP_M: f64 = TAKEOFF_TIME_S * crate::ranges::MAX_SPEED_M_S;
 /// The paper's takeoff length (Sec. III.B), m: the start-height search's
 /// first guess when the spec leaves the length to the 0.3 s rule.
 pub const PAPER_TAKEOFF_LENGTH_M: f64 = 4.0;
@@ -148,10 +152,10 @@ pub struct LeftSnow {
     pub speed_m_s: f64,
 }
 
-/// The design rider's run to the lip. The transition's peaks are measured
-/// only when asked for ([`LipRun::peaks_g`]): the takeoff-length search
-/// slides about ten times and needs only the lip speed, and each peak
-/// search samples the slide 800 times.
+/// The design rider's run to the lip. The transition's peak is measured
+/// only when asked for ([`LipRun::peak_g`]), and only the one asked for:
+/// the takeoff-length search slides about ten times and needs only the lip
+/// speed, and each peak search samples the slide 400 times.
 struct LipRun {
     speed_m_s: f64,
     /// The slide phases (one, unless the rider left the snow before the lip).
@@ -160,13 +164,39 @@ struct LipRun {
     left_snow: Option<LeftSnow>,
 }
 
+/// Which peak of the transition a [`LipRun`] is asked for.
+#[derive(Debug, Clone, Copy)]
+enum TransitionPeak {
+    /// N/(mg): what the rider's legs feel (the clothoid transition's limit).
+    Normal,
+    /// v²κ/g: the radial part alone (the radial-limit transition's limit).
+    Radial,
+}
+
 impl LipRun {
-    /// Peak N/(mg) and peak radial acceleration v²κ/g in the transition.
+    /// The peak N/(mg) or v²κ/g over the transition and takeoff, from the
+    /// slide phases that cross it.
     ///
     /// # Errors
-    /// As [`transition_peaks_g`].
-    fn peaks_g(&self, t: &Takeoff) -> Result<(f64, f64)> {
-        transition_peaks_g(&self.slides.iter().collect::<Vec<_>>(), t)
+    /// No slide phase crosses the transition (the rider flies over all of it).
+    fn peak_g(&self, t: &Takeoff, which: TransitionPeak) -> Result<f64> {
+        let (what, f): (&'static str, fn(&SlideSample) -> f64) = match which {
+            TransitionPeak::Normal => ("the peak normal acceleration", |p| p.normal_accel_g),
+            TransitionPeak::Radial => ("the peak radial acceleration", |p| p.radial_accel_g),
+        };
+        let mut best: Option<f64> = None;
+        for s in &self.slides {
+            if let Some(p) = s.peak_between(&t.profile, t.transition_start_x, t.lip.0, what, f)? {
+                best = Some(best.map_or(f(&p), |b| b.max(f(&p))));
+            }
+        }
+        best.ok_or(Error::NoSolution {
+            what: "transition peak",
+            reason: format!(
+                "the design rider is in the air over the whole transition (x = {:.2} m to the lip at {:.2} m)",
+                t.transition_start_x, t.lip.0
+            ),
+        })
     }
 }
 
@@ -198,32 +228,6 @@ fn lip_run(spec: &JumpSpec, t: &Takeoff) -> Result<LipRun> {
         reason: "the design rider never slides on the approach".into(),
     })?;
     Ok(LipRun { speed_m_s: last, slides, left_snow: Some(left) })
-}
-
-/// Peak N/(mg) and peak v²κ/g over the transition and takeoff, from the
-/// slide phases that cross it.
-///
-/// # Errors
-/// No slide phase crosses the transition (the rider flies over all of it).
-fn transition_peaks_g(slides: &[&Slide], t: &Takeoff) -> Result<(f64, f64)> {
-    let peak = |what: &'static str, f: fn(&SlideSample) -> f64| -> Result<Option<f64>> {
-        let mut best: Option<f64> = None;
-        for s in slides {
-            if let Some(p) = s.peak_between(&t.profile, t.transition_start_x, t.lip.0, what, f)? {
-                best = Some(best.map_or(f(&p), |b| b.max(f(&p))));
-            }
-        }
-        Ok(best)
-    };
-    let normal = peak("the peak normal acceleration", |p| p.normal_accel_g)?;
-    let radial = peak("the peak radial acceleration", |p| p.radial_accel_g)?;
-    normal.zip(radial).ok_or(Error::NoSolution {
-        what: "transition peak",
-        reason: format!(
-            "the design rider is in the air over the whole transition (x = {:.2} m to the lip at {:.2} m)",
-            t.transition_start_x, t.lip.0
-        ),
-    })
 }
 
 /// First guess of the transition radius: the spec's circle, or the radius at
@@ -266,12 +270,12 @@ fn settle_transition(spec: &JumpSpec, theta: f64, length: f64, radius: &mut f64)
             TransitionSpec::Circular { .. } => return Ok((t, run)),
             // N/mg ≈ cosα + v²/(gR): scale R by the excess of the radial part.
             TransitionSpec::ClothoidCircleClothoid { max_normal_accel_g: n } => {
-                let (normal, _) = run.peaks_g(&t)?;
+                let normal = run.peak_g(&t, TransitionPeak::Normal)?;
                 (normal, n, (normal - 1.0).max(MIN_RADIAL_G) / (n - 1.0))
             }
             // v²/(gR) with v nearly independent of R: scale R by the excess.
             TransitionSpec::CircularRadialLimit { max_radial_g: n } => {
-                let (_, radial) = run.peaks_g(&t)?;
+                let radial = run.peak_g(&t, TransitionPeak::Radial)?;
                 (radial, n, radial / n)
             }
         };
@@ -306,10 +310,16 @@ pub(crate) fn size_takeoff(spec: &JumpSpec, theta: f64) -> Result<SizedTakeoff> 
     let length = match spec.takeoff_length_m {
         Some(l) => l,
         None => {
-            let (_, run0) = settle_transition(spec, theta, 0.0, &mut radius)?;
-            let hi = TAKEOFF_TIME_S * run0.speed_m_s;
+            // A circular transition is slid once, up to where the ramp starts
+            // (the speed there is the lip speed with no ramp); a sized one is
+            // settled on no ramp.
+            let prefix = approach_prefix(spec, theta, radius);
+            let v0 = match &prefix {
+                Some(p) => p.end_speed_m_s(),
+                None => settle_transition(spec, theta, 0.0, &mut radius)?.1.speed_m_s,
+            };
+            let hi = TAKEOFF_TIME_S * v0;
             let start_radius = radius;
-            let prefix = approach_prefix(spec, theta, radius, hi);
             let r = |l: f64| -> f64 {
                 match prefix.as_ref().map(|p| ramp_run(spec, theta, start_radius, l, p)) {
                     Some(Ok(Some((_, Some(run))))) => return TAKEOFF_TIME_S * run.speed_m_s - l,
@@ -339,24 +349,24 @@ pub(crate) fn size_takeoff(spec: &JumpSpec, theta: f64) -> Result<SizedTakeoff> 
 /// Step 1's result from the takeoff and the design rider's run to its lip.
 fn sized(spec: &JumpSpec, takeoff: Takeoff, run: LipRun) -> Result<SizedTakeoff> {
     let design_speed_m_s = spec.design_speed_override_m_s.unwrap_or(run.speed_m_s);
-    let (peak_normal_g, _) = run.peaks_g(&takeoff)?;
+    let peak_normal_g = run.peak_g(&takeoff, TransitionPeak::Normal)?;
     Ok(SizedTakeoff { takeoff, design_speed_m_s, peak_normal_g, left_snow: run.left_snow })
 }
 
 /// The design rider's slide over the approach and a circular transition (of
 /// the spec, which does not depend on the ramp length), stopped where the
 /// ramp starts: the part of every run to the lip that the takeoff-length
-/// search shares. Slid on the longest ramp searched (`longest_ramp_m`), so
+/// search shares. Slid with a ramp of [`SHARED_PREFIX_RAMP_M`] after it, so
 /// that wherever the integrator looks past the transition it sees the ramp,
-/// as it does on every shorter ramp it can be reused on. `None` for a sized
-/// transition (its radius changes with the ramp) or a rider who does not
-/// slide all the way onto the ramp, or a takeoff or slide that fails (the
-/// whole runs say what happens, and why).
-fn approach_prefix(spec: &JumpSpec, theta: f64, radius: f64, longest_ramp_m: f64) -> Option<SlidePrefix> {
-    if !matches!(spec.transition, TransitionSpec::Circular { .. }) || longest_ramp_m <= 0.0 {
+/// as it does on every ramp the search tries (none is longer). `None` for a
+/// sized transition (its radius changes with the ramp) or a rider who does
+/// not slide all the way onto the ramp, or a takeoff or slide that fails
+/// (the whole runs say what happens, and why).
+fn approach_prefix(spec: &JumpSpec, theta: f64, radius: f64) -> Option<SlidePrefix> {
+    if !matches!(spec.transition, TransitionSpec::Circular { .. }) {
         return None;
     }
-    let t = build_takeoff(spec, theta, radius, longest_ramp_m).ok()?;
+    let t = build_takeoff(spec, theta, radius, SHARED_PREFIX_RAMP_M).ok()?;
     slide_to_last_joint(&t.profile, 0.0, 0.0, &spec.design_conditions(), &SlideOptions::default()).ok()?
 }
 
@@ -458,7 +468,11 @@ mod tests {
             let mut radius = first_radius_m(&spec);
             let (_, run0) = settle_transition(&spec, theta, 0.0, &mut radius).unwrap();
             let hi = TAKEOFF_TIME_S * run0.speed_m_s;
-            let prefix = approach_prefix(&spec, theta, radius, hi).expect("a shared approach slide");
+            let prefix = approach_prefix(&spec, theta, radius).expect("a shared approach slide");
+            // The shared slide's speed where the ramp starts is the lip speed with no
+            // ramp (the search's bracket), to the slide's tolerance (rtol 1e-10).
+            let v0 = prefix.end_speed_m_s();
+            assert!((v0 / run0.speed_m_s - 1.0).abs() < 1e-9, "{v0} vs {}", run0.speed_m_s);
             let mut continued = 0;
             for l in [1e-6, 0.01, 0.3, 1.0, 2.5, 0.9 * hi, hi] {
                 // The integrator's last step over the transition looks up to about 1 m

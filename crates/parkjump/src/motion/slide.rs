@@ -248,6 +248,10 @@ pub(crate) struct SlidePrefix {
 }
 
 impl SlidePrefix {
+    /// Speed at the joint it stopped at, m/s.
+    pub(crate) fn end_speed_m_s(&self) -> f64 {
+        self.state[1]
+    }
     fn into_slide(self, p: &impl Profile, c: &Conditions) -> Slide {
         let [x, v, s] = self.state;
         let last = sample(p, c, self.t_s, x, v, s);
