@@ -9,7 +9,7 @@ use super::schedule::{start_schedule, StartSchedule};
 use super::space::{check_cases, Criteria, Parameter, Parameters, Space};
 use crate::conditions::Conditions;
 use crate::error::{Error, Result};
-use crate::motion::flight::{fly, FlightOptions, Launch};
+use crate::motion::flight::{land, FlightOptions, Launch};
 use crate::motion::slide::{slide, SlideEnd, SlideOptions};
 use crate::surfaces::offset::{mass_centre_at_lip_m, OffsetProfile};
 use crate::surfaces::Profile;
@@ -51,10 +51,12 @@ pub const ENVELOPE_FLIGHT_TOL: f64 = 1e-6;
 /// so the tolerance holds whatever the first step.
 pub const ENVELOPE_FIRST_STEP_S: f64 = 0.1;
 
-/// Width to which an envelope flight's landing time is refined, s: 1e-9 s
-/// is 3e-8 m of path at 30 m/s, far inside [`ENVELOPE_FLIGHT_TOL`]'s
-/// landing error (a single flight refines to 1e-12 s).
-pub const ENVELOPE_EVENT_TOL_S: f64 = 1e-9;
+/// Width to which an envelope flight's landing time is refined, s: 1e-6 s is
+/// 3e-5 m of path at 30 m/s and moves the EFH by under 1e-5 m (the landing
+/// velocity changes by g × 1e-6 s), both far inside
+/// [`ENVELOPE_FLIGHT_TOL`]'s landing error (a single flight refines to
+/// 1e-12 s).
+pub const ENVELOPE_EVENT_TOL_S: f64 = 1e-6;
 
 impl Default for EnvelopeOptions {
     fn default() -> Self {
@@ -63,6 +65,11 @@ impl Default for EnvelopeOptions {
         flight.ode.atol = ENVELOPE_FLIGHT_TOL;
         flight.ode.first_step = ENVELOPE_FIRST_STEP_S;
         flight.ode.event_tol = ENVELOPE_EVENT_TOL_S;
+        // The landing is checked at most a quarter of the longest step (0.5 s)
+        // apart, the resolution a single flight's three checks inside each step
+        // give on its longest steps; shorter steps, like the first, are checked
+        // at their ends only.
+        flight.ode.event_max_gap = flight.ode.max_step / (flight.ode.event_samples + 1) as f64;
         Self { slide: SlideOptions::default(), flight }
     }
 }
@@ -548,8 +555,7 @@ impl Ctx<'_> {
             pop_m_s: p.pop_m_s,
             lateral_m_s: p.lateral_speed_m_s,
         };
-        let fl = fly(&launch, c, landing, &self.opts.flight)?;
-        let l = &fl.landing;
+        let l = &land(&launch, c, landing, &self.opts.flight)?;
         let x = landing.foot_x_m(l.x_m);
         let (lo, hi) = self.jump.landing_zone_m;
         let zone_limit = if x - lo < hi - x { lo } else { hi };
@@ -562,7 +568,7 @@ impl Ctx<'_> {
             Some((e, lim.efh_max_m, lim.efh_max_m - e)),
             Some((z, half, half - z)),
         ];
-        Ok((checks, fl.flight_time_s()))
+        Ok((checks, l.t_s))
     }
 
     /// Counts the case against every criterion that applies and keeps it as

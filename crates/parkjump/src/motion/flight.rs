@@ -306,11 +306,40 @@ impl AirForces {
 /// # Errors
 /// As [`fly`].
 pub fn fly_numeric(launch: &Launch, c: &Conditions, surface: &impl Profile, opts: &FlightOptions) -> Result<Flight> {
+    let mut steps = Vec::with_capacity(32);
+    let landing = numeric_landing(launch, c, surface, opts, |st| steps.push(*st))?;
+    // Drop steps past the landing so sampling never extrapolates.
+    steps.retain(|s| s.t0 < landing.t_s);
+    Ok(Flight { launch: *launch, landing, path: Path::Numeric { steps } })
+}
+
+/// The landing alone, as [`fly`] finds it, without keeping the path: what a
+/// run of many flights asks (an envelope flies 10⁶ and reads only where and
+/// how each lands).
+///
+/// # Errors
+/// As [`fly`].
+pub fn land(launch: &Launch, conditions: &Conditions, surface: &impl Profile, opts: &FlightOptions) -> Result<Landing> {
+    if conditions.is_drag_free() {
+        return fly(launch, conditions, surface, opts).map(|f| f.landing);
+    }
+    numeric_landing(launch, conditions, surface, opts, |_| {})
+}
+
+/// Eq. 9 integrated from the launch to the first downward crossing of the
+/// surface, every accepted step handed to `on_step`: the one numerical
+/// flight of [`fly_numeric`] and [`land`].
+fn numeric_landing(
+    launch: &Launch,
+    c: &Conditions,
+    surface: &impl Profile,
+    opts: &FlightOptions,
+    on_step: impl FnMut(&DenseStep<6>),
+) -> Result<Landing> {
     c.validate()?;
     launch.validate()?;
     check_start(launch, surface)?;
     let air = AirForces::of(c);
-    let g = c.gravity_m_s2;
     let v = launch.velocity_m_s();
     let y0 = [launch.x_m, launch.y_m, 0.0, v[0], v[1], v[2]];
     let x_end = surface.x_end_m();
@@ -319,23 +348,16 @@ pub fn fly_numeric(launch: &Launch, c: &Conditions, surface: &impl Profile, opts
         [s[3], s[4], s[5], a[0], a[1], a[2]]
     };
     let events = |_t: f64, s: &[f64; 6]| [s[1] - surface.height_m(s[0]), x_end - s[0]];
-    let mut steps = Vec::with_capacity(32);
-    let stop = integrate(rhs, 0.0, y0, opts.max_flight_time_s, &opts.ode, events, |st| steps.push(*st))?;
-    match stop {
-        Stop::Event { index: 0, t, y } => {
-            // Drop steps past the landing so sampling never extrapolates.
-            steps.retain(|s| s.t0 < t);
-            let landing = Landing {
-                t_s: t,
-                x_m: y[0],
-                y_m: y[1],
-                z_m: y[2],
-                velocity_m_s: [y[3], y[4], y[5]],
-                surface_angle_rad: surface.angle_rad(y[0]),
-                gravity_m_s2: g,
-            };
-            Ok(Flight { launch: *launch, landing, path: Path::Numeric { steps } })
-        }
+    match integrate(rhs, 0.0, y0, opts.max_flight_time_s, &opts.ode, events, on_step)? {
+        Stop::Event { index: 0, t, y } => Ok(Landing {
+            t_s: t,
+            x_m: y[0],
+            y_m: y[1],
+            z_m: y[2],
+            velocity_m_s: [y[3], y[4], y[5]],
+            surface_angle_rad: surface.angle_rad(y[0]),
+            gravity_m_s2: c.gravity_m_s2,
+        }),
         Stop::Event { y, .. } => {
             Err(Error::FlewPastEnd { end_x_m: x_end, height_above_m: y[1] - surface.height_m(x_end) })
         }
@@ -438,6 +460,23 @@ mod tests {
             let t = 0.5 * a.flight_time_s();
             let (pa, pb) = (a.sample_at(t).position_m, b.sample_at(t).position_m);
             assert!((pa[0] - pb[0]).abs() < 1e-6 && (pa[1] - pb[1]).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn land_is_the_landing_of_fly_to_the_bit() {
+        // `land` keeps no path; the landing must be the one `fly` reports, with
+        // drag (numeric) and without (closed form), and the same errors.
+        let s = tabletop();
+        let opts = FlightOptions::default();
+        for c in [Conditions::default(), Conditions::drag_free()] {
+            for v0 in [6.0, 12.0, 18.0] {
+                let l = Launch::from_lip(v0, 20f64.to_radians()).with_pop(0.7);
+                assert_eq!(land(&l, &c, &s, &opts).unwrap(), fly(&l, &c, &s, &opts).unwrap().landing, "v0 {v0}");
+            }
+            let too_fast = Launch::from_lip(99.0, 20f64.to_radians());
+            let (a, b) = (land(&too_fast, &c, &s, &opts).unwrap_err(), fly(&too_fast, &c, &s, &opts).unwrap_err());
+            assert_eq!(a.to_string(), b.to_string());
         }
     }
 

@@ -106,7 +106,10 @@ impl Profile for JoinedProfile {
     /// The parts in turn, each asked for the heights of its run of `xs_m`
     /// (the part is the one [`JoinedProfile::height_m`] picks for each x).
     fn heights_ascending_m(&self, xs_m: &[f64], out: &mut Vec<f64>) {
-        debug_assert!(xs_m.windows(2).all(|w| w[1] >= w[0] || w[1].is_nan() || w[0].is_nan()), "heights_ascending_m needs ascending x");
+        debug_assert!(
+            xs_m.windows(2).all(|w| w[1] >= w[0] || w[1].is_nan() || w[0].is_nan()),
+            "heights_ascending_m needs ascending x"
+        );
         let last = self.parts.len() - 1;
         let (mut i, mut rest, mut shifted) = (0, xs_m, Vec::new());
         while let Some(&x) = rest.first() {
