@@ -889,17 +889,40 @@ mod scratch {
         use crate::numerics::ode::integrate;
         let o = super::EnvelopeOptions::default().flight.ode;
         for ms in [0.5, 1.0, 2.0, 4.0] {
-        for v in [8.0, 15.0, 22.0] {
-            let calls = std::cell::Cell::new(0);
-            let ev = std::cell::Cell::new(0);
-            let mut acc = 0;
-            let eta = 0.836 * 1.2 / (2.0 * 60.0);
-            let th: f64 = 20f64.to_radians();
-            let rhs = |_: f64, s: &[f64; 4]| { calls.set(calls.get() + 1); let k = eta * s[2].hypot(s[3]); [s[2], s[3], -k * s[2], -9.81 - k * s[3]] };
-            let opts = crate::numerics::ode::OdeOptions { first_step: ms, max_step: ms, event_max_gap: 0.125, ..o };
-            let stop = integrate(rhs, 0.0, [0.0, 0.9, v * th.cos(), v * th.sin()], 30.0, &opts, |_, s| { ev.set(ev.get()+1); [s[1] + 0.5 * s[0]] }, |_| acc += 1).unwrap();
-            let crate::numerics::ode::Stop::Event { y, .. } = stop else { panic!() };
-            println!("max {ms} v {v}: rhs {} accepted {acc} events {} x {:.9} vy {:.9}", calls.get(), ev.get(), y[0], y[3]);
-        }}
+            for v in [8.0, 15.0, 22.0] {
+                let calls = std::cell::Cell::new(0);
+                let ev = std::cell::Cell::new(0);
+                let mut acc = 0;
+                let eta = 0.836 * 1.2 / (2.0 * 60.0);
+                let th: f64 = 20f64.to_radians();
+                let rhs = |_: f64, s: &[f64; 4]| {
+                    calls.set(calls.get() + 1);
+                    let k = eta * s[2].hypot(s[3]);
+                    [s[2], s[3], -k * s[2], -9.81 - k * s[3]]
+                };
+                let opts = crate::numerics::ode::OdeOptions { first_step: ms, max_step: ms, event_max_gap: 0.125, ..o };
+                let stop = integrate(
+                    rhs,
+                    0.0,
+                    [0.0, 0.9, v * th.cos(), v * th.sin()],
+                    30.0,
+                    &opts,
+                    |_, s| {
+                        ev.set(ev.get() + 1);
+                        [s[1] + 0.5 * s[0]]
+                    },
+                    |_| acc += 1,
+                )
+                .unwrap();
+                let crate::numerics::ode::Stop::Event { y, .. } = stop else { panic!() };
+                println!(
+                    "max {ms} v {v}: rhs {} accepted {acc} events {} x {:.9} vy {:.9}",
+                    calls.get(),
+                    ev.get(),
+                    y[0],
+                    y[3]
+                );
+            }
+        }
     }
 }

@@ -347,7 +347,15 @@ fn numeric_landing(
         let a = air.accel_m_s2([s[3], s[4], s[5]]);
         [s[3], s[4], s[5], a[0], a[1], a[2]]
     };
-    let events = |_t: f64, s: &[f64; 6]| [s[1] - surface.height_m(s[0]), x_end - s[0]];
+    // The height above the snow, or where the rider is above the surface's
+    // cheap bound there, the height above that bound: smaller, but of the same
+    // sign, which is all the landing search reads away from the landing (the
+    // crossing itself, below the bound, is refined on exact heights).
+    let events = |_t: f64, s: &[f64; 6]| {
+        let bound = surface.height_bound_m(s[0]);
+        let above = if s[1] > bound { s[1] - bound } else { s[1] - surface.height_m(s[0]) };
+        [above, x_end - s[0]]
+    };
     match integrate(rhs, 0.0, y0, opts.max_flight_time_s, &opts.ode, events, on_step)? {
         Stop::Event { index: 0, t, y } => Ok(Landing {
             t_s: t,
@@ -477,6 +485,38 @@ mod tests {
             let too_fast = Launch::from_lip(99.0, 20f64.to_radians());
             let (a, b) = (land(&too_fast, &c, &s, &opts).unwrap_err(), fly(&too_fast, &c, &s, &opts).unwrap_err());
             assert_eq!(a.to_string(), b.to_string());
+        }
+    }
+
+    #[test]
+    fn the_height_bound_changes_no_landing() {
+        // The landing search reads the rider's height above a cheap bound where
+        // the rider is above it: the landings must be those found on exact heights
+        // alone (a wrapper that hides the bound), to the event tolerance.
+        #[derive(Debug)]
+        struct ExactOnly<'a>(&'a dyn Profile);
+        impl Profile for ExactOnly<'_> {
+            fn x_start_m(&self) -> f64 {
+                self.0.x_start_m()
+            }
+            fn x_end_m(&self) -> f64 {
+                self.0.x_end_m()
+            }
+            fn eval(&self, x_m: f64) -> crate::surfaces::SurfacePoint {
+                self.0.eval(x_m)
+            }
+            fn height_m(&self, x_m: f64) -> f64 {
+                self.0.height_m(x_m)
+            }
+        }
+        let rider = crate::surfaces::OffsetProfile::behind_lip(tabletop(), 0.9, 20f64.to_radians()).unwrap();
+        let opts = FlightOptions::default();
+        let c = Conditions::default();
+        for (v0, pop) in [(5.0, 0.0), (9.0, -2.0), (12.0, 1.0), (16.0, 0.5), (20.0, -1.0)] {
+            let l = Launch { x_m: -0.31, y_m: 0.85, ..Launch::from_lip(v0, 20f64.to_radians()).with_pop(pop) };
+            let (a, b) = (land(&l, &c, &rider, &opts).unwrap(), land(&l, &c, &ExactOnly(&rider), &opts).unwrap());
+            assert!((a.t_s - b.t_s).abs() < 1e-11, "v0 {v0}: {} vs {}", a.t_s, b.t_s);
+            assert!((a.x_m - b.x_m).abs() < 1e-9 && (a.efh_m() - b.efh_m()).abs() < 1e-9, "v0 {v0}");
         }
     }
 

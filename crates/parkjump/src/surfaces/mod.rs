@@ -60,6 +60,14 @@ pub trait Profile: Send + Sync + std::fmt::Debug {
     fn height_m(&self, x_m: f64) -> f64 {
         self.eval(x_m).y_m
     }
+    /// A height the surface does not exceed at `x_m`, m, found cheaply: by
+    /// default the height itself. A flight's landing search checks the
+    /// rider's height above the snow where the rider is mostly far above it:
+    /// above this bound, the exact height is not needed to know the rider
+    /// is in the air ([`crate::motion::flight`]).
+    fn height_bound_m(&self, x_m: f64) -> f64 {
+        self.height_m(x_m)
+    }
     /// Heights at `xs_m` (ascending, m), one per x appended to `out`: to the
     /// bit [`Profile::height_m`] at each. Profiles made of many pieces
     /// override it to walk their pieces once along the run instead of
@@ -141,6 +149,9 @@ macro_rules! forward_profile {
             }
             fn heights_ascending_m(&self, xs_m: &[f64], out: &mut Vec<f64>) {
                 (**self).heights_ascending_m(xs_m, out)
+            }
+            fn height_bound_m(&self, x_m: f64) -> f64 {
+                (**self).height_bound_m(x_m)
             }
             fn straight_between(&self, x0_m: f64, x1_m: f64) -> Option<Line> {
                 (**self).straight_between(x0_m, x1_m)

@@ -62,6 +62,16 @@ enum Piece {
     Ramp { slope: f64, xb: f64, lift_m: f64, foot_shift_m: f64 },
 }
 
+impl Piece {
+    /// The offset-x range the piece covers (ends inclusive), m.
+    fn x_range(&self) -> (f64, f64) {
+        match *self {
+            Piece::Parallel { xa, xb, .. } | Piece::Corner { xa, xb, .. } => (xa, xb),
+            Piece::Ramp { xb, .. } => (f64::NEG_INFINITY, xb),
+        }
+    }
+}
+
 /// A straight snow piece and its offset's constants, computed once: a flight
 /// asks for the offset surface at every integration stage and event
 /// iteration (10⁶ envelope flights ask about 10⁷ times), and these are the
@@ -96,6 +106,39 @@ pub struct OffsetProfile<P> {
     base: P,
     height_m: f64,
     pieces: Vec<Piece>,
+    /// Upper bounds of the height over cells of x (see [`Profile::height_bound_m`]).
+    bounds: HeightBounds,
+}
+
+/// Width of the cells of [`HeightBounds`], m: a flight's landing checks are
+/// 1–2 m apart, so a rider high above the snow is above a 0.5 m cell's
+/// highest point at nearly every check.
+const BOUND_CELL_M: f64 = 0.1;
+/// Most cells of [`HeightBounds`] (50 km at 0.5 m); a longer surface has
+/// none and every height is computed.
+const MAX_BOUND_CELLS: usize = 100_000;
+/// Margin added to each cell's highest point, m: the cell's ends are
+/// computed in floating point (an x that rounds into a neighbouring cell is
+/// still under it), and the closed-form maxima carry rounding (~1e-14 m).
+const BOUND_MARGIN_M: f64 = 1e-9;
+
+/// The highest the offset surface reaches over each cell
+/// [x0 + k·w, x0 + (k+1)·w] of x, in closed form from its pieces (+∞ where a
+/// curved piece, whose height has none, meets the cell). Empty when there is
+/// no rider height or the surface is not bounded in x.
+#[derive(Debug, Clone, Default)]
+struct HeightBounds {
+    x0_m: f64,
+    max_m: Vec<f64>,
+}
+
+impl HeightBounds {
+    /// The bound at `x`, when a cell holds it.
+    fn at(&self, x: f64) -> Option<f64> {
+        // Truncation is the floor here (u ≥ 0), without a libm call.
+        let u = (x - self.x0_m) / BOUND_CELL_M;
+        (u >= 0.0 && u < self.max_m.len() as f64).then(|| self.max_m[u as usize])
+    }
 }
 
 /// Where the mass centre is when the feet leave a lip at the origin with the
@@ -141,7 +184,9 @@ impl<P: Profile> OffsetProfile<P> {
             let line = base.straight_between(foot_a, foot_b).map(|l| Straight::new(l, h));
             pieces.push(Piece::Parallel { a: foot_a, b: foot_b, xa, xb, line });
         }
-        Ok(Self { base, height_m, pieces })
+        let mut o = Self { base, height_m, pieces, bounds: HeightBounds::default() };
+        o.bounds = o.height_bounds();
+        Ok(o)
     }
 
     /// As [`Self::new`] for a landing in the lip frame behind a takeoff ramp
@@ -168,6 +213,7 @@ impl<P: Profile> OffsetProfile<P> {
         let (leave_x, _) = mass_centre_at_lip_m(h, takeoff_angle_rad);
         o.pieces.push(ramp(h, takeoff_angle_rad.tan(), leave_x));
         o.pieces.push(Piece::Corner { cx: 0.0, cy: 0.0, xa: leave_x, xb: arc_end });
+        o.bounds = o.height_bounds();
         Ok(o)
     }
 
@@ -205,39 +251,46 @@ impl<P: Profile> OffsetProfile<P> {
         (f, p)
     }
 
+    /// The offset point and foot x of `piece` at offset x `x`, when the piece
+    /// covers `x`.
+    #[inline(always)]
+    fn candidate(&self, piece: &Piece, x: f64) -> Option<(SurfacePoint, f64)> {
+        let h = self.height_m;
+        Some(match *piece {
+            Piece::Parallel { a, b, xa, xb, line: Some(st) } if x >= xa && x <= xb => {
+                // The curved case's arithmetic with κ = 0 and its constants precomputed.
+                let (l, f) = (st.line, (x + st.foot_shift_m).clamp(a, b));
+                let y_m = l.y0 + l.slope * (f - l.x0) + st.rise_m;
+                (SurfacePoint { y_m, slope: l.slope, curvature_per_m: 0.0 }, f)
+            }
+            Piece::Parallel { a, b, xa, xb, line: None } if x >= xa && x <= xb => {
+                let (f, p) = self.foot(a, b, x);
+                let k = p.curvature_per_m;
+                let c = 1.0 / (1.0 + p.slope * p.slope).sqrt();
+                let point = SurfacePoint {
+                    y_m: p.y_m + h * c,
+                    slope: p.slope,
+                    curvature_per_m: k / (1.0 - h * k).max(MIN_STRETCH),
+                };
+                (point, f)
+            }
+            Piece::Corner { cx, cy, xa, xb } if x >= xa && x <= xb => {
+                let d = x - cx;
+                let r = (h * h - d * d).max(0.0).sqrt().max(MIN_ARC_HEIGHT_M);
+                (SurfacePoint { y_m: cy + r, slope: -d / r, curvature_per_m: -1.0 / h }, cx)
+            }
+            Piece::Ramp { slope, xb, lift_m, foot_shift_m } if x <= xb => {
+                (SurfacePoint { y_m: lift_m + slope * x, slope, curvature_per_m: 0.0 }, x + foot_shift_m)
+            }
+            _ => return None,
+        })
+    }
+
     /// (offset point, foot x) of the highest piece over `x`.
     fn best(&self, x: f64) -> (SurfacePoint, f64) {
-        let h = self.height_m;
         let mut best: Option<(SurfacePoint, f64)> = None;
         for piece in &self.pieces {
-            let cand = match *piece {
-                Piece::Parallel { a, b, xa, xb, line: Some(st) } if x >= xa && x <= xb => {
-                    // The curved case's arithmetic with κ = 0 and its constants precomputed.
-                    let (l, f) = (st.line, (x + st.foot_shift_m).clamp(a, b));
-                    let y_m = l.y0 + l.slope * (f - l.x0) + st.rise_m;
-                    (SurfacePoint { y_m, slope: l.slope, curvature_per_m: 0.0 }, f)
-                }
-                Piece::Parallel { a, b, xa, xb, line: None } if x >= xa && x <= xb => {
-                    let (f, p) = self.foot(a, b, x);
-                    let k = p.curvature_per_m;
-                    let c = 1.0 / (1.0 + p.slope * p.slope).sqrt();
-                    let point = SurfacePoint {
-                        y_m: p.y_m + h * c,
-                        slope: p.slope,
-                        curvature_per_m: k / (1.0 - h * k).max(MIN_STRETCH),
-                    };
-                    (point, f)
-                }
-                Piece::Corner { cx, cy, xa, xb } if x >= xa && x <= xb => {
-                    let d = x - cx;
-                    let r = (h * h - d * d).max(0.0).sqrt().max(MIN_ARC_HEIGHT_M);
-                    (SurfacePoint { y_m: cy + r, slope: -d / r, curvature_per_m: -1.0 / h }, cx)
-                }
-                Piece::Ramp { slope, xb, lift_m, foot_shift_m } if x <= xb => {
-                    (SurfacePoint { y_m: lift_m + slope * x, slope, curvature_per_m: 0.0 }, x + foot_shift_m)
-                }
-                _ => continue,
-            };
+            let Some(cand) = self.candidate(piece, x) else { continue };
             if best.is_none_or(|(b, _)| cand.0.y_m > b.y_m) {
                 best = Some(cand);
             }
@@ -245,8 +298,49 @@ impl<P: Profile> OffsetProfile<P> {
         // Every x is covered (the end pieces reach ±∞); keep a finite fallback anyway.
         best.unwrap_or_else(|| {
             let p = self.base.eval(x);
-            (SurfacePoint { y_m: p.y_m + h, ..p }, x)
+            (SurfacePoint { y_m: p.y_m + self.height_m, ..p }, x)
         })
+    }
+
+    /// The cells' upper bounds over the surface's extent (none without a
+    /// rider height: the surface is the snow itself).
+    fn height_bounds(&self) -> HeightBounds {
+        let (x0, x1) = (self.x_start_m(), self.x_end_m());
+        let cells = ((x1 - x0) / BOUND_CELL_M).ceil();
+        if self.height_m == 0.0 || !(cells >= 1.0 && cells <= MAX_BOUND_CELLS as f64) {
+            return HeightBounds::default();
+        }
+        let max_m = (0..cells as usize)
+            .map(|k| {
+                let lo = x0 + k as f64 * BOUND_CELL_M - BOUND_MARGIN_M;
+                let hi = x0 + (k + 1) as f64 * BOUND_CELL_M + BOUND_MARGIN_M;
+                self.pieces
+                    .iter()
+                    .map(|p| self.piece_max_m(p, lo, hi))
+                    .try_fold(f64::NEG_INFINITY, |m, y| y.map(|y| m.max(y)))
+                    .map_or(f64::INFINITY, |m| m + BOUND_MARGIN_M)
+            })
+            .collect();
+        HeightBounds { x0_m: x0, max_m }
+    }
+
+    /// The highest `piece` reaches over offset x in [lo, hi] (its range
+    /// meeting it), m: in closed form, at the ends of the common range (a
+    /// line's, the ramp's) or at the top of a corner's arc; `None` for a
+    /// curved parallel piece (its height has no closed form) and
+    /// `Some(−∞)` for a piece that does not reach [lo, hi].
+    fn piece_max_m(&self, piece: &Piece, lo: f64, hi: f64) -> Option<f64> {
+        let (xa, xb) = piece.x_range();
+        let (p, q) = (lo.max(xa), hi.min(xb));
+        if p > q {
+            return Some(f64::NEG_INFINITY);
+        }
+        let y = |x: f64| self.candidate(piece, x).map_or(f64::NEG_INFINITY, |c| c.0.y_m);
+        match *piece {
+            Piece::Parallel { line: None, .. } => None,
+            Piece::Corner { cx, .. } if (p..=q).contains(&cx) => Some(y(cx)),
+            _ => Some(y(p).max(y(q))),
+        }
     }
 
     /// x of the snow point under the mass centre at offset x `x_m` (the foot
@@ -289,6 +383,15 @@ impl<P: Profile> Profile for OffsetProfile<P> {
         }
         self.best(x_m).0.y_m
     }
+    /// The highest point of the 0.5 m cell holding `x_m`, from the pieces'
+    /// closed forms (the height itself outside the cells, where a curved
+    /// piece meets the cell, and without a rider height).
+    fn height_bound_m(&self, x_m: f64) -> f64 {
+        match self.bounds.at(x_m) {
+            Some(b) if b.is_finite() => b,
+            _ => self.height_m(x_m),
+        }
+    }
     fn breakpoints_m(&self) -> Vec<f64> {
         let mut out: Vec<f64> = self
             .pieces
@@ -309,6 +412,48 @@ impl<P: Profile> Profile for OffsetProfile<P> {
 mod tests {
     use super::*;
     use crate::surfaces::{PiecewiseBuilder, Tabletop};
+
+    #[test]
+    fn height_bounds_are_never_below_the_surface_and_tight_on_lines() {
+        // The flight's landing search trusts `height_bound_m` to be ≥ the height
+        // everywhere (or it could miss a landing): cell edges and an ulp either
+        // side, outside the cells, random x; lines and corners bounded within a
+        // cell's rise, curved pieces not bounded (the height itself).
+        let t = Tabletop {
+            lip_height_m: 1.5,
+            deck_m: 9.1,
+            landing_pitch_rad: 30f64.to_radians(),
+            landing_length_x_m: 80.0,
+        };
+        let curved =
+            PiecewiseBuilder::new(0.0, -1.0, -0.2).line(5.0).arc_to_angle(12.0, -0.6).line(20.0).build().unwrap();
+        let table = OffsetProfile::behind_lip(t.profile().unwrap(), 0.9, 20f64.to_radians()).unwrap();
+        let mixed = OffsetProfile::behind_lip(&curved, 1.2, 15f64.to_radians()).unwrap();
+        let mut rng = crate::test_support::Rng::new(11);
+        for o in [&table as &dyn Profile, &mixed] {
+            let (a, b) = (o.x_start_m(), o.x_end_m());
+            let mut xs: Vec<f64> = (0..=((b - a) / BOUND_CELL_M) as usize + 1)
+                .map(|k| a + k as f64 * BOUND_CELL_M)
+                .flat_map(|x| [x, x.next_up(), x.next_down()])
+                .collect();
+            xs.extend((0..5000).map(|_| a + (b - a) * (0.5 + 0.6 * rng.unit())));
+            for x in xs {
+                let (y, bound) = (o.height_m(x), o.height_bound_m(x));
+                assert!(bound >= y, "x = {x}: bound {bound} < height {y}");
+            }
+        }
+        // The tabletop's landing (a 30° line): within a cell's rise of the height.
+        for i in 0..2000 {
+            let x = 10.0 + 70.0 * i as f64 / 2000.0;
+            let gap = table.height_bound_m(x) - table.height_m(x);
+            assert!((0.0..=BOUND_CELL_M * 30f64.to_radians().tan() + 1e-8).contains(&gap), "x = {x}: {gap}");
+        }
+        // On the arc of the curved snow, no closed form: the height itself.
+        assert_eq!(mixed.height_bound_m(8.0), mixed.height_m(8.0));
+        // No rider height: the snow itself, no bounds.
+        let zero = OffsetProfile::new(&curved, 0.0).unwrap();
+        assert!(zero.bounds.max_m.is_empty() && zero.height_bound_m(3.0) == curved.height_m(3.0));
+    }
 
     #[test]
     fn a_straight_line_moves_by_h_along_its_normal() {
