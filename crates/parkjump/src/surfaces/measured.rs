@@ -50,8 +50,9 @@
 //! A windowed local quadratic needs several points per window: on a 4-point
 //! survey the window becomes the whole survey and the surface passes a metre
 //! from the points; across a 10 m hole it bulges; and its cost grows with the
-//! points per window. Interpolating splines amplify noise (see
-//! `ecosystem.md`); the smoothing spline with a data-chosen penalty and the
+//! points per window. Interpolating splines amplify noise (a spline through
+//! points every 0.1 m with ±1 cm noise has curvature noise of the order of
+//! 0.01 m / (0.1 m)² = 1 /m); the smoothing spline with a data-chosen penalty and the
 //! honour/overshoot constraints keeps the good half of each.
 //!
 //! Accuracy, measured (tests below): a 10 m radius surveyed every 0.1 m with

@@ -6,7 +6,7 @@
 //! pentadiagonal LDLᵀ factorisation (about 40 lines), and what the survey
 //! representation needs around it is not offered together by any crate this
 //! project tried (`csaps` 0.5 has no weights-per-point reweighting and no
-//! GCV score; see `ecosystem.md`): the factor is reused for the trace of the
+//! GCV score): the factor is reused for the trace of the
 //! influence matrix (Hutchinson & de Hoog 1985), which GCV needs, in O(n).
 //!
 //! Notation (Green & Silverman 1994, ch. 2): knots t₀ < … < t_{n−1},
