@@ -356,12 +356,12 @@ fn sized(spec: &JumpSpec, takeoff: Takeoff, run: LipRun) -> Result<SizedTakeoff>
 /// The design rider's slide over the approach and a circular transition (of
 /// the spec, which does not depend on the ramp length), stopped where the
 /// ramp starts: the part of every run to the lip that the takeoff-length
-/// search shares. Slid with a ramp of [`SHARED_PREFIX_RAMP_M`] after it, so
-/// that wherever the integrator looks past the transition it sees the ramp,
-/// as it does on every ramp the search tries (none is longer). `None` for a
-/// sized transition (its radius changes with the ramp) or a rider who does
-/// not slide all the way onto the ramp, or a takeoff or slide that fails
-/// (the whole runs say what happens, and why).
+/// search shares. Slid with a ramp of [`SHARED_PREFIX_RAMP_M`] after it (any
+/// ramp makes the transition's end a joint to stop at; the slide never
+/// evaluates the ramp: past a joint it sees the piece before it continued).
+/// `None` for a sized transition (its radius changes with the ramp) or a
+/// rider who does not slide all the way onto the ramp, or a takeoff or slide
+/// that fails (the whole runs say what happens, and why).
 fn approach_prefix(spec: &JumpSpec, theta: f64, radius: f64) -> Option<SlidePrefix> {
     if !matches!(spec.transition, TransitionSpec::Circular { .. }) {
         return None;
@@ -473,23 +473,17 @@ mod tests {
             // ramp (the search's bracket), to the slide's tolerance (rtol 1e-10).
             let v0 = prefix.end_speed_m_s();
             assert!((v0 / run0.speed_m_s - 1.0).abs() < 1e-9, "{v0} vs {}", run0.speed_m_s);
-            let mut continued = 0;
             for l in [1e-6, 0.01, 0.3, 1.0, 2.5, 0.9 * hi, hi] {
-                // The integrator's last step over the transition looks up to about 1 m
-                // onto the ramp: shorter ramps slide whole; the ramps near the answer
-                // (0.3 s × the lip speed, a little under `hi`) must not.
-                let Some((t, run)) = ramp_run(&spec, theta, radius, l, &prefix).unwrap() else {
-                    assert!(l < 0.5 * hi, "no shortcut for L = {l} m (hi = {hi} m)");
-                    continue;
-                };
-                continued += 1;
+                // The prefix never looked past the transition (its last step's
+                // stages past the joint saw the circle continued): every ramp
+                // continues it.
+                let (t, run) = ramp_run(&spec, theta, radius, l, &prefix).unwrap().expect("continued");
                 let run = run.expect("the rider reaches the lip");
                 let (whole_t, whole) = settle_transition(&spec, theta, l, &mut radius.clone()).unwrap();
                 assert_eq!(t.lip, whole_t.lip, "lip at L = {l} m");
                 assert_eq!(run.speed_m_s.to_bits(), whole.speed_m_s.to_bits(), "lip speed at L = {l} m");
                 assert_eq!(run.slides, whole.slides, "the slide at L = {l} m");
             }
-            assert!(continued >= 3, "the shortcut was taken for only {continued} of 7 ramps");
         }
     }
 }

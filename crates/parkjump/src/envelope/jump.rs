@@ -38,6 +38,9 @@ impl Profile for Window {
     fn height_m(&self, x_m: f64) -> f64 {
         self.base.height_m(x_m)
     }
+    fn eval_continued(&self, piece_x_m: f64, x_m: f64) -> SurfacePoint {
+        self.base.eval_continued(piece_x_m, x_m)
+    }
     fn straight_between(&self, x0_m: f64, x1_m: f64) -> Option<crate::surfaces::Line> {
         self.base.straight_between(x0_m, x1_m)
     }

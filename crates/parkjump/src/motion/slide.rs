@@ -110,7 +110,10 @@ impl Slide {
     /// Raw state (x, v, s) at time t (clamped).
     fn state(&self, t: f64) -> [f64; 3] {
         let t = t.clamp(0.0, self.last.t_s);
-        let i = self.steps.partition_point(|s| s.t1() < t).min(self.steps.len().saturating_sub(1));
+        // The last step that starts by t: a step that crossed a knot runs past
+        // the event that ended its piece (on the piece's continuation), and the
+        // next piece's steps hold the slide from there.
+        let i = self.steps.partition_point(|s| s.t0 <= t).saturating_sub(1);
         match self.steps.get(i) {
             Some(s) => s.eval(t),
             None => [self.last.x_m, self.last.speed_m_s, self.last.s_m],
@@ -242,8 +245,9 @@ pub(crate) struct SlidePrefix {
     /// x, v, s at the joint.
     state: [f64; 3],
     steps: Vec<DenseStep<3>>,
-    /// Largest x at which the profile was evaluated (the integrator's
-    /// stages overshoot the joint), m.
+    /// Largest x at which the profile itself was evaluated, m (at or before
+    /// the joint: the integrator's stages past it see the piece before it
+    /// continued, [`Profile::eval_continued`]).
     max_x_evaluated_m: f64,
 }
 
@@ -280,13 +284,25 @@ fn run(
     opts: &SlideOptions,
 ) -> Result<Outcome> {
     let max_x = std::cell::Cell::new(f64::NEG_INFINITY);
-    let eval = |x: f64| {
-        max_x.set(max_x.get().max(x));
-        p.eval(x)
-    };
     let (mut t, mut state) = start;
     for w in knots.windows(2) {
-        let b = w[1];
+        let (a, b) = (w[0], w[1]);
+        // The piece is integrated on its own formula, continued past its ends:
+        // past the knot it ends at (a smooth right-hand side up to the event
+        // that stops there), and at the knot it starts from, where `eval`
+        // would give the piece before it (a jump in curvature at the first
+        // stage of every step that starts there).
+        let inset = 0.5 * (b - a).min(KNOT_MARGIN_M);
+        let eval = |x: f64| {
+            if x > b {
+                return p.eval_continued(b - inset, x);
+            }
+            max_x.set(max_x.get().max(x));
+            if x <= a {
+                return p.eval_continued(a + inset, x);
+            }
+            p.eval(x)
+        };
         let rhs = |_t: f64, y: &[f64; 3]| {
             let sp = eval(y[0]);
             let (sin_a, cos_a) = sin_cos_of_slope(sp.slope);
@@ -302,7 +318,14 @@ fn run(
         if remaining <= 0.0 {
             return Err(Error::StepLimit { max_steps: opts.ode.max_steps, at: t });
         }
-        let stop = integrate(rhs, t, state, t + remaining, &opts.ode, events, |s| {
+        // After a knot, the step that crossed it is the first guess: the
+        // integrator's own guess from the state alone starts microseconds
+        // short and takes five or six steps to grow back.
+        let ode = match steps.last() {
+            Some(last) if opts.ode.first_step == 0.0 => OdeOptions { first_step: last.h, ..opts.ode },
+            _ => opts.ode,
+        };
+        let stop = integrate(rhs, t, state, t + remaining, &ode, events, |s| {
             steps.push(*s);
         })?;
         match stop {
@@ -364,10 +387,11 @@ pub(crate) enum Continued {
 
 /// Continues `prefix` on `profile` from its joint to the end: the slide a
 /// whole [`slide`] on `profile` gives, bit for bit, when `profile` is the
-/// one the prefix ran on up to that joint (the caller's promise) and it is
-/// evaluated nowhere the prefix used an end-tangent extension. `None` when
-/// that cannot be promised (the prefix evaluated past the end of `profile`,
-/// or the joint is not before its end): slide the whole profile instead.
+/// one the prefix ran on up to that joint (the caller's promise; past the
+/// joint the prefix saw only the piece before it, continued). `None` when
+/// that cannot be promised (the prefix evaluated the profile past the end
+/// of `profile`, or the joint is not before its end): slide the whole
+/// profile instead.
 ///
 /// # Errors
 /// As [`slide`], except that a stop is [`Continued::Stopped`].
@@ -545,6 +569,27 @@ mod tests {
     }
 
     #[test]
+    fn joints_cost_no_creeping_steps() {
+        // Each piece is integrated on its own formula past its ends, so a step
+        // that reaches over a joint (line → circle → line: curvature jumps of
+        // 1/15 m⁻¹) is not cut down again and again: 100 m of approach, the
+        // transition and the ramp take 48 steps (75 when the steps saw the next
+        // piece: 20-odd of them crept up to each joint, some shorter than 1 µs).
+        let geo = StandardTakeoff {
+            approach_pitch_rad: deg(15.0),
+            approach_length_m: 100.0,
+            radius_m: 15.0,
+            takeoff_angle_rad: deg(25.0),
+            takeoff_length_m: 4.0,
+        };
+        let c = Conditions { friction: 0.04, ..Default::default() };
+        let s = slide(&geo.profile().unwrap(), 0.0, 0.0, &c, &SlideOptions::default()).unwrap();
+        assert!(s.steps.len() <= 55, "{} steps", s.steps.len());
+        // None shorter than a millisecond after the start from rest (three steps).
+        assert!(s.steps[3..].iter().all(|st| st.h > 1e-3), "{:?}", s.steps.iter().map(|st| st.h).collect::<Vec<_>>());
+    }
+
+    #[test]
     fn energy_conserved_without_friction_and_drag() {
         let c = Conditions { friction: 0.0, cda_m2: 0.0, ..Default::default() };
         let p = PiecewiseBuilder::new(0.0, 0.0, -deg(25.0))
@@ -576,13 +621,16 @@ mod tests {
         let (c, o) = (Conditions::default(), SlideOptions::default());
         let prefix = slide_to_last_joint(&geo(6.0).profile().unwrap(), 0.0, 0.0, &c, &o).unwrap().unwrap();
         assert_eq!(prefix.state[0], geo(6.0).transition_x_range_m().1);
-        for l in [4.0, 5.0] {
+        // Past the joint the prefix saw the transition's own circle, never the
+        // ramp, so even a 1 cm ramp continues it.
+        for l in [0.01, 4.0, 5.0] {
             let p = geo(l).profile().unwrap();
             let Some(Continued::Done(s)) = continue_slide(&p, &prefix, &c, &o).unwrap() else { panic!("continued") };
             assert_eq!(s, slide(&p, 0.0, 0.0, &c, &o).unwrap(), "ramp {l} m");
         }
-        // A ramp shorter than where the prefix's last step looked is not continued.
-        assert!(continue_slide(&geo(0.01).profile().unwrap(), &prefix, &c, &o).unwrap().is_none());
+        // A profile that ends before the joint is not continued.
+        let shorter = StandardTakeoff { approach_length_m: 30.0, ..geo(4.0) };
+        assert!(continue_slide(&shorter.profile().unwrap(), &prefix, &c, &o).unwrap().is_none());
     }
 
     #[test]

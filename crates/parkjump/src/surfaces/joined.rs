@@ -103,6 +103,13 @@ impl Profile for JoinedProfile {
         let p = self.part(x);
         p.profile.height_m(x - p.dx) + p.dy
     }
+    /// The part holding `piece_x_m`, continued by its own profile.
+    fn eval_continued(&self, piece_x_m: f64, x_m: f64) -> SurfacePoint {
+        let p = self.part(piece_x_m);
+        let mut s = p.profile.eval_continued(piece_x_m - p.dx, x_m - p.dx);
+        s.y_m += p.dy;
+        s
+    }
     /// The parts in turn, each asked for the heights of its run of `xs_m`
     /// (the part is the one [`JoinedProfile::height_m`] picks for each x).
     fn heights_ascending_m(&self, xs_m: &[f64], out: &mut Vec<f64>) {

@@ -60,6 +60,16 @@ pub trait Profile: Send + Sync + std::fmt::Debug {
     fn height_m(&self, x_m: f64) -> f64 {
         self.eval(x_m).y_m
     }
+    /// The surface at `x_m` as the piece that holds `piece_x_m` goes on past
+    /// its ends by its own formula (the line, the circle, the clothoid),
+    /// where [`Profile::eval`] switches to the next piece or to the end
+    /// tangent. A slide integrates each piece on its continuation, so that an
+    /// integration stage that looks past a joint sees no jump in curvature
+    /// (a jump makes the step-size control creep up to the joint in ever
+    /// smaller steps). By default, `eval(x_m)`.
+    fn eval_continued(&self, _piece_x_m: f64, x_m: f64) -> SurfacePoint {
+        self.eval(x_m)
+    }
     /// A height the surface does not exceed at `x_m`, m, found cheaply: by
     /// default the height itself. A flight's landing search checks the
     /// rider's height above the snow where the rider is mostly far above it:
@@ -152,6 +162,9 @@ macro_rules! forward_profile {
             }
             fn height_bound_m(&self, x_m: f64) -> f64 {
                 (**self).height_bound_m(x_m)
+            }
+            fn eval_continued(&self, piece_x_m: f64, x_m: f64) -> SurfacePoint {
+                (**self).eval_continued(piece_x_m, x_m)
             }
             fn straight_between(&self, x0_m: f64, x1_m: f64) -> Option<Line> {
                 (**self).straight_between(x0_m, x1_m)

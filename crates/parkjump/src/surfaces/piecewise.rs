@@ -298,6 +298,22 @@ impl Profile for Piecewise {
         }
         self.segments[self.index(x_m)].height_m(x_m)
     }
+    /// The segment's own formula: a line, the whole circle, the clothoid
+    /// with its curvature still linear in arc length.
+    /// Far past its ends a piece's formula can fail (a circle beyond its
+    /// vertical tangent, a clothoid turned past 89°): there, the profile's
+    /// own value.
+    fn eval_continued(&self, piece_x_m: f64, x_m: f64) -> SurfacePoint {
+        if !(self.x_start_m()..=self.x_end_m()).contains(&piece_x_m) {
+            return self.eval(x_m);
+        }
+        let p = self.segments[self.index(piece_x_m)].eval(x_m);
+        if p.y_m.is_finite() && p.curvature_per_m.is_finite() && p.slope.abs() <= MAX_ANGLE_RAD.tan() {
+            p
+        } else {
+            self.eval(x_m)
+        }
+    }
     /// The segment of each x found by walking forward from the last one's.
     fn heights_ascending_m(&self, xs_m: &[f64], out: &mut Vec<f64>) {
         let (a, b, last) = (self.x_start_m(), self.x_end_m(), self.segments.len() - 1);
