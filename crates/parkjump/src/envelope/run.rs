@@ -43,6 +43,17 @@ pub struct EnvelopeOptions {
 /// and the EFH by about 1e-4 m, with about half the integration steps.
 pub const ENVELOPE_FLIGHT_TOL: f64 = 1e-6;
 
+/// First integration step of an envelope flight, s. The integrator's own
+/// guess (0.01 |y|/|y'|, about 1 ms for a mass centre a metre from the lip
+/// at 15 m/s) then takes three steps to grow to the 0.5 s cap, a quarter of
+/// a typical flight's steps. At [`ENVELOPE_FLIGHT_TOL`] a 0.1 s first step
+/// is accepted; were it not, the step controller rejects and shortens it,
+/// so the tolerance holds whatever the first step. It is not longer: its
+/// three landing checks, 0.025 s apart, find a slow rider's landing just
+/// past the lip (a rider must be seen above the snow before a landing counts,
+/// and a first step of 0.5 s would look first at 0.125 s).
+pub const ENVELOPE_FIRST_STEP_S: f64 = 0.1;
+
 /// Width to which an envelope flight's landing time is refined, s: 1e-6 s is
 /// 3e-5 m of path at 30 m/s and moves the EFH by under 1e-5 m (the landing
 /// velocity changes by g × 1e-6 s), both far inside
@@ -55,19 +66,8 @@ impl Default for EnvelopeOptions {
         let mut flight = FlightOptions::default();
         flight.ode.rtol = ENVELOPE_FLIGHT_TOL;
         flight.ode.atol = ENVELOPE_FLIGHT_TOL;
-        // The first step is the longest (0.5 s): the integrator's own guess
-        // (0.01 |y|/|y'|, about 1 ms for a mass centre a metre from the lip at
-        // 15 m/s) would take three steps to grow to it, a quarter of a typical
-        // flight's steps. At ENVELOPE_FLIGHT_TOL it is accepted (8, 15 and
-        // 22 m/s flights with drag: none rejected); were it not, the step
-        // controller rejects and shortens it, so the tolerance holds anyway.
-        flight.ode.first_step = flight.ode.max_step;
+        flight.ode.first_step = ENVELOPE_FIRST_STEP_S;
         flight.ode.event_tol = ENVELOPE_EVENT_TOL_S;
-        // The landing is checked at most a quarter of the longest step (0.5 s)
-        // apart, the resolution a single flight's three checks inside each step
-        // give on its longest steps; a shorter step (the last) is checked at
-        // its ends only.
-        flight.ode.event_max_gap = flight.ode.max_step / (flight.ode.event_samples + 1) as f64;
         Self { slide: SlideOptions::default(), flight }
     }
 }
@@ -881,48 +881,4 @@ pub fn case_count(jump: &EnvelopeJump, space: &Space) -> Result<usize> {
     let n = axes.count().saturating_mul(run_up).saturating_mul(space.flights_per_takeoff());
     check_cases(n)?;
     Ok(n)
-}
-#[cfg(test)]
-mod scratch {
-    #[test]
-    fn count_steps() {
-        use crate::numerics::ode::integrate;
-        let o = super::EnvelopeOptions::default().flight.ode;
-        for ms in [0.5, 1.0, 2.0, 4.0] {
-            for v in [8.0, 15.0, 22.0] {
-                let calls = std::cell::Cell::new(0);
-                let ev = std::cell::Cell::new(0);
-                let mut acc = 0;
-                let eta = 0.836 * 1.2 / (2.0 * 60.0);
-                let th: f64 = 20f64.to_radians();
-                let rhs = |_: f64, s: &[f64; 4]| {
-                    calls.set(calls.get() + 1);
-                    let k = eta * s[2].hypot(s[3]);
-                    [s[2], s[3], -k * s[2], -9.81 - k * s[3]]
-                };
-                let opts = crate::numerics::ode::OdeOptions { first_step: ms, max_step: ms, event_max_gap: 0.125, ..o };
-                let stop = integrate(
-                    rhs,
-                    0.0,
-                    [0.0, 0.9, v * th.cos(), v * th.sin()],
-                    30.0,
-                    &opts,
-                    |_, s| {
-                        ev.set(ev.get() + 1);
-                        [s[1] + 0.5 * s[0]]
-                    },
-                    |_| acc += 1,
-                )
-                .unwrap();
-                let crate::numerics::ode::Stop::Event { y, .. } = stop else { panic!() };
-                println!(
-                    "max {ms} v {v}: rhs {} accepted {acc} events {} x {:.9} vy {:.9}",
-                    calls.get(),
-                    ev.get(),
-                    y[0],
-                    y[3]
-                );
-            }
-        }
-    }
 }

@@ -43,12 +43,6 @@ pub struct OdeOptions {
     /// event functions are also checked on the dense output, so that a
     /// crossing that enters and leaves within one long step is not missed.
     pub event_samples: usize,
-    /// When positive, replaces `event_samples`: each accepted step is cut
-    /// into the fewest equal parts no longer than this (in the independent
-    /// variable's unit) and the event functions are checked at their ends, so
-    /// the resolution is the same on every step and a short step costs no
-    /// checks beyond its ends. 0 = use `event_samples`.
-    pub event_max_gap: f64,
 }
 
 impl Default for OdeOptions {
@@ -65,7 +59,6 @@ impl Default for OdeOptions {
             max_steps: 100_000,
             event_tol: 1e-12,
             event_samples: 0,
-            event_max_gap: 0.0,
         }
     }
 }
@@ -263,13 +256,9 @@ fn check_span<const N: usize>(t0: f64, y0: &[f64; N], t_end: f64) -> Result<()> 
     Ok(())
 }
 
-/// Most parts an accepted step is cut into for its event checks (bounds the
-/// work of an `event_max_gap` far below the step).
-const MAX_EVENT_SUBINTERVALS: usize = 1_000;
-
 /// The earliest event in the accepted `step` (ending at `t_new`, where the
 /// event functions are `g_new`; `g_prev` at its start): the first of its
-/// sub-intervals (`event_samples + 1`, or by `event_max_gap`) in which an armed component goes
+/// `event_samples + 1` sub-intervals in which an armed component goes
 /// from positive to ≤ 0, refined by Brent on the dense output. Arms every
 /// component that is positive at a sub-interval's end on the way.
 fn first_event<const N: usize, const M: usize>(
@@ -283,11 +272,7 @@ fn first_event<const N: usize, const M: usize>(
 ) -> Result<Option<(usize, f64)>> {
     let (t, h) = (step.t0, step.h);
     let mut first: Option<(usize, f64)> = None;
-    let n_sub = if opts.event_max_gap > 0.0 {
-        ((h / opts.event_max_gap).ceil() as usize).clamp(1, MAX_EVENT_SUBINTERVALS)
-    } else {
-        opts.event_samples + 1
-    };
+    let n_sub = opts.event_samples + 1;
     let mut ga = g_prev;
     let mut ta = t;
     for j in 1..=n_sub {
@@ -492,34 +477,6 @@ mod tests {
         assert_eq!(index, 0);
         assert!((t - (20.0 / g).sqrt()).abs() < 1e-10);
         assert!(y[0].abs() < 1e-9);
-    }
-
-    #[test]
-    fn event_checks_by_gap_catch_a_dip_inside_one_long_step() {
-        // y = t in steps of up to 10 s (exact for y' = 1); the event (y − 5)² − 0.01
-        // is negative only for 4.9 < t < 5.1: a step's ends alone miss it.
-        let run = |opts: &OdeOptions| {
-            let calls = std::cell::Cell::new(0);
-            let events = |_: f64, y: &[f64; 1]| {
-                calls.set(calls.get() + 1);
-                [(y[0] - 5.0).powi(2) - 0.01]
-            };
-            let stop = integrate(|_, _: &[f64; 1]| [1.0], 0.0, [0.0], 10.0, opts, events, |_| {}).unwrap();
-            (stop, calls.get())
-        };
-        let long = OdeOptions { first_step: 10.0, max_step: 10.0, ..OdeOptions::default() };
-        assert!(matches!(run(&long).0, Stop::End { .. }));
-        // Checks at most 0.15 s apart: the dip is found where it starts.
-        let (stop, calls) = run(&OdeOptions { event_max_gap: 0.15, ..long });
-        let Stop::Event { t, .. } = stop else { panic!("{stop:?}") };
-        assert!((t - 4.9).abs() < 1e-9, "{t}");
-        // 10 s / 0.15 s = 67 parts, the dip in the 33rd: about 33 checks and Brent's.
-        assert!(calls < 80, "{calls} event evaluations");
-        // A gap longer than the step checks its ends only, as `event_samples: 0` does.
-        let short = OdeOptions { first_step: 0.01, max_step: 0.01, event_max_gap: 1.0, ..OdeOptions::default() };
-        let (_, calls) = run(&short);
-        let (_, calls_ends) = run(&OdeOptions { event_max_gap: 0.0, ..short });
-        assert_eq!(calls, calls_ends);
     }
 
     #[test]

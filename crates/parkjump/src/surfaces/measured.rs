@@ -635,6 +635,16 @@ impl Profile for MeasuredProfile {
     fn breakpoints_m(&self) -> Vec<f64> {
         self.breaks_m.clone()
     }
+
+    /// The cubic of the interval holding `piece_x_m`, continued (the
+    /// profile's value where it turns too steep).
+    fn eval_continued(&self, piece_x_m: f64, x_m: f64) -> SurfacePoint {
+        let n = self.node_x_m.len();
+        if !(self.node_x_m[0]..=self.node_x_m[n - 1]).contains(&piece_x_m) {
+            return self.eval(x_m);
+        }
+        super::continued_or(self.eval_piece(piece_index(&self.node_x_m, piece_x_m), x_m), || self.eval(x_m))
+    }
 }
 
 /// κ = y″/(1+y′²)^{3/2}, 1/m.

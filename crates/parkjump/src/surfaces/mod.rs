@@ -138,6 +138,20 @@ pub(crate) fn with_end_tangents(x_m: f64, a: f64, b: f64, inside: impl Fn(f64) -
     SurfacePoint { y_m: p.y_m + p.slope * (x_m - end), slope: p.slope, curvature_per_m: 0.0 }
 }
 
+/// A piece's formula evaluated past its ends (`continued`), unless it has
+/// failed there (not finite, or steeper than [`MAX_ANGLE_RAD`]: a circle
+/// beyond its vertical tangent, a clothoid or cubic turned too far), then
+/// `fallback` (the profile's own value): what [`Profile::eval_continued`]
+/// implementations return.
+pub(crate) fn continued_or(continued: SurfacePoint, fallback: impl FnOnce() -> SurfacePoint) -> SurfacePoint {
+    let p = continued;
+    if p.y_m.is_finite() && p.curvature_per_m.is_finite() && p.slope.abs() <= MAX_ANGLE_RAD.tan() {
+        p
+    } else {
+        fallback()
+    }
+}
+
 /// Profiles behind a reference or a box: every method goes to the pointee,
 /// so its overrides (a height without the slope, its straight pieces) are
 /// kept. One macro for both, so a method added to [`Profile`] is forwarded

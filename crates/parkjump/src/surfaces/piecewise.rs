@@ -307,12 +307,7 @@ impl Profile for Piecewise {
         if !(self.x_start_m()..=self.x_end_m()).contains(&piece_x_m) {
             return self.eval(x_m);
         }
-        let p = self.segments[self.index(piece_x_m)].eval(x_m);
-        if p.y_m.is_finite() && p.curvature_per_m.is_finite() && p.slope.abs() <= MAX_ANGLE_RAD.tan() {
-            p
-        } else {
-            self.eval(x_m)
-        }
+        super::continued_or(self.segments[self.index(piece_x_m)].eval(x_m), || self.eval(x_m))
     }
     /// The segment of each x found by walking forward from the last one's.
     fn heights_ascending_m(&self, xs_m: &[f64], out: &mut Vec<f64>) {
