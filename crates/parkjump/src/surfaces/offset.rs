@@ -413,21 +413,26 @@ mod tests {
     use super::*;
     use crate::surfaces::{PiecewiseBuilder, Tabletop};
 
+    /// The paper's tabletop (H 1.5 m, D 9.1 m, 30° landing `length_m` long in x).
+    fn tabletop(length_m: f64) -> crate::surfaces::Piecewise {
+        Tabletop { lip_height_m: 1.5, deck_m: 9.1, landing_pitch_rad: 30f64.to_radians(), landing_length_x_m: length_m }
+            .profile()
+            .unwrap()
+    }
+
+    /// A landing with a curved piece between two lines.
+    fn bent() -> crate::surfaces::Piecewise {
+        PiecewiseBuilder::new(0.0, -1.0, -0.2).line(5.0).arc_to_angle(12.0, -0.6).line(20.0).build().unwrap()
+    }
+
     #[test]
     fn height_bounds_are_never_below_the_surface_and_tight_on_lines() {
         // The flight's landing search trusts `height_bound_m` to be ≥ the height
         // everywhere (or it could miss a landing): cell edges and an ulp either
         // side, outside the cells, random x; lines and corners bounded within a
         // cell's rise, curved pieces not bounded (the height itself).
-        let t = Tabletop {
-            lip_height_m: 1.5,
-            deck_m: 9.1,
-            landing_pitch_rad: 30f64.to_radians(),
-            landing_length_x_m: 80.0,
-        };
-        let curved =
-            PiecewiseBuilder::new(0.0, -1.0, -0.2).line(5.0).arc_to_angle(12.0, -0.6).line(20.0).build().unwrap();
-        let table = OffsetProfile::behind_lip(t.profile().unwrap(), 0.9, 20f64.to_radians()).unwrap();
+        let curved = bent();
+        let table = OffsetProfile::behind_lip(tabletop(80.0), 0.9, 20f64.to_radians()).unwrap();
         let mixed = OffsetProfile::behind_lip(&curved, 1.2, 15f64.to_radians()).unwrap();
         let mut rng = crate::test_support::Rng::new(11);
         for o in [&table as &dyn Profile, &mixed] {
@@ -472,13 +477,7 @@ mod tests {
 
     #[test]
     fn a_convex_knuckle_is_an_arc_round_the_corner_and_h_zero_is_the_snow() {
-        let t = Tabletop {
-            lip_height_m: 1.5,
-            deck_m: 9.1,
-            landing_pitch_rad: 30f64.to_radians(),
-            landing_length_x_m: 40.0,
-        };
-        let snow = t.profile().unwrap();
+        let snow = tabletop(40.0);
         let h = 0.9;
         let o = OffsetProfile::new(&snow, h).unwrap();
         // Over the deck: h above it; over the corner: distance h from the knuckle.
@@ -515,14 +514,8 @@ mod tests {
 
     #[test]
     fn behind_the_lip_the_mass_centre_leaves_from_the_ramp_offset() {
-        let t = Tabletop {
-            lip_height_m: 1.5,
-            deck_m: 9.1,
-            landing_pitch_rad: 30f64.to_radians(),
-            landing_length_x_m: 40.0,
-        };
         let (h, tt) = (0.9, 20f64.to_radians());
-        let o = OffsetProfile::behind_lip(t.profile().unwrap(), h, tt).unwrap();
+        let o = OffsetProfile::behind_lip(tabletop(40.0), h, tt).unwrap();
         let (x0, y0) = mass_centre_at_lip_m(h, tt);
         // The mass centre leaves exactly on the offset surface …
         assert!((o.height_m(x0) - y0).abs() < 1e-12 && o.x_start_m() == x0);
@@ -575,15 +568,7 @@ mod tests {
         // A tabletop (lines and a knuckle) behind a lip, and a landing with a
         // curved piece between lines: the closed-form feet on the straight
         // pieces give the Newton search's surface, foot and slope to rounding.
-        let t = Tabletop {
-            lip_height_m: 1.5,
-            deck_m: 9.1,
-            landing_pitch_rad: 30f64.to_radians(),
-            landing_length_x_m: 40.0,
-        };
-        let bent =
-            PiecewiseBuilder::new(0.0, -1.0, -0.2).line(5.0).arc_to_angle(12.0, -0.6).line(20.0).build().unwrap();
-        for snow in [t.profile().unwrap(), bent] {
+        for snow in [tabletop(40.0), bent()] {
             let (h, tt) = (0.9, 20f64.to_radians());
             let fast = OffsetProfile::behind_lip(&snow, h, tt).unwrap();
             let slow = OffsetProfile::behind_lip(Opaque(&snow), h, tt).unwrap();
