@@ -347,15 +347,10 @@ fn numeric_landing(
         let a = air.accel_m_s2([s[3], s[4], s[5]]);
         [s[3], s[4], s[5], a[0], a[1], a[2]]
     };
-    // The height above the snow, or where the rider is above the surface's
-    // cheap bound there, the height above that bound: smaller, but of the same
-    // sign, which is all the landing search reads away from the landing (the
-    // crossing itself, below the bound, is refined on exact heights).
-    let events = |_t: f64, s: &[f64; 6]| {
-        let bound = surface.height_bound_m(s[0]);
-        let above = if s[1] > bound { s[1] - bound } else { s[1] - surface.height_m(s[0]) };
-        [above, x_end - s[0]]
-    };
+    // The clearance may be less than the height above the snow where the rider
+    // is well above it (of the same sign, which is all the landing search reads
+    // there); the crossing itself is refined on exact heights.
+    let events = |_t: f64, s: &[f64; 6]| [surface.clearance_m(s[0], s[1]), x_end - s[0]];
     match integrate(rhs, 0.0, y0, opts.max_flight_time_s, &opts.ode, events, on_step)? {
         Stop::Event { index: 0, t, y } => Ok(Landing {
             t_s: t,
@@ -492,7 +487,7 @@ mod tests {
     fn the_height_bound_changes_no_landing() {
         // The landing search reads the rider's height above a cheap bound where
         // the rider is above it: the landings must be those found on exact heights
-        // alone (a wrapper that hides the bound), to the event tolerance.
+        // alone (a wrapper that hides the cheap clearance), to the event tolerance.
         #[derive(Debug)]
         struct ExactOnly<'a>(&'a dyn Profile);
         impl Profile for ExactOnly<'_> {

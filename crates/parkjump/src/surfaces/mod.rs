@@ -70,13 +70,14 @@ pub trait Profile: Send + Sync + std::fmt::Debug {
     fn eval_continued(&self, _piece_x_m: f64, x_m: f64) -> SurfacePoint {
         self.eval(x_m)
     }
-    /// A height the surface does not exceed at `x_m`, m, found cheaply: by
-    /// default the height itself. A flight's landing search checks the
-    /// rider's height above the snow where the rider is mostly far above it:
-    /// above this bound, the exact height is not needed to know the rider
-    /// is in the air ([`crate::motion::flight`]).
-    fn height_bound_m(&self, x_m: f64) -> f64 {
-        self.height_m(x_m)
+    /// How far `y_m` is above the surface at `x_m`, m (negative below it):
+    /// by default y − height. A surface may answer less where that is
+    /// cheaper and the answer stays positive: a flight's landing search asks
+    /// mostly where the rider is far above the snow and reads only the sign
+    /// there ([`crate::motion::flight`]). At or below the surface the answer
+    /// is exact (the landing is refined on it).
+    fn clearance_m(&self, x_m: f64, y_m: f64) -> f64 {
+        y_m - self.height_m(x_m)
     }
     /// Heights at `xs_m` (ascending, m), one per x appended to `out`: to the
     /// bit [`Profile::height_m`] at each. Profiles made of many pieces
@@ -174,8 +175,8 @@ macro_rules! forward_profile {
             fn heights_ascending_m(&self, xs_m: &[f64], out: &mut Vec<f64>) {
                 (**self).heights_ascending_m(xs_m, out)
             }
-            fn height_bound_m(&self, x_m: f64) -> f64 {
-                (**self).height_bound_m(x_m)
+            fn clearance_m(&self, x_m: f64, y_m: f64) -> f64 {
+                (**self).clearance_m(x_m, y_m)
             }
             fn eval_continued(&self, piece_x_m: f64, x_m: f64) -> SurfacePoint {
                 (**self).eval_continued(piece_x_m, x_m)

@@ -106,7 +106,7 @@ pub struct OffsetProfile<P> {
     base: P,
     height_m: f64,
     pieces: Vec<Piece>,
-    /// Upper bounds of the height over cells of x (see [`Profile::height_bound_m`]).
+    /// Upper bounds of the height over cells of x (see [`Profile::clearance_m`]).
     bounds: HeightBounds,
 }
 
@@ -343,6 +343,13 @@ impl<P: Profile> OffsetProfile<P> {
         }
     }
 
+    /// The highest the surface reaches in the 0.1 m cell holding `x_m`, m:
+    /// +∞ where no closed form bounds it (a curved piece meets the cell,
+    /// outside the cells, no rider height).
+    fn height_bound_m(&self, x_m: f64) -> f64 {
+        self.bounds.at(x_m).unwrap_or(f64::INFINITY)
+    }
+
     /// x of the snow point under the mass centre at offset x `x_m` (the foot
     /// point; a corner's x when the rider is on a corner arc), m.
     pub fn foot_x_m(&self, x_m: f64) -> f64 {
@@ -383,13 +390,16 @@ impl<P: Profile> Profile for OffsetProfile<P> {
         }
         self.best(x_m).0.y_m
     }
-    /// The highest point of the 0.5 m cell holding `x_m`, from the pieces'
-    /// closed forms (the height itself outside the cells, where a curved
-    /// piece meets the cell, and without a rider height).
-    fn height_bound_m(&self, x_m: f64) -> f64 {
-        match self.bounds.at(x_m) {
-            Some(b) if b.is_finite() => b,
-            _ => self.height_m(x_m),
+    /// Above the highest point of the 0.1 m cell holding `x_m` (from the
+    /// pieces' closed forms), the height above that point; otherwise (near
+    /// or below the snow, a cell a curved piece meets, outside the cells, no
+    /// rider height) the exact clearance.
+    fn clearance_m(&self, x_m: f64, y_m: f64) -> f64 {
+        let bound = self.height_bound_m(x_m);
+        if y_m > bound {
+            y_m - bound
+        } else {
+            y_m - self.height_m(x_m)
         }
     }
     fn breakpoints_m(&self) -> Vec<f64> {
@@ -427,15 +437,16 @@ mod tests {
 
     #[test]
     fn height_bounds_are_never_below_the_surface_and_tight_on_lines() {
-        // The flight's landing search trusts `height_bound_m` to be ≥ the height
-        // everywhere (or it could miss a landing): cell edges and an ulp either
-        // side, outside the cells, random x; lines and corners bounded within a
-        // cell's rise, curved pieces not bounded (the height itself).
+        // The flight's landing search trusts the clearance's sign, so the cell
+        // bounds must be ≥ the height everywhere (or it could miss a landing):
+        // cell edges and an ulp either side, outside the cells, random x; lines
+        // and corners bounded within a cell's rise, curved pieces not bounded
+        // (the exact clearance).
         let curved = bent();
         let table = OffsetProfile::behind_lip(tabletop(80.0), 0.9, 20f64.to_radians()).unwrap();
-        let mixed = OffsetProfile::behind_lip(&curved, 1.2, 15f64.to_radians()).unwrap();
+        let mixed = OffsetProfile::behind_lip(curved.clone(), 1.2, 15f64.to_radians()).unwrap();
         let mut rng = crate::test_support::Rng::new(11);
-        for o in [&table as &dyn Profile, &mixed] {
+        for o in [&table, &mixed] {
             let (a, b) = (o.x_start_m(), o.x_end_m());
             let mut xs: Vec<f64> = (0..=((b - a) / BOUND_CELL_M) as usize + 1)
                 .map(|k| a + k as f64 * BOUND_CELL_M)
@@ -445,6 +456,14 @@ mod tests {
             for x in xs {
                 let (y, bound) = (o.height_m(x), o.height_bound_m(x));
                 assert!(bound >= y, "x = {x}: bound {bound} < height {y}");
+                // The clearance: of the exact sign, and exact at or below the snow.
+                for dy in [-1.0, -1e-9, 0.0, 1e-9, 0.05, 3.0] {
+                    let (c, exact) = (o.clearance_m(x, y + dy), y + dy - y);
+                    assert!(c <= exact && (c > 0.0) == (exact > 0.0), "x = {x}, dy = {dy}: {c} vs {exact}");
+                    if exact <= 0.0 {
+                        assert_eq!(c, (y + dy) - o.height_m(x));
+                    }
+                }
             }
         }
         // The tabletop's landing (a 30° line): within a cell's rise of the height.
@@ -453,11 +472,11 @@ mod tests {
             let gap = table.height_bound_m(x) - table.height_m(x);
             assert!((0.0..=BOUND_CELL_M * 30f64.to_radians().tan() + 1e-8).contains(&gap), "x = {x}: {gap}");
         }
-        // On the arc of the curved snow, no closed form: the height itself.
-        assert_eq!(mixed.height_bound_m(8.0), mixed.height_m(8.0));
+        // On the arc of the curved snow, no closed form: the exact clearance.
+        assert_eq!(mixed.clearance_m(8.0, 2.0), 2.0 - mixed.height_m(8.0));
         // No rider height: the snow itself, no bounds.
         let zero = OffsetProfile::new(&curved, 0.0).unwrap();
-        assert!(zero.bounds.max_m.is_empty() && zero.height_bound_m(3.0) == curved.height_m(3.0));
+        assert!(zero.bounds.max_m.is_empty() && zero.clearance_m(3.0, 2.0) == 2.0 - curved.height_m(3.0));
     }
 
     #[test]
