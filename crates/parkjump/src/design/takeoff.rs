@@ -374,7 +374,7 @@ fn approach_prefix(spec: &JumpSpec, theta: f64, radius: f64) -> Option<SlidePref
 /// shared `prefix`: the takeoff and the run (`None` if the rider stops on the
 /// ramp), the same to the bit as [`settle_transition`]'s for a circular
 /// transition. `Ok(None)` when the prefix cannot be reused here (the rider
-/// leaves the snow, or the ramp is shorter than where the prefix looked):
+/// leaves the snow, or the takeoff ends before the ramp starts):
 /// use [`settle_transition`].
 fn ramp_run(
     spec: &JumpSpec,

@@ -245,10 +245,6 @@ pub(crate) struct SlidePrefix {
     /// x, v, s at the joint.
     state: [f64; 3],
     steps: Vec<DenseStep<3>>,
-    /// Largest x at which the profile itself was evaluated, m (at or before
-    /// the joint: the integrator's stages past it see the piece before it
-    /// continued, [`Profile::eval_continued`]).
-    max_x_evaluated_m: f64,
 }
 
 impl SlidePrefix {
@@ -283,7 +279,6 @@ fn run(
     c: &Conditions,
     opts: &SlideOptions,
 ) -> Result<Outcome> {
-    let max_x = std::cell::Cell::new(f64::NEG_INFINITY);
     let (mut t, mut state) = start;
     for w in knots.windows(2) {
         let (a, b) = (w[0], w[1]);
@@ -297,7 +292,6 @@ fn run(
             if x > b {
                 return p.eval_continued(b - inset, x);
             }
-            max_x.set(max_x.get().max(x));
             if x <= a {
                 return p.eval_continued(a + inset, x);
             }
@@ -348,7 +342,7 @@ fn run(
         }
         steps.retain(|s| s.t0 < t);
     }
-    Ok(Outcome::Reached(SlidePrefix { t_s: t, state, steps, max_x_evaluated_m: max_x.get() }))
+    Ok(Outcome::Reached(SlidePrefix { t_s: t, state, steps }))
 }
 
 /// Slides from rest or `start_speed_m_s` at `start_x_m` up to the last
@@ -387,11 +381,10 @@ pub(crate) enum Continued {
 
 /// Continues `prefix` on `profile` from its joint to the end: the slide a
 /// whole [`slide`] on `profile` gives, bit for bit, when `profile` is the
-/// one the prefix ran on up to that joint (the caller's promise; past the
-/// joint the prefix saw only the piece before it, continued). `None` when
-/// that cannot be promised (the prefix evaluated the profile past the end
-/// of `profile`, or the joint is not before its end): slide the whole
-/// profile instead.
+/// one the prefix ran on up to that joint (the caller's promise; the prefix
+/// read the profile nowhere past the joint: its stages there saw the piece
+/// before it continued, [`Profile::eval_continued`]). `None` when the joint
+/// is not before the end of `profile`: slide the whole profile instead.
 ///
 /// # Errors
 /// As [`slide`], except that a stop is [`Continued::Stopped`].
@@ -402,7 +395,7 @@ pub(crate) fn continue_slide(
     opts: &SlideOptions,
 ) -> Result<Option<Continued>> {
     let end = profile.x_end_m();
-    if prefix.max_x_evaluated_m > end || prefix.state[0] >= end - KNOT_MARGIN_M {
+    if prefix.state[0] >= end - KNOT_MARGIN_M {
         return Ok(None);
     }
     let k = knots(profile, prefix.state[0]);
