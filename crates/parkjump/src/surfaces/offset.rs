@@ -154,6 +154,14 @@ impl<P: Profile> OffsetProfile<P> {
     /// # Errors
     /// `height_m` outside that range or not finite.
     pub fn new(base: P, height_m: f64) -> Result<Self> {
+        let mut o = Self::unbounded(base, height_m)?;
+        o.bounds = o.height_bounds();
+        Ok(o)
+    }
+
+    /// [`Self::new`] without its height bounds (a caller that adds pieces
+    /// computes them once, after).
+    fn unbounded(base: P, height_m: f64) -> Result<Self> {
         within("rider_height_m", height_m, 0.0, MAX_RIDER_HEIGHT_M, " m")?;
         let h = height_m;
         let (x0, x1) = (base.x_start_m(), base.x_end_m());
@@ -184,9 +192,7 @@ impl<P: Profile> OffsetProfile<P> {
             let line = base.straight_between(foot_a, foot_b).map(|l| Straight::new(l, h));
             pieces.push(Piece::Parallel { a: foot_a, b: foot_b, xa, xb, line });
         }
-        let mut o = Self { base, height_m, pieces, bounds: HeightBounds::default() };
-        o.bounds = o.height_bounds();
-        Ok(o)
+        Ok(Self { base, height_m, pieces, bounds: HeightBounds::default() })
     }
 
     /// As [`Self::new`] for a landing in the lip frame behind a takeoff ramp
@@ -200,7 +206,7 @@ impl<P: Profile> OffsetProfile<P> {
     /// # Errors
     /// As [`Self::new`].
     pub fn behind_lip(base: P, height_m: f64, takeoff_angle_rad: f64) -> Result<Self> {
-        let mut o = Self::new(base, height_m)?;
+        let mut o = Self::unbounded(base, height_m)?;
         let h = height_m;
         let x0 = o.base.x_start_m();
         let s0 = o.base.slope(x0);
@@ -310,17 +316,23 @@ impl<P: Profile> OffsetProfile<P> {
         if self.height_m == 0.0 || !(cells >= 1.0 && cells <= MAX_BOUND_CELLS as f64) {
             return HeightBounds::default();
         }
-        let max_m = (0..cells as usize)
-            .map(|k| {
+        let n = cells as usize;
+        let mut max_m = vec![f64::NEG_INFINITY; n];
+        // Piece by piece, over the cells its range meets (a cell more each side
+        // for rounding: a cell it misses gets −∞ from it): linear in the pieces
+        // and the cells.
+        let cell_of = |x: f64| ((x - x0) / BOUND_CELL_M).floor().clamp(0.0, (n - 1) as f64) as usize;
+        for p in &self.pieces {
+            let (xa, xb) = p.x_range();
+            let (k0, k1) = (cell_of(xa).saturating_sub(1), (cell_of(xb) + 1).min(n - 1));
+            for (k, m) in max_m.iter_mut().enumerate().take(k1 + 1).skip(k0) {
                 let lo = x0 + k as f64 * BOUND_CELL_M - BOUND_MARGIN_M;
                 let hi = x0 + (k + 1) as f64 * BOUND_CELL_M + BOUND_MARGIN_M;
-                self.pieces
-                    .iter()
-                    .map(|p| self.piece_max_m(p, lo, hi))
-                    .try_fold(f64::NEG_INFINITY, |m, y| y.map(|y| m.max(y)))
-                    .map_or(f64::INFINITY, |m| m + BOUND_MARGIN_M)
-            })
-            .collect();
+                *m = self.piece_max_m(p, lo, hi).map_or(f64::INFINITY, |y| m.max(y));
+            }
+        }
+        // Every x is covered by some piece; a cell none reached has no bound.
+        let max_m = max_m.into_iter().map(|m| if m.is_finite() { m + BOUND_MARGIN_M } else { f64::INFINITY }).collect();
         HeightBounds { x0_m: x0, max_m }
     }
 
