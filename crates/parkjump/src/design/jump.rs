@@ -641,6 +641,28 @@ mod tests {
     }
 
     #[test]
+    fn snow_integrals_agree_with_fine_simpson_panels() {
+        // The snow cross-section and volume (Gauss–Legendre on ≤ 0.5 m panels
+        // between the joints) against composite Simpson on 1 cm panels over the
+        // same pieces: the pieces are smooth, so both converge on the same
+        // integral (measured: 5e-10 relative apart; asked: 1e-8).
+        for spec in [JumpSpec::default(), JumpSpec { approach_length_m: 40.0, efh_m: 0.5, ..JumpSpec::default() }] {
+            let d = design_jump(&spec).unwrap();
+            let (a, b) = (d.transition_start_x_m, d.snow_end_x_m());
+            let mut knots = vec![a, d.lip_m.0 + d.jump_length_m, b];
+            knots.extend(d.surface.breakpoints_m().into_iter().filter(|&x| x > a && x < b));
+            knots.sort_by(f64::total_cmp);
+            let simpson = |f: &dyn Fn(f64) -> f64| -> f64 {
+                knots.windows(2).map(|w| crate::numerics::quadrature::simpson(f, w[0], w[1])).sum()
+            };
+            let area = simpson(&|x| d.snow_depth_m(x));
+            let volume = simpson(&|x| d.snow_depth_m(x) * d.width_m(x));
+            assert!((d.snow_area_m2 / area - 1.0).abs() < 1e-8, "{} vs {area}", d.snow_area_m2);
+            assert!((d.snow_volume_m3 / volume - 1.0).abs() < 1e-8, "{} vs {volume}", d.snow_volume_m3);
+        }
+    }
+
+    #[test]
     fn heights_read_along_a_run_are_the_heights_one_by_one_to_the_bit() {
         // The snow accounting reads the surface with `heights_ascending_m`. Every
         // kind of piece of a designed jump (approach line, arc, ramp, the lip's
