@@ -108,13 +108,19 @@ pub struct OffsetProfile<P> {
     pieces: Vec<Piece>,
     /// Upper bounds of the height over cells of x (see [`Profile::clearance_m`]).
     bounds: HeightBounds,
+    /// (x_start, x_end), m, once the pieces are known (every flight asks for
+    /// the end; it costs two calls into the base surface).
+    extent_m: (f64, f64),
 }
 
 /// Width of the cells of [`HeightBounds`], m: a flight's landing checks are
-/// 1–2 m apart, so a rider high above the snow is above a 0.5 m cell's
+/// 1–2 m apart, so a rider high above the snow is above a 0.1 m cell's
 /// highest point at nearly every check.
 const BOUND_CELL_M: f64 = 0.1;
-/// Most cells of [`HeightBounds`] (50 km at 0.5 m); a longer surface has
+/// 1 / [`BOUND_CELL_M`], per m (a cell's index by a product, not a
+/// division; the bounds' margin covers the rounding at a cell's edge).
+const CELLS_PER_M: f64 = 10.0;
+/// Most cells of [`HeightBounds`] (10 km at 0.1 m); a longer surface has
 /// none and every height is computed.
 const MAX_BOUND_CELLS: usize = 100_000;
 /// Margin added to each cell's highest point, m: the cell's ends are
@@ -136,7 +142,7 @@ impl HeightBounds {
     /// The bound at `x`, when a cell holds it.
     fn at(&self, x: f64) -> Option<f64> {
         // Truncation is the floor here (u ≥ 0), without a libm call.
-        let u = (x - self.x0_m) / BOUND_CELL_M;
+        let u = (x - self.x0_m) * CELLS_PER_M;
         (u >= 0.0 && u < self.max_m.len() as f64).then(|| self.max_m[u as usize])
     }
 }
@@ -155,7 +161,7 @@ impl<P: Profile> OffsetProfile<P> {
     /// `height_m` outside that range or not finite.
     pub fn new(base: P, height_m: f64) -> Result<Self> {
         let mut o = Self::unbounded(base, height_m)?;
-        o.bounds = o.height_bounds();
+        o.finish();
         Ok(o)
     }
 
@@ -192,7 +198,7 @@ impl<P: Profile> OffsetProfile<P> {
             let line = base.straight_between(foot_a, foot_b).map(|l| Straight::new(l, h));
             pieces.push(Piece::Parallel { a: foot_a, b: foot_b, xa, xb, line });
         }
-        Ok(Self { base, height_m, pieces, bounds: HeightBounds::default() })
+        Ok(Self { base, height_m, pieces, bounds: HeightBounds::default(), extent_m: (x0, x1) })
     }
 
     /// As [`Self::new`] for a landing in the lip frame behind a takeoff ramp
@@ -219,8 +225,21 @@ impl<P: Profile> OffsetProfile<P> {
         let (leave_x, _) = mass_centre_at_lip_m(h, takeoff_angle_rad);
         o.pieces.push(ramp(h, takeoff_angle_rad.tan(), leave_x));
         o.pieces.push(Piece::Corner { cx: 0.0, cy: 0.0, xa: leave_x, xb: arc_end });
-        o.bounds = o.height_bounds();
+        o.finish();
         Ok(o)
+    }
+
+    /// Once every piece is in: the extent, then the height bounds over it.
+    fn finish(&mut self) {
+        let x = self.base.x_start_m();
+        let ramp = self.pieces.iter().find_map(|p| match *p {
+            Piece::Ramp { xb, .. } => Some(xb),
+            _ => None,
+        });
+        let x_start = ramp.unwrap_or(x - self.height_m * slope_sin(self.base.slope(x)));
+        let x = self.base.x_end_m();
+        self.extent_m = (x_start, x - self.height_m * slope_sin(self.base.slope(x)));
+        self.bounds = self.height_bounds();
     }
 
     /// The snow surface underneath.
@@ -379,16 +398,10 @@ fn slope_sin(slope: f64) -> f64 {
 
 impl<P: Profile> Profile for OffsetProfile<P> {
     fn x_start_m(&self) -> f64 {
-        let x = self.base.x_start_m();
-        let ramp = self.pieces.iter().find_map(|p| match *p {
-            Piece::Ramp { xb, .. } => Some(xb),
-            _ => None,
-        });
-        ramp.unwrap_or(x - self.height_m * slope_sin(self.base.slope(x)))
+        self.extent_m.0
     }
     fn x_end_m(&self) -> f64 {
-        let x = self.base.x_end_m();
-        x - self.height_m * slope_sin(self.base.slope(x))
+        self.extent_m.1
     }
     fn eval(&self, x_m: f64) -> SurfacePoint {
         if self.height_m == 0.0 {
