@@ -9,7 +9,7 @@ use super::schedule::{start_schedule, StartSchedule};
 use super::space::{check_cases, Criteria, Parameter, Parameters, Space};
 use crate::conditions::Conditions;
 use crate::error::{Error, Result};
-use crate::motion::flight::{land, FlightOptions, Launch};
+use crate::motion::flight::{land, land_in_valid_conditions, FlightOptions, Launch};
 use crate::motion::slide::{slide, SlideEnd, SlideOptions};
 use crate::surfaces::offset::{mass_centre_at_lip_m, OffsetProfile};
 use crate::surfaces::Profile;
@@ -61,6 +61,21 @@ pub const ENVELOPE_FIRST_STEP_S: f64 = 0.1;
 /// 1e-12 s).
 pub const ENVELOPE_EVENT_TOL_S: f64 = 1e-6;
 
+/// Longest integration step of an envelope flight, s. A single flight caps
+/// its steps at 0.5 s so that its three landing checks inside each are at
+/// most 0.125 s apart; at [`ENVELOPE_FLIGHT_TOL`] the error control would
+/// often take longer ones (drag bends a park flight over 7–30 s). An
+/// envelope flight lets them grow to 1 s and keeps the checks' spacing
+/// ([`ENVELOPE_EVENT_SPACING_S`]): 3.5 steps per flight instead of 3.9 over
+/// the benchmark's space, the same checks. Not longer: a step that
+/// overshoots the landing by seconds is integrated for nothing.
+pub const ENVELOPE_MAX_STEP_S: f64 = 1.0;
+
+/// Longest time between two landing checks of an envelope flight, s: the
+/// single flight's 0.5 s step / 4 (a rider at 15 m/s is checked every
+/// 1.9 m of path, the first step every 0.025 s).
+pub const ENVELOPE_EVENT_SPACING_S: f64 = 0.125;
+
 impl Default for EnvelopeOptions {
     fn default() -> Self {
         let mut flight = FlightOptions::default();
@@ -68,6 +83,8 @@ impl Default for EnvelopeOptions {
         flight.ode.atol = ENVELOPE_FLIGHT_TOL;
         flight.ode.first_step = ENVELOPE_FIRST_STEP_S;
         flight.ode.event_tol = ENVELOPE_EVENT_TOL_S;
+        flight.ode.max_step = ENVELOPE_MAX_STEP_S;
+        flight.ode.event_spacing = ENVELOPE_EVENT_SPACING_S;
         Self { slide: SlideOptions::default(), flight }
     }
 }
@@ -453,6 +470,11 @@ impl Ctx<'_> {
         let s = self.space;
         let (nh, np, nz) = (s.rider_height_m.count, s.pop_m_s.count, s.lateral_speed_m_s.count);
         let theta = self.jump.takeoff_angle_rad;
+        // Each lift/drag ratio's conditions are checked once here, not in every
+        // flight (an invalid one is left to each flight, which reports it).
+        let valid: Vec<bool> = (0..s.conditions.lift_drag_ratio.count)
+            .map(|il| Conditions { lift_drag_ratio: s.conditions.lift_drag_ratio.value(il), ..c0 }.validate().is_ok())
+            .collect();
         for f in 0..self.nf {
             let (ip, iz, ih, il) = (f % np, (f / np) % nz, (f / (np * nz)) % nh, f / (np * nz * nh));
             ix[idx(Parameter::PopMS)] = ip;
@@ -480,7 +502,7 @@ impl Ctx<'_> {
                 takeoff_speed_m_s: t.speed_m_s,
             };
             let case = (g * self.nf + f) as u64;
-            self.case(&t, &c, &params, &self.landings[ih], theta, case, &ix, acc);
+            self.case(&t, (&c, valid[il]), &params, &self.landings[ih], theta, case, &ix, acc);
         }
     }
 
@@ -488,7 +510,7 @@ impl Ctx<'_> {
     fn case(
         &self,
         t: &Takeoff,
-        c: &Conditions,
+        c: (&Conditions, bool),
         p: &Parameters,
         landing: &OffsetProfile<&dyn Profile>,
         theta: f64,
@@ -534,12 +556,13 @@ impl Ctx<'_> {
         [Some((v, 0.0, v)), g, straight]
     }
 
-    /// Flies the case from the lip at `v` m/s and measures the landing
-    /// criteria (landing zone, EFH, landing width), with the flight time, s.
+    /// Flies the case from the lip at `v` m/s in conditions `c` (and whether
+    /// they are known valid) and measures the landing criteria (landing zone,
+    /// EFH, landing width), with the flight time, s.
     fn landing_checks(
         &self,
         v: f64,
-        c: &Conditions,
+        (c, valid): (&Conditions, bool),
         p: &Parameters,
         landing: &OffsetProfile<&dyn Profile>,
         theta: f64,
@@ -553,7 +576,11 @@ impl Ctx<'_> {
             pop_m_s: p.pop_m_s,
             lateral_m_s: p.lateral_speed_m_s,
         };
-        let l = &land(&launch, c, landing, &self.opts.flight)?;
+        let l = &if valid {
+            land_in_valid_conditions(&launch, c, landing, &self.opts.flight)?
+        } else {
+            land(&launch, c, landing, &self.opts.flight)?
+        };
         let x = landing.foot_x_m(l.x_m);
         let (lo, hi) = self.jump.landing_zone_m;
         let zone_limit = if x - lo < hi - x { lo } else { hi };

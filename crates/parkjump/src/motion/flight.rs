@@ -326,6 +326,25 @@ pub fn land(launch: &Launch, conditions: &Conditions, surface: &impl Profile, op
     numeric_landing(launch, conditions, surface, opts, |_| {})
 }
 
+/// [`land`] under conditions the caller has already validated
+/// ([`Conditions::validate`]): an envelope validates each rider and air once
+/// for its thousands of flights. The launch and the start are still checked.
+///
+/// # Errors
+/// As [`fly`], except for invalid conditions.
+pub(crate) fn land_in_valid_conditions(
+    launch: &Launch,
+    conditions: &Conditions,
+    surface: &impl Profile,
+    opts: &FlightOptions,
+) -> Result<Landing> {
+    if conditions.is_drag_free() {
+        return land(launch, conditions, surface, opts);
+    }
+    debug_assert!(conditions.validate().is_ok());
+    landing_in_valid_conditions(launch, conditions, surface, opts, |_| {})
+}
+
 /// Eq. 9 integrated from the launch to the first downward crossing of the
 /// surface, every accepted step handed to `on_step`: the one numerical
 /// flight of [`fly_numeric`] and [`land`].
@@ -337,6 +356,17 @@ fn numeric_landing(
     on_step: impl FnMut(&DenseStep<6>),
 ) -> Result<Landing> {
     c.validate()?;
+    landing_in_valid_conditions(launch, c, surface, opts, on_step)
+}
+
+/// [`numeric_landing`] after its check of the conditions.
+fn landing_in_valid_conditions(
+    launch: &Launch,
+    c: &Conditions,
+    surface: &impl Profile,
+    opts: &FlightOptions,
+    on_step: impl FnMut(&DenseStep<6>),
+) -> Result<Landing> {
     launch.validate()?;
     check_start(launch, surface)?;
     let air = AirForces::of(c);
@@ -480,6 +510,24 @@ mod tests {
             let too_fast = Launch::from_lip(99.0, 20f64.to_radians());
             let (a, b) = (land(&too_fast, &c, &s, &opts).unwrap_err(), fly(&too_fast, &c, &s, &opts).unwrap_err());
             assert_eq!(a.to_string(), b.to_string());
+        }
+    }
+
+    #[test]
+    fn landing_in_valid_conditions_is_land_to_the_bit() {
+        // The envelope's path (conditions checked once, not per flight) finds the
+        // same landings as `land`, with drag and without.
+        let s = tabletop();
+        let opts = FlightOptions::default();
+        for c in [
+            Conditions::default(),
+            Conditions { lift_drag_ratio: 0.1, wind_x_m_s: -3.0, ..Default::default() },
+            Conditions::drag_free(),
+        ] {
+            for (v0, pop) in [(6.0, 0.0), (12.0, -1.5), (18.0, 1.2)] {
+                let l = Launch::from_lip(v0, 20f64.to_radians()).with_pop(pop);
+                assert_eq!(land_in_valid_conditions(&l, &c, &s, &opts).unwrap(), land(&l, &c, &s, &opts).unwrap());
+            }
         }
     }
 

@@ -43,6 +43,12 @@ pub struct OdeOptions {
     /// event functions are also checked on the dense output, so that a
     /// crossing that enters and leaves within one long step is not missed.
     pub event_samples: usize,
+    /// Longest time between two event checks inside an accepted step (in the
+    /// independent variable's unit); 0 = no limit. A longer step is checked at
+    /// more evenly spaced points than `event_samples` gives, so the error
+    /// control alone sets the step length while a crossing narrower than
+    /// this spacing is still looked for as often.
+    pub event_spacing: f64,
 }
 
 impl Default for OdeOptions {
@@ -59,6 +65,7 @@ impl Default for OdeOptions {
             max_steps: 100_000,
             event_tol: 1e-12,
             event_samples: 0,
+            event_spacing: 0.0,
         }
     }
 }
@@ -218,8 +225,7 @@ pub fn integrate<const N: usize, const M: usize>(
             y = y_new;
             k1 = k7;
             g_prev = g_new;
-            let fac = if err == 0.0 { FAC_MAX } else { (SAFETY * err.powf(ERROR_EXPONENT)).clamp(FAC_MIN, FAC_MAX) };
-            h = (h * fac).min(max_step);
+            h = next_step(h, err, max_step);
         } else {
             let fac = (SAFETY * err.powf(ERROR_EXPONENT)).clamp(FAC_MIN, 1.0);
             h *= fac;
@@ -228,6 +234,22 @@ pub fn integrate<const N: usize, const M: usize>(
             }
         }
     }
+}
+
+/// The step after an accepted step `h` with error norm `err` (≤ 1): h ×
+/// 0.9 err^(−1/5), grown at most tenfold and at most to `max_step`. Where
+/// the error is so small that the growth reaches a bound anyway (err ≤
+/// (0.9/growth)⁵: a first step, a step capped at `max_step`), the bound is
+/// taken without the power, which costs more than the rest of the step
+/// control; otherwise the power decides, as it always did.
+fn next_step(h: f64, err: f64, max_step: f64) -> f64 {
+    let growth = FAC_MAX.min(max_step / h);
+    let ratio = SAFETY / growth;
+    let r2 = ratio * ratio;
+    if err <= r2 * r2 * ratio {
+        return if h * FAC_MAX <= max_step { h * FAC_MAX } else { max_step };
+    }
+    (h * (SAFETY * err.powf(ERROR_EXPONENT)).clamp(FAC_MIN, FAC_MAX)).min(max_step)
 }
 
 /// [`integrate`]'s checks of its span and start: finite, and the end after the start.
@@ -272,14 +294,15 @@ fn first_event<const N: usize, const M: usize>(
 ) -> Result<Option<(usize, f64)>> {
     let (t, h) = (step.t0, step.h);
     let mut first: Option<(usize, f64)> = None;
-    let n_sub = opts.event_samples + 1;
+    let n_sub = sub_intervals(h, opts);
+    let dt = h / n_sub as f64;
     let mut ga = g_prev;
     let mut ta = t;
     for j in 1..=n_sub {
         let (tb, gb) = if j == n_sub {
             (t_new, g_new)
         } else {
-            let tb = t + h * j as f64 / n_sub as f64;
+            let tb = t + dt * j as f64;
             (tb, events(tb, &step.eval(tb)))
         };
         for i in 0..M {
@@ -301,6 +324,23 @@ fn first_event<const N: usize, const M: usize>(
     }
     Ok(first)
 }
+
+/// How many sub-intervals of a step `h` long the event functions are checked
+/// over: `event_samples + 1`, more where `event_spacing` asks for it.
+fn sub_intervals(h: f64, opts: &OdeOptions) -> usize {
+    let by_count = opts.event_samples + 1;
+    if opts.event_spacing > 0.0 {
+        // A step is never longer than the span, so this is finite; the cap only
+        // keeps a tiny spacing from asking for an absurd number of checks.
+        let by_spacing = (h.abs() / opts.event_spacing).ceil().min(MAX_SUB_INTERVALS as f64) as usize;
+        by_count.max(by_spacing)
+    } else {
+        by_count
+    }
+}
+
+/// Most sub-intervals one step is checked over, whatever `event_spacing`.
+const MAX_SUB_INTERVALS: usize = 10_000;
 
 fn check_nan<const N: usize>(k: &[f64; N], t: f64) -> Result<()> {
     if k.iter().any(|v| v.is_nan()) {
@@ -477,6 +517,45 @@ mod tests {
         assert_eq!(index, 0);
         assert!((t - (20.0 / g).sqrt()).abs() < 1e-10);
         assert!(y[0].abs() < 1e-9);
+    }
+
+    #[test]
+    fn event_spacing_finds_a_dip_inside_one_long_step() {
+        // y' = 1 is integrated exactly, so a 2 s step is accepted whole. The event
+        // (y − 0.5)² − 0.01 is ≤ 0 only on (0.4, 0.6): checked at the step's ends
+        // alone (no interior samples) the dip is missed; with checks at most
+        // 0.125 s apart it is found, at its start, to the event tolerance.
+        let run = |event_spacing: f64| {
+            let opts = OdeOptions { first_step: 2.0, max_step: 2.0, event_spacing, ..Default::default() };
+            integrate(|_, _: &[f64; 1]| [1.0], 0.0, [0.0], 2.0, &opts, |_, y| [(y[0] - 0.5).powi(2) - 0.01], |_| {})
+                .unwrap()
+        };
+        assert!(matches!(run(0.0), Stop::End { .. }));
+        let Stop::Event { t, .. } = run(0.125) else { panic!("the dip was not found") };
+        assert!((t - 0.4).abs() < 1e-11, "{t}");
+        // The spacing sets the number of checks: 2 s / 0.125 s = 16 sub-intervals,
+        // never fewer than event_samples + 1.
+        let o = OdeOptions { event_spacing: 0.125, event_samples: 3, ..Default::default() };
+        assert_eq!((sub_intervals(2.0, &o), sub_intervals(0.1, &o), sub_intervals(0.3, &o)), (16, 4, 4));
+    }
+
+    #[test]
+    fn next_step_takes_the_bound_only_where_the_power_would_reach_it() {
+        let by_power =
+            |h: f64, err: f64, max: f64| (h * (SAFETY * err.powf(ERROR_EXPONENT)).clamp(FAC_MIN, FAC_MAX)).min(max);
+        // Tiny errors: grown tenfold, or to the cap; an exact step grows tenfold too.
+        assert_eq!(next_step(0.01, 1e-12, 1.0), by_power(0.01, 1e-12, 1.0));
+        assert_eq!(next_step(0.5, 1e-12, 1.0), 1.0);
+        assert_eq!(next_step(0.01, 0.0, 1.0), 0.1);
+        // Elsewhere the power decides: across errors and steps the two agree to
+        // an ulp (at the threshold itself the power's rounding may pick the bound).
+        for h in [1e-3, 0.05, 0.1, 0.3, 0.7, 1.0] {
+            for k in 0..200 {
+                let err = 10f64.powf(-12.0 + 12.0 * k as f64 / 199.0);
+                let (a, b) = (next_step(h, err, 1.0), by_power(h, err, 1.0));
+                assert!((a - b).abs() <= 2.0 * f64::EPSILON * b, "h {h} err {err}: {a} vs {b}");
+            }
+        }
     }
 
     #[test]
