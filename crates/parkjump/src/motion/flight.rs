@@ -6,7 +6,7 @@
 use crate::conditions::Conditions;
 use crate::error::{finite, within, Error, Result};
 use crate::impact;
-use crate::numerics::ode::{integrate, DenseStep, OdeOptions, Stop};
+use crate::numerics::ode::{integrate_refined, Crossing, DenseStep, OdeOptions, Stop};
 use crate::numerics::root::brent;
 use crate::ranges::{MAX_ABS_LATERAL_M_S, MAX_ABS_POP_M_S, MAX_ABS_TAKEOFF_DEG, MAX_SPEED_M_S};
 use crate::surfaces::Profile;
@@ -381,7 +381,8 @@ fn landing_in_valid_conditions(
     // is well above it (of the same sign, which is all the landing search reads
     // there); the crossing itself is refined on exact heights.
     let events = |_t: f64, s: &[f64; 6]| [surface.clearance_m(s[0], s[1]), x_end - s[0]];
-    match integrate(rhs, 0.0, y0, opts.max_flight_time_s, &opts.ode, events, on_step)? {
+    let refine = |c: &Crossing<'_, 6>| (c.index == 0).then(|| refine_landing(surface, c));
+    match integrate_refined(rhs, 0.0, y0, opts.max_flight_time_s, &opts.ode, events, refine, on_step)? {
         Stop::Event { index: 0, t, y } => Ok(Landing {
             t_s: t,
             x_m: y[0],
@@ -396,6 +397,57 @@ fn landing_in_valid_conditions(
         }
         Stop::End { .. } => Err(Error::NoLanding { limit_s: opts.max_flight_time_s }),
     }
+}
+
+/// Most iterations of [`refine_landing`]: bisection alone halves a 0.125 s
+/// bracket to 1e-12 s in 37; Newton takes 2–4.
+const MAX_REFINE_ITERATIONS: usize = 100;
+
+/// The landing time inside `c`'s bracket (the rider above the snow at its
+/// start, at or below it at its end) to `c.tol`: Newton's method on the
+/// exact height above the snow g = y − H(x), whose rate is
+/// g′ = v_y − H′(x) v_x (the surface's slope and the dense output's velocity:
+/// no extra evaluation), kept inside the bracket (a bisection wherever a
+/// step would leave it or the path is not descending onto the snow).
+///
+/// Why by hand, not Brent's method (which [`crate::numerics::ode`] uses for
+/// other events): Brent knows only values, and the value at the bracket's
+/// start is often the cheap lower bound of [`Profile::clearance_m`]. Over the
+/// envelope benchmark's 10⁵ flights Brent took 4.7 evaluations per landing
+/// (1.8 k instructions), Newton from the secant point takes 2.9 (0.8 k).
+fn refine_landing(surface: &impl Profile, c: &Crossing<'_, 6>) -> Result<f64> {
+    let ((mut lo, mut hi), (ga, gb)) = (c.times, c.values);
+    // ga > 0 ≥ gb: the secant point lies inside the bracket.
+    let mut t = (lo + (hi - lo) * ga / (ga - gb)).clamp(lo, hi);
+    for _ in 0..MAX_REFINE_ITERATIONS {
+        let s = c.step.eval(t);
+        let p = surface.eval(s[0]);
+        let (g, rate) = (s[1] - p.y_m, s[4] - p.slope * s[3]);
+        if g.is_nan() || rate.is_nan() {
+            return Err(Error::NoSolution {
+                what: "landing time",
+                reason: format!("the height above the snow is not a number {t} s into the flight"),
+            });
+        }
+        if g == 0.0 {
+            return Ok(t);
+        }
+        if g > 0.0 {
+            lo = t;
+        } else {
+            hi = t;
+        }
+        let newton = t - g / rate;
+        let next = if rate < 0.0 && newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
+        if (next - t).abs() <= c.tol || hi - lo <= c.tol {
+            return Ok(next);
+        }
+        t = next;
+    }
+    Err(Error::NoSolution {
+        what: "landing time",
+        reason: format!("no convergence in {MAX_REFINE_ITERATIONS} iterations between {lo} s and {hi} s"),
+    })
 }
 
 /// Closed-form drag-free flight (Eqs. 10–11, with pop by Eq. 12) and its
@@ -493,6 +545,58 @@ mod tests {
             let t = 0.5 * a.flight_time_s();
             let (pa, pb) = (a.sample_at(t).position_m, b.sample_at(t).position_m);
             assert!((pa[0] - pb[0]).abs() < 1e-6 && (pa[1] - pb[1]).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn drag_free_numeric_landing_time_is_the_closed_form_to_1e_10_s() {
+        // Without drag the path is a parabola, which Dormand–Prince and its dense
+        // output reproduce to rounding: the landing time is then the refinement's
+        // alone, and must be the closed form's to far below the integrator's
+        // tolerance, on the deck, at the knuckle and on the landing alike.
+        let s = tabletop();
+        let (c, opts) = (Conditions::drag_free(), FlightOptions::default());
+        let mut at_knuckle = 0;
+        for k in 0..=80 {
+            let l = Launch::from_lip(6.0 + 0.1 * k as f64, 20f64.to_radians()).with_pop(0.3);
+            let (a, b) = (fly_drag_free(&l, 9.81, &s, &opts).unwrap(), fly_numeric(&l, &c, &s, &opts).unwrap());
+            assert!(
+                (a.landing.t_s - b.landing.t_s).abs() < 1e-10,
+                "v0 {}: {} vs {}",
+                l.speed_m_s,
+                a.landing.t_s,
+                b.landing.t_s
+            );
+            at_knuckle += usize::from((a.landing.x_m - 9.1).abs() < 1.0);
+        }
+        assert!(at_knuckle >= 3, "the scan lands near the knuckle {at_knuckle} times");
+    }
+
+    #[test]
+    fn newton_landing_time_is_brents_to_1e_11_s() {
+        // The landing refined by Newton on the exact height above the snow (the
+        // flight's own refinement) against Brent's method on the same flight
+        // (the integrator's default), with drag, lift and wind, across the deck,
+        // the knuckle (where the height's slope jumps) and the landing.
+        use crate::numerics::ode::integrate;
+        let s = tabletop();
+        let opts = FlightOptions::default();
+        for c in [Conditions::default(), Conditions { lift_drag_ratio: 0.1, wind_x_m_s: -4.0, ..Default::default() }] {
+            let air = AirForces::of(&c);
+            for k in 0..=60 {
+                let l = Launch::from_lip(6.0 + 0.2 * k as f64, 20f64.to_radians()).with_pop(-0.5);
+                let v = l.velocity_m_s();
+                let rhs = |_t: f64, y: &[f64; 6]| {
+                    let a = air.accel_m_s2([y[3], y[4], y[5]]);
+                    [y[3], y[4], y[5], a[0], a[1], a[2]]
+                };
+                let events = |_t: f64, y: &[f64; 6]| [y[1] - s.height_m(y[0])];
+                let stop = integrate(rhs, 0.0, [0.0, 0.0, 0.0, v[0], v[1], v[2]], 30.0, &opts.ode, events, |_| {});
+                let Ok(Stop::Event { t, .. }) = stop else { panic!("{stop:?}") };
+                let newton = land(&l, &c, &s, &opts).unwrap();
+                assert!((newton.t_s - t).abs() < 1e-11, "v0 {}: Newton {} vs Brent {t}", l.speed_m_s, newton.t_s);
+                assert!((newton.y_m - s.height_m(newton.x_m)).abs() < 1e-9, "on the snow");
+            }
         }
     }
 

@@ -12,7 +12,8 @@
 //! nalgebra for one test).
 //!
 //! Events follow nyx-space: a sign change of an event function between two
-//! accepted steps, refined by Brent's method on the dense output.
+//! accepted steps, refined by Brent's method on the dense output (or by the
+//! caller's own method, [`integrate_refined`]).
 
 // Index loops over several same-length arrays read more clearly than zips here.
 #![allow(clippy::needless_range_loop)]
@@ -177,12 +178,50 @@ pub enum Stop<const N: usize> {
 /// derivative turns NaN, or the span is empty, reversed or not finite, or
 /// the initial state is not finite (never an `Ok` that integrated nothing).
 pub fn integrate<const N: usize, const M: usize>(
+    f: impl FnMut(f64, &[f64; N]) -> [f64; N],
+    t0: f64,
+    y0: [f64; N],
+    t_end: f64,
+    opts: &OdeOptions,
+    events: impl FnMut(f64, &[f64; N]) -> [f64; M],
+    on_step: impl FnMut(&DenseStep<N>),
+) -> Result<Stop<N>> {
+    integrate_refined(f, t0, y0, t_end, opts, events, |_: &Crossing<'_, N>| None, on_step)
+}
+
+/// A sign change of event function `index` inside accepted `step`: > 0
+/// (`values.0`) at `times.0`, ≤ 0 (`values.1`) at `times.1`, for a caller
+/// that refines it itself ([`integrate_refined`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Crossing<'a, const N: usize> {
+    /// Which event function.
+    pub index: usize,
+    /// The step holding it (its dense output).
+    pub step: &'a DenseStep<N>,
+    /// The bracket's ends.
+    pub times: (f64, f64),
+    /// The event function there.
+    pub values: (f64, f64),
+    /// The width to refine to ([`OdeOptions::event_tol`]).
+    pub tol: f64,
+}
+
+/// [`integrate`], with the crossings refined by `refine` where it answers
+/// (`Some`: the event's time, or an error), by Brent's method on the dense
+/// output where it answers `None`. A caller that knows its event function's
+/// derivative refines in fewer evaluations (a flight's landing: Newton).
+///
+/// # Errors
+/// As [`integrate`], and any error `refine` returns.
+#[allow(clippy::too_many_arguments)]
+pub fn integrate_refined<const N: usize, const M: usize>(
     mut f: impl FnMut(f64, &[f64; N]) -> [f64; N],
     t0: f64,
     y0: [f64; N],
     t_end: f64,
     opts: &OdeOptions,
     mut events: impl FnMut(f64, &[f64; N]) -> [f64; M],
+    mut refine: impl FnMut(&Crossing<'_, N>) -> Option<Result<f64>>,
     mut on_step: impl FnMut(&DenseStep<N>),
 ) -> Result<Stop<N>> {
     check_span(t0, &y0, t_end)?;
@@ -215,7 +254,9 @@ pub fn integrate<const N: usize, const M: usize>(
             let step = dense(t, h, &y, &y_new, &k1, &k7, &dense_k);
             on_step(&step);
             let g_new = events(t_new, &y_new);
-            if let Some((index, te)) = first_event(&mut events, &step, t_new, g_prev, g_new, &mut armed, opts)? {
+            if let Some((index, te)) =
+                first_event(&mut events, &mut refine, &step, t_new, (g_prev, g_new), &mut armed, opts)?
+            {
                 return Ok(Stop::Event { index, t: te, y: step.eval(te) });
             }
             if last {
@@ -281,14 +322,15 @@ fn check_span<const N: usize>(t0: f64, y0: &[f64; N], t_end: f64) -> Result<()> 
 /// The earliest event in the accepted `step` (ending at `t_new`, where the
 /// event functions are `g_new`; `g_prev` at its start): the first of its
 /// `event_samples + 1` sub-intervals in which an armed component goes
-/// from positive to ≤ 0, refined by Brent on the dense output. Arms every
-/// component that is positive at a sub-interval's end on the way.
+/// from positive to ≤ 0, refined by `refine` or else by Brent on the dense
+/// output. Arms every component that is positive at a sub-interval's end on
+/// the way.
 fn first_event<const N: usize, const M: usize>(
     events: &mut impl FnMut(f64, &[f64; N]) -> [f64; M],
+    refine: &mut impl FnMut(&Crossing<'_, N>) -> Option<Result<f64>>,
     step: &DenseStep<N>,
     t_new: f64,
-    g_prev: [f64; M],
-    g_new: [f64; M],
+    (g_prev, g_new): ([f64; M], [f64; M]),
     armed: &mut [bool; M],
     opts: &OdeOptions,
 ) -> Result<Option<(usize, f64)>> {
@@ -307,7 +349,12 @@ fn first_event<const N: usize, const M: usize>(
         };
         for i in 0..M {
             if armed[i] && ga[i] > 0.0 && gb[i] <= 0.0 {
-                let te = brent(|tt| events(tt, &step.eval(tt))[i], ta, tb, ga[i], gb[i], opts.event_tol)?;
+                let crossing =
+                    Crossing { index: i, step, times: (ta, tb), values: (ga[i], gb[i]), tol: opts.event_tol };
+                let te = match refine(&crossing) {
+                    Some(te) => te?,
+                    None => brent(|tt| events(tt, &step.eval(tt))[i], ta, tb, ga[i], gb[i], opts.event_tol)?,
+                };
                 if first.is_none_or(|(_, tf)| te < tf) {
                     first = Some((i, te));
                 }
