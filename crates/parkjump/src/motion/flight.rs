@@ -1,7 +1,8 @@
 //! The rider in the air (Eqs. 9–13): quadratic drag on the air-relative
 //! velocity, lift, wind, pop, a sideways component; the landing on any
 //! surface located by a sign change of height above the snow, refined by
-//! Brent's method.
+//! Newton's method on the exact height (numerical flights) or Brent's
+//! method (the closed-form parabola).
 
 use crate::conditions::Conditions;
 use crate::error::{finite, within, Error, Result};
