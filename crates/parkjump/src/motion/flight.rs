@@ -308,6 +308,7 @@ impl AirForces {
 /// As [`fly`].
 pub fn fly_numeric(launch: &Launch, c: &Conditions, surface: &impl Profile, opts: &FlightOptions) -> Result<Flight> {
     let mut steps = Vec::with_capacity(32);
+    c.validate()?;
     let landing = numeric_landing(launch, c, surface, opts, |st| steps.push(*st))?;
     // Drop steps past the landing so sampling never extrapolates.
     steps.retain(|s| s.t0 < landing.t_s);
@@ -324,6 +325,7 @@ pub fn land(launch: &Launch, conditions: &Conditions, surface: &impl Profile, op
     if conditions.is_drag_free() {
         return fly(launch, conditions, surface, opts).map(|f| f.landing);
     }
+    conditions.validate()?;
     numeric_landing(launch, conditions, surface, opts, |_| {})
 }
 
@@ -343,25 +345,14 @@ pub(crate) fn land_in_valid_conditions(
         return land(launch, conditions, surface, opts);
     }
     debug_assert!(conditions.validate().is_ok());
-    landing_in_valid_conditions(launch, conditions, surface, opts, |_| {})
+    numeric_landing(launch, conditions, surface, opts, |_| {})
 }
 
 /// Eq. 9 integrated from the launch to the first downward crossing of the
 /// surface, every accepted step handed to `on_step`: the one numerical
-/// flight of [`fly_numeric`] and [`land`].
+/// flight of [`fly_numeric`], [`land`] and [`land_in_valid_conditions`], each
+/// of which has checked the conditions.
 fn numeric_landing(
-    launch: &Launch,
-    c: &Conditions,
-    surface: &impl Profile,
-    opts: &FlightOptions,
-    on_step: impl FnMut(&DenseStep<6>),
-) -> Result<Landing> {
-    c.validate()?;
-    landing_in_valid_conditions(launch, c, surface, opts, on_step)
-}
-
-/// [`numeric_landing`] after its check of the conditions.
-fn landing_in_valid_conditions(
     launch: &Launch,
     c: &Conditions,
     surface: &impl Profile,
