@@ -9,7 +9,7 @@ use super::schedule::{start_schedule, StartSchedule};
 use super::space::{check_cases, Criteria, Parameter, Parameters, Space};
 use crate::conditions::Conditions;
 use crate::error::{Error, Result};
-use crate::motion::flight::{land, land_in_valid_conditions, FlightOptions, Launch};
+use crate::motion::flight::{land_in_valid_conditions, FlightOptions, Launch};
 use crate::motion::slide::{slide, SlideEnd, SlideOptions};
 use crate::surfaces::offset::{mass_centre_at_lip_m, OffsetProfile};
 use crate::surfaces::Profile;
@@ -470,11 +470,6 @@ impl Ctx<'_> {
         let s = self.space;
         let (nh, np, nz) = (s.rider_height_m.count, s.pop_m_s.count, s.lateral_speed_m_s.count);
         let theta = self.jump.takeoff_angle_rad;
-        // Each lift/drag ratio's conditions are checked once here, not in every
-        // flight (an invalid one is left to each flight, which reports it).
-        let valid: Vec<bool> = (0..s.conditions.lift_drag_ratio.count)
-            .map(|il| Conditions { lift_drag_ratio: s.conditions.lift_drag_ratio.value(il), ..c0 }.validate().is_ok())
-            .collect();
         for f in 0..self.nf {
             let (ip, iz, ih, il) = (f % np, (f / np) % nz, (f / (np * nz)) % nh, f / (np * nz * nh));
             ix[idx(Parameter::PopMS)] = ip;
@@ -502,7 +497,7 @@ impl Ctx<'_> {
                 takeoff_speed_m_s: t.speed_m_s,
             };
             let case = (g * self.nf + f) as u64;
-            self.case(&t, (&c, valid[il]), &params, &self.landings[ih], theta, case, &ix, acc);
+            self.case(&t, &c, &params, &self.landings[ih], theta, case, &ix, acc);
         }
     }
 
@@ -510,7 +505,7 @@ impl Ctx<'_> {
     fn case(
         &self,
         t: &Takeoff,
-        c: (&Conditions, bool),
+        c: &Conditions,
         p: &Parameters,
         landing: &OffsetProfile<&dyn Profile>,
         theta: f64,
@@ -556,13 +551,15 @@ impl Ctx<'_> {
         [Some((v, 0.0, v)), g, straight]
     }
 
-    /// Flies the case from the lip at `v` m/s in conditions `c` (and whether
-    /// they are known valid) and measures the landing criteria (landing zone,
-    /// EFH, landing width), with the flight time, s.
+    /// Flies the case from the lip at `v` m/s and measures the landing
+    /// criteria (landing zone, EFH, landing width), with the flight time, s.
+    /// The case's conditions are valid: [`run_envelope`] checked the space
+    /// ([`ConditionAxes::validate`] proves every combination valid), so no
+    /// flight checks them again.
     fn landing_checks(
         &self,
         v: f64,
-        (c, valid): (&Conditions, bool),
+        c: &Conditions,
         p: &Parameters,
         landing: &OffsetProfile<&dyn Profile>,
         theta: f64,
@@ -576,11 +573,7 @@ impl Ctx<'_> {
             pop_m_s: p.pop_m_s,
             lateral_m_s: p.lateral_speed_m_s,
         };
-        let l = &if valid {
-            land_in_valid_conditions(&launch, c, landing, &self.opts.flight)?
-        } else {
-            land(&launch, c, landing, &self.opts.flight)?
-        };
+        let l = &land_in_valid_conditions(&launch, c, landing, &self.opts.flight)?;
         let x = landing.foot_x_m(l.x_m);
         let (lo, hi) = self.jump.landing_zone_m;
         let zone_limit = if x - lo < hi - x { lo } else { hi };

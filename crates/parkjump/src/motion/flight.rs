@@ -9,7 +9,7 @@ use crate::error::{finite, within, Error, Result};
 use crate::impact;
 use crate::numerics::ode::{integrate_refined, Crossing, DenseStep, OdeOptions, Stop};
 use crate::numerics::root::brent;
-use crate::ranges::{MAX_ABS_LATERAL_M_S, MAX_ABS_POP_M_S, MAX_ABS_TAKEOFF_DEG, MAX_SPEED_M_S};
+use crate::ranges::{readable, MAX_ABS_LATERAL_M_S, MAX_ABS_POP_M_S, MAX_ABS_TAKEOFF_DEG, MAX_SPEED_M_S};
 use crate::surfaces::Profile;
 
 /// Horizontal scan step for the closed-form (drag-free) landing search, m:
@@ -307,8 +307,8 @@ impl AirForces {
 /// # Errors
 /// As [`fly`].
 pub fn fly_numeric(launch: &Launch, c: &Conditions, surface: &impl Profile, opts: &FlightOptions) -> Result<Flight> {
-    let mut steps = Vec::with_capacity(32);
     c.validate()?;
+    let mut steps = Vec::with_capacity(32);
     let landing = numeric_landing(launch, c, surface, opts, |st| steps.push(*st))?;
     // Drop steps past the landing so sampling never extrapolates.
     steps.retain(|s| s.t0 < landing.t_s);
@@ -418,7 +418,7 @@ fn refine_landing(surface: &impl Profile, c: &Crossing<'_, 6>) -> Result<f64> {
         if g.is_nan() || rate.is_nan() {
             return Err(Error::NoSolution {
                 what: "landing time",
-                reason: format!("the height above the snow is not a number {t} s into the flight"),
+                reason: format!("the height above the snow is not a number {} s into the flight", readable(t)),
             });
         }
         if g == 0.0 {
@@ -438,7 +438,11 @@ fn refine_landing(surface: &impl Profile, c: &Crossing<'_, 6>) -> Result<f64> {
     }
     Err(Error::NoSolution {
         what: "landing time",
-        reason: format!("no convergence in {MAX_REFINE_ITERATIONS} iterations between {lo} s and {hi} s"),
+        reason: format!(
+            "no convergence in {MAX_REFINE_ITERATIONS} iterations between {} s and {} s",
+            readable(lo),
+            readable(hi)
+        ),
     })
 }
 
