@@ -7,10 +7,10 @@
 use crate::conditions::Conditions;
 use crate::error::{finite, within, Error, Result};
 use crate::impact;
-use crate::numerics::ode::{integrate_refined, Crossing, DenseStep, OdeOptions, Stop};
+use crate::numerics::ode::{integrate_refined, Crossing, DenseStep, EventHooks, OdeOptions, Stop, MAX_EXTRA_CHECKS};
 use crate::numerics::root::brent;
 use crate::ranges::{readable, MAX_ABS_LATERAL_M_S, MAX_ABS_POP_M_S, MAX_ABS_TAKEOFF_DEG, MAX_SPEED_M_S};
-use crate::surfaces::Profile;
+use crate::surfaces::{ConvexCorner, Profile};
 
 /// Horizontal scan step for the closed-form (drag-free) landing search, m:
 /// the path's height above the snow is checked this often before a sign
@@ -372,9 +372,17 @@ fn numeric_landing(
     // The clearance may be less than the height above the snow where the rider
     // is well above it (of the same sign, which is all the landing search reads
     // there); the crossing itself is refined on exact heights.
-    let events = |_t: f64, s: &[f64; 6]| [surface.clearance_m(s[0], s[1]), x_end - s[0]];
-    let refine = |c: &Crossing<'_, 6>| (c.index == 0).then(|| refine_landing(surface, c));
-    match integrate_refined(rhs, 0.0, y0, opts.max_flight_time_s, &opts.ode, events, refine, on_step)? {
+    // A rider who takes off on the snow (to rounding: `check_start`) is not
+    // yet above it: at takeoff the clearance counts as zero, so the landing is
+    // looked for only once the rider has been seen above the snow, whichever
+    // way the rounding of the launch point fell.
+    let events = |t: f64, s: &[f64; 6]| {
+        let g = surface.clearance_m(s[0], s[1]);
+        [if t == 0.0 && g <= START_DEPTH_TOL_M { g.min(0.0) } else { g }, x_end - s[0]]
+    };
+    let corners = surface.convex_corners();
+    let mut hooks = LandingHooks { surface, corners: &corners };
+    match integrate_refined(rhs, 0.0, y0, opts.max_flight_time_s, &opts.ode, events, &mut hooks, on_step)? {
         Stop::Event { index: 0, t, y } => Ok(Landing {
             t_s: t,
             x_m: y[0],
@@ -389,6 +397,143 @@ fn numeric_landing(
         }
         Stop::End { .. } => Err(Error::NoLanding { limit_s: opts.max_flight_time_s }),
     }
+}
+
+/// The landing search's own knowledge of the snow: Newton's method for the
+/// landing ([`refine_landing`]) and a check at the path's closest approach
+/// to each convex corner it passes near ([`closest_approach_s`]).
+struct LandingHooks<'a, P: ?Sized> {
+    surface: &'a P,
+    corners: &'a [ConvexCorner],
+}
+
+impl<P: Profile + ?Sized> EventHooks<6> for LandingHooks<'_, P> {
+    fn refine(&mut self, c: &Crossing<'_, 6>) -> Option<Result<f64>> {
+        (c.index == 0).then(|| refine_landing(self.surface, c))
+    }
+    /// Cheap where no corner lies within the step's x range widened by its
+    /// radius and by the most the path can bow from its chord over the step.
+    #[inline]
+    fn extra_checks(
+        &mut self,
+        step: &DenseStep<6>,
+        from: f64,
+        (y0, y1): (&[f64; 6], &[f64; 6]),
+        out: &mut [f64; MAX_EXTRA_CHECKS],
+    ) -> usize {
+        if self.corners.is_empty() {
+            return 0;
+        }
+        let (bx, by) = (step.second_derivative_bound(0), step.second_derivative_bound(1));
+        // The most the path strays from the chord over the step, m.
+        let bow_m = (bx * bx + by * by).sqrt() * step.h * step.h / 8.0;
+        let (lo, hi) = (y0[0].min(y1[0]) - bow_m, y0[0].max(y1[0]) + bow_m);
+        let near = |c: &&ConvexCorner| c.x_m + c.radius_m >= lo && c.x_m - c.radius_m <= hi;
+        if !self.corners.iter().any(|c| near(&c)) {
+            return 0;
+        }
+        let ya = if from == step.t0 { *y0 } else { step.eval(from) };
+        // The earliest times, ascending (insertion: a step passes one or two
+        // corners; a surveyed polyline may have many kinks).
+        let mut n = 0;
+        for t in self.corners.iter().filter(near).filter_map(|c| closest_approach_s(c, step, (from, &ya), y1)) {
+            let mut i = n.min(MAX_EXTRA_CHECKS - 1);
+            if n == MAX_EXTRA_CHECKS && t >= out[i] {
+                continue;
+            }
+            while i > 0 && out[i - 1] > t {
+                out[i] = out[i - 1];
+                i -= 1;
+            }
+            out[i] = t;
+            n = (n + 1).min(MAX_EXTRA_CHECKS);
+        }
+        n
+    }
+}
+
+/// Width to which [`closest_approach_s`] finds the time of the closest
+/// approach, s: a path that clips a corner of radius r by d stays inside it
+/// for about 2√(2 r d)/v, which is over 2e-5 s for d ≥ 1e-7 m (r 0.9 m,
+/// v 30 m/s), so a check within 1e-5 s of the closest approach sees any
+/// clip deeper than that.
+const CLOSEST_APPROACH_TOL_S: f64 = 1e-5;
+
+/// Nearer than this beyond a corner's radius, m, the closest approach is
+/// checked: rounding's worth over the radius (the path cannot be inside
+/// the corner farther out).
+const CORNER_NEAR_M: f64 = 1e-9;
+
+/// When, within accepted `step` (from `y0` to `y1`), the landing search
+/// must also look at the height above the snow for convex corner `c`, s:
+/// at the path's closest approach to the corner's centre, when it is
+/// inside the step and the path is there within the corner's radius or
+/// below its centre.
+///
+/// Why: the height above the snow is checked at evenly spaced points; on a
+/// straight piece of snow a descending path's height above it is concave in
+/// time (gravity bends the path down, the line does not bend), so two
+/// checks above the snow prove the path above it between them. Round a
+/// convex corner the snow falls away faster than the path (a 0.9 m arc
+/// round a knuckle, or a kink), and a path can dip into the corner and out
+/// again between two checks: it clips the knuckle, and a landing found
+/// further down would be wrong (the checks 0.125 s apart missed clips up
+/// to 2.7 cm deep in 0.05 % of the flights of a scan over a tabletop). The
+/// path is inside the corner at its closest approach if it is anywhere,
+/// and under the snow there if it passes beneath the corner.
+fn closest_approach_s(c: &ConvexCorner, step: &DenseStep<6>, (ta, ya): (f64, &[f64; 6]), yb: &[f64; 6]) -> Option<f64> {
+    // d/dt ½|p − c|² = (p − c)·v: negative while approaching.
+    let rate = |y: &[f64; 6]| (y[0] - c.x_m) * y[3] + (y[1] - c.y_m) * y[4];
+    let (fa, fb) = (rate(ya), rate(yb));
+    if !(fa < 0.0 && fb > 0.0) {
+        return None;
+    }
+    let t = approach_time_s(c, step, (ta, fa), (step.t1(), fb))?;
+    let (dx, dy) = (step.eval_component(t, 0) - c.x_m, step.eval_component(t, 1) - c.y_m);
+    let near = c.radius_m + CORNER_NEAR_M;
+    (dy < 0.0 || dx * dx + dy * dy <= near * near).then_some(t)
+}
+
+/// Most iterations of [`approach_time_s`] (Newton from the secant point
+/// takes 2–4; bisection alone would halve a 1 s step to 1e-5 s in 17).
+const MAX_APPROACH_ITERATIONS: usize = 60;
+
+/// The time in (`ta`, `tb`) at which the rate (p − c)·v of the path's
+/// distance to corner `c` (`fa` < 0 < `fb` at the ends) is zero, to
+/// [`CLOSEST_APPROACH_TOL_S`]: Newton's method with the rate's own
+/// derivative |v|² + (p − c)·a from the dense output (positive near a
+/// closest approach), kept in the bracket by bisection. By hand, like
+/// [`refine_landing`]: Brent's method knows only values, and cost twice the
+/// instructions here (whole states, more evaluations).
+fn approach_time_s(
+    c: &ConvexCorner,
+    step: &DenseStep<6>,
+    (mut lo, fa): (f64, f64),
+    (mut hi, fb): (f64, f64),
+) -> Option<f64> {
+    let mut t = lo + (hi - lo) * fa / (fa - fb);
+    for _ in 0..MAX_APPROACH_ITERATIONS {
+        let (dx, dy) = (step.eval_component(t, 0) - c.x_m, step.eval_component(t, 1) - c.y_m);
+        let (vx, vy) = (step.eval_component(t, 3), step.eval_component(t, 4));
+        let (ax, ay) = (step.derivative_component(t, 3), step.derivative_component(t, 4));
+        let f = dx * vx + dy * vy;
+        if f.is_nan() {
+            return None;
+        }
+        if f < 0.0 {
+            lo = t;
+        } else {
+            hi = t;
+        }
+        let slope = vx * vx + vy * vy + dx * ax + dy * ay;
+        let newton = t - f / slope;
+        let next = if slope > 0.0 && newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
+        if (next - t).abs() <= CLOSEST_APPROACH_TOL_S || hi - lo <= CLOSEST_APPROACH_TOL_S {
+            return Some(next);
+        }
+        t = next;
+    }
+    Some(t)
 }
 
 /// Most iterations of [`refine_landing`]: bisection alone halves a 0.125 s
@@ -407,7 +552,7 @@ const MAX_REFINE_ITERATIONS: usize = 100;
 /// start is often the cheap lower bound of [`Profile::clearance_m`]. Over the
 /// envelope benchmark's 10⁵ flights Brent took 4.7 evaluations per landing
 /// (1.8 k instructions), Newton from the secant point takes 2.9 (0.8 k).
-fn refine_landing(surface: &impl Profile, c: &Crossing<'_, 6>) -> Result<f64> {
+fn refine_landing<P: Profile + ?Sized>(surface: &P, c: &Crossing<'_, 6>) -> Result<f64> {
     let ((mut lo, mut hi), (ga, gb)) = (c.times, c.values);
     // ga > 0 ≥ gb: the secant point lies inside the bracket.
     let mut t = (lo + (hi - lo) * ga / (ga - gb)).clamp(lo, hi);
@@ -628,6 +773,77 @@ mod tests {
                 let l = Launch::from_lip(v0, 20f64.to_radians()).with_pop(pop);
                 assert_eq!(land_in_valid_conditions(&l, &c, &s, &opts).unwrap(), land(&l, &c, &s, &opts).unwrap());
             }
+        }
+    }
+
+    /// The first time after the rider has been above `surface` that the
+    /// flight's own path is more than `depth_m` below it, sampled every 0.1 ms
+    /// up to the reported landing: a contact the landing search missed.
+    fn missed_contact(f: &Flight, surface: &impl Profile, depth_m: f64) -> Option<(f64, f64)> {
+        let mut above = false;
+        let n = (f.flight_time_s() / 1e-4) as usize;
+        (1..n).map(|i| i as f64 * 1e-4).find_map(|t| {
+            let p = f.sample_at(t).position_m;
+            let g = p[1] - surface.height_m(p[0]);
+            above |= g > depth_m;
+            (above && g < -depth_m).then_some((t, p[0]))
+        })
+    }
+
+    #[test]
+    fn a_path_that_clips_the_knuckle_lands_there() {
+        // Launches that graze a tabletop's knuckle: the path dips into the arc
+        // the mass centre follows round it (rider 0.9 m tall) or under the kink
+        // itself (no rider height) and out again above the landing, between two
+        // of the landing checks. Each landing must be the first contact: no
+        // sample of the flight's own path before it lies inside the snow. The
+        // checks alone missed clips up to 2.7 cm deep here, and reported a
+        // landing 1–3 m further down.
+        let table = tabletop();
+        let theta = 20f64.to_radians();
+        let envelope = crate::envelope::EnvelopeOptions::default().flight;
+        let mut at_knuckle = 0;
+        for h in [0.9, 0.0] {
+            let surface = crate::surfaces::OffsetProfile::behind_lip(table.clone(), h, theta).unwrap();
+            let (x0, y0) = crate::surfaces::mass_centre_at_lip_m(h, theta);
+            for opts in [FlightOptions::default(), envelope] {
+                for k in 0..24 {
+                    let v = 11.4 + 0.05 * k as f64;
+                    let pop = -1.5 - 1.1 * (k as f64 / 23.0);
+                    let l = Launch { x_m: x0, y_m: y0, ..Launch::from_lip(v, theta).with_pop(pop) };
+                    let f = fly(&l, &Conditions::default(), &surface, &opts).unwrap();
+                    let miss = missed_contact(&f, &surface, 1e-7);
+                    assert!(
+                        miss.is_none(),
+                        "h {h} v {v:.2} pop {pop:.3}: contact at {miss:?}, landing at x {:.3}",
+                        f.landing.x_m
+                    );
+                    at_knuckle += usize::from((f.landing.x_m - 9.1).abs() < 0.6);
+                }
+            }
+        }
+        assert!(at_knuckle >= 8, "{at_knuckle} landings at the knuckle");
+        // One clip by name: 12.09 m/s with a 2.125 m/s drop clips the arc at
+        // x ≈ 9.3 m, 0.81 s in (found by sampling), not 11 m at 0.95 s.
+        let surface = crate::surfaces::OffsetProfile::behind_lip(table, 0.9, theta).unwrap();
+        let (x0, y0) = crate::surfaces::mass_centre_at_lip_m(0.9, theta);
+        let l = Launch { x_m: x0, y_m: y0, ..Launch::from_lip(12.09, theta).with_pop(-2.125) };
+        let f = fly(&l, &Conditions::default(), &surface, &envelope).unwrap();
+        assert!((f.landing.x_m - 9.3).abs() < 0.1 && (f.landing.t_s - 0.808).abs() < 0.005, "{:?}", f.landing);
+    }
+
+    #[test]
+    fn a_rider_on_the_snow_at_takeoff_is_not_yet_above_it() {
+        // A launch on the ramp's offset whose rounding puts it a hair above or
+        // below the snow behaves the same: a drop off the lip rolls the mass
+        // centre into the lip's arc, and no landing is found there.
+        let surface = crate::surfaces::OffsetProfile::behind_lip(tabletop(), 0.9, 20f64.to_radians()).unwrap();
+        let (x0, y0) = crate::surfaces::mass_centre_at_lip_m(0.9, 20f64.to_radians());
+        let o = crate::envelope::EnvelopeOptions::default().flight;
+        for dy in [-1e-12, 0.0, 1e-12] {
+            let l = Launch { x_m: x0, y_m: y0 + dy, ..Launch::from_lip(9.0, 20f64.to_radians()).with_pop(-2.6) };
+            let f = fly(&l, &Conditions::default(), &surface, &o).unwrap();
+            assert!(f.landing.t_s > 0.1 && f.landing.x_m > 1.0, "dy {dy}: {:?}", f.landing);
         }
     }
 

@@ -134,6 +134,36 @@ impl<const N: usize> DenseStep<N> {
     pub fn t1(&self) -> f64 {
         self.t0 + self.h
     }
+    /// The largest |d²y_i/dt²| of the dense output over the step: its second
+    /// derivative is a quadratic in θ = (t − t0)/h, whose Bernstein
+    /// coefficients on [0, 1] bound it (a quadratic lies in their hull).
+    pub fn second_derivative_bound(&self, i: usize) -> f64 {
+        let r = |k: usize| self.r[k][i];
+        // y = r0 + r1 θ + r2 θ(1−θ) + r3 θ²(1−θ) + r4 θ²(1−θ)²: y'' in θ is
+        // a + bθ + cθ² with a = −2r2 + 2r3 + 2r4, b = −6r3 − 12r4, c = 12r4,
+        // whose Bernstein coefficients are a, a + b/2, a + b + c.
+        let b0 = -2.0 * r(2) + 2.0 * r(3) + 2.0 * r(4);
+        let b1 = -2.0 * r(2) - r(3) - 4.0 * r(4);
+        let b2 = -2.0 * r(2) - 4.0 * r(3) + 2.0 * r(4);
+        b0.abs().max(b1.abs()).max(b2.abs()) / (self.h * self.h)
+    }
+    /// Component `i` of the state at `t` within the step (as [`Self::eval`]).
+    pub fn eval_component(&self, t: f64, i: usize) -> f64 {
+        let th = (t - self.t0) / self.h;
+        let th1 = 1.0 - th;
+        let r = &self.r;
+        r[0][i] + th * (r[1][i] + th1 * (r[2][i] + th * (r[3][i] + th1 * r[4][i])))
+    }
+    /// d/dt of component `i` of the dense output at `t` (of the polynomial
+    /// itself: for a velocity component, the acceleration it implies).
+    pub fn derivative_component(&self, t: f64, i: usize) -> f64 {
+        let th = (t - self.t0) / self.h;
+        let r = |k: usize| self.r[k][i];
+        // d/dθ of r0 + r1 θ + r2 (θ − θ²) + r3 (θ² − θ³) + r4 (θ² − 2θ³ + θ⁴).
+        let d =
+            r(1) + r(2) * (1.0 - 2.0 * th) + r(3) * th * (2.0 - 3.0 * th) + r(4) * th * (2.0 - th * (6.0 - 4.0 * th));
+        d / self.h
+    }
     /// State at `t` within the step (extrapolates outside it).
     pub fn eval(&self, t: f64) -> [f64; N] {
         let th = (t - self.t0) / self.h;
@@ -186,8 +216,44 @@ pub fn integrate<const N: usize, const M: usize>(
     events: impl FnMut(f64, &[f64; N]) -> [f64; M],
     on_step: impl FnMut(&DenseStep<N>),
 ) -> Result<Stop<N>> {
-    integrate_refined(f, t0, y0, t_end, opts, events, |_: &Crossing<'_, N>| None, on_step)
+    integrate_refined(f, t0, y0, t_end, opts, events, &mut NoHooks, on_step)
 }
+
+/// What a caller knows of its event functions that the integrator does not
+/// ([`integrate_refined`]); both hooks are optional.
+pub trait EventHooks<const N: usize> {
+    /// Refines `crossing` itself: `Some` (the event's time, or an error), or
+    /// `None` for Brent's method on the dense output.
+    fn refine(&mut self, _crossing: &Crossing<'_, N>) -> Option<Result<f64>> {
+        None
+    }
+    /// Times inside accepted `step` (from state `y0` to `y1`), after `from`,
+    /// at which the events must also be checked: the earliest of them (up to
+    /// [`MAX_EXTRA_CHECKS`]) written into `out` in ascending order, their
+    /// number returned. Where the event functions could go ≤ 0 and back
+    /// between two of the evenly spaced checks (a flight: its closest
+    /// approach to a corner of the snow). Asked at the first check of a step
+    /// from which a crossing would count (an armed component positive), and
+    /// again after the last time of a full answer. None by default.
+    fn extra_checks(
+        &mut self,
+        _step: &DenseStep<N>,
+        _from: f64,
+        _ends: (&[f64; N], &[f64; N]),
+        _out: &mut [f64; MAX_EXTRA_CHECKS],
+    ) -> usize {
+        0
+    }
+}
+
+/// Most extra checks ([`EventHooks::extra_checks`]) in one answer (a step
+/// that needs more asks again after them).
+pub const MAX_EXTRA_CHECKS: usize = 4;
+
+/// No hooks: Brent's method, no extra checks.
+pub struct NoHooks;
+
+impl<const N: usize> EventHooks<N> for NoHooks {}
 
 /// A sign change of event function `index` inside accepted `step`: > 0
 /// (`values.0`) at `times.0`, ≤ 0 (`values.1`) at `times.1`, for a caller
@@ -206,13 +272,15 @@ pub struct Crossing<'a, const N: usize> {
     pub tol: f64,
 }
 
-/// [`integrate`], with the crossings refined by `refine` where it answers
-/// (`Some`: the event's time, or an error), by Brent's method on the dense
-/// output where it answers `None`. A caller that knows its event function's
-/// derivative refines in fewer evaluations (a flight's landing: Newton).
+/// [`integrate`], with the caller's [`EventHooks`]: crossings refined by
+/// `hooks.refine` where it answers (`Some`: the event's time, or an
+/// error), by Brent's method on the dense output where it answers `None`
+/// (a caller that knows its event function's derivative refines in fewer
+/// evaluations: a flight's landing, Newton); and the events also checked
+/// wherever `hooks.extra_check` asks.
 ///
 /// # Errors
-/// As [`integrate`], and any error `refine` returns.
+/// As [`integrate`], and any error `hooks.refine` returns.
 #[allow(clippy::too_many_arguments)]
 pub fn integrate_refined<const N: usize, const M: usize>(
     mut f: impl FnMut(f64, &[f64; N]) -> [f64; N],
@@ -221,7 +289,7 @@ pub fn integrate_refined<const N: usize, const M: usize>(
     t_end: f64,
     opts: &OdeOptions,
     mut events: impl FnMut(f64, &[f64; N]) -> [f64; M],
-    mut refine: impl FnMut(&Crossing<'_, N>) -> Option<Result<f64>>,
+    hooks: &mut impl EventHooks<N>,
     mut on_step: impl FnMut(&DenseStep<N>),
 ) -> Result<Stop<N>> {
     check_span(t0, &y0, t_end)?;
@@ -255,7 +323,7 @@ pub fn integrate_refined<const N: usize, const M: usize>(
             on_step(&step);
             let g_new = events(t_new, &y_new);
             if let Some((index, te)) =
-                first_event(&mut events, &mut refine, &step, t_new, (g_prev, g_new), &mut armed, opts)?
+                first_event(&mut events, hooks, &step, (&y, &y_new), t_new, (g_prev, g_new), &mut armed, opts)?
             {
                 return Ok(Stop::Event { index, t: te, y: step.eval(te) });
             }
@@ -319,55 +387,93 @@ fn check_span<const N: usize>(t0: f64, y0: &[f64; N], t_end: f64) -> Result<()> 
     Ok(())
 }
 
-/// The earliest event in the accepted `step` (ending at `t_new`, where the
-/// event functions are `g_new`; `g_prev` at its start): the first of its
-/// `event_samples + 1` sub-intervals in which an armed component goes
-/// from positive to ≤ 0, refined by `refine` or else by Brent on the dense
-/// output. Arms every component that is positive at a sub-interval's end on
-/// the way.
+/// The earliest event in the accepted `step` (from `y0` to `y1`, ending
+/// at `t_new`; the event functions are `g_prev` at its start and `g_new`
+/// at its end): the first stretch between two checks (its `event_samples +
+/// 1` or [`sub_intervals`] evenly spaced sub-intervals, and the times
+/// `hooks.extra_checks` adds) in which an armed component goes from
+/// positive to ≤ 0, refined by `hooks.refine` or else by Brent on the
+/// dense output. Arms every component that is positive at a check on the
+/// way.
+#[allow(clippy::too_many_arguments)]
 fn first_event<const N: usize, const M: usize>(
     events: &mut impl FnMut(f64, &[f64; N]) -> [f64; M],
-    refine: &mut impl FnMut(&Crossing<'_, N>) -> Option<Result<f64>>,
+    hooks: &mut impl EventHooks<N>,
     step: &DenseStep<N>,
+    (y0, y1): (&[f64; N], &[f64; N]),
     t_new: f64,
     (g_prev, g_new): ([f64; M], [f64; M]),
     armed: &mut [bool; M],
     opts: &OdeOptions,
 ) -> Result<Option<(usize, f64)>> {
     let (t, h) = (step.t0, step.h);
-    let mut first: Option<(usize, f64)> = None;
     let n_sub = sub_intervals(h, opts);
     let dt = h / n_sub as f64;
-    let mut ga = g_prev;
-    let mut ta = t;
+    let mut extra = [0.0; MAX_EXTRA_CHECKS];
+    // When the hook was last asked (never: NaN), and what it gave.
+    let (mut asked_at, mut n_extra, mut k) = (f64::NAN, 0, 0);
+    let (mut ta, mut ga) = (t, g_prev);
     for j in 1..=n_sub {
-        let (tb, gb) = if j == n_sub {
-            (t_new, g_new)
-        } else {
-            let tb = t + dt * j as f64;
-            (tb, events(tb, &step.eval(tb)))
-        };
-        for i in 0..M {
-            if armed[i] && ga[i] > 0.0 && gb[i] <= 0.0 {
-                let crossing =
-                    Crossing { index: i, step, times: (ta, tb), values: (ga[i], gb[i]), tol: opts.event_tol };
-                let te = match refine(&crossing) {
-                    Some(te) => te?,
-                    None => brent(|tt| events(tt, &step.eval(tt))[i], ta, tb, ga[i], gb[i], opts.event_tol)?,
-                };
-                if first.is_none_or(|(_, tf)| te < tf) {
-                    first = Some((i, te));
+        let tj = if j == n_sub { t_new } else { t + dt * j as f64 };
+        loop {
+            // Asked at the first check from which a crossing would count, and
+            // again past the last of a full answer (there may be more).
+            let again = k == n_extra && n_extra == MAX_EXTRA_CHECKS && ta > asked_at;
+            if (asked_at.is_nan() || again) && (0..M).any(|i| armed[i] && ga[i] > 0.0) {
+                asked_at = ta;
+                n_extra = hooks.extra_checks(step, ta, (y0, y1), &mut extra).min(MAX_EXTRA_CHECKS);
+                k = 0;
+            }
+            if !(k < n_extra && extra[k] < tj) {
+                break;
+            }
+            let tm = extra[k];
+            k += 1;
+            if tm > ta {
+                let gm = events(tm, &step.eval(tm));
+                if let Some(e) = crossing(events, hooks, step, (ta, ga), (tm, gm), armed, opts)? {
+                    return Ok(Some(e));
                 }
-            }
-            if gb[i] > 0.0 {
-                armed[i] = true;
+                (ta, ga) = (tm, gm);
             }
         }
-        if first.is_some() {
-            break;
+        let gj = if j == n_sub { g_new } else { events(tj, &step.eval(tj)) };
+        if let Some(e) = crossing(events, hooks, step, (ta, ga), (tj, gj), armed, opts)? {
+            return Ok(Some(e));
         }
-        ta = tb;
-        ga = gb;
+        (ta, ga) = (tj, gj);
+    }
+    Ok(None)
+}
+
+/// The earliest event between two checks `a` and `b` (time, event
+/// functions) of `step`, if an armed component crosses from positive to
+/// ≤ 0 there; arms every component positive at `b`.
+#[inline(always)]
+fn crossing<const N: usize, const M: usize>(
+    events: &mut impl FnMut(f64, &[f64; N]) -> [f64; M],
+    hooks: &mut impl EventHooks<N>,
+    step: &DenseStep<N>,
+    (ta, ga): (f64, [f64; M]),
+    (tb, gb): (f64, [f64; M]),
+    armed: &mut [bool; M],
+    opts: &OdeOptions,
+) -> Result<Option<(usize, f64)>> {
+    let mut first: Option<(usize, f64)> = None;
+    for i in 0..M {
+        if armed[i] && ga[i] > 0.0 && gb[i] <= 0.0 {
+            let crossing = Crossing { index: i, step, times: (ta, tb), values: (ga[i], gb[i]), tol: opts.event_tol };
+            let te = match hooks.refine(&crossing) {
+                Some(te) => te?,
+                None => brent(|tt| events(tt, &step.eval(tt))[i], ta, tb, ga[i], gb[i], opts.event_tol)?,
+            };
+            if first.is_none_or(|(_, tf)| te < tf) {
+                first = Some((i, te));
+            }
+        }
+        if gb[i] > 0.0 {
+            armed[i] = true;
+        }
     }
     Ok(first)
 }
@@ -564,6 +670,92 @@ mod tests {
         assert_eq!(index, 0);
         assert!((t - (20.0 / g).sqrt()).abs() < 1e-10);
         assert!(y[0].abs() < 1e-9);
+    }
+
+    #[test]
+    fn an_extra_check_finds_a_dip_between_two_checks() {
+        // y' = 1 is exact, so a 2 s step is accepted whole and checked at its
+        // ends alone; the event dips ≤ 0 only on (0.9, 1.1). A hook that asks
+        // for a check at the dip's middle finds it, at its start; without the
+        // hook the dip is missed. A hook answer outside the step is ignored.
+        struct At(f64);
+        impl EventHooks<1> for At {
+            fn extra_checks(
+                &mut self,
+                _step: &DenseStep<1>,
+                from: f64,
+                _ends: (&[f64; 1], &[f64; 1]),
+                out: &mut [f64; MAX_EXTRA_CHECKS],
+            ) -> usize {
+                assert!(from >= 0.0);
+                out[0] = self.0;
+                1
+            }
+        }
+        let opts = OdeOptions { first_step: 2.0, max_step: 2.0, ..Default::default() };
+        let run = |hooks: &mut dyn FnMut() -> Result<Stop<1>>| hooks().unwrap();
+        let dip = |_: f64, y: &[f64; 1]| [(y[0] - 1.0).powi(2) - 0.01];
+        let mut with = || integrate_refined(|_, _: &[f64; 1]| [1.0], 0.0, [0.0], 2.0, &opts, dip, &mut At(1.0), |_| {});
+        let Stop::Event { t, .. } = run(&mut with) else { panic!("the dip was not found") };
+        assert!((t - 0.9).abs() < 1e-11, "{t}");
+        assert!(matches!(
+            integrate(|_, _: &[f64; 1]| [1.0], 0.0, [0.0], 2.0, &opts, dip, |_| {}).unwrap(),
+            Stop::End { .. }
+        ));
+        let mut outside =
+            || integrate_refined(|_, _: &[f64; 1]| [1.0], 0.0, [0.0], 2.0, &opts, dip, &mut At(7.0), |_| {});
+        assert!(matches!(run(&mut outside), Stop::End { .. }));
+    }
+
+    #[test]
+    fn a_step_with_more_extra_checks_than_an_answer_holds_gets_them_all() {
+        // Six places to look in one 2 s step, the dip (≤ 0 on (1.49, 1.51))
+        // at the last: the hook answers four at a time, the earliest after
+        // `from`, and is asked again past the fourth.
+        struct Many(Vec<f64>, usize);
+        impl EventHooks<1> for Many {
+            fn extra_checks(
+                &mut self,
+                _step: &DenseStep<1>,
+                from: f64,
+                _ends: (&[f64; 1], &[f64; 1]),
+                out: &mut [f64; MAX_EXTRA_CHECKS],
+            ) -> usize {
+                self.1 += 1;
+                let later: Vec<f64> = self.0.iter().copied().filter(|&t| t > from).take(MAX_EXTRA_CHECKS).collect();
+                out[..later.len()].copy_from_slice(&later);
+                later.len()
+            }
+        }
+        let opts = OdeOptions { first_step: 2.0, max_step: 2.0, ..Default::default() };
+        let mut hooks = Many(vec![0.2, 0.4, 0.6, 0.8, 1.0, 1.5], 0);
+        let dip = |_: f64, y: &[f64; 1]| [(y[0] - 1.5).powi(2) - 1e-4];
+        let stop = integrate_refined(|_, _: &[f64; 1]| [1.0], 0.0, [0.0], 2.0, &opts, dip, &mut hooks, |_| {}).unwrap();
+        let Stop::Event { t, .. } = stop else { panic!("the dip was not found: {stop:?}") };
+        assert!((t - 1.49).abs() < 1e-11, "{t}");
+        assert_eq!(hooks.1, 2, "asked once, and once more past the fourth");
+    }
+
+    #[test]
+    fn the_dense_outputs_derivatives_are_the_motions() {
+        // Free fall y'' = −g is integrated exactly (a quadratic), so the dense
+        // output is the motion itself: its second-derivative bound is g, the
+        // derivative of the velocity component −g, of the position the velocity.
+        let g = 9.81;
+        let mut steps = Vec::new();
+        let opts = OdeOptions { first_step: 0.7, max_step: 0.7, ..Default::default() };
+        integrate(|_, y: &[f64; 2]| [y[1], -g], 0.0, [0.0, 3.0], 2.0, &opts, |_, _| [1.0], |s| steps.push(*s)).unwrap();
+        assert!(steps.len() >= 3);
+        for s in &steps {
+            assert!((s.second_derivative_bound(0) - g).abs() < 1e-9, "{}", s.second_derivative_bound(0));
+            assert!(s.second_derivative_bound(1).abs() < 1e-9);
+            for k in 0..=4 {
+                let t = s.t0 + s.h * k as f64 / 4.0;
+                assert!((s.derivative_component(t, 1) + g).abs() < 1e-9);
+                assert!((s.derivative_component(t, 0) - (3.0 - g * t)).abs() < 1e-9);
+                assert!((s.eval_component(t, 0) - s.eval(t)[0]).abs() < 1e-15);
+            }
+        }
     }
 
     #[test]

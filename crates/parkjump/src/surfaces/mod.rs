@@ -43,6 +43,26 @@ impl SurfacePoint {
     }
 }
 
+/// A convex corner of a surface (a tabletop's knuckle, a lip): near it the
+/// surface is the upper arc of the circle of radius `radius_m` round
+/// (`x_m`, `y_m`) (radius 0: a kink, the surface bends at the point itself)
+/// and lies below the tangents on either side. A path can clip it between
+/// two landing checks, so a flight also checks its closest approach to
+/// every corner it passes near ([`crate::motion::flight`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConvexCorner {
+    /// Centre x, m.
+    pub x_m: f64,
+    /// Centre y, m.
+    pub y_m: f64,
+    /// Radius, m (0: a kink).
+    pub radius_m: f64,
+}
+
+/// Offset on either side of a breakpoint at which [`Profile::convex_corners`]
+/// reads the slopes before and after it, m.
+const CORNER_SIDE_M: f64 = 1e-9;
+
 /// A snow surface given as y(x) over `[x_start_m, x_end_m]`.
 ///
 /// Outside its extent a profile continues along the tangent line at the
@@ -112,6 +132,18 @@ pub trait Profile: Send + Sync + std::fmt::Debug {
     /// joints between pieces. Integrators restart there.
     fn breakpoints_m(&self) -> Vec<f64> {
         Vec::new()
+    }
+    /// The surface's convex corners, in x order. By default the kinks among
+    /// [`Self::breakpoints_m`] where the slope drops (the mass-centre
+    /// surface, [`OffsetProfile`], has arcs instead, and keeps them).
+    fn convex_corners(&self) -> std::borrow::Cow<'_, [ConvexCorner]> {
+        let corners = self
+            .breakpoints_m()
+            .into_iter()
+            .filter(|&b| self.slope(b - CORNER_SIDE_M) > self.slope(b + CORNER_SIDE_M))
+            .map(|b| ConvexCorner { x_m: b, y_m: self.height_m(b), radius_m: 0.0 })
+            .collect();
+        std::borrow::Cow::Owned(corners)
     }
     /// Arc length between `x0_m` and `x1_m` (x0 ≤ x1), m: ∫ sqrt(1+y'²) dx by
     /// composite Gauss–Legendre quadrature split at the breakpoints.
@@ -186,6 +218,9 @@ macro_rules! forward_profile {
             }
             fn breakpoints_m(&self) -> Vec<f64> {
                 (**self).breakpoints_m()
+            }
+            fn convex_corners(&self) -> std::borrow::Cow<'_, [ConvexCorner]> {
+                (**self).convex_corners()
             }
             fn arc_length_m(&self, x0_m: f64, x1_m: f64) -> f64 {
                 (**self).arc_length_m(x0_m, x1_m)

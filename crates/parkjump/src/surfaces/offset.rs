@@ -23,7 +23,7 @@
 //!
 //! With h = 0 the offset surface is the snow itself.
 
-use super::{Line, Profile, SurfacePoint};
+use super::{ConvexCorner, Line, Profile, SurfacePoint};
 use crate::error::{within, Result};
 
 /// Most Newton iterations for the foot point of one x (each one evaluation of
@@ -111,6 +111,10 @@ pub struct OffsetProfile<P> {
     /// (x_start, x_end), m, once the pieces are known (every flight asks for
     /// the end; it costs two calls into the base surface).
     extent_m: (f64, f64),
+    /// The arcs round the snow's convex corners (the snow's own kinks when
+    /// there is no rider height), once the pieces are known: every flight
+    /// asks for them.
+    corners: Vec<ConvexCorner>,
 }
 
 /// Width of the cells of [`HeightBounds`], m: a flight's landing checks are
@@ -198,7 +202,7 @@ impl<P: Profile> OffsetProfile<P> {
             let line = base.straight_between(foot_a, foot_b).map(|l| Straight::new(l, h));
             pieces.push(Piece::Parallel { a: foot_a, b: foot_b, xa, xb, line });
         }
-        Ok(Self { base, height_m, pieces, bounds: HeightBounds::default(), extent_m: (x0, x1) })
+        Ok(Self { base, height_m, pieces, bounds: HeightBounds::default(), extent_m: (x0, x1), corners: Vec::new() })
     }
 
     /// As [`Self::new`] for a landing in the lip frame behind a takeoff ramp
@@ -240,6 +244,20 @@ impl<P: Profile> OffsetProfile<P> {
         let x = self.base.x_end_m();
         self.extent_m = (x_start, x - self.height_m * slope_sin(self.base.slope(x)));
         self.bounds = self.height_bounds();
+        self.corners = if self.height_m == 0.0 {
+            self.base.convex_corners().into_owned()
+        } else {
+            let mut c: Vec<ConvexCorner> = self
+                .pieces
+                .iter()
+                .filter_map(|p| match *p {
+                    Piece::Corner { cx, cy, .. } => Some(ConvexCorner { x_m: cx, y_m: cy, radius_m: self.height_m }),
+                    _ => None,
+                })
+                .collect();
+            c.sort_by(|a, b| a.x_m.total_cmp(&b.x_m));
+            c
+        };
     }
 
     /// The snow surface underneath.
@@ -427,6 +445,9 @@ impl<P: Profile> Profile for OffsetProfile<P> {
             y_m - self.height_m(x_m)
         }
     }
+    fn convex_corners(&self) -> std::borrow::Cow<'_, [ConvexCorner]> {
+        std::borrow::Cow::Borrowed(&self.corners)
+    }
     fn breakpoints_m(&self) -> Vec<f64> {
         let mut out: Vec<f64> = self
             .pieces
@@ -517,6 +538,28 @@ mod tests {
             // The foot is h sin θ further uphill (the normal leans downhill).
             assert!((o.foot_x_m(x) - (x - 0.9 * pitch.sin())).abs() < 1e-10);
         }
+    }
+
+    #[test]
+    fn convex_corners_are_the_kinks_and_the_arcs_round_them() {
+        // The snow of a tabletop: one convex kink, the knuckle (the deck's start
+        // is a concave step, not listed). Its mass-centre surface behind the lip:
+        // the arcs round the lip and the knuckle, radius h; with h = 0 the kink.
+        let snow = Tabletop { lip_height_m: 1.5, deck_m: 9.1, landing_pitch_rad: 0.5, landing_length_x_m: 30.0 };
+        let snow = snow.profile().unwrap();
+        let kink = ConvexCorner { x_m: 9.1, y_m: -1.5, radius_m: 0.0 };
+        let near = |a: &ConvexCorner, b: &ConvexCorner| {
+            (a.x_m - b.x_m).abs() < 1e-9 && (a.y_m - b.y_m).abs() < 1e-9 && a.radius_m == b.radius_m
+        };
+        let corners = snow.convex_corners();
+        assert!(corners.len() == 1 && near(&corners[0], &kink), "{corners:?}");
+        let rider = OffsetProfile::behind_lip(&snow, 0.9, 0.3).unwrap();
+        let arcs = rider.convex_corners();
+        assert_eq!(arcs.len(), 2, "{arcs:?}");
+        assert!(near(&arcs[0], &ConvexCorner { x_m: 0.0, y_m: 0.0, radius_m: 0.9 }));
+        assert!(near(&arcs[1], &ConvexCorner { radius_m: 0.9, ..kink }));
+        let bare = OffsetProfile::new(&snow, 0.0).unwrap();
+        assert!(bare.convex_corners().len() == 1 && near(&bare.convex_corners()[0], &kink));
     }
 
     #[test]
