@@ -417,11 +417,14 @@ impl<P: Profile + ?Sized> EventHooks<6> for LandingHooks<'_, P> {
     fn extra_checks(
         &mut self,
         step: &DenseStep<6>,
+        open: &[bool],
         from: f64,
         (y0, y1): (&[f64; 6], &[f64; 6]),
         out: &mut [f64; MAX_EXTRA_CHECKS],
     ) -> usize {
-        if self.corners.is_empty() {
+        // Only the landing (event 0) is looked for between the checks, and only
+        // once the rider has been seen above the snow.
+        if !open[0] || self.corners.is_empty() {
             return 0;
         }
         let (bx, by) = (step.second_derivative_bound(0), step.second_derivative_bound(1));
@@ -513,9 +516,10 @@ fn approach_time_s(
 ) -> Option<f64> {
     let mut t = lo + (hi - lo) * fa / (fa - fb);
     for _ in 0..MAX_APPROACH_ITERATIONS {
-        let (dx, dy) = (step.eval_component(t, 0) - c.x_m, step.eval_component(t, 1) - c.y_m);
-        let (vx, vy) = (step.eval_component(t, 3), step.eval_component(t, 4));
-        let (ax, ay) = (step.derivative_component(t, 3), step.derivative_component(t, 4));
+        let th = step.theta(t);
+        let (dx, dy) = (step.component_at(th, 0) - c.x_m, step.component_at(th, 1) - c.y_m);
+        let (vx, vy) = (step.component_at(th, 3), step.component_at(th, 4));
+        let (ax, ay) = (step.rate_at(th, 3) / step.h, step.rate_at(th, 4) / step.h);
         let f = dx * vx + dy * vy;
         if f.is_nan() {
             return None;

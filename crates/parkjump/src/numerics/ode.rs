@@ -149,20 +149,36 @@ impl<const N: usize> DenseStep<N> {
     }
     /// Component `i` of the state at `t` within the step (as [`Self::eval`]).
     pub fn eval_component(&self, t: f64, i: usize) -> f64 {
-        let th = (t - self.t0) / self.h;
-        let th1 = 1.0 - th;
-        let r = &self.r;
-        r[0][i] + th * (r[1][i] + th1 * (r[2][i] + th * (r[3][i] + th1 * r[4][i])))
+        self.component_at(self.theta(t), i)
     }
     /// d/dt of component `i` of the dense output at `t` (of the polynomial
     /// itself: for a velocity component, the acceleration it implies).
     pub fn derivative_component(&self, t: f64, i: usize) -> f64 {
-        let th = (t - self.t0) / self.h;
-        let r = |k: usize| self.r[k][i];
+        self.rate_at(self.theta(t), i) / self.h
+    }
+    /// θ = (t − t0)/h, the dense output's variable (0 at the step's start, 1
+    /// at its end), for several components at one time without a division
+    /// each ([`Self::component_at`], [`Self::rate_at`]).
+    #[inline]
+    pub fn theta(&self, t: f64) -> f64 {
+        (t - self.t0) / self.h
+    }
+    /// Component `i` of the dense output at θ.
+    #[inline]
+    pub fn component_at(&self, th: f64, i: usize) -> f64 {
+        let r = &self.r;
+        let th1 = 1.0 - th;
+        r[0][i] + th * (r[1][i] + th1 * (r[2][i] + th * (r[3][i] + th1 * r[4][i])))
+    }
+    /// d/dθ of component `i` of the dense output at θ (÷ h for d/dt).
+    #[inline]
+    pub fn rate_at(&self, th: f64, i: usize) -> f64 {
+        let r = &self.r;
         // d/dθ of r0 + r1 θ + r2 (θ − θ²) + r3 (θ² − θ³) + r4 (θ² − 2θ³ + θ⁴).
-        let d =
-            r(1) + r(2) * (1.0 - 2.0 * th) + r(3) * th * (2.0 - 3.0 * th) + r(4) * th * (2.0 - th * (6.0 - 4.0 * th));
-        d / self.h
+        r[1][i]
+            + r[2][i] * (1.0 - 2.0 * th)
+            + r[3][i] * th * (2.0 - 3.0 * th)
+            + r[4][i] * th * (2.0 - th * (6.0 - 4.0 * th))
     }
     /// State at `t` within the step (extrapolates outside it).
     pub fn eval(&self, t: f64) -> [f64; N] {
@@ -233,11 +249,13 @@ pub trait EventHooks<const N: usize> {
     /// number returned. Where the event functions could go ≤ 0 and back
     /// between two of the evenly spaced checks (a flight: its closest
     /// approach to a corner of the snow). Asked at the first check of a step
-    /// from which a crossing would count (an armed component positive), and
-    /// again after the last time of a full answer. None by default.
+    /// from which a crossing would count (an armed component positive:
+    /// `open[i]` for event function `i`), and again after the last time of a
+    /// full answer. None by default.
     fn extra_checks(
         &mut self,
         _step: &DenseStep<N>,
+        _open: &[bool],
         _from: f64,
         _ends: (&[f64; N], &[f64; N]),
         _out: &mut [f64; MAX_EXTRA_CHECKS],
@@ -396,6 +414,7 @@ fn check_span<const N: usize>(t0: f64, y0: &[f64; N], t_end: f64) -> Result<()> 
 /// dense output. Arms every component that is positive at a check on the
 /// way.
 #[allow(clippy::too_many_arguments)]
+#[inline(never)]
 fn first_event<const N: usize, const M: usize>(
     events: &mut impl FnMut(f64, &[f64; N]) -> [f64; M],
     hooks: &mut impl EventHooks<N>,
@@ -410,19 +429,27 @@ fn first_event<const N: usize, const M: usize>(
     let n_sub = sub_intervals(h, opts);
     let dt = h / n_sub as f64;
     let mut extra = [0.0; MAX_EXTRA_CHECKS];
-    // When the hook was last asked (never: NaN), and what it gave.
-    let (mut asked_at, mut n_extra, mut k) = (f64::NAN, 0, 0);
+    // When the hook was last asked (never: NaN), which components could
+    // cross then, and what it gave.
+    let (mut asked_at, mut asked_open, mut n_extra, mut k) = (f64::NAN, [false; M], 0, 0);
+    let mut all_asked = false;
     let (mut ta, mut ga) = (t, g_prev);
     for j in 1..=n_sub {
         let tj = if j == n_sub { t_new } else { t + dt * j as f64 };
         loop {
-            // Asked at the first check from which a crossing would count, and
-            // again past the last of a full answer (there may be more).
+            // Asked at the first check from which a crossing would count, again
+            // when another component can cross, and past the last time of a
+            // full answer (there may be more). A component can cross from a
+            // check where it is positive (it is armed there too).
             let again = k == n_extra && n_extra == MAX_EXTRA_CHECKS && ta > asked_at;
-            if (asked_at.is_nan() || again) && (0..M).any(|i| armed[i] && ga[i] > 0.0) {
-                asked_at = ta;
-                n_extra = hooks.extra_checks(step, ta, (y0, y1), &mut extra).min(MAX_EXTRA_CHECKS);
-                k = 0;
+            if !all_asked || again {
+                let open: [bool; M] = std::array::from_fn(|i| armed[i] && ga[i] > 0.0);
+                if (0..M).any(|i| open[i] && !asked_open[i]) || (again && open.contains(&true)) {
+                    (asked_at, asked_open) = (ta, open);
+                    all_asked = !asked_open.contains(&false);
+                    n_extra = hooks.extra_checks(step, &open, ta, (y0, y1), &mut extra).min(MAX_EXTRA_CHECKS);
+                    k = 0;
+                }
             }
             if !(k < n_extra && extra[k] < tj) {
                 break;
@@ -683,6 +710,7 @@ mod tests {
             fn extra_checks(
                 &mut self,
                 _step: &DenseStep<1>,
+                _open: &[bool],
                 from: f64,
                 _ends: (&[f64; 1], &[f64; 1]),
                 out: &mut [f64; MAX_EXTRA_CHECKS],
@@ -717,6 +745,7 @@ mod tests {
             fn extra_checks(
                 &mut self,
                 _step: &DenseStep<1>,
+                _open: &[bool],
                 from: f64,
                 _ends: (&[f64; 1], &[f64; 1]),
                 out: &mut [f64; MAX_EXTRA_CHECKS],
@@ -734,6 +763,38 @@ mod tests {
         let Stop::Event { t, .. } = stop else { panic!("the dip was not found: {stop:?}") };
         assert!((t - 1.49).abs() < 1e-11, "{t}");
         assert_eq!(hooks.1, 2, "asked once, and once more past the fourth");
+    }
+
+    #[test]
+    fn the_hook_is_asked_again_when_another_event_can_cross() {
+        // Two events in one 2 s step checked at 0.5, 1 and 1.5 s: the second is
+        // positive throughout, the first below zero until after 0.25 s and then
+        // dips below again only at 1.25 s. A hook that answers for the first
+        // event alone, once it can cross, is asked again when it can (at the
+        // 0.5 s check) and its dip is found.
+        struct First;
+        impl EventHooks<1> for First {
+            fn extra_checks(
+                &mut self,
+                _step: &DenseStep<1>,
+                open: &[bool],
+                _from: f64,
+                _ends: (&[f64; 1], &[f64; 1]),
+                out: &mut [f64; MAX_EXTRA_CHECKS],
+            ) -> usize {
+                out[0] = 1.25;
+                usize::from(open[0])
+            }
+        }
+        let opts = OdeOptions { first_step: 2.0, max_step: 2.0, event_samples: 3, ..Default::default() };
+        let events = |_: f64, y: &[f64; 1]| {
+            let dip = y[0] < 0.25 || (y[0] - 1.25).abs() < 0.01;
+            [if dip { -1.0 } else { 1.0 }, 1.0]
+        };
+        let stop =
+            integrate_refined(|_, _: &[f64; 1]| [1.0], 0.0, [0.0], 2.0, &opts, events, &mut First, |_| {}).unwrap();
+        let Stop::Event { index: 0, t, .. } = stop else { panic!("the dip was not found: {stop:?}") };
+        assert!(t > 1.0 && t <= 1.25, "{t}");
     }
 
     #[test]
