@@ -699,102 +699,91 @@ mod tests {
         assert!(y[0].abs() < 1e-9);
     }
 
+    /// A test hook: asks for the times `times` (at most an answer's worth
+    /// after `from`), only once the first event can cross when `first_only`;
+    /// counts how often it is asked.
+    struct Times {
+        times: Vec<f64>,
+        first_only: bool,
+        asked: usize,
+    }
+
+    impl Times {
+        fn new(times: &[f64]) -> Self {
+            Self { times: times.to_vec(), first_only: false, asked: 0 }
+        }
+    }
+
+    impl EventHooks<1> for Times {
+        fn extra_checks(
+            &mut self,
+            _step: &DenseStep<1>,
+            open: &[bool],
+            from: f64,
+            _ends: (&[f64; 1], &[f64; 1]),
+            out: &mut [f64; MAX_EXTRA_CHECKS],
+        ) -> usize {
+            self.asked += 1;
+            if self.first_only && !open[0] {
+                return 0;
+            }
+            let later: Vec<f64> = self.times.iter().copied().filter(|&t| t > from).take(MAX_EXTRA_CHECKS).collect();
+            out[..later.len()].copy_from_slice(&later);
+            later.len()
+        }
+    }
+
+    /// y' = 1 from 0 over one whole 2 s step (integrated exactly, so
+    /// accepted whole), with `events` and `hooks`.
+    fn one_long_step<const M: usize>(
+        events: impl FnMut(f64, &[f64; 1]) -> [f64; M],
+        samples: usize,
+        hooks: &mut impl EventHooks<1>,
+    ) -> Stop<1> {
+        let opts = OdeOptions { first_step: 2.0, max_step: 2.0, event_samples: samples, ..Default::default() };
+        integrate_refined(|_, _: &[f64; 1]| [1.0], 0.0, [0.0], 2.0, &opts, events, hooks, |_| {}).unwrap()
+    }
+
     #[test]
     fn an_extra_check_finds_a_dip_between_two_checks() {
-        // y' = 1 is exact, so a 2 s step is accepted whole and checked at its
-        // ends alone; the event dips ≤ 0 only on (0.9, 1.1). A hook that asks
-        // for a check at the dip's middle finds it, at its start; without the
-        // hook the dip is missed. A hook answer outside the step is ignored.
-        struct At(f64);
-        impl EventHooks<1> for At {
-            fn extra_checks(
-                &mut self,
-                _step: &DenseStep<1>,
-                _open: &[bool],
-                from: f64,
-                _ends: (&[f64; 1], &[f64; 1]),
-                out: &mut [f64; MAX_EXTRA_CHECKS],
-            ) -> usize {
-                assert!(from >= 0.0);
-                out[0] = self.0;
-                1
-            }
-        }
-        let opts = OdeOptions { first_step: 2.0, max_step: 2.0, ..Default::default() };
-        let run = |hooks: &mut dyn FnMut() -> Result<Stop<1>>| hooks().unwrap();
+        // The step is checked at its ends alone; the event dips ≤ 0 only on
+        // (0.9, 1.1). A hook that asks for a check at the dip's middle finds
+        // it, at its start; without the hook the dip is missed. A hook answer
+        // outside the step is ignored.
         let dip = |_: f64, y: &[f64; 1]| [(y[0] - 1.0).powi(2) - 0.01];
-        let mut with = || integrate_refined(|_, _: &[f64; 1]| [1.0], 0.0, [0.0], 2.0, &opts, dip, &mut At(1.0), |_| {});
-        let Stop::Event { t, .. } = run(&mut with) else { panic!("the dip was not found") };
+        let Stop::Event { t, .. } = one_long_step(dip, 0, &mut Times::new(&[1.0])) else { panic!("not found") };
         assert!((t - 0.9).abs() < 1e-11, "{t}");
-        assert!(matches!(
-            integrate(|_, _: &[f64; 1]| [1.0], 0.0, [0.0], 2.0, &opts, dip, |_| {}).unwrap(),
-            Stop::End { .. }
-        ));
-        let mut outside =
-            || integrate_refined(|_, _: &[f64; 1]| [1.0], 0.0, [0.0], 2.0, &opts, dip, &mut At(7.0), |_| {});
-        assert!(matches!(run(&mut outside), Stop::End { .. }));
+        assert!(matches!(one_long_step(dip, 0, &mut NoHooks), Stop::End { .. }));
+        assert!(matches!(one_long_step(dip, 0, &mut Times::new(&[7.0])), Stop::End { .. }));
     }
 
     #[test]
     fn a_step_with_more_extra_checks_than_an_answer_holds_gets_them_all() {
-        // Six places to look in one 2 s step, the dip (≤ 0 on (1.49, 1.51))
-        // at the last: the hook answers four at a time, the earliest after
-        // `from`, and is asked again past the fourth.
-        struct Many(Vec<f64>, usize);
-        impl EventHooks<1> for Many {
-            fn extra_checks(
-                &mut self,
-                _step: &DenseStep<1>,
-                _open: &[bool],
-                from: f64,
-                _ends: (&[f64; 1], &[f64; 1]),
-                out: &mut [f64; MAX_EXTRA_CHECKS],
-            ) -> usize {
-                self.1 += 1;
-                let later: Vec<f64> = self.0.iter().copied().filter(|&t| t > from).take(MAX_EXTRA_CHECKS).collect();
-                out[..later.len()].copy_from_slice(&later);
-                later.len()
-            }
-        }
-        let opts = OdeOptions { first_step: 2.0, max_step: 2.0, ..Default::default() };
-        let mut hooks = Many(vec![0.2, 0.4, 0.6, 0.8, 1.0, 1.5], 0);
+        // Six places to look in the step, the dip (≤ 0 on (1.49, 1.51)) at the
+        // last: the hook answers four at a time, the earliest after `from`, and
+        // is asked again past the fourth.
+        let mut hooks = Times::new(&[0.2, 0.4, 0.6, 0.8, 1.0, 1.5]);
         let dip = |_: f64, y: &[f64; 1]| [(y[0] - 1.5).powi(2) - 1e-4];
-        let stop = integrate_refined(|_, _: &[f64; 1]| [1.0], 0.0, [0.0], 2.0, &opts, dip, &mut hooks, |_| {}).unwrap();
-        let Stop::Event { t, .. } = stop else { panic!("the dip was not found: {stop:?}") };
+        let Stop::Event { t, .. } = one_long_step(dip, 0, &mut hooks) else { panic!("the dip was not found") };
         assert!((t - 1.49).abs() < 1e-11, "{t}");
-        assert_eq!(hooks.1, 2, "asked once, and once more past the fourth");
+        assert_eq!(hooks.asked, 2, "asked once, and once more past the fourth");
     }
 
     #[test]
     fn the_hook_is_asked_again_when_another_event_can_cross() {
-        // Two events in one 2 s step checked at 0.5, 1 and 1.5 s: the second is
+        // Two events, the step checked at 0.5, 1 and 1.5 s: the second is
         // positive throughout, the first below zero until after 0.25 s and then
         // dips below again only at 1.25 s. A hook that answers for the first
         // event alone, once it can cross, is asked again when it can (at the
         // 0.5 s check) and its dip is found.
-        struct First;
-        impl EventHooks<1> for First {
-            fn extra_checks(
-                &mut self,
-                _step: &DenseStep<1>,
-                open: &[bool],
-                _from: f64,
-                _ends: (&[f64; 1], &[f64; 1]),
-                out: &mut [f64; MAX_EXTRA_CHECKS],
-            ) -> usize {
-                out[0] = 1.25;
-                usize::from(open[0])
-            }
-        }
-        let opts = OdeOptions { first_step: 2.0, max_step: 2.0, event_samples: 3, ..Default::default() };
         let events = |_: f64, y: &[f64; 1]| {
             let dip = y[0] < 0.25 || (y[0] - 1.25).abs() < 0.01;
             [if dip { -1.0 } else { 1.0 }, 1.0]
         };
-        let stop =
-            integrate_refined(|_, _: &[f64; 1]| [1.0], 0.0, [0.0], 2.0, &opts, events, &mut First, |_| {}).unwrap();
-        let Stop::Event { index: 0, t, .. } = stop else { panic!("the dip was not found: {stop:?}") };
+        let mut hooks = Times { first_only: true, ..Times::new(&[1.25]) };
+        let Stop::Event { index: 0, t, .. } = one_long_step(events, 3, &mut hooks) else { panic!("not found") };
         assert!(t > 1.0 && t <= 1.25, "{t}");
+        assert_eq!(hooks.asked, 2, "at takeoff for the second event, at 0.5 s for the first");
     }
 
     #[test]
