@@ -8,7 +8,7 @@ use crate::conditions::Conditions;
 use crate::error::{finite, within, Error, Result};
 use crate::impact;
 use crate::numerics::ode::{integrate_refined, Crossing, DenseStep, EventHooks, OdeOptions, Stop, MAX_EXTRA_CHECKS};
-use crate::numerics::root::brent;
+use crate::numerics::root::{bracketed_newton, brent, NewtonFailure};
 use crate::ranges::{readable, MAX_ABS_LATERAL_M_S, MAX_ABS_POP_M_S, MAX_ABS_TAKEOFF_DEG, MAX_SPEED_M_S};
 use crate::surfaces::{ConvexCorner, Profile};
 
@@ -501,43 +501,28 @@ fn closest_approach_s(c: &ConvexCorner, step: &DenseStep<6>, (ta, ya): (f64, &[f
 /// takes 2–4; bisection alone would halve a 1 s step to 1e-5 s in 17).
 const MAX_APPROACH_ITERATIONS: usize = 60;
 
-/// The time in (`ta`, `tb`) at which the rate (p − c)·v of the path's
+/// The time in (`lo`, `hi`) at which the rate (p − c)·v of the path's
 /// distance to corner `c` (`fa` < 0 < `fb` at the ends) is zero, to
-/// [`CLOSEST_APPROACH_TOL_S`]: Newton's method with the rate's own
+/// [`CLOSEST_APPROACH_TOL_S`]: [`bracketed_newton`] with the rate's own
 /// derivative |v|² + (p − c)·a from the dense output (positive near a
-/// closest approach), kept in the bracket by bisection. By hand, like
-/// [`refine_landing`]: Brent's method knows only values, and cost twice the
-/// instructions here (whole states, more evaluations).
-fn approach_time_s(
-    c: &ConvexCorner,
-    step: &DenseStep<6>,
-    (mut lo, fa): (f64, f64),
-    (mut hi, fb): (f64, f64),
-) -> Option<f64> {
-    let mut t = lo + (hi - lo) * fa / (fa - fb);
-    for _ in 0..MAX_APPROACH_ITERATIONS {
+/// closest approach), like [`refine_landing`]; Brent's method, on values
+/// alone, cost twice the instructions here. `None` only where the dense
+/// output is not a number.
+fn approach_time_s(c: &ConvexCorner, step: &DenseStep<6>, (lo, fa): (f64, f64), (hi, fb): (f64, f64)) -> Option<f64> {
+    // Newton on −rate (positive at `lo`, falling through zero).
+    let minus_rate = |t: f64| {
         let th = step.theta(t);
         let (dx, dy) = (step.component_at(th, 0) - c.x_m, step.component_at(th, 1) - c.y_m);
         let (vx, vy) = (step.component_at(th, 3), step.component_at(th, 4));
         let (ax, ay) = (step.rate_at(th, 3) / step.h, step.rate_at(th, 4) / step.h);
-        let f = dx * vx + dy * vy;
-        if f.is_nan() {
-            return None;
-        }
-        if f < 0.0 {
-            lo = t;
-        } else {
-            hi = t;
-        }
-        let slope = vx * vx + vy * vy + dx * ax + dy * ay;
-        let newton = t - f / slope;
-        let next = if slope > 0.0 && newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
-        if (next - t).abs() <= CLOSEST_APPROACH_TOL_S || hi - lo <= CLOSEST_APPROACH_TOL_S {
-            return Some(next);
-        }
-        t = next;
+        (-(dx * vx + dy * vy), -(vx * vx + vy * vy + dx * ax + dy * ay))
+    };
+    let start = lo + (hi - lo) * fa / (fa - fb);
+    match bracketed_newton(minus_rate, (lo, hi), start, CLOSEST_APPROACH_TOL_S, MAX_APPROACH_ITERATIONS) {
+        Ok(t) => Some(t),
+        Err(NewtonFailure::NotANumber(_)) => None,
+        Err(NewtonFailure::NoConvergence(lo, hi)) => Some(0.5 * (lo + hi)),
     }
-    Some(t)
 }
 
 /// Most iterations of [`refine_landing`]: bisection alone halves a 0.125 s
@@ -557,41 +542,26 @@ const MAX_REFINE_ITERATIONS: usize = 100;
 /// envelope benchmark's 10⁵ flights Brent took 4.7 evaluations per landing
 /// (1.8 k instructions), Newton from the secant point takes 2.9 (0.8 k).
 fn refine_landing<P: Profile + ?Sized>(surface: &P, c: &Crossing<'_, 6>) -> Result<f64> {
-    let ((mut lo, mut hi), (ga, gb)) = (c.times, c.values);
+    let ((lo, hi), (ga, gb)) = (c.times, c.values);
     // ga > 0 ≥ gb: the secant point lies inside the bracket.
-    let mut t = (lo + (hi - lo) * ga / (ga - gb)).clamp(lo, hi);
-    for _ in 0..MAX_REFINE_ITERATIONS {
+    let start = (lo + (hi - lo) * ga / (ga - gb)).clamp(lo, hi);
+    let height = |t: f64| {
         let s = c.step.eval(t);
         let p = surface.eval(s[0]);
-        let (g, rate) = (s[1] - p.y_m, s[4] - p.slope * s[3]);
-        if g.is_nan() || rate.is_nan() {
-            return Err(Error::NoSolution {
-                what: "landing time",
-                reason: format!("the height above the snow is not a number {} s into the flight", readable(t)),
-            });
-        }
-        if g == 0.0 {
-            return Ok(t);
-        }
-        if g > 0.0 {
-            lo = t;
-        } else {
-            hi = t;
-        }
-        let newton = t - g / rate;
-        let next = if rate < 0.0 && newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
-        if (next - t).abs() <= c.tol || hi - lo <= c.tol {
-            return Ok(next);
-        }
-        t = next;
-    }
-    Err(Error::NoSolution {
+        (s[1] - p.y_m, s[4] - p.slope * s[3])
+    };
+    bracketed_newton(height, (lo, hi), start, c.tol, MAX_REFINE_ITERATIONS).map_err(|e| Error::NoSolution {
         what: "landing time",
-        reason: format!(
-            "no convergence in {MAX_REFINE_ITERATIONS} iterations between {} s and {} s",
-            readable(lo),
-            readable(hi)
-        ),
+        reason: match e {
+            NewtonFailure::NotANumber(t) => {
+                format!("the height above the snow is not a number {} s into the flight", readable(t))
+            }
+            NewtonFailure::NoConvergence(lo, hi) => format!(
+                "no convergence in {MAX_REFINE_ITERATIONS} iterations between {} s and {} s",
+                readable(lo),
+                readable(hi)
+            ),
+        },
     })
 }
 

@@ -151,11 +151,6 @@ impl<const N: usize> DenseStep<N> {
     pub fn eval_component(&self, t: f64, i: usize) -> f64 {
         self.component_at(self.theta(t), i)
     }
-    /// d/dt of component `i` of the dense output at `t` (of the polynomial
-    /// itself: for a velocity component, the acceleration it implies).
-    pub fn derivative_component(&self, t: f64, i: usize) -> f64 {
-        self.rate_at(self.theta(t), i) / self.h
-    }
     /// θ = (t − t0)/h, the dense output's variable (0 at the step's start, 1
     /// at its end), for several components at one time without a division
     /// each ([`Self::component_at`], [`Self::rate_at`]).
@@ -170,7 +165,9 @@ impl<const N: usize> DenseStep<N> {
         let th1 = 1.0 - th;
         r[0][i] + th * (r[1][i] + th1 * (r[2][i] + th * (r[3][i] + th1 * r[4][i])))
     }
-    /// d/dθ of component `i` of the dense output at θ (÷ h for d/dt).
+    /// d/dθ of component `i` of the dense output at θ (÷ h for d/dt: of the
+    /// polynomial itself, so for a velocity component the acceleration it
+    /// implies).
     #[inline]
     pub fn rate_at(&self, th: f64, i: usize) -> f64 {
         let r = &self.r;
@@ -182,11 +179,10 @@ impl<const N: usize> DenseStep<N> {
     }
     /// State at `t` within the step (extrapolates outside it).
     pub fn eval(&self, t: f64) -> [f64; N] {
-        let th = (t - self.t0) / self.h;
-        let th1 = 1.0 - th;
+        let th = self.theta(t);
         let mut y = [0.0; N];
         for i in 0..N {
-            y[i] = self.r[0][i] + th * (self.r[1][i] + th1 * (self.r[2][i] + th * (self.r[3][i] + th1 * self.r[4][i])));
+            y[i] = self.component_at(th, i);
         }
         y
     }
@@ -295,7 +291,7 @@ pub struct Crossing<'a, const N: usize> {
 /// error), by Brent's method on the dense output where it answers `None`
 /// (a caller that knows its event function's derivative refines in fewer
 /// evaluations: a flight's landing, Newton); and the events also checked
-/// wherever `hooks.extra_check` asks.
+/// wherever `hooks.extra_checks` asks.
 ///
 /// # Errors
 /// As [`integrate`], and any error `hooks.refine` returns.
@@ -801,8 +797,8 @@ mod tests {
             assert!(s.second_derivative_bound(1).abs() < 1e-9);
             for k in 0..=4 {
                 let t = s.t0 + s.h * k as f64 / 4.0;
-                assert!((s.derivative_component(t, 1) + g).abs() < 1e-9);
-                assert!((s.derivative_component(t, 0) - (3.0 - g * t)).abs() < 1e-9);
+                assert!((s.rate_at(s.theta(t), 1) / s.h + g).abs() < 1e-9);
+                assert!((s.rate_at(s.theta(t), 0) / s.h - (3.0 - g * t)).abs() < 1e-9);
                 assert!((s.eval_component(t, 0) - s.eval(t)[0]).abs() < 1e-15);
             }
         }

@@ -1,4 +1,5 @@
-//! Brent's method for a bracketed scalar root.
+//! Brent's method for a bracketed scalar root, and Newton's method kept in a
+//! bracket for a root whose derivative comes free with its value.
 //!
 //! Written by hand (≈50 lines) rather than pulling `roots` (last release 2022)
 //! or `argmin` (large): it runs inside event location on every flight, where a
@@ -148,6 +149,58 @@ impl BrentState {
     }
 }
 
+/// Why [`bracketed_newton`] stopped without a root.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum NewtonFailure {
+    /// The value or its derivative was not a number at this x.
+    NotANumber(f64),
+    /// No convergence within the iterations; the bracket it had reached.
+    NoConvergence(f64, f64),
+}
+
+/// The root in [`lo`, `hi`] of a function that is positive at `lo` and ≤ 0
+/// at `hi`, to `x_tol`, by Newton's method from `start` on `f(x) = (value,
+/// derivative)`, kept in the bracket: a bisection wherever a step would leave
+/// it or the function is not falling there. For a root whose derivative is
+/// known at no extra cost (a landing's height above the snow, a distance's
+/// rate of change along a path): 2–4 evaluations where Brent's method, on
+/// values alone, takes about twice as many. Returns at an exact zero, or
+/// when a step or the bracket is within `x_tol`.
+///
+/// # Errors
+/// [`NewtonFailure`]: a NaN, or no convergence in `max_iterations` (a
+/// bisection halves the bracket each time, so 60 take 1 s to 1e-18 s).
+pub fn bracketed_newton(
+    mut f: impl FnMut(f64) -> (f64, f64),
+    (mut lo, mut hi): (f64, f64),
+    start: f64,
+    x_tol: f64,
+    max_iterations: usize,
+) -> std::result::Result<f64, NewtonFailure> {
+    let mut x = start;
+    for _ in 0..max_iterations {
+        let (v, dv) = f(x);
+        if v.is_nan() || dv.is_nan() {
+            return Err(NewtonFailure::NotANumber(x));
+        }
+        if v == 0.0 {
+            return Ok(x);
+        }
+        if v > 0.0 {
+            lo = x;
+        } else {
+            hi = x;
+        }
+        let newton = x - v / dv;
+        let next = if dv < 0.0 && newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
+        if (next - x).abs() <= x_tol || hi - lo <= x_tol {
+            return Ok(next);
+        }
+        x = next;
+    }
+    Err(NewtonFailure::NoConvergence(lo, hi))
+}
+
 /// Bisection steps of [`monotone_root`]'s fallback: 2⁻¹⁰⁰ of any bracket is below f64 resolution.
 const BISECTION_STEPS: usize = 100;
 
@@ -241,6 +294,28 @@ pub fn maximize(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn bracketed_newton_finds_closed_form_roots_and_says_why_not() {
+        // cos on [0, 3]: π/2, in a few steps from a poor start.
+        let cos = |x: f64| (x.cos(), -x.sin());
+        let x = bracketed_newton(cos, (0.0, 3.0), 0.1, 1e-13, 60).unwrap();
+        assert!((x - std::f64::consts::FRAC_PI_2).abs() < 1e-12, "{x}");
+        // A step that would leave the bracket, or a rising stretch, bisects:
+        // 1 − x³ + 0.5 sin(8x) wiggles on [0, 2], root where it falls through 0.
+        let wiggle = |x: f64| (1.0 - x.powi(3) + 0.5 * (8.0 * x).sin(), -3.0 * x * x + 4.0 * (8.0 * x).cos());
+        let x = bracketed_newton(wiggle, (0.0, 2.0), 1.9, 1e-13, 200).unwrap();
+        assert!(wiggle(x).0.abs() < 1e-10, "{x}: {}", wiggle(x).0);
+        // An exact zero is returned as it is.
+        assert_eq!(bracketed_newton(|x| (1.0 - x, -1.0), (0.0, 2.0), 1.0, 1e-13, 60), Ok(1.0));
+        // A NaN, and too few iterations, say so.
+        assert_eq!(
+            bracketed_newton(|_| (f64::NAN, -1.0), (0.0, 2.0), 0.5, 1e-13, 60),
+            Err(NewtonFailure::NotANumber(0.5))
+        );
+        let slow = bracketed_newton(|x| (1.0 - x * x * x, 0.0), (0.0, 2.0), 0.5, 1e-13, 3);
+        assert!(matches!(slow, Err(NewtonFailure::NoConvergence(lo, hi)) if lo < 1.0 && hi > 1.0), "{slow:?}");
+    }
 
     #[test]
     fn monotone_root_survives_a_nan_inside_the_bracket() {
