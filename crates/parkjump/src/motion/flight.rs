@@ -804,6 +804,19 @@ mod tests {
         let l = Launch { x_m: x0, y_m: y0, ..Launch::from_lip(12.09, theta).with_pop(-2.125) };
         let f = fly(&l, &Conditions::default(), &surface, &envelope).unwrap();
         assert!((f.landing.x_m - 9.3).abs() < 0.1 && (f.landing.t_s - 0.808).abs() < 0.005, "{:?}", f.landing);
+        // On the arc the rider touches the corner: the mass centre is h from it,
+        // and the EFH (Eq. 7) is that of the velocity along the contact normal,
+        // from the corner (9.1, −1.5) to the mass centre.
+        let (nx, ny) = (f.landing.x_m - 9.1, f.landing.y_m + 1.5);
+        let d = nx.hypot(ny);
+        assert!((d - 0.9).abs() < 1e-6, "{d}");
+        let v_n = -(f.landing.velocity_m_s[0] * nx + f.landing.velocity_m_s[1] * ny) / d;
+        assert!(
+            (f.landing.efh_m() - v_n * v_n / (2.0 * 9.81)).abs() < 1e-6,
+            "{} vs {}",
+            f.landing.efh_m(),
+            v_n * v_n / 19.62
+        );
     }
 
     #[test]
