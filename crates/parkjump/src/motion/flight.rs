@@ -7,10 +7,10 @@
 use crate::conditions::Conditions;
 use crate::error::{finite, within, Error, Result};
 use crate::impact;
-use crate::numerics::ode::{integrate_refined, Crossing, DenseStep, EventHooks, OdeOptions, Stop, MAX_EXTRA_CHECKS};
+use crate::numerics::ode::{integrate_refined, CheckPlan, Crossing, DenseStep, EventHooks, OdeOptions, Stop};
 use crate::numerics::root::{bracketed_newton, brent, NewtonFailure};
 use crate::ranges::{readable, MAX_ABS_LATERAL_M_S, MAX_ABS_POP_M_S, MAX_ABS_TAKEOFF_DEG, MAX_SPEED_M_S};
-use crate::surfaces::{ConvexCorner, Profile};
+use crate::surfaces::{Bends, ConvexCorner, Profile, ARC_CLEARANCE_M};
 
 /// Horizontal scan step for the closed-form (drag-free) landing search, m:
 /// the path's height above the snow is checked this often before a sign
@@ -380,8 +380,8 @@ fn numeric_landing(
         let g = surface.clearance_m(s[0], s[1]);
         [if t == 0.0 && g <= START_DEPTH_TOL_M { g.min(0.0) } else { g }, x_end - s[0]]
     };
-    let corners = surface.convex_corners();
-    let mut hooks = LandingHooks { surface, corners: &corners };
+    let (corners, bends) = (surface.convex_corners(), surface.bends());
+    let mut hooks = LandingHooks { surface, corners: &corners, bends: &bends };
     match integrate_refined(rhs, 0.0, y0, opts.max_flight_time_s, &opts.ode, events, &mut hooks, on_step)? {
         Stop::Event { index: 0, t, y } => Ok(Landing {
             t_s: t,
@@ -400,59 +400,152 @@ fn numeric_landing(
 }
 
 /// The landing search's own knowledge of the snow: Newton's method for the
-/// landing ([`refine_landing`]) and a check at the path's closest approach
-/// to each convex corner it passes near ([`closest_approach_s`]).
+/// landing ([`refine_landing`]), a check at the path's closest approach to
+/// each convex corner it passes near ([`closest_approach_s`]), and the
+/// stretches of a step over snow that cannot bend down, where the height
+/// above the snow is concave in time and the evenly spaced checks are not
+/// needed ([`quiet_spans`]).
 struct LandingHooks<'a, P: ?Sized> {
     surface: &'a P,
     corners: &'a [ConvexCorner],
+    bends: &'a Bends,
 }
 
 impl<P: Profile + ?Sized> EventHooks<6> for LandingHooks<'_, P> {
     fn refine(&mut self, c: &Crossing<'_, 6>) -> Option<Result<f64>> {
         (c.index == 0).then(|| refine_landing(self.surface, c))
     }
-    /// Cheap where no corner lies within the step's x range widened by its
-    /// radius and by the most the path can bow from its chord over the step.
+    /// Only the landing (event 0) is looked for between the checks, and only
+    /// once the rider has been seen above the snow (before, the even checks
+    /// are what sees the rider leave it).
     #[inline]
-    fn extra_checks(
+    fn plan_checks(
         &mut self,
         step: &DenseStep<6>,
         open: &[bool],
         from: f64,
         (y0, y1): (&[f64; 6], &[f64; 6]),
-        out: &mut [f64; MAX_EXTRA_CHECKS],
-    ) -> usize {
-        // Only the landing (event 0) is looked for between the checks, and only
-        // once the rider has been seen above the snow.
-        if !open[0] || self.corners.is_empty() {
-            return 0;
-        }
-        let (bx, by) = (step.second_derivative_bound(0), step.second_derivative_bound(1));
-        // The most the path strays from the chord over the step, m.
-        let bow_m = (bx * bx + by * by).sqrt() * step.h * step.h / 8.0;
-        let (lo, hi) = (y0[0].min(y1[0]) - bow_m, y0[0].max(y1[0]) + bow_m);
-        let near = |c: &&ConvexCorner| c.x_m + c.radius_m >= lo && c.x_m - c.radius_m <= hi;
-        if !self.corners.iter().any(|c| near(&c)) {
-            return 0;
+        plan: &mut CheckPlan,
+    ) {
+        if !open[0] {
+            return;
         }
         let ya = if from == step.t0 { *y0 } else { step.eval(from) };
-        // The earliest times, ascending (insertion: a step passes one or two
-        // corners; a surveyed polyline may have many kinks).
-        let mut n = 0;
-        for t in self.corners.iter().filter(near).filter_map(|c| closest_approach_s(c, step, (from, &ya), y1)) {
-            let mut i = n.min(MAX_EXTRA_CHECKS - 1);
-            if n == MAX_EXTRA_CHECKS && t >= out[i] {
-                continue;
-            }
-            while i > 0 && out[i - 1] > t {
-                out[i] = out[i - 1];
-                i -= 1;
-            }
-            out[i] = t;
-            n = (n + 1).min(MAX_EXTRA_CHECKS);
+        if !quiet_spans(self.bends, step, (from, &ya), y1, plan) {
+            corner_checks(self.corners, step, (from, &ya), y1, plan);
         }
-        n
     }
+}
+
+/// The closest approaches ([`closest_approach_s`]) to the corners the rest
+/// of `step` after `ta` (state `ya`; `y1` at its end) passes near, as extra
+/// checks. Cheap where no corner lies within the step's x range widened by
+/// its radius and by the most the path can bow from its chord over the step.
+#[inline]
+fn corner_checks(
+    corners: &[ConvexCorner],
+    step: &DenseStep<6>,
+    (ta, ya): (f64, &[f64; 6]),
+    y1: &[f64; 6],
+    plan: &mut CheckPlan,
+) {
+    if corners.is_empty() {
+        return;
+    }
+    let (bx, by) = (step.second_derivative_bound(0), step.second_derivative_bound(1));
+    // The most the path strays from the chord over the step, m.
+    let bow_m = (bx * bx + by * by).sqrt() * step.h * step.h / 8.0;
+    let (lo, hi) = (ya[0].min(y1[0]) - bow_m, ya[0].max(y1[0]) + bow_m);
+    let near = |c: &&ConvexCorner| c.x_m + c.radius_m >= lo && c.x_m - c.radius_m <= hi;
+    for t in corners.iter().filter(near).filter_map(|c| closest_approach_s(c, step, (ta, ya), y1)) {
+        plan.add_check(t);
+    }
+}
+
+/// The stretches of the rest of `step` after `ta` (state `ya`; `y1` at its
+/// end) over which the path's height above the snow is concave in time or
+/// the path is clear of a corner's arc, as quiet spans; true when they
+/// leave no corner of the snow to look at ([`corner_checks`]).
+///
+/// Why: the height is checked at evenly spaced times so that a path that
+/// touches the snow between two checks is not missed; where the height is
+/// concave that cannot happen (a concave function positive at two times is
+/// positive between them), so a step over straight snow needs its ends
+/// checked and nothing between. The bounds: the dense output's x′ lies in
+/// [v_min, v_max] and its y″ and |x″| under their Bernstein bounds; the
+/// snow's |H′| is at most [`Bends::max_abs_slope`] outside the ranges of
+/// [`Bends::down`]. So where y″_max + |H′|_max |x″|_max ≤ 0 and v_min > 0 the
+/// height is concave over every stretch the path spends outside the ranges
+/// (see [`Bends`]); the time the path may spend inside one, [s_a, s_b], is
+/// bounded from x′'s bounds and the two ends' x. Inside a range that is one
+/// corner's arc, the path is above the snow if it stays above the corner's
+/// centre and outside its circle ([`BendRange::arc`]): true if the box that
+/// holds the path over that time (its x at the two times, its y there
+/// widened by the most it can bow from its chord) is, and then the whole
+/// time is quiet too: at the two moments the path crosses the arc's ends it
+/// is above the snow, and concave on either side. Everything else (a path
+/// that may slow to a stop, lift that bends it up, a range of unknown
+/// shape, a path near a corner) keeps the even checks and the corners'
+/// closest approaches.
+#[inline]
+fn quiet_spans(
+    bends: &Bends,
+    step: &DenseStep<6>,
+    (ta, ya): (f64, &[f64; 6]),
+    y1: &[f64; 6],
+    plan: &mut CheckPlan,
+) -> bool {
+    if !bends.max_abs_slope.is_finite() {
+        return false;
+    }
+    let (v_min, v_max) = step.derivative_range(0);
+    let (ay_min, ay_max) = step.second_derivative_range(1);
+    let concave = ay_max + bends.max_abs_slope * step.second_derivative_bound(0) <= 0.0;
+    if !(v_min > 0.0 && concave) {
+        return false;
+    }
+    let (xa, x1) = (ya[0], y1[0]);
+    let (t1, slow, fast) = (step.t1(), 1.0 / v_min, 1.0 / v_max);
+    let bow_per_s2 = ay_min.abs().max(ay_max.abs()) / 8.0;
+    let mut clear = true;
+    let mut start = ta;
+    let first = bends.down.partition_point(|r| r.hi_m < xa);
+    for r in &bends.down[first..] {
+        let (sa, sb) = (r.lo_m, r.hi_m);
+        if sa > x1 {
+            break;
+        }
+        // The earliest the path can reach sa and the latest it can leave sb.
+        let enter = if sa <= xa { ta } else { (ta + (sa - xa) * fast).max(t1 - (x1 - sa) * slow) }.max(ta);
+        let leave = if sb >= x1 { t1 } else { (ta + (sb - xa) * slow).min(t1 - (x1 - sb) * fast) }.min(t1);
+        if r.arc.is_some_and(|c| clear_of_arc(&c, step, (enter, leave), bow_per_s2)) {
+            continue;
+        }
+        clear &= r.arc.is_none();
+        plan.add_quiet(start, enter);
+        start = start.max(leave);
+        if start >= t1 {
+            return clear;
+        }
+    }
+    plan.add_quiet(start, t1);
+    clear
+}
+
+/// True when the path of `step` between `t0` and `t1` provably stays above
+/// corner `c`'s centre and farther than its radius + [`ARC_CLEARANCE_M`] from
+/// it: the box from its x at the two times (x rises: [`quiet_spans`]) and
+/// its y there less and plus the most it bows from its chord (|y″|_max/8 ×
+/// the time squared, `bow_per_s2` the first factor).
+fn clear_of_arc(c: &ConvexCorner, step: &DenseStep<6>, (t0, t1): (f64, f64), bow_per_s2: f64) -> bool {
+    let (th0, th1) = (step.theta(t0), step.theta(t1));
+    let (x0, x1) = (step.component_at(th0, 0), step.component_at(th1, 0));
+    let (y0, y1) = (step.component_at(th0, 1), step.component_at(th1, 1));
+    let y_low = y0.min(y1) - bow_per_s2 * (t1 - t0) * (t1 - t0);
+    let dx = (x0 - c.x_m).max(c.x_m - x1).max(0.0);
+    let dy = y_low - c.y_m;
+    let r = c.radius_m + ARC_CLEARANCE_M;
+    dy > 0.0 && dx * dx + dy * dy > r * r
 }
 
 /// Width to which [`closest_approach_s`] finds the time of the closest
@@ -817,6 +910,85 @@ mod tests {
             f.landing.efh_m(),
             v_n * v_n / 19.62
         );
+    }
+
+    #[test]
+    fn the_quiet_spans_change_no_landing() {
+        // Where the path provably stays above the snow between two checks far
+        // apart (concave height over straight snow, clear of the knuckle's arc)
+        // the even checks are skipped. Over launches from the lip to past the
+        // landing's end, with drag, lift and wind: every landing is the one
+        // found with the even checks everywhere (a wrapper that hides the
+        // surface's bends), to the event tolerance, and no sample of the path
+        // before it lies inside the snow.
+        #[derive(Debug)]
+        struct NoBends<'a, P>(&'a P);
+        impl<P: Profile> Profile for NoBends<'_, P> {
+            fn x_start_m(&self) -> f64 {
+                self.0.x_start_m()
+            }
+            fn x_end_m(&self) -> f64 {
+                self.0.x_end_m()
+            }
+            fn eval(&self, x_m: f64) -> crate::surfaces::SurfacePoint {
+                self.0.eval(x_m)
+            }
+            fn clearance_m(&self, x_m: f64, y_m: f64) -> f64 {
+                self.0.clearance_m(x_m, y_m)
+            }
+            fn convex_corners(&self) -> std::borrow::Cow<'_, [ConvexCorner]> {
+                self.0.convex_corners()
+            }
+        }
+        let theta = 20f64.to_radians();
+        let short = Tabletop {
+            lip_height_m: 1.5,
+            deck_m: 9.1,
+            landing_pitch_rad: 30f64.to_radians(),
+            landing_length_x_m: 25.0,
+        };
+        let surface = crate::surfaces::OffsetProfile::behind_lip(short.profile().unwrap(), 0.9, theta).unwrap();
+        assert!(surface.bends().max_abs_slope.is_finite());
+        let (x0, y0) = crate::surfaces::mass_centre_at_lip_m(0.9, theta);
+        let envelope = crate::envelope::EnvelopeOptions::default().flight;
+        let airs = [(0.0, 0.0), (0.3, 0.0), (0.0, 6.0), (0.2, -6.0)];
+        let (mut landed, mut far) = (0, 0);
+        for opts in [FlightOptions::default(), envelope] {
+            for (lift, wind) in airs {
+                let c = Conditions { lift_drag_ratio: lift, wind_x_m_s: wind, ..Conditions::default() };
+                for k in 0..40 {
+                    let v = 6.0 + 0.4 * k as f64;
+                    let pop = -2.6 + 3.8 * ((k * 7) % 40) as f64 / 39.0;
+                    let l = Launch {
+                        x_m: x0,
+                        y_m: y0,
+                        lateral_m_s: 0.05 * k as f64,
+                        ..Launch::from_lip(v, theta).with_pop(pop)
+                    };
+                    let (a, b) = (fly(&l, &c, &surface, &opts), fly(&l, &c, &NoBends(&surface), &opts));
+                    let (a, b) = match (a, b) {
+                        (Ok(a), Ok(b)) => (a, b),
+                        (Err(Error::FlewPastEnd { .. }), Err(Error::FlewPastEnd { .. })) => {
+                            far += 1;
+                            continue;
+                        }
+                        other => panic!("v {v} pop {pop}: {other:?}"),
+                    };
+                    let tol = 2.0 * opts.ode.event_tol;
+                    assert!(
+                        (a.landing.t_s - b.landing.t_s).abs() <= tol,
+                        "v {v} pop {pop}: {:?} vs {:?}",
+                        a.landing,
+                        b.landing
+                    );
+                    assert!((a.landing.efh_m() - b.landing.efh_m()).abs() < 1e-4, "v {v} pop {pop}");
+                    let miss = missed_contact(&a, &surface, 1e-7);
+                    assert!(miss.is_none(), "v {v} pop {pop}: contact at {miss:?}, landing at x {:.3}", a.landing.x_m);
+                    landed += 1;
+                }
+            }
+        }
+        assert!(landed >= 200 && far >= 4, "{landed} landings, {far} past the end");
     }
 
     #[test]

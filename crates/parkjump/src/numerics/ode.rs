@@ -138,14 +138,37 @@ impl<const N: usize> DenseStep<N> {
     /// derivative is a quadratic in θ = (t − t0)/h, whose Bernstein
     /// coefficients on [0, 1] bound it (a quadratic lies in their hull).
     pub fn second_derivative_bound(&self, i: usize) -> f64 {
-        let r = |k: usize| self.r[k][i];
         // y = r0 + r1 θ + r2 θ(1−θ) + r3 θ²(1−θ) + r4 θ²(1−θ)²: y'' in θ is
         // a + bθ + cθ² with a = −2r2 + 2r3 + 2r4, b = −6r3 − 12r4, c = 12r4,
         // whose Bernstein coefficients are a, a + b/2, a + b + c.
+        let (lo, hi) = self.second_derivative_range(i);
+        lo.abs().max(hi.abs())
+    }
+    /// The least and greatest d²y_i/dt² of the dense output over the step,
+    /// from the Bernstein coefficients of the quadratic (see
+    /// [`Self::second_derivative_bound`]).
+    pub fn second_derivative_range(&self, i: usize) -> (f64, f64) {
+        let r = |k: usize| self.r[k][i];
         let b0 = -2.0 * r(2) + 2.0 * r(3) + 2.0 * r(4);
         let b1 = -2.0 * r(2) - r(3) - 4.0 * r(4);
         let b2 = -2.0 * r(2) - 4.0 * r(3) + 2.0 * r(4);
-        b0.abs().max(b1.abs()).max(b2.abs()) / (self.h * self.h)
+        let hh = self.h * self.h;
+        (lesser(lesser(b0, b1), b2) / hh, greater(greater(b0, b1), b2) / hh)
+    }
+    /// The least and greatest dy_i/dt of the dense output over the step: its
+    /// derivative in θ is the cubic a0 + a1θ + a2θ² + a3θ³ with a0 = r1 + r2,
+    /// a1 = −2r2 + 2r3 + 2r4, a2 = −3r3 − 6r4, a3 = 4r4, which lies between
+    /// the least and greatest of its Bernstein coefficients a0, a0 + a1/3,
+    /// a0 + (2a1 + a2)/3, a0 + a1 + a2 + a3.
+    pub fn derivative_range(&self, i: usize) -> (f64, f64) {
+        let r = |k: usize| self.r[k][i];
+        let a0 = r(1) + r(2);
+        let a1 = -2.0 * r(2) + 2.0 * r(3) + 2.0 * r(4);
+        let a2 = -3.0 * r(3) - 6.0 * r(4);
+        let a3 = 4.0 * r(4);
+        let (b1, b2, b3) = (a0 + a1 / 3.0, a0 + (2.0 * a1 + a2) / 3.0, a0 + a1 + a2 + a3);
+        let (lo, hi) = (lesser(lesser(a0, b1), lesser(b2, b3)), greater(greater(a0, b1), greater(b2, b3)));
+        (lo / self.h, hi / self.h)
     }
     /// Component `i` of the state at `t` within the step (as [`Self::eval`]).
     pub fn eval_component(&self, t: f64, i: usize) -> f64 {
@@ -185,6 +208,29 @@ impl<const N: usize> DenseStep<N> {
             y[i] = self.component_at(th, i);
         }
         y
+    }
+}
+
+/// The lesser of two numbers by one comparison (a NaN gives `b`): the
+/// Bernstein bounds are taken on finite dense coefficients (a NaN stops the
+/// integration before a step is accepted), where `f64::min`'s NaN handling
+/// costs more than the comparison.
+#[inline(always)]
+fn lesser(a: f64, b: f64) -> f64 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+/// The greater of two numbers by one comparison (see [`lesser`]).
+#[inline(always)]
+fn greater(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
     }
 }
 
@@ -239,30 +285,89 @@ pub trait EventHooks<const N: usize> {
     fn refine(&mut self, _crossing: &Crossing<'_, N>) -> Option<Result<f64>> {
         None
     }
-    /// Times inside accepted `step` (from state `y0` to `y1`), after `from`,
-    /// at which the events must also be checked: the earliest of them (up to
-    /// [`MAX_EXTRA_CHECKS`]) written into `out` in ascending order, their
-    /// number returned. Where the event functions could go ≤ 0 and back
-    /// between two of the evenly spaced checks (a flight: its closest
-    /// approach to a corner of the snow). Asked at the first check of a step
-    /// from which a crossing would count (an armed component positive:
-    /// `open[i]` for event function `i`), and again after the last time of a
-    /// full answer. None by default.
-    fn extra_checks(
+    /// The rest of accepted `step` (from state `y0` to `y1`) after `from`,
+    /// as the caller knows it, written into `plan`: times at which the
+    /// events must also be checked, where they could go ≤ 0 and back between
+    /// two of the evenly spaced checks (a flight: its closest approach to a
+    /// corner of the snow); and quiet spans, within which the evenly spaced
+    /// checks are not needed (a flight over snow under which its height is
+    /// concave in time). Asked at the first check of a step from which a
+    /// crossing would count (an armed component positive: `open[i]` for
+    /// event function `i`), again when another component can cross, and
+    /// again after the last check time of a full answer. Nothing by default.
+    fn plan_checks(
         &mut self,
         _step: &DenseStep<N>,
         _open: &[bool],
         _from: f64,
         _ends: (&[f64; N], &[f64; N]),
-        _out: &mut [f64; MAX_EXTRA_CHECKS],
-    ) -> usize {
-        0
+        _plan: &mut CheckPlan,
+    ) {
     }
 }
 
-/// Most extra checks ([`EventHooks::extra_checks`]) in one answer (a step
-/// that needs more asks again after them).
+/// Most extra check times in one [`CheckPlan`] (a step that needs more
+/// asks again after them).
 pub const MAX_EXTRA_CHECKS: usize = 4;
+
+/// Most quiet spans in one [`CheckPlan`] (more are dropped: the evenly
+/// spaced checks go on there).
+pub const MAX_QUIET_SPANS: usize = 4;
+
+/// What an [`EventHooks::plan_checks`] answer adds to the evenly spaced
+/// checks of the rest of a step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CheckPlan {
+    extra: [f64; MAX_EXTRA_CHECKS],
+    n_extra: usize,
+    quiet: [(f64, f64); MAX_QUIET_SPANS],
+    n_quiet: usize,
+}
+
+impl Default for CheckPlan {
+    fn default() -> Self {
+        Self { extra: [0.0; MAX_EXTRA_CHECKS], n_extra: 0, quiet: [(0.0, 0.0); MAX_QUIET_SPANS], n_quiet: 0 }
+    }
+}
+
+impl CheckPlan {
+    /// Also checks the events at `t`; of more than [`MAX_EXTRA_CHECKS`] times
+    /// the earliest are kept (the hook is asked again after the last of them).
+    pub fn add_check(&mut self, t: f64) {
+        let n = self.n_extra;
+        let mut i = n.min(MAX_EXTRA_CHECKS - 1);
+        if n == MAX_EXTRA_CHECKS && t >= self.extra[i] {
+            return;
+        }
+        while i > 0 && self.extra[i - 1] > t {
+            self.extra[i] = self.extra[i - 1];
+            i -= 1;
+        }
+        self.extra[i] = t;
+        self.n_extra = (n + 1).min(MAX_EXTRA_CHECKS);
+    }
+    /// The extra check times, ascending.
+    pub fn checks(&self) -> &[f64] {
+        &self.extra[..self.n_extra]
+    }
+    /// A quiet span from `a` to `b` (after the spans already added; an empty
+    /// one, or one past [`MAX_QUIET_SPANS`], is dropped): between any two
+    /// checks inside it, every event function armed and positive at the first
+    /// that is positive at the second stayed positive in between (the
+    /// caller's proof; the evenly spaced checks inside it are skipped, its
+    /// ends and the extra checks are kept).
+    pub fn add_quiet(&mut self, a: f64, b: f64) {
+        let after = self.n_quiet == 0 || a >= self.quiet[self.n_quiet - 1].1;
+        if a < b && after && self.n_quiet < MAX_QUIET_SPANS {
+            self.quiet[self.n_quiet] = (a, b);
+            self.n_quiet += 1;
+        }
+    }
+    /// The quiet spans, ascending.
+    pub fn quiet(&self) -> &[(f64, f64)] {
+        &self.quiet[..self.n_quiet]
+    }
+}
 
 /// No hooks: Brent's method, no extra checks.
 pub struct NoHooks;
@@ -403,12 +508,13 @@ fn check_span<const N: usize>(t0: f64, y0: &[f64; N], t_end: f64) -> Result<()> 
 
 /// The earliest event in the accepted `step` (from `y0` to `y1`, ending
 /// at `t_new`; the event functions are `g_prev` at its start and `g_new`
-/// at its end): the first stretch between two checks (its `event_samples +
-/// 1` or [`sub_intervals`] evenly spaced sub-intervals, and the times
-/// `hooks.extra_checks` adds) in which an armed component goes from
-/// positive to ≤ 0, refined by `hooks.refine` or else by Brent on the
-/// dense output. Arms every component that is positive at a check on the
-/// way.
+/// at its end): the first stretch between two checks in which an armed
+/// component goes from positive to ≤ 0, refined by `hooks.refine` or else by
+/// Brent on the dense output. The checks: the step's `event_samples + 1` or
+/// [`sub_intervals`] evenly spaced sub-intervals, except inside the quiet
+/// spans of `hooks.plan_checks` (whose ends are checked), and the extra
+/// times it asks for. Arms every component that is positive at a check on
+/// the way.
 #[allow(clippy::too_many_arguments)]
 #[inline(never)]
 fn first_event<const N: usize, const M: usize>(
@@ -422,49 +528,71 @@ fn first_event<const N: usize, const M: usize>(
     opts: &OdeOptions,
 ) -> Result<Option<(usize, f64)>> {
     let (t, h) = (step.t0, step.h);
+    let mut plan = CheckPlan::default();
+    // When the hook was last asked (never: NaN), which components could
+    // cross then; the next extra check and quiet span of its answer.
+    let (mut asked_at, mut asked_open, mut k, mut q) = (f64::NAN, [false; M], 0, 0);
+    let mut all_asked = false;
+    if (0..M).all(|i| armed[i] && g_prev[i] > 0.0) {
+        // Every component can cross from the step's start: the hook is asked
+        // there (as the loop below would), and where its answer is one quiet
+        // span over the whole step (a flight high above straight snow), the
+        // step's ends are its only checks.
+        (asked_at, asked_open, all_asked) = (t, [true; M], true);
+        hooks.plan_checks(step, &asked_open, t, (y0, y1), &mut plan);
+        if plan.n_extra == 0 && plan.n_quiet == 1 && plan.quiet[0].0 <= t && plan.quiet[0].1 >= t_new {
+            return crossing(events, hooks, step, (t, g_prev), (t_new, g_new), armed, opts);
+        }
+    }
     let n_sub = sub_intervals(h, opts);
     let dt = h / n_sub as f64;
-    let mut extra = [0.0; MAX_EXTRA_CHECKS];
-    // When the hook was last asked (never: NaN), which components could
-    // cross then, and what it gave.
-    let (mut asked_at, mut asked_open, mut n_extra, mut k) = (f64::NAN, [false; M], 0, 0);
-    let mut all_asked = false;
+    let grid = |j: usize| if j >= n_sub { t_new } else { t + dt * j as f64 };
     let (mut ta, mut ga) = (t, g_prev);
-    for j in 1..=n_sub {
-        let tj = if j == n_sub { t_new } else { t + dt * j as f64 };
-        loop {
-            // Asked at the first check from which a crossing would count, again
-            // when another component can cross, and past the last time of a
-            // full answer (there may be more). A component can cross from a
-            // check where it is positive (it is armed there too).
-            let again = k == n_extra && n_extra == MAX_EXTRA_CHECKS && ta > asked_at;
-            if !all_asked || again {
-                let open: [bool; M] = std::array::from_fn(|i| armed[i] && ga[i] > 0.0);
-                if (0..M).any(|i| open[i] && !asked_open[i]) || (again && open.contains(&true)) {
-                    (asked_at, asked_open) = (ta, open);
-                    all_asked = !asked_open.contains(&false);
-                    n_extra = hooks.extra_checks(step, &open, ta, (y0, y1), &mut extra).min(MAX_EXTRA_CHECKS);
-                    k = 0;
-                }
-            }
-            if !(k < n_extra && extra[k] < tj) {
-                break;
-            }
-            let tm = extra[k];
+    // The next evenly spaced check.
+    let mut j = 1;
+    while ta < t_new {
+        while k < plan.n_extra && plan.extra[k] <= ta {
             k += 1;
-            if tm > ta {
-                let gm = events(tm, &step.eval(tm));
-                if let Some(e) = crossing(events, hooks, step, (ta, ga), (tm, gm), armed, opts)? {
-                    return Ok(Some(e));
-                }
-                (ta, ga) = (tm, gm);
+        }
+        // Asked at the first check from which a crossing would count, again
+        // when another component can cross, and past the last time of a full
+        // answer (there may be more). A component can cross from a check
+        // where it is positive (it is armed there too).
+        let again = k == plan.n_extra && plan.n_extra == MAX_EXTRA_CHECKS && ta > asked_at;
+        if !all_asked || again {
+            let open: [bool; M] = std::array::from_fn(|i| armed[i] && ga[i] > 0.0);
+            if (0..M).any(|i| open[i] && !asked_open[i]) || (again && open.contains(&true)) {
+                (asked_at, asked_open) = (ta, open);
+                all_asked = !asked_open.contains(&false);
+                plan = CheckPlan::default();
+                hooks.plan_checks(step, &open, ta, (y0, y1), &mut plan);
+                (k, q) = (0, 0);
             }
         }
-        let gj = if j == n_sub { g_new } else { events(tj, &step.eval(tj)) };
-        if let Some(e) = crossing(events, hooks, step, (ta, ga), (tj, gj), armed, opts)? {
+        while k < plan.n_extra && plan.extra[k] <= ta {
+            k += 1;
+        }
+        while q < plan.n_quiet && plan.quiet[q].1 <= ta {
+            q += 1;
+        }
+        while j < n_sub && grid(j) <= ta {
+            j += 1;
+        }
+        // Inside a quiet span: on to its end; else to the next even check
+        // or the start of the next quiet span; an extra check before either.
+        let mut tn = match plan.quiet().get(q) {
+            Some(&(a, b)) if a <= ta => b.min(t_new),
+            Some(&(a, _)) => grid(j).min(a),
+            None => grid(j),
+        };
+        if k < plan.n_extra && plan.extra[k] < tn {
+            tn = plan.extra[k];
+        }
+        let gn = if tn >= t_new { g_new } else { events(tn, &step.eval(tn)) };
+        if let Some(e) = crossing(events, hooks, step, (ta, ga), (tn, gn), armed, opts)? {
             return Ok(Some(e));
         }
-        (ta, ga) = (tj, gj);
+        (ta, ga) = (tn, gn);
     }
     Ok(None)
 }
@@ -711,21 +839,45 @@ mod tests {
     }
 
     impl EventHooks<1> for Times {
-        fn extra_checks(
+        fn plan_checks(
             &mut self,
             _step: &DenseStep<1>,
             open: &[bool],
             from: f64,
             _ends: (&[f64; 1], &[f64; 1]),
-            out: &mut [f64; MAX_EXTRA_CHECKS],
-        ) -> usize {
+            plan: &mut CheckPlan,
+        ) {
             self.asked += 1;
             if self.first_only && !open[0] {
-                return 0;
+                return;
             }
-            let later: Vec<f64> = self.times.iter().copied().filter(|&t| t > from).take(MAX_EXTRA_CHECKS).collect();
-            out[..later.len()].copy_from_slice(&later);
-            later.len()
+            for &t in self.times.iter().filter(|&&t| t > from) {
+                plan.add_check(t);
+            }
+        }
+    }
+
+    /// A test hook: quiet spans `spans` and extra checks `times`.
+    struct Quiet {
+        spans: Vec<(f64, f64)>,
+        times: Vec<f64>,
+    }
+
+    impl EventHooks<1> for Quiet {
+        fn plan_checks(
+            &mut self,
+            _step: &DenseStep<1>,
+            _open: &[bool],
+            _from: f64,
+            _ends: (&[f64; 1], &[f64; 1]),
+            plan: &mut CheckPlan,
+        ) {
+            for &(a, b) in &self.spans {
+                plan.add_quiet(a, b);
+            }
+            for &t in &self.times {
+                plan.add_check(t);
+            }
         }
     }
 
@@ -766,6 +918,36 @@ mod tests {
     }
 
     #[test]
+    fn a_quiet_span_skips_the_even_checks_but_not_its_ends_or_the_extra_checks() {
+        // Checks at 0.5, 1 and 1.5 s; the event dips ≤ 0 only on (0.9, 1.1),
+        // where the check at 1 s finds it. A quiet span over the whole step
+        // skips that check and the dip goes unseen (the hook's promise was
+        // false); one that ends at 1 s has its end checked; an extra check at
+        // 1 s inside the quiet span is kept; a quiet span that does not cover
+        // 1 s changes nothing. A span out of order or empty is dropped.
+        let dip = |_: f64, y: &[f64; 1]| [(y[0] - 1.0).powi(2) - 0.01];
+        let run = |spans: &[(f64, f64)], times: &[f64]| {
+            one_long_step(dip, 3, &mut Quiet { spans: spans.to_vec(), times: times.to_vec() })
+        };
+        let found = |stop: Stop<1>| match stop {
+            Stop::Event { t, .. } => (t - 0.9).abs() < 1e-11,
+            Stop::End { .. } => false,
+        };
+        assert!(found(run(&[], &[])));
+        assert!(!found(run(&[(0.0, 2.0)], &[])));
+        assert!(found(run(&[(0.0, 1.0)], &[])));
+        assert!(found(run(&[(0.0, 2.0)], &[1.0])));
+        assert!(found(run(&[(0.0, 0.8), (1.2, 2.0)], &[])));
+        assert!(found(run(&[(1.2, 2.0), (0.0, 2.0)], &[])), "the second span starts before the first ends");
+        assert!(found(run(&[(1.5, 1.5)], &[])));
+        let mut plan = CheckPlan::default();
+        for i in 0..6 {
+            plan.add_quiet(i as f64, i as f64 + 0.5);
+        }
+        assert_eq!(plan.quiet().len(), MAX_QUIET_SPANS);
+    }
+
+    #[test]
     fn the_hook_is_asked_again_when_another_event_can_cross() {
         // Two events, the step checked at 0.5, 1 and 1.5 s: the second is
         // positive throughout, the first below zero until after 0.25 s and then
@@ -795,6 +977,11 @@ mod tests {
         for s in &steps {
             assert!((s.second_derivative_bound(0) - g).abs() < 1e-9, "{}", s.second_derivative_bound(0));
             assert!(s.second_derivative_bound(1).abs() < 1e-9);
+            // y″ = −g throughout; y′ = 3 − g t, from its value at the start to the end's.
+            let (lo, hi) = s.second_derivative_range(0);
+            assert!((lo + g).abs() < 1e-9 && (hi + g).abs() < 1e-9, "{lo} {hi}");
+            let (lo, hi) = s.derivative_range(0);
+            assert!((lo - (3.0 - g * s.t1())).abs() < 1e-9 && (hi - (3.0 - g * s.t0)).abs() < 1e-9, "{lo} {hi}");
             for k in 0..=4 {
                 let t = s.t0 + s.h * k as f64 / 4.0;
                 assert!((s.rate_at(s.theta(t), 1) / s.h + g).abs() < 1e-9);

@@ -59,6 +59,73 @@ pub struct ConvexCorner {
     pub radius_m: f64,
 }
 
+/// Where a surface may bend down, and how steep it is elsewhere
+/// ([`Profile::bends`]): what a flight's landing search needs to know to
+/// prove the path above the snow between two checks far apart.
+///
+/// Outside the ranges of `down` the surface must be continuous and a
+/// convex function of x (straight, curving up, concave kinks where the
+/// slope rises): a path whose own acceleration satisfies
+/// y″ − H′(x) x″ ≤ 0 and that moves forward (x′ > 0) then has a height
+/// c = y − H(x) above it with c″ = y″ − H″ x′² − H′ x″ ≤ 0, concave in time,
+/// so positive between two times at which it is positive
+/// ([`crate::motion::flight`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bends {
+    /// Closed x ranges, ascending and disjoint, that hold every place the
+    /// surface may bend down or jump: its convex corners' arcs, curved
+    /// pieces of unknown sign, cliffs.
+    pub down: Vec<BendRange>,
+    /// The steepest |dy/dx| of the surface outside `down` (∞: unknown).
+    pub max_abs_slope: f64,
+}
+
+/// One range of [`Bends::down`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BendRange {
+    /// Start x, m.
+    pub lo_m: f64,
+    /// End x, m.
+    pub hi_m: f64,
+    /// When the range is one convex corner's arc and nothing else: every
+    /// point over the range that lies above the corner's centre and farther
+    /// than its radius + [`ARC_CLEARANCE_M`] from it is above the surface
+    /// (the arc, and the tangents it meets at its ends).
+    pub arc: Option<ConvexCorner>,
+}
+
+/// How much farther than a corner's radius a point must be from its centre
+/// to count as clear of the arc ([`BendRange::arc`]), m: covers the
+/// tangents continuing the arc over a range's margin (a range reaches
+/// 1e-6 m past the arc's ends, where a tangent rises above the circle by
+/// (1e-6)²/2r, far less than this; the circle of radius r + 1e-6 m rises
+/// above it there by at least 1e-6 m) and the rounding of the distance.
+pub const ARC_CLEARANCE_M: f64 = 1e-6;
+
+impl Bends {
+    /// Nothing known: the whole line may bend down.
+    pub fn unknown() -> Self {
+        let all = BendRange { lo_m: f64::NEG_INFINITY, hi_m: f64::INFINITY, arc: None };
+        Self { down: vec![all], max_abs_slope: f64::INFINITY }
+    }
+    /// From possibly overlapping, unsorted ranges: sorted, and overlapping
+    /// ones merged (a merged range is no corner's arc alone).
+    pub fn new(mut ranges: Vec<BendRange>, max_abs_slope: f64) -> Self {
+        ranges.sort_by(|a, b| a.lo_m.total_cmp(&b.lo_m));
+        let mut down: Vec<BendRange> = Vec::with_capacity(ranges.len());
+        for r in ranges {
+            match down.last_mut() {
+                Some(last) if r.lo_m <= last.hi_m => {
+                    last.hi_m = last.hi_m.max(r.hi_m);
+                    last.arc = None;
+                }
+                _ => down.push(r),
+            }
+        }
+        Self { down, max_abs_slope }
+    }
+}
+
 /// Offset on either side of a breakpoint at which [`Profile::convex_corners`]
 /// reads the slopes before and after it, m.
 const CORNER_SIDE_M: f64 = 1e-9;
@@ -145,6 +212,11 @@ pub trait Profile: Send + Sync + std::fmt::Debug {
             .collect();
         std::borrow::Cow::Owned(corners)
     }
+    /// Where the surface may bend down ([`Bends`]). By default nothing is
+    /// known (the landing search then checks at its even spacing throughout).
+    fn bends(&self) -> std::borrow::Cow<'_, Bends> {
+        std::borrow::Cow::Owned(Bends::unknown())
+    }
     /// Arc length between `x0_m` and `x1_m` (x0 ≤ x1), m: ∫ sqrt(1+y'²) dx by
     /// composite Gauss–Legendre quadrature split at the breakpoints.
     fn arc_length_m(&self, x0_m: f64, x1_m: f64) -> f64 {
@@ -221,6 +293,9 @@ macro_rules! forward_profile {
             }
             fn convex_corners(&self) -> std::borrow::Cow<'_, [ConvexCorner]> {
                 (**self).convex_corners()
+            }
+            fn bends(&self) -> std::borrow::Cow<'_, Bends> {
+                (**self).bends()
             }
             fn arc_length_m(&self, x0_m: f64, x1_m: f64) -> f64 {
                 (**self).arc_length_m(x0_m, x1_m)

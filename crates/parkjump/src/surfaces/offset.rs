@@ -23,7 +23,7 @@
 //!
 //! With h = 0 the offset surface is the snow itself.
 
-use super::{ConvexCorner, Line, Profile, SurfacePoint};
+use super::{BendRange, Bends, ConvexCorner, Line, Profile, SurfacePoint};
 use crate::error::{within, Result};
 
 /// Most Newton iterations for the foot point of one x (each one evaluation of
@@ -115,7 +115,15 @@ pub struct OffsetProfile<P> {
     /// there is no rider height), once the pieces are known: every flight
     /// asks for them.
     corners: Vec<ConvexCorner>,
+    /// Where the surface may bend down ([`Profile::bends`]), once the pieces
+    /// are known.
+    bends: Bends,
 }
+
+/// Margin round each range of [`Bends::down`], m: the ranges' ends are
+/// computed in floating point, and a cliff (the lip arc's end over a
+/// tabletop's vertical face) lies exactly at one.
+const BEND_MARGIN_M: f64 = 1e-6;
 
 /// Width of the cells of [`HeightBounds`], m: a flight's landing checks are
 /// 1–2 m apart, so a rider high above the snow is above a 0.1 m cell's
@@ -140,14 +148,30 @@ const BOUND_MARGIN_M: f64 = 1e-9;
 struct HeightBounds {
     x0_m: f64,
     max_m: Vec<f64>,
+    /// Per cell, the one piece that meets it, when only one does
+    /// ([`NO_PIECE`] otherwise): the height there is that piece's, without
+    /// comparing the others (a flight asks for about ten exact heights).
+    only: Vec<u32>,
 }
 
+/// [`HeightBounds::only`] for a cell that several pieces (or none) meet.
+const NO_PIECE: u32 = u32::MAX;
+
 impl HeightBounds {
-    /// The bound at `x`, when a cell holds it.
-    fn at(&self, x: f64) -> Option<f64> {
+    /// The cell holding `x`, when there is one.
+    #[inline]
+    fn cell(&self, x: f64) -> Option<usize> {
         // Truncation is the floor here (u ≥ 0), without a libm call.
         let u = (x - self.x0_m) * CELLS_PER_M;
-        (u >= 0.0 && u < self.max_m.len() as f64).then(|| self.max_m[u as usize])
+        (u >= 0.0 && u < self.max_m.len() as f64).then_some(u as usize)
+    }
+    /// The bound at `x`, when a cell holds it.
+    fn at(&self, x: f64) -> Option<f64> {
+        self.cell(x).map(|k| self.max_m[k])
+    }
+    /// The one piece meeting the cell that holds `x`, when there is one.
+    fn only_piece(&self, x: f64) -> Option<usize> {
+        self.cell(x).map(|k| self.only[k]).filter(|&i| i != NO_PIECE).map(|i| i as usize)
     }
 }
 
@@ -202,7 +226,15 @@ impl<P: Profile> OffsetProfile<P> {
             let line = base.straight_between(foot_a, foot_b).map(|l| Straight::new(l, h));
             pieces.push(Piece::Parallel { a: foot_a, b: foot_b, xa, xb, line });
         }
-        Ok(Self { base, height_m, pieces, bounds: HeightBounds::default(), extent_m: (x0, x1), corners: Vec::new() })
+        Ok(Self {
+            base,
+            height_m,
+            pieces,
+            bounds: HeightBounds::default(),
+            extent_m: (x0, x1),
+            corners: Vec::new(),
+            bends: Bends::unknown(),
+        })
     }
 
     /// As [`Self::new`] for a landing in the lip frame behind a takeoff ramp
@@ -230,6 +262,16 @@ impl<P: Profile> OffsetProfile<P> {
         o.pieces.push(ramp(h, takeoff_angle_rad.tan(), leave_x));
         o.pieces.push(Piece::Corner { cx: 0.0, cy: 0.0, xa: leave_x, xb: arc_end });
         o.finish();
+        if h > 0.0 && !starts_at_lip {
+            // Between the lip arc's end and the landing's first point the surface
+            // drops (a vertical face) or is the landing's tangent continued back
+            // (a gap): neither is convex, so all of it may bend down.
+            let first = o.pieces.first().map_or(arc_end, |p| p.x_range().0);
+            let mut down = std::mem::take(&mut o.bends.down);
+            let (lo_m, hi_m) = (arc_end.min(first) - BEND_MARGIN_M, arc_end.max(first) + BEND_MARGIN_M);
+            down.push(BendRange { lo_m, hi_m, arc: None });
+            o.bends = Bends::new(down, o.bends.max_abs_slope);
+        }
         Ok(o)
     }
 
@@ -258,6 +300,50 @@ impl<P: Profile> OffsetProfile<P> {
             c.sort_by(|a, b| a.x_m.total_cmp(&b.x_m));
             c
         };
+        self.bends = if self.height_m == 0.0 { self.base.bends().into_owned() } else { self.offset_bends() };
+    }
+
+    /// Where the offset surface may bend down: over each corner's arc and
+    /// over each curved parallel piece (whose curvature's sign is not looked
+    /// for); elsewhere it is made of the offsets of straight pieces and the
+    /// ramp, the higher where two overlap (a concave kink), so convex. A
+    /// corner's range is its arc alone ([`BendRange::arc`]) unless another
+    /// piece reaches into it.
+    fn offset_bends(&self) -> Bends {
+        let m = BEND_MARGIN_M;
+        let mut down = Vec::new();
+        let mut steepest: f64 = 0.0;
+        // Every piece's range, by start, and the farthest end among those
+        // starting before each: what reaches into a corner's arc.
+        let mut ranges: Vec<(f64, f64)> = self.pieces.iter().map(Piece::x_range).collect();
+        ranges.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let reach: Vec<f64> = ranges
+            .iter()
+            .scan(f64::NEG_INFINITY, |far, r| {
+                let before = *far;
+                *far = far.max(r.1);
+                Some(before)
+            })
+            .collect();
+        let alone = |xa: f64, xb: f64| {
+            let i = ranges.partition_point(|r| r.0 < xa);
+            let inside = ranges[i..].iter().take_while(|r| r.0 < xb).filter(|&&r| r != (xa, xb)).count();
+            reach.get(i).is_some_and(|&far| far <= xa) && inside == 0
+        };
+        for p in &self.pieces {
+            match *p {
+                Piece::Corner { cx, cy, xa, xb } => {
+                    let arc = alone(xa, xb).then_some(ConvexCorner { x_m: cx, y_m: cy, radius_m: self.height_m });
+                    down.push(BendRange { lo_m: xa - m, hi_m: xb + m, arc });
+                }
+                Piece::Parallel { xa, xb, line: None, .. } => {
+                    down.push(BendRange { lo_m: xa - m, hi_m: xb + m, arc: None })
+                }
+                Piece::Parallel { line: Some(st), .. } => steepest = steepest.max(st.line.slope.abs()),
+                Piece::Ramp { slope, .. } => steepest = steepest.max(slope.abs()),
+            }
+        }
+        Bends::new(down, steepest)
     }
 
     /// The snow surface underneath.
@@ -331,6 +417,9 @@ impl<P: Profile> OffsetProfile<P> {
 
     /// (offset point, foot x) of the highest piece over `x`.
     fn best(&self, x: f64) -> (SurfacePoint, f64) {
+        if let Some(cand) = self.bounds.only_piece(x).and_then(|i| self.candidate(&self.pieces[i], x)) {
+            return cand;
+        }
         let mut best: Option<(SurfacePoint, f64)> = None;
         for piece in &self.pieces {
             let Some(cand) = self.candidate(piece, x) else { continue };
@@ -359,18 +448,25 @@ impl<P: Profile> OffsetProfile<P> {
         // for rounding: a cell it misses gets −∞ from it): linear in the pieces
         // and the cells.
         let cell_of = |x: f64| ((x - x0) / BOUND_CELL_M).floor().clamp(0.0, (n - 1) as f64) as usize;
-        for p in &self.pieces {
+        // Which piece meets each cell: none yet, one (its index), several.
+        const NONE_YET: u32 = NO_PIECE - 1;
+        let mut only = vec![NONE_YET; n];
+        for (i, p) in self.pieces.iter().enumerate() {
             let (xa, xb) = p.x_range();
             let (k0, k1) = (cell_of(xa).saturating_sub(1), (cell_of(xb) + 1).min(n - 1));
-            for (k, m) in max_m.iter_mut().enumerate().take(k1 + 1).skip(k0) {
+            for (k, (m, o)) in max_m.iter_mut().zip(only.iter_mut()).enumerate().take(k1 + 1).skip(k0) {
                 let lo = x0 + k as f64 * BOUND_CELL_M - BOUND_MARGIN_M;
                 let hi = x0 + (k + 1) as f64 * BOUND_CELL_M + BOUND_MARGIN_M;
                 *m = self.piece_max_m(p, lo, hi).map_or(f64::INFINITY, |y| m.max(y));
+                if lo.max(xa) <= hi.min(xb) {
+                    *o = if *o == NONE_YET { i as u32 } else { NO_PIECE };
+                }
             }
         }
         // Every x is covered by some piece; a cell none reached has no bound.
         let max_m = max_m.into_iter().map(|m| if m.is_finite() { m + BOUND_MARGIN_M } else { f64::INFINITY }).collect();
-        HeightBounds { x0_m: x0, max_m }
+        let only = only.into_iter().map(|o| if o == NONE_YET { NO_PIECE } else { o }).collect();
+        HeightBounds { x0_m: x0, max_m, only }
     }
 
     /// The highest `piece` reaches over offset x in [lo, hi] (its range
@@ -447,6 +543,9 @@ impl<P: Profile> Profile for OffsetProfile<P> {
     }
     fn convex_corners(&self) -> std::borrow::Cow<'_, [ConvexCorner]> {
         std::borrow::Cow::Borrowed(&self.corners)
+    }
+    fn bends(&self) -> std::borrow::Cow<'_, Bends> {
+        std::borrow::Cow::Borrowed(&self.bends)
     }
     fn breakpoints_m(&self) -> Vec<f64> {
         let mut out: Vec<f64> = self
@@ -560,6 +659,57 @@ mod tests {
         assert!(near(&arcs[1], &ConvexCorner { radius_m: 0.9, ..kink }));
         let bare = OffsetProfile::new(&snow, 0.0).unwrap();
         assert!(bare.convex_corners().len() == 1 && near(&bare.convex_corners()[0], &kink));
+    }
+
+    #[test]
+    fn it_may_bend_down_only_round_its_arcs_and_down_the_lip_face() {
+        // A tabletop's mass-centre surface behind a 20° lip: straight but for
+        // the lip's arc (from where the mass centre leaves to x = h, where it
+        // drops to the deck, which starts at the lip's x: one range, no arc
+        // alone) and the knuckle's arc (from 9.1 to 9.1 + h sin 30°, the arc
+        // alone). Steepest elsewhere: the 30° landing.
+        let snow = Tabletop {
+            lip_height_m: 1.5,
+            deck_m: 9.1,
+            landing_pitch_rad: 30f64.to_radians(),
+            landing_length_x_m: 30.0,
+        };
+        let h = 0.9;
+        let rider = OffsetProfile::behind_lip(snow.profile().unwrap(), h, 20f64.to_radians()).unwrap();
+        let b = rider.bends();
+        assert_eq!(b.down.len(), 2, "{b:?}");
+        let (lip, knuckle) = (b.down[0], b.down[1]);
+        let leave = -h * 20f64.to_radians().sin();
+        assert!((lip.lo_m - leave).abs() < 2e-6 && (lip.hi_m - h).abs() < 2e-6 && lip.arc.is_none(), "{lip:?}");
+        assert!((knuckle.lo_m - 9.1).abs() < 2e-6 && (knuckle.hi_m - (9.1 + 0.5 * h)).abs() < 2e-6, "{knuckle:?}");
+        assert_eq!(knuckle.arc, Some(ConvexCorner { x_m: 9.1, y_m: -1.5, radius_m: h }));
+        assert!((b.max_abs_slope - 30f64.to_radians().tan()).abs() < 1e-12, "{}", b.max_abs_slope);
+        // Between and beyond them the surface is convex: its slope never drops.
+        for (a, z) in [(lip.hi_m, knuckle.lo_m), (knuckle.hi_m, 45.0)] {
+            let mut last = f64::NEG_INFINITY;
+            for i in 0..=1000 {
+                let x = a + (z - a) * i as f64 / 1000.0;
+                let s = rider.slope(x);
+                assert!(s >= last - 1e-12, "x {x}");
+                last = s;
+            }
+        }
+        // Without a rider height the snow's own knowledge holds (none here);
+        // overlapping ranges merge and lose their arc.
+        assert_eq!(OffsetProfile::new(snow.profile().unwrap(), 0.0).unwrap().bends().into_owned(), Bends::unknown());
+        let arc = Some(ConvexCorner { x_m: 1.0, y_m: 0.0, radius_m: 0.5 });
+        let merged = Bends::new(
+            vec![
+                BendRange { lo_m: 3.0, hi_m: 4.0, arc: None },
+                BendRange { lo_m: 0.5, hi_m: 1.5, arc },
+                BendRange { lo_m: 1.4, hi_m: 2.0, arc },
+            ],
+            0.1,
+        );
+        assert_eq!(
+            merged.down,
+            [BendRange { lo_m: 0.5, hi_m: 2.0, arc: None }, BendRange { lo_m: 3.0, hi_m: 4.0, arc: None }]
+        );
     }
 
     #[test]
