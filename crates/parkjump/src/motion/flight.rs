@@ -381,7 +381,7 @@ fn numeric_landing(
         [if t == 0.0 && g <= START_DEPTH_TOL_M { g.min(0.0) } else { g }, x_end - s[0]]
     };
     let (corners, bends) = (surface.convex_corners(), surface.bends());
-    let mut hooks = LandingHooks { surface, corners: &corners, bends: &bends };
+    let mut hooks = LandingHooks { surface, corners: &corners, bends: &bends, next_bend: 0 };
     match integrate_refined(rhs, 0.0, y0, opts.max_flight_time_s, &opts.ode, events, &mut hooks, on_step)? {
         Stop::Event { index: 0, t, y } => Ok(Landing {
             t_s: t,
@@ -409,6 +409,9 @@ struct LandingHooks<'a, P: ?Sized> {
     surface: &'a P,
     corners: &'a [ConvexCorner],
     bends: &'a Bends,
+    /// The first range of `bends.down` not wholly behind the path at the
+    /// last ask: a flight moves forward, so it is found from there on.
+    next_bend: usize,
 }
 
 impl<P: Profile + ?Sized> EventHooks<6> for LandingHooks<'_, P> {
@@ -431,7 +434,15 @@ impl<P: Profile + ?Sized> EventHooks<6> for LandingHooks<'_, P> {
             return;
         }
         let ya = if from == step.t0 { *y0 } else { step.eval(from) };
-        if !quiet_spans(self.bends, step, (from, &ya), y1, plan) {
+        let down = &self.bends.down;
+        // Past the ranges behind x (ascending, disjoint: their ends ascend too).
+        if self.next_bend > 0 && down[self.next_bend - 1].hi_m >= ya[0] {
+            self.next_bend = down.partition_point(|r| r.hi_m < ya[0]);
+        }
+        while self.next_bend < down.len() && down[self.next_bend].hi_m < ya[0] {
+            self.next_bend += 1;
+        }
+        if !quiet_spans(self.bends, self.next_bend, step, (from, &ya), y1, plan) {
             corner_checks(self.corners, step, (from, &ya), y1, plan);
         }
     }
@@ -463,7 +474,7 @@ fn corner_checks(
 }
 
 /// The stretches of the rest of `step` after `ta` (state `ya`; `y1` at its
-/// end) over which the path's height above the snow is concave in time or
+/// end; the ranges of [`Bends::down`] from `first` on end after `ya`'s x) over which the path's height above the snow is concave in time or
 /// the path is clear of a corner's arc, as quiet spans; true when they
 /// leave no corner of the snow to look at ([`corner_checks`]).
 ///
@@ -490,6 +501,7 @@ fn corner_checks(
 #[inline]
 fn quiet_spans(
     bends: &Bends,
+    first: usize,
     step: &DenseStep<6>,
     (ta, ya): (f64, &[f64; 6]),
     y1: &[f64; 6],
@@ -509,7 +521,6 @@ fn quiet_spans(
     let bow_per_s2 = ay_min.abs().max(ay_max.abs()) / 8.0;
     let mut clear = true;
     let mut start = ta;
-    let first = bends.down.partition_point(|r| r.hi_m < xa);
     for r in &bends.down[first..] {
         let (sa, sb) = (r.lo_m, r.hi_m);
         if sa > x1 {

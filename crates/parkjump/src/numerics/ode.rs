@@ -477,8 +477,34 @@ fn next_step(h: f64, err: f64, max_step: f64) -> f64 {
     if err <= r2 * r2 * ratio {
         return if h * FAC_MAX <= max_step { h * FAC_MAX } else { max_step };
     }
-    (h * (SAFETY * err.powf(ERROR_EXPONENT)).clamp(FAC_MIN, FAC_MAX)).min(max_step)
+    (h * (SAFETY * inverse_fifth_root(err)).clamp(FAC_MIN, FAC_MAX)).min(max_step)
 }
+
+/// x^(−1/5) for a positive finite x (the step controller's
+/// err^[`ERROR_EXPONENT`]), to about an ulp.
+///
+/// Why by hand: `powf` is a general power (a logarithm and an exponential
+/// with their special cases) and cost 4 % of an envelope flight's
+/// instructions here, where the step controller asks for this one power at
+/// nearly every step. Instead: a first guess from the bits (the bits of a
+/// positive float are close to 2⁵² (log₂ x + 1023), so those of x^(−1/5) are
+/// close to (6 · 1023 · 2⁵² − bits(x))/5: within 7 %), then Newton's method
+/// on y⁻⁵ = x, y ← y (6 − x y⁵)/5, whose relative error goes e → −3e²:
+/// 7e-2, 1.5e-2, 6.5e-4, 1.3e-6, 5e-12, then rounding, in
+/// [`INVERSE_FIFTH_ROOT_STEPS`] steps. Tested from 1e-300 to 1e300.
+fn inverse_fifth_root(x: f64) -> f64 {
+    // (6K − b)/5 as K + (K − b)/5, in signed integers (K = 1023 · 2⁵², b < 2⁶³).
+    const K: i64 = 1023 << 52;
+    let mut y = f64::from_bits((K + (K - x.to_bits() as i64) / 5) as u64);
+    for _ in 0..INVERSE_FIFTH_ROOT_STEPS {
+        let y2 = y * y;
+        y *= (6.0 - x * y2 * y2 * y) * 0.2;
+    }
+    y
+}
+
+/// Newton steps of [`inverse_fifth_root`] (see there).
+const INVERSE_FIFTH_ROOT_STEPS: usize = 6;
 
 /// [`integrate`]'s checks of its span and start: finite, and the end after the start.
 fn check_span<const N: usize>(t0: f64, y0: &[f64; N], t_end: f64) -> Result<()> {
@@ -759,6 +785,19 @@ fn dense<const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_step_controllers_power_is_the_inverse_fifth_root_to_rounding() {
+        // y = x^(−1/5) ⇔ y⁵ x = 1: the product, rounded five times, is 1 to
+        // a few ulp (so y is to about one); and y is powf's to 1e-13.
+        for i in 0..=6000 {
+            let x = 10f64.powf(-300.0 + 0.1 * i as f64) * (1.0 + 0.37 * ((i * 7) % 10) as f64 / 10.0);
+            let y = inverse_fifth_root(x);
+            assert!((y * y * y * y * y * x - 1.0).abs() < 4e-15, "{x}: {y}");
+            let p = x.powf(ERROR_EXPONENT);
+            assert!(((y - p) / p).abs() < 1e-13, "{x}: {y} vs powf {p}");
+        }
+    }
 
     #[test]
     fn empty_reversed_or_nan_spans_are_errors() {
