@@ -510,15 +510,20 @@ fn quiet_spans(
     if !bends.max_abs_slope.is_finite() {
         return false;
     }
-    let (v_min, v_max) = step.derivative_range(0);
-    let (ay_min, ay_max) = step.second_derivative_range(1);
-    let concave = ay_max + bends.max_abs_slope * step.second_derivative_bound(0) <= 0.0;
+    // In θ = (t − t0)/h, the dense output's own variable (the bounds are
+    // those in t times h or h², the same signs; no division).
+    let (v_min, v_max) = step.rate_range(0);
+    let (ay_min, ay_max) = step.second_rate_range(1);
+    let (ax_min, ax_max) = step.second_rate_range(0);
+    let concave = ay_max + bends.max_abs_slope * ax_min.abs().max(ax_max.abs()) <= 0.0;
     if !(v_min > 0.0 && concave) {
         return false;
     }
     let (xa, x1) = (ya[0], y1[0]);
-    let (t1, slow, fast) = (step.t1(), 1.0 / v_min, 1.0 / v_max);
-    let bow_per_s2 = ay_min.abs().max(ay_max.abs()) / 8.0;
+    let tha = if ta == step.t0 { 0.0 } else { step.theta(ta) };
+    let (slow, fast) = (1.0 / v_min, 1.0 / v_max);
+    let bow = ay_min.abs().max(ay_max.abs()) / 8.0;
+    let at = |th: f64| step.t0 + th * step.h;
     let mut clear = true;
     let mut start = ta;
     for r in &bends.down[first..] {
@@ -527,32 +532,31 @@ fn quiet_spans(
             break;
         }
         // The earliest the path can reach sa and the latest it can leave sb.
-        let enter = if sa <= xa { ta } else { (ta + (sa - xa) * fast).max(t1 - (x1 - sa) * slow) }.max(ta);
-        let leave = if sb >= x1 { t1 } else { (ta + (sb - xa) * slow).min(t1 - (x1 - sb) * fast) }.min(t1);
-        if r.arc.is_some_and(|c| clear_of_arc(&c, step, (enter, leave), bow_per_s2)) {
+        let enter = if sa <= xa { tha } else { (tha + (sa - xa) * fast).max(1.0 - (x1 - sa) * slow) }.max(tha);
+        let leave = if sb >= x1 { 1.0 } else { (tha + (sb - xa) * slow).min(1.0 - (x1 - sb) * fast) }.min(1.0);
+        if r.arc.is_some_and(|c| clear_of_arc(&c, step, (enter, leave), bow)) {
             continue;
         }
         clear &= r.arc.is_none();
-        plan.add_quiet(start, enter);
-        start = start.max(leave);
-        if start >= t1 {
+        plan.add_quiet(start, at(enter));
+        start = start.max(at(leave));
+        if leave >= 1.0 {
             return clear;
         }
     }
-    plan.add_quiet(start, t1);
+    plan.add_quiet(start, step.t1());
     clear
 }
 
-/// True when the path of `step` between `t0` and `t1` provably stays above
+/// True when the path of `step` between θ0 and θ1 provably stays above
 /// corner `c`'s centre and farther than its radius + [`ARC_CLEARANCE_M`] from
 /// it: the box from its x at the two times (x rises: [`quiet_spans`]) and
-/// its y there less and plus the most it bows from its chord (|y″|_max/8 ×
-/// the time squared, `bow_per_s2` the first factor).
-fn clear_of_arc(c: &ConvexCorner, step: &DenseStep<6>, (t0, t1): (f64, f64), bow_per_s2: f64) -> bool {
-    let (th0, th1) = (step.theta(t0), step.theta(t1));
+/// its y there less the most it bows from its chord (|d²y/dθ²|_max/8 × the
+/// θ span squared, `bow` the first factor).
+fn clear_of_arc(c: &ConvexCorner, step: &DenseStep<6>, (th0, th1): (f64, f64), bow: f64) -> bool {
     let (x0, x1) = (step.component_at(th0, 0), step.component_at(th1, 0));
     let (y0, y1) = (step.component_at(th0, 1), step.component_at(th1, 1));
-    let y_low = y0.min(y1) - bow_per_s2 * (t1 - t0) * (t1 - t0);
+    let y_low = y0.min(y1) - bow * (th1 - th0) * (th1 - th0);
     let dx = (x0 - c.x_m).max(c.x_m - x1).max(0.0);
     let dy = y_low - c.y_m;
     let r = c.radius_m + ARC_CLEARANCE_M;

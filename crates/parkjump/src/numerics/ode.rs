@@ -138,37 +138,49 @@ impl<const N: usize> DenseStep<N> {
     /// derivative is a quadratic in θ = (t − t0)/h, whose Bernstein
     /// coefficients on [0, 1] bound it (a quadratic lies in their hull).
     pub fn second_derivative_bound(&self, i: usize) -> f64 {
-        // y = r0 + r1 θ + r2 θ(1−θ) + r3 θ²(1−θ) + r4 θ²(1−θ)²: y'' in θ is
-        // a + bθ + cθ² with a = −2r2 + 2r3 + 2r4, b = −6r3 − 12r4, c = 12r4,
-        // whose Bernstein coefficients are a, a + b/2, a + b + c.
-        let (lo, hi) = self.second_derivative_range(i);
-        lo.abs().max(hi.abs())
+        let (lo, hi) = self.second_rate_range(i);
+        lo.abs().max(hi.abs()) / (self.h * self.h)
     }
-    /// The least and greatest d²y_i/dt² of the dense output over the step,
-    /// from the Bernstein coefficients of the quadratic (see
-    /// [`Self::second_derivative_bound`]).
+    /// The least and greatest d²y_i/dt² of the dense output over the step
+    /// ([`Self::second_rate_range`] ÷ h²).
     pub fn second_derivative_range(&self, i: usize) -> (f64, f64) {
+        let (lo, hi) = self.second_rate_range(i);
+        let hh = self.h * self.h;
+        (lo / hh, hi / hh)
+    }
+    /// The least and greatest d²y_i/dθ² of the dense output over the step
+    /// (θ = (t − t0)/h: no division): y = r0 + r1 θ + r2 θ(1−θ) +
+    /// r3 θ²(1−θ) + r4 θ²(1−θ)², whose second derivative in θ is a + bθ + cθ² with
+    /// a = −2r2 + 2r3 + 2r4, b = −6r3 − 12r4, c = 12r4; a quadratic on [0, 1]
+    /// lies between the least and greatest of its Bernstein coefficients a,
+    /// a + b/2, a + b + c.
+    pub fn second_rate_range(&self, i: usize) -> (f64, f64) {
         let r = |k: usize| self.r[k][i];
         let b0 = -2.0 * r(2) + 2.0 * r(3) + 2.0 * r(4);
         let b1 = -2.0 * r(2) - r(3) - 4.0 * r(4);
         let b2 = -2.0 * r(2) - 4.0 * r(3) + 2.0 * r(4);
-        let hh = self.h * self.h;
-        (lesser(lesser(b0, b1), b2) / hh, greater(greater(b0, b1), b2) / hh)
+        (lesser(lesser(b0, b1), b2), greater(greater(b0, b1), b2))
     }
-    /// The least and greatest dy_i/dt of the dense output over the step: its
-    /// derivative in θ is the cubic a0 + a1θ + a2θ² + a3θ³ with a0 = r1 + r2,
-    /// a1 = −2r2 + 2r3 + 2r4, a2 = −3r3 − 6r4, a3 = 4r4, which lies between
-    /// the least and greatest of its Bernstein coefficients a0, a0 + a1/3,
-    /// a0 + (2a1 + a2)/3, a0 + a1 + a2 + a3.
+    /// The least and greatest dy_i/dt of the dense output over the step
+    /// ([`Self::rate_range`] ÷ h).
     pub fn derivative_range(&self, i: usize) -> (f64, f64) {
+        let (lo, hi) = self.rate_range(i);
+        (lo / self.h, hi / self.h)
+    }
+    /// The least and greatest dy_i/dθ of the dense output over the step: the
+    /// cubic a0 + a1θ + a2θ² + a3θ³ with a0 = r1 + r2, a1 = −2r2 + 2r3 + 2r4,
+    /// a2 = −3r3 − 6r4, a3 = 4r4, which lies between the least and greatest of
+    /// its Bernstein coefficients a0, a0 + a1/3, a0 + (2a1 + a2)/3,
+    /// a0 + a1 + a2 + a3.
+    pub fn rate_range(&self, i: usize) -> (f64, f64) {
         let r = |k: usize| self.r[k][i];
         let a0 = r(1) + r(2);
         let a1 = -2.0 * r(2) + 2.0 * r(3) + 2.0 * r(4);
         let a2 = -3.0 * r(3) - 6.0 * r(4);
         let a3 = 4.0 * r(4);
-        let (b1, b2, b3) = (a0 + a1 / 3.0, a0 + (2.0 * a1 + a2) / 3.0, a0 + a1 + a2 + a3);
-        let (lo, hi) = (lesser(lesser(a0, b1), lesser(b2, b3)), greater(greater(a0, b1), greater(b2, b3)));
-        (lo / self.h, hi / self.h)
+        let third = 1.0 / 3.0;
+        let (b1, b2, b3) = (a0 + a1 * third, a0 + (2.0 * a1 + a2) * third, a0 + a1 + a2 + a3);
+        (lesser(lesser(a0, b1), lesser(b2, b3)), greater(greater(a0, b1), greater(b2, b3)))
     }
     /// Component `i` of the state at `t` within the step (as [`Self::eval`]).
     pub fn eval_component(&self, t: f64, i: usize) -> f64 {
