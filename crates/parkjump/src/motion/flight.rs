@@ -537,7 +537,9 @@ fn quiet_spans(
         if r.arc.is_some_and(|c| clear_of_arc(&c, step, (enter, leave), bow)) {
             continue;
         }
-        clear &= r.arc.is_none();
+        // Any other stretch keeps the even checks, and the corners' closest
+        // approaches (a range that is not an arc alone may hold a corner).
+        clear = false;
         plan.add_quiet(start, at(enter));
         start = start.max(at(leave));
         if leave >= 1.0 {
