@@ -490,9 +490,9 @@ fn corner_checks(
 /// (see [`Bends`]); the time the path may spend inside one, [s_a, s_b], is
 /// bounded from x′'s bounds and the two ends' x. Inside a range that is one
 /// corner's arc, the path is above the snow if it stays above the corner's
-/// centre and outside its circle ([`BendRange::arc`]): true if the box that
-/// holds the path over that time (its x at the two times, its y there
-/// widened by the most it can bow from its chord) is, and then the whole
+/// centre and outside its circle ([`BendRange::arc`]): true if its chord
+/// over that time does, by more than the most the path can bow from the
+/// chord ([`clear_of_arc`]), and then the whole
 /// time is quiet too: at the two moments the path crosses the arc's ends it
 /// is above the snow, and concave on either side. Everything else (a path
 /// that may slow to a stop, lift that bends it up, a range of unknown
@@ -522,7 +522,7 @@ fn quiet_spans(
     let (xa, x1) = (ya[0], y1[0]);
     let tha = if ta == step.t0 { 0.0 } else { step.theta(ta) };
     let (slow, fast) = (1.0 / v_min, 1.0 / v_max);
-    let bow = ay_min.abs().max(ay_max.abs()) / 8.0;
+    let bow = (ax_min.abs().max(ax_max.abs()) / 8.0, ay_min.abs().max(ay_max.abs()) / 8.0);
     let at = |th: f64| step.t0 + th * step.h;
     let mut clear = true;
     let mut start = ta;
@@ -552,17 +552,27 @@ fn quiet_spans(
 
 /// True when the path of `step` between θ0 and θ1 provably stays above
 /// corner `c`'s centre and farther than its radius + [`ARC_CLEARANCE_M`] from
-/// it: the box from its x at the two times (x rises: [`quiet_spans`]) and
-/// its y there less the most it bows from its chord (|d²y/dθ²|_max/8 × the
-/// θ span squared, `bow` the first factor).
-fn clear_of_arc(c: &ConvexCorner, step: &DenseStep<6>, (th0, th1): (f64, f64), bow: f64) -> bool {
+/// it: its lowest y there (the lower end less the most it bows from its
+/// chord, |d²y/dθ²|_max/8 × the θ span squared) is above the centre, and
+/// the centre is farther from the chord than the radius, the clearance and
+/// the most the path strays from the chord (the same bound on both
+/// components). `bow` is (|d²x/dθ²|_max, |d²y/dθ²|_max) / 8.
+fn clear_of_arc(c: &ConvexCorner, step: &DenseStep<6>, (th0, th1): (f64, f64), bow: (f64, f64)) -> bool {
     let (x0, x1) = (step.component_at(th0, 0), step.component_at(th1, 0));
     let (y0, y1) = (step.component_at(th0, 1), step.component_at(th1, 1));
-    let y_low = y0.min(y1) - bow * (th1 - th0) * (th1 - th0);
-    let dx = (x0 - c.x_m).max(c.x_m - x1).max(0.0);
-    let dy = y_low - c.y_m;
-    let r = c.radius_m + ARC_CLEARANCE_M;
-    dy > 0.0 && dx * dx + dy * dy > r * r
+    let span2 = (th1 - th0) * (th1 - th0);
+    let (sx, sy) = (bow.0 * span2, bow.1 * span2);
+    if y0.min(y1) - sy <= c.y_m {
+        return false;
+    }
+    // The chord's nearest point to the centre.
+    let (dx, dy) = (x1 - x0, y1 - y0);
+    let (px, py) = (c.x_m - x0, c.y_m - y0);
+    let len2 = dx * dx + dy * dy;
+    let u = if len2 > 0.0 { ((px * dx + py * dy) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    let (ex, ey) = (px - u * dx, py - u * dy);
+    let need = c.radius_m + ARC_CLEARANCE_M + (sx * sx + sy * sy).sqrt();
+    ex * ex + ey * ey > need * need
 }
 
 /// Width to which [`closest_approach_s`] finds the time of the closest

@@ -262,11 +262,13 @@ impl<P: Profile> OffsetProfile<P> {
         o.pieces.push(ramp(h, takeoff_angle_rad.tan(), leave_x));
         o.pieces.push(Piece::Corner { cx: 0.0, cy: 0.0, xa: leave_x, xb: arc_end });
         o.finish();
-        if h > 0.0 && !starts_at_lip {
+        let first = o.pieces.first().map_or(arc_end, |p| p.x_range().0);
+        if h > 0.0 && !starts_at_lip && first > arc_end {
             // Between the lip arc's end and the landing's first point the surface
-            // drops (a vertical face) or is the landing's tangent continued back
-            // (a gap): neither is convex, so all of it may bend down.
-            let first = o.pieces.first().map_or(arc_end, |p| p.x_range().0);
+            // is the landing's tangent continued back (a gap): not convex, so all
+            // of it may bend down. (A landing that starts under the arc, as a
+            // tabletop's deck does, drops from the arc's end down a vertical
+            // face: inside the arc's own range, whose margin holds the drop.)
             let mut down = std::mem::take(&mut o.bends.down);
             let (lo_m, hi_m) = (arc_end.min(first) - BEND_MARGIN_M, arc_end.max(first) + BEND_MARGIN_M);
             down.push(BendRange { lo_m, hi_m, arc: None });
@@ -330,10 +332,22 @@ impl<P: Profile> OffsetProfile<P> {
             let inside = ranges[i..].iter().take_while(|r| r.0 < xb).filter(|&&r| r != (xa, xb)).count();
             reach.get(i).is_some_and(|&far| far <= xa) && inside == 0
         };
+        // The arc decides over its range when every other piece that reaches
+        // into it lies below the corner's centre there (a tabletop's deck
+        // under its lip): a point above the centre and outside the circle is
+        // above them all. Looked for piece by piece only where the cheap
+        // test finds another piece in the range (the lip of a tabletop).
+        let below = |me: &Piece, xa: f64, xb: f64, cy: f64| {
+            self.pieces.iter().filter(|&q| !std::ptr::eq(q, me)).all(|q| {
+                let (qa, qb) = q.x_range();
+                qa >= xb || qb <= xa || self.piece_max_m(q, xa - m, xb + m).is_some_and(|y| y < cy)
+            })
+        };
         for p in &self.pieces {
             match *p {
                 Piece::Corner { cx, cy, xa, xb } => {
-                    let arc = alone(xa, xb).then_some(ConvexCorner { x_m: cx, y_m: cy, radius_m: self.height_m });
+                    let decides = alone(xa, xb) || below(p, xa, xb, cy);
+                    let arc = decides.then_some(ConvexCorner { x_m: cx, y_m: cy, radius_m: self.height_m });
                     down.push(BendRange { lo_m: xa - m, hi_m: xb + m, arc });
                 }
                 Piece::Parallel { xa, xb, line: None, .. } => {
@@ -665,9 +679,9 @@ mod tests {
     fn it_may_bend_down_only_round_its_arcs_and_down_the_lip_face() {
         // A tabletop's mass-centre surface behind a 20° lip: straight but for
         // the lip's arc (from where the mass centre leaves to x = h, where it
-        // drops to the deck, which starts at the lip's x: one range, no arc
-        // alone) and the knuckle's arc (from 9.1 to 9.1 + h sin 30°, the arc
-        // alone). Steepest elsewhere: the 30° landing.
+        // drops to the deck, which starts at the lip's x but lies below the
+        // lip: the arc decides there) and the knuckle's arc (from 9.1 to
+        // 9.1 + h sin 30°, the arc alone). Steepest elsewhere: the 30° landing.
         let snow = Tabletop {
             lip_height_m: 1.5,
             deck_m: 9.1,
@@ -680,7 +694,8 @@ mod tests {
         assert_eq!(b.down.len(), 2, "{b:?}");
         let (lip, knuckle) = (b.down[0], b.down[1]);
         let leave = -h * 20f64.to_radians().sin();
-        assert!((lip.lo_m - leave).abs() < 2e-6 && (lip.hi_m - h).abs() < 2e-6 && lip.arc.is_none(), "{lip:?}");
+        assert!((lip.lo_m - leave).abs() < 2e-6 && (lip.hi_m - h).abs() < 2e-6, "{lip:?}");
+        assert_eq!(lip.arc, Some(ConvexCorner { x_m: 0.0, y_m: 0.0, radius_m: h }));
         assert!((knuckle.lo_m - 9.1).abs() < 2e-6 && (knuckle.hi_m - (9.1 + 0.5 * h)).abs() < 2e-6, "{knuckle:?}");
         assert_eq!(knuckle.arc, Some(ConvexCorner { x_m: 9.1, y_m: -1.5, radius_m: h }));
         assert!((b.max_abs_slope - 30f64.to_radians().tan()).abs() < 1e-12, "{}", b.max_abs_slope);
@@ -694,6 +709,11 @@ mod tests {
                 last = s;
             }
         }
+        // A landing that starts under the lip's arc but above the lip (a step
+        // up): the arc no longer decides there.
+        let up = PiecewiseBuilder::new(0.0, 0.3, 0.0).line(9.1).build().unwrap();
+        let up = OffsetProfile::behind_lip(up, h, 20f64.to_radians()).unwrap();
+        assert!(up.bends().down[0].lo_m < 0.0 && up.bends().down[0].arc.is_none(), "{:?}", up.bends());
         // Without a rider height the snow's own knowledge holds (none here);
         // overlapping ranges merge and lose their arc.
         assert_eq!(OffsetProfile::new(snow.profile().unwrap(), 0.0).unwrap().bends().into_owned(), Bends::unknown());
