@@ -873,6 +873,45 @@ mod tests {
     /// The first time after the rider has been above `surface` that the
     /// flight's own path is more than `depth_m` below it, sampled every 0.1 ms
     /// up to the reported landing: a contact the landing search missed.
+    /// `surface` seen through a wrapper: its heights always; its cheap
+    /// clearance and its corners only with `aids`; its bends never (every
+    /// step is checked at the even spacing): the landing search without the
+    /// shortcuts a test compares against.
+    #[derive(Debug)]
+    struct Plain<'a> {
+        surface: &'a dyn Profile,
+        aids: bool,
+    }
+
+    impl Profile for Plain<'_> {
+        fn x_start_m(&self) -> f64 {
+            self.surface.x_start_m()
+        }
+        fn x_end_m(&self) -> f64 {
+            self.surface.x_end_m()
+        }
+        fn eval(&self, x_m: f64) -> crate::surfaces::SurfacePoint {
+            self.surface.eval(x_m)
+        }
+        fn height_m(&self, x_m: f64) -> f64 {
+            self.surface.height_m(x_m)
+        }
+        fn clearance_m(&self, x_m: f64, y_m: f64) -> f64 {
+            if self.aids {
+                self.surface.clearance_m(x_m, y_m)
+            } else {
+                y_m - self.surface.height_m(x_m)
+            }
+        }
+        fn convex_corners(&self) -> std::borrow::Cow<'_, [ConvexCorner]> {
+            if self.aids {
+                self.surface.convex_corners()
+            } else {
+                std::borrow::Cow::Owned(Vec::new())
+            }
+        }
+    }
+
     fn missed_contact(f: &Flight, surface: &impl Profile, depth_m: f64) -> Option<(f64, f64)> {
         let mut above = false;
         let n = (f.flight_time_s() / 1e-4) as usize;
@@ -948,25 +987,6 @@ mod tests {
         // found with the even checks everywhere (a wrapper that hides the
         // surface's bends), to the event tolerance, and no sample of the path
         // before it lies inside the snow.
-        #[derive(Debug)]
-        struct NoBends<'a, P>(&'a P);
-        impl<P: Profile> Profile for NoBends<'_, P> {
-            fn x_start_m(&self) -> f64 {
-                self.0.x_start_m()
-            }
-            fn x_end_m(&self) -> f64 {
-                self.0.x_end_m()
-            }
-            fn eval(&self, x_m: f64) -> crate::surfaces::SurfacePoint {
-                self.0.eval(x_m)
-            }
-            fn clearance_m(&self, x_m: f64, y_m: f64) -> f64 {
-                self.0.clearance_m(x_m, y_m)
-            }
-            fn convex_corners(&self) -> std::borrow::Cow<'_, [ConvexCorner]> {
-                self.0.convex_corners()
-            }
-        }
         let theta = 20f64.to_radians();
         let short = Tabletop {
             lip_height_m: 1.5,
@@ -992,7 +1012,8 @@ mod tests {
                         lateral_m_s: 0.05 * k as f64,
                         ..Launch::from_lip(v, theta).with_pop(pop)
                     };
-                    let (a, b) = (fly(&l, &c, &surface, &opts), fly(&l, &c, &NoBends(&surface), &opts));
+                    let (a, b) =
+                        (fly(&l, &c, &surface, &opts), fly(&l, &c, &Plain { surface: &surface, aids: true }, &opts));
                     let (a, b) = match (a, b) {
                         (Ok(a), Ok(b)) => (a, b),
                         (Err(Error::FlewPastEnd { .. }), Err(Error::FlewPastEnd { .. })) => {
@@ -1038,28 +1059,15 @@ mod tests {
         // The landing search reads the rider's height above a cheap bound where
         // the rider is above it: the landings must be those found on exact heights
         // alone (a wrapper that hides the cheap clearance), to the event tolerance.
-        #[derive(Debug)]
-        struct ExactOnly<'a>(&'a dyn Profile);
-        impl Profile for ExactOnly<'_> {
-            fn x_start_m(&self) -> f64 {
-                self.0.x_start_m()
-            }
-            fn x_end_m(&self) -> f64 {
-                self.0.x_end_m()
-            }
-            fn eval(&self, x_m: f64) -> crate::surfaces::SurfacePoint {
-                self.0.eval(x_m)
-            }
-            fn height_m(&self, x_m: f64) -> f64 {
-                self.0.height_m(x_m)
-            }
-        }
         let rider = crate::surfaces::OffsetProfile::behind_lip(tabletop(), 0.9, 20f64.to_radians()).unwrap();
         let opts = FlightOptions::default();
         let c = Conditions::default();
         for (v0, pop) in [(5.0, 0.0), (9.0, -2.0), (12.0, 1.0), (16.0, 0.5), (20.0, -1.0)] {
             let l = Launch { x_m: -0.31, y_m: 0.85, ..Launch::from_lip(v0, 20f64.to_radians()).with_pop(pop) };
-            let (a, b) = (land(&l, &c, &rider, &opts).unwrap(), land(&l, &c, &ExactOnly(&rider), &opts).unwrap());
+            let (a, b) = (
+                land(&l, &c, &rider, &opts).unwrap(),
+                land(&l, &c, &Plain { surface: &rider, aids: false }, &opts).unwrap(),
+            );
             assert!((a.t_s - b.t_s).abs() < 1e-11, "v0 {v0}: {} vs {}", a.t_s, b.t_s);
             assert!((a.x_m - b.x_m).abs() < 1e-9 && (a.efh_m() - b.efh_m()).abs() < 1e-9, "v0 {v0}");
         }
