@@ -524,6 +524,9 @@ fn quiet_spans(
     let (slow, fast) = (1.0 / v_min, 1.0 / v_max);
     let bow = (ax_min.abs().max(ax_max.abs()) / 8.0, ay_min.abs().max(ay_max.abs()) / 8.0);
     let at = |th: f64| step.t0 + th * step.h;
+    // The lowest the path can be for the rest of the step: its lower end less
+    // the most it bows from its chord.
+    let y_floor = ya[1].min(y1[1]) - bow.1 * (1.0 - tha) * (1.0 - tha);
     let mut clear = true;
     let mut start = ta;
     for r in &bends.down[first..] {
@@ -534,7 +537,10 @@ fn quiet_spans(
         // The earliest the path can reach sa and the latest it can leave sb.
         let enter = if sa <= xa { tha } else { (tha + (sa - xa) * fast).max(1.0 - (x1 - sa) * slow) }.max(tha);
         let leave = if sb >= x1 { 1.0 } else { (tha + (sb - xa) * slow).min(1.0 - (x1 - sb) * fast) }.min(1.0);
-        if r.arc.is_some_and(|c| clear_of_arc(&c, step, (enter, leave), bow)) {
+        // Above the arc's whole circle for the rest of the step, or clear of it
+        // while over it.
+        let above = |c: &ConvexCorner| y_floor > c.y_m + c.radius_m + ARC_CLEARANCE_M;
+        if r.arc.is_some_and(|c| above(&c) || clear_of_arc(&c, step, (enter, leave), bow)) {
             continue;
         }
         // Any other stretch keeps the even checks, and the corners' closest
