@@ -407,8 +407,9 @@ pub struct Crossing<'a, const N: usize> {
 /// `hooks.refine` where it answers (`Some`: the event's time, or an
 /// error), by Brent's method on the dense output where it answers `None`
 /// (a caller that knows its event function's derivative refines in fewer
-/// evaluations: a flight's landing, Newton); and the events also checked
-/// wherever `hooks.extra_checks` asks.
+/// evaluations: a flight's landing, Newton); and the events checked as
+/// `hooks.plan_checks` plans it (also at its extra times, not at the even
+/// ones inside its quiet spans).
 ///
 /// # Errors
 /// As [`integrate`], and any error `hooks.refine` returns.
