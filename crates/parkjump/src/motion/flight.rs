@@ -474,9 +474,10 @@ fn corner_checks(
 }
 
 /// The stretches of the rest of `step` after `ta` (state `ya`; `y1` at its
-/// end; the ranges of [`Bends::down`] from `first` on end after `ya`'s x) over which the path's height above the snow is concave in time or
-/// the path is clear of a corner's arc, as quiet spans; true when they
-/// leave no corner of the snow to look at ([`corner_checks`]).
+/// end; the ranges of [`Bends::down`] from `first` on end after `ya`'s x)
+/// over which the path's height above the snow is concave in time or the
+/// path is clear of a corner's arc, as quiet spans; true when they leave no
+/// corner of the snow to look at ([`corner_checks`]).
 ///
 /// Why: the height is checked at evenly spaced times so that a path that
 /// touches the snow between two checks is not missed; where the height is
@@ -527,6 +528,9 @@ fn quiet_spans(
     // The lowest the path can be for the rest of the step: its lower end less
     // the most it bows from its chord.
     let y_floor = ya[1].min(y1[1]) - bow.1 * (1.0 - tha) * (1.0 - tha);
+    // Above the arc's whole circle for the rest of the step, or clear of it
+    // while over it (between θ `enter` and `leave`).
+    let above = |c: &ConvexCorner| y_floor > c.y_m + c.radius_m + ARC_CLEARANCE_M;
     let mut clear = true;
     let mut start = ta;
     for r in &bends.down[first..] {
@@ -537,9 +541,6 @@ fn quiet_spans(
         // The earliest the path can reach sa and the latest it can leave sb.
         let enter = if sa <= xa { tha } else { (tha + (sa - xa) * fast).max(1.0 - (x1 - sa) * slow) }.max(tha);
         let leave = if sb >= x1 { 1.0 } else { (tha + (sb - xa) * slow).min(1.0 - (x1 - sb) * fast) }.min(1.0);
-        // Above the arc's whole circle for the rest of the step, or clear of it
-        // while over it.
-        let above = |c: &ConvexCorner| y_floor > c.y_m + c.radius_m + ARC_CLEARANCE_M;
         if r.arc.is_some_and(|c| above(&c) || clear_of_arc(&c, step, (enter, leave), bow)) {
             continue;
         }
@@ -876,9 +877,6 @@ mod tests {
         }
     }
 
-    /// The first time after the rider has been above `surface` that the
-    /// flight's own path is more than `depth_m` below it, sampled every 0.1 ms
-    /// up to the reported landing: a contact the landing search missed.
     /// `surface` seen through a wrapper: its heights always; its cheap
     /// clearance and its corners only with `aids`; its bends never (every
     /// step is checked at the even spacing): the landing search without the
@@ -918,6 +916,9 @@ mod tests {
         }
     }
 
+    /// The first time after the rider has been above `surface` that the
+    /// flight's own path is more than `depth_m` below it, sampled every 0.1 ms
+    /// up to the reported landing: a contact the landing search missed.
     fn missed_contact(f: &Flight, surface: &impl Profile, depth_m: f64) -> Option<(f64, f64)> {
         let mut above = false;
         let n = (f.flight_time_s() / 1e-4) as usize;

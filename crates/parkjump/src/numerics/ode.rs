@@ -141,13 +141,6 @@ impl<const N: usize> DenseStep<N> {
         let (lo, hi) = self.second_rate_range(i);
         lo.abs().max(hi.abs()) / (self.h * self.h)
     }
-    /// The least and greatest d²y_i/dt² of the dense output over the step
-    /// ([`Self::second_rate_range`] ÷ h²).
-    pub fn second_derivative_range(&self, i: usize) -> (f64, f64) {
-        let (lo, hi) = self.second_rate_range(i);
-        let hh = self.h * self.h;
-        (lo / hh, hi / hh)
-    }
     /// The least and greatest d²y_i/dθ² of the dense output over the step
     /// (θ = (t − t0)/h: no division): y = r0 + r1 θ + r2 θ(1−θ) +
     /// r3 θ²(1−θ) + r4 θ²(1−θ)², whose second derivative in θ is a + bθ + cθ² with
@@ -160,12 +153,6 @@ impl<const N: usize> DenseStep<N> {
         let b1 = -2.0 * r(2) - r(3) - 4.0 * r(4);
         let b2 = -2.0 * r(2) - 4.0 * r(3) + 2.0 * r(4);
         (lesser(lesser(b0, b1), b2), greater(greater(b0, b1), b2))
-    }
-    /// The least and greatest dy_i/dt of the dense output over the step
-    /// ([`Self::rate_range`] ÷ h).
-    pub fn derivative_range(&self, i: usize) -> (f64, f64) {
-        let (lo, hi) = self.rate_range(i);
-        (lo / self.h, hi / self.h)
     }
     /// The least and greatest dy_i/dθ of the dense output over the step: the
     /// cubic a0 + a1θ + a2θ² + a3θ³ with a0 = r1 + r2, a1 = −2r2 + 2r3 + 2r4,
@@ -357,10 +344,6 @@ impl CheckPlan {
         }
         self.extra[i] = t;
         self.n_extra = (n + 1).min(MAX_EXTRA_CHECKS);
-    }
-    /// The extra check times, ascending.
-    pub fn checks(&self) -> &[f64] {
-        &self.extra[..self.n_extra]
     }
     /// A quiet span from `a` to `b` (after the spans already added; an empty
     /// one, or one past [`MAX_QUIET_SPANS`], is dropped): between any two
@@ -875,18 +858,19 @@ mod tests {
         assert!(y[0].abs() < 1e-9);
     }
 
-    /// A test hook: asks for the times `times` (at most an answer's worth
-    /// after `from`), only once the first event can cross when `first_only`;
-    /// counts how often it is asked.
+    /// A test hook: asks for the quiet spans `spans` and the check times
+    /// `times` after `from`, only once the first event can cross when
+    /// `first_only`; counts how often it is asked.
     struct Times {
         times: Vec<f64>,
+        spans: Vec<(f64, f64)>,
         first_only: bool,
         asked: usize,
     }
 
     impl Times {
         fn new(times: &[f64]) -> Self {
-            Self { times: times.to_vec(), first_only: false, asked: 0 }
+            Self { times: times.to_vec(), spans: Vec::new(), first_only: false, asked: 0 }
         }
     }
 
@@ -903,31 +887,10 @@ mod tests {
             if self.first_only && !open[0] {
                 return;
             }
-            for &t in self.times.iter().filter(|&&t| t > from) {
-                plan.add_check(t);
-            }
-        }
-    }
-
-    /// A test hook: quiet spans `spans` and extra checks `times`.
-    struct Quiet {
-        spans: Vec<(f64, f64)>,
-        times: Vec<f64>,
-    }
-
-    impl EventHooks<1> for Quiet {
-        fn plan_checks(
-            &mut self,
-            _step: &DenseStep<1>,
-            _open: &[bool],
-            _from: f64,
-            _ends: (&[f64; 1], &[f64; 1]),
-            plan: &mut CheckPlan,
-        ) {
             for &(a, b) in &self.spans {
                 plan.add_quiet(a, b);
             }
-            for &t in &self.times {
+            for &t in self.times.iter().filter(|&&t| t > from) {
                 plan.add_check(t);
             }
         }
@@ -979,7 +942,7 @@ mod tests {
         // 1 s changes nothing. A span out of order or empty is dropped.
         let dip = |_: f64, y: &[f64; 1]| [(y[0] - 1.0).powi(2) - 0.01];
         let run = |spans: &[(f64, f64)], times: &[f64]| {
-            one_long_step(dip, 3, &mut Quiet { spans: spans.to_vec(), times: times.to_vec() })
+            one_long_step(dip, 3, &mut Times { spans: spans.to_vec(), ..Times::new(times) })
         };
         let found = |stop: Stop<1>| match stop {
             Stop::Event { t, .. } => (t - 0.9).abs() < 1e-11,
@@ -1030,9 +993,11 @@ mod tests {
             assert!((s.second_derivative_bound(0) - g).abs() < 1e-9, "{}", s.second_derivative_bound(0));
             assert!(s.second_derivative_bound(1).abs() < 1e-9);
             // y″ = −g throughout; y′ = 3 − g t, from its value at the start to the end's.
-            let (lo, hi) = s.second_derivative_range(0);
+            let (lo, hi) = s.second_rate_range(0);
+            let (lo, hi) = (lo / (s.h * s.h), hi / (s.h * s.h));
             assert!((lo + g).abs() < 1e-9 && (hi + g).abs() < 1e-9, "{lo} {hi}");
-            let (lo, hi) = s.derivative_range(0);
+            let (lo, hi) = s.rate_range(0);
+            let (lo, hi) = (lo / s.h, hi / s.h);
             assert!((lo - (3.0 - g * s.t1())).abs() < 1e-9 && (hi - (3.0 - g * s.t0)).abs() < 1e-9, "{lo} {hi}");
             for k in 0..=4 {
                 let t = s.t0 + s.h * k as f64 / 4.0;

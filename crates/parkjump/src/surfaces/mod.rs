@@ -87,7 +87,8 @@ pub struct BendRange {
     pub lo_m: f64,
     /// End x, m.
     pub hi_m: f64,
-    /// When the range is one convex corner's arc and nothing else: every
+    /// When one convex corner's arc decides over the range (nothing else
+    /// reaches into it above the corner's centre): every
     /// point over the range that lies above the corner's centre and farther
     /// than its radius + [`ARC_CLEARANCE_M`] from it is above the surface
     /// (the arc, and the tangents it meets at its ends).

@@ -270,8 +270,7 @@ impl<P: Profile> OffsetProfile<P> {
             // tabletop's deck does, drops from the arc's end down a vertical
             // face: inside the arc's own range, whose margin holds the drop.)
             let mut down = std::mem::take(&mut o.bends.down);
-            let (lo_m, hi_m) = (arc_end.min(first) - BEND_MARGIN_M, arc_end.max(first) + BEND_MARGIN_M);
-            down.push(BendRange { lo_m, hi_m, arc: None });
+            down.push(BendRange { lo_m: arc_end - BEND_MARGIN_M, hi_m: first + BEND_MARGIN_M, arc: None });
             o.bends = Bends::new(down, o.bends.max_abs_slope);
         }
         Ok(o)
@@ -308,9 +307,9 @@ impl<P: Profile> OffsetProfile<P> {
     /// Where the offset surface may bend down: over each corner's arc and
     /// over each curved parallel piece (whose curvature's sign is not looked
     /// for); elsewhere it is made of the offsets of straight pieces and the
-    /// ramp, the higher where two overlap (a concave kink), so convex. A
-    /// corner's range is its arc alone ([`BendRange::arc`]) unless another
-    /// piece reaches into it.
+    /// ramp, the higher where two overlap (a concave kink), so convex. The
+    /// arc decides over a corner's range ([`BendRange::arc`]) unless another
+    /// piece reaches into it above the corner's centre.
     fn offset_bends(&self) -> Bends {
         let m = BEND_MARGIN_M;
         let mut down = Vec::new();
