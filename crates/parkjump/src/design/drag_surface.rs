@@ -229,7 +229,7 @@ impl Default for DragSurfaceOptions {
             max_takeoff_speed_m_s: 40.0,
             flight: FlightOptions {
                 ode: OdeOptions { rtol: 1e-9, atol: 1e-10, event_tol: 1e-13, ..OdeOptions::default() },
-                max_flight_time_s: 30.0,
+                ..FlightOptions::default()
             },
         }
     }

@@ -9,7 +9,7 @@ use super::schedule::{start_schedule, StartSchedule};
 use super::space::{check_cases, Criteria, Parameter, Parameters, Space};
 use crate::conditions::Conditions;
 use crate::error::{Error, Result};
-use crate::motion::flight::{land_in_valid_conditions, FlightOptions, Launch};
+use crate::motion::flight::{land_in_valid_conditions, FlightOptions, Launch, LeaveChecks};
 use crate::motion::slide::{slide, SlideEnd, SlideOptions};
 use crate::surfaces::offset::{mass_centre_at_lip_m, OffsetProfile};
 use crate::surfaces::Profile;
@@ -43,16 +43,37 @@ pub struct EnvelopeOptions {
 /// and the EFH by about 1e-4 m, with about half the integration steps.
 pub const ENVELOPE_FLIGHT_TOL: f64 = 1e-6;
 
-/// First integration step of an envelope flight, s. The integrator's own
-/// guess (0.01 |y|/|y'|, about 1 ms for a mass centre a metre from the lip
-/// at 15 m/s) then takes three steps to grow to the 0.5 s cap, a quarter of
-/// a typical flight's steps. At [`ENVELOPE_FLIGHT_TOL`] a 0.1 s first step
-/// is accepted; were it not, the step controller rejects and shortens it,
-/// so the tolerance holds whatever the first step. It is not longer: its
-/// three landing checks, 0.025 s apart, find a slow rider's landing just
-/// past the lip (a rider must be seen above the snow before a landing counts,
-/// and a first step of 0.5 s would look first at 0.125 s).
-pub const ENVELOPE_FIRST_STEP_S: f64 = 0.1;
+/// First integration step of an envelope flight, s: about the step the
+/// error control settles on over the rest of the flight (0.4–0.6 s at
+/// [`ENVELOPE_FLIGHT_TOL`]). The integrator's own guess (0.01 |y|/|y'|,
+/// about 1 ms for a mass centre a metre from the lip at 15 m/s) would take
+/// three steps to grow to it; the 0.1 s first step this replaced cost most
+/// flights a step (over the benchmark's space 4.05 steps a flight then,
+/// 3.24 now; of 0.4, 0.5, 0.6 and 1 s, 0.5 s takes the fewest
+/// instructions). Were it too long, the step controller rejects and shortens
+/// it, so the tolerance holds whatever the first step. The first moments of
+/// the flight are looked at as closely as before, and for longer:
+/// [`ENVELOPE_LEAVE_CHECKS`].
+pub const ENVELOPE_FIRST_STEP_S: f64 = 0.5;
+
+/// Until the rider is seen above the snow, an envelope flight looks for
+/// them there every 0.025 s for the first second after takeoff, whatever
+/// the integration steps (then the steps' own checks, at most
+/// [`ENVELOPE_EVENT_SPACING_S`] apart, go on looking).
+///
+/// Why: a slow rider who drops off the lip or pops down may be above the
+/// snow only briefly before touching it (on the deck, the lip's arc, the
+/// first metre of a landing), and a landing counts only once the rider has
+/// been seen above the snow. With a 0.1 s first step the checks were
+/// 0.025 s apart for 0.1 s and then wherever the next steps' checks fell,
+/// so whether such a rider landed depended on the step lengths. Of
+/// `envelope design`'s 600 default cases, with these checks the same cases
+/// land as with the 0.1 s first step; with them for only the first 0.1 s, 4
+/// more found no landing. Over 6 000 random tabletops (riders 2–22 m/s,
+/// pop −2.6 to 1.2 m/s), every landing is the 0.1 s first step's but for 19
+/// slow riders (2–5.3 m/s) who pop down: 17 land now where that search never
+/// saw them above the snow and flew them on under it, 2 the other way round.
+pub const ENVELOPE_LEAVE_CHECKS: LeaveChecks = LeaveChecks { spacing_s: 0.025, count: 40 };
 
 /// Width to which an envelope flight's landing time is refined, s: 1e-6 s is
 /// 3e-5 m of path at 30 m/s and moves the EFH by under 1e-5 m (the landing
@@ -85,6 +106,7 @@ impl Default for EnvelopeOptions {
         flight.ode.event_tol = ENVELOPE_EVENT_TOL_S;
         flight.ode.max_step = ENVELOPE_MAX_STEP_S;
         flight.ode.event_spacing = ENVELOPE_EVENT_SPACING_S;
+        flight.leave_checks = ENVELOPE_LEAVE_CHECKS;
         Self { slide: SlideOptions::default(), flight }
     }
 }

@@ -7,7 +7,9 @@
 use crate::conditions::Conditions;
 use crate::error::{finite, within, Error, Result};
 use crate::impact;
-use crate::numerics::ode::{integrate_refined, CheckPlan, Crossing, DenseStep, EventHooks, OdeOptions, Stop};
+use crate::numerics::ode::{
+    integrate_refined, CheckPlan, Crossing, DenseStep, EventHooks, OdeOptions, Stop, MAX_EXTRA_CHECKS,
+};
 use crate::numerics::root::{bracketed_newton, brent, NewtonFailure};
 use crate::ranges::{readable, MAX_ABS_LATERAL_M_S, MAX_ABS_POP_M_S, MAX_ABS_TAKEOFF_DEG, MAX_SPEED_M_S};
 use crate::surfaces::{Bends, ConvexCorner, Profile, ARC_CLEARANCE_M};
@@ -39,6 +41,33 @@ pub struct FlightOptions {
     pub ode: OdeOptions,
     /// No landing within this time is [`Error::NoLanding`], s.
     pub max_flight_time_s: f64,
+    /// Where the landing search looks for the rider above the snow just
+    /// after takeoff, whatever the integration steps there.
+    pub leave_checks: LeaveChecks,
+}
+
+/// Checks of the height above the snow in the first moments of a flight,
+/// before the rider has been seen above it (a landing counts only after
+/// that): `count` checks `spacing_s` apart from takeoff.
+///
+/// Why: a rider who drops off the lip slowly, or pops down, is above the
+/// snow only briefly before landing on the deck or the lip's own arc. The
+/// integrator's own checks inside the first step may fall after that
+/// landing; these do not depend on the step. A single flight needs none (its
+/// first steps are milliseconds long); an envelope flight, whose first step
+/// is as long as the error control allows, looks every 0.025 s for the
+/// first second.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LeaveChecks {
+    /// Time between two checks, and from takeoff to the first, s.
+    pub spacing_s: f64,
+    /// How many.
+    pub count: usize,
+}
+
+impl LeaveChecks {
+    /// None: the integrator's own checks alone.
+    pub const NONE: Self = Self { spacing_s: 0.0, count: 0 };
 }
 
 impl Default for FlightOptions {
@@ -51,6 +80,7 @@ impl Default for FlightOptions {
             ode: OdeOptions { rtol: 1e-8, atol: 1e-9, event_samples: 3, max_step: 0.5, ..OdeOptions::default() },
             // A park flight lasts 1–4 s; 30 s is a free fall of over 4 km.
             max_flight_time_s: 30.0,
+            leave_checks: LeaveChecks::NONE,
         }
     }
 }
@@ -381,7 +411,7 @@ fn numeric_landing(
         [if t == 0.0 && g <= START_DEPTH_TOL_M { g.min(0.0) } else { g }, x_end - s[0]]
     };
     let (corners, bends) = (surface.convex_corners(), surface.bends());
-    let mut hooks = LandingHooks { surface, corners: &corners, bends: &bends, next_bend: 0 };
+    let mut hooks = LandingHooks { surface, corners: &corners, bends: &bends, next_bend: 0, leave: opts.leave_checks };
     match integrate_refined(rhs, 0.0, y0, opts.max_flight_time_s, &opts.ode, events, &mut hooks, on_step)? {
         Stop::Event { index: 0, t, y } => Ok(Landing {
             t_s: t,
@@ -412,6 +442,8 @@ struct LandingHooks<'a, P: ?Sized> {
     /// The first range of `bends.down` not wholly behind the path at the
     /// last ask: a flight moves forward, so it is found from there on.
     next_bend: usize,
+    /// The checks before the rider is seen above the snow.
+    leave: LeaveChecks,
 }
 
 impl<P: Profile + ?Sized> EventHooks<6> for LandingHooks<'_, P> {
@@ -419,8 +451,9 @@ impl<P: Profile + ?Sized> EventHooks<6> for LandingHooks<'_, P> {
         (c.index == 0).then(|| refine_landing(self.surface, c))
     }
     /// Only the landing (event 0) is looked for between the checks, and only
-    /// once the rider has been seen above the snow (before, the even checks
-    /// are what sees the rider leave it).
+    /// once the rider has been seen above the snow; before, the even checks
+    /// and the [`LeaveChecks`] (times from takeoff, which is t = 0) are what
+    /// sees the rider leave it.
     #[inline]
     fn plan_checks(
         &mut self,
@@ -431,6 +464,19 @@ impl<P: Profile + ?Sized> EventHooks<6> for LandingHooks<'_, P> {
         plan: &mut CheckPlan,
     ) {
         if !open[0] {
+            let LeaveChecks { spacing_s, count } = self.leave;
+            if count == 0 || spacing_s.is_nan() || spacing_s <= 0.0 {
+                return;
+            }
+            // The checks after `from` and inside the step, at most as many as
+            // the plan holds (the hook is asked again after the last).
+            let first = ((from / spacing_s).floor() as usize).saturating_add(1);
+            for j in (first..=count).take(MAX_EXTRA_CHECKS) {
+                let t = spacing_s * j as f64;
+                if t > from && t < step.t1() {
+                    plan.add_check(t);
+                }
+            }
             return;
         }
         let ya = if from == step.t0 { *y0 } else { step.eval(from) };
@@ -1059,6 +1105,28 @@ mod tests {
             let f = fly(&l, &Conditions::default(), &surface, &o).unwrap();
             assert!(f.landing.t_s > 0.1 && f.landing.x_m > 1.0, "dy {dy}: {:?}", f.landing);
         }
+    }
+
+    #[test]
+    fn leave_checks_see_a_short_hop_inside_a_long_first_step() {
+        // Snow falling at 3° from the lip and a rider leaving it at 3° and
+        // 3 m/s: airborne for about 2 v sin 6° / (g cos 3°) = 0.064 s, all of
+        // it inside an envelope flight's 0.5 s first step, whose own checks
+        // are 0.125 s apart.
+        let snow = PiecewiseBuilder::new(0.0, 0.0, (-3f64).to_radians()).line(10.0).build().unwrap();
+        let c = Conditions::default();
+        let l = Launch::from_lip(3.0, 3f64.to_radians());
+        let single = land(&l, &c, &snow, &FlightOptions::default()).unwrap();
+        let closed_form = 2.0 * 3.0 * 6f64.to_radians().sin() / (c.gravity_m_s2 * 3f64.to_radians().cos());
+        assert!((single.t_s - closed_form).abs() < 1e-3, "{} vs {closed_form}", single.t_s);
+        let mut o = crate::envelope::EnvelopeOptions::default().flight;
+        assert!(o.ode.first_step >= 0.5 && o.leave_checks.spacing_s <= 0.025);
+        let seen = land(&l, &c, &snow, &o).unwrap();
+        assert!((seen.t_s - single.t_s).abs() < 1e-5, "{} vs {}", seen.t_s, single.t_s);
+        // Without them the first look is at 0.125 s, after the touchdown: the
+        // rider is never seen above the snow, and this hop is not found.
+        o.leave_checks = LeaveChecks::NONE;
+        assert!(land(&l, &c, &snow, &o).map_or(true, |m| (m.t_s - single.t_s).abs() > 0.01));
     }
 
     #[test]
