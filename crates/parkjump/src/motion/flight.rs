@@ -53,10 +53,13 @@ pub struct FlightOptions {
 /// Why: a rider who drops off the lip slowly, or pops down, is above the
 /// snow only briefly before landing on the deck or the lip's own arc. The
 /// integrator's own checks inside the first step may fall after that
-/// landing; these do not depend on the step. A single flight needs none (its
-/// first steps are milliseconds long); an envelope flight, whose first step
-/// is as long as the error control allows, looks every 0.025 s for the
-/// first second.
+/// landing; these do not depend on the step. A single flight uses none: its
+/// steps start at milliseconds and grow to about 0.1 s over the first few
+/// hundredths of a second, each checked at four points, so its checks there
+/// are about 0.03 s apart or closer, where its steps put them. An envelope
+/// flight, whose first step is 0.5 s, looks every 0.025 s for the first
+/// second ([`crate::envelope::ENVELOPE_LEAVE_CHECKS`]). A count of 0 or a
+/// spacing that is not above 0 means none.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LeaveChecks {
     /// Time between two checks, and from takeoff to the first, s.
@@ -453,7 +456,9 @@ impl<P: Profile + ?Sized> EventHooks<6> for LandingHooks<'_, P> {
     /// Only the landing (event 0) is looked for between the checks, and only
     /// once the rider has been seen above the snow; before, the even checks
     /// and the [`LeaveChecks`] (times from takeoff, which is t = 0) are what
-    /// sees the rider leave it.
+    /// sees the rider leave it. (The hook is asked only while some event can
+    /// cross: before the landing is armed that is event 1, the end of the
+    /// surface, armed from takeoff.)
     #[inline]
     fn plan_checks(
         &mut self,
@@ -469,13 +474,17 @@ impl<P: Profile + ?Sized> EventHooks<6> for LandingHooks<'_, P> {
                 return;
             }
             // The checks after `from` and inside the step, at most as many as
-            // the plan holds (the hook is asked again after the last).
-            let first = ((from / spacing_s).floor() as usize).saturating_add(1);
-            for j in (first..=count).take(MAX_EXTRA_CHECKS) {
-                let t = spacing_s * j as f64;
-                if t > from && t < step.t1() {
-                    plan.add_check(t);
-                }
+            // the plan holds (the hook is asked again after the last, at it:
+            // rounding may put `from / spacing` a hair under that check's j,
+            // so the candidates start a check earlier and are filtered first).
+            let first = (from / spacing_s).floor() as usize;
+            for t in (first..=count)
+                .map(|j| spacing_s * j as f64)
+                .skip_while(|&t| t <= from)
+                .take_while(|&t| t < step.t1())
+                .take(MAX_EXTRA_CHECKS)
+            {
+                plan.add_check(t);
             }
             return;
         }
@@ -1127,6 +1136,52 @@ mod tests {
         // rider is never seen above the snow, and this hop is not found.
         o.leave_checks = LeaveChecks::NONE;
         assert!(land(&l, &c, &snow, &o).map_or(true, |m| (m.t_s - single.t_s).abs() > 0.01));
+    }
+
+    #[test]
+    fn leave_checks_are_all_planned_across_asks() {
+        // Multiples of 0.03 whose quotient by 0.03 rounds a hair under their
+        // j (0.03 × 11, × 15, …): asked again at such a check (a full plan's
+        // last), the hook still plans the next four, and so on to the count,
+        // step after step.
+        let surface = crate::surfaces::OffsetProfile::behind_lip(tabletop(), 0.9, 20f64.to_radians()).unwrap();
+        let (corners, bends) = (surface.convex_corners(), surface.bends());
+        let leave = LeaveChecks { spacing_s: 0.03, count: 40 };
+        let mut hooks = LandingHooks { surface: &surface, corners: &corners, bends: &bends, next_bend: 0, leave };
+        let rhs = |_t: f64, s: &[f64; 6]| [s[3], s[4], s[5], 0.0, -9.81, 0.0];
+        let (mut seen, mut ends) = (Vec::new(), Vec::new());
+        // Steps 0–0.22 s, then 0.5 s long: the second's first full plan ends at 0.33 s.
+        let opts = OdeOptions { first_step: 0.22, max_step: 0.5, ..OdeOptions::default() };
+        let _ = crate::numerics::ode::integrate(
+            rhs,
+            0.0,
+            [0.0, 50.0, 0.0, 1.0, 0.0, 0.0],
+            1.5,
+            &opts,
+            |_, _| [1.0],
+            |st| {
+                ends.push(st.t1());
+                let mut from = st.t0;
+                loop {
+                    let mut plan = CheckPlan::default();
+                    hooks.plan_checks(st, &[false, true], from, (&[0.0; 6], &[0.0; 6]), &mut plan);
+                    seen.extend_from_slice(plan.extra());
+                    // As the integrator: asked again only after a full plan's last.
+                    match plan.extra() {
+                        &[.., last] if plan.extra().len() == MAX_EXTRA_CHECKS => from = last,
+                        _ => break,
+                    }
+                }
+            },
+        );
+        // A time at a step's end (0.72 s) is that step's own end check.
+        let at_end = |t: f64| ends.iter().any(|e: &f64| (e - t).abs() < 1e-12);
+        let want: Vec<f64> = (1..=40).map(|j| 0.03 * j as f64).filter(|&t| !at_end(t)).collect();
+        assert_eq!(want.len(), 39);
+        assert_eq!(seen.len(), want.len(), "{seen:?}");
+        for (a, b) in seen.iter().zip(&want) {
+            assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+        }
     }
 
     #[test]

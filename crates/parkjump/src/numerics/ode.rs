@@ -358,6 +358,10 @@ impl CheckPlan {
             self.n_quiet += 1;
         }
     }
+    /// The extra check times, ascending.
+    pub fn extra(&self) -> &[f64] {
+        &self.extra[..self.n_extra]
+    }
     /// The quiet spans, ascending.
     pub fn quiet(&self) -> &[(f64, f64)] {
         &self.quiet[..self.n_quiet]
