@@ -58,7 +58,7 @@ pub struct FlightOptions {
 /// hundredths of a second, each checked at four points, so its checks there
 /// are about 0.03 s apart or closer, where its steps put them. An envelope
 /// flight, whose first step is 0.5 s, looks every 0.025 s for the first
-/// second ([`crate::envelope::ENVELOPE_LEAVE_CHECKS`]). A count of 0 or a
+/// second ([`crate::envelope::run::ENVELOPE_LEAVE_CHECKS`]). A count of 0 or a
 /// spacing that is not above 0 means none.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LeaveChecks {
