@@ -51,15 +51,15 @@ pub struct FlightOptions {
 /// that): `count` checks `spacing_s` apart from takeoff.
 ///
 /// Why: a rider who drops off the lip slowly, or pops down, is above the
-/// snow only briefly before landing on the deck or the lip's own arc. The
-/// integrator's own checks inside the first step may fall after that
-/// landing; these do not depend on the step. A single flight uses none: its
-/// steps start at milliseconds and grow to about 0.1 s over the first few
-/// hundredths of a second, each checked at four points, so its checks there
-/// are about 0.03 s apart or closer, where its steps put them. An envelope
-/// flight, whose first step is 0.5 s, looks every 0.025 s for the first
-/// second ([`crate::envelope::run::ENVELOPE_LEAVE_CHECKS`]). A count of 0 or a
-/// spacing that is not above 0 means none.
+/// snow only briefly before landing on the deck or the lip's own arc, and
+/// the integrator's own checks inside a long first step may fall after
+/// that landing; these do not depend on the steps. A single flight uses
+/// none: its steps start at milliseconds and grow to about 0.1 s over the
+/// first few hundredths of a second, each checked at four points, so its
+/// checks there are about 0.03 s apart or closer, where its steps put them.
+/// An envelope flight's first step is long: its setting and the reasons
+/// for it are [`crate::envelope::run::ENVELOPE_LEAVE_CHECKS`]. A count of 0
+/// or a spacing that is not above 0 means none.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LeaveChecks {
     /// Time between two checks, and from takeoff to the first, s.
@@ -1126,6 +1126,9 @@ mod tests {
         let c = Conditions::default();
         let l = Launch::from_lip(3.0, 3f64.to_radians());
         let single = land(&l, &c, &snow, &FlightOptions::default()).unwrap();
+        // Drag-free flight time off a slope; the default drag pulls 0.03 m/s²
+        // at 3 m/s, a tenth of it across the slope: it moves the time by about
+        // 2e-5 s, inside the 1e-3 s allowed.
         let closed_form = 2.0 * 3.0 * 6f64.to_radians().sin() / (c.gravity_m_s2 * 3f64.to_radians().cos());
         assert!((single.t_s - closed_form).abs() < 1e-3, "{} vs {closed_form}", single.t_s);
         let mut o = crate::envelope::EnvelopeOptions::default().flight;
