@@ -9,7 +9,7 @@ use super::schedule::{start_schedule, StartSchedule};
 use super::space::{check_cases, Criteria, Parameter, Parameters, Space};
 use crate::conditions::Conditions;
 use crate::error::{Error, Result};
-use crate::motion::flight::{land_in_valid_conditions, FlightOptions, Launch, LeaveChecks};
+use crate::motion::flight::{land_in_valid_conditions, FlightOptions, LeaveChecks, Lip};
 use crate::motion::slide::{slide, SlideEnd, SlideOptions};
 use crate::surfaces::offset::{mass_centre_at_lip_m, OffsetProfile};
 use crate::surfaces::Profile;
@@ -402,6 +402,8 @@ struct Ctx<'a> {
     run_up_is_length: bool,
     starts_x_m: Vec<Result<f64>>,
     landings: Vec<OffsetProfile<&'a dyn Profile>>,
+    /// The mass centre's lip over each of `landings` (one per rider height).
+    lips: Vec<Lip>,
     applies: [bool; 6],
     maps: &'a [MapSpec],
     nf: usize,
@@ -491,7 +493,6 @@ impl Ctx<'_> {
         let t = self.takeoff(&c0, r);
         let s = self.space;
         let (nh, np, nz) = (s.rider_height_m.count, s.pop_m_s.count, s.lateral_speed_m_s.count);
-        let theta = self.jump.takeoff_angle_rad;
         for f in 0..self.nf {
             let (ip, iz, ih, il) = (f % np, (f / np) % nz, (f / (np * nz)) % nh, f / (np * nz * nh));
             ix[idx(Parameter::PopMS)] = ip;
@@ -519,7 +520,7 @@ impl Ctx<'_> {
                 takeoff_speed_m_s: t.speed_m_s,
             };
             let case = (g * self.nf + f) as u64;
-            self.case(&t, &c, &params, &self.landings[ih], theta, case, &ix, acc);
+            self.case(&t, &c, &params, (&self.landings[ih], &self.lips[ih]), case, &ix, acc);
         }
     }
 
@@ -529,8 +530,7 @@ impl Ctx<'_> {
         t: &Takeoff,
         c: &Conditions,
         p: &Parameters,
-        landing: &OffsetProfile<&dyn Profile>,
-        theta: f64,
+        landing: (&OffsetProfile<&dyn Profile>, &Lip),
         case: u64,
         ix: &Indices,
         acc: &mut Acc,
@@ -538,7 +538,7 @@ impl Ctx<'_> {
         let (checks, efh, flight_err) = match t.speed_m_s {
             Some(v) => {
                 let [reach, g, straight] = self.takeoff_checks(t, v);
-                match self.landing_checks(v, c, p, landing, theta) {
+                match self.landing_checks(v, c, p, landing) {
                     Ok((landed, flight_time_s)) => {
                         widen(&mut acc.ranges[6], flight_time_s);
                         let efh = landed[1].map(|e| e.0);
@@ -583,20 +583,10 @@ impl Ctx<'_> {
         v: f64,
         c: &Conditions,
         p: &Parameters,
-        landing: &OffsetProfile<&dyn Profile>,
-        theta: f64,
+        (landing, lip): (&OffsetProfile<&dyn Profile>, &Lip),
     ) -> Result<([Check; 3], f64)> {
-        let (x0, y0) = mass_centre_at_lip_m(p.rider_height_m, theta);
-        let launch = Launch {
-            x_m: x0,
-            y_m: y0,
-            speed_m_s: v,
-            takeoff_angle_rad: theta,
-            pop_m_s: p.pop_m_s,
-            lateral_m_s: p.lateral_speed_m_s,
-        };
-        let l = &land_in_valid_conditions(&launch, c, landing, &self.opts.flight)?;
-        let x = landing.foot_x_m(l.x_m);
+        let l = &land_in_valid_conditions(lip, (v, p.pop_m_s, p.lateral_speed_m_s), c, landing, &self.opts.flight)?;
+        let x = l.foot_x_m;
         let (lo, hi) = self.jump.landing_zone_m;
         let zone_limit = if x - lo < hi - x { lo } else { hi };
         let e = l.efh_m();
@@ -764,6 +754,13 @@ impl<'a> Ctx<'a> {
         let landings = (0..space.rider_height_m.count)
             .map(|i| OffsetProfile::behind_lip(base, space.rider_height_m.value(i), jump.takeoff_angle_rad))
             .collect::<Result<Vec<_>>>()?;
+        let theta = jump.takeoff_angle_rad;
+        let lips = (landings.iter().enumerate())
+            .map(|(i, surface)| {
+                let (x0, y0) = mass_centre_at_lip_m(space.rider_height_m.value(i), theta);
+                Lip::new(x0, y0, theta, surface)
+            })
+            .collect();
         let ctx = Self {
             jump,
             space,
@@ -774,6 +771,7 @@ impl<'a> Ctx<'a> {
             run_up_is_length,
             starts_x_m,
             landings,
+            lips,
             applies,
             maps,
             nf,

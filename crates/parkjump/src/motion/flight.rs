@@ -117,7 +117,10 @@ impl Launch {
     }
     /// Initial velocity (vx, vy, vz), m/s: v0(cos θ_T, sin θ_T) + v_p(−sin θ_T, cos θ_T), lateral.
     pub fn velocity_m_s(&self) -> [f64; 3] {
-        let (s, c) = self.takeoff_angle_rad.sin_cos();
+        self.velocity_from_sin_cos(self.takeoff_angle_rad.sin_cos())
+    }
+    /// [`Self::velocity_m_s`] from (sin θ_T, cos θ_T) already known.
+    fn velocity_from_sin_cos(&self, (s, c): (f64, f64)) -> [f64; 3] {
         [self.speed_m_s * c - self.pop_m_s * s, self.speed_m_s * s + self.pop_m_s * c, self.lateral_m_s]
     }
     /// Eq. 12: speed and direction with pop, (v_{0+p}, θ_{T+p}).
@@ -150,6 +153,10 @@ pub struct Landing {
     pub velocity_m_s: [f64; 3],
     /// Tangent angle of the snow at the landing point, rad.
     pub surface_angle_rad: f64,
+    /// x of the snow point the landing touches, m: the landing x on the
+    /// snow itself; on a mass-centre surface ([`crate::surfaces::offset::OffsetProfile`])
+    /// the foot point under the mass centre ([`Profile::eval_with_foot`]).
+    pub foot_x_m: f64,
     /// g used, m/s².
     gravity_m_s2: f64,
 }
@@ -362,29 +369,76 @@ pub fn land(launch: &Launch, conditions: &Conditions, surface: &impl Profile, op
     numeric_landing(launch, conditions, surface, opts, |_| {})
 }
 
-/// [`land`] under conditions the caller has already validated
-/// ([`Conditions::validate`]): an envelope validates each rider and air once
-/// for its thousands of flights. The launch and the start are still checked.
+/// Where every flight of a run leaves one lip over one surface: the launch
+/// point, its start checked once against the surface (as [`fly`] checks
+/// it), and the takeoff angle's sine and cosine. An envelope flies 10⁶
+/// flights from a few such lips (one per rider height); checking the same
+/// start and taking the same sine for each cost 4 % of a flight's
+/// instructions.
+#[derive(Debug, Clone)]
+pub(crate) struct Lip {
+    x_m: f64,
+    y_m: f64,
+    takeoff_angle_rad: f64,
+    sin_cos: (f64, f64),
+    /// Why a flight cannot start here (below the snow), if it cannot.
+    start: Option<Error>,
+}
+
+impl Lip {
+    /// The lip at (`x_m`, `y_m`) with the ramp at `takeoff_angle_rad`, over
+    /// `surface`.
+    pub(crate) fn new(x_m: f64, y_m: f64, takeoff_angle_rad: f64, surface: &impl Profile) -> Self {
+        let probe = Launch { x_m, y_m, ..Launch::from_lip(0.0, takeoff_angle_rad) };
+        let start = check_start(&probe, surface).err();
+        Self { x_m, y_m, takeoff_angle_rad, sin_cos: takeoff_angle_rad.sin_cos(), start }
+    }
+    /// The launch from this lip at `speed_m_s` with pop and sideways speed.
+    pub(crate) fn launch(&self, speed_m_s: f64, pop_m_s: f64, lateral_m_s: f64) -> Launch {
+        Launch {
+            x_m: self.x_m,
+            y_m: self.y_m,
+            speed_m_s,
+            takeoff_angle_rad: self.takeoff_angle_rad,
+            pop_m_s,
+            lateral_m_s,
+        }
+    }
+}
+
+/// [`land`] from `lip` (the launch `lip.launch(speed_m_s, pop_m_s,
+/// lateral_m_s)`) over the surface `lip` was made for, under conditions the
+/// caller has already validated ([`Conditions::validate`]): an envelope
+/// validates each rider and air once for its thousands of flights, and
+/// checks each lip's start once. The launch itself is still checked.
 ///
 /// # Errors
 /// As [`fly`], except for invalid conditions.
 pub(crate) fn land_in_valid_conditions(
-    launch: &Launch,
+    lip: &Lip,
+    (speed_m_s, pop_m_s, lateral_m_s): (f64, f64, f64),
     conditions: &Conditions,
     surface: &impl Profile,
     opts: &FlightOptions,
 ) -> Result<Landing> {
+    let launch = lip.launch(speed_m_s, pop_m_s, lateral_m_s);
     if conditions.is_drag_free() {
-        return land(launch, conditions, surface, opts);
+        return land(&launch, conditions, surface, opts);
     }
     debug_assert!(conditions.validate().is_ok());
-    numeric_landing(launch, conditions, surface, opts, |_| {})
+    launch.validate()?;
+    if let Some(e) = &lip.start {
+        return Err(e.clone());
+    }
+    let v = launch.velocity_from_sin_cos(lip.sin_cos);
+    landing_from(&launch, v, conditions, surface, opts, |_| {})
 }
 
 /// Eq. 9 integrated from the launch to the first downward crossing of the
 /// surface, every accepted step handed to `on_step`: the one numerical
 /// flight of [`fly_numeric`], [`land`] and [`land_in_valid_conditions`], each
-/// of which has checked the conditions.
+/// of which has checked the conditions (this checks the launch and its
+/// start; [`landing_from`] integrates).
 fn numeric_landing(
     launch: &Launch,
     c: &Conditions,
@@ -394,8 +448,19 @@ fn numeric_landing(
 ) -> Result<Landing> {
     launch.validate()?;
     check_start(launch, surface)?;
+    landing_from(launch, launch.velocity_m_s(), c, surface, opts, on_step)
+}
+
+/// [`numeric_landing`] of a checked launch whose velocity is `v` m/s.
+fn landing_from(
+    launch: &Launch,
+    v: [f64; 3],
+    c: &Conditions,
+    surface: &impl Profile,
+    opts: &FlightOptions,
+    on_step: impl FnMut(&DenseStep<6>),
+) -> Result<Landing> {
     let air = AirForces::of(c);
-    let v = launch.velocity_m_s();
     let y0 = [launch.x_m, launch.y_m, 0.0, v[0], v[1], v[2]];
     let x_end = surface.x_end_m();
     let rhs = |_t: f64, s: &[f64; 6]| {
@@ -416,15 +481,19 @@ fn numeric_landing(
     let (corners, bends) = (surface.convex_corners(), surface.bends());
     let mut hooks = LandingHooks { surface, corners: &corners, bends: &bends, next_bend: 0, leave: opts.leave_checks };
     match integrate_refined(rhs, 0.0, y0, opts.max_flight_time_s, &opts.ode, events, &mut hooks, on_step)? {
-        Stop::Event { index: 0, t, y } => Ok(Landing {
-            t_s: t,
-            x_m: y[0],
-            y_m: y[1],
-            z_m: y[2],
-            velocity_m_s: [y[3], y[4], y[5]],
-            surface_angle_rad: surface.angle_rad(y[0]),
-            gravity_m_s2: c.gravity_m_s2,
-        }),
+        Stop::Event { index: 0, t, y } => {
+            let (p, foot_x_m) = surface.eval_with_foot(y[0]);
+            Ok(Landing {
+                t_s: t,
+                x_m: y[0],
+                y_m: y[1],
+                z_m: y[2],
+                velocity_m_s: [y[3], y[4], y[5]],
+                surface_angle_rad: p.angle_rad(),
+                foot_x_m,
+                gravity_m_s2: c.gravity_m_s2,
+            })
+        }
         Stop::Event { y, .. } => {
             Err(Error::FlewPastEnd { end_x_m: x_end, height_above_m: y[1] - surface.height_m(x_end) })
         }
@@ -794,13 +863,15 @@ pub fn fly_drag_free(launch: &Launch, g: f64, surface: &impl Profile, opts: &Fli
         };
     };
     let t = (x - x0) / v[0];
+    let (p, foot_x_m) = surface.eval_with_foot(x);
     let landing = Landing {
         t_s: t,
         x_m: x,
         y_m: height(x),
         z_m: v[2] * t,
         velocity_m_s: [v[0], v[1] - g * t, v[2]],
-        surface_angle_rad: surface.angle_rad(x),
+        surface_angle_rad: p.angle_rad(),
+        foot_x_m,
         gravity_m_s2: g,
     };
     Ok(Flight { launch: *launch, landing, path: Path::Parabola { p0: [x0, y0, 0.0], v0: v, g } })
@@ -925,11 +996,60 @@ mod tests {
             Conditions { lift_drag_ratio: 0.1, wind_x_m_s: -3.0, ..Default::default() },
             Conditions::drag_free(),
         ] {
-            for (v0, pop) in [(6.0, 0.0), (12.0, -1.5), (18.0, 1.2)] {
-                let l = Launch::from_lip(v0, 20f64.to_radians()).with_pop(pop);
-                assert_eq!(land_in_valid_conditions(&l, &c, &s, &opts).unwrap(), land(&l, &c, &s, &opts).unwrap());
+            let lip = Lip::new(0.0, 0.0, 20f64.to_radians(), &s);
+            for (v0, pop, side) in [(6.0, 0.0, 0.0), (12.0, -1.5, 0.7), (18.0, 1.2, -2.0)] {
+                let l = Launch { lateral_m_s: side, ..Launch::from_lip(v0, 20f64.to_radians()).with_pop(pop) };
+                let from_lip = land_in_valid_conditions(&lip, (v0, pop, side), &c, &s, &opts).unwrap();
+                assert_eq!(from_lip, land(&l, &c, &s, &opts).unwrap());
             }
         }
+    }
+
+    #[test]
+    fn a_lip_gives_the_errors_of_land_in_the_same_order() {
+        // A lip 0.5 m under the deck, and one at the lip: every flight from the
+        // first fails as `land` does (below the snow), a launch out of range
+        // fails on its own limit first from either, as `land` checks it first.
+        let s = tabletop();
+        let (c, opts, th) = (Conditions::default(), FlightOptions::default(), 20f64.to_radians());
+        let (under, on) = (Lip::new(2.0, -2.0, th, &s), Lip::new(0.0, 0.0, th, &s));
+        for (lip, (x, y)) in [(&under, (2.0, -2.0)), (&on, (0.0, 0.0))] {
+            for (v0, pop) in [(12.0, 0.0), (12.0, 9.0), (f64::NAN, 0.0)] {
+                let l = Launch { x_m: x, y_m: y, ..Launch::from_lip(v0, th).with_pop(pop) };
+                let expected = land(&l, &c, &s, &opts).map_err(|e| e.to_string());
+                let from_lip = land_in_valid_conditions(lip, (v0, pop, 0.0), &c, &s, &opts).map_err(|e| e.to_string());
+                assert_eq!(from_lip, expected, "lip ({x}, {y}), {v0} m/s, pop {pop}");
+            }
+        }
+        let e = land_in_valid_conditions(&under, (12.0, 0.0, 0.0), &c, &s, &opts).unwrap_err();
+        assert!(matches!(e, Error::StartsBelowSurface { depth_m, .. } if (depth_m - 0.5).abs() < 1e-12), "{e}");
+    }
+
+    #[test]
+    fn a_landing_on_the_mass_centre_surface_reads_its_foot_point() {
+        // The landing's foot is the offset surface's foot under the landing
+        // point, to the bit, and its angle that surface's there; on the snow
+        // itself the foot is the landing x. (8 m/s lands on the deck, the
+        // others on the landing.)
+        let th = 20f64.to_radians();
+        let snow = tabletop();
+        let surface = crate::surfaces::OffsetProfile::behind_lip(&snow, 0.9, th).unwrap();
+        let (x0, y0) = crate::surfaces::mass_centre_at_lip_m(0.9, th);
+        let o = crate::envelope::EnvelopeOptions::default().flight;
+        let mut on_slope = 0;
+        for (v0, c) in [(8.0, Conditions::default()), (14.0, Conditions::drag_free()), (18.0, Conditions::default())] {
+            let l = land(&Launch { x_m: x0, y_m: y0, ..Launch::from_lip(v0, th) }, &c, &surface, &o).unwrap();
+            assert_eq!(l.foot_x_m, surface.foot_x_m(l.x_m), "{v0} m/s");
+            assert_eq!(l.surface_angle_rad, surface.angle_rad(l.x_m), "{v0} m/s");
+            // On the 30° landing the feet are h sin 30° = 0.45 m behind the mass centre.
+            if l.surface_angle_rad < -0.1 {
+                assert!((l.x_m - l.foot_x_m - 0.45).abs() < 1e-9, "{v0} m/s: {l:?}");
+                on_slope += 1;
+            }
+            let bare = land(&Launch::from_lip(v0, th), &c, &snow, &o).unwrap();
+            assert_eq!(bare.foot_x_m, bare.x_m);
+        }
+        assert_eq!(on_slope, 2);
     }
 
     /// `surface` seen through a wrapper: its heights always; its cheap

@@ -175,6 +175,13 @@ pub trait Profile: Send + Sync + std::fmt::Debug {
     fn heights_ascending_m(&self, xs_m: &[f64], out: &mut Vec<f64>) {
         out.extend(xs_m.iter().map(|&x| self.height_m(x)));
     }
+    /// [`Profile::eval`] at `x_m` and the x of the snow point the surface
+    /// stands for there: `x_m` itself for the snow (the default); for the
+    /// mass-centre surface ([`OffsetProfile`]) the foot point under it, from
+    /// the same evaluation. A landing reads both where it touches down.
+    fn eval_with_foot(&self, x_m: f64) -> (SurfacePoint, f64) {
+        (self.eval(x_m), x_m)
+    }
     /// Slope dy/dx.
     fn slope(&self, x_m: f64) -> f64 {
         self.eval(x_m).slope
@@ -282,6 +289,9 @@ macro_rules! forward_profile {
             }
             fn clearance_m(&self, x_m: f64, y_m: f64) -> f64 {
                 (**self).clearance_m(x_m, y_m)
+            }
+            fn eval_with_foot(&self, x_m: f64) -> (SurfacePoint, f64) {
+                (**self).eval_with_foot(x_m)
             }
             fn eval_continued(&self, piece_x_m: f64, x_m: f64) -> SurfacePoint {
                 (**self).eval_continued(piece_x_m, x_m)

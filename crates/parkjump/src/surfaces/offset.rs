@@ -542,6 +542,12 @@ impl<P: Profile> Profile for OffsetProfile<P> {
         }
         self.best(x_m).0.y_m
     }
+    fn eval_with_foot(&self, x_m: f64) -> (SurfacePoint, f64) {
+        if self.height_m == 0.0 {
+            return (self.base.eval(x_m), x_m);
+        }
+        self.best(x_m)
+    }
     /// Above the highest point of the 0.1 m cell holding `x_m` (from the
     /// pieces' closed forms), the height above that point; otherwise (near
     /// or below the snow, a cell a curved piece meets, outside the cells, no
