@@ -1014,7 +1014,7 @@ mod tests {
         let (c, opts, th) = (Conditions::default(), FlightOptions::default(), 20f64.to_radians());
         let (under, on) = (Lip::new(2.0, -2.0, th, &s), Lip::new(0.0, 0.0, th, &s));
         for (lip, (x, y)) in [(&under, (2.0, -2.0)), (&on, (0.0, 0.0))] {
-            for (v0, pop) in [(12.0, 0.0), (12.0, 9.0), (f64::NAN, 0.0)] {
+            for (v0, pop) in [(12.0, 0.0), (12.0, 25.0), (150.0, 0.0), (f64::NAN, 0.0)] {
                 let l = Launch { x_m: x, y_m: y, ..Launch::from_lip(v0, th).with_pop(pop) };
                 let expected = land(&l, &c, &s, &opts).map_err(|e| e.to_string());
                 let from_lip = land_in_valid_conditions(lip, (v0, pop, 0.0), &c, &s, &opts).map_err(|e| e.to_string());

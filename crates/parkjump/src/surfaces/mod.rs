@@ -178,7 +178,9 @@ pub trait Profile: Send + Sync + std::fmt::Debug {
     /// [`Profile::eval`] at `x_m` and the x of the snow point the surface
     /// stands for there: `x_m` itself for the snow (the default); for the
     /// mass-centre surface ([`OffsetProfile`]) the foot point under it, from
-    /// the same evaluation. A landing reads both where it touches down.
+    /// the same evaluation. A landing reads both where it touches down. A
+    /// profile that wraps a mass-centre surface must forward it (the
+    /// default would put the foot under the mass centre).
     fn eval_with_foot(&self, x_m: f64) -> (SurfacePoint, f64) {
         (self.eval(x_m), x_m)
     }
