@@ -615,7 +615,7 @@ fn corner_checks(
 /// (see [`Bends`]); the time the path may spend inside one, [s_a, s_b], is
 /// bounded from x′'s bounds and the two ends' x. Inside a range that is one
 /// corner's arc, the path is above the snow if it stays above the corner's
-/// centre and outside its circle ([`BendRange::arc`]): true if its chord
+/// centre and outside its circle ([`crate::surfaces::BendRange::arc`]): true if its chord
 /// over that time does, by more than the most the path can bow from the
 /// chord ([`clear_of_arc`]), and then the whole
 /// time is quiet too: at the two moments the path crosses the arc's ends it

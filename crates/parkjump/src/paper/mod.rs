@@ -3,7 +3,7 @@
 //! model computes it, the tolerance it is held to and the verdict expected
 //! of it (agrees, or disagrees and why).
 //!
-//! * [`claims`] lists them, in paper order, as typed [`Claim`] records;
+//! * [`claims()`] lists them, in paper order, as typed [`Claim`] records;
 //! * [`Evaluator::evaluate`] computes a claim's model value through the
 //!   library (nothing here is physics of its own) and [`Claim::judge`]
 //!   decides whether it agrees;
