@@ -298,10 +298,12 @@ pub fn fly(launch: &Launch, conditions: &Conditions, surface: &impl Profile, opt
     }
 }
 
-fn check_start(launch: &Launch, surface: &impl Profile) -> Result<()> {
-    let depth = surface.height_m(launch.x_m) - launch.y_m;
+/// The launch point (`x_m`, `y_m`) is on or above `surface` (to
+/// [`START_DEPTH_TOL_M`]).
+fn check_start((x_m, y_m): (f64, f64), surface: &impl Profile) -> Result<()> {
+    let depth = surface.height_m(x_m) - y_m;
     if depth > START_DEPTH_TOL_M {
-        return Err(Error::StartsBelowSurface { x_m: launch.x_m, depth_m: depth });
+        return Err(Error::StartsBelowSurface { x_m, depth_m: depth });
     }
     Ok(())
 }
@@ -389,8 +391,7 @@ impl Lip {
     /// The lip at (`x_m`, `y_m`) with the ramp at `takeoff_angle_rad`, over
     /// `surface`.
     pub(crate) fn new(x_m: f64, y_m: f64, takeoff_angle_rad: f64, surface: &impl Profile) -> Self {
-        let probe = Launch { x_m, y_m, ..Launch::from_lip(0.0, takeoff_angle_rad) };
-        let start = check_start(&probe, surface).err();
+        let start = check_start((x_m, y_m), surface).err();
         Self { x_m, y_m, takeoff_angle_rad, sin_cos: takeoff_angle_rad.sin_cos(), start }
     }
     /// The launch from this lip at `speed_m_s` with pop and sideways speed.
@@ -447,7 +448,7 @@ fn numeric_landing(
     on_step: impl FnMut(&DenseStep<6>),
 ) -> Result<Landing> {
     launch.validate()?;
-    check_start(launch, surface)?;
+    check_start((launch.x_m, launch.y_m), surface)?;
     landing_from(launch, launch.velocity_m_s(), c, surface, opts, on_step)
 }
 
@@ -824,7 +825,7 @@ fn refine_landing<P: Profile + ?Sized>(surface: &P, c: &Crossing<'_, 6>) -> Resu
 /// As [`fly`]; also a launch that does not move downhill (vx ≤ 0).
 pub fn fly_drag_free(launch: &Launch, g: f64, surface: &impl Profile, opts: &FlightOptions) -> Result<Flight> {
     launch.validate()?;
-    check_start(launch, surface)?;
+    check_start((launch.x_m, launch.y_m), surface)?;
     let v = launch.velocity_m_s();
     if v[0] <= 0.0 {
         return Err(Error::NoSolution {

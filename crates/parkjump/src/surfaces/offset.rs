@@ -511,10 +511,7 @@ impl<P: Profile> OffsetProfile<P> {
     /// x of the snow point under the mass centre at offset x `x_m` (the foot
     /// point; a corner's x when the rider is on a corner arc), m.
     pub fn foot_x_m(&self, x_m: f64) -> f64 {
-        if self.height_m == 0.0 {
-            return x_m;
-        }
-        self.best(x_m).1
+        self.eval_with_foot(x_m).1
     }
 }
 
@@ -531,10 +528,7 @@ impl<P: Profile> Profile for OffsetProfile<P> {
         self.extent_m.1
     }
     fn eval(&self, x_m: f64) -> SurfacePoint {
-        if self.height_m == 0.0 {
-            return self.base.eval(x_m);
-        }
-        self.best(x_m).0
+        self.eval_with_foot(x_m).0
     }
     fn height_m(&self, x_m: f64) -> f64 {
         if self.height_m == 0.0 {
