@@ -481,17 +481,19 @@ fn next_step(h: f64, err: f64, max_step: f64) -> f64 {
 }
 
 /// x^(−1/5) for a positive finite x (the step controller's
-/// err^[`ERROR_EXPONENT`]), to about an ulp.
+/// err^[`ERROR_EXPONENT`]), to [`INVERSE_FIFTH_ROOT_REL_TOL`], never above
+/// it by more than rounding.
 ///
 /// Why by hand: `powf` is a general power (a logarithm and an exponential
 /// with their special cases) and cost 4 % of an envelope flight's
 /// instructions here, where the step controller asks for this one power at
 /// nearly every step. Instead: a first guess from the bits (the bits of a
 /// positive float are close to 2⁵² (log₂ x + 1023), so those of x^(−1/5) are
-/// close to (6 · 1023 · 2⁵² − bits(x))/5: within 7 %), then Newton's method
-/// on y⁻⁵ = x, y ← y (6 − x y⁵)/5, whose relative error goes e → −3e²:
-/// 7e-2, 1.5e-2, 6.5e-4, 1.3e-6, 5e-12, then rounding, in
-/// [`INVERSE_FIFTH_ROOT_STEPS`] steps. Tested from 1e-300 to 1e300.
+/// close to (6 · 1023 · 2⁵² − bits(x))/5: within 7.3 %), then Newton's method
+/// on y⁻⁵ = x, y ← y (6 − x y⁵)/5, whose relative error goes e → −3e²
+/// and higher powers (so from the first step on it is below the root):
+/// 7.3e-2, 1.7e-2, 8e-4, 2.6e-6 in [`INVERSE_FIFTH_ROOT_STEPS`] steps.
+/// Tested from 1e-300 to 1e300.
 fn inverse_fifth_root(x: f64) -> f64 {
     // (6K − b)/5 as K + (K − b)/5, in signed integers (K = 1023 · 2⁵², b < 2⁶³).
     const K: i64 = 1023 << 52;
@@ -503,8 +505,20 @@ fn inverse_fifth_root(x: f64) -> f64 {
     y
 }
 
-/// Newton steps of [`inverse_fifth_root`] (see there).
-const INVERSE_FIFTH_ROOT_STEPS: usize = 6;
+/// Newton steps of [`inverse_fifth_root`] (see there): three, to 2.6e-6.
+///
+/// Why not to the last bit (six steps): the power sets the next step's
+/// length, which the error control needs only to well inside its own 10 %
+/// safety factor ([`SAFETY`]); a step shorter by a few parts in 10⁶ moves an
+/// envelope's landings by about 1e-11 m (the bench space's extreme EFHs by
+/// 7e-11 m and 3e-11 m, its pass counts not at all). Each step is a chain of
+/// five dependent multiplications, so the three dropped were about 4 % of
+/// an envelope flight's time, though 0.7 % of its instructions.
+const INVERSE_FIFTH_ROOT_STEPS: usize = 3;
+
+/// How close [`inverse_fifth_root`] is to x^(−1/5), relative: its three
+/// Newton steps' 2.6e-6 at worst (over 2 × 10⁵ random x), with room.
+const INVERSE_FIFTH_ROOT_REL_TOL: f64 = 3e-6;
 
 /// [`integrate`]'s checks of its span and start: finite, and the end after the start.
 fn check_span<const N: usize>(t0: f64, y0: &[f64; N], t_end: f64) -> Result<()> {
@@ -787,15 +801,16 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_step_controllers_power_is_the_inverse_fifth_root_to_rounding() {
-        // y = x^(−1/5) ⇔ y⁵ x = 1: the product, rounded five times, is 1 to
-        // a few ulp (so y is to about one); and y is powf's to 1e-13.
+    fn the_step_controllers_power_is_the_inverse_fifth_root_from_below() {
+        // y is powf's x^(−1/5) to the stated tolerance, and never above it
+        // (beyond rounding): the controller's step is never the longer one.
         for i in 0..=6000 {
             let x = 10f64.powf(-300.0 + 0.1 * i as f64) * (1.0 + 0.37 * ((i * 7) % 10) as f64 / 10.0);
             let y = inverse_fifth_root(x);
-            assert!((y * y * y * y * y * x - 1.0).abs() < 4e-15, "{x}: {y}");
             let p = x.powf(ERROR_EXPONENT);
-            assert!(((y - p) / p).abs() < 1e-13, "{x}: {y} vs powf {p}");
+            let rel = (y - p) / p;
+            assert!(rel.abs() < INVERSE_FIFTH_ROOT_REL_TOL, "{x}: {y} vs powf {p}");
+            assert!(rel < 1e-14, "{x}: {y} above powf {p}");
         }
     }
 
@@ -1041,12 +1056,13 @@ mod tests {
         assert_eq!(next_step(0.5, 1e-12, 1.0), 1.0);
         assert_eq!(next_step(0.01, 0.0, 1.0), 0.1);
         // Elsewhere the power decides: across errors and steps the two agree to
-        // an ulp (at the threshold itself the power's rounding may pick the bound).
+        // the power's tolerance (at the threshold itself the power's error may
+        // pick the bound).
         for h in [1e-3, 0.05, 0.1, 0.3, 0.7, 1.0] {
             for k in 0..200 {
                 let err = 10f64.powf(-12.0 + 12.0 * k as f64 / 199.0);
                 let (a, b) = (next_step(h, err, 1.0), by_power(h, err, 1.0));
-                assert!((a - b).abs() <= 2.0 * f64::EPSILON * b, "h {h} err {err}: {a} vs {b}");
+                assert!((a - b).abs() <= INVERSE_FIFTH_ROOT_REL_TOL * b, "h {h} err {err}: {a} vs {b}");
             }
         }
     }
