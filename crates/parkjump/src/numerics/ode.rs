@@ -481,8 +481,8 @@ fn next_step(h: f64, err: f64, max_step: f64) -> f64 {
 }
 
 /// x^(−1/5) for a positive finite x (the step controller's
-/// err^[`ERROR_EXPONENT`]), to [`INVERSE_FIFTH_ROOT_REL_TOL`], never above
-/// it by more than rounding.
+/// err^[`ERROR_EXPONENT`]), to 2.6e-6 relative, never above it by more
+/// than rounding.
 ///
 /// Why by hand: `powf` is a general power (a logarithm and an exponential
 /// with their special cases) and cost 4 % of an envelope flight's
@@ -515,10 +515,6 @@ fn inverse_fifth_root(x: f64) -> f64 {
 /// five dependent multiplications, so the three dropped were about 4 % of
 /// an envelope flight's time, though 0.7 % of its instructions.
 const INVERSE_FIFTH_ROOT_STEPS: usize = 3;
-
-/// How close [`inverse_fifth_root`] is to x^(−1/5), relative: its three
-/// Newton steps' 2.6e-6 at worst (over 2 × 10⁵ random x), with room.
-const INVERSE_FIFTH_ROOT_REL_TOL: f64 = 3e-6;
 
 /// [`integrate`]'s checks of its span and start: finite, and the end after the start.
 fn check_span<const N: usize>(t0: f64, y0: &[f64; N], t_end: f64) -> Result<()> {
@@ -799,6 +795,10 @@ fn dense<const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// How close [`inverse_fifth_root`] is to x^(−1/5), relative: its three
+    /// Newton steps' 2.6e-6 at worst (over 2 × 10⁵ random x), with room.
+    const INVERSE_FIFTH_ROOT_REL_TOL: f64 = 3e-6;
 
     #[test]
     fn the_step_controllers_power_is_the_inverse_fifth_root_from_below() {
