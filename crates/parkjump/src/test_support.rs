@@ -19,3 +19,20 @@ impl Rng {
         (r >> 11) as f64 / (1u64 << 52) as f64 - 1.0
     }
 }
+
+/// A gap jump's landing in the lip frame: a 30° line from 8 m past the lip,
+/// 1 m below it (nothing surveyed between).
+pub(crate) fn gap_landing() -> crate::surfaces::Piecewise {
+    crate::surfaces::PiecewiseBuilder::new(8.0, -1.0, -30f64.to_radians()).line(30.0).build().unwrap()
+}
+
+/// A step-up's landing in the lip frame: from 6 m past the lip and 1.5 m
+/// above it, a 3 m level deck, then 25° down.
+pub(crate) fn step_up_landing() -> crate::surfaces::Piecewise {
+    crate::surfaces::PiecewiseBuilder::new(6.0, 1.5, 0.0)
+        .line(3.0)
+        .kink_to_angle(-25f64.to_radians())
+        .line(20.0)
+        .build()
+        .unwrap()
+}

@@ -1223,6 +1223,94 @@ mod tests {
     }
 
     #[test]
+    fn a_rider_short_of_a_gap_strikes_the_arc_round_its_edge_or_the_face_below() {
+        // A gap landing (a 30° line from 8 m past the lip, 1 m below it) behind
+        // a 20° lip, h = 0.9, drag-free (the path a parabola in closed form).
+        // At 9 m/s the path comes within h of the edge: the landing is on the
+        // arc round it, h from the edge, the foot at the edge, the EFH (Eq. 7)
+        // that of the velocity along the normal from the edge to the mass
+        // centre, and nothing of the path before it lies inside the surface.
+        // At 6 m/s it passes under the edge and strikes the face (offset by h,
+        // x = 8 − h, leaning back at FACE_SLOPE): the foot is the mass centre's
+        // x, short of the landing, and the EFH that of the velocity along the
+        // face's normal.
+        use crate::surfaces::offset::FACE_SLOPE;
+        let (h, theta, g) = (0.9, 20f64.to_radians(), 9.81);
+        let surface = crate::surfaces::OffsetProfile::behind_lip(crate::test_support::gap_landing(), h, theta).unwrap();
+        let (x0, y0) = crate::surfaces::mass_centre_at_lip_m(h, theta);
+        let launch = |v: f64| Launch { x_m: x0, y_m: y0, ..Launch::from_lip(v, theta) };
+        let free = |v: f64| land(&launch(v), &Conditions::drag_free(), &surface, &FlightOptions::default()).unwrap();
+        let efh_along = |l: &Landing, (nx, ny): (f64, f64)| {
+            let v_n = (l.velocity_m_s[0] * nx + l.velocity_m_s[1] * ny) / nx.hypot(ny);
+            v_n * v_n / (2.0 * g)
+        };
+        let edge = free(9.0);
+        let (nx, ny) = (edge.x_m - 8.0, edge.y_m + 1.0);
+        assert!((nx.hypot(ny) - h).abs() < 1e-9 && edge.foot_x_m == 8.0, "{edge:?}");
+        assert!((edge.efh_m() - efh_along(&edge, (nx, ny))).abs() < 1e-9, "{edge:?}");
+        let [vx, vy, _] = launch(9.0).velocity_m_s();
+        for i in 1..1000 {
+            let t = edge.t_s * i as f64 / 1000.0;
+            let (x, y) = (x0 + vx * t, y0 + vy * t - 0.5 * g * t * t);
+            assert!(y > surface.height_m(x) && (x - 8.0).hypot(y + 1.0) > h, "t = {t}: ({x}, {y})");
+        }
+        let face = free(6.0);
+        let [vx, vy, _] = launch(6.0).velocity_m_s();
+        let t = (face.x_m - x0) / vx;
+        assert!((face.y_m - (y0 + vy * t - 0.5 * g * t * t)).abs() < 1e-9 && face.y_m < -1.0, "{face:?}");
+        assert!((face.x_m - (8.0 - h - (-1.0 - face.y_m) / FACE_SLOPE)).abs() < 1e-9, "{face:?}");
+        assert!(face.foot_x_m == face.x_m && face.surface_angle_rad == FACE_SLOPE.atan(), "{face:?}");
+        assert!((face.efh_m() - efh_along(&face, (-FACE_SLOPE, 1.0))).abs() < 1e-9, "{face:?}");
+    }
+
+    #[test]
+    fn over_a_gap_or_a_step_up_every_landing_is_the_first_contact() {
+        // Launches from short of the landing's edge to well onto it, with drag,
+        // lift and wind, over a gap and a step-up: each landing is the one
+        // found with the even checks everywhere (no bends), to the event
+        // tolerance, and no sample of the path before it lies inside the
+        // surface; some strike the face, some the edge's arc, some land.
+        let theta = 20f64.to_radians();
+        let envelope = crate::envelope::EnvelopeOptions::default().flight;
+        let (mut at_face, mut at_edge, mut on) = (0, 0, 0);
+        for (snow, edge_x) in [(crate::test_support::gap_landing(), 8.0), (crate::test_support::step_up_landing(), 6.0)]
+        {
+            let surface = crate::surfaces::OffsetProfile::behind_lip(snow, 0.9, theta).unwrap();
+            let (x0, y0) = crate::surfaces::mass_centre_at_lip_m(0.9, theta);
+            for (lift, wind) in [(0.0, 0.0), (0.3, 0.0), (0.0, -6.0)] {
+                let c = Conditions { lift_drag_ratio: lift, wind_x_m_s: wind, ..Conditions::default() };
+                for k in 0..30 {
+                    let v = 6.0 + 0.3 * k as f64;
+                    let pop = -1.0 + 2.0 * ((k * 7) % 30) as f64 / 29.0;
+                    let l = Launch { x_m: x0, y_m: y0, ..Launch::from_lip(v, theta).with_pop(pop) };
+                    let a = fly(&l, &c, &surface, &envelope);
+                    let b = fly(&l, &c, &Plain { surface: &surface, aids: true }, &envelope);
+                    let (a, b) = match (a, b) {
+                        (Ok(a), Ok(b)) => (a, b),
+                        (Err(Error::FlewPastEnd { .. }), Err(Error::FlewPastEnd { .. })) => continue,
+                        other => panic!("v {v} pop {pop}: {other:?}"),
+                    };
+                    let tol = 2.0 * envelope.ode.event_tol;
+                    assert!(
+                        (a.landing.t_s - b.landing.t_s).abs() <= tol,
+                        "v {v} pop {pop}: {:?} vs {:?}",
+                        a.landing,
+                        b.landing
+                    );
+                    let miss = missed_contact(&a, &surface, 1e-7);
+                    assert!(miss.is_none(), "v {v} pop {pop}: contact at {miss:?}, landing at x {:.3}", a.landing.x_m);
+                    match a.landing.foot_x_m {
+                        f if f < edge_x => at_face += 1,
+                        f if f == edge_x => at_edge += 1,
+                        _ => on += 1,
+                    }
+                }
+            }
+        }
+        assert!(at_face >= 40 && at_edge >= 20 && on >= 20, "{at_face} at the face, {at_edge} at the edge, {on} on");
+    }
+
+    #[test]
     fn a_rider_on_the_snow_at_takeoff_is_not_yet_above_it() {
         // A launch on the ramp's offset whose rounding puts it a hair above or
         // below the snow behaves the same: a drop off the lip rolls the mass

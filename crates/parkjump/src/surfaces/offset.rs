@@ -16,6 +16,13 @@
 //!   radius `h` round the corner: a rider landing there touches the corner
 //!   and the contact normal points from the corner to the mass centre. At a
 //!   concave corner the two parallel curves cross and the higher one holds.
+//! * A landing that starts past the lip (a gap jump, a step-up) has nothing
+//!   surveyed under the gap: as the landing analysis does, the gap is a pit
+//!   with a face down from the landing's first point (leaning back 1 in
+//!   10⁴), which is then a convex edge. A rider who comes up short strikes
+//!   the arc of radius `h` round the edge (the foot is the edge), or, passing
+//!   below the edge, the face offset by `h` (the foot is the mass centre's x:
+//!   short of the landing).
 //! * Not modelled: the mass centre's smaller radius in a transition (R − h
 //!   instead of R: the slide treats the rider as a point on the snow, a
 //!   relative change of h/R in the transition's radial acceleration), and
@@ -44,6 +51,15 @@ const AT_LIP_TOL_M: f64 = 1e-9;
 /// Least height of the arc round a corner above its centre, m, so that its
 /// slope −d/r stays finite at the arc's ends.
 const MIN_ARC_HEIGHT_M: f64 = 1e-12;
+/// Slope (rise over run) of the face under a gap's landing edge: it leans
+/// back 1 in 10⁴ (0.1 mm per metre of depth) instead of standing vertical so
+/// that the surface is continuous there. A path that strikes the face then
+/// meets it at a height the landing search resolves (1 mm below the edge is
+/// 0.1 µm before the edge's arc, against a landing found to ~1e-11 m), where
+/// at a jump rounding would pick the face or the edge's arc; and the face
+/// reaches 1 km down over the first 0.1 m of the gap, deeper than a rider
+/// falls before meeting it.
+pub(crate) const FACE_SLOPE: f64 = 1e4;
 
 /// One piece of the offset surface, in offset-frame x (`xa..xb`).
 #[derive(Debug, Clone, Copy)]
@@ -56,6 +72,11 @@ enum Piece {
     Parallel { a: f64, b: f64, xa: f64, xb: f64, line: Option<Straight> },
     /// Arc of radius h round a convex corner at snow point (cx, cy).
     Corner { cx: f64, cy: f64, xa: f64, xb: f64 },
+    /// The face under a gap's landing edge, offset by h, from the end of the
+    /// lip's arc (`xa`) up to where the edge's arc starts (`xb`, at the
+    /// edge's height `yb`): [`face`]. No snow is under the mass centre; the
+    /// foot is its x.
+    Face { xa: f64, xb: f64, yb: f64 },
     /// The takeoff ramp through the lip (0, 0) at slope `slope`, offset by h,
     /// for x up to `xb` (where the mass centre leaves): y = h / cos α + x tan α
     /// (`lift_m` = h / cos α), foot x + h sin α (`foot_shift_m`).
@@ -66,7 +87,7 @@ impl Piece {
     /// The offset-x range the piece covers (ends inclusive), m.
     fn x_range(&self) -> (f64, f64) {
         match *self {
-            Piece::Parallel { xa, xb, .. } | Piece::Corner { xa, xb, .. } => (xa, xb),
+            Piece::Parallel { xa, xb, .. } | Piece::Corner { xa, xb, .. } | Piece::Face { xa, xb, .. } => (xa, xb),
             Piece::Ramp { xb, .. } => (f64::NEG_INFINITY, xb),
         }
     }
@@ -118,6 +139,11 @@ pub struct OffsetProfile<P> {
     /// Where the surface may bend down ([`Profile::bends`]), once the pieces
     /// are known.
     bends: Bends,
+    /// Behind a lip, for a landing that starts past it: the landing's first
+    /// point (x, y), m, the top of the gap's face. Read only without a rider
+    /// height (the surface is then the snow, and the face stands in for it
+    /// before that x); with one, the face is a piece.
+    gap_m: Option<(f64, f64)>,
 }
 
 /// Margin round each range of [`Bends::down`], m: the ranges' ends are
@@ -234,6 +260,7 @@ impl<P: Profile> OffsetProfile<P> {
             extent_m: (x0, x1),
             corners: Vec::new(),
             bends: Bends::unknown(),
+            gap_m: None,
         })
     }
 
@@ -243,7 +270,10 @@ impl<P: Profile> OffsetProfile<P> {
     /// the arc round the lip (to the landing's first point, or down a
     /// vertical face when the landing starts below the lip, as a tabletop's
     /// deck does), instead of extending the landing's first piece back past
-    /// the lip.
+    /// the lip. A landing that starts past the lip (a gap, a step-up) starts
+    /// at an edge over a pit (see the module docs): the arc round the edge,
+    /// from over the face below it (x − h) to the landing's first parallel
+    /// piece, and the face, offset by h, back to the lip's arc.
     ///
     /// # Errors
     /// As [`Self::new`].
@@ -261,18 +291,23 @@ impl<P: Profile> OffsetProfile<P> {
         let (leave_x, _) = mass_centre_at_lip_m(h, takeoff_angle_rad);
         o.pieces.push(ramp(h, takeoff_angle_rad.tan(), leave_x));
         o.pieces.push(Piece::Corner { cx: 0.0, cy: 0.0, xa: leave_x, xb: arc_end });
-        o.finish();
-        let first = o.pieces.first().map_or(arc_end, |p| p.x_range().0);
-        if h > 0.0 && !starts_at_lip && first > arc_end {
-            // Between the lip arc's end and the landing's first point the surface
-            // is the landing's tangent continued back (a gap): not convex, so all
-            // of it may bend down. (A landing that starts under the arc, as a
-            // tabletop's deck does, drops from the arc's end down a vertical
-            // face: inside the arc's own range, whose margin holds the drop.)
-            let mut down = std::mem::take(&mut o.bends.down);
-            down.push(BendRange { lo_m: arc_end - BEND_MARGIN_M, hi_m: first + BEND_MARGIN_M, arc: None });
-            o.bends = Bends::new(down, o.bends.max_abs_slope);
+        // A landing that starts past the lip's x: its first point is an edge
+        // over a gap (its tangent continued back would be snow that is not
+        // there). The edge's arc turns from the face's normal (−1, 0) to the
+        // landing's; the face, offset by h, runs down from the arc's start.
+        if x0 > AT_LIP_TOL_M {
+            let y0 = o.base.height_m(x0);
+            if h > 0.0 {
+                let face_x = x0 - h;
+                o.pieces.push(Piece::Corner { cx: x0, cy: y0, xa: face_x, xb: x0 - h * slope_sin(s0) });
+                if face_x > arc_end {
+                    o.pieces.push(Piece::Face { xa: arc_end, xb: face_x, yb: y0 });
+                }
+            } else {
+                o.gap_m = Some((x0, y0));
+            }
         }
+        o.finish();
         Ok(o)
     }
 
@@ -288,7 +323,12 @@ impl<P: Profile> OffsetProfile<P> {
         self.extent_m = (x_start, x - self.height_m * slope_sin(self.base.slope(x)));
         self.bounds = self.height_bounds();
         self.corners = if self.height_m == 0.0 {
-            self.base.convex_corners().into_owned()
+            let mut c = self.base.convex_corners().into_owned();
+            // The edge over a gap is a kink of the surface the flight sees.
+            if let Some((x0, _)) = self.gap_m {
+                c.insert(0, ConvexCorner { x_m: x0, y_m: self.base.height_m(x0), radius_m: 0.0 });
+            }
+            c
         } else {
             let mut c: Vec<ConvexCorner> = self
                 .pieces
@@ -301,15 +341,21 @@ impl<P: Profile> OffsetProfile<P> {
             c.sort_by(|a, b| a.x_m.total_cmp(&b.x_m));
             c
         };
-        self.bends = if self.height_m == 0.0 { self.base.bends().into_owned() } else { self.offset_bends() };
+        self.bends = match (self.height_m == 0.0, self.gap_m) {
+            (false, _) => self.offset_bends(),
+            // The snow knows nothing of the face in front of it.
+            (true, Some(_)) => Bends::unknown(),
+            (true, None) => self.base.bends().into_owned(),
+        };
     }
 
     /// Where the offset surface may bend down: over each corner's arc and
     /// over each curved parallel piece (whose curvature's sign is not looked
-    /// for); elsewhere it is made of the offsets of straight pieces and the
-    /// ramp, the higher where two overlap (a concave kink), so convex. The
-    /// arc decides over a corner's range ([`BendRange::arc`]) unless another
-    /// piece reaches into it above the corner's centre.
+    /// for), and over a gap's face (straight, but far steeper than the slope
+    /// bound should hold); elsewhere it is made of the offsets of straight
+    /// pieces and the ramp, the higher where two overlap (a concave kink), so
+    /// convex. The arc decides over a corner's range ([`BendRange::arc`])
+    /// unless another piece reaches into it above the corner's centre.
     fn offset_bends(&self) -> Bends {
         let m = BEND_MARGIN_M;
         let mut down = Vec::new();
@@ -354,6 +400,7 @@ impl<P: Profile> OffsetProfile<P> {
                 }
                 Piece::Parallel { line: Some(st), .. } => steepest = steepest.max(st.line.slope.abs()),
                 Piece::Ramp { slope, .. } => steepest = steepest.max(slope.abs()),
+                Piece::Face { xa, xb, .. } => down.push(BendRange { lo_m: xa - m, hi_m: xb + m, arc: None }),
             }
         }
         Bends::new(down, steepest)
@@ -424,6 +471,7 @@ impl<P: Profile> OffsetProfile<P> {
             Piece::Ramp { slope, xb, lift_m, foot_shift_m } if x <= xb => {
                 (SurfacePoint { y_m: lift_m + slope * x, slope, curvature_per_m: 0.0 }, x + foot_shift_m)
             }
+            Piece::Face { xa, xb, yb } if x >= xa && x <= xb => (face(x, xb, yb), x),
             _ => return None,
         })
     }
@@ -440,7 +488,8 @@ impl<P: Profile> OffsetProfile<P> {
                 best = Some(cand);
             }
         }
-        // Every x is covered (the end pieces reach ±∞); keep a finite fallback anyway.
+        // Every x is covered (the end pieces reach ±∞; behind a lip the ramp, the
+        // arcs and a gap's face come before the landing); keep a finite fallback anyway.
         best.unwrap_or_else(|| {
             let p = self.base.eval(x);
             (SurfacePoint { y_m: p.y_m + self.height_m, ..p }, x)
@@ -515,6 +564,12 @@ impl<P: Profile> OffsetProfile<P> {
     }
 }
 
+/// The face of a gap at offset x `x`, whose top is (`top_x`, `top_y`), m:
+/// leaning back at [`FACE_SLOPE`].
+fn face(x: f64, top_x: f64, top_y: f64) -> SurfacePoint {
+    SurfacePoint { y_m: top_y - FACE_SLOPE * (top_x - x), slope: FACE_SLOPE, curvature_per_m: 0.0 }
+}
+
 /// sin α for α = atan(slope), without trigonometric calls.
 fn slope_sin(slope: f64) -> f64 {
     slope / (1.0 + slope * slope).sqrt()
@@ -532,13 +587,19 @@ impl<P: Profile> Profile for OffsetProfile<P> {
     }
     fn height_m(&self, x_m: f64) -> f64 {
         if self.height_m == 0.0 {
-            return self.base.height_m(x_m);
+            return match self.gap_m {
+                Some((x0, y0)) if x_m < x0 => face(x_m, x0, y0).y_m,
+                _ => self.base.height_m(x_m),
+            };
         }
         self.best(x_m).0.y_m
     }
     fn eval_with_foot(&self, x_m: f64) -> (SurfacePoint, f64) {
         if self.height_m == 0.0 {
-            return (self.base.eval(x_m), x_m);
+            return match self.gap_m {
+                Some((x0, y0)) if x_m < x0 => (face(x_m, x0, y0), x_m),
+                _ => (self.base.eval(x_m), x_m),
+            };
         }
         self.best(x_m)
     }
@@ -565,7 +626,7 @@ impl<P: Profile> Profile for OffsetProfile<P> {
             .pieces
             .iter()
             .flat_map(|p| match *p {
-                Piece::Parallel { xa, xb, .. } | Piece::Corner { xa, xb, .. } => [xa, xb],
+                Piece::Parallel { xa, xb, .. } | Piece::Corner { xa, xb, .. } | Piece::Face { xa, xb, .. } => [xa, xb],
                 Piece::Ramp { xb, .. } => [xb, xb],
             })
             .filter(|x| x.is_finite())
@@ -580,6 +641,7 @@ impl<P: Profile> Profile for OffsetProfile<P> {
 mod tests {
     use super::*;
     use crate::surfaces::{PiecewiseBuilder, Tabletop};
+    use crate::test_support::{gap_landing, step_up_landing};
 
     /// The paper's tabletop (H 1.5 m, D 9.1 m, 30° landing `length_m` long in x).
     fn tabletop(length_m: f64) -> crate::surfaces::Piecewise {
@@ -603,8 +665,10 @@ mod tests {
         let curved = bent();
         let table = OffsetProfile::behind_lip(tabletop(80.0), 0.9, 20f64.to_radians()).unwrap();
         let mixed = OffsetProfile::behind_lip(curved.clone(), 1.2, 15f64.to_radians()).unwrap();
+        let gap = OffsetProfile::behind_lip(gap_landing(), 0.9, 20f64.to_radians()).unwrap();
+        let up = OffsetProfile::behind_lip(step_up_landing(), 0.9, 20f64.to_radians()).unwrap();
         let mut rng = crate::test_support::Rng::new(11);
-        for o in [&table, &mixed] {
+        for o in [&table, &mixed, &gap, &up] {
             let (a, b) = (o.x_start_m(), o.x_end_m());
             let mut xs: Vec<f64> = (0..=((b - a) / BOUND_CELL_M) as usize + 1)
                 .map(|k| a + k as f64 * BOUND_CELL_M)
@@ -782,6 +846,101 @@ mod tests {
         }
         // Past the vertical face the deck, h above it.
         assert!((o.height_m(1.0) - (-1.5 + h)).abs() < 1e-12);
+    }
+
+    /// Checks that `o` is, from x = cx − h to `xb`, the arc of radius h round
+    /// the landing's first point (cx, cy), foot at that point; below it the
+    /// gap's face, offset by h, back to the lip's arc (x = h), foot the mass
+    /// centre's x; continuous at the arc's ends.
+    fn starts_at_its_edge(o: &OffsetProfile<&crate::surfaces::Piecewise>, (cx, cy): (f64, f64), xb: f64) {
+        let h = o.rider_height_m();
+        let xa = cx - h;
+        for i in 1..100 {
+            let x = xa + (xb - xa) * i as f64 / 100.0;
+            let (p, foot) = o.eval_with_foot(x);
+            let r = (h * h - (x - cx) * (x - cx)).sqrt();
+            assert!((p.y_m - (cy + r)).abs() < 1e-12, "x = {x}: {} vs {}", p.y_m, cy + r);
+            assert!((p.slope + (x - cx) / r).abs() < 1e-9 && foot == cx, "x = {x}: {p:?}, foot {foot}");
+        }
+        assert!((o.height_m(xa) - cy).abs() < 1e-9 && (o.height_m(xa.next_down()) - cy).abs() < 1e-9);
+        assert!((o.height_m(xb.next_down()) - o.height_m(xb.next_up())).abs() < 1e-9);
+        for x in [h + 1e-3, 0.5 * (h + xa), xa - 1e-3] {
+            let (p, foot) = o.eval_with_foot(x);
+            assert!(p.y_m == cy - FACE_SLOPE * (xa - x) && p.slope == FACE_SLOPE && foot == x, "x = {x}: {p:?}");
+        }
+    }
+
+    #[test]
+    fn a_gap_landing_starts_at_the_arc_round_its_edge_over_its_face() {
+        // Behind a 20° lip, h = 0.9: the lip's arc ends at x = h over the lip's
+        // face; the gap's face rises to the edge's height at x = 8 − h; the arc
+        // of radius h round the edge (8, −1) runs from there to 8 + h sin 30°,
+        // where the foot leaves the edge; then the landing's parallel line,
+        // the same to the bit as the line's offset alone.
+        let (h, tt, pitch) = (0.9, 20f64.to_radians(), 30f64.to_radians());
+        let snow = gap_landing();
+        let o = OffsetProfile::behind_lip(&snow, h, tt).unwrap();
+        let xb = 8.0 + h * pitch.sin();
+        starts_at_its_edge(&o, (8.0, -1.0), xb);
+        assert!((o.height_m(xb) - (-1.0 + h * pitch.cos())).abs() < 1e-12);
+        let alone = OffsetProfile::new(&snow, h).unwrap();
+        for x in [xb.next_up(), 9.0, 15.0, 30.0] {
+            assert_eq!(o.eval_with_foot(x), alone.eval_with_foot(x), "x = {x}");
+        }
+        // The lip's and the edge's arcs; one range of bends from where the mass
+        // centre leaves to the end of the edge's arc (the face is steep);
+        // elsewhere the 30° line.
+        let arc = |x_m: f64, y_m: f64| ConvexCorner { x_m, y_m, radius_m: h };
+        assert_eq!(o.convex_corners().into_owned(), [arc(0.0, 0.0), arc(8.0, -1.0)]);
+        let b = o.bends();
+        let leave = -h * tt.sin();
+        assert!(
+            b.down.len() == 1 && (b.down[0].lo_m - leave).abs() < 2e-6 && (b.down[0].hi_m - xb).abs() < 2e-6,
+            "{b:?}"
+        );
+        assert!((b.max_abs_slope - pitch.tan()).abs() < 1e-12, "{b:?}");
+    }
+
+    #[test]
+    fn a_step_up_starts_at_the_arc_round_its_edge_over_its_riser() {
+        // The deck 1.5 m above the lip from 6 m past it: the arc round the edge
+        // (6, 1.5) from 6 − h to 6 (the deck is level: the foot leaves the edge
+        // right above it), then h above the deck, then the knuckle's arc.
+        let h = 0.9;
+        let snow = step_up_landing();
+        let o = OffsetProfile::behind_lip(&snow, h, 20f64.to_radians()).unwrap();
+        starts_at_its_edge(&o, (6.0, 1.5), 6.0);
+        for x in [6.0, 7.0, 8.5] {
+            assert_eq!(o.eval_with_foot(x), (SurfacePoint { y_m: 1.5 + h, slope: 0.0, curvature_per_m: 0.0 }, x));
+        }
+        let arcs: Vec<f64> = o.convex_corners().iter().map(|c| c.x_m).collect();
+        assert_eq!(arcs, [0.0, 6.0, 9.0]);
+    }
+
+    #[test]
+    fn without_rider_height_a_gap_is_the_face_under_the_landing_edge() {
+        // The snow itself from the landing's first point on; before it the face
+        // (the lip above it, so the flight starts); the edge a kink; no bends
+        // known. A landing that starts at the lip's x (a tabletop) is the snow.
+        let tt = 20f64.to_radians();
+        let snow = gap_landing();
+        let o = OffsetProfile::behind_lip(&snow, 0.0, tt).unwrap();
+        for x in [8.0, 8.5, 20.0] {
+            assert_eq!(o.eval_with_foot(x), (snow.eval(x), x));
+            assert_eq!(o.height_m(x), snow.height_m(x));
+        }
+        for x in [-1.0, 0.0, 4.0, 8.0 - 1e-3, 8f64.next_down()] {
+            assert_eq!(o.eval_with_foot(x), (face(x, 8.0, -1.0), x));
+            assert_eq!(o.height_m(x), face(x, 8.0, -1.0).y_m);
+        }
+        assert!(o.height_m(0.0) < -1.0);
+        assert_eq!(o.convex_corners().into_owned(), [ConvexCorner { x_m: 8.0, y_m: -1.0, radius_m: 0.0 }]);
+        assert_eq!(o.bends().into_owned(), Bends::unknown());
+        let table = tabletop(40.0);
+        let bare = OffsetProfile::behind_lip(&table, 0.0, tt).unwrap();
+        for x in [-0.5, 0.0, 0.5, 9.1, 20.0] {
+            assert_eq!(bare.eval_with_foot(x), (table.eval(x), x));
+        }
     }
 
     #[test]
