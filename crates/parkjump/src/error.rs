@@ -108,6 +108,22 @@ pub enum Error {
         /// Height of the path above the surface's end, m.
         height_above_m: f64,
     },
+    /// The rider comes down short of a landing that starts past a gap: the
+    /// mass centre meets the snow before the landing's first point (on the
+    /// gap's face, the front of its edge, or back on the lip), so the rider
+    /// strikes the step or falls into the gap instead of landing.
+    #[error(
+        "the rider comes down short of the landing, which starts past a gap at x = {landing_start_x_m:.2} m: the mass \
+         centre meets the snow at x = {x_m:.2} m, y = {y_m:.2} m (the gap's face or edge, or the lip)"
+    )]
+    ShortOfGap {
+        /// Where the mass centre meets the snow, m.
+        x_m: f64,
+        /// Its height there, m (lip frame).
+        y_m: f64,
+        /// The landing's first point, the edge over the gap, m.
+        landing_start_x_m: f64,
+    },
     /// The flight starts below the landing surface.
     #[error("the flight starts {depth_m:.3} m below the landing surface at x = {x_m:.2} m")]
     StartsBelowSurface {

@@ -153,6 +153,44 @@ mod tests {
     }
 
     #[test]
+    fn riders_short_of_a_gap_fail_and_the_rest_land_past_its_edge() {
+        // An 8 m gap to a 30° landing 1 m below the lip, drag-free, no pop,
+        // h = 0.9: a rider is short exactly when the flight alone meets the
+        // mass-centre surface short of the edge ([`OffsetProfile::is_short_of_gap`]);
+        // those fail every landing criterion, naming the gap, and every
+        // landing counted lies on the landing.
+        let (tt, h) = (20f64.to_radians(), 0.9);
+        let snow = PiecewiseBuilder::new(8.0, -1.0, -30f64.to_radians()).line(30.0).build().unwrap();
+        let speeds = Axis { lo: 4.0, hi: 14.0, count: 41 };
+        let jump = EnvelopeJump::landing_only(tt, Arc::new(snow.clone()), speeds, 12.0).unwrap();
+        let space = Space::single(Conditions::drag_free(), h);
+        let e = run_envelope(&jump, &space, &Criteria::default(), &[], &EnvelopeOptions::default(), &quiet).unwrap();
+        let surface = crate::surfaces::OffsetProfile::behind_lip(&snow, h, tt).unwrap();
+        let (x0, y0) = crate::surfaces::mass_centre_at_lip_m(h, tt);
+        let opts = EnvelopeOptions::default().flight;
+        let short = (speeds.values())
+            .filter(|&v| {
+                let launch = crate::motion::flight::Launch {
+                    x_m: x0,
+                    y_m: y0,
+                    ..crate::motion::flight::Launch::from_lip(v, tt)
+                };
+                let l = crate::motion::flight::land(&launch, &Conditions::drag_free(), &surface, &opts).unwrap();
+                surface.is_short_of_gap(l.x_m, l.foot_x_m)
+            })
+            .count();
+        assert!((5..=35).contains(&short), "{short} short of 41");
+        let zone = e.criteria.iter().find(|c| c.name == Criterion::LandingZone).unwrap();
+        assert_eq!(zone.passed, 41 - short);
+        let worst = zone.worst.as_ref().unwrap();
+        assert!(
+            worst.value.is_none() && worst.failure.as_deref().unwrap().contains("short of the landing"),
+            "{worst:?}"
+        );
+        assert!(e.ranges.landing_x_m.unwrap().min >= 8.0, "{:?}", e.ranges.landing_x_m);
+    }
+
+    #[test]
     fn counts_maps_and_worst_cases_agree_with_the_cases() {
         let (geo, table) = paper_tabletop();
         let mut space = Space::paper();

@@ -586,6 +586,12 @@ impl Ctx<'_> {
         (landing, lip): (&OffsetProfile<&dyn Profile>, &Lip),
     ) -> Result<([Check; 3], f64)> {
         let l = &land_in_valid_conditions(lip, (v, p.pop_m_s, p.lateral_speed_m_s), c, landing, &self.opts.flight)?;
+        // Short of a gap's edge the rider strikes the step or falls into the
+        // gap: no landing to hold to the criteria (its EFH would be that of
+        // the face's normal, however far the rider fell).
+        if let Some((x0, _)) = landing.gap_edge_m().filter(|_| landing.is_short_of_gap(l.x_m, l.foot_x_m)) {
+            return Err(Error::ShortOfGap { x_m: l.x_m, y_m: l.y_m, landing_start_x_m: x0 });
+        }
         let x = l.foot_x_m;
         let (lo, hi) = self.jump.landing_zone_m;
         let zone_limit = if x - lo < hi - x { lo } else { hi };

@@ -60,6 +60,14 @@ const MIN_ARC_HEIGHT_M: f64 = 1e-12;
 /// reaches 1 km down over the first 0.1 m of the gap, deeper than a rider
 /// falls before meeting it.
 pub(crate) const FACE_SLOPE: f64 = 1e4;
+/// A landing whose first point lies at most this far past the lip, m,
+/// starts at the lip, not past a gap: a narrower gap is survey error (the
+/// landing analysis takes the same 3 cm as the survey's tolerance at the
+/// lip, [`crate::analysis::landing::LandingOptions::lip_tolerance_m`]). An
+/// edge that close would otherwise stand within a rider height of the mass
+/// centre at takeoff whenever it is a few millimetres above the lip, and
+/// every flight would start inside the snow.
+pub const GAP_MIN_M: f64 = 0.03;
 
 /// One piece of the offset surface, in offset-frame x (`xa..xb`).
 #[derive(Debug, Clone, Copy)]
@@ -139,11 +147,12 @@ pub struct OffsetProfile<P> {
     /// Where the surface may bend down ([`Profile::bends`]), once the pieces
     /// are known.
     bends: Bends,
-    /// Behind a lip, for a landing that starts past it: the landing's first
-    /// point (x, y), m, the top of the gap's face. Read only without a rider
-    /// height (the surface is then the snow, and the face stands in for it
-    /// before that x); with one, the face is a piece.
-    gap_m: Option<(f64, f64)>,
+    /// Behind a lip, for a landing that starts past it (farther than
+    /// [`GAP_MIN_M`]): the landing's first point (x, y), m, the edge at the
+    /// top of the gap's face ([`Self::gap_edge_m`]). Without a rider height
+    /// the surface is the snow, and the face stands in for it before that x;
+    /// with one, the face and the arc round the edge are pieces.
+    gap_edge_m: Option<(f64, f64)>,
 }
 
 /// Margin round each range of [`Bends::down`], m: the ranges' ends are
@@ -260,7 +269,7 @@ impl<P: Profile> OffsetProfile<P> {
             extent_m: (x0, x1),
             corners: Vec::new(),
             bends: Bends::unknown(),
-            gap_m: None,
+            gap_edge_m: None,
         })
     }
 
@@ -295,20 +304,47 @@ impl<P: Profile> OffsetProfile<P> {
         // over a gap (its tangent continued back would be snow that is not
         // there). The edge's arc turns from the face's normal (−1, 0) to the
         // landing's; the face, offset by h, runs down from the arc's start.
-        if x0 > AT_LIP_TOL_M {
+        if x0 > GAP_MIN_M {
             let y0 = o.base.height_m(x0);
+            o.gap_edge_m = Some((x0, y0));
             if h > 0.0 {
                 let face_x = x0 - h;
                 o.pieces.push(Piece::Corner { cx: x0, cy: y0, xa: face_x, xb: x0 - h * slope_sin(s0) });
                 if face_x > arc_end {
                     o.pieces.push(Piece::Face { xa: arc_end, xb: face_x, yb: y0 });
                 }
-            } else {
-                o.gap_m = Some((x0, y0));
             }
         }
         o.finish();
+        let first = o.pieces.first().map_or(arc_end, |p| p.x_range().0);
+        if h > 0.0 && !starts_at_lip && o.gap_edge_m.is_none() && first > arc_end {
+            // A landing that starts within GAP_MIN_M past the lip, whose first
+            // piece's offset begins past the lip arc's end (a steep one): in
+            // between the surface is that piece's tangent continued back, not
+            // convex, so all of it may bend down.
+            let mut down = std::mem::take(&mut o.bends.down);
+            down.push(BendRange { lo_m: arc_end - BEND_MARGIN_M, hi_m: first + BEND_MARGIN_M, arc: None });
+            o.bends = Bends::new(down, o.bends.max_abs_slope);
+        }
         Ok(o)
+    }
+
+    /// The landing's first point (x, y), m, when it starts past the lip (a
+    /// gap or a step-up, farther than [`GAP_MIN_M`]): the edge over the gap
+    /// (see the module docs).
+    pub fn gap_edge_m(&self) -> Option<(f64, f64)> {
+        self.gap_edge_m
+    }
+
+    /// True when a contact of the mass centre at x `x_m` with foot point
+    /// `foot_x_m` (as [`Profile::eval_with_foot`] gives them) is short of a
+    /// gap's edge: on the face below it or back on the lip (the foot before
+    /// the edge), or on the front of the arc round the edge (the foot at the
+    /// edge, the mass centre before it: the contact normal points back past
+    /// the vertical). Such a rider strikes the step or falls into the gap;
+    /// one whose mass centre is at or past the edge comes down on top of it.
+    pub fn is_short_of_gap(&self, x_m: f64, foot_x_m: f64) -> bool {
+        self.gap_edge_m.is_some_and(|(x0, _)| foot_x_m < x0 || (foot_x_m <= x0 && x_m < x0))
     }
 
     /// Once every piece is in: the extent, then the height bounds over it.
@@ -325,7 +361,7 @@ impl<P: Profile> OffsetProfile<P> {
         self.corners = if self.height_m == 0.0 {
             let mut c = self.base.convex_corners().into_owned();
             // The edge over a gap is a kink of the surface the flight sees.
-            if let Some((x0, _)) = self.gap_m {
+            if let Some((x0, _)) = self.gap_edge_m {
                 c.insert(0, ConvexCorner { x_m: x0, y_m: self.base.height_m(x0), radius_m: 0.0 });
             }
             c
@@ -341,7 +377,7 @@ impl<P: Profile> OffsetProfile<P> {
             c.sort_by(|a, b| a.x_m.total_cmp(&b.x_m));
             c
         };
-        self.bends = match (self.height_m == 0.0, self.gap_m) {
+        self.bends = match (self.height_m == 0.0, self.gap_edge_m) {
             (false, _) => self.offset_bends(),
             // The snow knows nothing of the face in front of it.
             (true, Some(_)) => Bends::unknown(),
@@ -587,7 +623,7 @@ impl<P: Profile> Profile for OffsetProfile<P> {
     }
     fn height_m(&self, x_m: f64) -> f64 {
         if self.height_m == 0.0 {
-            return match self.gap_m {
+            return match self.gap_edge_m {
                 Some((x0, y0)) if x_m < x0 => face(x_m, x0, y0).y_m,
                 _ => self.base.height_m(x_m),
             };
@@ -596,7 +632,7 @@ impl<P: Profile> Profile for OffsetProfile<P> {
     }
     fn eval_with_foot(&self, x_m: f64) -> (SurfacePoint, f64) {
         if self.height_m == 0.0 {
-            return match self.gap_m {
+            return match self.gap_edge_m {
                 Some((x0, y0)) if x_m < x0 => (face(x_m, x0, y0), x_m),
                 _ => (self.base.eval(x_m), x_m),
             };
@@ -915,6 +951,52 @@ mod tests {
         }
         let arcs: Vec<f64> = o.convex_corners().iter().map(|c| c.x_m).collect();
         assert_eq!(arcs, [0.0, 6.0, 9.0]);
+    }
+
+    #[test]
+    fn short_of_a_gap_is_the_face_the_lip_and_the_front_of_the_edge() {
+        // The gap (edge (8, −1), 30° down) and the step-up (edge (6, 1.5),
+        // level), h = 0.9 and 0: a contact is short while the foot is before
+        // the edge (the face, the lip), or at the edge with the mass centre
+        // before it (the arc's front, whose normal points back); at or past
+        // the edge it is a landing. Tabletops have no gap.
+        let tt = 20f64.to_radians();
+        for (snow, edge) in [(gap_landing(), 8.0), (step_up_landing(), 6.0)] {
+            let o = OffsetProfile::behind_lip(&snow, 0.9, tt).unwrap();
+            assert_eq!(o.gap_edge_m(), Some((edge, snow.height_m(edge))));
+            let short = |x: f64| {
+                let (_, foot) = o.eval_with_foot(x);
+                o.is_short_of_gap(x, foot)
+            };
+            for x in [0.0, 0.5, 3.0, edge - 0.9, edge - 0.5, edge - 1e-9] {
+                assert!(short(x), "x = {x}");
+            }
+            for x in [edge, edge + 0.2, edge + 1.0, 20.0] {
+                assert!(!short(x), "x = {x}");
+            }
+            let bare = OffsetProfile::behind_lip(&snow, 0.0, tt).unwrap();
+            assert!(bare.is_short_of_gap(edge - 1e-9, edge - 1e-9) && !bare.is_short_of_gap(edge, edge));
+        }
+        let table = OffsetProfile::behind_lip(tabletop(40.0), 0.9, tt).unwrap();
+        assert_eq!(table.gap_edge_m(), None);
+        assert!(!table.is_short_of_gap(-0.2, 0.0));
+    }
+
+    #[test]
+    fn a_landing_that_starts_within_survey_error_of_the_lip_has_no_gap() {
+        // A 30° landing whose first point is 1 cm past the lip and 5 mm above
+        // it (inside GAP_MIN_M): no edge over a gap, whose arc would hold the
+        // mass centre's start (0.898 m from it) and put every flight inside
+        // the snow; 5 cm past it, a gap.
+        let (h, tt) = (0.9, 20f64.to_radians());
+        let near = PiecewiseBuilder::new(0.01, 0.005, -30f64.to_radians()).line(20.0).build().unwrap();
+        let o = OffsetProfile::behind_lip(&near, h, tt).unwrap();
+        assert_eq!(o.gap_edge_m(), None);
+        let (x0, y0) = mass_centre_at_lip_m(h, tt);
+        assert!(((x0 - 0.01).hypot(y0 - 0.005) - h) < 0.0, "the edge's circle holds the start");
+        assert!(o.height_m(x0) <= y0 + 1e-12, "{} vs {y0}", o.height_m(x0));
+        let far = PiecewiseBuilder::new(0.05, -0.2, -30f64.to_radians()).line(20.0).build().unwrap();
+        assert_eq!(OffsetProfile::behind_lip(&far, h, tt).unwrap().gap_edge_m(), Some((0.05, -0.2)));
     }
 
     #[test]
