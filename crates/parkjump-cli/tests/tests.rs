@@ -1386,6 +1386,32 @@ fn envelope_tabletop_start_schedule_is_the_fig6_dilemma() {
 }
 
 #[test]
+fn envelope_of_a_survey_over_a_gap_warns_and_fails_the_riders_who_come_up_short() {
+    // A 30° landing surveyed from 8 m past a 20° lip, 1 m below it: the gap is
+    // a warning (in the JSON too), riders who come up short fail the landing
+    // criteria naming the gap, and every landing counted is past the edge.
+    let gap = temp_file("gap.csv", "x,y\n8,-1\n10,-2.1547\n14,-4.4641\n20,-7.9282\n30,-13.6017\n");
+    let v = json(&[
+        "envelope",
+        "profile",
+        gap.to_str().unwrap(),
+        "--takeoff-deg",
+        "20",
+        "--speeds-m-s",
+        "5:15:11",
+        "--json",
+        "--quiet",
+    ]);
+    let warnings: Vec<&str> = v["warnings"].as_array().unwrap().iter().filter_map(Value::as_str).collect();
+    assert!(warnings.iter().any(|w| w.contains("starts 8.00 m past the lip")), "{warnings:?}");
+    let zone = v["criteria"].as_array().unwrap().iter().find(|c| c["name"] == "landing_zone").unwrap();
+    let fraction = f(zone, "pass_fraction");
+    assert!(fraction > 0.1 && fraction < 0.9, "{zone}");
+    assert!(zone["worst"]["failure"].as_str().unwrap().contains("short of the landing"), "{zone}");
+    assert!(f(&v["ranges"]["landing_x_m"], "min") >= 8.0, "{}", v["ranges"]);
+}
+
+#[test]
 fn envelope_maps_as_json_csv_and_svg() {
     let dir = std::env::temp_dir().join(format!("parkjump-envelope-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

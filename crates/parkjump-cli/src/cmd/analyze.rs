@@ -138,7 +138,12 @@ pub fn compute(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
     parkjump::ranges::check_rows("--spacing-m", a.report.spacing_m, surface.x_end_m() - x0)?;
     let x1 = surface.x_end_m();
     let p = survey_efh_profile(&surface, takeoff_rad, a.report.pop_m_s, &c, x0, x1, &opts)?;
-    survey_warnings(&surface, x0, x1, run);
+    survey_warnings(
+        &surface,
+        (x0, x1),
+        "the EFH there depends on the shape assumed between the points (see efh_low_m … efh_high_m)",
+        run,
+    );
     let title =
         format!("EFH along {}", a.file.file_name().map_or("the landing".into(), |n| n.to_string_lossy().into_owned()));
     let mut extra = json!({
@@ -173,12 +178,14 @@ pub fn compute(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
 }
 
 /// Warnings about the survey of a landing analysed over `[x0, x1]`: gaps
-/// longer than [`DEFAULT_GAP_WARNING_M`], scatter beyond the stated survey
-/// error, a smoothing that had to fall back to interpolation.
-pub fn survey_warnings(surface: &MeasuredProfile, x0: f64, x1: f64, run: &mut Run) {
+/// longer than [`DEFAULT_GAP_WARNING_M`] (each with `what_depends`, what of
+/// the command's answer depends on the shape assumed there), scatter beyond
+/// the stated survey error, a smoothing that had to fall back to
+/// interpolation.
+pub fn survey_warnings(surface: &MeasuredProfile, (x0, x1): (f64, f64), what_depends: &str, run: &mut Run) {
     for g in surface.gaps(DEFAULT_GAP_WARNING_M, x0, x1) {
         run.warn(format!(
-            "the survey has a {:.2} m gap in the landing, from x = {:.2} m to {:.2} m: the EFH there depends on the shape assumed between the points (see efh_low_m … efh_high_m)",
+            "the survey has a {:.2} m gap in the landing, from x = {:.2} m to {:.2} m: {what_depends}",
             g.length_m, g.from_x_m, g.to_x_m
         ));
     }

@@ -598,6 +598,22 @@ fn run_profile(a: &EnvelopeProfileArgs, rider: &RiderArgs, run: &mut Run) -> any
     let survey =
         crate::cmd::analyze::read_survey_landing(&a.file, &a.format, (a.takeoff_x_m, a.takeoff_y_m), a.takeoff_deg)?;
     let speeds = axis(&a.speeds_m_s, "speeds-m-s", ranges::SPEED_M_S)?;
+    // What `analyze` says of the same survey: its gaps, its scatter; and a
+    // landing that starts past the lip is one over a gap.
+    use parkjump::surfaces::Profile;
+    let (x0, x1) = (survey.surface.x_start_m(), survey.surface.x_end_m());
+    crate::cmd::analyze::survey_warnings(
+        &survey.surface,
+        (x0, x1),
+        "the landings there depend on the shape assumed between the points",
+        run,
+    );
+    if x0 > parkjump::surfaces::offset::GAP_MIN_M {
+        run.warn(format!(
+            "the surveyed landing starts {x0:.2} m past the lip: nothing is assumed in between (a gap); a rider who \
+             comes down short of its first point strikes the step or falls in and fails the landing criteria"
+        ));
+    }
     let jump = EnvelopeJump::landing_only(survey.takeoff_rad, Arc::new(survey.surface), speeds, a.landing_width_m)
         .map_err(|e| match &e {
             Error::OutOfRange { field: "landing_width_m", .. } => anyhow!("--landing-width-m: {e}"),
