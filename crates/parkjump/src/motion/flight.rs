@@ -1073,6 +1073,9 @@ mod tests {
         fn eval(&self, x_m: f64) -> crate::surfaces::SurfacePoint {
             self.surface.eval(x_m)
         }
+        fn eval_with_foot(&self, x_m: f64) -> (crate::surfaces::SurfacePoint, f64) {
+            self.surface.eval_with_foot(x_m)
+        }
         fn height_m(&self, x_m: f64) -> f64 {
             self.surface.height_m(x_m)
         }
