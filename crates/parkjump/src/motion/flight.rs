@@ -1095,6 +1095,25 @@ mod tests {
         }
     }
 
+    /// The landing of `l` over `surface`, checked: the one found with the even
+    /// checks everywhere (through [`Plain`], which hides the surface's bends)
+    /// to the event tolerance, with the same EFH to 1e-4 m, and no sample of
+    /// the path before it inside the surface ([`missed_contact`]); `None`
+    /// when both fly past the surface's end.
+    fn first_contact(l: &Launch, c: &Conditions, surface: &impl Profile, opts: &FlightOptions) -> Option<Landing> {
+        let (a, b) = match (fly(l, c, surface, opts), fly(l, c, &Plain { surface, aids: true }, opts)) {
+            (Ok(a), Ok(b)) => (a, b),
+            (Err(Error::FlewPastEnd { .. }), Err(Error::FlewPastEnd { .. })) => return None,
+            other => panic!("{l:?}: {other:?}"),
+        };
+        let tol = 2.0 * opts.ode.event_tol;
+        assert!((a.landing.t_s - b.landing.t_s).abs() <= tol, "{l:?}: {:?} vs {:?}", a.landing, b.landing);
+        assert!((a.landing.efh_m() - b.landing.efh_m()).abs() < 1e-4, "{l:?}");
+        let miss = missed_contact(&a, surface, 1e-7);
+        assert!(miss.is_none(), "{l:?}: contact at {miss:?}, landing at x {:.3}", a.landing.x_m);
+        Some(a.landing)
+    }
+
     /// The first time after the rider has been above `surface` that the
     /// flight's own path is more than `depth_m` below it, sampled every 0.1 ms
     /// up to the reported landing: a contact the landing search missed.
@@ -1198,27 +1217,11 @@ mod tests {
                         lateral_m_s: 0.05 * k as f64,
                         ..Launch::from_lip(v, theta).with_pop(pop)
                     };
-                    let (a, b) =
-                        (fly(&l, &c, &surface, &opts), fly(&l, &c, &Plain { surface: &surface, aids: true }, &opts));
-                    let (a, b) = match (a, b) {
-                        (Ok(a), Ok(b)) => (a, b),
-                        (Err(Error::FlewPastEnd { .. }), Err(Error::FlewPastEnd { .. })) => {
-                            far += 1;
-                            continue;
-                        }
-                        other => panic!("v {v} pop {pop}: {other:?}"),
-                    };
-                    let tol = 2.0 * opts.ode.event_tol;
-                    assert!(
-                        (a.landing.t_s - b.landing.t_s).abs() <= tol,
-                        "v {v} pop {pop}: {:?} vs {:?}",
-                        a.landing,
-                        b.landing
-                    );
-                    assert!((a.landing.efh_m() - b.landing.efh_m()).abs() < 1e-4, "v {v} pop {pop}");
-                    let miss = missed_contact(&a, &surface, 1e-7);
-                    assert!(miss.is_none(), "v {v} pop {pop}: contact at {miss:?}, landing at x {:.3}", a.landing.x_m);
-                    landed += 1;
+                    if first_contact(&l, &c, &surface, &opts).is_some() {
+                        landed += 1;
+                    } else {
+                        far += 1;
+                    }
                 }
             }
         }
@@ -1286,23 +1289,8 @@ mod tests {
                     let v = 6.0 + 0.3 * k as f64;
                     let pop = -1.0 + 2.0 * ((k * 7) % 30) as f64 / 29.0;
                     let l = Launch { x_m: x0, y_m: y0, ..Launch::from_lip(v, theta).with_pop(pop) };
-                    let a = fly(&l, &c, &surface, &envelope);
-                    let b = fly(&l, &c, &Plain { surface: &surface, aids: true }, &envelope);
-                    let (a, b) = match (a, b) {
-                        (Ok(a), Ok(b)) => (a, b),
-                        (Err(Error::FlewPastEnd { .. }), Err(Error::FlewPastEnd { .. })) => continue,
-                        other => panic!("v {v} pop {pop}: {other:?}"),
-                    };
-                    let tol = 2.0 * envelope.ode.event_tol;
-                    assert!(
-                        (a.landing.t_s - b.landing.t_s).abs() <= tol,
-                        "v {v} pop {pop}: {:?} vs {:?}",
-                        a.landing,
-                        b.landing
-                    );
-                    let miss = missed_contact(&a, &surface, 1e-7);
-                    assert!(miss.is_none(), "v {v} pop {pop}: contact at {miss:?}, landing at x {:.3}", a.landing.x_m);
-                    match a.landing.foot_x_m {
+                    let Some(a) = first_contact(&l, &c, &surface, &envelope) else { continue };
+                    match a.foot_x_m {
                         f if f < edge_x => at_face += 1,
                         f if f == edge_x => at_edge += 1,
                         _ => on += 1,
