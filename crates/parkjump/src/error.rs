@@ -124,6 +124,20 @@ pub enum Error {
         /// The landing's first point, the edge over the gap, m.
         landing_start_x_m: f64,
     },
+    /// The rider is never seen above the snow before the end of the landing
+    /// surface (a landing counts only after that): a slow rider who drops off
+    /// the lip or pops down stays inside the surface the mass centre meets.
+    #[error(
+        "the rider never rises above the landing surface: at its end, x = {end_x_m:.2} m, the mass centre is \
+         {depth_m:.2} m below it (a slow rider who drops off the lip or pushes down); a faster takeoff or less \
+         pop down leaves the snow"
+    )]
+    NeverAboveSnow {
+        /// Where the surface ends, m.
+        end_x_m: f64,
+        /// How far below the surface's end the path is there, m.
+        depth_m: f64,
+    },
     /// The flight starts below the landing surface.
     #[error("the flight starts {depth_m:.3} m below the landing surface at x = {x_m:.2} m")]
     StartsBelowSurface {
@@ -538,6 +552,18 @@ fn space_box_shortfall(needed_x_m: f64, max_x_m: f64, snow_depth_m: f64, max_sno
 }
 
 impl Error {
+    /// `self`, with a flight that reached the end of the landing surface
+    /// below it ([`Error::FlewPastEnd`] with a negative height) told as what
+    /// it is, [`Error::NeverAboveSnow`]: a flight that was ever above the
+    /// snow lands on its way down, so such a rider never left it.
+    pub fn never_above_snow_if_below(self) -> Self {
+        match self {
+            Self::FlewPastEnd { end_x_m, height_above_m } if height_above_m < 0.0 => {
+                Self::NeverAboveSnow { end_x_m, depth_m: -height_above_m }
+            }
+            e => e,
+        }
+    }
     /// The input an error is about, as a spec field name (`efh_m`,
     /// `takeoff_deg`, `space_box.max_x_m`, …), for front ends that name their
     /// own flags; `None` when the error is not about one input.

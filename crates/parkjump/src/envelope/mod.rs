@@ -191,6 +191,28 @@ mod tests {
     }
 
     #[test]
+    fn a_rider_who_never_rises_above_the_snow_is_told_so() {
+        // A 30° line from the lip; a 0.9 m rider at 3 m/s pushing down 2.6 m/s
+        // starts inside the lip's arc and never comes out above the surface:
+        // the case fails saying so, not "flies past the end while still −x m
+        // above it". A rider who does fly past the end is told that.
+        let tt = 20f64.to_radians();
+        let line = PiecewiseBuilder::new(0.0, 0.0, -30f64.to_radians()).line(30.0).build().unwrap();
+        let failure = |v: f64, pop: f64| {
+            let jump = EnvelopeJump::landing_only(tt, Arc::new(line.clone()), Axis::fixed(v), 12.0).unwrap();
+            let mut space = Space::single(Conditions::default(), 0.9);
+            space.pop_m_s = Axis::fixed(pop);
+            let e = run_envelope(&jump, &space, &Criteria::default(), &[], &EnvelopeOptions::default(), &quiet);
+            let zone = e.unwrap().criteria.into_iter().find(|c| c.name == Criterion::LandingZone).unwrap();
+            zone.worst.unwrap().failure.unwrap_or_default()
+        };
+        let never = failure(3.0, -2.6);
+        assert!(never.starts_with("the rider never rises above the landing surface"), "{never}");
+        let past = failure(40.0, 0.0);
+        assert!(past.starts_with("the rider flies past the end"), "{past}");
+    }
+
+    #[test]
     fn counts_maps_and_worst_cases_agree_with_the_cases() {
         let (geo, table) = paper_tabletop();
         let mut space = Space::paper();

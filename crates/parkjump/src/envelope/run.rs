@@ -585,7 +585,8 @@ impl Ctx<'_> {
         p: &Parameters,
         (landing, lip): (&OffsetProfile<&dyn Profile>, &Lip),
     ) -> Result<([Check; 3], f64)> {
-        let l = &land_in_valid_conditions(lip, (v, p.pop_m_s, p.lateral_speed_m_s), c, landing, &self.opts.flight)?;
+        let l = &land_in_valid_conditions(lip, (v, p.pop_m_s, p.lateral_speed_m_s), c, landing, &self.opts.flight)
+            .map_err(Error::never_above_snow_if_below)?;
         // Short of a gap's edge the rider strikes the step or falls into the
         // gap: no landing to hold to the criteria (its EFH would be that of
         // the face's normal, however far the rider fell).
