@@ -608,7 +608,7 @@ fn run_profile(a: &EnvelopeProfileArgs, rider: &RiderArgs, run: &mut Run) -> any
         "the landings there depend on the shape assumed between the points",
         run,
     );
-    if x0 > parkjump::surfaces::offset::GAP_MIN_M {
+    if let Some((x0, _)) = parkjump::surfaces::offset::gap_edge_of(&survey.surface) {
         run.warn(format!(
             "the surveyed landing starts {x0:.2} m past the lip: nothing is assumed in between (a gap); a rider who \
              comes down short of its first point strikes the step or falls in and fails the landing criteria"

@@ -156,7 +156,7 @@ mod tests {
     fn riders_short_of_a_gap_fail_and_the_rest_land_past_its_edge() {
         // An 8 m gap to a 30° landing 1 m below the lip, drag-free, no pop,
         // h = 0.9: a rider is short exactly when the flight alone meets the
-        // mass-centre surface short of the edge ([`OffsetProfile::is_short_of_gap`]);
+        // mass-centre surface short of the edge ([`OffsetProfile::short_of_gap`]);
         // those fail every landing criterion, naming the gap, and every
         // landing counted lies on the landing.
         let (tt, h) = (20f64.to_radians(), 0.9);
@@ -176,7 +176,7 @@ mod tests {
                     ..crate::motion::flight::Launch::from_lip(v, tt)
                 };
                 let l = crate::motion::flight::land(&launch, &Conditions::drag_free(), &surface, &opts).unwrap();
-                surface.is_short_of_gap(l.x_m, l.foot_x_m)
+                surface.short_of_gap(l.x_m, l.foot_x_m).is_some()
             })
             .count();
         assert!((5..=35).contains(&short), "{short} short of 41");

@@ -590,7 +590,7 @@ impl Ctx<'_> {
         // Short of a gap's edge the rider strikes the step or falls into the
         // gap: no landing to hold to the criteria (its EFH would be that of
         // the face's normal, however far the rider fell).
-        if let Some((x0, _)) = landing.gap_edge_m().filter(|_| landing.is_short_of_gap(l.x_m, l.foot_x_m)) {
+        if let Some((x0, _)) = landing.short_of_gap(l.x_m, l.foot_x_m) {
             return Err(Error::ShortOfGap { x_m: l.x_m, y_m: l.y_m, landing_start_x_m: x0 });
         }
         let x = l.foot_x_m;

@@ -21,8 +21,10 @@
 //!   with a face down from the landing's first point (leaning back 1 in
 //!   10⁴), which is then a convex edge. A rider who comes up short strikes
 //!   the arc of radius `h` round the edge (the foot is the edge), or, passing
-//!   below the edge, the face offset by `h` (the foot is the mass centre's x:
-//!   short of the landing).
+//!   below the edge, the face offset by `h` (the foot is the mass centre's x).
+//!   A contact before the edge (the face, the lip, the arc's front, where its
+//!   normal points back past the vertical) is short of the landing
+//!   ([`OffsetProfile::short_of_gap`]): the rider strikes the step or falls in.
 //! * Not modelled: the mass centre's smaller radius in a transition (R − h
 //!   instead of R: the slide treats the rider as a point on the snow, a
 //!   relative change of h/R in the transition's radial acceleration), and
@@ -304,9 +306,8 @@ impl<P: Profile> OffsetProfile<P> {
         // over a gap (its tangent continued back would be snow that is not
         // there). The edge's arc turns from the face's normal (−1, 0) to the
         // landing's; the face, offset by h, runs down from the arc's start.
-        if x0 > GAP_MIN_M {
-            let y0 = o.base.height_m(x0);
-            o.gap_edge_m = Some((x0, y0));
+        o.gap_edge_m = gap_edge_of(&o.base);
+        if let Some((x0, y0)) = o.gap_edge_m {
             if h > 0.0 {
                 let face_x = x0 - h;
                 o.pieces.push(Piece::Corner { cx: x0, cy: y0, xa: face_x, xb: x0 - h * slope_sin(s0) });
@@ -336,15 +337,22 @@ impl<P: Profile> OffsetProfile<P> {
         self.gap_edge_m
     }
 
-    /// True when a contact of the mass centre at x `x_m` with foot point
-    /// `foot_x_m` (as [`Profile::eval_with_foot`] gives them) is short of a
-    /// gap's edge: on the face below it or back on the lip (the foot before
-    /// the edge), or on the front of the arc round the edge (the foot at the
-    /// edge, the mass centre before it: the contact normal points back past
-    /// the vertical). Such a rider strikes the step or falls into the gap;
-    /// one whose mass centre is at or past the edge comes down on top of it.
-    pub fn is_short_of_gap(&self, x_m: f64, foot_x_m: f64) -> bool {
-        self.gap_edge_m.is_some_and(|(x0, _)| foot_x_m < x0 || (foot_x_m <= x0 && x_m < x0))
+    /// The gap's edge ([`Self::gap_edge_m`]) when a contact of the mass
+    /// centre at x `x_m` with foot point `foot_x_m` (as
+    /// [`Profile::eval_with_foot`] gives them) is short of it: on the face
+    /// below it or back on the lip (the foot before the edge), or on the
+    /// front of the arc round the edge (the foot at the edge, the mass centre
+    /// before it: the contact normal points back past the vertical). Such a
+    /// rider strikes the step or falls into the gap; one whose mass centre is
+    /// at or past the edge comes down on top of it.
+    pub fn short_of_gap(&self, x_m: f64, foot_x_m: f64) -> Option<(f64, f64)> {
+        self.gap_edge_m.filter(|&(x0, _)| foot_x_m < x0 || (foot_x_m <= x0 && x_m < x0))
+    }
+
+    /// Without a rider height, the gap's face at `x_m` when `x_m` is before
+    /// the gap's edge (the surface is the snow from the edge on).
+    fn bare_face(&self, x_m: f64) -> Option<SurfacePoint> {
+        self.gap_edge_m.filter(|&(x0, _)| x_m < x0).map(|(x0, y0)| face(x_m, x0, y0))
     }
 
     /// Once every piece is in: the extent, then the height bounds over it.
@@ -361,8 +369,8 @@ impl<P: Profile> OffsetProfile<P> {
         self.corners = if self.height_m == 0.0 {
             let mut c = self.base.convex_corners().into_owned();
             // The edge over a gap is a kink of the surface the flight sees.
-            if let Some((x0, _)) = self.gap_edge_m {
-                c.insert(0, ConvexCorner { x_m: x0, y_m: self.base.height_m(x0), radius_m: 0.0 });
+            if let Some((x0, y0)) = self.gap_edge_m {
+                c.insert(0, ConvexCorner { x_m: x0, y_m: y0, radius_m: 0.0 });
             }
             c
         } else {
@@ -600,6 +608,14 @@ impl<P: Profile> OffsetProfile<P> {
     }
 }
 
+/// The edge over a gap that `landing` (in the lip frame, the lip at x = 0)
+/// begins with: its first point, when that lies more than [`GAP_MIN_M`]
+/// past the lip; `None` for a landing that starts at the lip.
+pub fn gap_edge_of(landing: &impl Profile) -> Option<(f64, f64)> {
+    let x0 = landing.x_start_m();
+    (x0 > GAP_MIN_M).then(|| (x0, landing.height_m(x0)))
+}
+
 /// The face of a gap at offset x `x`, whose top is (`top_x`, `top_y`), m:
 /// leaning back at [`FACE_SLOPE`].
 fn face(x: f64, top_x: f64, top_y: f64) -> SurfacePoint {
@@ -623,19 +639,13 @@ impl<P: Profile> Profile for OffsetProfile<P> {
     }
     fn height_m(&self, x_m: f64) -> f64 {
         if self.height_m == 0.0 {
-            return match self.gap_edge_m {
-                Some((x0, y0)) if x_m < x0 => face(x_m, x0, y0).y_m,
-                _ => self.base.height_m(x_m),
-            };
+            return self.bare_face(x_m).map_or_else(|| self.base.height_m(x_m), |p| p.y_m);
         }
         self.best(x_m).0.y_m
     }
     fn eval_with_foot(&self, x_m: f64) -> (SurfacePoint, f64) {
         if self.height_m == 0.0 {
-            return match self.gap_edge_m {
-                Some((x0, y0)) if x_m < x0 => (face(x_m, x0, y0), x_m),
-                _ => (self.base.eval(x_m), x_m),
-            };
+            return (self.bare_face(x_m).unwrap_or_else(|| self.base.eval(x_m)), x_m);
         }
         self.best(x_m)
     }
@@ -966,7 +976,7 @@ mod tests {
             assert_eq!(o.gap_edge_m(), Some((edge, snow.height_m(edge))));
             let short = |x: f64| {
                 let (_, foot) = o.eval_with_foot(x);
-                o.is_short_of_gap(x, foot)
+                o.short_of_gap(x, foot).is_some()
             };
             for x in [0.0, 0.5, 3.0, edge - 0.9, edge - 0.5, edge - 1e-9] {
                 assert!(short(x), "x = {x}");
@@ -975,11 +985,11 @@ mod tests {
                 assert!(!short(x), "x = {x}");
             }
             let bare = OffsetProfile::behind_lip(&snow, 0.0, tt).unwrap();
-            assert!(bare.is_short_of_gap(edge - 1e-9, edge - 1e-9) && !bare.is_short_of_gap(edge, edge));
+            assert!(bare.short_of_gap(edge - 1e-9, edge - 1e-9).is_some() && bare.short_of_gap(edge, edge).is_none());
         }
         let table = OffsetProfile::behind_lip(tabletop(40.0), 0.9, tt).unwrap();
         assert_eq!(table.gap_edge_m(), None);
-        assert!(!table.is_short_of_gap(-0.2, 0.0));
+        assert!(table.short_of_gap(-0.2, 0.0).is_none());
     }
 
     #[test]
