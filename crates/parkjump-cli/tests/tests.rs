@@ -1412,6 +1412,36 @@ fn envelope_of_a_survey_over_a_gap_warns_and_fails_the_riders_who_come_up_short(
 }
 
 #[test]
+fn envelope_of_a_step_up_too_close_to_the_lip_names_the_riders_who_strike_it() {
+    // A step-up surveyed from 0.3 m past a 20° lip and 0.2 m above it: a 0.8 m
+    // or taller rider's mass centre at the lip is inside the surface round its
+    // edge. The warning names the heights (in the JSON too), and their cases
+    // fail with the same reason; the 0.6 m rider's do not.
+    let step = temp_file("step.csv", "x,y\n0.3,0.2\n2,0.2\n3,-0.3\n10,-4.3\n30,-15.85\n");
+    let v = json(&[
+        "envelope",
+        "profile",
+        step.to_str().unwrap(),
+        "--takeoff-deg",
+        "20",
+        "--speeds-m-s",
+        "8:14:4",
+        "--rider-heights-m",
+        "0.6:1.2:4",
+        "--json",
+        "--quiet",
+    ]);
+    let warnings: Vec<&str> = v["warnings"].as_array().unwrap().iter().filter_map(Value::as_str).collect();
+    let w =
+        warnings.iter().find(|w| w.contains("strikes the landing's edge")).unwrap_or_else(|| panic!("{warnings:?}"));
+    assert!(w.starts_with("a rider 0.80 m tall strikes the landing's edge at x = 0.30 m, y = 0.20 m"), "{w}");
+    assert!(w.contains("3 of the 4 rider heights in the space (0.80, 1.00, 1.20 m)"), "{w}");
+    let zone = v["criteria"].as_array().unwrap().iter().find(|c| c["name"] == "landing_zone").unwrap();
+    let fraction = f(zone, "pass_fraction");
+    assert!(fraction > 0.0 && fraction <= 0.25, "{zone}");
+}
+
+#[test]
 fn envelope_maps_as_json_csv_and_svg() {
     let dir = std::env::temp_dir().join(format!("parkjump-envelope-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

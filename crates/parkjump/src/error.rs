@@ -95,10 +95,17 @@ pub enum Error {
         friction_angle_rad: f64,
     },
     /// No landing within the flight-time limit.
-    #[error("no landing within the flight-time limit of {limit_s} s")]
+    #[error(
+        "no landing within the flight-time limit of {limit_s} s (the mass centre is then at x = {x_m:.2} m, \
+         y = {y_m:.2} m)"
+    )]
     NoLanding {
         /// The limit, s.
         limit_s: f64,
+        /// Where the mass centre is at the limit, m.
+        x_m: f64,
+        /// Its height there, m (lip frame).
+        y_m: f64,
     },
     /// The flight left the end of the landing profile without touching it.
     #[error("the rider flies past the end of the landing surface at x = {end_x_m:.2} m while still {height_above_m:.2} m above it")]
@@ -123,6 +130,60 @@ pub enum Error {
         y_m: f64,
         /// The landing's first point, the edge over the gap, m.
         landing_start_x_m: f64,
+    },
+    /// The rider falls into the gap before a landing that starts past one:
+    /// at the flight-time limit the mass centre is still in the air short of
+    /// the landing's first point and below it, having touched nothing (a slow
+    /// rider over a gap, which has no floor in the model).
+    #[error(
+        "the rider falls into the gap short of the landing, which starts at x = {landing_start_x_m:.2} m, \
+         y = {landing_start_y_m:.2} m: {limit_s} s after takeoff the mass centre is at x = {x_m:.2} m, \
+         y = {y_m:.2} m and has touched nothing"
+    )]
+    FallsIntoGap {
+        /// Where the mass centre is at the flight-time limit, m.
+        x_m: f64,
+        /// Its height there, m (lip frame).
+        y_m: f64,
+        /// The landing's first point, the edge over the gap, m.
+        landing_start_x_m: f64,
+        /// Its height, m (lip frame).
+        landing_start_y_m: f64,
+        /// The flight-time limit, s.
+        limit_s: f64,
+    },
+    /// A rider who never rises above the snow at the lip (a slow rider who
+    /// drops off it or pushes down, [`Error::NeverAboveSnow`]) in front of a
+    /// landing that starts past a gap: such a rider rolls off the lip into
+    /// the gap or onto the step's face.
+    #[error(
+        "the rider never rises above the snow at the lip (a slow rider who drops off it or pushes down), and the \
+         landing starts past a gap at x = {landing_start_x_m:.2} m, y = {landing_start_y_m:.2} m: such a rider \
+         falls into the gap or strikes the step; a faster takeoff or less pop down clears it"
+    )]
+    RollsIntoGap {
+        /// The landing's first point, the edge over the gap, m.
+        landing_start_x_m: f64,
+        /// Its height, m (lip frame).
+        landing_start_y_m: f64,
+    },
+    /// A rider of this height would strike the edge of a landing that starts
+    /// past the lip (a step-up) as they take off: their mass centre at the
+    /// lip is closer to the edge than the rider height.
+    #[error(
+        "a rider {rider_height_m:.2} m tall strikes the landing's edge at x = {edge_x_m:.2} m, y = {edge_y_m:.2} m \
+         as they take off: the mass centre at the lip is {distance_m:.3} m from it, less than the rider height \
+         (the step starts too close to the lip, or too high, for such a rider)"
+    )]
+    StrikesEdgeAtTakeoff {
+        /// The rider height, m.
+        rider_height_m: f64,
+        /// The landing's first point, m.
+        edge_x_m: f64,
+        /// Its height, m (lip frame).
+        edge_y_m: f64,
+        /// From the mass centre at the lip to the edge, m.
+        distance_m: f64,
     },
     /// The rider is never seen above the snow before the end of the landing
     /// surface (a landing counts only after that): a slow rider who drops off

@@ -624,6 +624,20 @@ fn run_profile(a: &EnvelopeProfileArgs, rider: &RiderArgs, run: &mut Run) -> any
         a.file.display(),
         survey.takeoff_rad.to_degrees()
     );
+    // A step-up's edge too close to the lip for some riders: every case of
+    // theirs fails, which is the answer, but it is a fact of the survey worth
+    // saying before the table.
+    let strikes = parkjump::envelope::takeoff_failures(&jump, &space).map_err(flag_error)?;
+    if let Some((_, first)) = strikes.first() {
+        let heights: Vec<String> = strikes.iter().map(|(h, _)| format!("{h:.2}")).collect();
+        run.warn(format!(
+            "{first}; {} of the {} rider heights in the space ({} m) take off inside the landing, and every case of \
+             theirs fails the landing criteria",
+            strikes.len(),
+            space.rider_height_m.count,
+            heights.join(", ")
+        ));
+    }
     let (env, secs) = run_with_progress(&jump, &space, &criteria, &maps, a.space.quiet)?;
     report(&env, &space, &a.out, &title, secs, run)
 }

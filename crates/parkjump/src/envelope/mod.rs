@@ -26,8 +26,8 @@ pub mod space;
 
 pub use jump::{Approach, EnvelopeJump, LandingWidth, RunUp};
 pub use run::{
-    case_count, run_envelope, Criterion, CriterionResult, Envelope, EnvelopeOptions, Map, MapSpec, OutcomeRanges,
-    Range, Worst,
+    case_count, run_envelope, takeoff_failures, Criterion, CriterionResult, Envelope, EnvelopeOptions, Map, MapSpec,
+    OutcomeRanges, Range, Worst,
 };
 pub use schedule::{FrictionStarts, StartBand, StartSchedule};
 pub use search::{design_for_envelope, Binding, Candidate, DesignSearch, SearchEdge, SearchOptions, SearchOutcome};
@@ -39,6 +39,7 @@ mod tests {
     use crate::analysis::approach::{approach_study, ApproachOptions, ApproachStudySpec};
     use crate::conditions::Conditions;
     use crate::design::jump::{design_jump, JumpSpec};
+    use crate::error::Error;
     use crate::impact;
     use crate::surfaces::{PiecewiseBuilder, StandardTakeoff, Tabletop};
     use crate::sweep::Axis;
@@ -188,6 +189,64 @@ mod tests {
             "{worst:?}"
         );
         assert!(e.ranges.landing_x_m.unwrap().min >= 8.0, "{:?}", e.ranges.landing_x_m);
+    }
+
+    #[test]
+    fn gap_and_step_failures_say_what_the_rider_meets() {
+        let tt = 20f64.to_radians();
+        let g = Conditions::drag_free().gravity_m_s2;
+        let zone_failure = |snow: &crate::surfaces::Piecewise, v: f64, h: f64, pop: f64, c: Conditions, limit_s| {
+            let jump = EnvelopeJump::landing_only(tt, Arc::new(snow.clone()), Axis::fixed(v), 12.0).unwrap();
+            let mut space = Space::single(c, h);
+            space.pop_m_s = Axis::fixed(pop);
+            let mut opts = EnvelopeOptions::default();
+            opts.flight.max_flight_time_s = limit_s;
+            let e = run_envelope(&jump, &space, &Criteria::default(), &[], &opts, &quiet).unwrap();
+            let zone = e.criteria.into_iter().find(|c| c.name == Criterion::LandingZone).unwrap();
+            assert_eq!(zone.passed, 0);
+            zone.worst.unwrap().failure.unwrap()
+        };
+        // A slow rider over the 8 m gap (edge at x = 8 m, y = −1 m) is still in
+        // the air, short of the edge and below it, at a 1 s limit: where the
+        // parabola puts the mass centre then (h = 0.9 m).
+        let gap = crate::test_support::gap_landing();
+        let (x0, y0) = crate::surfaces::mass_centre_at_lip_m(0.9, tt);
+        let (x1, y1) = (x0 + 2.0 * tt.cos(), y0 + 2.0 * tt.sin() - 0.5 * g);
+        let fell = zone_failure(&gap, 2.0, 0.9, 0.0, Conditions::drag_free(), 1.0);
+        assert_eq!(
+            fell,
+            format!(
+                "the rider falls into the gap short of the landing, which starts at x = 8.00 m, y = -1.00 m: 1 s \
+                 after takeoff the mass centre is at x = {x1:.2} m, y = {y1:.2} m and has touched nothing"
+            )
+        );
+        // With drag, the same reason (at 30 s this rider would have reached the
+        // gap's face 550 m down, short too).
+        let fell = zone_failure(&gap, 1.0, 0.9, 0.0, Conditions::default(), 5.0);
+        assert!(fell.starts_with("the rider falls into the gap short of the landing"), "{fell}");
+        // A step-up whose edge (0.3 m past the lip, 0.2 m above it) is closer to
+        // a 0.9 m rider's mass centre at the lip than 0.9 m: every case of that
+        // rider strikes it at takeoff, and `takeoff_failures` names the height;
+        // a 0.5 m rider clears it (0.54 m away).
+        let step = PiecewiseBuilder::new(0.3, 0.2, 0.0).line(2.0).kink_to_angle(-30f64.to_radians()).line(25.0);
+        let step = step.build().unwrap();
+        let d = (0.3 - x0).hypot(0.2 - y0);
+        assert!(d < 0.9);
+        let struck = zone_failure(&step, 10.0, 0.9, 0.0, Conditions::default(), 30.0);
+        assert!(struck.starts_with("a rider 0.90 m tall strikes the landing's edge at x = 0.30 m, y = 0.20 m"));
+        assert!(struck.contains(&format!("{d:.3} m from it")), "{struck}");
+        let mut space = Space::single(Conditions::default(), 0.5);
+        space.rider_height_m = Axis { lo: 0.5, hi: 0.9, count: 2 };
+        let jump = EnvelopeJump::landing_only(tt, Arc::new(step.clone()), Axis::fixed(10.0), 12.0).unwrap();
+        let strikes = takeoff_failures(&jump, &space).unwrap();
+        assert_eq!(strikes.len(), 1);
+        assert!(matches!(strikes[0], (0.9, Error::StrikesEdgeAtTakeoff { distance_m, .. }) if distance_m == d));
+        // A 0.5 m rider at 3 m/s pushing down 2.6 m/s never rises above the lip's
+        // arc and meets the step there: told as such, not as a rider who rides
+        // under the whole landing.
+        let rolled = zone_failure(&step, 3.0, 0.5, -2.6, Conditions::default(), 30.0);
+        assert!(rolled.starts_with("the rider never rises above the snow at the lip"), "{rolled}");
+        assert!(rolled.contains("landing starts past a gap at x = 0.30 m, y = 0.20 m"), "{rolled}");
     }
 
     #[test]

@@ -586,7 +586,7 @@ impl Ctx<'_> {
         (landing, lip): (&OffsetProfile<&dyn Profile>, &Lip),
     ) -> Result<([Check; 3], f64)> {
         let l = &land_in_valid_conditions(lip, (v, p.pop_m_s, p.lateral_speed_m_s), c, landing, &self.opts.flight)
-            .map_err(Error::never_above_snow_if_below)?;
+            .map_err(|e| landing.gap_error(e.never_above_snow_if_below(), self.jump.takeoff_angle_rad))?;
         // Short of a gap's edge the rider strikes the step or falls into the
         // gap: no landing to hold to the criteria (its EFH would be that of
         // the face's normal, however far the rider fell).
@@ -739,6 +739,41 @@ fn run_up_axis(jump: &EnvelopeJump, space: &Space) -> Result<(Axis, bool, Vec<Re
     }
 }
 
+/// The mass-centre surface of `jump`'s landing for each rider height of
+/// `space`, and the lip over each.
+fn landings_and_lips<'a>(
+    jump: &'a EnvelopeJump,
+    space: &Space,
+) -> Result<(Vec<OffsetProfile<&'a dyn Profile>>, Vec<Lip>)> {
+    let base: &dyn Profile = jump.landing.as_ref();
+    let theta = jump.takeoff_angle_rad;
+    let landings = (0..space.rider_height_m.count)
+        .map(|i| OffsetProfile::behind_lip(base, space.rider_height_m.value(i), theta))
+        .collect::<Result<Vec<_>>>()?;
+    let lips = (landings.iter().enumerate())
+        .map(|(i, surface)| {
+            let (x0, y0) = mass_centre_at_lip_m(space.rider_height_m.value(i), theta);
+            Lip::new(x0, y0, theta, surface).map_start_error(|e| surface.gap_error(e, theta))
+        })
+        .collect();
+    Ok((landings, lips))
+}
+
+/// The rider heights of `space` who cannot take off from `jump`'s lip
+/// without starting inside the landing's surface (a step-up's edge too
+/// close to the lip for them: [`Error::StrikesEdgeAtTakeoff`]), each with
+/// why, in the axis's order. Every case of such a rider fails the landing
+/// criteria with that reason; a front end warns of it before the run.
+///
+/// # Errors
+/// A rider height the landing cannot be offset by, as [`run_envelope`].
+pub fn takeoff_failures(jump: &EnvelopeJump, space: &Space) -> Result<Vec<(f64, Error)>> {
+    let (_, lips) = landings_and_lips(jump, space)?;
+    Ok((lips.iter().enumerate())
+        .filter_map(|(i, lip)| lip.start_error().map(|e| (space.rider_height_m.value(i), e.clone())))
+        .collect())
+}
+
 impl<'a> Ctx<'a> {
     /// Everything fixed for a run of `jump` over `space`, checked: the
     /// run-up, the number of cases, the landings per rider height, the maps.
@@ -757,17 +792,7 @@ impl<'a> Ctx<'a> {
         };
         let nf = space.flights_per_takeoff();
         check_cases(slide_axes.count().saturating_mul(run_up.count).saturating_mul(nf))?;
-        let base: &dyn Profile = jump.landing.as_ref();
-        let landings = (0..space.rider_height_m.count)
-            .map(|i| OffsetProfile::behind_lip(base, space.rider_height_m.value(i), jump.takeoff_angle_rad))
-            .collect::<Result<Vec<_>>>()?;
-        let theta = jump.takeoff_angle_rad;
-        let lips = (landings.iter().enumerate())
-            .map(|(i, surface)| {
-                let (x0, y0) = mass_centre_at_lip_m(space.rider_height_m.value(i), theta);
-                Lip::new(x0, y0, theta, surface)
-            })
-            .collect();
+        let (landings, lips) = landings_and_lips(jump, space)?;
         let ctx = Self {
             jump,
             space,

@@ -394,6 +394,16 @@ impl Lip {
         let start = check_start((x_m, y_m), surface).err();
         Self { x_m, y_m, takeoff_angle_rad, sin_cos: takeoff_angle_rad.sin_cos(), start }
     }
+    /// The lip with its launch error (a launch below the snow), if it has
+    /// one, told as `f` tells it.
+    pub(crate) fn map_start_error(mut self, f: impl FnOnce(Error) -> Error) -> Self {
+        self.start = self.start.map(f);
+        self
+    }
+    /// Why a flight cannot start here, if it cannot.
+    pub(crate) fn start_error(&self) -> Option<&Error> {
+        self.start.as_ref()
+    }
     /// The launch from this lip at `speed_m_s` with pop and sideways speed.
     pub(crate) fn launch(&self, speed_m_s: f64, pop_m_s: f64, lateral_m_s: f64) -> Launch {
         Launch {
@@ -498,7 +508,7 @@ fn landing_from(
         Stop::Event { y, .. } => {
             Err(Error::FlewPastEnd { end_x_m: x_end, height_above_m: y[1] - surface.height_m(x_end) })
         }
-        Stop::End { .. } => Err(Error::NoLanding { limit_s: opts.max_flight_time_s }),
+        Stop::End { y, .. } => Err(Error::NoLanding { limit_s: opts.max_flight_time_s, x_m: y[0], y_m: y[1] }),
     }
 }
 
@@ -858,7 +868,7 @@ pub fn fly_drag_free(launch: &Launch, g: f64, surface: &impl Profile, opts: &Fli
     }
     let Some(x) = x_land else {
         return if x_limit < x_end {
-            Err(Error::NoLanding { limit_s: opts.max_flight_time_s })
+            Err(Error::NoLanding { limit_s: opts.max_flight_time_s, x_m: x_limit, y_m: height(x_limit) })
         } else {
             Err(Error::FlewPastEnd { end_x_m: x_end, height_above_m: gap(x_end) })
         };
@@ -1478,7 +1488,19 @@ mod tests {
         assert!(matches!(fly(&l, &Conditions::default(), &above, &o), Err(Error::StartsBelowSurface { .. })));
         let quick = FlightOptions { max_flight_time_s: 0.1, ..o };
         let e = fly(&l, &Conditions::default(), &tabletop(), &quick).unwrap_err();
-        assert!(matches!(e, Error::NoLanding { limit_s } if limit_s == 0.1), "{e}");
+        assert!(matches!(e, Error::NoLanding { limit_s, .. } if limit_s == 0.1), "{e}");
+        // Where the rider is at the limit: the parabola's point 0.1 s after
+        // takeoff, in closed form and by the integrator.
+        let g = Conditions::drag_free().gravity_m_s2;
+        let (vx, vy) = (15.0 * 20f64.to_radians().cos(), 15.0 * 20f64.to_radians().sin());
+        let at = (0.1 * vx, 0.1 * vy - 0.5 * g * 0.01);
+        for (e, tol) in [
+            (fly_drag_free(&l, g, &tabletop(), &quick).unwrap_err(), 1e-12),
+            (fly_numeric(&l, &Conditions::drag_free(), &tabletop(), &quick).unwrap_err(), 1e-6),
+        ] {
+            let Error::NoLanding { x_m, y_m, .. } = e else { panic!("{e}") };
+            assert!((x_m - at.0).abs() < tol && (y_m - at.1).abs() < tol, "{x_m}, {y_m} vs {at:?}");
+        }
         let bad = Launch { speed_m_s: f64::NAN, ..l };
         assert!(fly(&bad, &Conditions::default(), &tabletop(), &o).unwrap_err().field() == Some("speed_m_s"));
     }

@@ -33,7 +33,7 @@
 //! With h = 0 the offset surface is the snow itself.
 
 use super::{BendRange, Bends, ConvexCorner, Line, Profile, SurfacePoint};
-use crate::error::{within, Result};
+use crate::error::{within, Error, Result};
 
 /// Most Newton iterations for the foot point of one x (each one evaluation of
 /// the snow surface; converges quadratically from the one-step guess, 3–4 suffice).
@@ -347,6 +347,43 @@ impl<P: Profile> OffsetProfile<P> {
     /// at or past the edge comes down on top of it.
     pub fn short_of_gap(&self, x_m: f64, foot_x_m: f64) -> Option<(f64, f64)> {
         self.gap_edge_m.filter(|&(x0, _)| foot_x_m < x0 || (foot_x_m <= x0 && x_m < x0))
+    }
+
+    /// The gap's edge when a rider still in the air at (`x_m`, `y_m`) has
+    /// fallen into the gap: short of the edge and below it, so the mass
+    /// centre can no longer come down on the landing (what it may yet meet is
+    /// the gap's face, which is short of it too).
+    pub fn fallen_into_gap(&self, x_m: f64, y_m: f64) -> Option<(f64, f64)> {
+        self.gap_edge_m.filter(|&(x0, y0)| x_m < x0 && y_m < y0)
+    }
+
+    /// A flight's error told in terms of the gap, when there is one: no
+    /// landing within the time limit with the rider fallen into the gap
+    /// ([`Self::fallen_into_gap`]) is [`Error::FallsIntoGap`]; a rider
+    /// never above the snow ([`Error::NeverAboveSnow`]) is
+    /// [`Error::RollsIntoGap`]; a launch
+    /// below the surface, which before the edge is the step's face or the arc
+    /// round the edge, is [`Error::StrikesEdgeAtTakeoff`] (for a lip with the
+    /// ramp at `takeoff_angle_rad`, as [`Self::behind_lip`] was given). Other
+    /// errors are returned as they are.
+    pub fn gap_error(&self, e: Error, takeoff_angle_rad: f64) -> Error {
+        let Some((x0, y0)) = self.gap_edge_m else { return e };
+        match e {
+            Error::NoLanding { limit_s, x_m, y_m } if self.fallen_into_gap(x_m, y_m).is_some() => {
+                Error::FallsIntoGap { x_m, y_m, landing_start_x_m: x0, landing_start_y_m: y0, limit_s }
+            }
+            Error::NeverAboveSnow { .. } => Error::RollsIntoGap { landing_start_x_m: x0, landing_start_y_m: y0 },
+            Error::StartsBelowSurface { x_m, .. } if x_m < x0 => {
+                let (xc, yc) = mass_centre_at_lip_m(self.height_m, takeoff_angle_rad);
+                Error::StrikesEdgeAtTakeoff {
+                    rider_height_m: self.height_m,
+                    edge_x_m: x0,
+                    edge_y_m: y0,
+                    distance_m: (x0 - xc).hypot(y0 - yc),
+                }
+            }
+            e => e,
+        }
     }
 
     /// Without a rider height, the gap's face at `x_m` when `x_m` is before
