@@ -401,7 +401,7 @@ struct Ctx<'a> {
     run_up: Axis,
     run_up_is_length: bool,
     starts_x_m: Vec<Result<f64>>,
-    landings: Vec<OffsetProfile<&'a dyn Profile>>,
+    landings: Vec<RiderLanding<'a>>,
     /// The mass centre's lip over each of `landings` (one per rider height).
     lips: Vec<Lip>,
     applies: [bool; 6],
@@ -739,12 +739,12 @@ fn run_up_axis(jump: &EnvelopeJump, space: &Space) -> Result<(Axis, bool, Vec<Re
     }
 }
 
+/// The mass-centre surface a rider of one height lands on.
+type RiderLanding<'a> = OffsetProfile<&'a dyn Profile>;
+
 /// The mass-centre surface of `jump`'s landing for each rider height of
 /// `space`, and the lip over each.
-fn landings_and_lips<'a>(
-    jump: &'a EnvelopeJump,
-    space: &Space,
-) -> Result<(Vec<OffsetProfile<&'a dyn Profile>>, Vec<Lip>)> {
+fn landings_and_lips<'a>(jump: &'a EnvelopeJump, space: &Space) -> Result<(Vec<RiderLanding<'a>>, Vec<Lip>)> {
     let base: &dyn Profile = jump.landing.as_ref();
     let theta = jump.takeoff_angle_rad;
     let landings = (0..space.rider_height_m.count)
