@@ -16,9 +16,11 @@ use crate::surfaces::{Bends, ConvexCorner, Profile, ARC_CLEARANCE_M};
 
 /// Horizontal scan step for the closed-form (drag-free) landing search, m:
 /// the path's height above the snow is checked this often before a sign
-/// change is refined; a surface feature narrower than this that pokes above
-/// the path between two checks could be missed (none of the paper's shapes,
-/// nor a groomed landing, has one).
+/// change is refined, and also at each convex corner (a kink, or the path's
+/// closest approach to an arc round one), where the path could clip the
+/// corner between two checks. A curved surface feature narrower than this
+/// that pokes above the path between two checks could be missed (none of
+/// the paper's shapes, nor a groomed landing, has one).
 pub const DRAG_FREE_SCAN_STEP_M: f64 = 0.25;
 
 /// Width to which the apex time (vertical speed zero) of a numeric flight is
@@ -29,6 +31,11 @@ const APEX_TIME_TOL_S: f64 = 1e-12;
 /// a launch placed on the surface by a computation sits within rounding
 /// (≈1e-12 m at park scale) of it; 1 nm separates that from a real mistake.
 const START_DEPTH_TOL_M: f64 = 1e-9;
+
+/// Width to which a drag-free path's closest approach to a corner's centre
+/// is found, m: the path's depth inside the corner changes by the square of
+/// the miss there, far below any clip worth finding.
+const CLOSEST_APPROACH_TOL_M: f64 = 1e-9;
 
 /// Width to which a drag-free landing x is refined, m (far below any
 /// survey's or design's precision; Brent gets there in a few steps).
@@ -827,9 +834,61 @@ fn refine_landing<P: Profile + ?Sized>(surface: &P, c: &Crossing<'_, 6>) -> Resu
     })
 }
 
+/// The drag-free scan's extra samples round the surface's convex corners.
+///
+/// Why: between two samples over straight snow the path's height above it
+/// is concave in x, so two samples above prove the path above between them.
+/// Round a convex corner the snow falls away faster than the path, which
+/// can dip into the corner and out again between samples (clip a knuckle or
+/// a gap's edge): the corner's kink, and the path's closest approach to an
+/// arc's centre, are sampled too (the path is inside the arc there if
+/// anywhere, as [`closest_approach_s`] says of a drag flight).
+struct CornerSamples<'c> {
+    /// In x order.
+    corners: &'c [ConvexCorner],
+    /// The largest radius, with a margin, m: how far from its centre x a
+    /// corner can matter.
+    reach_m: f64,
+    /// The first corner not yet wholly behind the scan.
+    next: usize,
+    xs: Vec<f64>,
+}
+
+impl<'c> CornerSamples<'c> {
+    fn new(corners: &'c [ConvexCorner]) -> Self {
+        let reach_m = corners.iter().map(|c| c.radius_m).fold(0.0, f64::max) + CORNER_NEAR_M;
+        Self { corners, reach_m, next: 0, xs: Vec::new() }
+    }
+
+    /// The samples inside (`xa`, `xb`), ascending, for a scan that moves
+    /// forward; `nearing(c, x)` is d/dx ½|p(x) − c|² along the path
+    /// (negative while it nears corner c).
+    fn between(&mut self, xa: f64, xb: f64, nearing: impl Fn(&ConvexCorner, f64) -> f64) -> Result<&[f64]> {
+        self.xs.clear();
+        while self.corners.get(self.next).is_some_and(|c| c.x_m + self.reach_m < xa) {
+            self.next += 1;
+        }
+        for c in self.corners[self.next..].iter().take_while(|c| c.x_m - self.reach_m <= xb) {
+            if c.radius_m == 0.0 {
+                if c.x_m > xa && c.x_m < xb {
+                    self.xs.push(c.x_m);
+                }
+            } else {
+                let (fa, fb) = (nearing(c, xa), nearing(c, xb));
+                if fa < 0.0 && fb > 0.0 {
+                    self.xs.push(brent(|x| nearing(c, x), xa, xb, fa, fb, CLOSEST_APPROACH_TOL_M)?);
+                }
+            }
+        }
+        self.xs.sort_by(f64::total_cmp);
+        Ok(&self.xs)
+    }
+}
+
 /// Closed-form drag-free flight (Eqs. 10–11, with pop by Eq. 12) and its
 /// landing: the first downward crossing of the surface, found by scanning x
-/// every [`DRAG_FREE_SCAN_STEP_M`] and refining with Brent's method.
+/// every [`DRAG_FREE_SCAN_STEP_M`] and at the surface's convex corners, and
+/// refining with Brent's method.
 ///
 /// # Errors
 /// As [`fly`]; also a launch that does not move downhill (vx ≤ 0).
@@ -849,22 +908,39 @@ pub fn fly_drag_free(launch: &Launch, g: f64, surface: &impl Profile, opts: &Fli
         y0 + v[1] * t - 0.5 * g * t * t
     };
     let gap = |x: f64| height(x) - surface.height_m(x);
+    // d/dx ½|p(x) − c|² along the path: negative while it nears corner c.
+    let nearing = |c: &ConvexCorner, x: f64| {
+        let t = (x - x0) / v[0];
+        (x - c.x_m) + (height(x) - c.y_m) * (v[1] - g * t) / v[0]
+    };
+    let corners = surface.convex_corners();
+    let mut samples = CornerSamples::new(&corners);
     let x_end = surface.x_end_m();
     let x_limit = x0 + v[0] * opts.max_flight_time_s;
     let mut xa = x0;
     let mut ga = gap(x0);
     let mut armed = ga > 0.0;
     let mut x_land = None;
-    while xa < x_end.min(x_limit) {
+    'scan: while xa < x_end.min(x_limit) {
         let xb = (xa + DRAG_FREE_SCAN_STEP_M).min(x_end).min(x_limit);
-        let gb = gap(xb);
-        if armed && ga > 0.0 && gb <= 0.0 {
-            x_land = Some(brent(gap, xa, xb, ga, gb, LANDING_X_TOL_M)?);
-            break;
+        let extra = samples.between(xa, xb, nearing)?;
+        for (xs, is_extra) in extra.iter().map(|&x| (x, true)).chain(std::iter::once((xb, false))) {
+            let gs = gap(xs);
+            // A path through the corner itself, to rounding (a station aimed
+            // at a knuckle), is left to the even samples' bracket, as before
+            // the corners were sampled: which side of a kink it lands on is
+            // then the same as it was.
+            if is_extra && gs.abs() < CORNER_NEAR_M {
+                continue;
+            }
+            if armed && ga > 0.0 && gs <= 0.0 {
+                x_land = Some(brent(gap, xa, xs, ga, gs, LANDING_X_TOL_M)?);
+                break 'scan;
+            }
+            armed |= gs > 0.0;
+            xa = xs;
+            ga = gs;
         }
-        armed |= gb > 0.0;
-        xa = xb;
-        ga = gb;
     }
     let Some(x) = x_land else {
         return if x_limit < x_end {
@@ -1191,6 +1267,60 @@ mod tests {
             f.landing.efh_m(),
             v_n * v_n / 19.62
         );
+    }
+
+    #[test]
+    fn a_drag_free_path_that_clips_a_corner_lands_there() {
+        // Drag-free parabolas (closed form) built to pass δ = 0.5–3 mm inside a
+        // corner, tangent there to the circle of radius r − δ round it at an
+        // angle φ from the vertical where the corner is snow (or δ under a
+        // kink, descending at φ): a tabletop's knuckle, a gap's edge, a
+        // step-up's edge (φ chosen so that the pop is under 3 m/s); riders
+        // 0.9 m tall (arcs) and points (kinks). Through P with slope −tan φ
+        // from the lip point L: t² = 2(Δy + Δx tan φ)/g, vx = Δx/t,
+        // vy = −vx tan φ + g t. Each landing is the first contact (no sample of
+        // the path before it inside the surface), at the clip. The scan alone,
+        // every 0.25 m in x without the corners' samples (corners hidden),
+        // misses many of these clips, as it did before.
+        let (theta, g) = (20f64.to_radians(), 9.81);
+        let o = FlightOptions { max_flight_time_s: 30.0, ..FlightOptions::default() };
+        let cases = [
+            (tabletop(), (9.1, -1.5), (24.0, 29.0)),
+            (crate::test_support::gap_landing(), (8.0, -1.0), (22.0, 29.0)),
+            (crate::test_support::step_up_landing(), (6.0, 1.5), (-12.0, -2.0)),
+        ];
+        let (mut clips, mut missed_by_scan) = (0, 0);
+        for (snow, (cx, cy), (phi_lo, phi_hi)) in cases {
+            for h in [0.9, 0.0] {
+                let surface = crate::surfaces::OffsetProfile::behind_lip(snow.clone(), h, theta).unwrap();
+                let (x0, y0) = crate::surfaces::mass_centre_at_lip_m(h, theta);
+                for k in 0..40 {
+                    let phi = (phi_lo + (phi_hi - phi_lo) * (k % 8) as f64 / 7.0).to_radians();
+                    let depth = 5e-4 * (1 + k / 8) as f64;
+                    // A point rider passes under the kink, a tall one inside the arc.
+                    let (px, py) = if h == 0.0 {
+                        (cx, cy - depth)
+                    } else {
+                        (cx + (h - depth) * phi.sin(), cy + (h - depth) * phi.cos())
+                    };
+                    let (dx, dy) = (px - x0, py - y0);
+                    let t = (2.0 * (dy + dx * phi.tan()) / g).sqrt();
+                    let (vx, vy) = (dx / t, -dx / t * phi.tan() + g * t);
+                    let (speed, pop) = (vx * theta.cos() + vy * theta.sin(), -vx * theta.sin() + vy * theta.cos());
+                    let l = Launch { x_m: x0, y_m: y0, ..Launch::from_lip(speed, theta).with_pop(pop) };
+                    assert!(l.validate().is_ok() && t.is_finite(), "{l:?}");
+                    let f = fly_drag_free(&l, g, &surface, &o).unwrap();
+                    let miss = missed_contact(&f, &surface, 1e-7);
+                    assert!(miss.is_none(), "h {h} φ {phi:.3} δ {depth}: contact at {miss:?}, landing {:?}", f.landing);
+                    assert!((f.landing.x_m - px).abs() < 0.15, "h {h} φ {phi:.3} δ {depth}: {:?} vs {px}", f.landing);
+                    clips += 1;
+                    let scan = fly_drag_free(&l, g, &Plain { surface: &surface, aids: false }, &o);
+                    missed_by_scan += usize::from(scan.is_ok_and(|s| s.landing.x_m > px + 0.15));
+                }
+            }
+        }
+        assert_eq!(clips, 240);
+        assert!(missed_by_scan >= 40, "the scan alone missed {missed_by_scan} of {clips} clips");
     }
 
     #[test]
