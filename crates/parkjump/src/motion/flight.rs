@@ -33,9 +33,11 @@ const APEX_TIME_TOL_S: f64 = 1e-12;
 const START_DEPTH_TOL_M: f64 = 1e-9;
 
 /// Width to which a drag-free path's closest approach to a corner's centre
-/// is found, m: the path's depth inside the corner changes by the square of
-/// the miss there, far below any clip worth finding.
-const CLOSEST_APPROACH_TOL_M: f64 = 1e-9;
+/// is found, m: the path's distance from the centre is at its least there,
+/// so a miss of 1 µm changes it by about (1e-6 m)² × the path's curvature
+/// relative to the circle's (under 1e-11 m), far below any clip worth
+/// finding.
+const CLOSEST_APPROACH_TOL_M: f64 = 1e-6;
 
 /// Width to which a drag-free landing x is refined, m (far below any
 /// survey's or design's precision; Brent gets there in a few steps).
@@ -860,14 +862,20 @@ impl<'c> CornerSamples<'c> {
         Self { corners, reach_m, next: 0, xs: Vec::new() }
     }
 
-    /// The samples inside (`xa`, `xb`), ascending, for a scan that moves
-    /// forward; `nearing(c, x)` is d/dx ½|p(x) − c|² along the path
-    /// (negative while it nears corner c).
-    fn between(&mut self, xa: f64, xb: f64, nearing: impl Fn(&ConvexCorner, f64) -> f64) -> Result<&[f64]> {
-        self.xs.clear();
+    /// Whether a corner may matter between `xa` and `xb` (the corners
+    /// wholly behind `xa` are passed for good).
+    fn may_meet(&mut self, xa: f64, xb: f64) -> bool {
         while self.corners.get(self.next).is_some_and(|c| c.x_m + self.reach_m < xa) {
             self.next += 1;
         }
+        self.corners.get(self.next).is_some_and(|c| c.x_m - self.reach_m <= xb)
+    }
+
+    /// The samples inside (`xa`, `xb`), ascending, after [`Self::may_meet`]
+    /// for the same stretch; `nearing(c, x)` is d/dx ½|p(x) − c|² along the
+    /// path (negative while it nears corner c).
+    fn between(&mut self, xa: f64, xb: f64, nearing: impl Fn(&ConvexCorner, f64) -> f64) -> Result<&[f64]> {
+        self.xs.clear();
         for c in self.corners[self.next..].iter().take_while(|c| c.x_m - self.reach_m <= xb) {
             if c.radius_m == 0.0 {
                 if c.x_m > xa && c.x_m < xb {
@@ -923,24 +931,34 @@ pub fn fly_drag_free(launch: &Launch, g: f64, surface: &impl Profile, opts: &Fli
     let mut x_land = None;
     'scan: while xa < x_end.min(x_limit) {
         let xb = (xa + DRAG_FREE_SCAN_STEP_M).min(x_end).min(x_limit);
-        let extra = samples.between(xa, xb, nearing)?;
-        for (xs, is_extra) in extra.iter().map(|&x| (x, true)).chain(std::iter::once((xb, false))) {
-            let gs = gap(xs);
-            // A path through the corner itself, to rounding (a station aimed
-            // at a knuckle), is left to the even samples' bracket, as before
-            // the corners were sampled: which side of a kink it lands on is
-            // then the same as it was.
-            if is_extra && gs.abs() < CORNER_NEAR_M {
-                continue;
+        let gb = gap(xb);
+        // Most stretches are far from every corner: one comparison.
+        if samples.may_meet(xa, xb) {
+            for &xs in samples.between(xa, xb, nearing)? {
+                let gs = gap(xs);
+                // A path through the corner itself, to rounding (a station
+                // aimed at a knuckle), is left to the even samples' bracket,
+                // as before the corners were sampled: which side of a kink it
+                // lands on is then the same as it was.
+                if gs.abs() < CORNER_NEAR_M {
+                    continue;
+                }
+                if armed && ga > 0.0 && gs <= 0.0 {
+                    x_land = Some(brent(gap, xa, xs, ga, gs, LANDING_X_TOL_M)?);
+                    break 'scan;
+                }
+                armed |= gs > 0.0;
+                xa = xs;
+                ga = gs;
             }
-            if armed && ga > 0.0 && gs <= 0.0 {
-                x_land = Some(brent(gap, xa, xs, ga, gs, LANDING_X_TOL_M)?);
-                break 'scan;
-            }
-            armed |= gs > 0.0;
-            xa = xs;
-            ga = gs;
         }
+        if armed && ga > 0.0 && gb <= 0.0 {
+            x_land = Some(brent(gap, xa, xb, ga, gb, LANDING_X_TOL_M)?);
+            break;
+        }
+        armed |= gb > 0.0;
+        xa = xb;
+        ga = gb;
     }
     let Some(x) = x_land else {
         return if x_limit < x_end {

@@ -131,6 +131,18 @@ impl Bends {
 /// reads the slopes before and after it, m.
 const CORNER_SIDE_M: f64 = 1e-9;
 
+/// The kinks among `profile`'s breakpoints where the slope drops, in x
+/// order: [`Profile::convex_corners`] by default (a profile that keeps them,
+/// as [`Piecewise`] does, computes them once with this).
+pub(crate) fn convex_kinks<P: Profile + ?Sized>(profile: &P) -> Vec<ConvexCorner> {
+    profile
+        .breakpoints_m()
+        .into_iter()
+        .filter(|&b| profile.slope(b - CORNER_SIDE_M) > profile.slope(b + CORNER_SIDE_M))
+        .map(|b| ConvexCorner { x_m: b, y_m: profile.height_m(b), radius_m: 0.0 })
+        .collect()
+}
+
 /// A snow surface given as y(x) over `[x_start_m, x_end_m]`.
 ///
 /// Outside its extent a profile continues along the tangent line at the
@@ -214,13 +226,7 @@ pub trait Profile: Send + Sync + std::fmt::Debug {
     /// [`Self::breakpoints_m`] where the slope drops (the mass-centre
     /// surface, [`OffsetProfile`], has arcs instead, and keeps them).
     fn convex_corners(&self) -> std::borrow::Cow<'_, [ConvexCorner]> {
-        let corners = self
-            .breakpoints_m()
-            .into_iter()
-            .filter(|&b| self.slope(b - CORNER_SIDE_M) > self.slope(b + CORNER_SIDE_M))
-            .map(|b| ConvexCorner { x_m: b, y_m: self.height_m(b), radius_m: 0.0 })
-            .collect();
-        std::borrow::Cow::Owned(corners)
+        std::borrow::Cow::Owned(convex_kinks(self))
     }
     /// Where the surface may bend down ([`Bends`]). By default nothing is
     /// known (the landing search then checks at its even spacing throughout).

@@ -214,6 +214,9 @@ impl Segment {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Piecewise {
     segments: Vec<Segment>,
+    /// Its convex kinks ([`Profile::convex_corners`]), once: every flight
+    /// over it asks for them.
+    corners: Vec<super::ConvexCorner>,
 }
 
 impl Piecewise {
@@ -254,7 +257,9 @@ impl Piecewise {
                 ),
             });
         }
-        Ok(Self { segments })
+        let mut profile = Self { segments, corners: Vec::new() };
+        profile.corners = super::convex_kinks(&profile);
+        Ok(profile)
     }
     /// The pieces.
     pub fn segments(&self) -> &[Segment] {
@@ -325,6 +330,9 @@ impl Profile for Piecewise {
     }
     fn breakpoints_m(&self) -> Vec<f64> {
         self.segments.iter().skip(1).map(Segment::x0).collect()
+    }
+    fn convex_corners(&self) -> std::borrow::Cow<'_, [super::ConvexCorner]> {
+        std::borrow::Cow::Borrowed(&self.corners)
     }
     fn arc_length_m(&self, x0_m: f64, x1_m: f64) -> f64 {
         let (x0_m, x1_m) = (x0_m.max(self.x_start_m()), x1_m.min(self.x_end_m()));
