@@ -41,7 +41,7 @@ use crate::motion::flight::{fly, Flight, FlightOptions, Launch};
 use crate::numerics::shoot::{shoot, Missed, ShootOptions, Start, Trial};
 use crate::ranges::{MAX_ABS_POP_M_S, MAX_ABS_TAKEOFF_DEG};
 use crate::surfaces::measured::Shape;
-use crate::surfaces::{MeasuredProfile, PiecewiseBuilder, Profile, SurfacePoint};
+use crate::surfaces::{convex_kinks, ConvexCorner, MeasuredProfile, PiecewiseBuilder, Profile, SurfacePoint};
 
 /// Most stations one profile may ask for; more is a spacing mistake.
 pub const MAX_STATIONS: usize = 100_000;
@@ -728,6 +728,18 @@ struct Extended<'a, P: Profile> {
     end_m: f64,
     /// How far the surface at x = 0 is above the lip (≥ 0), m.
     lip_excess_m: f64,
+    /// Its convex kinks ([`Profile::convex_corners`]), once: every flight of
+    /// the analysis asks for them, and a survey's band shapes have a
+    /// breakpoint at each of thousands of nodes.
+    corners: Vec<ConvexCorner>,
+}
+
+impl<'a, P: Profile> Extended<'a, P> {
+    fn new(inner: &'a P, lip_excess_m: f64) -> Self {
+        let mut e = Self { inner, end_m: inner.x_end_m() + END_MARGIN_M, lip_excess_m, corners: Vec::new() };
+        e.corners = convex_kinks(&e);
+        e
+    }
 }
 
 impl<P: Profile> Profile for Extended<'_, P> {
@@ -758,6 +770,9 @@ impl<P: Profile> Profile for Extended<'_, P> {
     }
     fn breakpoints_m(&self) -> Vec<f64> {
         self.inner.breakpoints_m()
+    }
+    fn convex_corners(&self) -> std::borrow::Cow<'_, [ConvexCorner]> {
+        std::borrow::Cow::Borrowed(&self.corners)
     }
 }
 
@@ -808,7 +823,7 @@ impl<'a, P: Profile> StationSolver<'a, P> {
             return Err(Error::LipInsideLandingSurface { surface_y_m: y0, tolerance_m: opts.lip_tolerance_m });
         }
         Ok(Self {
-            surface: Extended { inner: surface, end_m: surface.x_end_m() + END_MARGIN_M, lip_excess_m: y0.max(0.0) },
+            surface: Extended::new(surface, y0.max(0.0)),
             conditions: *conditions,
             takeoff_angle_rad,
             pop_m_s,

@@ -12,7 +12,7 @@ use crate::numerics::ode::{
 };
 use crate::numerics::root::{bracketed_newton, brent, NewtonFailure};
 use crate::ranges::{readable, MAX_ABS_LATERAL_M_S, MAX_ABS_POP_M_S, MAX_ABS_TAKEOFF_DEG, MAX_SPEED_M_S};
-use crate::surfaces::{Bends, ConvexCorner, Profile, ARC_CLEARANCE_M};
+use crate::surfaces::{corners_near, Bends, ConvexCorner, Profile, ARC_CLEARANCE_M};
 
 /// Horizontal scan step for the closed-form (drag-free) landing search, m:
 /// the path's height above the snow is checked this often before a sign
@@ -612,7 +612,8 @@ fn corner_checks(
     let bow_m = (bx * bx + by * by).sqrt() * step.h * step.h / 8.0;
     let (lo, hi) = (ya[0].min(y1[0]) - bow_m, ya[0].max(y1[0]) + bow_m);
     let near = |c: &&ConvexCorner| c.x_m + c.radius_m >= lo && c.x_m - c.radius_m <= hi;
-    for t in corners.iter().filter(near).filter_map(|c| closest_approach_s(c, step, (ta, ya), y1)) {
+    let candidates = corners_near(corners, lo, hi).iter();
+    for t in candidates.filter(near).filter_map(|c| closest_approach_s(c, step, (ta, ya), y1)) {
         plan.add_check(t);
     }
 }
@@ -848,18 +849,24 @@ fn refine_landing<P: Profile + ?Sized>(surface: &P, c: &Crossing<'_, 6>) -> Resu
 struct CornerSamples<'c> {
     /// In x order.
     corners: &'c [ConvexCorner],
-    /// The largest radius, with a margin, m: how far from its centre x a
-    /// corner can matter.
+    /// How far from its centre x a corner can matter, m (the largest radius,
+    /// with a margin).
     reach_m: f64,
     /// The first corner not yet wholly behind the scan.
     next: usize,
-    xs: Vec<f64>,
+    /// The samples: x, m, and at a kink the snow's height there, m.
+    xs: Vec<(f64, Option<f64>)>,
 }
 
 impl<'c> CornerSamples<'c> {
-    fn new(corners: &'c [ConvexCorner]) -> Self {
+    /// For a scan from `x0_m` on (the corners behind it found by bisection).
+    /// The reach is the largest radius there is, not the largest there may
+    /// be: a survey's polyline has a kink every few millimetres, and each
+    /// stretch of the scan then looks at the kinks inside it alone.
+    fn new(corners: &'c [ConvexCorner], x0_m: f64) -> Self {
+        let next = corners.len() - corners_near(corners, x0_m, f64::INFINITY).len();
         let reach_m = corners.iter().map(|c| c.radius_m).fold(0.0, f64::max) + CORNER_NEAR_M;
-        Self { corners, reach_m, next: 0, xs: Vec::new() }
+        Self { corners, reach_m, next, xs: Vec::new() }
     }
 
     /// Whether a corner may matter between `xa` and `xb` (the corners
@@ -874,21 +881,26 @@ impl<'c> CornerSamples<'c> {
     /// The samples inside (`xa`, `xb`), ascending, after [`Self::may_meet`]
     /// for the same stretch; `nearing(c, x)` is d/dx ½|p(x) − c|² along the
     /// path (negative while it nears corner c).
-    fn between(&mut self, xa: f64, xb: f64, nearing: impl Fn(&ConvexCorner, f64) -> f64) -> Result<&[f64]> {
+    fn between(
+        &mut self,
+        xa: f64,
+        xb: f64,
+        nearing: impl Fn(&ConvexCorner, f64) -> f64,
+    ) -> Result<&[(f64, Option<f64>)]> {
         self.xs.clear();
         for c in self.corners[self.next..].iter().take_while(|c| c.x_m - self.reach_m <= xb) {
             if c.radius_m == 0.0 {
                 if c.x_m > xa && c.x_m < xb {
-                    self.xs.push(c.x_m);
+                    self.xs.push((c.x_m, Some(c.y_m)));
                 }
             } else {
                 let (fa, fb) = (nearing(c, xa), nearing(c, xb));
                 if fa < 0.0 && fb > 0.0 {
-                    self.xs.push(brent(|x| nearing(c, x), xa, xb, fa, fb, CLOSEST_APPROACH_TOL_M)?);
+                    self.xs.push((brent(|x| nearing(c, x), xa, xb, fa, fb, CLOSEST_APPROACH_TOL_M)?, None));
                 }
             }
         }
-        self.xs.sort_by(f64::total_cmp);
+        self.xs.sort_by(|a, b| a.0.total_cmp(&b.0));
         Ok(&self.xs)
     }
 }
@@ -922,7 +934,7 @@ pub fn fly_drag_free(launch: &Launch, g: f64, surface: &impl Profile, opts: &Fli
         (x - c.x_m) + (height(x) - c.y_m) * (v[1] - g * t) / v[0]
     };
     let corners = surface.convex_corners();
-    let mut samples = CornerSamples::new(&corners);
+    let mut samples = CornerSamples::new(&corners, x0);
     let x_end = surface.x_end_m();
     let x_limit = x0 + v[0] * opts.max_flight_time_s;
     let mut xa = x0;
@@ -934,13 +946,19 @@ pub fn fly_drag_free(launch: &Launch, g: f64, surface: &impl Profile, opts: &Fli
         let gb = gap(xb);
         // Most stretches are far from every corner: one comparison.
         if samples.may_meet(xa, xb) {
-            for &xs in samples.between(xa, xb, nearing)? {
-                let gs = gap(xs);
+            for &(xs, kink_y) in samples.between(xa, xb, nearing)? {
+                // At a kink the snow's height is the corner's own.
+                let gs = kink_y.map_or_else(|| gap(xs), |y| height(xs) - y);
                 // A path through the corner itself, to rounding (a station
                 // aimed at a knuckle), is left to the even samples' bracket,
                 // as before the corners were sampled: which side of a kink it
-                // lands on is then the same as it was.
-                if gs.abs() < CORNER_NEAR_M {
+                // lands on is then the same as it was. A path above a kink,
+                // once seen above the snow, needs no sample there: the snow
+                // is straight between kinks, and the path above at both ends
+                // of a straight stretch is above it all along (the bracket
+                // of a later crossing then holds that crossing alone). A
+                // survey's polyline has a kink every few millimetres.
+                if gs.abs() < CORNER_NEAR_M || (kink_y.is_some() && armed && ga > 0.0 && gs > 0.0) {
                     continue;
                 }
                 if armed && ga > 0.0 && gs <= 0.0 {

@@ -1463,6 +1463,21 @@ mod tests {
     }
 
     #[test]
+    fn a_smooth_survey_has_no_kinks_and_its_chords_have_one_at_each_node() {
+        // A concave-down survey (y = −0.05 x²) every 0.5 m: the smoothed surface
+        // is smooth at its nodes (its slope changes there only by its curvature
+        // across the 2 nm read), so no node is a convex corner a flight must
+        // check; the chords between the nodes kink down at every interior node.
+        let pts: Vec<(f64, f64)> = (0..41).map(|i| 0.5 * i as f64).map(|x| (x, -0.05 * x * x)).collect();
+        let p = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
+        assert!(p.convex_corners().is_empty(), "{:?}", &p.convex_corners()[..3]);
+        let chord = p.variant(Shape::Chord);
+        let kinks = chord.convex_corners();
+        assert_eq!(kinks.len(), chord.breakpoints_m().len());
+        assert!(kinks.iter().all(|c| c.radius_m == 0.0 && (c.y_m - chord.height_m(c.x_m)).abs() < 1e-12));
+    }
+
+    #[test]
     fn variants_share_the_nodes() {
         let pts: Vec<(f64, f64)> = [0.0, 3.0, 4.0, 12.0, 13.0].iter().map(|&x: &f64| (x, -0.05 * x * x)).collect();
         let p = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();

@@ -55,8 +55,23 @@ pub struct ConvexCorner {
     pub x_m: f64,
     /// Centre y, m.
     pub y_m: f64,
-    /// Radius, m (0: a kink).
+    /// Radius, m (0: a kink; an arc round the snow's corner has the rider
+    /// height, at most [`MAX_CORNER_RADIUS_M`], which a flight's search
+    /// relies on to find the corners near it in the x-ordered list).
     pub radius_m: f64,
+}
+
+/// Largest radius of a [`ConvexCorner`], m: the tallest rider height
+/// ([`offset::MAX_RIDER_HEIGHT_M`]).
+pub const MAX_CORNER_RADIUS_M: f64 = offset::MAX_RIDER_HEIGHT_M;
+
+/// The corners of `corners` (in x order) whose centre lies within
+/// [`MAX_CORNER_RADIUS_M`] of [`lo_m`, `hi_m`]: those that can reach into it,
+/// found by bisection, not a walk of the list.
+pub(crate) fn corners_near(corners: &[ConvexCorner], lo_m: f64, hi_m: f64) -> &[ConvexCorner] {
+    let a = corners.partition_point(|c| c.x_m < lo_m - MAX_CORNER_RADIUS_M);
+    let b = corners.partition_point(|c| c.x_m <= hi_m + MAX_CORNER_RADIUS_M);
+    &corners[a..b.max(a)]
 }
 
 /// Where a surface may bend down, and how steep it is elsewhere
@@ -131,14 +146,22 @@ impl Bends {
 /// reads the slopes before and after it, m.
 const CORNER_SIDE_M: f64 = 1e-9;
 
-/// The kinks among `profile`'s breakpoints where the slope drops, in x
-/// order: [`Profile::convex_corners`] by default (a profile that keeps them,
-/// as [`Piecewise`] does, computes them once with this).
+/// Least drop of the slope across a breakpoint that makes it a kink: a
+/// smooth joint's slope changes by 2 × [`CORNER_SIDE_M`] × its curvature
+/// across the two points read (under 1e-6 for curvatures up to 500 /m, so
+/// a smoothed survey's nodes are not kinks), and a path can clip a kink of
+/// less by under a micrometre between two checks 0.25 m apart.
+const KINK_MIN_SLOPE_DROP: f64 = 1e-6;
+
+/// The kinks among `profile`'s breakpoints where the slope drops (by more
+/// than [`KINK_MIN_SLOPE_DROP`]), in x order: [`Profile::convex_corners`] by
+/// default (a profile that keeps them, as [`Piecewise`] does, computes them
+/// once with this).
 pub(crate) fn convex_kinks<P: Profile + ?Sized>(profile: &P) -> Vec<ConvexCorner> {
     profile
         .breakpoints_m()
         .into_iter()
-        .filter(|&b| profile.slope(b - CORNER_SIDE_M) > profile.slope(b + CORNER_SIDE_M))
+        .filter(|&b| profile.slope(b - CORNER_SIDE_M) - profile.slope(b + CORNER_SIDE_M) > KINK_MIN_SLOPE_DROP)
         .map(|b| ConvexCorner { x_m: b, y_m: profile.height_m(b), radius_m: 0.0 })
         .collect()
 }
