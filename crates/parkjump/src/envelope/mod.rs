@@ -250,6 +250,49 @@ mod tests {
     }
 
     #[test]
+    fn a_rider_who_meets_a_step_up_close_to_the_lip_comes_down_short() {
+        // Step-ups 0.1–1 m past a 20° lip and 0.1–1 m above it (2 m level, then
+        // 30° down), a 0.9 m rider, 4–16 m/s, no pop, drag-free: a case lands
+        // exactly when the closed-form parabola starts outside the mass-centre
+        // surface and, from the first time it is above it, first meets it at
+        // or past the edge (sampled every 10 µs). A step's face a few
+        // centimetres of flight from the lip was passed through before.
+        use crate::surfaces::Profile as _;
+        let (tt, h, g) = (20f64.to_radians(), 0.9, 9.81);
+        let (xc, yc) = crate::surfaces::mass_centre_at_lip_m(h, tt);
+        let (mut landed, mut short) = (0, 0);
+        for (ex, ey) in [0.1, 0.3, 0.5, 0.8, 1.0].into_iter().flat_map(|x| [0.1, 0.3, 0.6, 1.0].map(|y| (x, y))) {
+            let step = PiecewiseBuilder::new(ex, ey, 0.0).line(2.0).kink_to_angle(-30f64.to_radians()).line(30.0);
+            let step = step.build().unwrap();
+            let surface = crate::surfaces::OffsetProfile::behind_lip(&step, h, tt).unwrap();
+            for v in (4..=16).map(f64::from) {
+                let jump = EnvelopeJump::landing_only(tt, Arc::new(step.clone()), Axis::fixed(v), 12.0).unwrap();
+                let space = Space::single(Conditions::drag_free(), h);
+                let e = run_envelope(&jump, &space, &Criteria::default(), &[], &EnvelopeOptions::default(), &quiet);
+                let zone = e.unwrap().criteria.into_iter().find(|c| c.name == Criterion::LandingZone).unwrap();
+                let (vx, vy) = (v * tt.cos(), v * tt.sin());
+                let mut above = false;
+                let first_contact = (1..400_000).map(|i| i as f64 * 1e-5).find_map(|t| {
+                    let (x, y) = (xc + vx * t, yc + vy * t - 0.5 * g * t * t);
+                    let clear = y - surface.height_m(x);
+                    above |= clear > 1e-7;
+                    (above && clear < 0.0).then_some(x)
+                });
+                // A mass centre inside the surface at takeoff strikes the edge.
+                let inside_at_lip = yc - surface.height_m(xc) < -1e-9;
+                let oracle_short = inside_at_lip || first_contact.is_none_or(|x| x < ex);
+                // Past the surface's end is no landing either (flies past it).
+                let oracle_lands = !oracle_short && first_contact.is_some_and(|x| x <= surface.x_end_m());
+                let env_lands = zone.worst.as_ref().is_some_and(|w| w.value.is_some());
+                assert_eq!(env_lands, oracle_lands, "edge ({ex}, {ey}), {v} m/s: {zone:?}, contact {first_contact:?}");
+                landed += usize::from(env_lands);
+                short += usize::from(oracle_short);
+            }
+        }
+        assert!(landed > 20 && short > 100, "{landed} landed, {short} short");
+    }
+
+    #[test]
     fn a_rider_who_never_rises_above_the_snow_is_told_so() {
         // A 30° line from the lip; a 0.9 m rider at 3 m/s pushing down 2.6 m/s
         // starts inside the lip's arc and never comes out above the surface:

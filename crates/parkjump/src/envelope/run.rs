@@ -75,6 +75,21 @@ pub const ENVELOPE_FIRST_STEP_S: f64 = 0.5;
 /// saw them above the snow and flew them on under it, 2 the other way round.
 pub const ENVELOPE_LEAVE_CHECKS: LeaveChecks = LeaveChecks { spacing_s: 0.025, count: 40 };
 
+/// Over a landing that starts past the lip (a gap or step-up), the leave
+/// checks are every 2 ms for the first second instead.
+///
+/// Why: a landing counts only once the rider has been seen above the snow,
+/// and a step's face can be a few centimetres of flight from the lip (a
+/// 1 m step 0.8 m past the lip is met by a 0.9 m rider's mass centre 0.2 m
+/// out, 0.02 s after takeoff at 9 m/s). Seen first at 0.025 s, inside the
+/// step, such a rider was never above the snow there, flew on inside it and
+/// "landed" on its far side with every criterion met. A rider who leaves
+/// the lip is above its arc within a millisecond or two (the arc falls away
+/// from the path as (v t)²/2h); one who pushes into it is not, and rolls
+/// over it as before. The checks stop once the rider is seen above the
+/// snow, so most flights make one.
+pub const GAP_LEAVE_CHECKS: LeaveChecks = LeaveChecks { spacing_s: 0.002, count: 500 };
+
 /// Width to which an envelope flight's landing time is refined, s: 1e-6 s is
 /// 3e-5 m of path at 30 m/s and moves the EFH by under 1e-5 m (the landing
 /// velocity changes by g × 1e-6 s), both far inside
@@ -405,6 +420,9 @@ struct Ctx<'a> {
     /// The mass centre's lip over each of `landings` (one per rider height).
     lips: Vec<Lip>,
     applies: [bool; 6],
+    /// The flights' settings over a landing that starts past the lip: the
+    /// leave checks [`GAP_LEAVE_CHECKS`].
+    gap_flight: FlightOptions,
     maps: &'a [MapSpec],
     nf: usize,
 }
@@ -585,7 +603,8 @@ impl Ctx<'_> {
         p: &Parameters,
         (landing, lip): (&OffsetProfile<&dyn Profile>, &Lip),
     ) -> Result<([Check; 3], f64)> {
-        let l = &land_in_valid_conditions(lip, (v, p.pop_m_s, p.lateral_speed_m_s), c, landing, &self.opts.flight)
+        let opts = if landing.gap_edge_m().is_some() { &self.gap_flight } else { &self.opts.flight };
+        let l = &land_in_valid_conditions(lip, (v, p.pop_m_s, p.lateral_speed_m_s), c, landing, opts)
             .map_err(|e| landing.gap_error(e.never_above_snow_if_below(), self.jump.takeoff_angle_rad))?;
         // Short of a gap's edge the rider strikes the step or falls into the
         // gap: no landing to hold to the criteria (its EFH would be that of
@@ -793,7 +812,9 @@ impl<'a> Ctx<'a> {
         let nf = space.flights_per_takeoff();
         check_cases(slide_axes.count().saturating_mul(run_up.count).saturating_mul(nf))?;
         let (landings, lips) = landings_and_lips(jump, space)?;
+        let gap_flight = FlightOptions { leave_checks: GAP_LEAVE_CHECKS, ..opts.flight };
         let ctx = Self {
+            gap_flight,
             jump,
             space,
             criteria,

@@ -941,8 +941,15 @@ pub fn fly_drag_free(launch: &Launch, g: f64, surface: &impl Profile, opts: &Fli
     let mut ga = gap(x0);
     let mut armed = ga > 0.0;
     let mut x_land = None;
+    // Until the rider is seen above the snow, also where the leave checks'
+    // times put the path (as a numeric flight looks then).
+    let (leave, mut next_leave) = (opts.leave_checks, 1);
+    let leave_x = |k: usize| (k <= leave.count).then(|| x0 + v[0] * leave.spacing_s * k as f64);
     'scan: while xa < x_end.min(x_limit) {
-        let xb = (xa + DRAG_FREE_SCAN_STEP_M).min(x_end).min(x_limit);
+        let mut xb = (xa + DRAG_FREE_SCAN_STEP_M).min(x_end).min(x_limit);
+        if let Some(x) = leave_x(next_leave).filter(|&x| !armed && x < xb) {
+            (xb, next_leave) = (x, next_leave + 1);
+        }
         let gb = gap(xb);
         // Most stretches are far from every corner: one comparison.
         if samples.may_meet(xa, xb) {

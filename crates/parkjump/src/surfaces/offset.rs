@@ -62,6 +62,7 @@ const MIN_ARC_HEIGHT_M: f64 = 1e-12;
 /// reaches 1 km down over the first 0.1 m of the gap, deeper than a rider
 /// falls before meeting it.
 pub(crate) const FACE_SLOPE: f64 = 1e4;
+
 /// A landing whose first point lies at most this far past the lip, m,
 /// starts at the lip, not past a gap: a narrower gap is survey error (the
 /// landing analysis takes the same 3 cm as the survey's tolerance at the
@@ -311,9 +312,16 @@ impl<P: Profile> OffsetProfile<P> {
             if h > 0.0 {
                 let face_x = x0 - h;
                 o.pieces.push(Piece::Corner { cx: x0, cy: y0, xa: face_x, xb: x0 - h * slope_sin(s0) });
-                if face_x > arc_end {
-                    o.pieces.push(Piece::Face { xa: arc_end, xb: face_x, yb: y0 });
-                }
+                // The face runs down from the arc's start: to the lip arc's
+                // end over a gap; into the lip's arc for an edge within 2h of
+                // the lip (a step-up close to it), where without it the
+                // surface would jump up at the arc's start and a path could
+                // pass through the step.
+                // (Close to the lip the face reaches 1 m below the lip's
+                // lowest and its ramp's, at FACE_SLOPE: a fraction of a mm.)
+                let under_lip = (y0.abs() + 2.0 * h + 1.0) / FACE_SLOPE;
+                let face_from = if face_x > arc_end { arc_end } else { face_x - under_lip };
+                o.pieces.push(Piece::Face { xa: face_from, xb: face_x, yb: y0 });
             }
         }
         o.finish();
