@@ -1434,11 +1434,32 @@ fn envelope_of_a_step_up_too_close_to_the_lip_names_the_riders_who_strike_it() {
     let warnings: Vec<&str> = v["warnings"].as_array().unwrap().iter().filter_map(Value::as_str).collect();
     let w =
         warnings.iter().find(|w| w.contains("strikes the landing's edge")).unwrap_or_else(|| panic!("{warnings:?}"));
-    assert!(w.starts_with("a rider 0.80 m tall strikes the landing's edge at x = 0.30 m, y = 0.20 m"), "{w}");
+    assert!(w.starts_with("a rider whose mass centre rides 0.80 m above the snow strikes the landing's edge at x = 0.30 m, y = 0.20 m"), "{w}");
     assert!(w.contains("3 of the 4 rider heights in the space (0.80, 1.00, 1.20 m)"), "{w}");
     let zone = v["criteria"].as_array().unwrap().iter().find(|c| c["name"] == "landing_zone").unwrap();
     let fraction = f(zone, "pass_fraction");
     assert!(fraction > 0.0 && fraction <= 0.25, "{zone}");
+}
+
+#[test]
+fn envelope_of_a_survey_above_the_lip_is_refused_as_analyze_refuses_it() {
+    // Absolute elevations with the lip's height left out: the landing "starts"
+    // at the lip 5 m above it. Both commands refuse it (exit 2), with the same
+    // 3 cm tolerance; to `envelope` a first point within 3 cm of the lip counts
+    // as at it.
+    for first in ["0,5", "0.03,1"] {
+        let high = temp_file("high.csv", &format!("x,y\n{first}\n5,-2\n20,-10\n"));
+        let file = high.to_str().unwrap();
+        for cmd in [&["envelope", "profile", file, "--speeds-m-s", "8:14:4", "--quiet"][..], &["analyze", file]] {
+            let mut args = cmd.to_vec();
+            args.extend(["--takeoff-deg", "20"]);
+            // (`analyze` takes a survey from 0.03 m as starting downhill of the lip.)
+            if cmd[0] == "envelope" || first == "0,5" {
+                fails(&args, "the landing surface at the lip (x = 0) is at y = ");
+                fails(&args, "above the lip by more than 0.03 m; the rider would start inside the snow");
+            }
+        }
+    }
 }
 
 #[test]

@@ -169,11 +169,12 @@ pub enum Error {
     },
     /// A rider of this height would strike the edge of a landing that starts
     /// past the lip (a step-up) as they take off: their mass centre at the
-    /// lip is closer to the edge than the rider height.
+    /// lip is already inside the surface round the step's edge and face.
     #[error(
-        "a rider {rider_height_m:.2} m tall strikes the landing's edge at x = {edge_x_m:.2} m, y = {edge_y_m:.2} m \
-         as they take off: the mass centre at the lip is {distance_m:.3} m from it, less than the rider height \
-         (the step starts too close to the lip, or too high, for such a rider)"
+        "a rider whose mass centre rides {rider_height_m:.2} m above the snow strikes the landing's edge at \
+         x = {edge_x_m:.2} m, y = {edge_y_m:.2} m as they take off: at the lip the mass centre is {distance_m:.3} m \
+         from the edge and already inside the surface it would meet (the step starts too close to the lip, or too \
+         high, for such a rider)"
     )]
     StrikesEdgeAtTakeoff {
         /// The rider height, m.

@@ -608,7 +608,15 @@ fn run_profile(a: &EnvelopeProfileArgs, rider: &RiderArgs, run: &mut Run) -> any
         "the landings there depend on the shape assumed between the points",
         run,
     );
-    if let Some((x0, _)) = parkjump::surfaces::offset::gap_edge_of(&survey.surface) {
+    let gap = parkjump::surfaces::offset::gap_edge_of(&survey.surface);
+    if gap.is_none() {
+        // A landing that starts at the lip (or within 3 cm of it) must not lie
+        // above it by more than `analyze` allows there.
+        use parkjump::analysis::landing::{check_lip_height, LandingOptions};
+        let tolerance = LandingOptions::default().lip_tolerance_m;
+        check_lip_height(survey.surface.height_m(x0.max(0.0)), tolerance).map_err(flag_error)?;
+    }
+    if let Some((x0, _)) = gap {
         run.warn(format!(
             "the surveyed landing starts {x0:.2} m past the lip: nothing is assumed in between (a gap); a rider who \
              comes down short of its first point strikes the step or falls in and fails the landing criteria"

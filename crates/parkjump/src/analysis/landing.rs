@@ -715,6 +715,20 @@ pub fn soft_zones(stations: &[Station], criterion_m: f64, breakpoints_m: &[f64])
     zones
 }
 
+/// Refuses a landing surface that lies `surface_y_m` above the lip at the
+/// lip (NaN: none there) when that is more than `tolerance_m`
+/// ([`LandingOptions::lip_tolerance_m`]): the rider would start inside the
+/// snow.
+///
+/// # Errors
+/// [`Error::LipInsideLandingSurface`].
+pub fn check_lip_height(surface_y_m: f64, tolerance_m: f64) -> Result<()> {
+    if surface_y_m.is_nan() || surface_y_m > tolerance_m {
+        return Err(Error::LipInsideLandingSurface { surface_y_m, tolerance_m });
+    }
+    Ok(())
+}
+
 /// The surface the flights see: lengthened by [`END_MARGIN_M`] along its
 /// end tangent; before its first x (a survey that starts after the lip) a
 /// pit [`FLOOR_DEPTH_M`] below its first point, so that a rider who comes
@@ -819,9 +833,7 @@ impl<'a, P: Profile> StationSolver<'a, P> {
         // the lip inside the snow; one that starts downhill of it is met by
         // the rider's path (or not) station by station.
         let y0 = if surface.x_start_m() <= 0.0 { surface.height_m(0.0) } else { f64::NEG_INFINITY };
-        if y0.is_nan() || y0 > opts.lip_tolerance_m {
-            return Err(Error::LipInsideLandingSurface { surface_y_m: y0, tolerance_m: opts.lip_tolerance_m });
-        }
+        check_lip_height(y0, opts.lip_tolerance_m)?;
         Ok(Self {
             surface: Extended::new(surface, y0.max(0.0)),
             conditions: *conditions,

@@ -233,8 +233,8 @@ mod tests {
         let d = (0.3 - x0).hypot(0.2 - y0);
         assert!(d < 0.9);
         let struck = zone_failure(&step, 10.0, 0.9, 0.0, Conditions::default(), 30.0);
-        assert!(struck.starts_with("a rider 0.90 m tall strikes the landing's edge at x = 0.30 m, y = 0.20 m"));
-        assert!(struck.contains(&format!("{d:.3} m from it")), "{struck}");
+        assert!(struck.starts_with("a rider whose mass centre rides 0.90 m above the snow strikes the landing's edge at x = 0.30 m, y = 0.20 m"));
+        assert!(struck.contains(&format!("{d:.3} m from the edge")), "{struck}");
         let mut space = Space::single(Conditions::default(), 0.5);
         space.rider_height_m = Axis { lo: 0.5, hi: 0.9, count: 2 };
         let jump = EnvelopeJump::landing_only(tt, Arc::new(step.clone()), Axis::fixed(10.0), 12.0).unwrap();
