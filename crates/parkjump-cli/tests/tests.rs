@@ -1463,6 +1463,39 @@ fn envelope_of_a_survey_above_the_lip_is_refused_as_analyze_refuses_it() {
 }
 
 #[test]
+fn fly_over_a_surveyed_gap_lands_past_its_edge_or_says_it_comes_down_short() {
+    // The 8 m gap to a 30° landing: no snow is drawn back across the gap. At
+    // 12 m/s the rider lands past the edge; at 5 m/s pushing down they meet the
+    // face under it, short, and are told so (in the JSON too).
+    let gap = temp_file("gap.csv", "x,y\n8,-1\n10,-2.1547\n14,-4.4641\n20,-7.9282\n30,-13.6017\n");
+    let file = gap.to_str().unwrap();
+    let fly = |speed: &str, pop: &str| {
+        json(&[
+            "fly",
+            "--landing-profile",
+            file,
+            "--takeoff-deg",
+            "20",
+            "--speed-m-s",
+            speed,
+            "--pop-m-s",
+            pop,
+            "--json",
+        ])
+    };
+    let far = fly("12", "0");
+    assert!(f(&far, "landing_x_m") > 8.0, "{far}");
+    let warnings = |v: &Value| {
+        v["warnings"].as_array().unwrap().iter().filter_map(Value::as_str).map(String::from).collect::<Vec<_>>()
+    };
+    assert!(warnings(&far).iter().any(|w| w.contains("starts 8.00 m past the lip")), "{far}");
+    assert!(!warnings(&far).iter().any(|w| w.contains("short of the landing")), "{far}");
+    let short = fly("5", "-2.6");
+    assert!(f(&short, "landing_x_m") < 8.0 && f(&short, "landing_y_m") < -1.0, "{short}");
+    assert!(warnings(&short).iter().any(|w| w.contains("comes down short of the landing")), "{short}");
+}
+
+#[test]
 fn envelope_maps_as_json_csv_and_svg() {
     let dir = std::env::temp_dir().join(format!("parkjump-envelope-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

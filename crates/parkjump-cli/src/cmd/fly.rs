@@ -78,15 +78,57 @@ pub struct FlyArgs {
     pub format: ProfileFormatArgs,
 }
 
+/// A landing that starts past the lip, with the gap before its first point
+/// (the edge, x and y in m) at the edge's height: what the air height is
+/// measured above there.
+#[derive(Debug)]
+struct OverGap<'a> {
+    surface: &'a dyn Profile,
+    edge: (f64, f64),
+}
+
+impl Profile for OverGap<'_> {
+    fn x_start_m(&self) -> f64 {
+        self.surface.x_start_m()
+    }
+    fn x_end_m(&self) -> f64 {
+        self.surface.x_end_m()
+    }
+    fn eval(&self, x_m: f64) -> parkjump::surfaces::SurfacePoint {
+        if x_m < self.edge.0 {
+            parkjump::surfaces::SurfacePoint { y_m: self.edge.1, slope: 0.0, curvature_per_m: 0.0 }
+        } else {
+            self.surface.eval(x_m)
+        }
+    }
+}
+
 pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let c = rider.conditions()?;
     if !(a.max_flight_time_s > 0.0 && a.max_flight_time_s <= 600.0) {
         bail!("--max-flight-time-s must be between 0 and 600 s, got {}", a.max_flight_time_s);
     }
+    // A surveyed landing that starts past the lip is an edge over a gap, as
+    // `analyze` and `envelope` take it: a face below its first point, not the
+    // survey's first tangent drawn back to the lip.
+    let mut gap_edge = None;
     let surface: Box<dyn Profile> = match &a.landing_profile {
         Some(p) => {
             run.input_file(p);
-            Box::new(a.format.load(p, (0.0, 0.0))?.profile)
+            let profile = a.format.load(p, (0.0, 0.0))?.profile;
+            gap_edge = parkjump::surfaces::offset::gap_edge_of(&profile);
+            match gap_edge {
+                Some((x0, _)) => {
+                    run.warn(format!(
+                        "the surveyed landing starts {x0:.2} m past the lip: nothing is assumed in between (a gap or \
+                         a step-up); a rider who comes down short of its first point strikes the step or falls in; \
+                         over the gap the air height is measured above the edge's height"
+                    ));
+                    let bare = parkjump::surfaces::OffsetProfile::behind_lip(profile, 0.0, a.takeoff_deg.to_radians());
+                    Box::new(bare?)
+                }
+                None => Box::new(profile),
+            }
         }
         None => Box::new(a.tabletop.tabletop().profile()?),
     };
@@ -98,9 +140,21 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
     let opts = FlightOptions { max_flight_time_s: a.max_flight_time_s, ..FlightOptions::default() };
     let f = fly(&launch, &c, &surface, &opts)?;
     let l = f.landing;
-    let (air, air_x) = f.air_height_m(&surface)?;
+    // Over a gap there is no snow: the air height there is above the edge.
+    let (air, air_x) = match gap_edge {
+        Some(edge) => f.air_height_m(&OverGap { surface: surface.as_ref(), edge })?,
+        None => f.air_height_m(&surface)?,
+    };
     let (t_apex, x_apex, y_apex) = f.apex();
     let efh = l.efh_m();
+    if let Some((x0, y0)) = gap_edge.filter(|&(x0, _)| l.x_m < x0) {
+        run.warn(format!(
+            "the rider comes down short of the landing, which starts at x = {x0:.2} m, y = {y0:.2} m: the path meets \
+             the step's face at x = {:.2} m, y = {:.2} m (strikes the step or falls into the gap); the EFH shown is \
+             that of the face",
+            l.x_m, l.y_m
+        ));
+    }
     run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref()])?;
     if let Some(path) = &a.csv {
         let rows: Vec<Vec<f64>> = f
@@ -115,8 +169,10 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
     }
     if let Some(path) = &a.svg {
         use parkjump_plot::{Chart, Color, Dash, Figure, Series};
-        let x1 = (l.x_m * 1.3).max(surface.x_start_m() + 1.0).min(surface.x_end_m());
-        let x0 = surface.x_start_m().max(0.0);
+        // From the landing's first point (a gap's face is not drawn as snow).
+        let start = gap_edge.map_or(surface.x_start_m(), |(x0, _)| x0);
+        let x1 = (l.x_m * 1.3).max(start + 1.0).min(surface.x_end_m());
+        let x0 = start.max(0.0);
         let ground: Vec<(f64, f64)> =
             (0..=300).map(|i| x0 + (x1 - x0) * i as f64 / 300.0).map(|x| (x, surface.height_m(x))).collect();
         let ramp: Vec<(f64, f64)> =
