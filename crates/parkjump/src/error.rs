@@ -120,8 +120,9 @@ pub enum Error {
     /// gap's face, the front of its edge, or back on the lip), so the rider
     /// strikes the step or falls into the gap instead of landing.
     #[error(
-        "the rider comes down short of the landing, which starts past a gap at x = {landing_start_x_m:.2} m: the mass \
-         centre meets the snow at x = {x_m:.2} m, y = {y_m:.2} m (the gap's face or edge, or the lip)"
+        "the rider comes down short of the landing, which starts past a gap or step at \
+         x = {landing_start_x_m:.2} m: the mass centre meets the snow at x = {x_m:.2} m, y = {y_m:.2} m (the face or \
+         edge, or the lip)"
     )]
     ShortOfGap {
         /// Where the mass centre meets the snow, m.
@@ -158,7 +159,7 @@ pub enum Error {
     /// the gap or onto the step's face.
     #[error(
         "the rider never rises above the snow at the lip (a slow rider who drops off it or pushes down), and the \
-         landing starts past a gap at x = {landing_start_x_m:.2} m, y = {landing_start_y_m:.2} m: such a rider \
+         landing starts past a gap or step at x = {landing_start_x_m:.2} m, y = {landing_start_y_m:.2} m: such a rider \
          falls into the gap or strikes the step; a faster takeoff or less pop down clears it"
     )]
     RollsIntoGap {

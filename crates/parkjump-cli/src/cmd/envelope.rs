@@ -618,7 +618,7 @@ fn run_profile(a: &EnvelopeProfileArgs, rider: &RiderArgs, run: &mut Run) -> any
     }
     if let Some((x0, _)) = gap {
         run.warn(format!(
-            "the surveyed landing starts {x0:.2} m past the lip: nothing is assumed in between (a gap); a rider who \
+            "the surveyed landing starts {x0:.2} m past the lip: nothing is assumed in between (a gap or a step-up); a rider who \
              comes down short of its first point strikes the step or falls in and fails the landing criteria"
         ));
     }

@@ -246,7 +246,7 @@ mod tests {
         // under the whole landing.
         let rolled = zone_failure(&step, 3.0, 0.5, -2.6, Conditions::default(), 30.0);
         assert!(rolled.starts_with("the rider never rises above the snow at the lip"), "{rolled}");
-        assert!(rolled.contains("landing starts past a gap at x = 0.30 m, y = 0.20 m"), "{rolled}");
+        assert!(rolled.contains("landing starts past a gap or step at x = 0.30 m, y = 0.20 m"), "{rolled}");
     }
 
     #[test]
