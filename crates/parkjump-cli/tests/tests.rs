@@ -893,6 +893,10 @@ fn sweep_flights_and_whole_jumps() {
     assert!((speeds[0] - 15.19).abs() < 0.05 && speeds[2] < speeds[0], "{speeds:?}");
     fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "8:16"], "LO:HI:N");
     fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "8:16:0"], "--speeds-m-s");
+    // One value between two different ends ran the first alone, without a word.
+    fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "5:10:1"], "--speeds-m-s: '5:10:1' asks for 1 value");
+    let one = json(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "5:5:1", "--json"]);
+    assert_eq!(one["cases"].as_array().map(Vec::len), Some(1), "{one}");
     fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "10", "--masses-kg", "70:-1:3"], "--masses-kg");
 }
 
@@ -1627,6 +1631,7 @@ fn envelope_bad_input_names_the_flag() {
     fails(&["envelope", "tabletop", "--rider-heights-m", "0.5:4:2"], "--rider-heights-m");
     fails(&["envelope", "tabletop", "--pops-m-s", "a:1:3"], "--pops-m-s");
     fails(&["envelope", "tabletop", "--frictions", "0.04:0.12:0"], "--frictions");
+    fails(&["envelope", "tabletop", "--pops-m-s", "-2.6:1.2:1"], "--pops-m-s: '-2.6:1.2:1' asks for 1 value");
     fails(&["envelope", "tabletop", "--map", "pop,friction"], "--map");
     fails(&["envelope", "tabletop", "--approach-lengths-m", "0:100:3"], "--approach-lengths-m");
     fails(&["design", "--frictions", "0.04:0.1:2"], "--for-envelope");
@@ -1835,6 +1840,38 @@ fn analyze_sparse_gapped_surveys_with_a_band() {
         &["analyze", &example("survey-4-points.csv"), "--takeoff-deg", "20", "--survey-sigma-m", "-1"],
         "--survey-sigma-m",
     );
+}
+
+#[test]
+fn analyze_says_what_it_assumed_of_a_survey_that_starts_past_the_lip_repeats_an_x_or_has_a_ramp() {
+    let warnings = |v: &Value| -> Vec<String> {
+        v["warnings"].as_array().unwrap().iter().filter_map(Value::as_str).map(String::from).collect()
+    };
+    // The landing surveyed from 8 m past the lip: a gap or step, said (fly and
+    // envelope profile said it; analyze did not), and no station before it.
+    let gap = temp_file("analyze-gap.csv", "x,y\n8,-1\n10,-2.1547\n14,-4.4641\n20,-7.9282\n30,-13.6017\n");
+    let v = json(&["analyze", gap.to_str().unwrap(), "--takeoff-deg", "20", "--json"]);
+    assert!(warnings(&v).iter().any(|w| w.contains("starts 8.00 m past the lip") && w.contains("no EFH")), "{v}");
+    assert!(v["stations"].as_array().unwrap().iter().all(|s| f(s, "x_m") >= 8.0));
+    // A 1 m step surveyed as its top and foot at one x (rows 4 and 5 of the
+    // file): merged to the mean, which is now said, with the row.
+    let step = temp_file("analyze-step.csv", "x,y\n0,0\n2,-0.6\n4,-1.2\n4,-2.2\n6,-3.3\n8,-4.4\n10,-5.5\n12,-6.6\n");
+    let v = json(&["analyze", step.to_str().unwrap(), "--takeoff-deg", "20", "--json"]);
+    let w = warnings(&v);
+    assert!(w.iter().any(|w| w.contains("the 2 points at x = 4.00 m differ in height by 1.000 m")), "{w:?}");
+    let d = &v["survey"]["widest_duplicate"];
+    assert_eq!((d["row"].as_u64(), d["points"].as_u64()), (Some(4), Some(2)), "{d}");
+    assert!((f(d, "spread_m") - 1.0).abs() < 1e-12 && (f(d, "mean_y_m") + 1.7).abs() < 1e-12, "{d}");
+    // Two shots 5 mm apart at one x are within a 1 cm survey's error: no word.
+    let shots = temp_file("analyze-shots.csv", "x,y\n0,0\n2,-0.6\n2,-0.605\n4,-1.2\n6,-2.3\n8,-3.4\n10,-4.5\n");
+    let v = json(&["analyze", shots.to_str().unwrap(), "--takeoff-deg", "20", "--json"]);
+    assert!(!warnings(&v).iter().any(|w| w.contains("differ in height")), "{v}");
+    assert!((f(&v["survey"]["widest_duplicate"], "spread_m") - 0.005).abs() < 1e-12);
+    // Points before the lip are the takeoff ramp: the text says how many.
+    let ramp = temp_file("analyze-ramp.csv", "x,y\n-3,-1\n-1,-0.36\n0,0\n2,-0.6\n4,-1.2\n6,-2.3\n8,-3.4\n10,-4.5\n");
+    let o = parkjump(&["analyze", ramp.to_str().unwrap(), "--takeoff-deg", "20"]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("2 points before the lip (x < 0), read as the takeoff ramp"), "{text}");
 }
 
 #[test]

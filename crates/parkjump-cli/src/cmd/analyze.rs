@@ -144,6 +144,9 @@ pub fn compute(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
         "the EFH there depends on the shape assumed between the points (see efh_low_m … efh_high_m)",
         run,
     );
+    if let Some((x0, _)) = parkjump::surfaces::offset::gap_edge_of(&surface) {
+        run.warn(starts_past_lip(x0, "has no EFH: the stations are on the surveyed landing alone"));
+    }
     let title =
         format!("EFH along {}", a.file.file_name().map_or("the landing".into(), |n| n.to_string_lossy().into_owned()));
     let mut extra = json!({
@@ -177,6 +180,16 @@ pub fn compute(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
     })
 }
 
+/// The warning for a surveyed landing whose first point lies `x0` m past
+/// the lip, with what a rider who comes down short of it `then` does to the
+/// command's answer (`analyze`, `fly` and `envelope profile` say the same).
+pub fn starts_past_lip(x0: f64, then: &str) -> String {
+    format!(
+        "the surveyed landing starts {x0:.2} m past the lip: nothing is assumed in between (a gap or a step-up); a rider \
+         who comes down short of its first point strikes the step or falls in, and {then}"
+    )
+}
+
 /// Warnings about the survey of a landing analysed over `[x0, x1]`: gaps
 /// longer than [`DEFAULT_GAP_WARNING_M`] (each with `what_depends`, what of
 /// the command's answer depends on the shape assumed there), scatter beyond
@@ -196,6 +209,14 @@ pub fn survey_warnings(surface: &MeasuredProfile, (x0, x1): (f64, f64), what_dep
             r.estimated_noise_m, r.survey_sigma_m
         ));
     }
+    if let Some(d) = r.widest_duplicate.filter(|d| d.exceeds(r.survey_sigma_m)) {
+        run.warn(format!(
+            "the {} points at x = {:.2} m differ in height by {:.3} m, more than the survey error of {} m explains: they \
+             are merged to their mean, y = {:.3} m (a height over x cannot hold a vertical face: survey a step's top and \
+             foot a few centimetres apart)",
+            d.points, d.x_m, d.spread_m, r.survey_sigma_m, d.mean_y_m
+        ));
+    }
     if r.smoothing.chosen_by == SmoothingChoice::Interpolated && r.stations > 2 {
         run.warn("the survey could not be smoothed within its stated error; it is interpolated");
     }
@@ -209,6 +230,9 @@ fn survey_json(surface: &MeasuredProfile, loaded: &LoadedProfile, landing: &[(f6
         for (f, r) in far.iter_mut().zip(&surface.report().farthest_points) {
             f["row"] = json!(loaded.row_of(landing, r.point));
         }
+    }
+    if let Some(d) = &surface.report().widest_duplicate {
+        v["widest_duplicate"]["row"] = json!(loaded.row_of(landing, d.first_point));
     }
     v["points_in_file"] = json!(loaded.points_m.len());
     v["ramp_points"] = json!(loaded.points_m.iter().filter(|p| p.0 < -1e-9).count());
@@ -387,14 +411,21 @@ pub fn emit(
         kv.text(
             "survey",
             format!(
-                "{} points over x = {} … {} m, median spacing {} m, largest gap {} m (x = {} … {} m)",
+                "{} points over x = {} … {} m, median spacing {} m, largest gap {} m (x = {} … {} m){}",
                 sv["points"],
                 n(&sv["extent"]["from_x_m"], 2),
                 n(&sv["extent"]["to_x_m"], 2),
                 n(&sv["median_spacing_m"], 2),
                 n(&sv["largest_gap"]["length_m"], 2),
                 n(&sv["largest_gap"]["from_x_m"], 2),
-                n(&sv["largest_gap"]["to_x_m"], 2)
+                n(&sv["largest_gap"]["to_x_m"], 2),
+                // Points before the lip are the takeoff ramp, not the landing:
+                // say how many, so that a survey whose lip is misplaced shows.
+                match sv["ramp_points"].as_u64() {
+                    Some(0) | None => String::new(),
+                    Some(1) => "; 1 point before the lip (x < 0), read as the takeoff ramp".to_string(),
+                    Some(k) => format!("; {k} points before the lip (x < 0), read as the takeoff ramp"),
+                }
             ),
         )
         .text(

@@ -617,10 +617,7 @@ fn run_profile(a: &EnvelopeProfileArgs, rider: &RiderArgs, run: &mut Run) -> any
         check_lip_height(survey.surface.height_m(x0.max(0.0)), tolerance).map_err(flag_error)?;
     }
     if let Some((x0, _)) = gap {
-        run.warn(format!(
-            "the surveyed landing starts {x0:.2} m past the lip: nothing is assumed in between (a gap or a step-up); a rider who \
-             comes down short of its first point strikes the step or falls in and fails the landing criteria"
-        ));
+        run.warn(crate::cmd::analyze::starts_past_lip(x0, "fails the landing criteria"));
     }
     let jump = EnvelopeJump::landing_only(survey.takeoff_rad, Arc::new(survey.surface), speeds, a.landing_width_m)
         .map_err(|e| match &e {

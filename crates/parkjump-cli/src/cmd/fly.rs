@@ -119,10 +119,9 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
             gap_edge = parkjump::surfaces::offset::gap_edge_of(&profile);
             match gap_edge {
                 Some((x0, _)) => {
-                    run.warn(format!(
-                        "the surveyed landing starts {x0:.2} m past the lip: nothing is assumed in between (a gap or \
-                         a step-up); a rider who comes down short of its first point strikes the step or falls in; \
-                         over the gap the air height is measured above the edge's height"
+                    run.warn(crate::cmd::analyze::starts_past_lip(
+                        x0,
+                        "over the gap the air height is measured above the edge's height",
                     ));
                     let bare = parkjump::surfaces::OffsetProfile::behind_lip(profile, 0.0, a.takeoff_deg.to_radians());
                     Box::new(bare?)

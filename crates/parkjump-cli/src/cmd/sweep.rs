@@ -34,7 +34,15 @@ pub fn axis(text: &str, flag: &str, range: Range) -> anyhow::Result<Axis> {
             if !(1..=MAX_AXIS_VALUES).contains(&n) {
                 bail!("--{flag}: the number of values must be between 1 and {MAX_AXIS_VALUES}, got {n}");
             }
-            Ok(Axis { lo: num(lo)?, hi: num(hi)?, count: n })
+            let (lo, hi) = (num(lo)?, num(hi)?);
+            // One value between two different ends is no value the user
+            // named: 5:10:1 ran 5 alone without a word.
+            if n == 1 && lo != hi {
+                bail!(
+                    "--{flag}: '{text}' asks for 1 value between two different ends; give one value, or LO:HI:N with N of at least 2"
+                );
+            }
+            Ok(Axis { lo, hi, count: n })
         }
         _ => bail!("--{flag}: '{text}' is not LO:HI:N or one value"),
     }

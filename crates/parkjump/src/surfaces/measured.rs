@@ -296,6 +296,36 @@ pub struct SurveyReport {
     pub farthest_points: Vec<PointResidual>,
     /// The x the survey covers.
     pub extent: Span,
+    /// Of the stations where several points share one x, the one whose
+    /// heights differ most (`None`: no x repeats). Its points are merged to
+    /// their mean: a height over x cannot hold a vertical face, so a step
+    /// surveyed as its top and foot at one x becomes a point halfway up.
+    pub widest_duplicate: Option<DuplicateSpread>,
+}
+
+/// Points at one x and how far apart their heights are.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DuplicateSpread {
+    /// The x, m.
+    pub x_m: f64,
+    /// 1-based position in the input of the first of the points.
+    pub first_point: usize,
+    /// How many points share the x.
+    pub points: usize,
+    /// Highest less lowest of their heights, m.
+    pub spread_m: f64,
+    /// Their mean height (the station's), m.
+    pub mean_y_m: f64,
+}
+
+impl DuplicateSpread {
+    /// True when the heights differ by more than surveys with error
+    /// `survey_sigma_m` explain: 3 standard deviations of the difference of
+    /// two independent readings, 3 √2 σ (two re-shots of one point 1 cm
+    /// apart by a 1 cm survey are not worth a word; a 0.5 m step is).
+    pub fn exceeds(&self, survey_sigma_m: f64) -> bool {
+        self.spread_m > 3.0 * std::f64::consts::SQRT_2 * survey_sigma_m
+    }
 }
 
 /// Which surface between the stations [`MeasuredProfile::variant`] returns.
@@ -388,6 +418,7 @@ impl MeasuredProfile {
         options.validate()?;
         let merged = merge_stations(points_m)?;
         let n = merged.x.len();
+        let widest_duplicate = merged.widest;
         if n < 2 {
             return Err(Error::TooFewPoints { needed: 2, got: n });
         }
@@ -453,6 +484,7 @@ impl MeasuredProfile {
                 max_residual_m: residuals.max_m,
                 farthest_points: residuals.farthest,
                 extent,
+                widest_duplicate,
             },
         })
     }
@@ -816,10 +848,10 @@ fn bin_stations(m: &Merged, max: usize) -> (Merged, impl Fn(usize) -> usize) {
         }
     };
     if per == 1 {
-        return (Merged { x: m.x.clone(), y: m.y.clone(), w: m.w.clone() }, node);
+        return (Merged { x: m.x.clone(), y: m.y.clone(), w: m.w.clone(), widest: m.widest }, node);
     }
     let count = node(n - 1) + 1;
-    let mut b = Merged { x: vec![0.0; count], y: vec![0.0; count], w: vec![0.0; count] };
+    let mut b = Merged { x: vec![0.0; count], y: vec![0.0; count], w: vec![0.0; count], widest: m.widest };
     for i in 0..n {
         let k = node(i);
         b.x[k] += m.w[i] * m.x[i];
@@ -987,12 +1019,20 @@ struct Merged {
     x: Vec<f64>,
     y: Vec<f64>,
     w: Vec<f64>,
+    /// The station whose points' heights differ most, if any repeats.
+    widest: Option<DuplicateSpread>,
 }
 
 /// Validates the rows and merges equal x into stations.
 fn merge_stations(points_m: &[(f64, f64)]) -> Result<Merged> {
-    let mut m = Merged { x: Vec::with_capacity(points_m.len()), y: Vec::with_capacity(points_m.len()), w: Vec::new() };
-    let mut sum = 0.0;
+    let mut m = Merged {
+        x: Vec::with_capacity(points_m.len()),
+        y: Vec::with_capacity(points_m.len()),
+        w: Vec::new(),
+        widest: None,
+    };
+    // The current station's sum of heights, lowest and highest, first point.
+    let (mut sum, mut lo, mut hi, mut first) = (0.0, 0.0f64, 0.0f64, 0);
     for (index, &(x, y)) in points_m.iter().enumerate() {
         let row = index + 1;
         for (name, value) in [("x", x), ("y", y)] {
@@ -1008,6 +1048,20 @@ fn merge_stations(points_m: &[(f64, f64)]) -> Result<Merged> {
                 m.w[k] += 1.0;
                 sum += y;
                 m.y[k] = sum / m.w[k];
+                (lo, hi) = (lo.min(y), hi.max(y));
+                if m.widest.is_none_or(|w| hi - lo > w.spread_m) {
+                    let points = m.w[k] as usize;
+                    m.widest = Some(DuplicateSpread {
+                        x_m: m.x[k],
+                        first_point: first,
+                        points,
+                        spread_m: hi - lo,
+                        mean_y_m: m.y[k],
+                    });
+                } else if let Some(w) = m.widest.as_mut().filter(|w| w.first_point == first) {
+                    // More points at the widest station: its count and mean.
+                    (w.points, w.mean_y_m) = (m.w[k] as usize, m.y[k]);
+                }
             }
             Some(&last) if x < last => {
                 let previous_x_m = points_m[index - 1].0;
@@ -1017,7 +1071,7 @@ fn merge_stations(points_m: &[(f64, f64)]) -> Result<Merged> {
                 m.x.push(x);
                 m.y.push(y);
                 m.w.push(1.0);
-                sum = y;
+                (sum, lo, hi, first) = (y, y, y, row);
             }
         }
     }
@@ -1420,12 +1474,27 @@ mod tests {
         let p = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
         assert_eq!(p.stations_m(), &[0.0, 1.0, 2.0, 3.0]);
         assert_eq!(p.raw_points_m()[1], (1.0, 2.0));
+        // The three points at x = 1 (rows 2–4) are 2 m apart in height.
+        let w = p.report().widest_duplicate.unwrap();
+        assert_eq!((w.x_m, w.first_point, w.points, w.spread_m, w.mean_y_m), (1.0, 2, 3, 2.0, 2.0), "{w:?}");
+        assert!(w.exceeds(0.01) && !w.exceeds(1.0));
         assert_honours(&p);
         // A vertical step: finite, steep, no panic; the farthest points are
         // the step's top and foot, 0.5 m from the mid height.
         let step = [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0), (2.0, -1.0), (3.0, -1.0), (4.0, -1.0)];
         let p = MeasuredProfile::fit(&step, &SmoothingOptions::default()).unwrap();
         assert_eq!(p.raw_points_m()[2], (2.0, -0.5));
+        let w = p.report().widest_duplicate.unwrap();
+        assert_eq!((w.x_m, w.first_point, w.points, w.spread_m, w.mean_y_m), (2.0, 3, 2, 1.0, -0.5), "{w:?}");
+        // Re-shots 1 cm apart at two stations: within a 1 cm survey's error;
+        // the wider of the two is reported.
+        let shots = [(0.0, 0.0), (0.0, 0.01), (1.0, 0.0), (2.0, 0.0), (2.0, 0.004), (2.0, -0.012), (3.0, 0.0)];
+        let w = MeasuredProfile::fit(&shots, &SmoothingOptions::default()).unwrap().report().widest_duplicate.unwrap();
+        assert_eq!((w.first_point, w.points), (4, 3), "{w:?}");
+        assert!((w.spread_m - 0.016).abs() < 1e-12 && (w.mean_y_m + 0.008 / 3.0).abs() < 1e-12, "{w:?}");
+        assert!(!w.exceeds(0.01));
+        let none = MeasuredProfile::fit(&[(0.0, 0.0), (1.0, 0.0), (2.0, 1.0)], &SmoothingOptions::default()).unwrap();
+        assert_eq!(none.report().widest_duplicate, None);
         let e = p.eval(2.0);
         assert!(e.slope < -0.3 && e.y_m.is_finite() && e.curvature_per_m.is_finite());
         let far = &p.report().farthest_points;
