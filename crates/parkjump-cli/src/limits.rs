@@ -334,7 +334,7 @@ fn flags_for_outcome(e: &parkjump::Error) -> &'static [&'static str] {
             &["--landing-length-m", "--speed-m-s", "--takeoff-speed-m-s", "--speeds-m-s", "--landing-profile"]
         }
         E::NoLanding { .. } => &["--max-flight-time-s"],
-        E::NeverAboveSnow { .. } => &["--speed-m-s", "--takeoff-speed-m-s", "--pop-m-s"],
+        E::NeverAboveSnow { .. } | E::NeverLeavesSnow { .. } => &["--speed-m-s", "--takeoff-speed-m-s", "--pop-m-s"],
         E::StartsBelowSurface { .. } => &["--lip-height-m", "--landing-profile", "--profile"],
         E::BoundaryAboveRampLine { .. } => &["--end-y-m", "--end-x-m", "--takeoff-deg"],
         E::TabletopDoesNotFit { .. } => &["--deck-m", "--lip-height-m"],

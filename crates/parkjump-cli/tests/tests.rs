@@ -1390,6 +1390,36 @@ fn envelope_tabletop_start_schedule_is_the_fig6_dilemma() {
 }
 
 #[test]
+fn envelope_names_as_binding_the_criterion_that_fails_most() {
+    // The README's start-schedule command: a few riders stop on the shortest
+    // approaches (reaches_lip's worst case cannot be measured: margin −∞),
+    // while the EFH fails most cases. The warning named reaches_lip.
+    let v = json(&[
+        "envelope",
+        "tabletop",
+        "--frictions",
+        "0.04:0.12:3",
+        "--approach-lengths-m",
+        "30:150:25",
+        "--pops-m-s",
+        "0",
+        "--lateral-speeds-m-s",
+        "0",
+        "--rider-heights-m",
+        "0",
+        "--json",
+        "--quiet",
+    ]);
+    let c = v["criteria"].as_array().unwrap();
+    let least = c.iter().min_by(|a, b| f(a, "pass_fraction").total_cmp(&f(b, "pass_fraction"))).unwrap();
+    let lip = c.iter().find(|c| c["name"] == "reaches_lip").unwrap();
+    assert!(lip["worst"]["margin"].is_null() && f(lip, "pass_fraction") > f(least, "pass_fraction"), "{lip}");
+    let name = least["name"].as_str().unwrap();
+    let w: Vec<&str> = v["warnings"].as_array().unwrap().iter().filter_map(Value::as_str).collect();
+    assert!(w.iter().any(|w| w.contains(&format!("; {name} binds"))), "{name}: {w:?}");
+}
+
+#[test]
 fn envelope_of_a_survey_over_a_gap_warns_and_fails_the_riders_who_come_up_short() {
     // A 30° landing surveyed from 8 m past a 20° lip, 1 m below it: the gap is
     // a warning (in the JSON too), riders who come up short fail the landing
@@ -1632,6 +1662,38 @@ fn envelope_bad_input_names_the_flag() {
     fails(&["envelope", "tabletop", "--pops-m-s", "a:1:3"], "--pops-m-s");
     fails(&["envelope", "tabletop", "--frictions", "0.04:0.12:0"], "--frictions");
     fails(&["envelope", "tabletop", "--pops-m-s", "-2.6:1.2:1"], "--pops-m-s: '-2.6:1.2:1' asks for 1 value");
+    // A range given high end first is the same range (a start schedule read
+    // 150 m "to" 100 m, with other marked starts).
+    let schedule = |lengths: &str| {
+        let v = json(&[
+            "envelope",
+            "tabletop",
+            "--frictions",
+            "0.12:0.04:3",
+            "--approach-lengths-m",
+            lengths,
+            "--pops-m-s",
+            "0",
+            "--lateral-speeds-m-s",
+            "0",
+            "--rider-heights-m",
+            "0",
+            "--cdas-m2",
+            "0.557",
+            "--air-densities-kg-m3",
+            "0.9",
+            "--lift-drag-ratios",
+            "0",
+            "--json",
+            "--quiet",
+        ]);
+        (v["start_schedule"].clone(), v["single_start"].clone(), v["space"].clone())
+    };
+    let (down, up) = (schedule("150:30:25"), schedule("30:150:25"));
+    assert_eq!(down, up);
+    for s in up.0.as_array().unwrap() {
+        assert!(f(s, "approach_length_low_m") <= f(s, "approach_length_high_m"), "{s}");
+    }
     fails(&["envelope", "tabletop", "--map", "pop,friction"], "--map");
     fails(&["envelope", "tabletop", "--approach-lengths-m", "0:100:3"], "--approach-lengths-m");
     fails(&["design", "--frictions", "0.04:0.1:2"], "--for-envelope");
@@ -1872,6 +1934,29 @@ fn analyze_says_what_it_assumed_of_a_survey_that_starts_past_the_lip_repeats_an_
     let o = parkjump(&["analyze", ramp.to_str().unwrap(), "--takeoff-deg", "20"]);
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("2 points before the lip (x < 0), read as the takeoff ramp"), "{text}");
+    // A survey in site elevations whose first point is just past the lip:
+    // no station can be reached; refused (it printed an empty analysis, exit 0).
+    let site: String = std::iter::once("x,y\n".to_string())
+        .chain((1..=80).map(|i| format!("{},{}\n", 0.5 * i as f64, 2000.0 - 0.5 * (i - 1) as f64 * 0.57735)))
+        .collect();
+    let site = temp_file("analyze-site.csv", &site);
+    fails(
+        &["analyze", site.to_str().unwrap(), "--takeoff-deg", "20"],
+        "no station of the surveyed landing can be reached",
+    );
+    fails(&["analyze", site.to_str().unwrap(), "--takeoff-deg", "20"], "--takeoff-x-m and --takeoff-y-m");
+    let out = fresh_dir("analyze-site").join("site.html");
+    let out = out.to_str().unwrap();
+    fails(&["report", "analyze", site.to_str().unwrap(), "--takeoff-deg", "20", "--out", out], "can be reached");
+    assert!(!std::path::Path::new(out).exists(), "a report was written after the failure");
+    // Snow rising 2 m over the first 4 m past a 20° lip: every path starts
+    // inside it (it reported a soft-landing zone 8 m behind it).
+    let wall: String = ["x,y\n0,0\n4,2\n5,2\n6,2\n".to_string()]
+        .into_iter()
+        .chain((1..=60).map(|i| format!("{},{}\n", 6.0 + 0.5 * i as f64, 2.0 - 0.5 * i as f64 * 0.57735)))
+        .collect();
+    let wall = temp_file("analyze-wall.csv", &wall);
+    fails(&["analyze", wall.to_str().unwrap(), "--takeoff-deg", "20"], "hits the snow earlier, upstream of it");
 }
 
 #[test]

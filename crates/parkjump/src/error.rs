@@ -201,6 +201,26 @@ pub enum Error {
         /// How far below the surface's end the path is there, m.
         depth_m: f64,
     },
+    /// The rider is never seen above the snow before the flight-time limit:
+    /// the mass centre is then below the landing surface, so it never left
+    /// it (a flight above the snow lands as it comes down). A slow rider who
+    /// drops off the lip or pushes down rolls over it; the model flies such a
+    /// rider on under the snow, so no landing is counted.
+    #[error(
+        "the rider never rises above the landing surface: {limit_s} s after takeoff the mass centre is at \
+         x = {x_m:.2} m, {depth_m:.2} m below it (a slow rider who drops off the lip or pushes down rolls over it, \
+         which the flight model does not follow); a faster takeoff or less pop down leaves the snow"
+    )]
+    NeverLeavesSnow {
+        /// The flight-time limit, s.
+        limit_s: f64,
+        /// Where the mass centre is at the limit, m.
+        x_m: f64,
+        /// Its height there, m (lip frame).
+        y_m: f64,
+        /// How far below the surface it is there, m.
+        depth_m: f64,
+    },
     /// The flight starts below the landing surface.
     #[error("the flight starts {depth_m:.3} m below the landing surface at x = {x_m:.2} m")]
     StartsBelowSurface {

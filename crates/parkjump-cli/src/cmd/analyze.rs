@@ -138,6 +138,7 @@ pub fn compute(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
     parkjump::ranges::check_rows("--spacing-m", a.report.spacing_m, surface.x_end_m() - x0)?;
     let x1 = surface.x_end_m();
     let p = survey_efh_profile(&surface, takeoff_rad, a.report.pop_m_s, &c, x0, x1, &opts)?;
+    reachable(&p, &surface, takeoff_rad)?;
     survey_warnings(
         &surface,
         (x0, x1),
@@ -178,6 +179,53 @@ pub fn compute(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
         ramp: ramp_check,
         points_in_file: loaded.points_m.len(),
     })
+}
+
+/// Refuses an analysis in which no station can be reached from the lip:
+/// there is nothing to report, and the cause is usually the survey's
+/// coordinates (a landing in site elevations, lying far above the lip) or
+/// snow that rises in front of the lip faster than the takeoff. Names the
+/// commonest reason and, when the landing's first point lies above the line
+/// of the takeoff ramp, the flags that place the lip in the survey's frame.
+fn reachable(
+    p: &parkjump::analysis::landing::EfhProfile,
+    surface: &MeasuredProfile,
+    takeoff_rad: f64,
+) -> anyhow::Result<()> {
+    if p.stations.iter().any(|s| s.efh_m.is_some()) {
+        return Ok(());
+    }
+    let mut reasons: Vec<(String, usize)> = Vec::new();
+    for r in p.stations.iter().filter_map(|s| s.reason.as_ref()) {
+        let m = r.message();
+        match reasons.iter_mut().find(|(k, _)| *k == m) {
+            Some((_, n)) => *n += 1,
+            None => reasons.push((m, 1)),
+        }
+    }
+    // The commonest; of equals, the first met along the landing.
+    let (why, n) = reasons
+        .iter()
+        .fold(None, |b: Option<&(String, usize)>, r| match b {
+            Some(b) if b.1 >= r.1 => Some(b),
+            _ => Some(r),
+        })
+        .map_or(("no station was solved".to_string(), 0), |(m, n)| (m.clone(), *n));
+    let (x0, y0) = (surface.x_start_m(), surface.height_m(surface.x_start_m()));
+    let above_m = y0 - x0.max(0.0) * takeoff_rad.tan();
+    // Above it by more than a first point at the lip may be (3 cm).
+    let hint = if above_m > parkjump::analysis::landing::LandingOptions::default().lip_tolerance_m {
+        format!(
+            "; the landing's first point (x = {x0:.2} m, y = {y0:.2} m) lies {above_m:.2} m above the line of the takeoff \
+             ramp: if the survey is in site coordinates, give the lip's position in them with --takeoff-x-m and --takeoff-y-m"
+        )
+    } else {
+        String::new()
+    };
+    bail!(
+        "no station of the surveyed landing can be reached from the lip ({n} of {} stations: {why}){hint}",
+        p.stations.len()
+    )
 }
 
 /// The warning for a surveyed landing whose first point lies `x0` m past

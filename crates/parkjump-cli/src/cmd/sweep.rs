@@ -17,8 +17,9 @@ use std::io::Write as _;
 use std::ops::ControlFlow;
 use std::path::PathBuf;
 
-/// Parses `LO:HI:N` (N evenly spaced values, both ends included) or a single
-/// value, each value inside the quantity's range.
+/// Parses `LO:HI:N` (N evenly spaced values, both ends included, in
+/// ascending order whichever end is given first) or a single value, each
+/// value inside the quantity's range.
 pub fn axis(text: &str, flag: &str, range: Range) -> anyhow::Result<Axis> {
     let parts: Vec<&str> = text.split(':').map(str::trim).collect();
     let num = |s: &str| -> anyhow::Result<f64> {
@@ -42,7 +43,11 @@ pub fn axis(text: &str, flag: &str, range: Range) -> anyhow::Result<Axis> {
                     "--{flag}: '{text}' asks for 1 value between two different ends; give one value, or LO:HI:N with N of at least 2"
                 );
             }
-            Ok(Axis { lo, hi, count: n })
+            // The same values either way round, in ascending order: a start
+            // schedule's "shortest" and "longest" approach, its marked starts
+            // and the maps' grids read them so (150:30:25 gave a schedule from
+            // 150 m "to" 100 m, and other marked starts than 30:150:25).
+            Ok(Axis { lo: lo.min(hi), hi: lo.max(hi), count: n })
         }
         _ => bail!("--{flag}: '{text}' is not LO:HI:N or one value"),
     }

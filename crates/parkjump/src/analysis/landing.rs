@@ -89,6 +89,16 @@ const MAX_STEP_FACTOR: f64 = 2.0;
 /// the surface in the way, m below the station.
 const FLOOR_DEPTH_M: f64 = 1000.0;
 
+/// Spacing in x of the looks at a solved station's path just after takeoff
+/// ([`StationSolver::submerged`]), m: the drag-free scan's 0.25 m.
+const SUBMERGED_LOOK_M: f64 = 0.25;
+
+/// How far from the snow a look must find the path to tell above from below
+/// ([`StationSolver::submerged`]), m: a path within it (rolling off the lip
+/// onto snow that falls away as fast) is looked at again further on. Far
+/// above the flights' own error (rtol 1e-9), far below a survey's.
+const SUBMERGED_TOL_M: f64 = 1e-6;
+
 /// Widest [`LandingOptions::correction_window_m`], m: the linearised step's
 /// error is second order in the miss (below 1e-9 m at the default 1e-5 m),
 /// so at 1 mm it reaches about 1e-5 m, the most a station's EFH should carry.
@@ -852,9 +862,35 @@ impl<'a, P: Profile> StationSolver<'a, P> {
         self.flights += 1;
         match fly(&self.launch(v0), &self.conditions, &self.surface, &self.opts.flight) {
             Ok(f) => Shot::Landed(f),
-            Err(Error::FlewPastEnd { .. } | Error::NoLanding { .. }) => Shot::Beyond,
+            Err(Error::FlewPastEnd { .. } | Error::NoLanding { .. } | Error::NeverLeavesSnow { .. }) => Shot::Beyond,
             Err(e) => Shot::Failed(e),
         }
+    }
+
+    /// True when the path of `f` goes into the snow as it leaves the lip: at
+    /// the first look after takeoff that finds it clear of the snow (every
+    /// [`SUBMERGED_LOOK_M`] of x, [`SUBMERGED_TOL_M`] either way), it is
+    /// below it.
+    ///
+    /// Why: a landing counts only once the rider has been seen above the
+    /// snow. Where the snow rises in front of the lip faster than the path
+    /// (a step-up steeper than the takeoff, surveyed from the lip), the path
+    /// starts inside it and its first contact from above is where it comes
+    /// out the far side and falls back: a "landing" metres behind a wall the
+    /// rider has struck. A path that is above the snow at the first look and
+    /// later meets it has landed there (the landing search sees that
+    /// crossing), so the first look is the only one that can tell, and it is
+    /// one evaluation for every flight that clears the lip.
+    fn submerged(&self, f: &Flight) -> bool {
+        let (x0, x1, t1) = (f.launch.x_m, f.landing.x_m, f.landing.t_s);
+        let n = ((x1 - x0) / SUBMERGED_LOOK_M).ceil().clamp(1.0, 1e5) as usize;
+        (1..n)
+            .map(|k| {
+                let p = f.sample_at(t1 * k as f64 / n as f64).position_m;
+                p[1] - self.surface.height_m(p[0])
+            })
+            .find(|h| h.abs() > SUBMERGED_TOL_M)
+            .is_some_and(|h| h < 0.0)
     }
 
     /// True when (x, y) is on or above the ramp line y = x tan θ_T, or at or
@@ -873,7 +909,12 @@ impl<'a, P: Profile> StationSolver<'a, P> {
         let r = if self.conditions.is_drag_free() {
             self.solve_drag_free(x, y).map(Solved::Exact)
         } else {
-            self.shoot(x, y, guess, neighbour.is_some())
+            match self.shoot(x, y, guess, neighbour.is_some()) {
+                Ok(Solved::Exact(f) | Solved::Near { flight: f, .. }) if self.submerged(&f) => {
+                    Err(StationIssue::ShadowedByUpstreamSurface)
+                }
+                r => r,
+            }
         };
         match (r, neighbour) {
             (Ok(Solved::Exact(f)), _) => Station::landed(x, y, &f, friction),
@@ -900,7 +941,9 @@ impl<'a, P: Profile> StationSolver<'a, P> {
                 return Err(StationIssue::NeedsTooMuchSpeed { limit_m_s: self.opts.max_takeoff_speed_m_s });
             }
             match self.shot(v0) {
-                Shot::Landed(f) if (f.landing.x_m - x).abs() <= self.opts.landing_tol_m => return Ok(f),
+                Shot::Landed(f) if (f.landing.x_m - x).abs() <= self.opts.landing_tol_m && !self.submerged(&f) => {
+                    return Ok(f)
+                }
                 Shot::Landed(_) | Shot::Beyond => {}
                 Shot::Failed(e) => return Err(StationIssue::FlightFailed { message: e.to_string() }),
             }
@@ -1430,6 +1473,47 @@ mod survey_tests {
         println!("band: dense ≤ {widest_dense:.3} m, in the hole up to {widest_hole:.3} m");
         assert!(widest_hole > 3.0 * widest_dense, "{widest_hole} vs {widest_dense}");
         assert_band(&p);
+    }
+
+    #[test]
+    fn a_path_that_starts_inside_snow_rising_in_front_of_the_lip_lands_nowhere_behind_it() {
+        // Surveyed from the lip: a rise of `rise` m over 4 m, 2 m flat, then
+        // 30° down. The oracle is the parabola (Eq. 13) through each station,
+        // sampled every mm against the survey: a station is landed only if
+        // that path is above the snow from the lip to it. Rising 2 m (26.6°,
+        // steeper than the 20° takeoff) every path starts inside the rise and
+        // none may land (a helper found landings 8 m behind it, EFH 0.14 m);
+        // rising 0.5 m (7°) the paths clear it and the stations past it land.
+        for (rise, some_land) in [(2.0, false), (0.5, true)] {
+            let mut pts = vec![(0.0, 0.0), (4.0, rise), (5.0, rise), (6.0, rise)];
+            pts.extend(
+                (1..=60).map(|i| 6.0 + 0.5 * i as f64).map(|x| (x, rise - (x - 6.0) * 30f64.to_radians().tan())),
+            );
+            let survey = MeasuredProfile::fit(&pts, &SmoothingOptions::default()).unwrap();
+            let to = survey.x_end_m();
+            for c in [Conditions::drag_free(), Conditions::default()] {
+                let p = survey_efh_profile(&survey, tt(), 0.0, &c, 0.2, to, &LandingOptions::default()).unwrap();
+                let g = c.gravity_m_s2;
+                for s in p.stations.iter().filter(|_| c.is_drag_free()) {
+                    let Some(v) = impact::takeoff_speed_through_m_s(s.x_m, s.y_m, tt(), g) else {
+                        assert!(s.efh_m.is_none(), "x = {}", s.x_m);
+                        continue;
+                    };
+                    let (vx, vy) = (v * tt().cos(), v * tt().sin());
+                    let clear = (1..(s.x_m * 1000.0) as usize).map(|i| i as f64 * 1e-3).all(|x| {
+                        let t = x / vx;
+                        vy * t - 0.5 * g * t * t > survey.height_m(x) - 1e-3
+                    });
+                    if !clear {
+                        assert!(s.efh_m.is_none(), "rise {rise}, x = {}: landed through the snow", s.x_m);
+                    } else if s.x_m > 8.0 {
+                        assert!(s.efh_m.is_some(), "rise {rise}, x = {}: {:?}", s.x_m, s.reason);
+                    }
+                }
+                let landed = p.stations.iter().filter(|s| s.efh_m.is_some()).count();
+                assert_eq!(landed > 50, some_land, "rise {rise}, drag-free {}: {landed} landed", c.is_drag_free());
+            }
+        }
     }
 
     #[test]

@@ -351,7 +351,9 @@ mod tests {
         let again =
             run_envelope(&jump, &space, &Criteria::default(), &maps, &EnvelopeOptions::default(), &quiet).unwrap();
         assert_eq!(again, env);
-        assert!(env.binding().is_some());
+        // What binds fails the most cases.
+        let b = env.binding().unwrap();
+        assert!(env.criteria.iter().all(|c| c.passed >= b.passed), "{:?}", b.name);
     }
 
     #[test]

@@ -289,10 +289,19 @@ pub struct Envelope {
 }
 
 impl Envelope {
-    /// The criterion with the least margin relative to its limit (the one
-    /// that binds), with its result; `None` when there are no criteria.
+    /// The criterion that binds, with its result: the one that fails the
+    /// most cases (the least `passed`), and of those that fail equally many,
+    /// the one with the least margin relative to its limit; `None` when there
+    /// are no criteria.
+    ///
+    /// Why cases first: a worst case that cannot be measured (a rider who
+    /// stops on the approach, one who never lands) has margin −∞, so by margin
+    /// alone a criterion met by 98.9 % of the cases "bound" over one met by
+    /// 23.4 %, and the user was sent to change the wrong thing.
     pub fn binding(&self) -> Option<&CriterionResult> {
-        self.criteria.iter().min_by(|a, b| relative_margin(a).total_cmp(&relative_margin(b)))
+        self.criteria
+            .iter()
+            .min_by(|a, b| a.passed.cmp(&b.passed).then(relative_margin(a).total_cmp(&relative_margin(b))))
     }
 }
 

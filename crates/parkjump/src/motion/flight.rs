@@ -517,7 +517,21 @@ fn landing_from(
         Stop::Event { y, .. } => {
             Err(Error::FlewPastEnd { end_x_m: x_end, height_above_m: y[1] - surface.height_m(x_end) })
         }
-        Stop::End { y, .. } => Err(Error::NoLanding { limit_s: opts.max_flight_time_s, x_m: y[0], y_m: y[1] }),
+        Stop::End { y, .. } => Err(time_limit_error(surface, opts.max_flight_time_s, y[0], y[1])),
+    }
+}
+
+/// A flight still going at the time limit `limit_s`, its mass centre at
+/// (`x_m`, `y_m`): below `surface` there, it never left the snow
+/// ([`Error::NeverLeavesSnow`]: a flight once above it lands as it comes
+/// down); else it has not come down ([`Error::NoLanding`]).
+fn time_limit_error(surface: &(impl Profile + ?Sized), limit_s: f64, x_m: f64, y_m: f64) -> Error {
+    let depth_m = surface.height_m(x_m) - y_m;
+    let over = x_m >= surface.x_start_m() && x_m <= surface.x_end_m();
+    if over && depth_m > 0.0 {
+        Error::NeverLeavesSnow { limit_s, x_m, y_m, depth_m }
+    } else {
+        Error::NoLanding { limit_s, x_m, y_m }
     }
 }
 
@@ -987,7 +1001,7 @@ pub fn fly_drag_free(launch: &Launch, g: f64, surface: &impl Profile, opts: &Fli
     }
     let Some(x) = x_land else {
         return if x_limit < x_end {
-            Err(Error::NoLanding { limit_s: opts.max_flight_time_s, x_m: x_limit, y_m: height(x_limit) })
+            Err(time_limit_error(surface, opts.max_flight_time_s, x_limit, height(x_limit)))
         } else {
             Err(Error::FlewPastEnd { end_x_m: x_end, height_above_m: gap(x_end) })
         };

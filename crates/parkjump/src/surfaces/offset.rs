@@ -368,7 +368,8 @@ impl<P: Profile> OffsetProfile<P> {
     /// A flight's error told in terms of the gap, when there is one: no
     /// landing within the time limit with the rider fallen into the gap
     /// ([`Self::fallen_into_gap`]) is [`Error::FallsIntoGap`]; a rider
-    /// never above the snow ([`Error::NeverAboveSnow`]) is
+    /// never above the snow ([`Error::NeverAboveSnow`],
+    /// [`Error::NeverLeavesSnow`]) is
     /// [`Error::RollsIntoGap`]; a launch
     /// below the surface, which before the edge is the step's face or the arc
     /// round the edge, is [`Error::StrikesEdgeAtTakeoff`] (for a lip with the
@@ -377,10 +378,14 @@ impl<P: Profile> OffsetProfile<P> {
     pub fn gap_error(&self, e: Error, takeoff_angle_rad: f64) -> Error {
         let Some((x0, y0)) = self.gap_edge_m else { return e };
         match e {
-            Error::NoLanding { limit_s, x_m, y_m } if self.fallen_into_gap(x_m, y_m).is_some() => {
+            Error::NoLanding { limit_s, x_m, y_m } | Error::NeverLeavesSnow { limit_s, x_m, y_m, .. }
+                if self.fallen_into_gap(x_m, y_m).is_some() =>
+            {
                 Error::FallsIntoGap { x_m, y_m, landing_start_x_m: x0, landing_start_y_m: y0, limit_s }
             }
-            Error::NeverAboveSnow { .. } => Error::RollsIntoGap { landing_start_x_m: x0, landing_start_y_m: y0 },
+            Error::NeverAboveSnow { .. } | Error::NeverLeavesSnow { .. } => {
+                Error::RollsIntoGap { landing_start_x_m: x0, landing_start_y_m: y0 }
+            }
             Error::StartsBelowSurface { x_m, .. } if x_m < x0 => {
                 let (xc, yc) = mass_centre_at_lip_m(self.height_m, takeoff_angle_rad);
                 Error::StrikesEdgeAtTakeoff {
