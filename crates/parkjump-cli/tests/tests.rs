@@ -1625,6 +1625,9 @@ fn design_for_envelope_passes_its_own_envelope_or_names_what_binds() {
     ]);
     let v = json(&narrow);
     assert_eq!(v["search"]["tried"], 2, "{}", v["search"]);
+    // The one radius given is the one built, in place of the default radial-limit transition.
+    assert_eq!(f(&v, "transition_radius_m"), 22.5);
+    assert_eq!(v["search"]["radii_m"], serde_json::json!([22.5]));
     let t = f(&v, "takeoff_deg");
     assert!((t - 20.0).abs() < 1e-9 || (t - 25.0).abs() < 1e-9, "{t}");
     assert!((f(&v, "efh_m") - 1.0).abs() < 1e-12);
@@ -1643,6 +1646,172 @@ fn design_for_envelope_passes_its_own_envelope_or_names_what_binds() {
     fails(&["design", "--pops-m-s", "-1:1:3"], "--pops-m-s describes the envelope's parameter space");
     fails(&["report", "design", "--json", "--masses-kg", "abc"], "--masses-kg");
     fails(&["report", "design", "--json", "--for-envelope"], "--for-envelope");
+}
+
+/// `design --for-envelope --search-radii-m` searches those radii whatever the
+/// default transition; without it, the transition sized to the radial limit.
+#[test]
+fn design_for_envelope_searches_the_radii_given() {
+    let mut base = vec!["design", "--for-envelope", "--frictions", "0.04:0.12:2", "--search-efh-m", "1"];
+    base.extend(["--search-takeoff-deg", "15:25:2", "--search-approach-fractions", "1"]);
+    base.extend(ONE_RIDER);
+    // No radii, no --radius-m: one transition per candidate, sized to the 2 g radial limit.
+    let v = json(&base);
+    assert_eq!(v["search"]["tried"], 2, "{}", v["search"]);
+    assert!(v["search"]["radii_m"].is_null(), "{}", v["search"]);
+    assert_eq!(v["search"]["transition"]["circular_radial_limit"]["max_radial_g"], 2.0);
+    let sized = f(&v, "transition_radius_m");
+    // The radii given: 2 angles × 2 radii, and the chosen radius is one of them.
+    let mut radii = base.clone();
+    radii.extend(["--search-radii-m", "25:40:2"]);
+    let v = json(&radii);
+    assert_eq!(v["search"]["tried"], 4, "{}", v["search"]);
+    assert_eq!(v["search"]["radii_m"], serde_json::json!([25.0, 40.0]));
+    let r = f(&v, "transition_radius_m");
+    assert!(r == 25.0 || r == 40.0, "chose R = {r} m, not a searched radius (the sized one is {sized} m)");
+    assert_eq!(v["inputs"]["search_radii_m"], "25:40:2");
+    // A lower radial limit sizes the default transition to it: a larger radius that passes.
+    let mut gentle = base.clone();
+    gentle.extend(["--radial-limit-g", "1.5"]);
+    let v = json(&gentle);
+    assert!(f(&v, "transition_radius_m") > sized * 1.2, "{} vs {sized}", f(&v, "transition_radius_m"));
+    let radial = v["criteria"].as_array().unwrap().iter().find(|c| c["name"] == "transition radial acceleration v²/R");
+    assert_eq!(radial.unwrap()["limit"], 1.5, "the chosen design's checklist");
+    assert_eq!(v["envelope"]["limits"]["radial_limit_g"], 1.5);
+    assert_eq!(f(&v["envelope"], "pass_fraction"), 1.0);
+    // A clothoid transition is sized by its g limit: with radii, refused naming both flags.
+    fails(
+        &["design", "--for-envelope", "--transition-max-g", "3", "--search-radii-m", "20:30:2"],
+        "--search-radii-m searches circular transitions, and --transition-max-g",
+    );
+    // The count is the library's, the design pops (0 and the default top pop, 1.2) and
+    // the radii included: 20 × 20 × 2 × 3 = 2400 designs.
+    fails(
+        &[
+            "design",
+            "--for-envelope",
+            "--search-takeoff-deg",
+            "10:30:20",
+            "--search-efh-m",
+            "0.5:1:20",
+            "--search-approach-fractions",
+            "1",
+            "--search-radii-m",
+            "20:30:3",
+        ],
+        "2400 designs, at most 2000",
+    );
+}
+
+/// `design --for-envelope --build-sheet` writes the chosen design's build
+/// sheet, as `design --build-sheet` writes a design's, and nothing on a failure.
+#[test]
+fn design_for_envelope_writes_the_chosen_designs_build_sheet() {
+    let dir = fresh_dir("fe-build-sheet");
+    let sheet = dir.join("fe_b.csv");
+    let sheet_arg = sheet.to_str().unwrap();
+    let mut args = vec!["design", "--for-envelope", "--frictions", "0.04:0.12:2", "--build-sheet", sheet_arg];
+    args.extend(["--search-takeoff-deg", "12.5:17.5:2", "--search-approach-fractions", "1"]);
+    args.extend(ONE_RIDER);
+    let v = json(&args);
+    let body = csv_body(&sheet);
+    let header = body.lines().next().unwrap();
+    assert!(header.starts_with("station_along_slope_m,x_m,ground_y_m,surface_y_m"), "{header}");
+    let row = |landmark: &str| -> Vec<f64> {
+        let line = body
+            .lines()
+            .find(|l| l.rsplit(',').next().unwrap().split('+').any(|m| m == landmark))
+            .unwrap_or_else(|| panic!("no {landmark} row in {body}"));
+        line.split(',').take(6).map(|c| c.parse().unwrap()).collect()
+    };
+    // The chosen design's lip and transition, to the centimetre (the lip is station 0).
+    let lip = row("lip");
+    assert_eq!(lip[0], 0.0);
+    assert!((lip[1] - v["lip_m"][0].as_f64().unwrap()).abs() < 0.006, "{lip:?} vs {}", v["lip_m"]);
+    assert!((lip[3] - v["lip_m"][1].as_f64().unwrap()).abs() < 0.006, "{lip:?} vs {}", v["lip_m"]);
+    assert!((row("transition_start")[1] - f(&v, "transition_start_x_m")).abs() < 0.006);
+    let landing = row("design_landing_point");
+    assert!((landing[1] - lip[1] - f(&v, "jump_length_m")).abs() < 0.02, "{landing:?}");
+    // Not the spec's own design (takeoff 25°): its lip is elsewhere.
+    let plain = json(&["design", "--json"]);
+    assert!((plain["lip_m"][0].as_f64().unwrap() - lip[1]).abs() > 0.5, "{}", plain["lip_m"]);
+    // The warnings of the run are in its header, as for every CSV.
+    let text = std::fs::read_to_string(&sheet).unwrap();
+    let warnings = v["warnings"].as_array().unwrap();
+    assert!(warnings.iter().all(|w| text.contains(w.as_str().unwrap())), "{warnings:?}");
+    // A failed search (the budget binds) writes no file; a bad stake fails before the search.
+    std::fs::remove_file(&sheet).unwrap();
+    let mut tight = args.clone();
+    tight.extend(["--snow-budget-m3", "10"]);
+    fails(&tight, "the snow budget binds");
+    assert!(!sheet.exists());
+    let mut bad_stake = args.clone();
+    bad_stake.extend(["--stake", "nowhere"]);
+    fails(&bad_stake, "--stake");
+    assert!(!sheet.exists());
+    // Never over an input file.
+    let spec = dir.join("jump.toml");
+    std::fs::write(&spec, "slope_deg = 15\n").unwrap();
+    let spec_arg = spec.to_str().unwrap();
+    fails(&["design", "--for-envelope", "--spec", spec_arg, "--build-sheet", spec_arg], "jump.toml");
+    assert_eq!(std::fs::read_to_string(&spec).unwrap(), "slope_deg = 15\n");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// `design` and `report design` hold the checklist to --criterion-m,
+/// --radial-limit-g and --straight-takeoff-s, as `analyze` holds its own.
+#[test]
+fn design_checklist_uses_the_limits_given() {
+    let line = |v: &Value, name: &str| -> Value {
+        v["criteria"].as_array().unwrap().iter().find(|c| c["name"] == name).cloned().unwrap()
+    };
+    // The default: the USTPC 1.5 m, which this design's largest EFH, 1.44 m, meets.
+    let v = json(&["report", "design", "--json"]);
+    let efh = line(&v, "EFH along the landing");
+    assert_eq!((efh["limit"].as_f64(), efh["pass"].as_bool()), (Some(1.5), Some(true)), "{efh}");
+    let value = f(&efh, "value");
+    assert!((value - 1.44).abs() < 0.01, "{efh}");
+    // A 0.5 m criterion: the report's checklist checks 1.44 m against it, and it fails.
+    let v = json(&["report", "design", "--criterion-m", "0.5", "--json"]);
+    let efh = line(&v, "EFH along the landing");
+    assert_eq!((efh["limit"].as_f64(), efh["pass"].as_bool()), (Some(0.5), Some(false)), "{efh}");
+    assert!((f(&efh, "value") - value).abs() < 1e-9, "{efh}");
+    let warnings: Vec<&str> = v["warnings"].as_array().unwrap().iter().filter_map(Value::as_str).collect();
+    assert!(warnings.iter().any(|w| w.contains("EFH along the landing: 1.44 m > 0.50 m")), "{warnings:?}");
+    // `design`: the three limits, each in its line; the default transition sized to 1.5 g.
+    let args = ["design", "--criterion-m", "1", "--radial-limit-g", "1.5", "--straight-takeoff-s", "0.4", "--json"];
+    let v = json(&args);
+    let radial = line(&v, "transition radial acceleration v²/R");
+    assert_eq!((radial["limit"].as_f64(), radial["pass"].as_bool()), (Some(1.5), Some(true)), "{radial}");
+    assert!(f(&radial, "value") <= 1.5 * 1.001 && f(&radial, "value") > 1.4, "{radial}");
+    let straight = line(&v, "straight takeoff at the design speed");
+    assert_eq!((straight["limit"].as_f64(), straight["pass"].as_bool()), (Some(0.4), Some(false)), "{straight}");
+    let efh = line(&v, "EFH along the landing");
+    assert_eq!((efh["limit"].as_f64(), efh["pass"].as_bool()), (Some(1.0), Some(false)), "{efh}");
+    let warnings: Vec<&str> = v["warnings"].as_array().unwrap().iter().filter_map(Value::as_str).collect();
+    assert!(
+        warnings.iter().any(|w| w.contains("straight takeoff at the design speed: 0.30 s < 0.40 s")),
+        "{warnings:?}"
+    );
+    // The text output warns the same, under its table.
+    let o = parkjump(&args[..args.len() - 1]);
+    assert!(o.status.success());
+    assert!(String::from_utf8_lossy(&o.stdout).contains("WARNING: EFH along the landing: 1.44 m > 1.00 m"));
+    // The HTML report's checklist shows the limit given.
+    let dir = fresh_dir("design-limits-report");
+    let html = dir.join("r.html");
+    let o = parkjump(&["report", "design", "--criterion-m", "0.5", "--out", html.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let page = std::fs::read_to_string(&html).unwrap();
+    assert!(page.contains("within 0.5 m"), "no 0.5 m column in the stations table");
+    let at = page.find("EFH along the landing</td>").expect("the checklist's EFH line");
+    let checklist_line = &page[at..at + 200];
+    assert!(checklist_line.contains("1.44 m") && checklist_line.contains("≤ 0.500 m"), "{checklist_line}");
+    assert!(checklist_line.contains("FAIL"), "{checklist_line}");
+    std::fs::remove_dir_all(&dir).ok();
+    // Out of range: refused, naming the flag.
+    fails(&["design", "--criterion-m", "-1"], "--criterion-m");
+    fails(&["report", "design", "--radial-limit-g", "0", "--json"], "--radial-limit-g");
 }
 
 /// Word flags are checked when parsed, even when no file is read.

@@ -13,6 +13,10 @@
 use crate::analysis::inversion::{inversion, InversionRisk, InversionSpec, InversionThresholds, USTPC_STRAIGHT_TIME_S};
 use crate::analysis::landing::EfhProfile;
 use crate::design::jump::{JumpDesign, JumpSpec, Parent};
+/// The limits a checklist holds a jump to: the EFH criterion, the radial
+/// limit in the transition and the shortest straight takeoff (defaults: the
+/// USTPC's 1.5 m, 2 g and 0.3 s). The envelope's criteria are the same limits.
+pub use crate::envelope::Criteria as Limits;
 use crate::motion::slide::{slide, SlideOptions};
 use crate::surfaces::Profile;
 use crate::Result;
@@ -177,16 +181,31 @@ pub fn efh_criteria(efh_values_m: &[f64], criterion_m: f64, basis: &str) -> [Cri
     ]
 }
 
-/// The checklist of a designed jump.
+/// The checklist of a designed jump against the USTPC limits (EFH 1.5 m,
+/// 2 g, 0.3 s): [`design_criteria_within`] with [`Limits::default`].
 ///
 /// # Errors
-/// The slide of the design rider over the takeoff fails (it should not: the
-/// design was made with it), or the inversion inputs are out of range.
+/// Those of [`design_criteria_within`].
 pub fn design_criteria(spec: &JumpSpec, d: &JumpDesign) -> Result<Vec<Criterion>> {
+    design_criteria_within(spec, d, &Limits::default())
+}
+
+/// The checklist of a designed jump: its EFH lines against
+/// `limits.efh_max_m`, the straight takeoff against
+/// `limits.straight_takeoff_min_s` and the transition's v²/R against
+/// `limits.transition_radial_max_g`; the inversion, approach and width lines
+/// have their own (USTPC and paper) limits.
+///
+/// # Errors
+/// A limit that is not finite and > 0; the slide of the design rider over
+/// the takeoff fails (it should not: the design was made with it), or the
+/// inversion inputs are out of range.
+pub fn design_criteria_within(spec: &JumpSpec, d: &JumpDesign, limits: &Limits) -> Result<Vec<Criterion>> {
+    limits.validate()?;
     let efh: Vec<f64> = d.efh_along_landing.iter().map(|s| s.efh_m).collect();
     let mut out = Vec::from(efh_criteria(
         &efh,
-        USTPC_EFH_M,
+        limits.efh_max_m,
         "drag-free flights over the design speeds and the pop range onto the built landing",
     ));
     let c = spec.design_conditions();
@@ -194,7 +213,7 @@ pub fn design_criteria(spec: &JumpSpec, d: &JumpDesign) -> Result<Vec<Criterion>
     out.push(Criterion::sized(
         names::STRAIGHT_TAKEOFF,
         (v > 0.0).then(|| d.takeoff_length_m / v),
-        USTPC_STRAIGHT_TIME_S,
+        limits.straight_takeoff_min_s,
         "s",
         Bound::AtLeast,
         format!("{:.2} m of straight takeoff at {v:.2} m/s", d.takeoff_length_m),
@@ -204,7 +223,7 @@ pub fn design_criteria(spec: &JumpSpec, d: &JumpDesign) -> Result<Vec<Criterion>
     out.push(Criterion::sized(
         names::RADIAL,
         Some(radial),
-        USTPC_RADIAL_G,
+        limits.transition_radial_max_g,
         "g",
         Bound::AtMost,
         format!("fastest rider from rest at the start, transition radius {:.2} m", d.transition_radius_m),
@@ -418,17 +437,27 @@ pub struct SafeDesign {
     pub without_pop_snow_area_m2: Option<f64>,
 }
 
+/// [`design_for_pop_range_within`] the USTPC criterion, [`USTPC_EFH_M`].
+///
+/// # Errors
+/// Those of [`crate::design::jump::design_jump`].
+pub fn design_for_pop_range(spec: &JumpSpec) -> Result<SafeDesign> {
+    design_for_pop_range_within(spec, USTPC_EFH_M)
+}
+
 /// Designs the jump of `spec`; if a rider at the design speed who pops the
-/// top of the pop range then lands above [`USTPC_EFH_M`] and `spec` has no
+/// top of the pop range then lands above `criterion_m` (m) and `spec` has no
 /// design pop, designs again with the constant-EFH landing extended to that
 /// popped path (`design_pop_m_s` = the top of `pop_range_m_s`) and reports
 /// the snow the paper's rule would have used.
 ///
 /// # Errors
-/// Those of [`crate::design::jump::design_jump`].
-pub fn design_for_pop_range(spec: &JumpSpec) -> Result<SafeDesign> {
+/// Those of [`crate::design::jump::design_jump`]; a criterion that is not
+/// finite and > 0.
+pub fn design_for_pop_range_within(spec: &JumpSpec, criterion_m: f64) -> Result<SafeDesign> {
+    crate::error::positive("efh criterion (m)", criterion_m)?;
     let d = crate::design::jump::design_jump(spec)?;
-    let over = d.efh_along_landing.iter().any(|s| classify_efh(s.efh_m, USTPC_EFH_M) == EfhClass::Over);
+    let over = d.efh_along_landing.iter().any(|s| classify_efh(s.efh_m, criterion_m) == EfhClass::Over);
     let pop = spec.pop_range_m_s.1;
     if !over || spec.design_pop_m_s != 0.0 || pop <= 0.0 {
         return Ok(SafeDesign { design: d, spec: spec.clone(), without_pop_snow_area_m2: None });
@@ -488,6 +517,48 @@ mod tests {
         let a = get(names::APPROACH);
         assert!(a.limit > 100.0 && a.pass == Some(true), "{a:?}");
         assert_eq!(get(names::INVERSION).pass, Some(true));
+    }
+
+    #[test]
+    fn the_checklist_holds_the_design_to_the_limits_given() {
+        let spec = JumpSpec { design_pop_m_s: 1.2, ..JumpSpec::default() };
+        let d = design_jump(&spec).unwrap();
+        let ustpc = design_criteria(&spec, &d).unwrap();
+        let get = |cs: &[Criterion], n: &str| cs.iter().find(|c| c.name == n).unwrap().clone();
+        let efh = get(&ustpc, names::EFH);
+        let (radial, straight) = (get(&ustpc, names::RADIAL), get(&ustpc, names::STRAIGHT_TAKEOFF));
+        assert_eq!((efh.limit, radial.limit, straight.limit), (1.5, 2.0, 0.3));
+        // Limits below this design's values: each line is checked against its own limit and fails.
+        let e = efh.value.unwrap();
+        let strict = Limits {
+            efh_max_m: e - 0.1,
+            transition_radial_max_g: radial.value.unwrap() - 0.1,
+            straight_takeoff_min_s: 0.4,
+        };
+        let cs = design_criteria_within(&spec, &d, &strict).unwrap();
+        for (n, limit) in [
+            (names::EFH, strict.efh_max_m),
+            (names::RADIAL, strict.transition_radial_max_g),
+            (names::STRAIGHT_TAKEOFF, 0.4),
+        ] {
+            let c = get(&cs, n);
+            assert_eq!((c.limit, c.pass), (limit, Some(false)), "{c:?}");
+        }
+        assert_eq!(get(&cs, names::EFH).value, Some(e));
+        // The inversion, approach and width lines keep their own limits.
+        for n in [names::INVERSION, names::APPROACH, names::WIDTH, names::TAPER] {
+            assert_eq!(get(&cs, n), get(&ustpc, n));
+        }
+        assert!(design_criteria_within(&spec, &d, &Limits { efh_max_m: f64::NAN, ..Limits::default() }).is_err());
+    }
+
+    #[test]
+    fn the_pop_range_rule_uses_the_criterion_given() {
+        // The paper's rule lands popped riders below 2 m EFH (1.95 m): a 2 m criterion
+        // needs no design pop, the USTPC 1.5 m does.
+        let spec = JumpSpec::default();
+        assert!(design_for_pop_range_within(&spec, 2.0).unwrap().without_pop_snow_area_m2.is_none());
+        assert!(design_for_pop_range_within(&spec, 1.5).unwrap().without_pop_snow_area_m2.is_some());
     }
 
     #[test]

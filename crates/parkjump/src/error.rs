@@ -570,6 +570,12 @@ pub enum Error {
     /// A design search given approach lengths to sweep.
     #[error("a design search starts every rider at the top of each candidate's approach: give no approach lengths")]
     ApproachLengthsInDesignSearch,
+    /// A design search given circular radii for a clothoid transition.
+    #[error(
+        "a clothoid transition is sized by its g limit: search circular radii with a circular transition, \
+         or give no radii"
+    )]
+    RadiiWithClothoidTransition,
     /// An envelope map whose axes are the same parameter or one the jump's space does not sweep.
     #[error("cannot map {x} against {y}: each map needs two different parameters of this jump's space")]
     MapNeedsTwoParameters {

@@ -48,7 +48,7 @@ pub struct DesignInputs {
     /// Equivalent fall height the landing holds at every speed, m
     #[arg(long, value_name = "M")]
     pub efh_m: Option<f64>,
-    /// Circular transition radius, m [default: sized from the design speed to the USTPC 2 g radial limit]
+    /// Circular transition radius, m [default: sized from the design speed to --radial-limit-g, the USTPC 2 g]
     #[arg(long, value_name = "M", conflicts_with = "transition_max_g")]
     pub radius_m: Option<f64>,
     /// Clothoid–circle–clothoid transition sized so that the normal acceleration stays under this, g
@@ -164,7 +164,8 @@ pub struct DesignArgs {
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
     /// Write the groomer's build sheet to a CSV file: a station every --station-step along the slope
-    /// from the --stake, with the landmarks as named rows, to the centimetre
+    /// from the --stake, with the landmarks as named rows, to the centimetre (with --for-envelope: the
+    /// chosen design's)
     #[arg(long, value_name = "FILE.csv")]
     pub build_sheet: Option<PathBuf>,
     /// Where the build sheet's stations are measured from, along the slope: start (of the approach),
@@ -394,40 +395,20 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
     register_inputs(&a.inputs, a.spec.as_deref(), run);
     run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref(), a.build_sheet.as_deref()])?;
     if a.for_envelope {
-        if a.csv.is_some() || a.svg.is_some() {
-            bail!("--for-envelope prints the chosen design; run `design` on it for --csv and --svg");
-        }
-        let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
-        record_effective(&spec, &a.inputs, a.spec.as_deref(), rider, run)?;
-        let ft = units_ft(&a.format)?;
-        return crate::cmd::envelope::run_for_envelope(
-            &spec,
-            &a.envelope,
-            a.search.options(a.snow_budget_m3)?,
-            rider,
-            a.json,
-            |spec, d| design_json(spec, d, &criteria::design_criteria(spec, d)?, &[], ft),
-            run,
-        );
+        return run_for_envelope(a, rider, run);
     }
-    let Designed { spec, design: d, criteria: checks, notes } = compute(a, rider, run)?;
+    let Designed { spec, design: d, criteria: checks, notes, limits } = compute(a, rider, run)?;
     let ft = units_ft(&a.format)?;
     if let Some(path) = &a.csv {
         write_profile_csv(&d, path, run, units_ft(&a.format)?)?;
     }
     if let Some(path) = &a.svg {
         let mut omitted = Vec::new();
-        let fig = drawing(&d, &mut omitted);
+        let fig = drawing(&d, limits.efh_max_m, &mut omitted);
         omitted.into_iter().for_each(|w| run.warn(w));
         run.figure(path, fig)?;
     }
-    let sheet = build_sheet(&d, a, &spec)?;
-    if let Some(path) = &a.build_sheet {
-        let ft = units_ft(&a.format)?;
-        let (header, rows) = build_sheet_rows(&sheet, ft);
-        let header: Vec<&str> = header.iter().map(String::as_str).collect();
-        run.csv(path, &header, rows)?;
-    }
+    write_build_sheet(&d, a, &spec, run)?;
     if a.json {
         run.print_json(design_json(&spec, &d, &checks, &notes, ft)?);
         return Ok(());
@@ -499,6 +480,56 @@ pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<(
         ]);
     }
     print!("{}", t.render());
+    Ok(())
+}
+
+/// `design --for-envelope`: the search, and the chosen design's build sheet
+/// (`--build-sheet`, written as by a plain `design`).
+fn run_for_envelope(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
+    if a.csv.is_some() || a.svg.is_some() {
+        bail!("--for-envelope prints the chosen design; run `design` on it for --csv and --svg");
+    }
+    stake(a)?;
+    let limits = a.envelope.criteria()?;
+    let spec = sized_to(spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?, &limits);
+    record_effective(&spec, &a.inputs, a.spec.as_deref(), rider, run)?;
+    let ft = units_ft(&a.format)?;
+    let options = a.search.options(a.snow_budget_m3, &spec)?;
+    crate::cmd::envelope::run_for_envelope(
+        &spec,
+        &a.envelope,
+        options,
+        rider,
+        a.json,
+        |spec, d, run| {
+            write_build_sheet(d, a, spec, run)?;
+            design_json(spec, d, &criteria::design_criteria_within(spec, d, &limits)?, &[], ft)
+        },
+        run,
+    )
+}
+
+/// A transition sized to a radial limit (the default) sized to `limits`'
+/// radial limit (`--radial-limit-g`, default the USTPC 2 g): the checklist's
+/// and the envelope's limit is the one the radius is sized to.
+pub fn sized_to(spec: JumpSpec, limits: &criteria::Limits) -> JumpSpec {
+    match spec.transition {
+        TransitionSpec::CircularRadialLimit { .. } => JumpSpec {
+            transition: TransitionSpec::CircularRadialLimit { max_radial_g: limits.transition_radial_max_g },
+            ..spec
+        },
+        _ => spec,
+    }
+}
+
+/// The build sheet of the flags, staged for `--build-sheet` when given.
+fn write_build_sheet(d: &JumpDesign, a: &DesignArgs, spec: &JumpSpec, run: &mut Run) -> anyhow::Result<()> {
+    let sheet = build_sheet(d, a, spec)?;
+    if let Some(path) = &a.build_sheet {
+        let (header, rows) = build_sheet_rows(&sheet, units_ft(&a.format)?);
+        let header: Vec<&str> = header.iter().map(String::as_str).collect();
+        run.csv(path, &header, rows)?;
+    }
     Ok(())
 }
 
@@ -593,6 +624,8 @@ pub struct Designed {
     pub design: JumpDesign,
     pub criteria: Vec<Criterion>,
     pub notes: Vec<String>,
+    /// The limits of the checklist (`--criterion-m`, `--radial-limit-g`, `--straight-takeoff-s`).
+    pub limits: criteria::Limits,
 }
 
 /// Designs the jump of the flags (by default for the pop range when the
@@ -608,20 +641,23 @@ pub fn compute(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
              `parkjump envelope design` for the envelope of this design"
         );
     }
-    let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
+    stake(a)?;
+    let limits = a.envelope.criteria()?;
+    let spec = sized_to(spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?, &limits);
     let pop_given = a.inputs.design_pop_m_s.is_some() || spec.design_pop_m_s != 0.0;
     let (spec, d, notes) = if pop_given {
         let d = design_jump(&spec)?;
         (spec, d, Vec::new())
     } else {
-        let safe = criteria::design_for_pop_range(&spec)?;
+        let safe = criteria::design_for_pop_range_within(&spec, limits.efh_max_m)?;
         let mut notes = Vec::new();
         if let Some(before) = safe.without_pop_snow_area_m2 {
             let after = safe.design.snow_area_m2;
             notes.push(format!(
                 "designed for pop up to {:+} m/s (the paper's rule, --design-pop-m-s 0, lets a rider who pops it \
-                 land above 1.5 m EFH): snow {after:.1} m² per m of width instead of {before:.1} m² per m of width (+{:.0} %)",
+                 land above {} m EFH): snow {after:.1} m² per m of width instead of {before:.1} m² per m of width (+{:.0} %)",
                 safe.spec.design_pop_m_s,
+                parkjump::ranges::readable(limits.efh_max_m),
                 100.0 * (after / before - 1.0)
             ));
         }
@@ -631,9 +667,14 @@ pub fn compute(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
     if spec.takeoff_length_m.is_none() {
         run.input("takeoff_length_m", d.takeoff_length_m);
     }
-    let checks = criteria::design_criteria(&spec, &d)?;
-    design_warnings(&d, &checks, run);
-    Ok(Designed { spec, design: d, criteria: checks, notes })
+    let checks = criteria::design_criteria_within(&spec, &d, &limits)?;
+    design_warnings(&spec, &d, &checks, &limits, run);
+    Ok(Designed { spec, design: d, criteria: checks, notes, limits })
+}
+
+/// `--stake`, checked before anything is designed or searched.
+fn stake(a: &DesignArgs) -> anyhow::Result<Stake> {
+    a.stake.parse().map_err(|e| anyhow::anyhow!("--stake: {e}"))
 }
 
 /// One failed checklist line as a sentence.
@@ -649,28 +690,55 @@ pub fn criterion_warning(c: &Criterion) -> String {
     }
 }
 
-/// The design's checks against the USTPC limits, as warnings (lengths in metres).
-fn design_warnings(d: &JumpDesign, checks: &[Criterion], run: &mut Run) {
-    if criteria::classify_efh(d.efh_m, criteria::USTPC_EFH_M) == criteria::EfhClass::Over {
+/// The name of an EFH criterion in a sentence: "the 1.5 m USTPC criterion",
+/// or "the 1 m EFH criterion (--criterion-m)" for another.
+fn criterion_words(criterion_m: f64) -> String {
+    if criterion_m == criteria::USTPC_EFH_M {
+        format!("the {criterion_m} m USTPC criterion")
+    } else {
+        format!("the {} m EFH criterion (--criterion-m)", parkjump::ranges::readable(criterion_m))
+    }
+}
+
+/// An EFH criterion's label in a figure: "1.5 m USTPC criterion", or "1 m criterion".
+pub fn criterion_label(criterion_m: f64) -> String {
+    let c = parkjump::ranges::readable(criterion_m);
+    if criterion_m == criteria::USTPC_EFH_M {
+        format!("{c} m USTPC criterion")
+    } else {
+        format!("{c} m criterion")
+    }
+}
+
+/// The design's checks against `limits` (`--criterion-m`, …; by default the
+/// USTPC's), as warnings (lengths in metres).
+fn design_warnings(spec: &JumpSpec, d: &JumpDesign, checks: &[Criterion], limits: &criteria::Limits, run: &mut Run) {
+    let c = limits.efh_max_m;
+    if criteria::classify_efh(d.efh_m, c) == criteria::EfhClass::Over {
         run.warn(format!(
-            "the design EFH {} m is above the {} m USTPC criterion: every landing on this jump is harder than the \
-             criterion (--efh-m)",
+            "the design EFH {} m is above {}: every landing on this jump is harder than the criterion (--efh-m)",
             d.efh_m,
-            criteria::USTPC_EFH_M
+            criterion_words(c)
         ));
     }
     if let Some(w) = d
         .efh_along_landing
         .iter()
-        .filter(|s| criteria::classify_efh(s.efh_m, criteria::USTPC_EFH_M) == criteria::EfhClass::Over)
+        .filter(|s| criteria::classify_efh(s.efh_m, c) == criteria::EfhClass::Over)
         .max_by(|a, b| a.efh_m.total_cmp(&b.efh_m))
     {
-        if w.pop_m_s > 0.0 && d.efh_m <= criteria::USTPC_EFH_M {
+        // Only when the pop is not designed for already (then the checklist's warning says it).
+        if w.pop_m_s > spec.design_pop_m_s && d.efh_m <= c {
             run.warn(format!(
                 "a rider at {:.1} m/s with pop {} m/s lands at {:.1} m from the lip (the constant-EFH landing ends at \
-                 {:.1} m) with EFH {:.2} m, above the 1.5 m USTPC criterion: design for the pop (--design-pop-m-s {}) \
-                 or limit the speed",
-                w.speed_m_s, w.pop_m_s, w.landing_x_m, d.jump_length_m, w.efh_m, w.pop_m_s
+                 {:.1} m) with EFH {:.2} m, above {}: design for the pop (--design-pop-m-s {}) or limit the speed",
+                w.speed_m_s,
+                w.pop_m_s,
+                w.landing_x_m,
+                d.jump_length_m,
+                w.efh_m,
+                criterion_words(c),
+                w.pop_m_s
             ));
         }
     }
@@ -742,7 +810,7 @@ fn write_profile_csv(d: &JumpDesign, path: &Path, run: &mut Run, ft: bool) -> an
 
 /// The jump drawn to scale with trajectories, and the EFH along the landing.
 /// A trajectory whose flight fails is left out and said so in `omitted`.
-pub fn drawing(d: &JumpDesign, omitted: &mut Vec<String>) -> Figure {
+pub fn drawing(d: &JumpDesign, criterion_m: f64, omitted: &mut Vec<String>) -> Figure {
     let (lx, ly) = d.lip_m;
     let x0 = (d.transition_start_x_m - 10.0).max(0.0);
     let x1 = d.snow_end_x_m() + 15.0;
@@ -791,7 +859,7 @@ pub fn drawing(d: &JumpDesign, omitted: &mut Vec<String>) -> Figure {
     let top = top.with_equal_aspect();
     // The same x as the drawing above (from the start of the approach), so a landing reads down to its EFH.
     let mut bottom = Chart::new("", "landing point x from the start of the approach (m)", "EFH (m)")
-        .hline(criteria::USTPC_EFH_M, "1.5 m USTPC criterion", Color::CRITERION)
+        .hline(criterion_m, criterion_label(criterion_m), Color::CRITERION)
         .hline(d.efh_m, "design EFH", Color::GREY);
     let mut pops: Vec<f64> = d.efh_along_landing.iter().map(|s| s.pop_m_s).collect();
     pops.sort_by(f64::total_cmp);
@@ -932,8 +1000,7 @@ pub fn run_compare(a: &CompareArgs, rider: &RiderArgs, run: &mut Run) -> anyhow:
 
 /// The build sheet of the flags: `--station-step` (in the --units unit) along the slope from `--stake`.
 pub fn build_sheet(d: &JumpDesign, a: &DesignArgs, spec: &JumpSpec) -> anyhow::Result<Vec<StakeRow>> {
-    let stake: Stake = a.stake.parse().map_err(|e| anyhow::anyhow!("--stake: {e}"))?;
-    stake_sheet(d, stake, spec.station_spacing_m).map_err(|e| anyhow::anyhow!("--station-step: {e}"))
+    stake_sheet(d, stake(a)?, spec.station_spacing_m).map_err(|e| anyhow::anyhow!("--station-step: {e}"))
 }
 
 /// A length rounded to the centimetre (or to 0.01 ft), without `-0.00`.

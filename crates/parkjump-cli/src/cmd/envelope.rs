@@ -13,7 +13,7 @@ use crate::rider::RiderArgs;
 use anyhow::{anyhow, bail};
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use parkjump::design::jump::{design_jump, JumpSpec};
+use parkjump::design::jump::{design_jump, JumpSpec, TransitionSpec};
 use parkjump::envelope::{
     case_count, design_for_envelope, run_envelope, Criteria, Envelope, EnvelopeJump, EnvelopeOptions, MapSpec,
     Parameter, Parameters, SearchOptions, SearchOutcome, Space,
@@ -104,13 +104,15 @@ pub struct SpaceArgs {
     /// the start schedule per snow condition
     #[arg(long, value_name = "LO:HI:N")]
     pub approach_lengths_m: Option<String>,
-    /// EFH criterion, m
+    /// EFH criterion, m: every case is held to it, and `design`'s checklist (text, JSON, report)
     #[arg(long, default_value_t = 1.5, value_name = "M")]
     pub criterion_m: f64,
-    /// Largest peak radial acceleration v²/R in the transition, g
+    /// Largest peak radial acceleration v²/R in the transition, g: every case and `design`'s checklist are
+    /// held to it, and a designed jump's default transition (no --radius-m or --transition-max-g) is sized to it
     #[arg(long, default_value_t = 2.0, value_name = "G")]
     pub radial_limit_g: f64,
-    /// Shortest straight takeoff, in seconds of the rider's lip speed (USTPC: 0.3)
+    /// Shortest straight takeoff, in seconds of the rider's lip speed (USTPC: 0.3): every case and
+    /// `design`'s checklist are held to it (a design's default takeoff stays 0.3 s long: for more, --takeoff-length-m)
     #[arg(long, default_value_t = 0.3, value_name = "S")]
     pub straight_takeoff_s: f64,
     /// No progress bar on stderr
@@ -144,8 +146,9 @@ pub struct SearchArgs {
     /// Design EFHs searched, m [default: 0.5:1:3]
     #[arg(long, value_name = "LO:HI:N", requires = "for_envelope")]
     pub search_efh_m: Option<String>,
-    /// Circular transition radii searched, m (a clothoid transition is sized by its g limit instead)
-    /// [default: 15:30:3]
+    /// Circular transition radii searched, m: every candidate gets a circular transition of one of them
+    /// [default: 15:30:3 with --radius-m; otherwise no radii: the transition sized to --radial-limit-g
+    /// at each candidate's design speed, or with --transition-max-g the clothoid sized by its g limit]
     #[arg(long, value_name = "LO:HI:N", requires = "for_envelope")]
     pub search_radii_m: Option<String>,
     /// Starts searched, as fractions of the approach length (1: the top of the site) [default: 1 and 0.75]
@@ -154,13 +157,24 @@ pub struct SearchArgs {
 }
 
 impl SearchArgs {
-    /// The search options: the given grids over the library's defaults.
+    /// The search options for `spec`: the given grids over the library's
+    /// defaults. Without `--search-radii-m` the radii are the default grid
+    /// when the spec has a fixed radius (`--radius-m`), else none: the spec's
+    /// own transition (sized to a radial limit, or a clothoid) is searched.
     ///
     /// # Errors
-    /// A grid that is not LO:HI:N or one value, a value out of its range,
-    /// or more than [`MAX_SEARCH_DESIGNS`] candidates.
-    pub fn options(&self, snow_budget_m3: Option<f64>) -> anyhow::Result<SearchOptions> {
+    /// A grid that is not LO:HI:N or one value, a value out of its range;
+    /// `--search-radii-m` with a clothoid transition.
+    pub fn options(&self, snow_budget_m3: Option<f64>, spec: &JumpSpec) -> anyhow::Result<SearchOptions> {
         let mut o = SearchOptions { snow_budget_m3, ..SearchOptions::default() };
+        match (spec.transition, self.search_radii_m.is_some()) {
+            (TransitionSpec::ClothoidCircleClothoid { .. }, true) => bail!(
+                "--search-radii-m searches circular transitions, and --transition-max-g (or transition_max_g in \
+                 the --spec file) asks for a clothoid transition sized by its g limit: give one of them"
+            ),
+            (TransitionSpec::Circular { .. }, _) | (_, true) => {}
+            (_, false) => o.radii_m = Vec::new(),
+        }
         let grid = |text: &Option<String>, flag: &str, range: Range, into: &mut Vec<f64>| -> anyhow::Result<()> {
             if let Some(t) = text {
                 let a = axis(t, flag, range)?;
@@ -180,19 +194,21 @@ impl SearchArgs {
             APPROACH_FRACTION,
             &mut o.approach_fractions,
         )?;
-        let designs = o.takeoff_angles_rad.len()
-            * o.efh_m.len()
-            * o.radii_m.len().max(1)
-            * o.approach_fractions.len()
-            * o.design_pops_m_s.len().max(1);
-        if designs > MAX_SEARCH_DESIGNS {
-            bail!(
-                "--search-takeoff-deg × --search-efh-m × --search-radii-m × --search-approach-fractions: {designs} \
-                 designs, at most {MAX_SEARCH_DESIGNS} (each is a full design and a full envelope run)"
-            );
-        }
         Ok(o)
     }
+}
+
+/// Refuses a search of more than [`MAX_SEARCH_DESIGNS`] designs, counted as
+/// the library will search them (the design pops and the transitions included).
+fn check_design_count(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> anyhow::Result<()> {
+    let designs = parkjump::envelope::candidate_count(spec, space, o).map_err(flag_error)?;
+    if designs > MAX_SEARCH_DESIGNS {
+        bail!(
+            "--search-takeoff-deg × --search-efh-m × --search-radii-m × --search-approach-fractions (× the design \
+             pops): {designs} designs, at most {MAX_SEARCH_DESIGNS} (each is a full design and a full envelope run)"
+        );
+    }
+    Ok(())
 }
 
 /// The flag that widens the search along `variable` (a [`parkjump::envelope::SearchEdge`]'s).
@@ -543,7 +559,8 @@ fn run_design(a: &EnvelopeDesignArgs, rider: &RiderArgs, run: &mut Run) -> anyho
     let space = a.space.space(rider)?;
     let criteria = a.space.criteria()?;
     let maps = a.out.maps()?;
-    let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
+    // The default transition sized to the envelope's radial limit, as `design` sizes it.
+    let spec = crate::cmd::design::sized_to(spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?, &criteria);
     crate::cmd::design::record_effective(&spec, &a.inputs, a.spec.as_deref(), rider, run)?;
     let d = design_jump(&spec)?;
     let jump = EnvelopeJump::design(&d, longest(&space)).map_err(flag_error)?;
@@ -919,7 +936,7 @@ pub fn run_for_envelope(
     options: SearchOptions,
     rider: &RiderArgs,
     json: bool,
-    design_json: impl Fn(&JumpSpec, &parkjump::design::jump::JumpDesign) -> anyhow::Result<Value>,
+    chosen_design: impl FnOnce(&JumpSpec, &parkjump::design::jump::JumpDesign, &mut Run) -> anyhow::Result<Value>,
     run: &mut Run,
 ) -> anyhow::Result<()> {
     if space_args.approach_lengths_m.is_some() {
@@ -932,6 +949,7 @@ pub fn run_for_envelope(
     }
     let space = space_args.space(rider)?;
     let criteria = space_args.criteria()?;
+    check_design_count(spec, &space, &options)?;
     let t0 = Instant::now();
     let s = design_for_envelope(spec, &space, &criteria, &options).map_err(flag_error)?;
     let secs = t0.elapsed().as_secs_f64();
@@ -946,13 +964,17 @@ pub fn run_for_envelope(
             None => run.warn(e.to_string()),
         }
     }
+    // The chosen design's own outputs (its build sheet) and its design keys.
+    let mut v = chosen_design(&chosen.spec, &chosen.design, run)?;
     if json {
-        let mut v = design_json(&chosen.spec, &chosen.design)?;
         v["envelope"] = envelope_json(&chosen.envelope, &space)?;
         v["alternatives"] = serde_json::to_value(&s.alternatives)?;
         v["search"] = json!({
             "tried": s.tried,
             "built": s.built,
+            // The radii searched; null: the spec's own transition (`transition`) in every candidate.
+            "radii_m": (!options.radii_m.is_empty()).then_some(&options.radii_m),
+            "transition": if options.radii_m.is_empty() { json!(spec.transition) } else { Value::Null },
             "snow_budget_m3": options.snow_budget_m3,
             "computed_in_s": secs,
             "margins": chosen.margins,

@@ -341,17 +341,24 @@ fn design_report(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Re
     common_provenance(&mut provenance);
     let disp = crate::units::current();
     let mut omitted = Vec::new();
-    let fig = design::drawing(d, &mut omitted);
+    let criterion_m = dz.limits.efh_max_m;
+    let fig = design::drawing(d, criterion_m, &mut omitted);
     omitted.into_iter().for_each(|w| run.warn(w));
     let svg = crate::units::figure_in(disp, fig).to_svg();
-    let header =
-        ["design speed share", "speed (m/s)", "pop (m/s)", "landing x from the lip (m)", "EFH (m)", "within 1.5 m"];
+    let within_header = format!("within {} m", parkjump::ranges::readable(criterion_m));
+    let header = [
+        "design speed share",
+        "speed (m/s)",
+        "pop (m/s)",
+        "landing x from the lip (m)",
+        "EFH (m)",
+        within_header.as_str(),
+    ];
     let rows = d
         .efh_along_landing
         .iter()
         .map(|s| {
-            let within = parkjump::criteria::classify_efh(s.efh_m, parkjump::criteria::USTPC_EFH_M)
-                == parkjump::criteria::EfhClass::Within;
+            let within = parkjump::criteria::classify_efh(s.efh_m, criterion_m) == parkjump::criteria::EfhClass::Within;
             vec![
                 format!("{:.0} %", 100.0 * s.speed_m_s / d.design_speed_m_s),
                 format!("{:.2}", s.speed_m_s),

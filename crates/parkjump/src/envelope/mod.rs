@@ -30,7 +30,9 @@ pub use run::{
     OutcomeRanges, Range, Worst,
 };
 pub use schedule::{FrictionStarts, StartBand, StartSchedule};
-pub use search::{design_for_envelope, Binding, Candidate, DesignSearch, SearchEdge, SearchOptions, SearchOutcome};
+pub use search::{
+    candidate_count, design_for_envelope, Binding, Candidate, DesignSearch, SearchEdge, SearchOptions, SearchOutcome,
+};
 pub use space::{Criteria, Parameter, Parameters, Space, DEFAULT_RIDER_HEIGHT_M};
 
 #[cfg(test)]

@@ -32,7 +32,10 @@ pub struct SearchOptions {
     pub efh_m: Vec<f64>,
     /// Pop included in the design path, m/s.
     pub design_pops_m_s: Vec<f64>,
-    /// Circular transition radii, m (a clothoid transition is sized by its g limit instead).
+    /// Circular transition radii, m: each candidate's transition is a circular
+    /// arc of one of them, in place of the spec's (a fixed radius, or one sized
+    /// to a radial limit). Empty: the spec's own transition. A clothoid
+    /// transition is sized by its g limit: radii with it are an error.
     pub radii_m: Vec<f64>,
     /// Approach lengths (the start within the site), as fractions of the spec's.
     pub approach_fractions: Vec<f64>,
@@ -219,7 +222,22 @@ fn search_edges(specs: &[JumpSpec], chosen: &JumpSpec, o: &SearchOptions, spec: 
     out
 }
 
-fn candidates(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<Vec<JumpSpec>> {
+/// The values searched per design variable (a NaN radius: the spec's transition).
+struct Grid {
+    angles: Vec<f64>,
+    efhs: Vec<f64>,
+    pops: Vec<f64>,
+    radii: Vec<f64>,
+    fractions: Vec<f64>,
+}
+
+impl Grid {
+    fn len(&self) -> usize {
+        self.angles.len() * self.efhs.len() * self.pops.len() * self.radii.len() * self.fractions.len()
+    }
+}
+
+fn grid(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<Grid> {
     let or = |v: &[f64], d: f64| if v.is_empty() { vec![d] } else { v.to_vec() };
     let pops = if o.design_pops_m_s.is_empty() {
         let top = space.pop_m_s.lo.max(space.pop_m_s.hi);
@@ -231,17 +249,37 @@ fn candidates(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<Vec<J
     } else {
         o.design_pops_m_s.clone()
     };
-    let radii = match spec.transition {
-        TransitionSpec::Circular { radius_m } => or(&o.radii_m, radius_m),
-        TransitionSpec::ClothoidCircleClothoid { .. } | TransitionSpec::CircularRadialLimit { .. } => vec![f64::NAN],
+    // NaN: the spec's own transition (no radii, or a fixed radius searched as itself).
+    let radii = match (spec.transition, o.radii_m.is_empty()) {
+        (TransitionSpec::ClothoidCircleClothoid { .. }, false) => return Err(Error::RadiiWithClothoidTransition),
+        (_, false) => o.radii_m.clone(),
+        (_, true) => vec![f64::NAN],
     };
+    for &r in radii.iter().filter(|r| !r.is_nan()) {
+        positive("transition radius", r)?;
+    }
     let angles = or(&o.takeoff_angles_rad, spec.takeoff_angle_rad);
     let efhs = or(&o.efh_m, spec.efh_m);
     let fractions = or(&o.approach_fractions, 1.0);
     for &f in &fractions {
         positive("approach fraction", f)?;
     }
-    let n = angles.len() * efhs.len() * pops.len() * radii.len() * fractions.len();
+    Ok(Grid { angles, efhs, pops, radii, fractions })
+}
+
+/// The number of candidate designs [`design_for_envelope`] tries for these
+/// inputs: takeoff angles × EFHs × design pops × transitions × starts.
+///
+/// # Errors
+/// As [`design_for_envelope`]'s grid: radii with a clothoid transition, a
+/// radius or approach fraction that is not > 0.
+pub fn candidate_count(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<usize> {
+    Ok(grid(spec, space, o)?.len())
+}
+
+fn candidates(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<Vec<JumpSpec>> {
+    let g = grid(spec, space, o)?;
+    let n = g.len();
     if n > MAX_CANDIDATES {
         return Err(Error::OutOfRange {
             field: "number of candidate designs",
@@ -260,11 +298,11 @@ fn candidates(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<Vec<J
         ..spec.rider
     };
     let mut out = Vec::with_capacity(n);
-    for &t in &angles {
-        for &h in &efhs {
-            for &p in &pops {
-                for &r in &radii {
-                    for &f in &fractions {
+    for &t in &g.angles {
+        for &h in &g.efhs {
+            for &p in &g.pops {
+                for &r in &g.radii {
+                    for &f in &g.fractions {
                         out.push(JumpSpec {
                             takeoff_angle_rad: t,
                             efh_m: h,
@@ -595,6 +633,50 @@ mod tests {
             e.iter().map(|e| (e.variable, e.lowest)).collect::<Vec<_>>(),
             [("takeoff_deg", false), ("approach_length_m", false)]
         );
+    }
+
+    #[test]
+    fn given_radii_replace_a_radial_limit_transition_and_none_keep_it() {
+        let radial =
+            JumpSpec { transition: TransitionSpec::CircularRadialLimit { max_radial_g: 2.0 }, ..JumpSpec::default() };
+        let sp = space();
+        // Radii given: every candidate is a fixed-radius circle at one of them, and the
+        // count (2 angles × 2 EFHs × 2 pops, the space's top pop being > 0, × 3 radii) says so.
+        let o = SearchOptions { radii_m: vec![25.0, 32.5, 40.0], ..small_options() };
+        let specs = candidates(&radial, &sp, &o).unwrap();
+        assert_eq!(specs.len(), 2 * 2 * 2 * 3);
+        assert_eq!(candidate_count(&radial, &sp, &o).unwrap(), specs.len());
+        for r in [25.0, 32.5, 40.0] {
+            let n = specs.iter().filter(|s| s.transition == TransitionSpec::Circular { radius_m: r }).count();
+            assert_eq!(n, 8, "radius {r}");
+        }
+        // No radii: the spec's own transition, sized to its radial limit, in every candidate.
+        let o = SearchOptions { radii_m: Vec::new(), ..small_options() };
+        let specs = candidates(&radial, &sp, &o).unwrap();
+        assert_eq!((specs.len(), candidate_count(&radial, &sp, &o).unwrap()), (8, 8));
+        assert!(specs.iter().all(|s| s.transition == radial.transition));
+        // A clothoid transition is sized by its g limit: radii with it are refused, none keep it.
+        let clothoid = JumpSpec {
+            transition: TransitionSpec::ClothoidCircleClothoid { max_normal_accel_g: 3.0 },
+            ..JumpSpec::default()
+        };
+        let with_radii = SearchOptions { radii_m: vec![20.0], ..small_options() };
+        assert!(matches!(candidate_count(&clothoid, &sp, &with_radii), Err(Error::RadiiWithClothoidTransition)));
+        assert!(candidates(&clothoid, &sp, &o).unwrap().iter().all(|s| s.transition == clothoid.transition));
+        // A radius that is no radius is an error, not a candidate.
+        let bad = SearchOptions { radii_m: vec![-5.0], ..small_options() };
+        assert!(candidate_count(&radial, &sp, &bad).is_err());
+    }
+
+    #[test]
+    fn a_search_over_given_radii_chooses_one_of_them() {
+        let radial =
+            JumpSpec { transition: TransitionSpec::CircularRadialLimit { max_radial_g: 2.0 }, ..JumpSpec::default() };
+        let o = SearchOptions { radii_m: vec![25.0, 40.0], ..small_options() };
+        let s = design_for_envelope(&radial, &space(), &Criteria::default(), &o).unwrap();
+        let c = s.chosen.as_ref().unwrap_or_else(|| panic!("{:?}", s.outcome));
+        assert!([25.0, 40.0].contains(&c.transition_radius_m), "{}", c.transition_radius_m);
+        assert_eq!(s.tried, 2 * 2 * 2 * 2);
     }
 
     #[test]
