@@ -316,13 +316,17 @@ fn same_named_flag(field: &str) -> String {
 
 /// The flags that set the inputs behind a library error that is not about
 /// one field (a rider who stops depends on the slope and the snow), in the
-/// order to try them; only those the command takes are named.
+/// order to try them; only those the running command takes are named (a
+/// design's friction is its `--friction-range`'s lowest, or `--friction`).
 fn flags_for_outcome(e: &parkjump::Error) -> &'static [&'static str] {
     use parkjump::Error as E;
     match e {
-        E::CannotStart { .. } => &["--friction", "--slope-deg", "--approach-deg", "--start-speed-m-s"],
+        E::CannotStart { .. } => {
+            &["--friction", "--friction-range", "--slope-deg", "--approach-deg", "--start-speed-m-s"]
+        }
         E::RiderStops { .. } => &[
             "--friction",
+            "--friction-range",
             "--slope-deg",
             "--approach-deg",
             "--start-speed-m-s",
@@ -344,15 +348,27 @@ fn flags_for_outcome(e: &parkjump::Error) -> &'static [&'static str] {
     }
 }
 
-/// Whether `command` (or one of its own subcommands, or the global rider
-/// flags) takes the long flag `flag`.
-fn takes_flag(cli: &Command, command: &str, flag: &str) -> bool {
-    fn has(c: &Command, long: &str) -> bool {
-        c.get_arguments().any(|a| a.get_long() == Some(long)) || c.get_subcommands().any(|s| has(s, long))
-    }
+/// Whether the running command, `path` from the top (`["envelope",
+/// "design"]`), takes the long flag `flag`: one of its own, a global flag of
+/// a command above it, or a top-level (rider) flag. A flag of a sibling
+/// subcommand (`envelope tabletop --approach-deg` for `envelope design`) is
+/// not one the user can give.
+fn takes_flag(cli: &Command, path: &[&str], flag: &str) -> bool {
     let Some(long) = flag.strip_prefix("--") else { return false };
-    cli.get_arguments().any(|a| a.get_long() == Some(long))
-        || cli.find_subcommand(command).is_some_and(|sc| has(sc, long))
+    let named = |a: &Arg| a.get_long() == Some(long);
+    if cli.get_arguments().any(named) {
+        return true;
+    }
+    let mut c = cli;
+    for (depth, name) in path.iter().enumerate() {
+        let Some(sc) = c.find_subcommand(name) else { return false };
+        let leaf = depth + 1 == path.len();
+        if sc.get_arguments().any(|a| named(a) && (leaf || a.is_global_set())) {
+            return true;
+        }
+        c = sc;
+    }
+    false
 }
 
 /// Names the flag behind a library error, so that every refusal reads in
@@ -362,9 +378,9 @@ fn takes_flag(cli: &Command, command: &str, flag: &str) -> bool {
 /// then names none of the flags that set the inputs behind it (by
 /// [`parkjump::Error::field`], or the inputs of an outcome such as a rider
 /// who stops), they are added: "(the input to change: --bucket-max-g)".
-pub fn name_the_flag(cli: &Command, command: &str, e: anyhow::Error) -> anyhow::Error {
+pub fn name_the_flag(cli: &Command, path: &[&str], e: anyhow::Error) -> anyhow::Error {
     let Some(le) = e.chain().find_map(|c| c.downcast_ref::<parkjump::Error>()) else { return e };
-    let takes = |flag: &str| takes_flag(cli, command, flag);
+    let takes = |flag: &str| takes_flag(cli, path, flag);
     let own = le.to_string();
     // Field names spelt like a flag of this command become the flag.
     let mut told = String::with_capacity(own.len());
@@ -413,12 +429,12 @@ mod flag_naming_tests {
         let cli = Command::new("parkjump")
             .subcommand(Command::new("design").arg(Arg::new("bucket_max_g").long("bucket-max-g")));
         let e = anyhow::Error::new(parkjump::Error::BucketCannotJoinTerrain { near_x_from_lip_m: 3.0, radius_m: 20.0 });
-        let text = format!("{:#}", name_the_flag(&cli, "design", e));
+        let text = format!("{:#}", name_the_flag(&cli, &["design"], e));
         assert!(text.ends_with("(the input to change: --bucket-max-g)"), "{text}");
         assert!(!text.contains("landing_transition_max_normal_g"), "{text}");
         // A command without that flag is left as it was.
         let e = anyhow::Error::new(parkjump::Error::BucketCannotJoinTerrain { near_x_from_lip_m: 3.0, radius_m: 20.0 });
-        assert!(!format!("{:#}", name_the_flag(&cli, "fly", e)).contains("--"));
+        assert!(!format!("{:#}", name_the_flag(&cli, &["fly"], e)).contains("--"));
     }
 
     #[test]
@@ -430,17 +446,37 @@ mod flag_naming_tests {
             value: 41.0,
             limit: "must not be below warn_deg = 70°".into(),
         });
-        let text = format!("{:#}", name_the_flag(&cli, "inversion", e));
+        let text = format!("{:#}", name_the_flag(&cli, &["inversion"], e));
         assert_eq!(text, "--danger-deg = 41 is out of range: must not be below --warn-deg = 70°");
         // A rider who cannot start: the snow (a global flag) and the slope of this command.
         let e =
             anyhow::Error::new(parkjump::Error::CannotStart { x_m: 0.0, pitch_rad: 0.02, friction_angle_rad: 0.04 })
                 .context("approach");
-        let text = format!("{:#}", name_the_flag(&cli, "approach", e));
+        let text = format!("{:#}", name_the_flag(&cli, &["approach"], e));
         assert!(text.ends_with("(the inputs to change: --friction, --slope-deg, --start-speed-m-s)"), "{text}");
         // A flag the command does not take is not named.
         let e = anyhow::Error::new(parkjump::Error::FlewPastEnd { end_x_m: 69.1, height_above_m: 4.0 });
-        let text = format!("{:#}", name_the_flag(&cli, "fly", e));
+        let text = format!("{:#}", name_the_flag(&cli, &["fly"], e));
         assert!(text.ends_with("(the inputs to change: --landing-length-m, --speed-m-s, --landing-profile)"), "{text}");
+    }
+
+    #[test]
+    fn only_the_running_subcommands_flags_are_named() {
+        use clap::CommandFactory;
+        let cli = apply(crate::Cli::command());
+        let stuck =
+            || anyhow::Error::new(parkjump::Error::CannotStart { x_m: 0.0, pitch_rad: 0.01, friction_angle_rad: 0.04 });
+        // `envelope tabletop` has --approach-deg; `envelope design` has not, and
+        // its design's friction is --friction or the lowest of --friction-range.
+        let text = format!("{:#}", name_the_flag(&cli, &["envelope", "design"], stuck()));
+        assert!(text.ends_with("(the inputs to change: --friction, --friction-range, --slope-deg)"), "{text}");
+        let text = format!("{:#}", name_the_flag(&cli, &["envelope", "tabletop"], stuck()));
+        assert!(text.ends_with("(the inputs to change: --friction, --approach-deg)"), "{text}");
+        let text = format!("{:#}", name_the_flag(&cli, &["design"], stuck()));
+        assert!(text.ends_with("(the inputs to change: --friction, --friction-range, --slope-deg)"), "{text}");
+        // A global flag of a command above the running one counts; a flag of no command on the path does not.
+        assert!(takes_flag(&cli, &["envelope", "profile"], "--lip-row"));
+        assert!(!takes_flag(&cli, &["envelope", "profile"], "--approach-deg"));
+        assert!(!takes_flag(&cli, &["envelope"], "--approach-deg"));
     }
 }

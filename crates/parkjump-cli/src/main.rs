@@ -76,6 +76,37 @@ enum Command {
     Serve(cmd::serve::ServeArgs),
 }
 
+impl Command {
+    /// The running command as typed: its name and, for a command with its own
+    /// subcommands, the one given (`["envelope", "design"]`).
+    fn path(&self) -> Vec<&'static str> {
+        use cmd::envelope::EnvelopeForm as E;
+        use cmd::report::ReportCommand as R;
+        let (name, sub) = match self {
+            Command::Approach(_) => ("approach", None),
+            Command::Takeoff(_) => ("takeoff", None),
+            Command::Fly(_) => ("fly", None),
+            Command::Analyze(_) => ("analyze", None),
+            Command::Tabletop(_) => ("tabletop", None),
+            Command::Inversion(_) => ("inversion", None),
+            Command::Design(_) => ("design", None),
+            Command::Compare(_) => ("compare", None),
+            Command::EfhSurface(_) => ("efh-surface", None),
+            Command::Sweep(_) => ("sweep", None),
+            Command::Envelope(a) => match a.form {
+                E::Design(_) => ("envelope", Some("design")),
+                E::Tabletop(_) => ("envelope", Some("tabletop")),
+                E::Profile(_) => ("envelope", Some("profile")),
+            },
+            Command::Reproduce(_) => ("reproduce", None),
+            Command::Report(R::Analyze(_)) => ("report", Some("analyze")),
+            Command::Report(R::Design(_)) => ("report", Some("design")),
+            Command::Serve(_) => ("serve", None),
+        };
+        std::iter::once(name).chain(sub).collect()
+    }
+}
+
 fn main() -> ExitCode {
     let cli = match parse_cli(std::env::args_os()) {
         Ok(c) => c,
@@ -149,6 +180,6 @@ fn run(cli: &Cli) -> anyhow::Result<()> {
         Command::Report(a) => cmd::report::run(a, &cli.rider, r),
         Command::Serve(a) => cmd::serve::run(a),
     }
-    .map_err(|e| limits::name_the_flag(&Cli::command(), name, e))
+    .map_err(|e| limits::name_the_flag(&Cli::command(), &cli.command.path(), e))
     .and_then(|()| run.finish())
 }

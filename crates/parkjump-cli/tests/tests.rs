@@ -809,6 +809,18 @@ fn design_bad_input_fails_fast_with_the_value() {
     fails(&["design", "--slope-deg", "NaN"], "--slope-deg");
 }
 
+/// "The inputs to change" names only flags of the subcommand that ran: not
+/// `envelope tabletop`'s --approach-deg for `envelope design` (found by a tester).
+#[test]
+fn inputs_to_change_are_the_running_subcommands_flags() {
+    let o = parkjump(&["envelope", "design", "--quiet", "--slope-deg", "0.5"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("(the inputs to change: --friction, --friction-range, --slope-deg)"), "{err}");
+    assert!(!err.contains("--approach-deg"), "{err}");
+    fails(&["design", "--slope-deg", "0.5"], "(the inputs to change: --friction, --friction-range, --slope-deg)");
+}
+
 #[test]
 fn analyze_an_xlsx_survey_and_design_on_a_terrain_file() {
     // The surveyed tabletop as a spreadsheet (first sheet, header row).
