@@ -2,7 +2,8 @@
 
 use anyhow::{anyhow, Context};
 use clap::Args;
-use parkjump::surfaces::measured::Projection;
+use parkjump::ranges::MAX_ABS_TAKEOFF_DEG;
+use parkjump::surfaces::measured::{Projection, MAX_SURVEY_ANGLE_DEG};
 use parkjump::surfaces::{inclinometer_to_xy, project_enz, MeasuredProfile, SmoothingOptions};
 use parkjump::Error;
 use parkjump_io::{Layout, Units};
@@ -56,6 +57,8 @@ pub struct LoadedProfile {
     pub lip_row: Option<usize>,
     /// How an enz survey was projected.
     pub projection: Option<Projection>,
+    /// Where the lip's reading is, for messages: "data row 1 (row 2 of FILE)".
+    lip_place: Option<String>,
 }
 
 impl LoadedProfile {
@@ -65,6 +68,53 @@ impl LoadedProfile {
         let p = subset.get(point.checked_sub(1)?)?;
         self.points_m.iter().position(|q| q == p).and_then(|i| self.rows.get(i).copied())
     }
+
+    /// The lip's reading of a distance-angle survey taken as the takeoff
+    /// angle, rad (`None` for other layouts): within ±[`MAX_ABS_TAKEOFF_DEG`]
+    /// (the library's bound on a takeoff angle), else refused naming the
+    /// file's row, since no `--takeoff-deg` was typed.
+    ///
+    /// # Errors
+    /// The lip's reading is steeper than ±[`MAX_ABS_TAKEOFF_DEG`].
+    pub fn lip_takeoff_rad(&self) -> anyhow::Result<Option<f64>> {
+        let (Some(rad), Some(place)) = (self.first_angle_rad, &self.lip_place) else { return Ok(None) };
+        let deg = rad.to_degrees();
+        if deg.abs() > MAX_ABS_TAKEOFF_DEG {
+            anyhow::bail!(
+                "{place}, the lip: angle = {}° is out of range: the lip's reading is the takeoff angle, which must be \
+                 between -{MAX_ABS_TAKEOFF_DEG}° and {MAX_ABS_TAKEOFF_DEG}°",
+                parkjump::ranges::readable(deg)
+            );
+        }
+        Ok(Some(rad))
+    }
+}
+
+/// "data row 2 (row 3 of FILE)": a survey row as `--lip-row` counts it (the
+/// 1-based data row) and as the file shows it (its line, or its spreadsheet row).
+fn place(path: &Path, index: usize, source_rows: &[usize]) -> String {
+    let data_row = index + 1;
+    match source_rows.get(index) {
+        Some(r) => format!("{}: data row {data_row} (row {r} of the file)", path.display()),
+        None => format!("{}: data row {data_row}", path.display()),
+    }
+}
+
+/// Every reading of a distance-angle survey, the lip's included (whose
+/// angle is the ramp's, not used for the landing's shape), within the
+/// library's ±[`MAX_SURVEY_ANGLE_DEG`], named by its row.
+fn check_readings(path: &Path, angles_deg: &[f64], source_rows: &[usize]) -> anyhow::Result<()> {
+    for (i, &a) in angles_deg.iter().enumerate() {
+        if a.abs() >= MAX_SURVEY_ANGLE_DEG {
+            anyhow::bail!(
+                "{}: angle = {}° is out of range: a surface angle must be strictly between -{MAX_SURVEY_ANGLE_DEG}° \
+                 and {MAX_SURVEY_ANGLE_DEG}°",
+                place(path, i, source_rows),
+                parkjump::ranges::readable(a)
+            );
+        }
+    }
+    Ok(())
 }
 
 /// A parser that checks a word flag (`--format`, `--units`, `--file-units`)
@@ -126,6 +176,7 @@ impl ProfileFormatArgs {
         }
         let lip_index = self.lip_row.map(|r| r - 1);
         let mut projection = None;
+        let mut lip_place = None;
         let (mut points, first_angle_rad, lip_row) = match layout {
             Layout::Xy => {
                 (rows.values.iter().map(|&(x, y)| (x - origin_m.0, y - origin_m.1)).collect::<Vec<_>>(), None, None)
@@ -135,10 +186,15 @@ impl ProfileFormatArgs {
                 let mut a: Vec<f64> = rows.values.iter().map(|r| r.1).collect();
                 let lip = lip_index.unwrap_or(0);
                 let lip_angle = a.get(lip).copied();
+                // Before the lip's reading is replaced below: a bad one is named by its own row.
+                check_readings(path, &a, &rows.source_rows)?;
+                lip_place = Some(place(path, lip, &rows.source_rows));
                 if lip_first && self.lip_row.is_none() && a.len() > 1 {
                     a[0] = a[1];
                 }
-                let pts = inclinometer_to_xy(&d, &a, (0.0, 0.0)).map_err(|e| map_row(e, &rows.source_rows))?;
+                let pts = inclinometer_to_xy(&d, &a, (0.0, 0.0))
+                    .map_err(|e| map_row(e, &rows.source_rows))
+                    .with_context(|| format!("in {}", path.display()))?;
                 (pts, lip_angle.map(f64::to_radians), Some(lip + 1))
             }
             Layout::Enz => {
@@ -177,6 +233,7 @@ impl ProfileFormatArgs {
             first_angle_rad,
             lip_row: lip_row.or(self.lip_row),
             projection,
+            lip_place,
         })
     }
 }

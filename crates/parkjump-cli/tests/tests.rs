@@ -439,6 +439,67 @@ fn analyze_inclinometer_and_messy_files() {
     fails(&["analyze", p.to_str().unwrap()], "takeoff");
 }
 
+/// A bad inclinometer reading is named by its own row in every command that
+/// reads distance-angle surveys: the lip's reading was checked as the second
+/// row's (it is replaced by it for the landing's shape) and, when it is the
+/// takeoff angle, as a --takeoff-deg nobody typed (found by a tester).
+#[test]
+fn a_bad_inclinometer_reading_is_named_by_its_row() {
+    let survey = |bad_row: usize, bad: &str| {
+        let rows = ["0,20", "3,-15", "6,-18", "9,-20", "12,-25"];
+        let mut text = String::from("d,a\n");
+        for (i, r) in rows.iter().enumerate() {
+            let line = if i + 1 == bad_row { format!("{},{bad}", 3 * i) } else { (*r).to_string() };
+            text.push_str(&line);
+            text.push('\n');
+        }
+        temp_file(&format!("bad-reading-{bad_row}-{bad}.csv"), &text)
+    };
+    for row in [1, 2, 3] {
+        let p = survey(row, "-95");
+        let p = p.to_str().unwrap();
+        let needle = format!("data row {row} (row {} of the file): angle = -95° is out of range", row + 1);
+        let da = ["--format", "distance-angle"];
+        for args in [
+            vec!["analyze", p],
+            vec!["envelope", "profile", p, "--speeds-m-s", "10", "--quiet"],
+            vec!["fly", "--speed-m-s", "10", "--takeoff-deg", "20", "--landing-profile", p],
+            vec![
+                "inversion",
+                "--profile",
+                p,
+                "--takeoff-speed-m-s",
+                "10",
+                "--landing-deg",
+                "30",
+                "--jump-distance-m",
+                "10",
+            ],
+        ] {
+            let args = [args, da.to_vec()].concat();
+            fails(&args, &needle);
+            fails(&args, "strictly between -89° and 89°");
+            let o = parkjump(&args);
+            assert!(!String::from_utf8_lossy(&o.stderr).contains("--takeoff-deg"), "{args:?}");
+        }
+    }
+    // A lip reading within the survey's ±89° but too steep for a takeoff:
+    // refused by `analyze` and `envelope profile` (which ran, every case
+    // failing) as the file's, not as --takeoff-deg.
+    let p = survey(1, "-85");
+    let p = p.to_str().unwrap();
+    for args in [
+        vec!["analyze", p, "--format", "distance-angle"],
+        vec!["envelope", "profile", p, "--speeds-m-s", "10", "--format", "distance-angle", "--quiet"],
+    ] {
+        fails(&args, "data row 1 (row 2 of the file), the lip: angle = -85° is out of range");
+        fails(&args, "between -80° and 80°");
+        assert!(!String::from_utf8_lossy(&parkjump(&args).stderr).contains("--takeoff-deg"), "{args:?}");
+    }
+    // With --takeoff-deg given, the lip's reading is only the ramp's: accepted.
+    json(&["analyze", p, "--format", "distance-angle", "--takeoff-deg", "20", "--json"]);
+}
+
 #[test]
 fn tabletop_contract_keys_and_paper_numbers() {
     let v = json(&[

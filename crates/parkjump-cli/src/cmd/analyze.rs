@@ -318,10 +318,12 @@ pub fn read_survey_landing(
     takeoff_deg: Option<f64>,
 ) -> anyhow::Result<SurveyLanding> {
     let loaded = format.load_with(file, origin, true)?;
-    let takeoff_rad = match (takeoff_deg, loaded.first_angle_rad) {
-        (Some(d), _) => d.to_radians(),
-        (None, Some(lip)) => lip,
-        (None, None) => bail!("give --takeoff-deg (the ramp angle at the lip, degrees)"),
+    let takeoff_rad = match takeoff_deg {
+        Some(d) => d.to_radians(),
+        None => match loaded.lip_takeoff_rad()? {
+            Some(lip) => lip,
+            None => bail!("give --takeoff-deg (the ramp angle at the lip, degrees)"),
+        },
     };
     let mut landing: Vec<(f64, f64)> = loaded.points_m.iter().copied().filter(|p| p.0 > 1e-9).collect();
     if let Some(foot) = loaded.points_m.iter().filter(|p| p.0.abs() <= 1e-9).map(|p| p.1).reduce(f64::min) {

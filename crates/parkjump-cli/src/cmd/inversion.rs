@@ -89,7 +89,8 @@ pub fn run(a: &InversionArgs, _rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
                 straight = Some(t.straight_length_m);
             }
             // An inclinometer reads the ramp angle at the lip directly.
-            let read = loaded.first_angle_rad.filter(|_| a.format.lip_row.is_some());
+            let read =
+                if a.format.lip_row.is_some() && a.takeoff_deg.is_none() { loaded.lip_takeoff_rad()? } else { None };
             let angle = a.takeoff_deg.map(f64::to_radians).or(read).unwrap_or(t.takeoff_angle_rad);
             let r = t.radius.takeoff_radius_m();
             fitted = Some(t.radius);
