@@ -1602,6 +1602,57 @@ fn fly_over_a_surveyed_gap_lands_past_its_edge_or_says_it_comes_down_short() {
     assert!(warnings(&short).iter().any(|w| w.contains("comes down short of the landing")), "{short}");
 }
 
+/// A landing surveyed in site coordinates, its first point far above the
+/// lip: refused, naming where it starts and --takeoff-x-m/--takeoff-y-m
+/// (which fly now takes, as analyze does), not "no landing within 30 s" nor
+/// an air height of -1999.89 m (found by a tester). A reachable step-up
+/// still flies.
+#[test]
+fn fly_refuses_a_landing_out_of_reach_above_the_takeoff_line() {
+    fn as_refs(v: &[String]) -> Vec<&str> {
+        v.iter().map(String::as_str).collect()
+    }
+    let landing = |x0: f64, y0: f64| {
+        let mut text = String::from("x,y\n");
+        for i in 0..80 {
+            let d = 0.5 * f64::from(i);
+            text.push_str(&format!("{},{}\n", x0 + d, y0 - d * 30f64.to_radians().tan()));
+        }
+        temp_file(&format!("site-{x0}-{y0}.csv"), &text)
+    };
+    let fly = |file: &std::path::Path, more: &[&str]| -> Vec<String> {
+        let mut args = vec!["fly", "--speed-m-s", "12", "--takeoff-deg", "20", "--landing-profile"];
+        args.push(file.to_str().unwrap());
+        args.extend_from_slice(more);
+        args.iter().map(|s| (*s).to_string()).collect()
+    };
+    // 1000 m past and 2000 m above: the rider falls for 30 s below it.
+    let far = landing(1000.0, 2000.0);
+    let args = fly(&far, &[]);
+    fails(&as_refs(&args), "starts 1000 m past and 2000 m above the lip");
+    fails(&as_refs(&args), "on or above the takeoff line");
+    fails(&as_refs(&args), "--takeoff-x-m and --takeoff-y-m");
+    let o = parkjump(&as_refs(&args));
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("flight-time limit"));
+    // 0.5 m past and 2000 m up: the rider meets the face at once; no air height of -2000 m.
+    let wall = landing(0.5, 2000.0);
+    let args = fly(&wall, &["--json"]);
+    fails(&as_refs(&args), "starts 0.5 m past and 2000 m above the lip");
+    assert!(parkjump(&as_refs(&args)).stdout.is_empty());
+    // The same site survey with the lip's position given: a step-up 8 m past and 1 m above the lip.
+    let site = landing(1008.0, 2001.0);
+    fails(&as_refs(&fly(&site, &[])), "on or above the takeoff line");
+    let args = fly(&site, &["--takeoff-x-m", "1000", "--takeoff-y-m", "2000", "--json"]);
+    let v = json(&as_refs(&args));
+    assert!((f(&v, "landing_x_m") - 8.0).abs() < 0.5, "{v}");
+    assert!(v["warnings"].to_string().contains("starts 8.00 m past the lip"), "{v}");
+    // A landing 1000 m past and below the line: where it starts, not only the time limit.
+    let below = landing(1000.0, -100.0);
+    fails(&as_refs(&fly(&below, &[])), "starts 1000 m past and 100 m below the lip");
+    // The lip's position is a survey's: refused without --landing-profile.
+    fails(&["fly", "--speed-m-s", "12", "--takeoff-deg", "20", "--takeoff-x-m", "1000"], "--landing-profile");
+}
+
 #[test]
 fn envelope_maps_as_json_csv_and_svg() {
     let dir = std::env::temp_dir().join(format!("parkjump-envelope-{}", std::process::id()));

@@ -58,9 +58,16 @@ pub struct FlyArgs {
     #[command(flatten)]
     #[serde(flatten)]
     pub tabletop: TabletopArgs,
-    /// A measured landing (x,y with the lip at the origin) instead of a tabletop
+    /// A measured landing (x,y with the lip at the origin unless --takeoff-x-m/--takeoff-y-m) instead of a
+    /// tabletop
     #[arg(long, value_name = "FILE")]
     pub landing_profile: Option<PathBuf>,
+    /// x of the takeoff lip in --landing-profile's coordinates (x,y data), m (also for --units ft files)
+    #[arg(long, default_value_t = 0.0, value_name = "X", requires = "landing_profile")]
+    pub takeoff_x_m: f64,
+    /// y of the takeoff lip in --landing-profile's coordinates (x,y data), m (also for --units ft files)
+    #[arg(long, default_value_t = 0.0, value_name = "Y", requires = "landing_profile")]
+    pub takeoff_y_m: f64,
     /// Maximum flight time before giving up, s
     #[arg(long, default_value_t = 30.0, value_name = "S")]
     pub max_flight_time_s: f64,
@@ -103,6 +110,63 @@ impl Profile for OverGap<'_> {
     }
 }
 
+/// The flight over a surveyed landing that starts past the lip at `edge`
+/// (x, y from the lip, m), unless it never reaches the landing because the
+/// survey is not where the lip is: a first point on or above the takeoff line
+/// (the ramp's direction, or the pop's if steeper) is out of reach of every
+/// rider who leaves the lip (gravity bends every path below it), so coming down
+/// short of it is refused rather than reported as a strike on a 2000 m step;
+/// and a flight that never comes down on or beside the landing (the
+/// flight-time limit) says where the landing starts. Both suggest
+/// --takeoff-x-m/--takeoff-y-m. A step-up below that line (1 m up, 8 m out)
+/// is flown as it is, short or not.
+///
+/// # Errors
+/// As said, exit 2; other flight errors as they are.
+fn out_of_reach(
+    flown: parkjump::Result<parkjump::motion::flight::Flight>,
+    (x0, y0): (f64, f64),
+    launch: &Launch,
+    path: &std::path::Path,
+) -> anyhow::Result<parkjump::motion::flight::Flight> {
+    // The ramp's direction, or the steeper one a pop gives: a negative pop
+    // that makes this rider miss a step-up says nothing of the survey.
+    let angle = launch.with_pop_speed_angle().1.max(launch.takeoff_angle_rad);
+    let line_y = x0 * angle.tan();
+    let above = y0 >= line_y;
+    let start = format!(
+        "{}: the surveyed landing starts {} m past and {} m {} the lip (its first point, x = {x0:.2} m, y = {y0:.2} m, \
+         in the lip's frame)",
+        path.display(),
+        num((x0 * 100.0).round() / 100.0),
+        num((y0.abs() * 100.0).round() / 100.0),
+        if y0 >= 0.0 { "above" } else { "below" }
+    );
+    let hint =
+        "if the file is in site coordinates, give the lip's position in them with --takeoff-x-m and --takeoff-y-m";
+    let short = match &flown {
+        Ok(f) => f.landing.x_m < x0,
+        Err(parkjump::Error::NoLanding { .. }) => true,
+        Err(_) => false,
+    };
+    if above && short {
+        bail!(
+            "{start}: on or above the takeoff line ({:.2} m at that x, leaving the lip at {:.1}°), which no rider \
+             leaving the lip can reach; {hint}",
+            line_y,
+            angle.to_degrees()
+        );
+    }
+    match flown {
+        Err(parkjump::Error::NoLanding { limit_s, x_m, y_m }) => bail!(
+            "{start}: the rider comes down short of it, where nothing is surveyed, and is still falling at the flight-time limit of {} s (the mass \
+             centre is then at x = {x_m:.2} m, y = {y_m:.2} m); {hint} (or raise --max-flight-time-s)",
+            num(limit_s)
+        ),
+        other => Ok(other?),
+    }
+}
+
 pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let c = rider.conditions()?;
     if !(a.max_flight_time_s > 0.0 && a.max_flight_time_s <= 600.0) {
@@ -115,7 +179,8 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
     let surface: Box<dyn Profile> = match &a.landing_profile {
         Some(p) => {
             run.input_file(p);
-            let profile = a.format.load(p, (0.0, 0.0))?.profile;
+            // In metres whatever the file's --units (the flag names say so), as in `analyze`.
+            let profile = a.format.load(p, (a.takeoff_x_m, a.takeoff_y_m))?.profile;
             gap_edge = parkjump::surfaces::offset::gap_edge_of(&profile);
             match gap_edge {
                 Some((x0, _)) => {
@@ -137,7 +202,11 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
         ..Launch::from_lip(a.speed_m_s, a.takeoff_deg.to_radians())
     };
     let opts = FlightOptions { max_flight_time_s: a.max_flight_time_s, ..FlightOptions::default() };
-    let f = fly(&launch, &c, &surface, &opts)?;
+    let flown = fly(&launch, &c, &surface, &opts);
+    let f = match (gap_edge, a.landing_profile.as_deref()) {
+        (Some(edge), Some(path)) => out_of_reach(flown, edge, &launch, path)?,
+        _ => flown?,
+    };
     let l = f.landing;
     // Over a gap there is no snow: the air height there is above the edge.
     let (air, air_x) = match gap_edge {
