@@ -1608,6 +1608,41 @@ fn fly_over_a_surveyed_gap_lands_past_its_edge_or_says_it_comes_down_short() {
 /// an air height of -1999.89 m (found by a tester). A reachable step-up
 /// still flies.
 #[test]
+fn fly_over_a_survey_a_little_above_the_lip_lowers_it_onto_the_lip_as_analyze_does() {
+    // A 30° landing surveyed from the lip, in site coordinates (lip at
+    // 1000, 2000) and rounded to the millimetre: the smoothed survey lies a
+    // fraction of a millimetre above the lip there, and fly refused it ("the
+    // flight starts 0.000 m below the landing surface"), even with the lip's
+    // position given. Now it lands where the lip-frame survey does.
+    let t = 30f64.to_radians().tan();
+    let rows = |x0: f64, y0: f64| -> String {
+        std::iter::once("x,y\n".to_string())
+            .chain((0..80).map(|i| 0.5 * i as f64).map(|x| format!("{:.3},{:.3}\n", x0 + x, y0 - t * x)))
+            .collect()
+    };
+    let site = temp_file("fly-site.csv", &rows(1000.0, 2000.0));
+    let lip = temp_file("fly-lip.csv", &rows(0.0, 0.0));
+    let fly = |file: &std::path::Path, extra: &[&str]| {
+        let mut a =
+            vec!["fly", "--speed-m-s", "12", "--takeoff-deg", "20", "--landing-profile", file.to_str().unwrap()];
+        a.extend_from_slice(extra);
+        a.push("--json");
+        json(&a)
+    };
+    let here = fly(&lip, &[]);
+    let there = fly(&site, &["--takeoff-x-m", "1000", "--takeoff-y-m", "2000"]);
+    assert!((f(&here, "landing_x_m") - f(&there, "landing_x_m")).abs() < 1e-3, "{here} {there}");
+    assert!(f(&here, "landing_x_m") > 20.0, "{here}");
+    // 5 cm above the lip is more than a survey's error: refused as analyze refuses it.
+    let high = temp_file("fly-high.csv", &rows(0.0, 0.05));
+    let file = high.to_str().unwrap();
+    fails(
+        &["fly", "--speed-m-s", "12", "--takeoff-deg", "20", "--landing-profile", file],
+        "above the lip by more than",
+    );
+}
+
+#[test]
 fn fly_refuses_a_landing_out_of_reach_above_the_takeoff_line() {
     fn as_refs(v: &[String]) -> Vec<&str> {
         v.iter().map(String::as_str).collect()

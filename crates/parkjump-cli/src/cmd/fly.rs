@@ -191,7 +191,13 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
                     let bare = parkjump::surfaces::OffsetProfile::behind_lip(profile, 0.0, a.takeoff_deg.to_radians());
                     Box::new(bare?)
                 }
-                None => Box::new(profile),
+                // A survey whose first point is the lip, smoothed within its
+                // error, may lie a few millimetres above it: lowered onto it,
+                // as `analyze` lowers it (the rider leaves from the lip).
+                None => {
+                    use parkjump::analysis::landing::{LandingOptions, OntoLip};
+                    Box::new(OntoLip::new(profile, LandingOptions::default().lip_tolerance_m)?)
+                }
             }
         }
         None => Box::new(a.tabletop.tabletop().profile()?),

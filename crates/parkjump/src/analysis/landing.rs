@@ -739,6 +739,64 @@ pub fn check_lip_height(surface_y_m: f64, tolerance_m: f64) -> Result<()> {
     Ok(())
 }
 
+/// The snow point `p` at `x_m` of a surface `excess_m` (≥ 0) above the lip
+/// there, lowered onto it: by the excess at the lip, tapering to nothing over
+/// [`LIP_TAPER_M`] (and by all of it behind the lip).
+fn onto_lip(mut p: SurfacePoint, x_m: f64, excess_m: f64) -> SurfacePoint {
+    if excess_m > 0.0 && x_m < LIP_TAPER_M {
+        let f = (1.0 - x_m / LIP_TAPER_M).min(1.0);
+        p.y_m -= excess_m * f;
+        if x_m >= 0.0 {
+            p.slope += excess_m / LIP_TAPER_M;
+        }
+    }
+    p
+}
+
+/// A landing surface as a single flight from the lip meets it: where it
+/// starts at or before the lip a little above it (within `tolerance_m`, the
+/// survey's error: a smoothed survey passes within it of its first point, so
+/// a survey whose first point is the lip may lie a few millimetres above it),
+/// lowered onto the lip as the EFH analysis lowers it ([`LIP_TAPER_M`]);
+/// otherwise as it is. Without it a flight from the lip of such a survey
+/// starts below the snow and is refused.
+#[derive(Debug, Clone)]
+pub struct OntoLip<P: Profile> {
+    inner: P,
+    excess_m: f64,
+}
+
+impl<P: Profile> OntoLip<P> {
+    /// `inner`, lowered onto the lip when it lies at most `tolerance_m` above it there.
+    ///
+    /// # Errors
+    /// [`Error::LipInsideLandingSurface`] when it lies higher ([`check_lip_height`]).
+    pub fn new(inner: P, tolerance_m: f64) -> Result<Self> {
+        let y0 = if inner.x_start_m() <= 0.0 { inner.height_m(0.0) } else { f64::NEG_INFINITY };
+        check_lip_height(y0, tolerance_m)?;
+        Ok(Self { inner, excess_m: y0.max(0.0) })
+    }
+    /// How far the surface was lowered at the lip, m (0: not at all).
+    pub fn lowered_m(&self) -> f64 {
+        self.excess_m
+    }
+}
+
+impl<P: Profile> Profile for OntoLip<P> {
+    fn x_start_m(&self) -> f64 {
+        self.inner.x_start_m()
+    }
+    fn x_end_m(&self) -> f64 {
+        self.inner.x_end_m()
+    }
+    fn eval(&self, x_m: f64) -> SurfacePoint {
+        onto_lip(self.inner.eval(x_m), x_m, self.excess_m)
+    }
+    fn breakpoints_m(&self) -> Vec<f64> {
+        self.inner.breakpoints_m()
+    }
+}
+
 /// The surface the flights see: lengthened by [`END_MARGIN_M`] along its
 /// end tangent; before its first x (a survey that starts after the lip) a
 /// pit [`FLOOR_DEPTH_M`] below its first point, so that a rider who comes
@@ -782,15 +840,7 @@ impl<P: Profile> Profile for Extended<'_, P> {
             let first = self.inner.eval(start);
             return SurfacePoint { y_m: first.y_m - FLOOR_DEPTH_M, slope: first.slope, curvature_per_m: 0.0 };
         }
-        let mut p = self.inner.eval(x_m);
-        if self.lip_excess_m > 0.0 && x_m < LIP_TAPER_M {
-            let f = (1.0 - x_m / LIP_TAPER_M).min(1.0);
-            p.y_m -= self.lip_excess_m * f;
-            if x_m >= 0.0 {
-                p.slope += self.lip_excess_m / LIP_TAPER_M;
-            }
-        }
-        p
+        onto_lip(self.inner.eval(x_m), x_m, self.lip_excess_m)
     }
     fn breakpoints_m(&self) -> Vec<f64> {
         self.inner.breakpoints_m()
@@ -1514,6 +1564,21 @@ mod survey_tests {
                 assert_eq!(landed > 50, some_land, "rise {rise}, drag-free {}: {landed} landed", c.is_drag_free());
             }
         }
+    }
+
+    #[test]
+    fn onto_lip_lowers_a_survey_within_its_error_and_refuses_one_above_it() {
+        let line = |y0: f64| PiecewiseBuilder::new(0.0, y0, -0.5).line_to_x(20.0).build().unwrap();
+        let o = OntoLip::new(line(0.002), 0.03).unwrap();
+        assert_eq!(o.lowered_m(), 0.002);
+        assert_eq!(o.height_m(0.0), 0.0);
+        // Tapered: half the excess halfway, none from LIP_TAPER_M on.
+        assert!((o.height_m(0.25) - (line(0.002).height_m(0.25) - 0.001)).abs() < 1e-15);
+        for x in [LIP_TAPER_M, 1.0, 10.0] {
+            assert_eq!(o.height_m(x), line(0.002).height_m(x));
+        }
+        assert_eq!(OntoLip::new(line(-0.1), 0.03).unwrap().lowered_m(), 0.0);
+        assert!(matches!(OntoLip::new(line(0.05), 0.03), Err(Error::LipInsideLandingSurface { .. })));
     }
 
     #[test]
