@@ -1989,6 +1989,10 @@ fn envelope_bad_input_names_the_flag() {
     fails(&["envelope", "tabletop", "--rider-heights-m", "0.5:4:2"], "--rider-heights-m");
     fails(&["envelope", "tabletop", "--pops-m-s", "a:1:3"], "--pops-m-s");
     fails(&["envelope", "tabletop", "--frictions", "0.04:0.12:0"], "--frictions");
+    for n in ["1e9", "-1", "2.5"] {
+        let range = format!("0.04:0.12:{n}");
+        fails(&["envelope", "tabletop", "--frictions", &range], "must be a whole number from 1 to 100000");
+    }
     fails(&["envelope", "tabletop", "--pops-m-s", "-2.6:1.2:1"], "--pops-m-s: '-2.6:1.2:1' asks for 1 value");
     // A range given high end first is the same range (a start schedule read
     // 150 m "to" 100 m, with other marked starts).

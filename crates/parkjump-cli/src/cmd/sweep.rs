@@ -31,9 +31,15 @@ pub fn axis(text: &str, flag: &str, range: Range) -> anyhow::Result<Axis> {
     match parts.as_slice() {
         [v] => Ok(Axis::fixed(num(v)?)),
         [lo, hi, n] => {
-            let n: usize = n.parse().map_err(|_| anyhow::anyhow!("--{flag}: '{n}' is not a whole number of values"))?;
+            // A count that is not a whole number from 1 to the most, said as
+            // one rule ('1e9' and '-1' read as "not a whole number" before).
+            let n: usize = n.parse().map_err(|_| {
+                anyhow::anyhow!(
+                    "--{flag}: the number of values must be a whole number from 1 to {MAX_AXIS_VALUES}, got '{n}'"
+                )
+            })?;
             if !(1..=MAX_AXIS_VALUES).contains(&n) {
-                bail!("--{flag}: the number of values must be between 1 and {MAX_AXIS_VALUES}, got {n}");
+                bail!("--{flag}: the number of values must be a whole number from 1 to {MAX_AXIS_VALUES}, got {n}");
             }
             let (lo, hi) = (num(lo)?, num(hi)?);
             // One value between two different ends is no value the user
