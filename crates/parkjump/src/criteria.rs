@@ -50,10 +50,19 @@ pub enum EfhClass {
     Over,
 }
 
+/// How far above the criterion an EFH may lie and still be within it, m:
+/// rounding, not a harder landing. A constant-EFH landing designed to the
+/// criterion itself lands at it to about 1e-13 m (the design's 1 m EFH came
+/// out 1.0000000000000722 m), and was counted over it: a design checked
+/// against `--criterion-m` equal to its own `--efh-m` failed its soft
+/// fraction on half its design-pop landings.
+pub const EFH_ROUNDING_M: f64 = 1e-9;
+
 /// Classifies `efh_m` against `criterion_m` (both m): within at or under
-/// the criterion, over above it. 1.49 m against 1.5 m is within.
+/// the criterion (to [`EFH_ROUNDING_M`]), over above it. 1.49 m against
+/// 1.5 m is within.
 pub fn classify_efh(efh_m: f64, criterion_m: f64) -> EfhClass {
-    if efh_m <= criterion_m {
+    if efh_m <= criterion_m + EFH_ROUNDING_M {
         EfhClass::Within
     } else {
         EfhClass::Over
@@ -168,8 +177,11 @@ pub fn efh_criteria(efh_values_m: &[f64], criterion_m: f64, basis: &str) -> [Cri
     let max = efh_values_m.iter().copied().reduce(f64::max);
     let within = efh_values_m.iter().filter(|&&e| classify_efh(e, criterion_m) == EfhClass::Within).count();
     let frac = (!efh_values_m.is_empty()).then(|| within as f64 / efh_values_m.len() as f64);
+    // The largest EFH passes as every landing within it does (classify_efh).
+    let mut largest = Criterion::new(names::EFH, max, criterion_m, "m", Bound::AtMost, format!("largest EFH, {basis}"));
+    largest.pass = max.map(|e| classify_efh(e, criterion_m) == EfhClass::Within);
     [
-        Criterion::new(names::EFH, max, criterion_m, "m", Bound::AtMost, format!("largest EFH, {basis}")),
+        largest,
         Criterion::new(
             names::SOFT_FRACTION,
             frac,
@@ -550,6 +562,17 @@ mod tests {
             assert_eq!(get(&cs, n), get(&ustpc, n));
         }
         assert!(design_criteria_within(&spec, &d, &Limits { efh_max_m: f64::NAN, ..Limits::default() }).is_err());
+        // Held to its own design EFH, a constant-EFH design's no-pop landings
+        // are within it (they come out a few 1e-14 m above it), and a landing
+        // 1 mm above it is not.
+        let own = Limits { efh_max_m: spec.efh_m, ..Limits::default() };
+        let no_pop: Vec<f64> = d.efh_along_landing.iter().filter(|s| s.pop_m_s == 0.0).map(|s| s.efh_m).collect();
+        assert!(no_pop.iter().all(|&e| (e - spec.efh_m).abs() < 1e-9), "{no_pop:?}");
+        let [largest, soft] = efh_criteria(&no_pop, spec.efh_m, "no pop");
+        assert_eq!((largest.pass, soft.value), (Some(true), Some(1.0)));
+        assert_eq!(classify_efh(spec.efh_m + 1e-3, spec.efh_m), EfhClass::Over);
+        let cs = design_criteria_within(&spec, &d, &own).unwrap();
+        assert!(cs.iter().any(|c| c.name == names::SOFT_FRACTION), "{cs:?}");
     }
 
     #[test]
