@@ -138,7 +138,7 @@ pub fn compute(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
     parkjump::ranges::check_rows("--spacing-m", a.report.spacing_m, surface.x_end_m() - x0)?;
     let x1 = surface.x_end_m();
     let p = survey_efh_profile(&surface, takeoff_rad, a.report.pop_m_s, &c, x0, x1, &opts)?;
-    reachable(&p, &surface, takeoff_rad)?;
+    reachable(&p, &surface, takeoff_rad, opts.lip_tolerance_m)?;
     survey_warnings(
         &surface,
         (x0, x1),
@@ -191,6 +191,7 @@ fn reachable(
     p: &parkjump::analysis::landing::EfhProfile,
     surface: &MeasuredProfile,
     takeoff_rad: f64,
+    lip_tolerance_m: f64,
 ) -> anyhow::Result<()> {
     if p.stations.iter().any(|s| s.efh_m.is_some()) {
         return Ok(());
@@ -203,18 +204,13 @@ fn reachable(
             None => reasons.push((m, 1)),
         }
     }
-    // The commonest; of equals, the first met along the landing.
-    let (why, n) = reasons
-        .iter()
-        .fold(None, |b: Option<&(String, usize)>, r| match b {
-            Some(b) if b.1 >= r.1 => Some(b),
-            _ => Some(r),
-        })
-        .map_or(("no station was solved".to_string(), 0), |(m, n)| (m.clone(), *n));
+    // The commonest; of equals, the first met along the landing (max_by_key
+    // keeps the last of equals, so the list is read backwards).
+    let (why, n) = reasons.iter().rev().max_by_key(|(_, n)| *n).cloned().unwrap_or(("no station was solved".into(), 0));
     let (x0, y0) = (surface.x_start_m(), surface.height_m(surface.x_start_m()));
     let above_m = y0 - x0.max(0.0) * takeoff_rad.tan();
-    // Above it by more than a first point at the lip may be (3 cm).
-    let hint = if above_m > parkjump::analysis::landing::LandingOptions::default().lip_tolerance_m {
+    // Above it by more than a first point at the lip may be.
+    let hint = if above_m > lip_tolerance_m {
         format!(
             "; the landing's first point (x = {x0:.2} m, y = {y0:.2} m) lies {above_m:.2} m above the line of the takeoff \
              ramp: if the survey is in site coordinates, give the lip's position in them with --takeoff-x-m and --takeoff-y-m"

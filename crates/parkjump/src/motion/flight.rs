@@ -1665,6 +1665,34 @@ mod tests {
     }
 
     #[test]
+    fn a_rider_still_under_the_snow_at_the_time_limit_never_left_it() {
+        // Snow rising at 40° from a 20° lip: a 3 m/s path starts inside it and
+        // is still below it after 1 s. Drag-free, where the mass centre is and
+        // how deep is the parabola's (Eqs. 10–11); with drag it is shorter.
+        let wall = PiecewiseBuilder::new(0.0, 0.0, 40f64.to_radians()).line(100.0).build().unwrap();
+        let launch = Launch::from_lip(3.0, 20f64.to_radians());
+        let opts = FlightOptions { max_flight_time_s: 1.0, ..FlightOptions::default() };
+        let c = Conditions::drag_free();
+        let Err(Error::NeverLeavesSnow { limit_s, x_m, y_m, depth_m }) = fly(&launch, &c, &wall, &opts) else {
+            panic!("expected NeverLeavesSnow")
+        };
+        let (s, co) = 20f64.to_radians().sin_cos();
+        let (x, y) = (3.0 * co, 3.0 * s - 0.5 * c.gravity_m_s2);
+        assert_eq!(limit_s, 1.0);
+        assert!((x_m - x).abs() < 1e-12 && (y_m - y).abs() < 1e-12, "{x_m} {y_m}");
+        assert!((depth_m - (wall.height_m(x) - y)).abs() < 1e-12 && depth_m > 5.0, "{depth_m}");
+        let Err(Error::NeverLeavesSnow { x_m: xd, depth_m: dd, .. }) =
+            fly(&launch, &Conditions::default(), &wall, &opts)
+        else {
+            panic!("expected NeverLeavesSnow with drag")
+        };
+        assert!(xd < x_m && dd > 0.0, "{xd} {dd}");
+        // The same flight over snow that falls away is still in the air: NoLanding.
+        let pit = PiecewiseBuilder::new(0.0, 0.0, (-80f64).to_radians()).line(100.0).build().unwrap();
+        assert!(matches!(fly(&launch, &c, &pit, &opts), Err(Error::NoLanding { .. })));
+    }
+
+    #[test]
     fn errors_name_limits() {
         let short = PiecewiseBuilder::new(0.0, -1.0, 0.0).line(3.0).build().unwrap();
         let l = Launch::from_lip(15.0, 20f64.to_radians());

@@ -416,9 +416,8 @@ impl MeasuredProfile {
     /// - [`Error::NotFinite`] / [`Error::OutOfRange`] for invalid `options`.
     pub fn fit(points_m: &[(f64, f64)], options: &SmoothingOptions) -> Result<Self> {
         options.validate()?;
-        let merged = merge_stations(points_m)?;
+        let (merged, widest_duplicate) = merge_stations(points_m)?;
         let n = merged.x.len();
-        let widest_duplicate = merged.widest;
         if n < 2 {
             return Err(Error::TooFewPoints { needed: 2, got: n });
         }
@@ -848,10 +847,10 @@ fn bin_stations(m: &Merged, max: usize) -> (Merged, impl Fn(usize) -> usize) {
         }
     };
     if per == 1 {
-        return (Merged { x: m.x.clone(), y: m.y.clone(), w: m.w.clone(), widest: m.widest }, node);
+        return (Merged { x: m.x.clone(), y: m.y.clone(), w: m.w.clone() }, node);
     }
     let count = node(n - 1) + 1;
-    let mut b = Merged { x: vec![0.0; count], y: vec![0.0; count], w: vec![0.0; count], widest: m.widest };
+    let mut b = Merged { x: vec![0.0; count], y: vec![0.0; count], w: vec![0.0; count] };
     for i in 0..n {
         let k = node(i);
         b.x[k] += m.w[i] * m.x[i];
@@ -1019,18 +1018,13 @@ struct Merged {
     x: Vec<f64>,
     y: Vec<f64>,
     w: Vec<f64>,
-    /// The station whose points' heights differ most, if any repeats.
-    widest: Option<DuplicateSpread>,
 }
 
-/// Validates the rows and merges equal x into stations.
-fn merge_stations(points_m: &[(f64, f64)]) -> Result<Merged> {
-    let mut m = Merged {
-        x: Vec::with_capacity(points_m.len()),
-        y: Vec::with_capacity(points_m.len()),
-        w: Vec::new(),
-        widest: None,
-    };
+/// Validates the rows and merges equal x into stations; with them, the
+/// station whose points' heights differ most, if any x repeats.
+fn merge_stations(points_m: &[(f64, f64)]) -> Result<(Merged, Option<DuplicateSpread>)> {
+    let mut m = Merged { x: Vec::with_capacity(points_m.len()), y: Vec::with_capacity(points_m.len()), w: Vec::new() };
+    let mut widest: Option<DuplicateSpread> = None;
     // The current station's sum of heights, lowest and highest, first point.
     let (mut sum, mut lo, mut hi, mut first) = (0.0, 0.0f64, 0.0f64, 0);
     for (index, &(x, y)) in points_m.iter().enumerate() {
@@ -1049,16 +1043,16 @@ fn merge_stations(points_m: &[(f64, f64)]) -> Result<Merged> {
                 sum += y;
                 m.y[k] = sum / m.w[k];
                 (lo, hi) = (lo.min(y), hi.max(y));
-                if m.widest.is_none_or(|w| hi - lo > w.spread_m) {
+                if widest.is_none_or(|w| hi - lo > w.spread_m) {
                     let points = m.w[k] as usize;
-                    m.widest = Some(DuplicateSpread {
+                    widest = Some(DuplicateSpread {
                         x_m: m.x[k],
                         first_point: first,
                         points,
                         spread_m: hi - lo,
                         mean_y_m: m.y[k],
                     });
-                } else if let Some(w) = m.widest.as_mut().filter(|w| w.first_point == first) {
+                } else if let Some(w) = widest.as_mut().filter(|w| w.first_point == first) {
                     // More points at the widest station: its count and mean.
                     (w.points, w.mean_y_m) = (m.w[k] as usize, m.y[k]);
                 }
@@ -1075,7 +1069,7 @@ fn merge_stations(points_m: &[(f64, f64)]) -> Result<Merged> {
             }
         }
     }
-    Ok(m)
+    Ok((m, widest))
 }
 
 /// A 3-D survey projected onto the jump's centre line.
