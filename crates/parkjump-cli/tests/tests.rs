@@ -1709,6 +1709,52 @@ fn envelope_maps_as_json_csv_and_svg() {
 }
 
 #[test]
+fn a_map_over_an_axis_of_one_value_is_refused_and_writes_nothing() {
+    let dir = fresh_dir("envelope-fixed-map");
+    let (csv, svg) = (dir.join("map.csv"), dir.join("map.svg"));
+    let (c, g) = (csv.to_str().unwrap(), svg.to_str().unwrap());
+    // The default --masses-kg is one value (75 kg): one axis fixed, in either place.
+    let mass = ["envelope", "design", "--map", "mass_kg,friction", "--csv", c, "--svg", g, "--quiet"];
+    fails(&mass, "--map mass_kg,friction: the mass_kg axis (--masses-kg) has one value (75)");
+    fails(&mass, "give --masses-kg as LO:HI:N");
+    fails(&["envelope", "tabletop", "--map", "friction,mass_kg", "--quiet"], "one row");
+    // Both fixed, named as typed (with its space), after a good map.
+    let both =
+        ["envelope", "tabletop", "--map", "pop_m_s,friction", "--map", "wind_m_s, mass_kg", "--csv", c, "--svg", g];
+    fails(
+        &both,
+        "--map wind_m_s, mass_kg: the wind_m_s axis (--winds-m-s) and the mass_kg axis (--masses-kg) each have one \
+         value (0 and 75)",
+    );
+    fails(&both, "give --winds-m-s and --masses-kg as LO:HI:N");
+    // A run-up axis of one value: an approach length, a survey's speed.
+    fails(
+        &["envelope", "tabletop", "--map", "approach_length_m,friction", "--approach-lengths-m", "80", "--quiet"],
+        "the approach_length_m axis (--approach-lengths-m) has one value (80)",
+    );
+    let survey = example("survey-tabletop.csv");
+    fails(
+        &[
+            "envelope",
+            "profile",
+            &survey,
+            "--takeoff-deg",
+            "20",
+            "--speeds-m-s",
+            "10",
+            "--map",
+            "takeoff_speed_m_s,pop_m_s",
+        ],
+        "the takeoff_speed_m_s axis (--speeds-m-s) has one value (10)",
+    );
+    assert!(!csv.exists() && !svg.exists(), "a refused map wrote its files");
+    // Swept, the same map is drawn.
+    let swept = ["envelope", "design", "--map", "mass_kg,friction", "--masses-kg", "60:90:2", "--json", "--quiet"];
+    assert_eq!(json(&swept)["maps"][0]["x_values"].as_array().unwrap().len(), 2);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
 fn design_for_envelope_passes_its_own_envelope_or_names_what_binds() {
     let mut args = vec!["design", "--for-envelope", "--frictions", "0.04:0.12:2"];
     args.extend(ONE_RIDER);

@@ -584,6 +584,26 @@ pub enum Error {
         /// Its y parameter.
         y: &'static str,
     },
+    /// An envelope map over a parameter the space holds at one value: its
+    /// cells would be one column, one row or one cell, which reads as a map
+    /// but shows nothing of that parameter.
+    #[error(
+        "cannot map {x} against {y}: {} one value in this space, so the map would have one {}",
+        fixed_axes(x, y, *x_value, *y_value),
+        if x_value.is_some() && y_value.is_some() { "cell" } else if x_value.is_some() { "column" } else { "row" }
+    )]
+    MapAxisFixed {
+        /// Which map, as a 0-based index into the maps asked for.
+        map: usize,
+        /// The map's x parameter, by name.
+        x: &'static str,
+        /// Its y parameter.
+        y: &'static str,
+        /// The x parameter's one value, if it has only one.
+        x_value: Option<f64>,
+        /// The y parameter's one value, if it has only one.
+        y_value: Option<f64>,
+    },
     /// A search that scanned its whole interval without a solution.
     #[error("no {what} between {low:.4} and {high:.4} {unit} {goal}")]
     NoSolutionInBracket {
@@ -670,6 +690,17 @@ impl Error {
             Self::LeavesSnowBeforeLip { .. } => "design_speed_override_m_s",
             _ => return None,
         })
+    }
+}
+
+/// "x has" / "y has" / "x and y each have", with the values, for [`Error::MapAxisFixed`].
+fn fixed_axes(x: &str, y: &str, x_value: Option<f64>, y_value: Option<f64>) -> String {
+    let r = crate::ranges::readable;
+    match (x_value, y_value) {
+        (Some(a), Some(b)) => format!("{x} ({}) and {y} ({}) each have", r(a), r(b)),
+        (Some(a), None) => format!("{x} ({}) has", r(a)),
+        (None, Some(b)) => format!("{y} ({}) has", r(b)),
+        (None, None) => "neither axis has".into(),
     }
 }
 

@@ -352,7 +352,8 @@ fn flag_error(e: Error) -> anyhow::Error {
 #[derive(Debug, Clone, Args, serde::Serialize)]
 #[command(next_help_heading = "Output")]
 pub struct EnvelopeOutputArgs {
-    /// An EFH map over two parameters, e.g. pop_m_s,friction (repeatable). Names: friction, cda_m2,
+    /// An EFH map over two parameters, e.g. pop_m_s,friction (repeatable), each swept over two or more values
+    /// (an axis of one value, such as the default --masses-kg, is refused). Names: friction, cda_m2,
     /// air_density_kg_m3, wind_m_s, lift_drag_ratio, mass_kg, rider_height_m, pop_m_s, lateral_speed_m_s,
     /// approach_length_m, takeoff_speed_m_s
     #[arg(long, value_name = "X,Y")]
@@ -384,6 +385,58 @@ impl EnvelopeOutputArgs {
                 Ok(MapSpec { x: p(x)?, y: p(y)? })
             })
             .collect()
+    }
+
+    /// A library error about `maps` (parsed from `--map`) named by the
+    /// `--map` value as typed and, for an axis of one value, the flag that
+    /// sweeps it; any other error as [`flag_error`] names it.
+    fn map_error(&self, maps: &[MapSpec], e: Error) -> anyhow::Error {
+        let typed = |x: &str, y: &str| {
+            let i = maps.iter().position(|m| (m.x.name(), m.y.name()) == (x, y));
+            i.and_then(|i| self.map.get(i)).map_or_else(|| format!("{x},{y}"), Clone::clone)
+        };
+        match e {
+            Error::MapNeedsTwoParameters { x, y } => anyhow!("--map {}: {e}", typed(x, y)),
+            Error::MapAxisFixed { map, x, y, x_value, y_value } => {
+                let typed = self.map.get(map).cloned().unwrap_or_else(|| format!("{x},{y}"));
+                let fixed: Vec<(&str, f64)> =
+                    [(x, x_value), (y, y_value)].into_iter().filter_map(|(n, v)| Some((n, v?))).collect();
+                let axes: Vec<String> =
+                    fixed.iter().map(|(n, _)| format!("the {n} axis ({})", parameter_flag(n))).collect();
+                let values: Vec<String> = fixed.iter().map(|(_, v)| ranges::readable(*v)).collect();
+                let flags: Vec<&str> = fixed.iter().map(|(n, _)| parameter_flag(n)).collect();
+                let (has, shape) = match (x_value, y_value) {
+                    (Some(_), Some(_)) => ("each have", "one cell"),
+                    (Some(_), None) => ("has", "one column"),
+                    _ => ("has", "one row"),
+                };
+                anyhow!(
+                    "--map {typed}: {} {has} one value ({}), so the map would be {shape}: give {} as LO:HI:N with \
+                     N of 2 or more",
+                    axes.join(" and "),
+                    values.join(" and "),
+                    flags.join(" and ")
+                )
+            }
+            e => flag_error(e),
+        }
+    }
+}
+
+/// The flag that sweeps the map parameter `name` (a [`Parameter::name`]).
+fn parameter_flag(name: &str) -> &'static str {
+    match name {
+        "friction" => "--frictions",
+        "cda_m2" => "--cdas-m2",
+        "air_density_kg_m3" => "--air-densities-kg-m3",
+        "wind_m_s" => "--winds-m-s",
+        "lift_drag_ratio" => "--lift-drag-ratios",
+        "mass_kg" => "--masses-kg",
+        "rider_height_m" => "--rider-heights-m",
+        "pop_m_s" => "--pops-m-s",
+        "lateral_speed_m_s" => "--lateral-speeds-m-s",
+        "approach_length_m" => "--approach-lengths-m",
+        _ => "--speeds-m-s",
     }
 }
 
@@ -531,6 +584,7 @@ fn run_with_progress(
     jump: &EnvelopeJump,
     space: &Space,
     criteria: &Criteria,
+    out: &EnvelopeOutputArgs,
     maps: &[MapSpec],
     quiet: bool,
 ) -> anyhow::Result<(Envelope, f64)> {
@@ -539,7 +593,7 @@ fn run_with_progress(
     let t0 = Instant::now();
     let env = run_envelope(jump, space, criteria, maps, &EnvelopeOptions::default(), &|n| p.tick(n));
     p.finish();
-    Ok((env.map_err(flag_error)?, t0.elapsed().as_secs_f64()))
+    Ok((env.map_err(|e| out.map_error(maps, e))?, t0.elapsed().as_secs_f64()))
 }
 
 pub fn run(a: &EnvelopeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
@@ -570,7 +624,7 @@ fn run_design(a: &EnvelopeDesignArgs, rider: &RiderArgs, run: &mut Run) -> anyho
         d.takeoff_angle_rad.to_degrees(),
         d.design_speed_m_s
     );
-    let (env, secs) = run_with_progress(&jump, &space, &criteria, &maps, a.space.quiet)?;
+    let (env, secs) = run_with_progress(&jump, &space, &criteria, &a.out, &maps, a.space.quiet)?;
     report(&env, &space, &a.out, &title, secs, run)
 }
 
@@ -596,7 +650,7 @@ fn run_tabletop(a: &EnvelopeTabletopArgs, rider: &RiderArgs, run: &mut Run) -> a
         "Envelope of a tabletop: lip {} m above a {} m deck, {}° landing, {}° takeoff, {}° approach",
         a.table.lip_height_m, a.table.deck_m, a.table.landing_deg, a.takeoff_deg, a.approach_deg
     );
-    let (env, secs) = run_with_progress(&jump, &space, &criteria, &maps, a.space.quiet)?;
+    let (env, secs) = run_with_progress(&jump, &space, &criteria, &a.out, &maps, a.space.quiet)?;
     report(&env, &space, &a.out, &title, secs, run)
 }
 
@@ -660,7 +714,7 @@ fn run_profile(a: &EnvelopeProfileArgs, rider: &RiderArgs, run: &mut Run) -> any
             heights.join(", ")
         ));
     }
-    let (env, secs) = run_with_progress(&jump, &space, &criteria, &maps, a.space.quiet)?;
+    let (env, secs) = run_with_progress(&jump, &space, &criteria, &a.out, &maps, a.space.quiet)?;
     report(&env, &space, &a.out, &title, secs, run)
 }
 

@@ -400,4 +400,27 @@ mod tests {
         let not_swept = [MapSpec { x: Parameter::ApproachLengthM, y: Parameter::PopMS }];
         assert!(run(&s, &not_swept).is_err());
     }
+
+    #[test]
+    fn a_map_over_an_axis_of_one_value_is_refused() {
+        let (geo, table) = paper_tabletop();
+        let jump = EnvelopeJump::tabletop(&geo, &table, 12.0, None).unwrap();
+        let run = |maps: &[MapSpec]| {
+            run_envelope(&jump, &Space::paper(), &Criteria::default(), maps, &EnvelopeOptions::default(), &quiet)
+        };
+        // The paper's space holds the mass at 75 kg and the wind at 0.
+        let swept = MapSpec { x: Parameter::PopMS, y: Parameter::Friction };
+        let mass = MapSpec { x: Parameter::MassKg, y: Parameter::Friction };
+        let e = run(&[swept, mass]).unwrap_err();
+        assert_eq!(e, Error::MapAxisFixed { map: 1, x: "mass_kg", y: "friction", x_value: Some(75.0), y_value: None });
+        assert!(e.to_string().contains("mass_kg (75) has one value"), "{e}");
+        let both = MapSpec { x: Parameter::WindMS, y: Parameter::MassKg };
+        let e = run(&[both]).unwrap_err();
+        assert_eq!(
+            e,
+            Error::MapAxisFixed { map: 0, x: "wind_m_s", y: "mass_kg", x_value: Some(0.0), y_value: Some(75.0) }
+        );
+        assert!(e.to_string().contains("one cell"), "{e}");
+        assert!(run(&[swept]).is_ok());
+    }
 }

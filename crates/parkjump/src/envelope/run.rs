@@ -842,15 +842,26 @@ impl<'a> Ctx<'a> {
         Ok(ctx)
     }
 
-    /// Every map's two axes are distinct parameters of this jump.
+    /// Every map's two axes are distinct parameters of this jump, each with
+    /// more than one value (a map over a fixed axis is one column or row).
     fn check_maps(&self) -> Result<()> {
         let ok = |p: Parameter| match p {
             Parameter::ApproachLengthM => self.run_up_is_length,
             Parameter::TakeoffSpeedMS => matches!(self.jump.run_up, RunUp::Speeds(_)),
             _ => true,
         };
-        match self.maps.iter().find(|m| m.x == m.y || !ok(m.x) || !ok(m.y)) {
-            Some(m) => Err(Error::MapNeedsTwoParameters { x: m.x.name(), y: m.y.name() }),
+        if let Some(m) = self.maps.iter().find(|m| m.x == m.y || !ok(m.x) || !ok(m.y)) {
+            return Err(Error::MapNeedsTwoParameters { x: m.x.name(), y: m.y.name() });
+        }
+        let single = |p: Parameter| Some(self.axis(p)).filter(|a| a.count == 1).map(|a| a.lo);
+        match self.maps.iter().enumerate().find(|(_, m)| single(m.x).is_some() || single(m.y).is_some()) {
+            Some((map, m)) => Err(Error::MapAxisFixed {
+                map,
+                x: m.x.name(),
+                y: m.y.name(),
+                x_value: single(m.x),
+                y_value: single(m.y),
+            }),
             None => Ok(()),
         }
     }
