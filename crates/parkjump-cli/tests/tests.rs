@@ -1697,6 +1697,9 @@ fn envelope_maps_as_json_csv_and_svg() {
     let v = json(&["envelope", "tabletop", "--map", "pop_m_s,friction", "--csv", c, "--svg", g, "--json", "--quiet"]);
     let m = &v["maps"][0];
     assert_eq!((m["x"].as_str(), m["y"].as_str()), (Some("pop_m_s"), Some("friction")));
+    // The default grids' values as typed, not 0.07999999999999999 or 0.24999999999999956.
+    assert_eq!(m["y_values"], serde_json::json!([0.04, 0.06, 0.08, 0.1, 0.12]));
+    assert_eq!(m["x_values"], serde_json::json!([-2.6, -1.65, -0.7, 0.25, 1.2]));
     let cells = m["worst_efh_m"].as_array().unwrap();
     assert_eq!((cells.len(), cells[0].as_array().unwrap().len()), (5, 5));
     // The largest cell is the EFH criterion's worst case.

@@ -36,8 +36,42 @@ pub const MAX_AXIS_VALUES: usize = 100_000;
 /// enough to keep every core busy, small enough (about 10 MB) to bound memory.
 pub const CHUNK_CASES: usize = 1 << 16;
 
+/// Significant digits, at the scale of a grid's larger end, that an
+/// interior grid value is rounded to (see [`Axis::value`]).
+pub const GRID_DIGITS: i32 = 12;
+/// The most an interior grid value may move when rounded to [`GRID_DIGITS`],
+/// in roundoffs (`f64::EPSILON`) of the grid's larger end: a few ulps, the
+/// noise of `lo + (hi − lo)·i/(n − 1)` (see [`Axis::value`]).
+pub const GRID_SNAP_ULPS: f64 = 8.0;
+
+/// Exact powers of ten, 10⁰ to 10²² (every one an exact `f64`).
+const POW10: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20,
+    1e21, 1e22,
+];
+
+/// `v` rounded to [`GRID_DIGITS`] significant digits of `scale`, if that
+/// moves it by at most [`GRID_SNAP_ULPS`] roundoffs of `scale`; else `v`.
+/// `N / 10^k` with `N` a whole number below 2⁵³ and `10^k` exact is the
+/// correctly rounded quotient, i.e. the `f64` the decimal's literal is.
+fn short_decimal(v: f64, scale: f64) -> f64 {
+    if !(scale.is_finite() && scale > 0.0) {
+        return v;
+    }
+    // Decimal places kept; outside 10⁰…10²² the power is not exact: no snap.
+    let k = GRID_DIGITS - 1 - scale.log10().floor() as i32;
+    let Some(&p) = usize::try_from(k).ok().and_then(|k| POW10.get(k)) else { return v };
+    let s = (v * p).round() / p;
+    if (s - v).abs() <= GRID_SNAP_ULPS * f64::EPSILON * scale {
+        s
+    } else {
+        v
+    }
+}
+
 /// Values of one parameter: `count` evenly spaced from `lo` to `hi` (both
-/// included; `count` = 1 gives `lo`).
+/// included; `count` = 1 gives `lo`), each interior value the nearest short
+/// decimal when within roundoff of one (see [`Axis::value`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Axis {
     /// First value.
@@ -57,14 +91,31 @@ impl Axis {
     pub fn values(&self) -> impl Iterator<Item = f64> + '_ {
         (0..self.count).map(|i| self.value(i))
     }
-    /// The i-th value.
+    /// The i-th value: `lo` and `hi` exactly (as given) at the ends; between
+    /// them `lo + (hi − lo)·i/(count − 1)`, moved to the nearest short
+    /// decimal when it is within roundoff of one.
+    ///
+    /// A grid's ends are decimals the user typed, which binary floating point
+    /// holds only to within half an ulp, so the formula's interior values
+    /// carry a few ulps of noise: 0.04:0.12:5 computes its third value as
+    /// 0.07999999999999999, and that is what a map, a CSV column or a JSON
+    /// key would show, though the user asked for 0.08. So each interior value
+    /// is rounded to [`GRID_DIGITS`] significant digits at the scale of the
+    /// grid's larger end (`max(|lo|, |hi|)`, so that a value near zero snaps
+    /// to zero, not to its own noise), and the rounded value is kept only if
+    /// it moved by at most [`GRID_SNAP_ULPS`] roundoffs of that scale. A value
+    /// the grid really holds with more digits (0:1:3's 1/3) is not within
+    /// roundoff of any 12-digit decimal and stays as computed, so the change
+    /// is never more than a few ulps (far below 1e-12 relative to the grid),
+    /// which no physics here can see.
     pub fn value(&self, i: usize) -> f64 {
-        if self.count <= 1 {
+        if self.count <= 1 || i == 0 {
             self.lo
         } else if i + 1 >= self.count {
             self.hi
         } else {
-            self.lo + (self.hi - self.lo) * i as f64 / (self.count - 1) as f64
+            let v = self.lo + (self.hi - self.lo) * i as f64 / (self.count - 1) as f64;
+            short_decimal(v, self.lo.abs().max(self.hi.abs()))
         }
     }
     /// Checks the ends are finite and the count is 1…[`MAX_AXIS_VALUES`].
@@ -490,6 +541,44 @@ mod tests {
     use super::*;
     use crate::impact::tabletop_efh_eq16_m;
     use crate::surfaces::Tabletop;
+
+    /// The formula without the snap, to compare against.
+    fn raw(a: Axis, i: usize) -> f64 {
+        a.lo + (a.hi - a.lo) * i as f64 / (a.count - 1) as f64
+    }
+
+    #[test]
+    fn grid_values_are_the_short_decimals_asked_for() {
+        let values = |lo, hi, count| Axis { lo, hi, count }.values().collect::<Vec<_>>();
+        // Bit for bit the literals (without the snap: 0.07999999999999999, 0.09999999999999999).
+        assert_eq!(values(0.04, 0.12, 5), [0.04, 0.06, 0.08, 0.10, 0.12]);
+        assert_eq!(values(-2.6, 1.2, 5), [-2.6, -1.65, -0.7, 0.25, 1.2]);
+        assert_eq!(values(0.279, 0.836, 3), [0.279, 0.5575, 0.836]);
+        // A value near zero snaps to zero, not to its own noise (1.4e-17 raw).
+        assert_eq!(values(-0.1, 0.2, 4), [-0.1, 0.0, 0.1, 0.2]);
+        // Values with more digits than 12 are left as computed.
+        assert_eq!(values(0.0, 1.0, 3), [0.0, 0.5, 1.0]);
+        assert_eq!(values(0.0, 1.0, 4)[1], 1.0 / 3.0);
+        assert_eq!(values(0.04, 0.12, 7)[1], raw(Axis { lo: 0.04, hi: 0.12, count: 7 }, 1));
+        // Descending grids too.
+        assert_eq!(values(150.0, 30.0, 5), [150.0, 120.0, 90.0, 60.0, 30.0]);
+    }
+
+    #[test]
+    fn grid_ends_are_exact_and_the_snap_is_below_roundoff() {
+        let grids =
+            [(0.04, 0.12, 5), (-2.6, 1.2, 5), (0.85, 1.2, 9), (0.279, 0.836, 100), (1e-9, 3e-9, 7), (30.0, 150.0, 25)];
+        for (lo, hi, count) in grids {
+            let a = Axis { lo, hi, count };
+            let v: Vec<f64> = a.values().collect();
+            assert_eq!((v[0], v[count - 1]), (lo, hi), "{a:?}");
+            let scale = lo.abs().max(hi.abs());
+            for (i, x) in v.iter().enumerate().take(count - 1).skip(1) {
+                let change = (x - raw(a, i)).abs();
+                assert!(change <= GRID_SNAP_ULPS * f64::EPSILON * scale && change < 1e-12 * scale, "{a:?}[{i}]: {x}");
+            }
+        }
+    }
 
     fn table() -> crate::surfaces::Piecewise {
         Tabletop { lip_height_m: 1.5, deck_m: 9.1, landing_pitch_rad: 30f64.to_radians(), landing_length_x_m: 60.0 }

@@ -402,7 +402,8 @@ impl ApproachStudySpec {
         if n <= 1 {
             return vec![lo];
         }
-        (0..n).map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64).collect()
+        // The sweeps' grid: its interior values the short decimals asked for.
+        crate::sweep::Axis { lo, hi, count: n }.values().collect()
     }
 }
 
