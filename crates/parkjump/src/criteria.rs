@@ -8,7 +8,10 @@
 //! terminal speed (Eq. 6, Sec. II.B), and a landing at least 3× the takeoff
 //! width at the design landing point, tapering outward by ≥ 10° (Sec. II.B).
 //! [`classify_efh`] is the one place an EFH is called within or over the
-//! criterion: text, tables and figures all use it.
+//! criterion: text, tables and figures all use it. Which lines allow a value
+//! a hair past its limit ([`EFH_ROUNDING_M`], `SIZED_TO_LIMIT_SLACK`), and
+//! why, is written for users in docs/modelling.md ("Numerical slack on the
+//! limits").
 
 use crate::analysis::inversion::{inversion, InversionRisk, InversionSpec, InversionThresholds, USTPC_STRAIGHT_TIME_S};
 use crate::analysis::landing::EfhProfile;
@@ -38,6 +41,8 @@ const TAPER_PROBE_M: f64 = 5.0;
 /// Relative slack on a limit when comparing a value sized *to* that limit
 /// (a takeoff of exactly 0.3 s, a radius sized to exactly 2 g): the sizing
 /// iterations settle to 1e-4, so a 1e-3 excess is numerical, not a failure.
+/// Documented, with every other slack on a limit, in docs/modelling.md
+/// ("Numerical slack on the limits"); a test holds the two together.
 const SIZED_TO_LIMIT_SLACK: f64 = 1e-3;
 
 /// How an EFH compares with the criterion.
@@ -485,6 +490,19 @@ pub fn design_for_pop_range_within(spec: &JumpSpec, criterion_m: f64) -> Result<
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn the_checklists_slack_is_the_one_documented() {
+        let doc = crate::test_support::modelling_doc();
+        for phrase in [
+            format!("EFH ≤ criterion + {:e} m", EFH_ROUNDING_M),
+            "`criteria::EFH_ROUNDING_M`".to_string(),
+            format!("time ≥ limit × (1 − {:e})", SIZED_TO_LIMIT_SLACK),
+            format!("peak ≤ limit × (1 + {:e})", SIZED_TO_LIMIT_SLACK),
+            "`SIZED_TO_LIMIT_SLACK` in `criteria.rs`".to_string(),
+        ] {
+            assert!(doc.contains(&phrase), "docs/modelling.md does not say '{phrase}'");
+        }
+    }
     use super::*;
     use crate::design::jump::{design_jump, TransitionSpec};
 

@@ -36,3 +36,10 @@ pub(crate) fn step_up_landing() -> crate::surfaces::Piecewise {
         .build()
         .unwrap()
 }
+
+/// docs/modelling.md, which documents the numerical slack on each limit
+/// (tests hold it to the constants).
+pub(crate) fn modelling_doc() -> String {
+    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/modelling.md");
+    std::fs::read_to_string(p).expect("docs/modelling.md")
+}

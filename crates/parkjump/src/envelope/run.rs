@@ -25,6 +25,8 @@ const STRAIGHT_TAKEOFF_TOL_S: f64 = 1e-4;
 /// Relative slack on the transition criterion: [`crate::design::jump`] sizes
 /// a radial-limit transition until its peak v²/R is within 0.01 % over the
 /// limit at the design speed, so the design rider may sit that far above it.
+/// Both slacks are documented in docs/modelling.md ("Numerical slack on the
+/// limits"); a test holds the two together.
 const TRANSITION_G_TOL_REL: f64 = 1e-4;
 
 /// Numerical settings of an envelope run.
@@ -994,4 +996,22 @@ pub fn case_count(jump: &EnvelopeJump, space: &Space) -> Result<usize> {
     let n = axes.count().saturating_mul(run_up).saturating_mul(space.flights_per_takeoff());
     check_cases(n)?;
     Ok(n)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_envelopes_slack_is_the_one_documented() {
+        let doc = crate::test_support::modelling_doc();
+        for phrase in [
+            format!("time ≥ limit − {:e} s", STRAIGHT_TAKEOFF_TOL_S),
+            "`STRAIGHT_TAKEOFF_TOL_S` in `envelope/run.rs`".to_string(),
+            format!("peak ≤ limit × (1 + {:e})", TRANSITION_G_TOL_REL),
+            "`TRANSITION_G_TOL_REL` in `envelope/run.rs`".to_string(),
+        ] {
+            assert!(doc.contains(&phrase), "docs/modelling.md does not say '{phrase}'");
+        }
+    }
 }
