@@ -415,6 +415,32 @@ impl XIs for Value {
 }
 
 #[test]
+fn analyze_summarises_a_fine_survey_without_zero_lengths() {
+    // A point every 0.4 mm over 3 m of a straight 31° landing.
+    let mut text = String::from("x,y\n");
+    for i in 0..=7500 {
+        let x = f64::from(i) * 0.0004;
+        text += &format!("{x:.4},{:.5}\n", -0.6 * x);
+    }
+    let path = temp_file("fine-survey.csv", &text);
+    let o = parkjump(&["analyze", path.to_str().unwrap(), "--takeoff-deg", "20"]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let survey = out.lines().find(|l| l.trim_start().starts_with("survey ")).expect("a survey line");
+    assert!(survey.contains("median spacing 0.000400 m, largest gap 0.000400 m"), "{survey}");
+    assert!(!survey.contains(" 0.00 m"), "{survey}");
+    // The gap's ends are 0.4 mm apart, so they print differently.
+    let ends = survey.split("(x = ").nth(1).unwrap().trim_end_matches(" m)");
+    let (a, b) = ends.split_once(" … ").unwrap();
+    assert_ne!(a, b, "{survey}");
+    let bandwidth = out.lines().find(|l| l.contains("bandwidth")).unwrap();
+    assert!(!bandwidth.contains("bandwidth 0.00 m"), "{bandwidth}");
+    // A survey at 10 cm keeps its two decimals.
+    let coarse = parkjump(&["analyze", &example("survey-tabletop.csv"), "--takeoff-deg", "20"]);
+    assert!(String::from_utf8_lossy(&coarse.stdout).contains("median spacing 0.10 m"));
+}
+
+#[test]
 fn analyze_inclinometer_and_messy_files() {
     // Distance along the surface and angle: the first reading is the lip (20°),
     // then a 30° landing, with a BOM, CRLF line ends, a repeated row and a trailing blank line.

@@ -454,62 +454,7 @@ pub fn emit(
     let n = |v: &serde_json::Value, digits: usize| v.as_f64().map_or("–".to_string(), |x| format!("{x:.digits$}"));
     let sv = &extra["survey"];
     if sv.is_object() {
-        kv.text(
-            "survey",
-            format!(
-                "{} points over x = {} … {} m, median spacing {} m, largest gap {} m (x = {} … {} m){}",
-                sv["points"],
-                n(&sv["extent"]["from_x_m"], 2),
-                n(&sv["extent"]["to_x_m"], 2),
-                n(&sv["median_spacing_m"], 2),
-                n(&sv["largest_gap"]["length_m"], 2),
-                n(&sv["largest_gap"]["from_x_m"], 2),
-                n(&sv["largest_gap"]["to_x_m"], 2),
-                // Points before the lip are the takeoff ramp, not the landing:
-                // say how many, so that a survey whose lip is misplaced shows.
-                match sv["ramp_points"].as_u64() {
-                    Some(0) | None => String::new(),
-                    Some(1) => "; 1 point before the lip (x < 0), read as the takeoff ramp".to_string(),
-                    Some(k) => format!("; {k} points before the lip (x < 0), read as the takeoff ramp"),
-                }
-            ),
-        )
-        .text(
-            "survey representation",
-            format!(
-                "smoothing spline, bandwidth {} m ({}), estimated noise {} m; passes within {} m of every point (survey error {} m)",
-                n(&sv["smoothing"]["bandwidth_m"], 2),
-                sv["smoothing"]["chosen_by"].as_str().unwrap_or("–"),
-                n(&sv["estimated_noise_m"], 3),
-                n(&sv["max_residual_m"], 3),
-                sv["survey_sigma_m"].as_f64().map_or("–".to_string(), |x| format!("{x}"))
-            ),
-        );
-        if let Some(far) = sv["farthest_points"].as_array().and_then(|f| f.first()) {
-            let off = far["residual_m"].as_f64().map_or("–".to_string(), |r| format!("{:+.3}", -r));
-            kv.text(
-                "farthest point",
-                format!(
-                    "row {}: ({}, {}) m, surface {off} m from it",
-                    far["row"],
-                    n(&far["x_m"], 2),
-                    n(&far["y_m"], 3)
-                ),
-            );
-        }
-        if sv["projection"].is_object() {
-            let pr = &sv["projection"];
-            kv.text(
-                "centre line (enz)",
-                format!(
-                    "azimuth {}° ({}), cross-track scatter {} m rms, {} m largest",
-                    n(&pr["azimuth_deg"], 2),
-                    if pr["fitted"].as_bool() == Some(true) { "fitted" } else { "given" },
-                    n(&pr["cross_track_rms_m"], 3),
-                    n(&pr["cross_track_max_m"], 3)
-                ),
-            );
-        }
+        survey_lines(&mut kv, sv);
     }
     let inv = &extra["inversion"];
     if inv.is_object() {
@@ -577,6 +522,84 @@ pub fn emit(
         println!("  (one station in {stride} shown; --json or --csv for all)");
     }
     Ok(())
+}
+
+/// The survey's lines of `analyze`'s summary, from its `survey` JSON: the
+/// points and their spacing, the representation, the farthest point, the
+/// centre line. A missing number prints as "–", never as NaN.
+fn survey_lines(kv: &mut KeyValues, sv: &serde_json::Value) {
+    let n = |v: &serde_json::Value, digits: usize| v.as_f64().map_or("–".to_string(), |x| format!("{x:.digits$}"));
+    // Lengths of a fine survey (a point every 0.4 mm) are not "0.00 m":
+    // each is shown to 3 significant digits below 1 cm, and a span's
+    // ends to the decimals of its length.
+    let d = |v: &serde_json::Value| length_decimals(v.as_f64().unwrap_or(f64::NAN), 2);
+    let (extent, gap) = (&sv["extent"], &sv["largest_gap"]);
+    let span = extent["to_x_m"].as_f64().zip(extent["from_x_m"].as_f64()).map(|(b, a)| json!(b - a));
+    let span = d(&span.unwrap_or_default());
+    let gap_d = d(&gap["length_m"]);
+    kv.text(
+        "survey",
+        format!(
+            "{} points over x = {} … {} m, median spacing {} m, largest gap {} m (x = {} … {} m){}",
+            sv["points"],
+            n(&extent["from_x_m"], span),
+            n(&extent["to_x_m"], span),
+            n(&sv["median_spacing_m"], d(&sv["median_spacing_m"])),
+            n(&gap["length_m"], gap_d),
+            n(&gap["from_x_m"], gap_d),
+            n(&gap["to_x_m"], gap_d),
+            // Points before the lip are the takeoff ramp, not the landing:
+            // say how many, so that a survey whose lip is misplaced shows.
+            match sv["ramp_points"].as_u64() {
+                Some(0) | None => String::new(),
+                Some(1) => "; 1 point before the lip (x < 0), read as the takeoff ramp".to_string(),
+                Some(k) => format!("; {k} points before the lip (x < 0), read as the takeoff ramp"),
+            }
+        ),
+    )
+    .text(
+        "survey representation",
+        format!(
+            "smoothing spline, bandwidth {} m ({}), estimated noise {} m; passes within {} m of every point (survey error {} m)",
+            n(&sv["smoothing"]["bandwidth_m"], d(&sv["smoothing"]["bandwidth_m"])),
+            sv["smoothing"]["chosen_by"].as_str().unwrap_or("–"),
+            n(&sv["estimated_noise_m"], 3),
+            n(&sv["max_residual_m"], 3),
+            sv["survey_sigma_m"].as_f64().map_or("–".to_string(), |x| format!("{x}"))
+        ),
+    );
+    if let Some(far) = sv["farthest_points"].as_array().and_then(|f| f.first()) {
+        let off = far["residual_m"].as_f64().map_or("–".to_string(), |r| format!("{:+.3}", -r));
+        kv.text(
+            "farthest point",
+            format!("row {}: ({}, {}) m, surface {off} m from it", far["row"], n(&far["x_m"], 2), n(&far["y_m"], 3)),
+        );
+    }
+    if sv["projection"].is_object() {
+        let pr = &sv["projection"];
+        kv.text(
+            "centre line (enz)",
+            format!(
+                "azimuth {}° ({}), cross-track scatter {} m rms, {} m largest",
+                n(&pr["azimuth_deg"], 2),
+                if pr["fitted"].as_bool() == Some(true) { "fitted" } else { "given" },
+                n(&pr["cross_track_rms_m"], 3),
+                n(&pr["cross_track_max_m"], 3)
+            ),
+        );
+    }
+}
+
+/// Decimals that show `len_m` to 3 significant digits when it is under
+/// 1 cm, else `decimals`: a survey with a point every 0.4 mm has a median
+/// spacing of "0.000400 m", not "0.00 m" (which reads as points on top of
+/// each other). Not a positive finite length: `decimals`.
+fn length_decimals(len_m: f64, decimals: usize) -> usize {
+    if len_m.is_finite() && len_m > 0.0 && len_m < 0.01 {
+        (2 - len_m.log10().floor() as i64).clamp(0, 12) as usize
+    } else {
+        decimals
+    }
 }
 
 /// The stations as CSV; a station that cannot be landed on has empty number
@@ -740,3 +763,23 @@ pub fn figure(
 
 /// Most survey markers drawn: more would merge into a bar at figure scale.
 const SURVEY_MARKERS: usize = 120;
+
+#[cfg(test)]
+mod tests {
+    use super::length_decimals;
+
+    #[test]
+    fn short_lengths_keep_three_significant_digits() {
+        let show = |x: f64| format!("{x:.d$}", d = length_decimals(x, 2));
+        assert_eq!(show(0.0004), "0.000400");
+        assert_eq!(show(0.00123), "0.00123");
+        assert_eq!(show(0.0099), "0.00990");
+        // From 1 cm up, and for no length, the given decimals.
+        assert_eq!(show(0.01), "0.01");
+        assert_eq!(show(0.1), "0.10");
+        assert_eq!(show(12.345), "12.35");
+        assert_eq!(show(0.0), "0.00");
+        assert_eq!(length_decimals(f64::NAN, 2), 2);
+        assert_eq!(length_decimals(1e-300, 2), 12);
+    }
+}
