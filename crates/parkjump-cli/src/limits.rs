@@ -339,7 +339,10 @@ fn flags_for_outcome(e: &parkjump::Error) -> &'static [&'static str] {
         }
         E::NoLanding { .. } => &["--max-flight-time-s"],
         E::NeverAboveSnow { .. } | E::NeverLeavesSnow { .. } => &["--speed-m-s", "--takeoff-speed-m-s", "--pop-m-s"],
-        E::StartsBelowSurface { .. } => &["--lip-height-m", "--landing-profile", "--profile"],
+        // Only a survey puts snow above the lip (a tabletop's lip is its
+        // highest point, whatever --lip-height-m): where the lip sits in it,
+        // or the survey itself.
+        E::StartsBelowSurface { .. } => &["--takeoff-x-m", "--takeoff-y-m", "--landing-profile", "--profile"],
         E::BoundaryAboveRampLine { .. } => &["--end-y-m", "--end-x-m", "--takeoff-deg"],
         E::TabletopDoesNotFit { .. } => &["--deck-m", "--lip-height-m"],
         E::NoSolution { what: "EFH at the knuckle", .. } => &["--max-takeoff-speed-m-s", "--deck-m"],
@@ -458,6 +461,22 @@ mod flag_naming_tests {
         let e = anyhow::Error::new(parkjump::Error::FlewPastEnd { end_x_m: 69.1, height_above_m: 4.0 });
         let text = format!("{:#}", name_the_flag(&cli, &["fly"], e));
         assert!(text.ends_with("(the inputs to change: --landing-length-m, --speed-m-s, --landing-profile)"), "{text}");
+    }
+
+    #[test]
+    fn a_flight_starting_inside_a_survey_names_the_lips_position_not_the_tabletop() {
+        use clap::CommandFactory;
+        let cli = apply(crate::Cli::command());
+        let inside = || anyhow::Error::new(parkjump::Error::StartsBelowSurface { x_m: 0.0, depth_m: 0.002 });
+        // fly has --lip-height-m (its tabletop), which puts no snow above the lip.
+        let text = format!("{:#}", name_the_flag(&cli, &["fly"], inside()));
+        assert!(text.ends_with("(the inputs to change: --takeoff-x-m, --takeoff-y-m, --landing-profile)"), "{text}");
+        let text = format!("{:#}", name_the_flag(&cli, &["sweep"], inside()));
+        assert!(text.ends_with("(the input to change: --landing-profile)"), "{text}");
+        for path in [&["fly"][..], &["sweep"], &["tabletop"], &["envelope", "tabletop"], &["analyze"]] {
+            let text = format!("{:#}", name_the_flag(&cli, path, inside()));
+            assert!(!text.contains("--lip-height-m"), "{path:?}: {text}");
+        }
     }
 
     #[test]

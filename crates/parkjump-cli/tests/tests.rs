@@ -1715,6 +1715,35 @@ fn fly_refuses_a_landing_out_of_reach_above_the_takeoff_line() {
 }
 
 #[test]
+fn a_survey_that_rises_above_the_lip_names_the_lips_position() {
+    // Its first point 2 cm past the lip (not a gap) and rising at 45°, steeper
+    // than the 20° takeoff: drawn back to the lip it lies above it.
+    let survey = temp_file(
+        "rises-at-the-lip.csv",
+        "x,y\n0.02,0.02\n0.2,0.2\n0.5,0.45\n1,0.6\n2,0.5\n4,-0.5\n8,-2.5\n12,-4.5\n20,-8.5\n",
+    );
+    let dir = fresh_dir("rises-at-the-lip");
+    let csv = dir.join("path.csv");
+    let args = [
+        "fly",
+        "--speed-m-s",
+        "10",
+        "--takeoff-deg",
+        "20",
+        "--landing-profile",
+        survey.to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+    ];
+    fails(&args, "rises-at-the-lip.csv: the surveyed landing, drawn back from its first point (x = 0.020 m");
+    fails(&args, "so the rider would leave the lip inside the snow");
+    fails(&args, "give the lip's position in them with --takeoff-x-m and --takeoff-y-m");
+    let err = String::from_utf8_lossy(&parkjump(&args).stderr).to_string();
+    assert!(!err.contains("--lip-height-m"), "{err}");
+    assert!(!csv.exists(), "a refused flight wrote its path");
+}
+
+#[test]
 fn envelope_maps_as_json_csv_and_svg() {
     let dir = std::env::temp_dir().join(format!("parkjump-envelope-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

@@ -110,6 +110,23 @@ impl Profile for OverGap<'_> {
     }
 }
 
+/// The refusal of a flight from the lip that starts inside the snow of the
+/// surveyed landing `path`, whose first point is `first` (x, y from the lip,
+/// m): the survey, drawn back from its first point to the lip, lies
+/// `depth_m` above it (it starts within a few centimetres past the lip and
+/// rises steeper than the takeoff). Only a survey puts snow above the lip,
+/// so what to check is where the lip sits in it (--takeoff-x-m,
+/// --takeoff-y-m) or the survey, not the rider or a tabletop's flags.
+fn starts_inside_survey(path: &std::path::Path, (x0, y0): (f64, f64), depth_m: f64) -> anyhow::Error {
+    anyhow::anyhow!(
+        "{}: the surveyed landing, drawn back from its first point (x = {x0:.3} m, y = {y0:.3} m, in the lip's frame) \
+         to the lip, lies {depth_m:.3} m above the lip, so the rider would leave the lip inside the snow; if the file \
+         is in site coordinates, give the lip's position in them with --takeoff-x-m and --takeoff-y-m, or give a \
+         --landing-profile that starts at or below the lip",
+        path.display()
+    )
+}
+
 /// The flight over a surveyed landing that starts past the lip at `edge`
 /// (x, y from the lip, m), unless it never reaches the landing because the
 /// survey is not where the lip is: a first point on or above the takeoff line
@@ -176,11 +193,13 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
     // `analyze` and `envelope` take it: a face below its first point, not the
     // survey's first tangent drawn back to the lip.
     let mut gap_edge = None;
+    let mut first_point = (0.0, 0.0);
     let surface: Box<dyn Profile> = match &a.landing_profile {
         Some(p) => {
             run.input_file(p);
             // In metres whatever the file's --units (the flag names say so), as in `analyze`.
             let profile = a.format.load(p, (a.takeoff_x_m, a.takeoff_y_m))?.profile;
+            first_point = (profile.x_start_m(), profile.height_m(profile.x_start_m()));
             gap_edge = parkjump::surfaces::offset::gap_edge_of(&profile);
             match gap_edge {
                 Some((x0, _)) => {
@@ -209,6 +228,9 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
     };
     let opts = FlightOptions { max_flight_time_s: a.max_flight_time_s, ..FlightOptions::default() };
     let flown = fly(&launch, &c, &surface, &opts);
+    if let (Err(parkjump::Error::StartsBelowSurface { depth_m, .. }), Some(path)) = (&flown, &a.landing_profile) {
+        return Err(starts_inside_survey(path, first_point, *depth_m));
+    }
     let f = match (gap_edge, a.landing_profile.as_deref()) {
         (Some(edge), Some(path)) => out_of_reach(flown, edge, &launch, path)?,
         _ => flown?,
