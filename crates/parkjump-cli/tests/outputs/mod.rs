@@ -261,39 +261,87 @@ impl Audit<'_> {
         has_unit(key, self.suffixes) || self.unitless.iter().any(|u| u == key)
     }
 
-    /// `key` is the object key holding `v` (`parent` its own key), `unit`
-    /// whether an enclosing object says the unit (`"unit": "m"`).
-    fn walk(&mut self, path: &str, parent: &str, key: &str, v: &Value, unit: bool) {
-        match v {
-            Value::Object(m) => {
-                let unit = unit || m.get("unit").is_some_and(Value::is_string);
-                for (k, x) in m {
-                    if k.chars().any(|c| c.is_ascii_uppercase()) {
-                        self.problems.push(format!("{path}.{k}: a key with capitals (a Rust name?)"));
+    /// Every value under `root` (named `name`), held to docs/json.md.
+    ///
+    /// A work list, not recursion: rustc 1.95 (LLVM 22) miscompiled the
+    /// recursive form in release builds. Its IPSCCP pass skips a recursive
+    /// call when it propagates argument constants (llvm/llvm-project#219503,
+    /// fixed by #219826), so it took `parent` to be the `""` of the outer call
+    /// everywhere, and every `min`/`max`/`lo`/`hi`/`count` under a key with a
+    /// unit (`ranges.efh_m.max`) was reported as a number without one: 122 in
+    /// release, none in debug, the outputs the same.
+    /// `audit_accepts_the_documented_forms_and_nothing_else` fails on that.
+    fn walk(&mut self, name: &str, root: &Value) {
+        // (path, the key holding the value's parent, the value's own key, the value, whether a unit is beside it)
+        let mut todo: Vec<(String, String, String, &Value, bool)> =
+            vec![(name.to_string(), String::new(), String::new(), root, false)];
+        while let Some((path, parent, key, v, unit)) = todo.pop() {
+            match v {
+                Value::Object(m) => {
+                    let unit = unit || m.get("unit").is_some_and(Value::is_string);
+                    for (k, x) in m {
+                        if k.chars().any(|c| c.is_ascii_uppercase()) {
+                            self.problems.push(format!("{path}.{k}: a key with capitals (a Rust name?)"));
+                        }
+                        if k.ends_with("_rad") {
+                            self.problems.push(format!("{path}.{k}: angles are in degrees (`_deg`) at the edge"));
+                        }
+                        todo.push((format!("{path}.{k}"), key.clone(), k.clone(), x, unit));
                     }
-                    if k.ends_with("_rad") {
-                        self.problems.push(format!("{path}.{k}: angles are in degrees (`_deg`) at the edge"));
+                }
+                Value::Array(a) => {
+                    for x in a.iter().take(20) {
+                        // An array's numbers take its own key's unit (`landing_x_range_m: [lo, hi]`).
+                        todo.push((format!("{path}[]"), parent.clone(), key.clone(), x, unit));
                     }
-                    self.walk(&format!("{path}.{k}"), key, k, x, unit);
                 }
-            }
-            Value::Array(a) => {
-                for x in a.iter().take(20) {
-                    // An array's numbers take its own key's unit (`landing_x_range_m: [lo, hi]`).
-                    self.walk(&format!("{path}[]"), parent, key, x, unit);
+                Value::Number(_) => {
+                    let generic = matches!(key.as_str(), "min" | "max" | "lo" | "hi" | "count") && self.key_ok(&parent);
+                    let with_unit = matches!(key.as_str(), "value" | "limit" | "margin") && unit;
+                    if !(self.key_ok(&key) || generic || with_unit) {
+                        self.problems.push(format!("{path}: a number without a unit suffix (docs/json.md)"));
+                    }
                 }
+                Value::String(s) if camel(s) => self.problems.push(format!("{path} = {s:?}: a Rust variant name")),
+                _ => {}
             }
-            Value::Number(_) => {
-                let generic_child = matches!(key, "min" | "max" | "lo" | "hi" | "count") && self.key_ok(parent);
-                let with_unit = matches!(key, "value" | "limit" | "margin") && unit;
-                if !(self.key_ok(key) || generic_child || with_unit) {
-                    self.problems.push(format!("{path}: a number without a unit suffix (docs/json.md)"));
-                }
-            }
-            Value::String(s) if camel(s) => self.problems.push(format!("{path} = {s:?}: a Rust variant name")),
-            _ => {}
         }
+        // The work list pops the last pushed first: report in document order.
+        self.problems.sort();
     }
+}
+
+/// The audit itself, in every profile: the generic children of a key with a
+/// unit, `value`/`limit` beside a `unit`, an array under a unit key and the
+/// documented unitless keys pass; a bare number, a capital and a `_rad` key
+/// do not. (The recursive walk this replaced failed the first in release.)
+#[test]
+fn audit_accepts_the_documented_forms_and_nothing_else() {
+    let suffixes = documented("unit suffixes");
+    let unitless = documented("unitless keys");
+    let v: Value = serde_json::json!({
+        "ranges": {"efh_m": {"min": 0.9, "max": 1.4}},
+        "space": {"pop_m_s": {"lo": 0.0, "hi": 1.0, "count": 2}},
+        "criteria": [{"name": "efh", "value": 1.2, "limit": 1.5, "unit": "m"}],
+        "landing_x_range_m": [3.0, 19.0],
+        "cases": 8,
+        "wrong": 1.0,
+        "nested": {"max": 2.0},
+        "Capital_m": 1.0,
+        "angle_rad": 0.1,
+    });
+    let mut audit = Audit { suffixes: &suffixes, unitless: &unitless, problems: Vec::new() };
+    audit.walk("t", &v);
+    assert_eq!(
+        audit.problems,
+        [
+            "t.Capital_m: a key with capitals (a Rust name?)",
+            "t.angle_rad: a number without a unit suffix (docs/json.md)",
+            "t.angle_rad: angles are in degrees (`_deg`) at the edge",
+            "t.nested.max: a number without a unit suffix (docs/json.md)",
+            "t.wrong: a number without a unit suffix (docs/json.md)",
+        ]
+    );
 }
 
 /// Issue 11.2: every `--json` has `parkjump_version`, `inputs` (every flag,
@@ -318,7 +366,7 @@ fn every_json_has_provenance_and_unit_keys() {
         }
         assert_eq!(inputs["conditions"]["mass_kg"], 75.0, "{name}: the default mass is an effective input");
         let mut audit = Audit { suffixes: &suffixes, unitless: &unitless, problems: Vec::new() };
-        audit.walk(name, "", "", &v, false);
+        audit.walk(name, &v);
         problems.extend(audit.problems);
         let text = v.to_string();
         for r in &retired {
