@@ -2021,6 +2021,42 @@ fn design_for_envelope_writes_the_chosen_designs_build_sheet() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+/// `design --straight-takeoff-s T` sizes the takeoff to T at the design speed
+/// (L = T v, the checklist's own formula), so its checklist passes the line
+/// and warns of nothing about it; it used to build 0.3 s whatever T, and
+/// fail. `--for-envelope` sizes its candidates the same way (it found none
+/// passing at 0.5 s: "straight_takeoff binds ... 0.300 s against 0.500 s").
+#[test]
+fn design_sizes_the_straight_takeoff_to_the_time_asked() {
+    let mut lengths = Vec::new();
+    for t in ["0.3", "0.5", "0.8"] {
+        let v = json(&["design", "--straight-takeoff-s", t, "--json"]);
+        let t: f64 = t.parse().unwrap();
+        let (l, speed) = (f(&v, "takeoff_length_m"), f(&v, "design_speed_m_s"));
+        // The search settles L to 1e-8 m: the closed form to 1e-6 m.
+        assert!((l - t * speed).abs() < 1e-6, "{t} s: {l} m at {speed} m/s");
+        let c = v["criteria"].as_array().unwrap().iter().find(|c| c["name"] == "straight takeoff at the design speed");
+        let c = c.unwrap();
+        assert_eq!((c["limit"].as_f64(), c["pass"].as_bool()), (Some(t), Some(true)), "{c}");
+        let warnings: Vec<&str> = v["warnings"].as_array().unwrap().iter().filter_map(Value::as_str).collect();
+        assert!(!warnings.iter().any(|w| w.contains("straight takeoff")), "{warnings:?}");
+        assert_eq!(v["inputs"]["effective"]["straight_takeoff_s"], t, "{}", v["inputs"]["effective"]);
+        lengths.push(l);
+    }
+    assert!(lengths[0] < lengths[1] && lengths[1] < lengths[2], "{lengths:?}");
+    // With the design speed given, at that speed.
+    let v = json(&["design", "--straight-takeoff-s", "0.5", "--design-speed-m-s", "18", "--json"]);
+    assert!((f(&v, "takeoff_length_m") - 9.0).abs() < 1e-9, "{}", f(&v, "takeoff_length_m"));
+    // The search's chosen design meets the time in every case of its envelope.
+    let mut args = vec!["design", "--for-envelope", "--frictions", "0.04:0.12:2", "--search-efh-m", "1"];
+    args.extend(["--search-takeoff-deg", "15:25:2", "--search-approach-fractions", "1", "--straight-takeoff-s", "0.5"]);
+    args.extend(ONE_RIDER);
+    let v = json(&args);
+    assert_eq!(f(&v["envelope"], "pass_fraction"), 1.0, "{}", v["envelope"]);
+    let (l, speed) = (f(&v, "takeoff_length_m"), f(&v, "design_speed_m_s"));
+    assert!((l - 0.5 * speed).abs() < 1e-6, "{l} m at {speed} m/s");
+}
+
 /// `design` and `report design` hold the checklist to --criterion-m,
 /// --radial-limit-g and --straight-takeoff-s, as `analyze` holds its own.
 #[test]
@@ -2047,19 +2083,23 @@ fn design_checklist_uses_the_limits_given() {
     let radial = line(&v, "transition radial acceleration v²/R");
     assert_eq!((radial["limit"].as_f64(), radial["pass"].as_bool()), (Some(1.5), Some(true)), "{radial}");
     assert!(f(&radial, "value") <= 1.5 * 1.001 && f(&radial, "value") > 1.4, "{radial}");
+    // The default takeoff is sized to the 0.4 s asked, so it passes its line.
     let straight = line(&v, "straight takeoff at the design speed");
-    assert_eq!((straight["limit"].as_f64(), straight["pass"].as_bool()), (Some(0.4), Some(false)), "{straight}");
+    assert_eq!((straight["limit"].as_f64(), straight["pass"].as_bool()), (Some(0.4), Some(true)), "{straight}");
     let efh = line(&v, "EFH along the landing");
     assert_eq!((efh["limit"].as_f64(), efh["pass"].as_bool()), (Some(1.0), Some(false)), "{efh}");
     let warnings: Vec<&str> = v["warnings"].as_array().unwrap().iter().filter_map(Value::as_str).collect();
-    assert!(
-        warnings.iter().any(|w| w.contains("straight takeoff at the design speed: 0.30 s < 0.40 s")),
-        "{warnings:?}"
-    );
+    assert!(!warnings.iter().any(|w| w.contains("straight takeoff")), "{warnings:?}");
+    // A takeoff length given is built as given and checked against the time asked.
+    let mut given = args.to_vec();
+    given.extend(["--takeoff-length-m", "4"]);
+    let straight = line(&json(&given), "straight takeoff at the design speed");
+    assert_eq!(straight["pass"].as_bool(), Some(false), "4 m at about 16 m/s is 0.25 s: {straight}");
     // The text output warns the same, under its table.
     let o = parkjump(&args[..args.len() - 1]);
     assert!(o.status.success());
-    assert!(String::from_utf8_lossy(&o.stdout).contains("WARNING: EFH along the landing: 1.44 m > 1.00 m"));
+    let warned = format!("WARNING: EFH along the landing: {:.2} m > 1.00 m", f(&efh, "value"));
+    assert!(String::from_utf8_lossy(&o.stdout).contains(&warned), "{warned}");
     // The HTML report's checklist shows the limit given.
     let dir = fresh_dir("design-limits-report");
     let html = dir.join("r.html");

@@ -229,7 +229,7 @@ pub fn design_criteria_within(spec: &JumpSpec, d: &JumpDesign, limits: &Limits) 
     let v = d.design_speed_m_s;
     out.push(Criterion::sized(
         names::STRAIGHT_TAKEOFF,
-        (v > 0.0).then(|| d.takeoff_length_m / v),
+        crate::design::jump::straight_takeoff_time_s(d.takeoff_length_m, v),
         limits.straight_takeoff_min_s,
         "s",
         Bound::AtLeast,

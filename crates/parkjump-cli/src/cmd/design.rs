@@ -54,7 +54,7 @@ pub struct DesignInputs {
     /// Clothoid–circle–clothoid transition sized so that the normal acceleration stays under this, g
     #[arg(long, value_name = "G")]
     pub transition_max_g: Option<f64>,
-    /// Straight takeoff length, m [default: 0.3 s × design speed, USTPC]
+    /// Straight takeoff length, m [default: --straight-takeoff-s (USTPC 0.3 s) × design speed]
     #[arg(long, value_name = "M")]
     pub takeoff_length_m: Option<f64>,
     /// Friction range LO,HI [default: 0.04,0.12]; the design speed uses LO (a single --friction pins it)
@@ -365,6 +365,8 @@ pub fn spec_from(
         },
         takeoff_angle_rad: i.takeoff_deg.map_or(d.takeoff_angle_rad, f64::to_radians),
         takeoff_length_m: i.takeoff_length_m,
+        // Sized to --straight-takeoff-s by `sized_to`, where the limits are known.
+        straight_takeoff_s: d.straight_takeoff_s,
         efh_m: i.efh_m.unwrap_or(d.efh_m),
         friction_range,
         cda_range_m2: cda_range,
@@ -509,10 +511,13 @@ fn run_for_envelope(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow:
     )
 }
 
-/// A transition sized to a radial limit (the default) sized to `limits`'
-/// radial limit (`--radial-limit-g`, default the USTPC 2 g): the checklist's
-/// and the envelope's limit is the one the radius is sized to.
+/// The spec sized to `limits`: a transition sized to a radial limit (the
+/// default) sized to `limits`' radial limit (`--radial-limit-g`, default the
+/// USTPC 2 g), and a takeoff whose length is not given sized to its straight
+/// time (`--straight-takeoff-s`, default the USTPC 0.3 s): the checklist's and
+/// the envelope's limits are the ones the design is sized to.
 pub fn sized_to(spec: JumpSpec, limits: &criteria::Limits) -> JumpSpec {
+    let spec = JumpSpec { straight_takeoff_s: limits.straight_takeoff_min_s, ..spec };
     match spec.transition {
         TransitionSpec::CircularRadialLimit { .. } => JumpSpec {
             transition: TransitionSpec::CircularRadialLimit { max_radial_g: limits.transition_radial_max_g },
@@ -542,6 +547,7 @@ fn spec_inputs(s: &JumpSpec) -> serde_json::Value {
         "transition": s.transition,
         "takeoff_deg": input_deg(s.takeoff_angle_rad),
         "takeoff_length_m": s.takeoff_length_m,
+        "straight_takeoff_s": s.straight_takeoff_s,
         "efh_m": s.efh_m,
         "friction_range": [s.friction_range.0, s.friction_range.1],
         "cda_range_m2": [s.cda_range_m2.0, s.cda_range_m2.1],

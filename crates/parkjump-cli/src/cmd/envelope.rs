@@ -112,7 +112,8 @@ pub struct SpaceArgs {
     #[arg(long, default_value_t = 2.0, value_name = "G")]
     pub radial_limit_g: f64,
     /// Shortest straight takeoff, in seconds of the rider's lip speed (USTPC: 0.3): every case and
-    /// `design`'s checklist are held to it (a design's default takeoff stays 0.3 s long: for more, --takeoff-length-m)
+    /// `design`'s checklist are held to it, and a designed jump's takeoff (no --takeoff-length-m) is sized to it
+    /// at the design speed
     #[arg(long, default_value_t = 0.3, value_name = "S")]
     pub straight_takeoff_s: f64,
     /// No progress bar on stderr

@@ -14,9 +14,9 @@
 //! 1. **Design speed**: the lip speed for the fastest snow and air in the
 //!    spec's ranges (lowest friction, lowest C_dA), sliding from rest at the
 //!    top of the approach (which follows the parent) over the transition and
-//!    the takeoff. A takeoff length of 0.3 s × design speed (the USTPC
-//!    guideline) and a clothoid–circle–clothoid transition sized at the
-//!    design speed are found by bounded fixed-point iteration.
+//!    the takeoff. A takeoff length of the spec's straight time (USTPC
+//!    0.3 s) × design speed and a clothoid–circle–clothoid transition sized
+//!    at the design speed are found by bounded fixed-point iteration.
 //! 2. **Maximum-design-speed path**: the drag-free parabola of Eq. 13 from the
 //!    lip at the design speed.
 //! 3. **The surface** ([`LandingRule`]): the cheapest member of the
@@ -61,7 +61,10 @@ use serde::Serialize;
 pub use super::member::SurfaceChoice;
 pub use super::snow::{BuildRow, JumpPart, LANDING_TAPER_RAD};
 pub use super::spec::{JumpSpec, LandingRule, Parent, SpaceBox, TransitionSpec};
-pub use super::takeoff::{approach_length_for_start_height_m, LeftSnow, MAX_APPROACH_M, TAKEOFF_TIME_S};
+pub use super::takeoff::{
+    approach_length_for_start_height_m, straight_takeoff_length_m, straight_takeoff_time_s, LeftSnow, MAX_APPROACH_M,
+    TAKEOFF_TIME_S,
+};
 pub use super::MAX_LANDING_X_M;
 
 /// Lowest takeoff angle the space-box search goes down to, rad (3°): below it
@@ -817,6 +820,69 @@ mod tests {
         // 1e-4 m (its convergence test), here on the default jump.
         let d = design_jump(&JumpSpec::default()).unwrap();
         assert!((d.takeoff_length_m - TAKEOFF_TIME_S * d.design_speed_m_s).abs() < 1e-6);
+    }
+
+    /// The checklist's straight-takeoff line of `d` designed from `spec`.
+    fn straight_line(spec: &JumpSpec, d: &JumpDesign) -> crate::criteria::Criterion {
+        let limits = crate::criteria::Limits { straight_takeoff_min_s: spec.straight_takeoff_s, ..Default::default() };
+        let checks = crate::criteria::design_criteria_within(spec, d, &limits).unwrap();
+        checks.into_iter().find(|c| c.name == crate::criteria::names::STRAIGHT_TAKEOFF).unwrap()
+    }
+
+    #[test]
+    fn takeoff_is_sized_to_the_straight_time_asked_and_passes_its_own_check() {
+        // `design --straight-takeoff-s 0.5` built 0.3 s and failed its own
+        // checklist. Sized by L_TO = t × v(L_TO) (the rider's lip speed on
+        // the ramp built), the closed form holds to the search's 1e-8 m, and
+        // the design's own checklist passes at t, not at 1.1 t. A longer ramp
+        // climbs higher, so the lip speed falls a little as t grows (v(L) is
+        // decreasing: Sec. V.A step 1) while L still grows.
+        let mut designs: Vec<JumpDesign> = Vec::new();
+        for t in [0.3, 0.5, 0.8] {
+            let spec = JumpSpec { straight_takeoff_s: t, ..JumpSpec::default() };
+            let d = design_jump(&spec).unwrap();
+            let v = d.design_speed_m_s;
+            assert!((d.takeoff_length_m - t * v).abs() < 1e-6, "t = {t}: {} m at {v} m/s", d.takeoff_length_m);
+            let line = straight_line(&spec, &d);
+            assert_eq!(line.pass, Some(true), "t = {t}: {line:?}");
+            assert!((line.value.unwrap() - t).abs() < 1e-6, "{line:?}");
+            let stricter = crate::criteria::Limits { straight_takeoff_min_s: 1.1 * t, ..Default::default() };
+            let checks = crate::criteria::design_criteria_within(&spec, &d, &stricter).unwrap();
+            let line = checks.iter().find(|c| c.name == crate::criteria::names::STRAIGHT_TAKEOFF).unwrap();
+            assert_eq!(line.pass, Some(false), "t = {t} is checked against 1.1 t: {line:?}");
+            if let Some(p) = designs.last() {
+                assert!(d.takeoff_length_m > p.takeoff_length_m && v < p.design_speed_m_s, "t = {t}");
+            }
+            designs.push(d);
+        }
+        // The default is the USTPC 0.3 s: the same design to the bit.
+        let d = design_jump(&JumpSpec::default()).unwrap();
+        assert_eq!(d.takeoff_length_m.to_bits(), designs[0].takeoff_length_m.to_bits());
+    }
+
+    #[test]
+    fn a_given_design_speed_sizes_the_takeoff_at_that_speed() {
+        // The checklist holds the takeoff to the design speed; with
+        // --design-speed-m-s 18 the takeoff was sized at the slide's 15.9 m/s
+        // lip speed (4.77 m) and failed its own check at 0.27 s.
+        for (v, t) in [(18.0, 0.3), (12.0, 0.3), (18.0, 0.5)] {
+            let spec = JumpSpec { design_speed_override_m_s: Some(v), straight_takeoff_s: t, ..JumpSpec::default() };
+            let d = design_jump(&spec).unwrap();
+            assert_eq!(d.takeoff_length_m, t * v, "{v} m/s, {t} s");
+            let line = straight_line(&spec, &d);
+            assert_eq!(line.pass, Some(true), "{v} m/s, {t} s: {line:?}");
+        }
+        // A length given is built as given, whatever the time.
+        let spec = JumpSpec { takeoff_length_m: Some(4.0), straight_takeoff_s: 0.8, ..JumpSpec::default() };
+        assert_eq!(design_jump(&spec).unwrap().takeoff_length_m, 4.0);
+    }
+
+    #[test]
+    fn a_straight_time_out_of_range_is_refused_by_name() {
+        for t in [0.0, 2.5, f64::NAN] {
+            let e = JumpSpec { straight_takeoff_s: t, ..JumpSpec::default() }.validate().unwrap_err();
+            assert!(e.to_string().contains("straight_takeoff_s"), "{t}: {e}");
+        }
     }
 
     #[test]

@@ -153,8 +153,13 @@ pub struct JumpSpec {
     pub transition: TransitionSpec,
     /// θ_T, rad, positive rising, in (0, 60°].
     pub takeoff_angle_rad: f64,
-    /// L_TO along the ramp, m; `None`: 0.3 s × design speed (USTPC).
+    /// L_TO along the ramp, m; `None`: [`Self::straight_takeoff_s`] × the
+    /// design speed ([`crate::design::jump::straight_takeoff_length_m`]).
     pub takeoff_length_m: Option<f64>,
+    /// The time at the design speed the straight takeoff is sized to when
+    /// `takeoff_length_m` is `None`, s (USTPC: 0.3 s, 1.5 reaction times;
+    /// the checklist's `--straight-takeoff-s`).
+    pub straight_takeoff_s: f64,
     /// Design EFH h, m (USTPC criterion 1.5 m; the paper designs for 1.0 m).
     pub efh_m: f64,
     /// (low, high) kinetic friction μ; the design speed uses the low end.
@@ -200,6 +205,7 @@ impl Default for JumpSpec {
             transition: TransitionSpec::Circular { radius_m: 15.0 },
             takeoff_angle_rad: 25f64.to_radians(),
             takeoff_length_m: None,
+            straight_takeoff_s: super::takeoff::TAKEOFF_TIME_S,
             efh_m: 1.0,
             friction_range: (0.04, 0.12),
             cda_range_m2: (0.279, 0.836),
@@ -236,6 +242,9 @@ const CDA_M2: (f64, f64) = (0.0, 5.0);
 /// the design pop's input range (±3 m/s; McNeil's field range is −2.6 to
 /// +1.2 m/s).
 const POP_RANGE_M_S: f64 = 5.0;
+/// Straight takeoff time, s: the CLI's `--straight-takeoff-s` range (0.3 s
+/// is the USTPC's, 0.25 s the nordic; above 2 s no park takeoff passes).
+pub const STRAIGHT_TAKEOFF_S: (f64, f64) = (0.01, 2.0);
 /// Build-sheet station spacing, m: from 5 cm (finer than any staking) to
 /// 50 m (one station per jump part).
 const STATION_SPACING_M: (f64, f64) = (0.05, 50.0);
@@ -290,6 +299,7 @@ impl JumpSpec {
         if let Some(l) = self.takeoff_length_m {
             TAKEOFF_LENGTH_M.check("takeoff_length_m", l)?;
         }
+        within("straight_takeoff_s", self.straight_takeoff_s, STRAIGHT_TAKEOFF_S.0, STRAIGHT_TAKEOFF_S.1, " s")?;
         within("efh_m", self.efh_m, EFH_M.0, EFH_M.1, " m")?;
         range("friction_range", self.friction_range, 0.0, 1.0, "")?;
         range("cda_range_m2", self.cda_range_m2, CDA_M2.0, CDA_M2.1, " m²")?;

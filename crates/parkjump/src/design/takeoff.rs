@@ -3,7 +3,7 @@
 //!
 //! The design rider (lowest friction and C_dA of the spec's ranges) slides
 //! from rest at the top of the approach over the transition and the takeoff.
-//! The takeoff length (0.3 s × design speed, the USTPC guideline) and a
+//! The takeoff length (the spec's straight time × design speed; USTPC 0.3 s) and a
 //! clothoid–circle–clothoid transition sized at the design speed depend on
 //! that speed: both are fixed points, found by bounded iteration.
 
@@ -20,19 +20,37 @@ use crate::surfaces::{JoinedProfile, Piecewise, PiecewiseBuilder, Profile};
 use serde::Serialize;
 use std::sync::Arc;
 
-/// USTPC: the takeoff should be at least this long in time at the design speed, s.
+/// USTPC: the takeoff should be at least this long in time at the design
+/// speed, s: the default of [`JumpSpec::straight_takeoff_s`].
 pub const TAKEOFF_TIME_S: f64 = 0.3;
+
+/// The straight takeoff that takes `time_s` at `speed_m_s`: L_TO = t × v, m.
+/// The one formula the design sizes its takeoff by and its checklist checks
+/// it with ([`straight_takeoff_time_s`] is its inverse).
+pub fn straight_takeoff_length_m(time_s: f64, speed_m_s: f64) -> f64 {
+    time_s * speed_m_s
+}
+
+/// The time a straight takeoff of `length_m` takes at `speed_m_s`: L / v, s;
+/// `None` at no speed.
+pub fn straight_takeoff_time_s(length_m: f64, speed_m_s: f64) -> Option<f64> {
+    (speed_m_s > 0.0).then(|| length_m / speed_m_s)
+}
 /// Fixed-point iterations for the clothoid transition radius (it converges
 /// geometrically; 30 is far more than the 4–6 needed).
 const MAX_FIXED_POINT_ITERATIONS: usize = 30;
-/// Tolerance of the takeoff length L_TO = 0.3 s × v, m (far below build
+/// Tolerance of the takeoff length L_TO = t × v, m (far below build
 /// precision; tight enough that the lip moves by < 1e-8 m, so reported
 /// positions do not depend on where in the tolerance the search stopped).
 const TAKEOFF_LENGTH_TOL_M: f64 = 1e-8;
 /// Ramp after the transition while the takeoff-length search slides the
-/// part all its trials share, m: the longest ramp the 0.3 s rule can ask for
-/// (at the fastest speed a slide accepts), so no trial ramp is longer.
-const SHARED_PREFIX_RAMP_M: f64 = TAKEOFF_TIME_S * crate::ranges::MAX_SPEED_M_S;
+/// part all its trials share, m: the longest ramp the spec's straight time
+/// (or 0.3 s, if shorter) can ask for at the fastest speed a slide accepts,
+/// so no trial ramp is longer (the same ramp as before the time was an input
+/// for every time up to 0.3 s).
+fn shared_prefix_ramp_m(spec: &JumpSpec) -> f64 {
+    straight_takeoff_length_m(spec.straight_takeoff_s.max(TAKEOFF_TIME_S), crate::ranges::MAX_SPEED_M_S)
+}
 /// The paper's takeoff length (Sec. III.B), m: the start-height search's
 /// first guess when the spec leaves the length to the 0.3 s rule.
 pub const PAPER_TAKEOFF_LENGTH_M: f64 = 4.0;
@@ -294,10 +312,12 @@ fn settle_transition(spec: &JumpSpec, theta: f64, length: f64, radius: &mut f64)
 
 /// Sec. V.A step 1: the design speed and the takeoff it is reached on.
 ///
-/// With the takeoff length left to the USTPC rule, L_TO = 0.3 s × v(L_TO) is
-/// solved as a root of r(L) = 0.3 v(L) − L. The lip speed v falls as the
-/// ramp (which climbs) grows, so r falls from r(0) = 0.3 v(0) > 0 and
-/// r(0.3 v(0)) ≤ 0: [0, 0.3 v(0)] brackets the one root, and Brent refines
+/// With the takeoff length left to the straight-time rule (t =
+/// [`JumpSpec::straight_takeoff_s`], USTPC 0.3 s) and the design speed given,
+/// L_TO = t × that speed. With the design speed the lip speed,
+/// L_TO = t × v(L_TO) is solved as a root of r(L) = t v(L) − L. The lip speed
+/// v falls as the ramp (which climbs) grows, so r falls from r(0) = t v(0) > 0
+/// and r(t v(0)) ≤ 0: [0, t v(0)] brackets the one root, and Brent refines
 /// it. A ramp so long that the rider stops on it counts as v = 0 (r = −L),
 /// which keeps the bracket's sign, so the search never starts from a guess
 /// the rider cannot climb.
@@ -307,9 +327,12 @@ fn settle_transition(spec: &JumpSpec, theta: f64, length: f64, radius: &mut f64)
 /// not settle; the errors of the slide.
 pub(crate) fn size_takeoff(spec: &JumpSpec, theta: f64) -> Result<SizedTakeoff> {
     let mut radius = first_radius_m(spec);
-    let length = match spec.takeoff_length_m {
-        Some(l) => l,
-        None => {
+    let time_s = spec.straight_takeoff_s;
+    let length = match (spec.takeoff_length_m, spec.design_speed_override_m_s) {
+        (Some(l), _) => l,
+        // The checklist holds the takeoff to the design speed: size it at that speed.
+        (None, Some(v)) => straight_takeoff_length_m(time_s, v),
+        (None, None) => {
             // A circular transition is slid once, up to where the ramp starts
             // (the speed there is the lip speed with no ramp); a sized one is
             // settled on no ramp.
@@ -318,17 +341,17 @@ pub(crate) fn size_takeoff(spec: &JumpSpec, theta: f64) -> Result<SizedTakeoff> 
                 Some(p) => p.end_speed_m_s(),
                 None => settle_transition(spec, theta, 0.0, &mut radius)?.1.speed_m_s,
             };
-            let hi = TAKEOFF_TIME_S * v0;
+            let hi = straight_takeoff_length_m(time_s, v0);
             let start_radius = radius;
             let r = |l: f64| -> f64 {
                 match prefix.as_ref().map(|p| ramp_run(spec, theta, start_radius, l, p)) {
-                    Some(Ok(Some((_, Some(run))))) => return TAKEOFF_TIME_S * run.speed_m_s - l,
+                    Some(Ok(Some((_, Some(run))))) => return straight_takeoff_length_m(time_s, run.speed_m_s) - l,
                     Some(Ok(Some((_, None)))) => return -l,
                     _ => {}
                 }
                 let mut radius = start_radius;
                 match settle_transition(spec, theta, l, &mut radius) {
-                    Ok((_, run)) => TAKEOFF_TIME_S * run.speed_m_s - l,
+                    Ok((_, run)) => straight_takeoff_length_m(time_s, run.speed_m_s) - l,
                     Err(Error::RiderStops { .. }) => -l,
                     Err(_) => f64::NAN,
                 }
@@ -356,7 +379,7 @@ fn sized(spec: &JumpSpec, takeoff: Takeoff, run: LipRun) -> Result<SizedTakeoff>
 /// The design rider's slide over the approach and a circular transition (of
 /// the spec, which does not depend on the ramp length), stopped where the
 /// ramp starts: the part of every run to the lip that the takeoff-length
-/// search shares. Slid with a ramp of [`SHARED_PREFIX_RAMP_M`] after it (any
+/// search shares. Slid with a ramp of [`shared_prefix_ramp_m`] after it (any
 /// ramp makes the transition's end a joint to stop at; the slide never
 /// evaluates the ramp: past a joint it sees the piece before it continued).
 /// `None` for a sized transition (its radius changes with the ramp) or a
@@ -366,7 +389,7 @@ fn approach_prefix(spec: &JumpSpec, theta: f64, radius: f64) -> Option<SlidePref
     if !matches!(spec.transition, TransitionSpec::Circular { .. }) {
         return None;
     }
-    let t = build_takeoff(spec, theta, radius, SHARED_PREFIX_RAMP_M).ok()?;
+    let t = build_takeoff(spec, theta, radius, shared_prefix_ramp_m(spec)).ok()?;
     slide_to_last_joint(&t.profile, 0.0, 0.0, &spec.design_conditions(), &SlideOptions::default()).ok()?
 }
 
