@@ -1714,6 +1714,50 @@ fn fly_refuses_a_landing_out_of_reach_above_the_takeoff_line() {
     fails(&["fly", "--speed-m-s", "12", "--takeoff-deg", "20", "--takeoff-x-m", "1000"], "--landing-profile");
 }
 
+/// The air height over a gap is measured above the lower of the lip and the
+/// landing's edge, so it is never negative. A rider who comes down short of a
+/// step-up 8 m out and 1 m up (the apex 0.60 m above the lip at 10 m/s, 20°)
+/// read −0.42 m: the path's height above the edge, which they never reach.
+/// Drag-free, the air height is the apex's height above the lip,
+/// v² sin²θ / 2g at x = v² sin 2θ / 2g (Eq. 10); over a gap jump's edge 1 m
+/// below the lip it is that plus 1 m, as before.
+#[test]
+fn fly_air_height_over_a_gap_is_never_below_the_rider() {
+    let landing = |y0: f64| {
+        let text: String = std::iter::once("x,y\n".to_string())
+            .chain((0..60).map(|i| 0.5 * f64::from(i)).map(|d| format!("{},{}\n", 8.0 + d, y0 - 0.5 * d)))
+            .collect();
+        temp_file(&format!("gap-edge-{y0}.csv"), &text)
+    };
+    let (v0, theta, g) = (10.0f64, 20f64.to_radians(), 9.81);
+    let apex_y = (v0 * theta.sin()).powi(2) / (2.0 * g);
+    let apex_x = v0 * v0 * (2.0 * theta).sin() / (2.0 * g);
+    for (y0, above) in [(1.0, apex_y), (-1.0, apex_y + 1.0)] {
+        let file = landing(y0);
+        let args = [
+            "fly",
+            "--speed-m-s",
+            "10",
+            "--takeoff-deg",
+            "20",
+            "--no-drag",
+            "--landing-profile",
+            file.to_str().unwrap(),
+        ];
+        let mut with_json = args.to_vec();
+        with_json.push("--json");
+        let v = json(&with_json);
+        if y0 > 0.0 {
+            assert!(f(&v, "landing_x_m") < 8.0, "the rider strikes the step's face: {v}");
+        }
+        // The sampled maximum (200 samples refined by golden section) to 1e-6 m.
+        assert!((f(&v, "air_height_m") - above).abs() < 1e-6, "edge at {y0} m: {v}");
+        assert!((f(&v, "air_height_x_m") - apex_x).abs() < 1e-3, "edge at {y0} m: {v}");
+        let text = String::from_utf8_lossy(&parkjump(&args).stdout).to_string();
+        assert!(text.contains(&format!("{above:.2} m")), "{text}");
+    }
+}
+
 #[test]
 fn a_survey_that_rises_above_the_lip_names_the_lips_position() {
     // Its first point 2 cm past the lip (not a gap) and rising at 45°, steeper

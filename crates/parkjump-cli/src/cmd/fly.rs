@@ -86,8 +86,14 @@ pub struct FlyArgs {
 }
 
 /// A landing that starts past the lip, with the gap before its first point
-/// (the edge, x and y in m) at the edge's height: what the air height is
-/// measured above there.
+/// (the edge, x and y in m) at the lower of the lip's height and the edge's:
+/// what the air height is measured above there. Nothing is surveyed in the
+/// gap, so the air height there is a height above a level, the lower of the
+/// two ends the rider crosses the gap between: over a gap jump's edge below
+/// the lip, the edge's height; over a step-up's edge above it, the lip's.
+/// The rider leaves the lip at that level or above it, so the air height is
+/// never negative: measured above a step-up's edge, a rider who never rises
+/// to it (and strikes the face) read as much as 0.8 m below the snow.
 #[derive(Debug)]
 struct OverGap<'a> {
     surface: &'a dyn Profile,
@@ -103,7 +109,7 @@ impl Profile for OverGap<'_> {
     }
     fn eval(&self, x_m: f64) -> parkjump::surfaces::SurfacePoint {
         if x_m < self.edge.0 {
-            parkjump::surfaces::SurfacePoint { y_m: self.edge.1, slope: 0.0, curvature_per_m: 0.0 }
+            parkjump::surfaces::SurfacePoint { y_m: self.edge.1.min(0.0), slope: 0.0, curvature_per_m: 0.0 }
         } else {
             self.surface.eval(x_m)
         }
@@ -205,7 +211,7 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
                 Some((x0, _)) => {
                     run.warn(crate::cmd::analyze::starts_past_lip(
                         x0,
-                        "over the gap the air height is measured above the edge's height",
+                        "over the gap the air height is measured above the lower of the lip's height and the edge's",
                     ));
                     let bare = parkjump::surfaces::OffsetProfile::behind_lip(profile, 0.0, a.takeoff_deg.to_radians());
                     Box::new(bare?)
