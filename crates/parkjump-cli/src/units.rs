@@ -348,7 +348,8 @@ pub fn scale_cell(cell: &str, factor: f64) -> String {
 /// The figure in the display units: an axis whose label has `(m)` is
 /// scaled to feet, `(m/s)` to mph, and the labels say so; the title,
 /// subtitle and every legend and landmark text read in the same units; a
-/// heat map's values follow its colour bar's label (`largest EFH (m)`).
+/// heat map's values and the numbers of its cell labels follow its colour
+/// bar's label (`largest EFH (m)`).
 pub fn figure_in(d: Display, mut f: Figure) -> Figure {
     if !d.ft {
         return f;
@@ -381,6 +382,7 @@ pub fn figure_in(d: Display, mut f: Figure) -> Figure {
                 cells.label = label;
                 cells.missing_label = d.text(&cells.missing_label);
                 cells.values.iter_mut().flatten().flatten().for_each(|v| *v *= k);
+                cells.labels.iter_mut().flatten().for_each(|l| *l = scale_cell(l, k));
                 let sc = &mut cells.scale;
                 (sc.lo, sc.level, sc.hi) = (sc.lo * k, sc.level * k, sc.hi * k);
             }

@@ -19,6 +19,10 @@ pub struct ColorScale {
     pub below: (Color, Color),
     /// Upper ramp, from just above `level` to `hi`.
     pub above: (Color, Color),
+    /// The colour bar marks `level` with a line in the criterion colour (a
+    /// criterion's limit); `false` for a level that is only the middle of
+    /// the ramps.
+    pub mark_level: bool,
 }
 
 impl ColorScale {
@@ -36,6 +40,24 @@ impl ColorScale {
             hi: hi.max(2.0 * level - lo),
             below: (Color(214, 239, 231), Color(0, 140, 102)),
             above: (Color(240, 190, 90), Color(120, 50, 0)),
+            mark_level: true,
+        }
+    }
+
+    /// The scale for a share of cases that pass, 0 to 100 (%): dark brown
+    /// (none passes) through a pale sand at 50 % to the full bluish green
+    /// of "within" (every case passes), the same ends as
+    /// [`ColorScale::criterion`] so that green reads "passes" in both.
+    /// The 50 % level is not a criterion and is not marked.
+    pub fn share() -> Self {
+        let middle = Color(246, 236, 205);
+        ColorScale {
+            lo: 0.0,
+            level: 50.0,
+            hi: 100.0,
+            below: (Color(120, 50, 0), middle),
+            above: (middle, Color(0, 140, 102)),
+            mark_level: false,
         }
     }
 
@@ -72,6 +94,14 @@ pub struct Cells {
     pub label: String,
     /// Legend text for cells without a value, e.g. `"no landing"`.
     pub missing_label: String,
+    /// Text written at each cell's centre, `labels[iy][ix]` (e.g. the
+    /// value), in black or white for contrast with the cell. Empty: none.
+    /// Drawn only when every label fits inside its cell.
+    pub labels: Vec<Vec<String>>,
+    /// The axes' ticks sit on the cell centres (the values the grid was
+    /// computed at), every second or third one when their labels would
+    /// crowd, instead of at round numbers.
+    pub centre_ticks: bool,
 }
 
 /// Colour of a cell without a value.
@@ -79,7 +109,7 @@ pub(crate) const MISSING_COLOR: Color = Color(225, 225, 225);
 
 impl Cells {
     /// The value at (ix, iy), if finite.
-    fn at(&self, ix: usize, iy: usize) -> Option<f64> {
+    pub(crate) fn at(&self, ix: usize, iy: usize) -> Option<f64> {
         self.values.get(iy).and_then(|r| r.get(ix)).copied().flatten().filter(|v| v.is_finite())
     }
 
@@ -101,6 +131,11 @@ impl Cells {
                 e
             }
         }
+    }
+
+    /// The label of (ix, iy), if any and not empty.
+    pub(crate) fn label(&self, ix: usize, iy: usize) -> Option<&str> {
+        self.labels.get(iy).and_then(|r| r.get(ix)).map(String::as_str).filter(|l| !l.is_empty())
     }
 
     /// Every cell as (x0, x1, y0, y1, colour), data units.
@@ -222,6 +257,8 @@ mod tests {
             scale: ColorScale::criterion(0.0, 1.5, 3.0),
             label: "v".into(),
             missing_label: "none".into(),
+            labels: Vec::new(),
+            centre_ticks: false,
         }
     }
 
@@ -276,5 +313,9 @@ mod tests {
         assert_eq!(s.color(-1.0), s.below.0);
         assert_eq!(s.color(9.0), s.above.1);
         assert_ne!(s.color(1.500001), s.below.1);
+        let share = ColorScale::share();
+        assert_eq!(share.color(0.0), Color(120, 50, 0));
+        assert_eq!(share.color(100.0), s.below.1, "all pass: the green of within");
+        assert!(!share.mark_level && s.mark_level);
     }
 }

@@ -45,6 +45,8 @@ const MARK_FONT_PX: f64 = 10.0;
 const COLORBAR_GAP_PX: f64 = 14.0;
 const COLORBAR_W_PX: f64 = 14.0;
 const COLORBAR_SLICES: usize = 60;
+/// Text inside heat-map cells (px).
+const CELL_FONT_PX: f64 = 10.0;
 
 /// Stroke pattern of a line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -448,7 +450,7 @@ impl Chart {
             labels_w = labels_w.max(text_width(&label, TICK_FONT_PX));
             text(out, right + TICK_LEN_PX + 2.0, py + TICK_FONT_PX * 0.35, TICK_FONT_PX, Anchor::Start, "", &label);
         }
-        if (lo..=hi).contains(&c.scale.level) {
+        if c.scale.mark_level && (lo..=hi).contains(&c.scale.level) {
             let py = map(c.scale.level);
             out.push_str(&format!(
                 "<line class=\"colorbar-level\" x1=\"{}\" y1=\"{2}\" x2=\"{}\" y2=\"{2}\" stroke=\"{3}\" stroke-width=\"2.50\"/>\n",
@@ -632,8 +634,11 @@ impl Chart {
             let pw = (w - left - right).max(MIN_PLOT_PX);
             let ph = (h - top - bottom).max(MIN_PLOT_PX);
             ranges = if self.equal_aspect { equalize(x_base, y_base, pw, ph) } else { (x_base, y_base) };
-            let xt = x_ticks(ranges.0, pw);
-            let yt = y_ticks(ranges.1, ph);
+            let centres = self.cells.as_ref().filter(|c| c.centre_ticks);
+            let xt =
+                centres.and_then(|c| centre_ticks(&c.xs, ranges.0, pw, true)).unwrap_or_else(|| x_ticks(ranges.0, pw));
+            let yt =
+                centres.and_then(|c| centre_ticks(&c.ys, ranges.1, ph, false)).unwrap_or_else(|| y_ticks(ranges.1, ph));
             let y2t = right_axis.then(|| y_ticks(y2_range, ph));
             if pass == 2 {
                 ticks = (xt, yt, y2t);
@@ -762,6 +767,7 @@ impl Chart {
                 ));
             }
             out.push_str("</g>\n");
+            render_cell_labels(out, c, &l);
         }
         for s in &self.series {
             let ys = match (s.axis, &l.y2) {
@@ -1018,6 +1024,33 @@ fn x_ticks(range: (f64, f64), pw: f64) -> Ticks {
     }
 }
 
+/// Ticks on the cell centres `c` of an axis `len_px` long showing `range`:
+/// every k-th centre from the first, k the least that keeps the labels
+/// apart (`across`: side by side, as on an x axis; else stacked). The
+/// labels carry a tenth of the smallest spacing (at most 6 decimals).
+/// `None` without centres or where they are not increasing.
+fn centre_ticks(c: &[f64], range: (f64, f64), len_px: f64, across: bool) -> Option<Ticks> {
+    if c.is_empty() || c.iter().any(|v| !v.is_finite()) || c.windows(2).any(|w| w[1] <= w[0]) {
+        return None;
+    }
+    let spacing = c.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
+    let decimals = if spacing.is_finite() { (-(spacing / 10.0).log10()).ceil().clamp(0.0, 6.0) as usize } else { 2 };
+    let px_per_unit = len_px / (range.1 - range.0).abs();
+    for k in 1..=c.len().max(1) {
+        let values: Vec<f64> = c.iter().step_by(k).copied().collect();
+        let t = Ticks { step: spacing * k as f64, values, decimals };
+        let need = if across {
+            t.labels().iter().map(|l| text_width(l, TICK_FONT_PX)).fold(0.0, f64::max) + 8.0
+        } else {
+            TICK_FONT_PX + 4.0
+        };
+        if t.values.len() < 2 || need <= t.step * px_per_unit {
+            return Some(t);
+        }
+    }
+    None
+}
+
 /// Greedy left-to-right flow of legend entries into rows of at most
 /// `max_w` px: for each row, (entry index, x offset) pairs.
 fn flow_rows(widths: &[f64], max_w: f64) -> Vec<Vec<(usize, f64)>> {
@@ -1271,6 +1304,35 @@ fn render_series(out: &mut String, s: &Series, x: &Scale, y: &Scale) {
             out.push_str("</g>\n");
         }
     }
+}
+
+/// Each cell's label at its centre, black on a light cell and white on a
+/// dark one; none at all unless every label fits its cell (a partial set
+/// would read as missing values).
+fn render_cell_labels(out: &mut String, c: &Cells, l: &Layout) {
+    let (ex, ey) = (Cells::edges(&c.xs), Cells::edges(&c.ys));
+    let mut placed = Vec::new();
+    for iy in 0..c.ys.len() {
+        for ix in 0..c.xs.len() {
+            let Some(label) = c.label(ix, iy) else { continue };
+            let w = (l.x.map(ex[ix + 1]) - l.x.map(ex[ix])).abs();
+            let h = (l.y.map(ey[iy + 1]) - l.y.map(ey[iy])).abs();
+            if text_width(label, CELL_FONT_PX) + 4.0 > w || CELL_FONT_PX + 2.0 > h {
+                return;
+            }
+            let fill = c.at(ix, iy).map_or(MISSING_COLOR, |v| c.scale.color(v));
+            placed.push((l.x.map(c.xs[ix]), l.y.map(c.ys[iy]), label, fill));
+        }
+    }
+    if placed.is_empty() {
+        return;
+    }
+    out.push_str("<g class=\"cell-labels\">\n");
+    for (px, py, label, fill) in placed {
+        let ink = if fill.luminance() > 0.3 { "#000000" } else { "#ffffff" };
+        text(out, px, py + CELL_FONT_PX * 0.35, CELL_FONT_PX, Anchor::Middle, &format!("fill=\"{ink}\""), label);
+    }
+    out.push_str("</g>\n");
 }
 
 /// One x of a band: (upper point, lower point).

@@ -305,4 +305,58 @@ mod tests {
         let doc = check_svg(&svg);
         assert_eq!(count(&doc, "polygon"), 3, "two area pieces and one band");
     }
+
+    fn grid(nx: usize, labels: bool) -> Cells {
+        let xs: Vec<f64> = (0..nx).map(|i| -2.6 + 0.95 * i as f64).collect();
+        let ys = vec![0.04, 0.08, 0.12];
+        let values: Vec<Vec<Option<f64>>> = ys
+            .iter()
+            .enumerate()
+            .map(|(j, _)| (0..nx).map(|i| Some(100.0 * (i + j) as f64 / (nx + 1) as f64)).collect())
+            .collect();
+        let text = if labels {
+            values.iter().map(|r| r.iter().map(|v| format!("{:.0} %", v.unwrap())).collect()).collect()
+        } else {
+            Vec::new()
+        };
+        Cells {
+            xs,
+            ys,
+            values,
+            scale: ColorScale::share(),
+            label: "share (%)".into(),
+            missing_label: String::new(),
+            labels: text,
+            centre_ticks: true,
+        }
+    }
+
+    #[test]
+    fn cell_labels_are_written_in_contrast_or_not_at_all() {
+        let svg = Chart::new("", "pop (m/s)", "friction μ").with_cells(grid(5, true)).to_svg(800.0, 320.0);
+        let doc = check_svg(&svg);
+        let g = doc.descendants().find(|n| n.attribute("class") == Some("cell-labels")).expect("labels");
+        let labels: Vec<_> = g.children().filter(|c| c.has_tag_name("text")).collect();
+        assert_eq!(labels.len(), 15);
+        // The darkest cell (0 %, dark brown) is written in white, the pale middle in black.
+        let ink = |s: &str| labels.iter().find(|n| n.text() == Some(s)).and_then(|n| n.attribute("fill")).unwrap();
+        assert_eq!((ink("0 %"), ink("50 %")), ("#ffffff", "#000000"));
+        // The 50 % level of a share is not a criterion: no level line on its colour bar.
+        assert!(!svg.contains("colorbar-level"));
+        // Too narrow for its labels: none drawn, rather than some.
+        let crowded = Chart::new("", "x", "y").with_cells(grid(60, true)).to_svg(400.0, 320.0);
+        assert!(!crowded.contains("cell-labels"));
+    }
+
+    #[test]
+    fn centre_ticks_label_the_cells_values() {
+        let chart = Chart::new("", "pop (m/s)", "friction μ").with_cells(grid(5, false));
+        let t = texts(&check_svg(&chart.to_svg(800.0, 320.0)));
+        for want in ["-2.60", "-1.65", "-0.70", "0.25", "1.20", "0.040", "0.080", "0.120"] {
+            assert!(t.iter().any(|s| s == want), "{want} missing from {t:?}");
+        }
+        // Crowded: every k-th centre, the first kept, labels apart.
+        let l = Chart::new("", "x", "y").with_cells(grid(60, false)).layout(400.0, 320.0);
+        assert!(l.x_ticks.values.len() < 20 && (l.x_ticks.values[0] + 2.6).abs() < 1e-12, "{:?}", l.x_ticks.values);
+    }
 }

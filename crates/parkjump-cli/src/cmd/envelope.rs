@@ -15,7 +15,7 @@ use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use parkjump::design::jump::{design_jump, JumpSpec, TransitionSpec};
 use parkjump::envelope::{
-    case_count, design_for_envelope, run_envelope, Criteria, Envelope, EnvelopeJump, EnvelopeOptions, MapSpec,
+    case_count, design_for_envelope, run_envelope, Criteria, Envelope, EnvelopeJump, EnvelopeOptions, Map, MapSpec,
     Parameter, Parameters, SearchOptions, SearchOutcome, Space,
 };
 use parkjump::ranges::{self, Range};
@@ -923,65 +923,195 @@ fn criteria_table(env: &Envelope) -> Table {
     t
 }
 
-/// Each map: the worst EFH against the x parameter for every y value, with
-/// the criterion; and the (x, y) plane as a heat map of the worst EFH, with
-/// the contour where it reaches the criterion.
+/// Most worst-EFH lines a map's first chart draws (one per y value, evenly
+/// spaced from the lowest to the highest when there are more).
+const MAX_MAP_LINES: usize = 12;
+
+/// Each map, three charts: the worst EFH against the x parameter, one line
+/// per y value (a sequential colour scale, low to high); the (x, y) plane
+/// as a heat map of the worst EFH, with the contour where it reaches the
+/// criterion; and the plane as the share of each cell's cases that pass
+/// every criterion, written in each cell, so that a cell whose worst case
+/// fails but most riders pass reads differently from one where none does.
+/// Axis and legend words are the parameters' own ([`Parameter::label`]),
+/// in SI; `--units ft` converts them with the figure.
 fn map_figure(env: &Envelope, title: &str) -> Figure {
     let mut charts = Vec::new();
     for m in &env.maps {
-        let mut lines = Chart::new("", m.x.name(), "worst EFH (m)").hline(
-            m.criterion_m,
-            format!("{} m criterion", m.criterion_m),
-            Color::CRITERION,
-        );
-        let step = (m.y_values.len() / 6).max(1);
-        for (j, iy) in (0..m.y_values.len()).step_by(step).enumerate() {
-            let pts: Vec<(f64, f64)> =
-                m.x_values.iter().zip(&m.worst_efh_m[iy]).filter_map(|(x, e)| e.map(|e| (*x, e))).collect();
-            lines = lines.line(format!("{} = {:.3}", m.y, m.y_values[iy]), pts, Color::palette(j));
-        }
-        // The plane as a heat map of the worst EFH (within / over the criterion by the
-        // text's rule), the criterion contour, and a dot where another criterion fails.
-        let other_fails: Vec<(f64, f64)> = m
-            .y_values
-            .iter()
-            .enumerate()
-            .flat_map(|(iy, y)| m.x_values.iter().enumerate().map(move |(ix, x)| (ix, iy, *x, *y)))
-            .filter(|&(ix, iy, ..)| {
-                m.pass_fraction[iy][ix] < 1.0 && m.worst_efh_m[iy][ix].is_some_and(|e| e <= m.criterion_m)
-            })
-            .map(|(.., x, y)| (x, y))
-            .collect();
-        let max_efh = m.worst_efh_m.iter().flatten().flatten().copied().fold(m.criterion_m, f64::max);
-        let cells = Cells {
-            xs: m.x_values.clone(),
-            ys: m.y_values.clone(),
-            values: m.worst_efh_m.clone(),
-            scale: ColorScale::criterion(0.0, m.criterion_m, max_efh),
-            label: "worst EFH (m)".into(),
-            missing_label: "no case landed".into(),
-        };
-        let contour = cells.contour(m.criterion_m);
-        let verdict = format!("{} cases, {:.1} % pass every criterion", env.cases, 100.0 * env.pass_fraction);
-        let mut plane = Chart::new(verdict, m.x.name(), m.y.name()).with_cells(cells);
-        if !contour.is_empty() {
-            plane = plane.with(Series::new(
-                format!("worst EFH = {} m (criterion)", m.criterion_m),
-                contour,
-                Style::Line { color: Color::CRITERION, width: 2.0, dash: Dash::Dashed },
-            ));
-        }
-        if !other_fails.is_empty() {
-            plane = plane.with(Series::new(
-                "EFH within the criterion, another criterion fails",
-                other_fails,
-                Style::Markers { color: Color::BLACK, radius: 2.5 },
-            ));
-        }
-        charts.push(lines);
-        charts.push(plane);
+        charts.push(map_lines(m));
+        charts.push(map_efh_plane(m));
+        charts.push(map_share_plane(m, env.cases));
     }
-    Figure::new("Envelope: the worst EFH over the other parameters, per cell", title, charts)
+    let subtitle =
+        format!("{title}; {} cases, {:.1} % pass every criterion", thousands(env.cases), 100.0 * env.pass_fraction);
+    Figure::new("Envelope maps: the worst EFH and the share of cases that pass", subtitle, charts)
+}
+
+/// `12345` as `12 345`.
+fn thousands(n: usize) -> String {
+    let s = n.to_string();
+    let mut out = String::new();
+    for (i, ch) in s.chars().enumerate() {
+        if i > 0 && (s.len() - i).is_multiple_of(3) {
+            out.push('\u{2009}');
+        }
+        out.push(ch);
+    }
+    out
+}
+
+/// The rows a map's line chart draws: all of `n` up to [`MAX_MAP_LINES`],
+/// else that many evenly spaced, the first and last always among them.
+fn line_rows(n: usize) -> Vec<usize> {
+    if n <= MAX_MAP_LINES {
+        return (0..n).collect();
+    }
+    let k = MAX_MAP_LINES - 1;
+    (0..=k).map(|j| (j * (n - 1) + k / 2) / k).collect()
+}
+
+/// The worst EFH against x, one line per y value, dark to light from low to high.
+fn map_lines(m: &Map) -> Chart {
+    let (y_name, ..) = m.y.quantity();
+    let (x_name, ..) = m.x.quantity();
+    let mut lines = Chart::new(
+        format!("Worst EFH against {x_name}, one line per {y_name}"),
+        m.x.label(),
+        "worst EFH (m)",
+    )
+    .hline(m.criterion_m, format!("{} m criterion", m.criterion_m), Color::CRITERION);
+    let rows = line_rows(m.y_values.len());
+    for (j, &iy) in rows.iter().enumerate() {
+        let pts: Vec<(f64, f64)> =
+            m.x_values.iter().zip(&m.worst_efh_m[iy]).filter_map(|(x, e)| e.map(|e| (*x, e))).collect();
+        let color = Color::sequential(j, rows.len());
+        lines = lines.with(Series::new(
+            m.y.value_text(m.y_values[iy]),
+            pts,
+            Style::Line { color, width: 2.0, dash: Dash::Solid },
+        ));
+    }
+    lines
+}
+
+/// The (x, y) plane as a heat map of the worst EFH (within / over the
+/// criterion by the text's rule), the criterion contour, and a dot where
+/// the EFH is within it but another criterion fails (in the cell's upper
+/// right, clear of its label).
+fn map_efh_plane(m: &Map) -> Chart {
+    let (dx, dy) = (corner_offsets(&m.x_values), corner_offsets(&m.y_values));
+    let other_fails: Vec<(f64, f64)> = m
+        .y_values
+        .iter()
+        .enumerate()
+        .flat_map(|(iy, y)| m.x_values.iter().enumerate().map(move |(ix, x)| (ix, iy, *x, *y)))
+        .filter(|&(ix, iy, ..)| {
+            m.pass_fraction[iy][ix] < 1.0 && m.worst_efh_m[iy][ix].is_some_and(|e| e <= m.criterion_m)
+        })
+        .map(|(ix, iy, x, y)| (x + dx[ix], y + dy[iy]))
+        .collect();
+    let max_efh = m.worst_efh_m.iter().flatten().flatten().copied().fold(m.criterion_m, f64::max);
+    let cells = Cells {
+        xs: m.x_values.clone(),
+        ys: m.y_values.clone(),
+        values: m.worst_efh_m.clone(),
+        scale: ColorScale::criterion(0.0, m.criterion_m, max_efh),
+        label: "worst EFH (m)".into(),
+        missing_label: "no case landed".into(),
+        // In the unit of the colour bar: `--units ft` converts them with it.
+        centre_ticks: true,
+        labels: m
+            .worst_efh_m
+            .iter()
+            .map(|r| r.iter().map(|e| e.map_or("-".into(), |e| format!("{e:.2}"))).collect())
+            .collect(),
+    };
+    let contour = cells.contour(m.criterion_m);
+    let mut plane = Chart::new("Worst EFH of each cell (its worst case)", m.x.label(), m.y.label()).with_cells(cells);
+    if !contour.is_empty() {
+        plane = plane.with(contour_halo(&contour)).with(criterion_contour(m, contour));
+    }
+    if !other_fails.is_empty() {
+        plane = plane.with(Series::new(
+            "EFH within the criterion, another criterion fails",
+            other_fails,
+            Style::Markers { color: Color::BLACK, radius: 2.5 },
+        ));
+    }
+    plane
+}
+
+/// For each cell centre, two thirds of the way to the cell's upper edge (the
+/// cells' edges lie halfway between centres, ±0.5 around a single one).
+fn corner_offsets(centres: &[f64]) -> Vec<f64> {
+    (0..centres.len())
+        .map(|i| {
+            let up = centres.get(i + 1).map(|n| (n - centres[i]) / 2.0);
+            let down = i.checked_sub(1).map(|p| (centres[i] - centres[p]) / 2.0);
+            up.or(down).unwrap_or(0.5) * 0.65
+        })
+        .collect()
+}
+
+/// A white line under the criterion contour, so that it shows on dark cells too.
+fn contour_halo(contour: &[(f64, f64)]) -> Series {
+    Series::new("", contour.to_vec(), Style::Line { color: Color::WHITE, width: 4.5, dash: Dash::Solid })
+}
+
+fn criterion_contour(m: &Map, contour: Vec<(f64, f64)>) -> Series {
+    Series::new(
+        format!("worst EFH = {} m (criterion)", m.criterion_m),
+        contour,
+        Style::Line { color: Color::CRITERION, width: 2.0, dash: Dash::Dashed },
+    )
+}
+
+/// A share of cases as a cell label: "0 %" only when none passes and
+/// "100 %" only when all do (a rounded 99.6 % reads "99 %").
+fn share_text(fraction: f64) -> String {
+    let p = 100.0 * fraction;
+    let p = if fraction <= 0.0 {
+        0.0
+    } else if fraction >= 1.0 {
+        100.0
+    } else {
+        p.round().clamp(1.0, 99.0)
+    };
+    format!("{p:.0} %")
+}
+
+/// The (x, y) plane as the share of each cell's cases that pass every
+/// criterion, written in each cell, with the EFH criterion's contour.
+fn map_share_plane(m: &Map, cases: usize) -> Chart {
+    let cells_n = m.x_values.len() * m.y_values.len();
+    let per_cell = if cells_n > 0 && cases.is_multiple_of(cells_n) {
+        format!(" {}", thousands(cases / cells_n))
+    } else {
+        String::new()
+    };
+    let values: Vec<Vec<Option<f64>>> =
+        m.pass_fraction.iter().map(|r| r.iter().map(|f| Some(100.0 * f)).collect()).collect();
+    let labels = m.pass_fraction.iter().map(|r| r.iter().map(|&f| share_text(f)).collect()).collect();
+    let cells = Cells {
+        xs: m.x_values.clone(),
+        ys: m.y_values.clone(),
+        values,
+        scale: ColorScale::share(),
+        label: "cases passing every criterion (%)".into(),
+        missing_label: String::new(),
+        labels,
+        centre_ticks: true,
+    };
+    let mut worst = Cells { values: m.worst_efh_m.clone(), labels: Vec::new(), ..cells.clone() };
+    worst.scale = ColorScale::criterion(0.0, m.criterion_m, m.criterion_m);
+    let contour = worst.contour(m.criterion_m);
+    let mut plane =
+        Chart::new(format!("Share of each cell's{per_cell} cases that pass every criterion"), m.x.label(), m.y.label())
+            .with_cells(cells);
+    if !contour.is_empty() {
+        plane = plane.with(contour_halo(&contour)).with(criterion_contour(m, contour));
+    }
+    plane
 }
 
 /// `design --for-envelope`: the cheapest design whose own envelope passes.
@@ -1078,4 +1208,101 @@ pub fn run_for_envelope(
     }
     print!("{}", t.render());
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A map over `nx` approach lengths (30 m up) and `ny` frictions, its
+    /// worst EFH rising with the length and the first cell within the criterion.
+    fn map(nx: usize, ny: usize) -> Map {
+        let x_values: Vec<f64> = (0..nx).map(|i| 30.0 + 10.0 * i as f64).collect();
+        let y_values: Vec<f64> = (0..ny).map(|j| 0.04 + 0.01 * j as f64).collect();
+        let worst_efh_m =
+            (0..ny).map(|j| (0..nx).map(|i| Some(1.0 + 0.5 * i as f64 + 0.01 * j as f64)).collect()).collect();
+        let pass_fraction =
+            (0..ny).map(|j| (0..nx).map(|i| if i == 0 { 1.0 } else { 1.0 / (1 + i + j) as f64 }).collect()).collect();
+        Map {
+            x: Parameter::ApproachLengthM,
+            y: Parameter::Friction,
+            x_values,
+            y_values,
+            worst_efh_m,
+            pass_fraction,
+            criterion_m: 1.5,
+        }
+    }
+
+    fn texts(svg: &str) -> Vec<String> {
+        let doc = roxmltree::Document::parse(svg).expect("valid SVG");
+        doc.descendants().filter(|n| n.has_tag_name("text")).map(|n| n.text().unwrap_or("").to_string()).collect()
+    }
+
+    #[test]
+    fn map_axes_read_as_words_with_units_and_follow_units_ft() {
+        let m = map(4, 3);
+        for chart in [map_lines(&m), map_efh_plane(&m), map_share_plane(&m, 120)] {
+            let t = texts(&chart.to_svg(800.0, 320.0));
+            assert!(t.iter().any(|s| s == "approach length (m)"), "{t:?}");
+            assert!(!t.iter().any(|s| s.contains("approach_length_m") || s == "friction"), "{t:?}");
+        }
+        let lines = texts(&map_lines(&m).to_svg(800.0, 320.0));
+        assert!(lines.iter().any(|s| s == "friction μ = 0.040"), "{lines:?}");
+        // --units ft: the length axis, its values and the EFH labels in feet.
+        let ft = crate::units::Display { ft: true };
+        let f = crate::units::figure_in(ft, Figure::new("t", "s", vec![map_lines(&m), map_efh_plane(&m)]));
+        let t = texts(&f.to_svg());
+        assert!(t.iter().any(|s| s == "approach length (ft)") && t.iter().any(|s| s == "worst EFH (ft)"), "{t:?}");
+        assert!(t.iter().any(|s| s == "98") && t.iter().any(|s| s == "3.28"), "30 m and a 1 m EFH in feet: {t:?}");
+    }
+
+    #[test]
+    fn twelve_lines_have_twelve_colours_in_order() {
+        let m = map(3, 12);
+        let svg = map_lines(&m).to_svg(800.0, 320.0);
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let colours: Vec<&str> = doc
+            .descendants()
+            .filter(|n| n.attribute("class") == Some("series-line"))
+            .filter_map(|n| n.attribute("stroke"))
+            .collect();
+        assert_eq!(colours.len(), 12);
+        let mut distinct = colours.clone();
+        distinct.sort_unstable();
+        distinct.dedup();
+        assert_eq!(distinct.len(), 12, "{colours:?}");
+        // The legend lists them low to high.
+        let t = texts(&svg);
+        let at = |s: &str| t.iter().position(|x| x == s).unwrap_or_else(|| panic!("{s} missing: {t:?}"));
+        assert!(
+            at("friction μ = 0.040") < at("friction μ = 0.100") && at("friction μ = 0.100") < at("friction μ = 0.150")
+        );
+        // More rows than lines: evenly spaced, both ends drawn.
+        let rows = line_rows(40);
+        assert_eq!((rows.len(), rows[0], rows[rows.len() - 1]), (MAX_MAP_LINES, 0, 39));
+        assert!(rows.windows(2).all(|w| w[1] > w[0]));
+    }
+
+    #[test]
+    fn the_share_panel_writes_each_cells_passing_share() {
+        let m = map(4, 3);
+        let t = texts(&map_share_plane(&m, 120).to_svg(800.0, 320.0));
+        assert!(t.iter().any(|s| s == "Share of each cell's 10 cases that pass every criterion"), "{t:?}");
+        assert!(t.iter().any(|s| s == "cases passing every criterion (%)"));
+        // Cell (1, 0) passes 1/2, (3, 2) 1/6; the first column passes whole.
+        for want in ["50 %", "17 %", "100 %"] {
+            assert!(t.iter().any(|s| s == want), "{want} missing: {t:?}");
+        }
+        assert_eq!(t.iter().filter(|s| s.ends_with(" %")).count(), 12);
+        assert_eq!(
+            (share_text(0.996), share_text(0.004), share_text(0.0)),
+            ("99 %".into(), "1 %".into(), "0 %".into())
+        );
+        // The worst-EFH panel keeps its criterion contour and writes the EFH.
+        let efh = map_efh_plane(&m).to_svg(800.0, 320.0);
+        assert!(
+            texts(&efh).iter().any(|s| s == "worst EFH = 1.5 m (criterion)") && texts(&efh).iter().any(|s| s == "2.50")
+        );
+    }
 }

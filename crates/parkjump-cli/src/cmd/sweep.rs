@@ -435,6 +435,8 @@ fn efh_map(points: &[(f64, f64, f64)], criterion_m: f64, takeoff_deg: f64) -> pa
         scale: ColorScale::criterion(0.0, criterion_m, max_efh),
         label: "largest EFH (m)".into(),
         missing_label: "no landing".into(),
+        labels: Vec::new(),
+        centre_ticks: false,
     };
     let contour = cells.contour(criterion_m);
     let mut chart = Chart::new("", "takeoff speed at the lip (m/s)", "pop (m/s)").with_cells(cells);

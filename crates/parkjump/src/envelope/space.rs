@@ -72,6 +72,44 @@ impl Parameter {
             Self::TakeoffSpeedMS => "takeoff_speed_m_s",
         }
     }
+    /// The parameter as a reader names it, its SI unit symbol (`""` for a
+    /// pure number) and the decimals its values are written with:
+    /// `("pop", "m/s", 2)`, `("drag area C_dA", "m²", 3)`. The one place a
+    /// figure takes a parameter's words from; see [`Parameter::label`] and
+    /// [`Parameter::value_text`].
+    pub fn quantity(self) -> (&'static str, &'static str, usize) {
+        match self {
+            Self::Friction => ("friction μ", "", 3),
+            Self::CdaM2 => ("drag area C_dA", "m²", 3),
+            Self::AirDensityKgM3 => ("air density ρ", "kg/m³", 2),
+            Self::WindMS => ("downhill wind", "m/s", 1),
+            Self::LiftDragRatio => ("lift-to-drag ratio", "", 2),
+            Self::MassKg => ("rider mass", "kg", 0),
+            Self::RiderHeightM => ("mass-centre height", "m", 2),
+            Self::PopMS => ("pop", "m/s", 2),
+            Self::LateralSpeedMS => ("sideways takeoff speed", "m/s", 2),
+            Self::ApproachLengthM => ("approach length", "m", 1),
+            Self::TakeoffSpeedMS => ("no-pop takeoff speed", "m/s", 2),
+        }
+    }
+    /// An axis label: the quantity with its unit in parentheses,
+    /// `"pop (m/s)"`, `"friction μ"` (no unit).
+    pub fn label(self) -> String {
+        match self.quantity() {
+            (q, "", _) => q.to_string(),
+            (q, u, _) => format!("{q} ({u})"),
+        }
+    }
+    /// One value as text, the unit after the number: `"pop = 1.20 m/s"`,
+    /// `"friction μ = 0.040"`.
+    pub fn value_text(self, v: f64) -> String {
+        let (q, u, d) = self.quantity();
+        if u.is_empty() {
+            format!("{q} = {v:.d$}")
+        } else {
+            format!("{q} = {v:.d$} {u}")
+        }
+    }
     /// The parameter with JSON name `name`, if any.
     pub fn from_name(name: &str) -> Option<Self> {
         Self::ALL.into_iter().find(|p| p.name() == name)
@@ -260,5 +298,40 @@ impl Criteria {
         positive("transition g limit", self.transition_radial_max_g)?;
         positive("straight takeoff time (s)", self.straight_takeoff_min_s)?;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_parameter_has_a_human_label_with_its_unit() {
+        assert_eq!(Parameter::PopMS.label(), "pop (m/s)");
+        assert_eq!(Parameter::CdaM2.label(), "drag area C_dA (m²)");
+        assert_eq!(Parameter::LateralSpeedMS.label(), "sideways takeoff speed (m/s)");
+        assert_eq!(Parameter::AirDensityKgM3.label(), "air density ρ (kg/m³)");
+        assert_eq!(Parameter::ApproachLengthM.label(), "approach length (m)");
+        assert_eq!(Parameter::Friction.label(), "friction μ");
+        assert_eq!(Parameter::PopMS.value_text(-2.6), "pop = -2.60 m/s");
+        assert_eq!(Parameter::Friction.value_text(0.04), "friction μ = 0.040");
+        for p in Parameter::ALL {
+            let label = p.label();
+            assert!(!label.contains('_') || p == Parameter::CdaM2, "{label} reads as a key name");
+            assert_ne!(label, p.name());
+            // The unit the JSON name ends in is the one the label gives.
+            let (_, unit, _) = p.quantity();
+            let suffix = match unit {
+                "m/s" => "_m_s",
+                "m" => "_m",
+                "m²" => "_m2",
+                "kg/m³" => "_kg_m3",
+                "kg" => "_kg",
+                "" => "",
+                other => panic!("{p}: unit {other} not checked"),
+            };
+            assert!(p.name().ends_with(suffix), "{p}: {unit}");
+            assert_eq!(unit.is_empty(), matches!(p, Parameter::Friction | Parameter::LiftDragRatio), "{p}");
+        }
     }
 }
