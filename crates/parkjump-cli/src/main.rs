@@ -19,6 +19,7 @@ mod cmd;
 mod input;
 mod limits;
 mod output;
+mod progress;
 mod rider;
 mod units;
 

@@ -1810,6 +1810,37 @@ fn envelope_maps_as_json_csv_and_svg() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+/// The search's progress bar (shared with `envelope`'s) never reaches a
+/// stderr that is not a terminal, in text or JSON (the bar's own rule, and
+/// that it appears only after a second, are unit tests of `progress`).
+#[test]
+fn design_for_envelope_writes_nothing_on_a_stderr_that_is_not_a_terminal() {
+    let mut args = vec![
+        "design",
+        "--for-envelope",
+        "--frictions",
+        "0.04:0.12:2",
+        "--search-takeoff-deg",
+        "20:25:2",
+        "--search-efh-m",
+        "1",
+        "--search-approach-fractions",
+        "1",
+    ];
+    // One rider, without ONE_RIDER's --quiet and --json.
+    args.extend(&ONE_RIDER[..12]);
+    for json in [false, true] {
+        let mut a = args.clone();
+        if json {
+            a.push("--json");
+        }
+        let o = parkjump(&a);
+        assert!(o.status.success(), "{a:?}: {}", String::from_utf8_lossy(&o.stderr));
+        assert!(o.stderr.is_empty(), "{a:?}: {}", String::from_utf8_lossy(&o.stderr));
+        assert!(!o.stdout.is_empty());
+    }
+}
+
 #[test]
 fn a_map_over_an_axis_of_one_value_is_refused_and_writes_nothing() {
     let dir = fresh_dir("envelope-fixed-map");

@@ -9,14 +9,14 @@ use crate::cmd::fly::TabletopArgs;
 use crate::cmd::sweep::axis;
 use crate::input::ProfileFormatArgs;
 use crate::output::{KeyValues, Run, Table};
+use crate::progress::Progress;
 use crate::rider::RiderArgs;
 use anyhow::{anyhow, bail};
 use clap::{Args, Subcommand};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use parkjump::design::jump::{design_jump, JumpSpec, TransitionSpec};
 use parkjump::envelope::{
-    case_count, design_for_envelope, run_envelope, Criteria, Envelope, EnvelopeJump, EnvelopeOptions, Map, MapSpec,
-    Parameter, Parameters, SearchOptions, SearchOutcome, Space,
+    case_count, design_for_envelope_with_progress, run_envelope, Criteria, Envelope, EnvelopeJump, EnvelopeOptions, Map,
+    MapSpec, Parameter, Parameters, SearchOptions, SearchOutcome, Space,
 };
 use parkjump::ranges::{self, Range};
 use parkjump::surfaces::StandardTakeoff;
@@ -24,11 +24,9 @@ use parkjump::sweep::Axis;
 use parkjump::Error;
 use parkjump_plot::{Cells, Chart, Color, ColorScale, Dash, Figure, Series, Style};
 use serde_json::{json, Value};
-use std::io::IsTerminal;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 /// Rider height: the mass centre above the snow.
 pub const RIDER_HEIGHT_M: Range = Range {
@@ -62,9 +60,6 @@ pub const SNOW_BUDGET_M3: Range = Range {
     unit: "m³",
     reason: "From a single roller to a whole big-air jump many times over.",
 };
-
-/// A run shorter than this shows no progress bar.
-const PROGRESS_AFTER: Duration = Duration::from_secs(1);
 
 /// The ranges of the parameter space, each `LO:HI:N` (N evenly spaced values,
 /// both ends included) or one value. Defaults: the paper's ranges, or the
@@ -547,40 +542,6 @@ pub struct EnvelopeProfileArgs {
     pub format: ProfileFormatArgs,
 }
 
-/// A progress bar on stderr that appears only once a run has taken
-/// [`PROGRESS_AFTER`], and never when stderr is not a terminal or with `--quiet`.
-struct Progress {
-    bar: ProgressBar,
-    started: Instant,
-    shown: AtomicBool,
-    enabled: bool,
-}
-
-impl Progress {
-    fn new(total: usize, quiet: bool) -> Self {
-        let bar = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::hidden());
-        if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {eta} left") {
-            bar.set_style(style);
-        }
-        Self {
-            bar,
-            started: Instant::now(),
-            shown: AtomicBool::new(false),
-            enabled: !quiet && std::io::stderr().is_terminal(),
-        }
-    }
-    fn tick(&self, n: usize) {
-        self.bar.inc(n as u64);
-        if self.enabled && !self.shown.load(Ordering::Relaxed) && self.started.elapsed() > PROGRESS_AFTER {
-            self.shown.store(true, Ordering::Relaxed);
-            self.bar.set_draw_target(ProgressDrawTarget::stderr());
-        }
-    }
-    fn finish(&self) {
-        self.bar.finish_and_clear();
-    }
-}
-
 fn run_with_progress(
     jump: &EnvelopeJump,
     space: &Space,
@@ -588,9 +549,10 @@ fn run_with_progress(
     out: &EnvelopeOutputArgs,
     maps: &[MapSpec],
     quiet: bool,
+    json: bool,
 ) -> anyhow::Result<(Envelope, f64)> {
     let total = case_count(jump, space).map_err(flag_error)?;
-    let p = Progress::new(total, quiet);
+    let p = Progress::new(total, "cases", quiet, json);
     let t0 = Instant::now();
     let env = run_envelope(jump, space, criteria, maps, &EnvelopeOptions::default(), &|n| p.tick(n));
     p.finish();
@@ -625,7 +587,7 @@ fn run_design(a: &EnvelopeDesignArgs, rider: &RiderArgs, run: &mut Run) -> anyho
         d.takeoff_angle_rad.to_degrees(),
         d.design_speed_m_s
     );
-    let (env, secs) = run_with_progress(&jump, &space, &criteria, &a.out, &maps, a.space.quiet)?;
+    let (env, secs) = run_with_progress(&jump, &space, &criteria, &a.out, &maps, a.space.quiet, a.out.json)?;
     report(&env, &space, &a.out, &title, secs, run)
 }
 
@@ -651,7 +613,7 @@ fn run_tabletop(a: &EnvelopeTabletopArgs, rider: &RiderArgs, run: &mut Run) -> a
         "Envelope of a tabletop: lip {} m above a {} m deck, {}° landing, {}° takeoff, {}° approach",
         a.table.lip_height_m, a.table.deck_m, a.table.landing_deg, a.takeoff_deg, a.approach_deg
     );
-    let (env, secs) = run_with_progress(&jump, &space, &criteria, &a.out, &maps, a.space.quiet)?;
+    let (env, secs) = run_with_progress(&jump, &space, &criteria, &a.out, &maps, a.space.quiet, a.out.json)?;
     report(&env, &space, &a.out, &title, secs, run)
 }
 
@@ -715,7 +677,7 @@ fn run_profile(a: &EnvelopeProfileArgs, rider: &RiderArgs, run: &mut Run) -> any
             heights.join(", ")
         ));
     }
-    let (env, secs) = run_with_progress(&jump, &space, &criteria, &a.out, &maps, a.space.quiet)?;
+    let (env, secs) = run_with_progress(&jump, &space, &criteria, &a.out, &maps, a.space.quiet, a.out.json)?;
     report(&env, &space, &a.out, &title, secs, run)
 }
 
@@ -1135,8 +1097,12 @@ pub fn run_for_envelope(
     let space = space_args.space(rider)?;
     let criteria = space_args.criteria()?;
     check_design_count(spec, &space, &options)?;
+    let total = parkjump::envelope::candidate_count(spec, &space, &options).map_err(flag_error)?;
+    let p = Progress::new(total, "designs", space_args.quiet, json);
     let t0 = Instant::now();
-    let s = design_for_envelope(spec, &space, &criteria, &options).map_err(flag_error)?;
+    let s = design_for_envelope_with_progress(spec, &space, &criteria, &options, &|n| p.tick(n));
+    p.finish();
+    let s = s.map_err(flag_error)?;
     let secs = t0.elapsed().as_secs_f64();
     let chosen = match (&s.outcome, &s.chosen) {
         (SearchOutcome::Chosen, Some(c)) => c,

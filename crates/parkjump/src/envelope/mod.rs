@@ -31,7 +31,8 @@ pub use run::{
 };
 pub use schedule::{FrictionStarts, StartBand, StartSchedule};
 pub use search::{
-    candidate_count, design_for_envelope, Binding, Candidate, DesignSearch, SearchEdge, SearchOptions, SearchOutcome,
+    candidate_count, design_for_envelope, design_for_envelope_with_progress, Binding, Candidate, DesignSearch,
+    SearchEdge, SearchOptions, SearchOutcome,
 };
 pub use space::{Criteria, Parameter, Parameters, Space, DEFAULT_RIDER_HEIGHT_M};
 

@@ -328,9 +328,24 @@ fn candidates(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<Vec<J
     Ok(out)
 }
 
-fn evaluate(specs: &[JumpSpec], space: &Space, criteria: &Criteria, o: &SearchOptions) -> Result<Vec<Candidate>> {
+/// Designs and flies every spec, calling `progress(1)` as each is done
+/// (built and flown, or found unbuildable).
+fn evaluate(
+    specs: &[JumpSpec],
+    space: &Space,
+    criteria: &Criteria,
+    o: &SearchOptions,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Vec<Candidate>> {
     let quiet = |_: usize| {};
     let results: Vec<Option<Result<Candidate>>> = map_specs(specs, |s| {
+        struct Done<'a>(&'a (dyn Fn(usize) + Sync));
+        impl Drop for Done<'_> {
+            fn drop(&mut self) {
+                (self.0)(1);
+            }
+        }
+        let _done = Done(progress);
         // A design that cannot be built (bucket does not fit, space box) is not a candidate.
         let d = design_jump(s).ok()?;
         let run = || -> Result<Candidate> {
@@ -401,9 +416,27 @@ pub fn design_for_envelope(
     criteria: &Criteria,
     options: &SearchOptions,
 ) -> Result<DesignSearch> {
+    design_for_envelope_with_progress(spec, space, criteria, options, &|_| {})
+}
+
+/// [`design_for_envelope`], calling `progress(n)` as `n` more candidate
+/// designs are done (each designed and, when it can be built, flown over its
+/// whole envelope): [`candidate_count`] in all. When nothing passes within a
+/// space box, the search without it that finds the nearest design is not
+/// counted. `progress` may be called from several threads at once.
+///
+/// # Errors
+/// As [`design_for_envelope`].
+pub fn design_for_envelope_with_progress(
+    spec: &JumpSpec,
+    space: &Space,
+    criteria: &Criteria,
+    options: &SearchOptions,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<DesignSearch> {
     validate_search(spec, space, criteria, options)?;
     let specs = candidates(spec, space, options)?;
-    let all = evaluate(&specs, space, criteria, options)?;
+    let all = evaluate(&specs, space, criteria, options, progress)?;
     let budget = options.snow_budget_m3.unwrap_or(f64::INFINITY);
     let passing: Vec<&Candidate> = all.iter().filter(|c| c.passes() && c.snow_volume_m3 <= budget).collect();
     let (tried, built) = (specs.len(), all.len());
@@ -466,7 +499,7 @@ fn nearest_without_space_box(
     }
     let relaxed = JumpSpec { space_box: None, ..spec.clone() };
     let specs = candidates(&relaxed, space, options)?;
-    let all = evaluate(&specs, space, criteria, options)?;
+    let all = evaluate(&specs, space, criteria, options, &|_| {})?;
     Ok(cheapest(all.iter().filter(|c| c.passes())).cloned().map(Box::new))
 }
 
@@ -677,6 +710,27 @@ mod tests {
         let c = s.chosen.as_ref().unwrap_or_else(|| panic!("{:?}", s.outcome));
         assert!([25.0, 40.0].contains(&c.transition_radius_m), "{}", c.transition_radius_m);
         assert_eq!(s.tried, 2 * 2 * 2 * 2);
+    }
+
+    #[test]
+    fn the_progress_counts_every_candidate_once() {
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        let (spec, sp) = (JumpSpec::default(), space());
+        // A space box that some candidates cannot meet: unbuildable ones count too.
+        let boxed = JumpSpec {
+            space_box: Some(crate::design::spec::SpaceBox { max_x_m: 30.0, max_snow_depth_m: None }),
+            ..spec.clone()
+        };
+        for spec in [spec, boxed] {
+            let done = AtomicUsize::new(0);
+            let o = small_options();
+            let s = design_for_envelope_with_progress(&spec, &sp, &Criteria::default(), &o, &|n| {
+                done.fetch_add(n, Ordering::Relaxed);
+            })
+            .unwrap();
+            assert_eq!(done.into_inner(), s.tried);
+            assert_eq!(s.tried, candidate_count(&spec, &sp, &o).unwrap());
+        }
     }
 
     #[test]
