@@ -151,18 +151,22 @@ impl Run {
         self.files.input(path);
     }
 
-    /// Checks the output paths a command was given, before it does any work:
-    /// none may be an input file (register inputs first), a directory or a
-    /// special file, and no two may be the same file.
+    /// Checks the output paths a command was given, each with the flag that
+    /// gave it, before it does any work: none may be an input file (register
+    /// inputs first), a directory or a special file, its directory must exist
+    /// (and be a directory), and no two may be the same file. A command that
+    /// would fail to write its file at the end fails here instead, before it
+    /// prints anything.
     ///
     /// # Errors
-    /// The first refused path.
-    pub fn check_outputs(&self, paths: &[Option<&Path>]) -> anyhow::Result<()> {
-        let given: Vec<&Path> = paths.iter().flatten().copied().collect();
-        for (i, p) in given.iter().enumerate() {
-            self.files.check(p)?;
-            if given[..i].iter().any(|q| q == p) {
-                anyhow::bail!("'{}' is given for two outputs of one command", p.display());
+    /// The first refused path, named by its flag.
+    pub fn check_outputs(&self, outputs: &[(&str, Option<&Path>)]) -> anyhow::Result<()> {
+        let given: Vec<(&str, &Path)> = outputs.iter().filter_map(|(f, p)| p.map(|p| (*f, p))).collect();
+        for (i, (flag, p)) in given.iter().enumerate() {
+            self.files.check(p).map_err(|e| anyhow::anyhow!("{flag}: {e}"))?;
+            check_directory(flag, p)?;
+            if let Some((first, _)) = given[..i].iter().find(|(_, q)| q == p) {
+                anyhow::bail!("{flag}: '{}' is given for two outputs of one command (also {first})", p.display());
             }
         }
         Ok(())
@@ -322,6 +326,27 @@ impl Run {
         }
         self.files.commit()?;
         Ok(())
+    }
+}
+
+/// The directory an output file will be written in exists and is a
+/// directory, and the path names a file in it (not `dir/` or `..`).
+fn check_directory(flag: &str, path: &Path) -> anyhow::Result<()> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let shown = path.display();
+    if path.file_name().is_none() || path.as_os_str().to_string_lossy().ends_with(std::path::MAIN_SEPARATOR) {
+        anyhow::bail!("{flag}: cannot write '{shown}': it names a directory, not a file");
+    }
+    match std::fs::metadata(dir) {
+        Ok(m) if m.is_dir() => Ok(()),
+        Ok(_) => anyhow::bail!("{flag}: cannot write '{shown}': '{}' is not a directory", dir.display()),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            anyhow::bail!("{flag}: cannot write '{shown}': the directory '{}' does not exist", dir.display())
+        }
+        Err(e) => anyhow::bail!("{flag}: cannot write '{shown}': its directory '{}': {e}", dir.display()),
     }
 }
 

@@ -3080,11 +3080,49 @@ fn spec_type_errors_name_no_rust_types() {
     }
 }
 
-/// An output in a missing directory: the OS's reason once, not twice.
+/// An output in a missing directory: the reason once, not twice, with the flag.
 #[test]
 fn unwritable_output_says_why_once() {
     let o = parkjump(&["approach", "--slope-deg", "15", "--length-m", "40", "--csv", "/nonexistent-dir/a.csv"]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
-    assert_eq!(err.matches("No such file").count(), 1, "{err}");
+    assert_eq!(err.matches("does not exist").count(), 1, "{err}");
+    assert!(err.contains("--csv: cannot write '/nonexistent-dir/a.csv'"), "{err}");
+}
+
+/// An output file that cannot be created is refused before the run: exit 2
+/// naming the flag and the path, nothing on stdout, no file (envelope printed
+/// its whole table, then failed to write the file).
+#[test]
+fn envelope_and_design_search_check_their_output_paths_first() {
+    let d = fresh_dir("output-paths");
+    let plain = d.join("plain.txt");
+    std::fs::write(&plain, "x\n").unwrap();
+    let missing = d.join("no-such-dir").join("f.csv");
+    let under_file = plain.join("f.svg");
+    let (m, u) = (missing.to_str().unwrap(), under_file.to_str().unwrap());
+    let mut space = vec!["--frictions", "0.04:0.12:2"];
+    space.extend(&ONE_RIDER[..12]);
+    let with = |head: &[&'static str], tail: &[&str]| -> Vec<String> {
+        head.iter().chain(&space).chain(tail).map(|s| s.to_string()).collect()
+    };
+    let search = ["design", "--for-envelope", "--search-takeoff-deg", "20", "--search-efh-m", "1"];
+    for (args, flag, path) in [
+        (with(&["envelope", "tabletop"], &["--csv", m]), "--csv", m),
+        (with(&["envelope", "tabletop"], &["--map", "pop_m_s,friction", "--svg", u]), "--svg", u),
+        (with(&["envelope", "design"], &["--json", "--csv", m]), "--csv", m),
+        (with(&search, &["--build-sheet", m]), "--build-sheet", m),
+        (with(&search, &["--json", "--build-sheet", u]), "--build-sheet", u),
+    ] {
+        let a: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = parkjump(&a);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{a:?}: {err}");
+        assert!(err.contains(&format!("{flag}: cannot write '{path}'")), "{a:?}: {err}");
+        assert!(o.stdout.is_empty(), "{a:?} printed: {}", String::from_utf8_lossy(&o.stdout));
+    }
+    assert!(!missing.exists() && !missing.parent().unwrap().exists());
+    assert_eq!(std::fs::read_to_string(&plain).unwrap(), "x\n");
+    let names: Vec<_> = std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(names, ["plain.txt"]);
 }

@@ -104,7 +104,7 @@ impl Analysis {
 
 pub fn run(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     run.input_file(&a.file);
-    run.check_outputs(&[a.report.csv.as_deref(), a.report.svg.as_deref()])?;
+    run.check_outputs(&[("--csv", a.report.csv.as_deref()), ("--svg", a.report.svg.as_deref())])?;
     let an = compute(a, rider, run)?;
     let disp = crate::units::current();
     let ramp = (an.ramp_points.len() >= 2).then_some(an.ramp_points.as_slice());
@@ -130,7 +130,7 @@ pub fn compute(a: &AnalyzeArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
     // In metres whatever the file's --units (the flag names say so).
     let origin = (a.takeoff_x_m, a.takeoff_y_m);
     run.input_file(&a.file);
-    run.check_outputs(&[a.report.csv.as_deref(), a.report.svg.as_deref()])?;
+    run.check_outputs(&[("--csv", a.report.csv.as_deref()), ("--svg", a.report.svg.as_deref())])?;
     let SurveyLanding { loaded, landing, surface, takeoff_rad } =
         read_survey_landing(&a.file, &a.format, origin, a.takeoff_deg)?;
     let opts = a.report.options();

@@ -64,7 +64,7 @@ pub fn run(a: &ApproachArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result
     if let Some(p) = &a.profile {
         run.input_file(p);
     }
-    run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref()])?;
+    run.check_outputs(&[("--csv", a.csv.as_deref()), ("--svg", a.svg.as_deref())])?;
     if let Some(path) = &a.csv {
         let rows =
             samples.iter().map(|p| vec![p.s_m, p.x_m, p.y_m, p.t_s, p.speed_m_s, p.radial_accel_g, p.normal_accel_g]);

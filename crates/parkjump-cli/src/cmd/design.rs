@@ -395,7 +395,11 @@ pub fn spec_from(
 
 pub fn run(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     register_inputs(&a.inputs, a.spec.as_deref(), run);
-    run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref(), a.build_sheet.as_deref()])?;
+    run.check_outputs(&[
+        ("--csv", a.csv.as_deref()),
+        ("--svg", a.svg.as_deref()),
+        ("--build-sheet", a.build_sheet.as_deref()),
+    ])?;
     if a.for_envelope {
         return run_for_envelope(a, rider, run);
     }
@@ -917,7 +921,7 @@ pub struct CompareArgs {
 
 pub fn run_compare(a: &CompareArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     register_inputs(&a.inputs, a.spec.as_deref(), run);
-    run.check_outputs(&[a.svg.as_deref()])?;
+    run.check_outputs(&[("--svg", a.svg.as_deref())])?;
     let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
     record_effective(&spec, &a.inputs, a.spec.as_deref(), rider, run)?;
     let d = design_jump(&spec)?;

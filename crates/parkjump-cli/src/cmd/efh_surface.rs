@@ -85,7 +85,7 @@ fn efh_criterion_warnings(efh: &EfhTarget, run: &mut Run) {
 
 pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let c = rider.conditions()?;
-    run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref()])?;
+    run.check_outputs(&[("--csv", a.csv.as_deref()), ("--svg", a.svg.as_deref())])?;
     parkjump::ranges::check_rows("--spacing-m", a.spacing_m, a.forward_to_x_m.unwrap_or(a.end_x_m).max(a.end_x_m))?;
     let efh = match a.efh_m {
         Some(h) => EfhTarget::Constant(h),

@@ -572,7 +572,7 @@ fn longest(space: &Space) -> Option<f64> {
 }
 
 fn run_design(a: &EnvelopeDesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
-    run.check_outputs(&[a.out.csv.as_deref(), a.out.svg.as_deref()])?;
+    run.check_outputs(&[("--csv", a.out.csv.as_deref()), ("--svg", a.out.svg.as_deref())])?;
     let space = a.space.space(rider)?;
     let criteria = a.space.criteria()?;
     let maps = a.out.maps()?;
@@ -592,7 +592,7 @@ fn run_design(a: &EnvelopeDesignArgs, rider: &RiderArgs, run: &mut Run) -> anyho
 }
 
 fn run_tabletop(a: &EnvelopeTabletopArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
-    run.check_outputs(&[a.out.csv.as_deref(), a.out.svg.as_deref()])?;
+    run.check_outputs(&[("--csv", a.out.csv.as_deref()), ("--svg", a.out.svg.as_deref())])?;
     let space = a.space.space(rider)?;
     let criteria = a.space.criteria()?;
     let maps = a.out.maps()?;
@@ -619,7 +619,7 @@ fn run_tabletop(a: &EnvelopeTabletopArgs, rider: &RiderArgs, run: &mut Run) -> a
 
 fn run_profile(a: &EnvelopeProfileArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     run.input_file(&a.file);
-    run.check_outputs(&[a.out.csv.as_deref(), a.out.svg.as_deref()])?;
+    run.check_outputs(&[("--csv", a.out.csv.as_deref()), ("--svg", a.out.svg.as_deref())])?;
     if let Some(flag) = a.space.approach_lengths_m.as_ref().map(|_| "approach-lengths-m") {
         bail!("--{flag}: a surveyed landing has no approach to start on; its riders' speeds are --speeds-m-s");
     }

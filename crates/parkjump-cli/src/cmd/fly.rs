@@ -257,7 +257,7 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
             l.x_m, l.y_m
         ));
     }
-    run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref()])?;
+    run.check_outputs(&[("--csv", a.csv.as_deref()), ("--svg", a.svg.as_deref())])?;
     if let Some(path) = &a.csv {
         let rows: Vec<Vec<f64>> = f
             .samples(41)

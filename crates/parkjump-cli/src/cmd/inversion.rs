@@ -112,7 +112,7 @@ pub fn run(a: &InversionArgs, _rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
     };
     let inv = inversion(&spec)?;
     if let Some(path) = &a.svg {
-        run.check_outputs(&[Some(path.as_path())])?;
+        run.check_outputs(&[("--svg", Some(path.as_path()))])?;
         use parkjump_plot::{Chart, Color, Figure};
         // The same takeoff for shorter and longer jumps: the angle grows with the flight time (Eq. 17–19).
         let (mut curve, mut failed) = (Vec::new(), Vec::new());

@@ -142,7 +142,7 @@ pub fn run(cmd: &ReportCommand, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
             let r = &a.analyze.report;
             refuse_other_outputs(&[("--csv", r.csv.is_some()), ("--svg", r.svg.is_some())], "analyze")?;
             run.input_file(&a.analyze.file);
-            run.check_outputs(&[a.out.out.as_deref()])?;
+            run.check_outputs(&[("--out", a.out.out.as_deref())])?;
             (analyze_report(&a.analyze, rider, run)?, &a.out, a.analyze.report.json)
         }
         ReportCommand::Design(a) => {
@@ -153,7 +153,7 @@ pub fn run(cmd: &ReportCommand, rider: &RiderArgs, run: &mut Run) -> anyhow::Res
             // The spec and terrain before --out is checked: `--spec s.toml --out s.toml` must not
             // overwrite the spec (issue 8.4).
             design::register_inputs(&d.inputs, d.spec.as_deref(), run);
-            run.check_outputs(&[a.out.out.as_deref()])?;
+            run.check_outputs(&[("--out", a.out.out.as_deref())])?;
             (design_report(&a.design, rider, run)?, &a.out, a.design.json)
         }
     };

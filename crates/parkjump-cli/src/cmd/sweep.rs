@@ -238,7 +238,7 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
         }
         None => Box::new(a.table.tabletop().profile()?),
     };
-    run.check_outputs(&[a.csv.as_deref(), a.svg.as_deref()])?;
+    run.check_outputs(&[("--csv", a.csv.as_deref()), ("--svg", a.svg.as_deref())])?;
     let theta = a.takeoff_deg.to_radians();
     let started = std::time::Instant::now();
 

@@ -74,7 +74,7 @@ pub struct TabletopCmdArgs {
 
 pub fn run(a: &TabletopCmdArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let c = rider.conditions()?;
-    run.check_outputs(&[a.report.csv.as_deref(), a.report.svg.as_deref()])?;
+    run.check_outputs(&[("--csv", a.report.csv.as_deref()), ("--svg", a.report.svg.as_deref())])?;
     let t = a.table.tabletop();
     parkjump::ranges::check_rows("--spacing-m", a.report.spacing_m, t.deck_m + t.landing_length_x_m)?;
     let opts = a.report.options();

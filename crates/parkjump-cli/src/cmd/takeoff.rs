@@ -94,7 +94,7 @@ pub fn run(a: &TakeoffArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<
             ));
         }
         if let Some(path) = &a.svg {
-            run.check_outputs(&[Some(path.as_path())])?;
+            run.check_outputs(&[("--svg", Some(path.as_path()))])?;
             let samples = s.samples_every_m(&p, (s.last.s_m / 400.0).max(0.05));
             let (lx, ly) = geo.lip_m();
             let lo = (x0 - 15.0).max(0.0);
