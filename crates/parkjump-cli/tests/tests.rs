@@ -1462,6 +1462,38 @@ const ONE_RIDER: [&str; 14] = [
     "--json",
 ];
 
+/// No start passes for some or every friction: said plainly, with the
+/// frictions and the range swept, in the text and as a warning (text and
+/// JSON), instead of "0 marked starts" above an empty table.
+#[test]
+fn a_start_schedule_without_a_passing_start_says_for_which_snow() {
+    let run = |frictions: &str, lengths: &str, json: bool| {
+        let mut a = vec!["envelope", "tabletop", "--frictions", frictions, "--approach-lengths-m", lengths];
+        a.extend(&ONE_RIDER[..12]);
+        a.push(if json { "--json" } else { "--quiet" });
+        let o = parkjump(&a);
+        assert!(o.status.success(), "{a:?}: {}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stdout).unwrap()
+    };
+    // No start for any friction.
+    let text = run("0.04:0.12:3", "30:40:3", false);
+    assert!(!text.contains("0 marked starts") && !text.contains("friction from"), "{text}");
+    assert!(text.contains("No start to mark: no approach length swept (30.0 to 40.0 m, 3 lengths)"), "{text}");
+    let warning = "WARNING: no approach length swept (30.0 to 40.0 m, 3 lengths) passes every case for any \
+                   friction swept (μ 0.040, 0.080, 0.120): widen --approach-lengths-m";
+    assert!(text.contains(warning), "{text}");
+    let v: Value = serde_json::from_str(&run("0.04:0.12:3", "30:40:3", true)).unwrap();
+    assert_eq!(v["start_schedule"], serde_json::json!([]));
+    assert_eq!(v["single_start"], false);
+    assert_eq!(v["frictions_without_start"].as_array().map(Vec::len), Some(3));
+    let warnings = v["warnings"].as_array().unwrap();
+    assert!(warnings.iter().any(|w| w.as_str().unwrap().contains("any friction swept (μ 0.040, 0.080, 0.120)")));
+    // No start for the slowest snow only: the bands for the others, and the one without named.
+    let text = run("0.04:0.12:5", "30:80:11", false);
+    assert!(text.contains("2 marked starts (none for μ 0.120: see the warning)"), "{text}");
+    assert!(text.contains("for μ 0.120 (1 of the 5 frictions swept)"), "{text}");
+}
+
 #[test]
 fn envelope_tabletop_start_schedule_is_the_fig6_dilemma() {
     let mut args = vec!["envelope", "tabletop", "--frictions", "0.04:0.12:2", "--approach-lengths-m", "30:120:19"];

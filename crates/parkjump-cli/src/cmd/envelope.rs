@@ -16,7 +16,7 @@ use clap::{Args, Subcommand};
 use parkjump::design::jump::{design_jump, JumpSpec, TransitionSpec};
 use parkjump::envelope::{
     case_count, design_for_envelope_with_progress, run_envelope, Criteria, Envelope, EnvelopeJump, EnvelopeOptions, Map,
-    MapSpec, Parameter, Parameters, SearchOptions, SearchOutcome, Space,
+    MapSpec, Parameter, Parameters, SearchOptions, SearchOutcome, Space, StartSchedule,
 };
 use parkjump::ranges::{self, Range};
 use parkjump::surfaces::StandardTakeoff;
@@ -747,6 +747,9 @@ fn report(
             ));
         }
     }
+    if let Some(w) = env.start_schedule.as_ref().and_then(|s| frictions_without_start(s, space)) {
+        run.warn(w);
+    }
     if let Some(path) = &out.csv {
         let mut rows = Vec::new();
         // A parameter's values in the display units, its name saying so (`pop_m_s` → `pop_mph`).
@@ -795,36 +798,7 @@ fn report(
     println!("{title}\n{}", summary(env, secs).render());
     print!("{}", criteria_table(env).render());
     if let Some(s) = &env.start_schedule {
-        println!("\nStart points per snow condition (approach length along the slope)");
-        let mut t = Table::new(&["friction", "passing approach lengths (m)"]);
-        for f in &s.per_friction {
-            t.row(vec![
-                format!("{:.3}", f.friction),
-                match (f.approach_length_low_m, f.approach_length_high_m) {
-                    (Some(a), Some(b)) => format!("{a:.1} to {b:.1}"),
-                    _ => "none".into(),
-                },
-            ]);
-        }
-        print!("{}", t.render());
-        let mut t = Table::new(&["friction from", "to", "mark the start at (m)", "start above the lip (m)"]);
-        for b in &s.bands {
-            t.row(vec![
-                format!("{:.3}", b.friction_low),
-                format!("{:.3}", b.friction_high),
-                format!("{:.1}", b.marked_approach_length_m),
-                format!("{:.2}", b.marked_start_height_above_lip_m),
-            ]);
-        }
-        println!(
-            "{}",
-            if s.single_start {
-                "One start serves every friction:".to_string()
-            } else {
-                format!("No single start serves every friction: {} marked starts", s.bands.len())
-            }
-        );
-        print!("{}", t.render());
+        print_schedule(s, space);
     }
     for m in &env.maps {
         println!("\nWorst EFH (m) over {} (columns) and {} (rows); * marks cells where every case passes", m.x, m.y);
@@ -843,6 +817,86 @@ fn report(
         print!("{}", t.render());
     }
     Ok(())
+}
+
+/// The swept approach lengths in words: "30.0 to 40.0 m, 3 lengths".
+fn swept_lengths(space: &Space) -> String {
+    match space.approach_length_m {
+        Some(a) if a.count > 1 => format!("{:.1} to {:.1} m, {} lengths", a.lo, a.hi, a.count),
+        Some(a) => format!("{:.1} m", a.lo),
+        None => "the jump's own start".into(),
+    }
+}
+
+/// The frictions for which no swept approach length passes, as a warning
+/// that names them, the range swept, what fails and what to change (`None`
+/// when every friction has a start).
+fn frictions_without_start(s: &StartSchedule, space: &Space) -> Option<String> {
+    if s.frictions_without_start.is_empty() {
+        return None;
+    }
+    let mu: Vec<String> = s.frictions_without_start.iter().map(|f| format!("{f:.3}")).collect();
+    let which = if s.bands.is_empty() {
+        format!("any friction swept (μ {})", mu.join(", "))
+    } else {
+        format!("μ {} ({} of the {} frictions swept)", mu.join(", "), mu.len(), s.per_friction.len())
+    };
+    Some(format!(
+        "no approach length swept ({}) passes every case for {which}: widen --approach-lengths-m (longer \
+         starts for riders who land short or stop, shorter ones for those who overshoot; the criteria table \
+         shows what fails), or narrow the riders and snow that must pass (--frictions, --pops-m-s, --cdas-m2, …)",
+        swept_lengths(space)
+    ))
+}
+
+/// The start schedule's tables: the passing lengths per friction, then the
+/// marked starts; when no friction has one, says so in place of an empty table.
+fn print_schedule(s: &StartSchedule, space: &Space) {
+    println!("\nStart points per snow condition (approach length along the slope)");
+    let mut t = Table::new(&["friction", "passing approach lengths (m)"]);
+    for f in &s.per_friction {
+        t.row(vec![
+            format!("{:.3}", f.friction),
+            match (f.approach_length_low_m, f.approach_length_high_m) {
+                (Some(a), Some(b)) => format!("{a:.1} to {b:.1}"),
+                _ => "none".into(),
+            },
+        ]);
+    }
+    print!("{}", t.render());
+    if s.bands.is_empty() {
+        println!(
+            "No start to mark: no approach length swept ({}) passes every case for any friction (see the warning)",
+            swept_lengths(space)
+        );
+        return;
+    }
+    let mut t = Table::new(&["friction from", "to", "mark the start at (m)", "start above the lip (m)"]);
+    for b in &s.bands {
+        t.row(vec![
+            format!("{:.3}", b.friction_low),
+            format!("{:.3}", b.friction_high),
+            format!("{:.1}", b.marked_approach_length_m),
+            format!("{:.2}", b.marked_start_height_above_lip_m),
+        ]);
+    }
+    let none = if s.frictions_without_start.is_empty() {
+        String::new()
+    } else {
+        let mu: Vec<String> = s.frictions_without_start.iter().map(|f| format!("{f:.3}")).collect();
+        format!(" (none for μ {}: see the warning)", mu.join(", "))
+    };
+    println!(
+        "{}",
+        if s.single_start {
+            "One start serves every friction:".to_string()
+        } else if s.bands.len() == 1 {
+            format!("One marked start serves the frictions that have one{none}:")
+        } else {
+            format!("No single start serves every friction: {} marked starts{none}", s.bands.len())
+        }
+    );
+    print!("{}", t.render());
 }
 
 fn summary(env: &Envelope, secs: f64) -> KeyValues {
