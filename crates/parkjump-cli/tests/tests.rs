@@ -2245,6 +2245,13 @@ fn envelope_bad_input_names_the_flag() {
         fails(&["envelope", "tabletop", "--frictions", &range], "must be a whole number from 1 to 100000");
     }
     fails(&["envelope", "tabletop", "--pops-m-s", "-2.6:1.2:1"], "--pops-m-s: '-2.6:1.2:1' asks for 1 value");
+    // Equal ends with several values: N identical cases, refused (one parser for every range flag).
+    fails(
+        &["envelope", "tabletop", "--frictions", "0.04:0.04:3"],
+        "--frictions: '0.04:0.04:3' asks for 3 values, but LO and HI are equal (0.04); give one value",
+    );
+    fails(&["sweep", "--takeoff-deg", "20", "--speeds-m-s", "10:10:2"], "--speeds-m-s: '10:10:2'");
+    fails(&["design", "--for-envelope", "--search-efh-m", "1:1:4"], "--search-efh-m: '1:1:4' asks for 4 values");
     // A range given high end first is the same range (a start schedule read
     // 150 m "to" 100 m, with other marked starts).
     let schedule = |lengths: &str| {

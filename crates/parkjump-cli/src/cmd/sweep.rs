@@ -49,6 +49,14 @@ pub fn axis(text: &str, flag: &str, range: Range) -> anyhow::Result<Axis> {
                     "--{flag}: '{text}' asks for 1 value between two different ends; give one value, or LO:HI:N with N of at least 2"
                 );
             }
+            // N copies of one value are N identical cases (and map cells,
+            // schedule rows) that look like a sweep: 0.04:0.04:3.
+            if n > 1 && lo == hi {
+                bail!(
+                    "--{flag}: '{text}' asks for {n} values, but LO and HI are equal ({}); give one value, or LO:HI:N with different ends",
+                    parkjump::ranges::readable(lo)
+                );
+            }
             // The same values either way round, in ascending order: a start
             // schedule's "shortest" and "longest" approach, its marked starts
             // and the maps' grids read them so (150:30:25 gave a schedule from
