@@ -299,6 +299,7 @@ fn flag_for_field(field: &str) -> Option<&'static str> {
         "takeoff_angle_rad" => "--takeoff-deg",
         "landing_transition_max_normal_g" => "--bucket-max-g",
         "space_box.max_x_m" => "--space-x-m",
+        "space_box.max_snow_depth_m" => "--max-snow-depth-m",
         "design_speed_override_m_s" => "--design-speed-m-s",
         "start_height_above_lip_m" => "--start-height-m",
         "takeoff_radius_m" => "--radius-m",

@@ -1978,6 +1978,12 @@ fn design_for_envelope_passes_its_own_envelope_or_names_what_binds() {
     fails(&tight, "the snow budget binds");
     fails(&["design", "--for-envelope", "--approach-lengths-m", "50:100:3"], "--approach-lengths-m");
     fails(&["design", "--for-envelope", "--snow-budget-m3", "-5"], "--snow-budget-m3");
+    // A snow depth over its limit: by how much, against which limit, and that flag to change.
+    fails(
+        &["design", "--max-snow-depth-m", "1"],
+        "m more than the space box's snow-depth limit of 1 m: enlarge the space box by that much",
+    );
+    fails(&["design", "--max-snow-depth-m", "1"], "(the input to change: --max-snow-depth-m)");
     // The warning names the flag that widens the grid, and the grid is the user's:
     // a one-value start (the top of the site) has no start edge, and the search
     // tries exactly the grid given (2 angles × 1 EFH × 1 radius × 1 start).

@@ -652,9 +652,10 @@ fn space_box_shortfall(needed_x_m: f64, max_x_m: f64, snow_depth_m: f64, max_sno
              x limit of {max_x_m} m"
         ));
     }
-    if let Some(over) = max_snow_depth_m.map(|m| snow_depth_m - m).filter(|&o| o > 0.0) {
+    if let Some((limit, over)) = max_snow_depth_m.map(|m| (m, snow_depth_m - m)).filter(|&(_, o)| o > 0.0) {
         what.push(format!(
-            "the snow is {snow_depth_m:.2} m deep, {over:.2} m more than the space box's snow-depth limit"
+            "the snow is {snow_depth_m:.2} m deep, {over:.2} m more than the space box's snow-depth limit of \
+             {limit} m"
         ));
     }
     what.join(" and ")
@@ -686,6 +687,12 @@ impl Error {
             | Self::DesignPathTooSlowForEfh { .. }
             | Self::EfhTooLargeAtBoundary { .. } => "efh_m",
             Self::BucketDoesNotFit { .. } | Self::BucketCannotJoinTerrain { .. } => "landing_transition_max_normal_g",
+            // Only the depth over its limit: the depth is the input to change.
+            Self::SpaceBoxNotMet { needed_x_m, max_x_m, snow_depth_m, max_snow_depth_m: Some(d), .. }
+                if needed_x_m <= max_x_m && snow_depth_m > d =>
+            {
+                "space_box.max_snow_depth_m"
+            }
             Self::SpaceBoxNotMet { .. } | Self::SpaceBoxLoweringFails { .. } => "space_box.max_x_m",
             Self::LeavesSnowBeforeLip { .. } => "design_speed_override_m_s",
             _ => return None,

@@ -458,7 +458,7 @@ pub fn design_for_envelope_with_progress(
             let best = all.iter().max_by(|a, b| a.score().total_cmp(&b.score()));
             match best.and_then(|b| b.envelope.binding().map(|c| (b, c))) {
                 Some((b, c)) => criterion_binding(b, c, nearest),
-                None => unbuildable_binding(tried, nearest),
+                None => unbuildable_binding(tried, closest_failure(&specs), nearest),
             }
         }
     };
@@ -503,16 +503,28 @@ fn nearest_without_space_box(
     Ok(cheapest(all.iter().filter(|c| c.passes())).cloned().map(Box::new))
 }
 
+/// Decimals that show `x` (> 0) to 3 significant digits, at least one:
+/// a shortfall of 0.3 m³ must not print as 0.
+fn decimals_for(x: f64) -> usize {
+    if x.is_finite() && x > 0.0 {
+        (2.0 - x.log10().floor()).clamp(1.0, 9.0) as usize
+    } else {
+        1
+    }
+}
+
 /// Designs pass, but none within the snow budget (m³): `p` is the cheapest.
 fn budget_binding(p: &Candidate, budget: f64) -> Binding {
     let over = p.snow_volume_m3 - budget;
+    // The volumes to the shortfall's precision, so that need − budget reads as the shortfall.
+    let d = decimals_for(over);
     Binding {
         name: "snow_budget_m3".into(),
         shortfall: Some(over),
         unit: "m³",
         message: format!(
-            "the snow budget binds: the cheapest design that passes every case needs {:.0} m³, {over:.0} m³ more \
-             than the budget of {budget:.0} m³ (takeoff {:.1}°, EFH {} m)",
+            "the snow budget binds: the cheapest design that passes every case needs {:.d$} m³, {over:.d$} m³ \
+             more than the budget of {budget:.d$} m³ (takeoff {:.1}°, EFH {} m)",
             p.snow_volume_m3,
             p.takeoff_angle_rad.to_degrees(),
             p.efh_m
@@ -564,15 +576,37 @@ fn criterion_binding(b: &Candidate, c: &CriterionResult, nearest: Option<Box<Can
     }
 }
 
-/// None of the `tried` candidates could be built on the site.
-fn unbuildable_binding(tried: usize, nearest: Option<Box<Candidate>>) -> Binding {
+/// Why the candidate that came closest to fitting the space box could not
+/// be built, in words (with by how much its x or snow depth is over), for a
+/// search where none could; the first candidate's reason when none failed
+/// on the space box.
+fn closest_failure(specs: &[JumpSpec]) -> Option<String> {
+    let over = |e: &Error| match e {
+        Error::SpaceBoxNotMet { needed_x_m, max_x_m, snow_depth_m, max_snow_depth_m, .. } => {
+            (needed_x_m - max_x_m).max(0.0) + max_snow_depth_m.map_or(0.0, |m| (snow_depth_m - m).max(0.0))
+        }
+        _ => f64::INFINITY,
+    };
+    let failures: Vec<(&JumpSpec, Error)> = specs.iter().filter_map(|s| design_jump(s).err().map(|e| (s, e))).collect();
+    let (s, e) = failures.iter().min_by(|a, b| over(&a.1).total_cmp(&over(&b.1)))?;
+    Some(format!(
+        "the closest (takeoff {:.1}°, EFH {} m, approach {:.1} m): {e}",
+        s.takeoff_angle_rad.to_degrees(),
+        s.efh_m,
+        s.approach_length_m
+    ))
+}
+
+/// None of the `tried` candidates could be built on the site; `why`: the closest one's reason.
+fn unbuildable_binding(tried: usize, why: Option<String>, nearest: Option<Box<Candidate>>) -> Binding {
     Binding {
         name: "space_box".into(),
         shortfall: None,
         unit: "m",
         message: format!(
             "none of the {tried} candidate designs can be built on this site (the bucket or the space box \
-             does not fit){}",
+             does not fit){}{}",
+            why.map_or(String::new(), |w| format!("; {w}")),
             nearest.as_ref().map_or(String::new(), |n| format!(
                 "; without the space box the cheapest passing design takes {:.0} m³ and ends {:.1} m from the lip",
                 n.snow_volume_m3, n.design.bucket_end_x_from_lip_m
@@ -731,6 +765,37 @@ mod tests {
             assert_eq!(done.into_inner(), s.tried);
             assert_eq!(s.tried, candidate_count(&spec, &sp, &o).unwrap());
         }
+    }
+
+    #[test]
+    fn a_budget_shortfall_below_a_cubic_metre_is_not_printed_as_zero() {
+        let (spec, sp) = (JumpSpec::default(), space());
+        let free = design_for_envelope(&spec, &sp, &Criteria::default(), &small_options()).unwrap();
+        let cheapest = free.chosen.unwrap().snow_volume_m3;
+        let o = SearchOptions { snow_budget_m3: Some(cheapest - 0.3), ..small_options() };
+        let s = design_for_envelope(&spec, &sp, &Criteria::default(), &o).unwrap();
+        let SearchOutcome::NothingPasses(b) = &s.outcome else { panic!("{:?}", s.outcome) };
+        assert!(b.message.contains(", 0.300 m³ more than the budget of"), "{}", b.message);
+        assert!(b.message.contains(&format!("needs {cheapest:.3} m³")), "{}", b.message);
+        assert_eq!((decimals_for(0.3), decimals_for(0.004_56), decimals_for(12.0), decimals_for(900.0)), (3, 5, 1, 1));
+    }
+
+    #[test]
+    fn a_search_where_nothing_fits_the_snow_depth_says_by_how_much() {
+        let spec = JumpSpec {
+            space_box: Some(crate::design::spec::SpaceBox { max_x_m: 200.0, max_snow_depth_m: Some(0.5) }),
+            ..JumpSpec::default()
+        };
+        let o = SearchOptions {
+            approach_fractions: vec![1.0],
+            takeoff_angles_rad: vec![20f64.to_radians()],
+            ..small_options()
+        };
+        let s = design_for_envelope(&spec, &space(), &Criteria::default(), &o).unwrap();
+        let SearchOutcome::NothingPasses(b) = &s.outcome else { panic!("{:?}", s.outcome) };
+        assert_eq!(b.name, "space_box", "{}", b.message);
+        assert!(b.message.contains("the closest (takeoff 20.0°"), "{}", b.message);
+        assert!(b.message.contains("m more than the space box's snow-depth limit of 0.5 m"), "{}", b.message);
     }
 
     #[test]
