@@ -8,7 +8,8 @@
 //! [`run_envelope`] — never by the drag-free design rule alone. Grid, not a
 //! local optimiser: pass/fail over a space of cases is a step function of
 //! the design variables, which defeats gradient and bracketing methods, and
-//! the whole grid (≈100 designs) runs in about a second.
+//! each candidate costs a design and an envelope run (the default grid, 180
+//! designs, took about 20 s on two shared cores: BENCHMARKS.md).
 
 use super::jump::EnvelopeJump;
 use super::run::{relative_margin, run_envelope, Criterion, CriterionResult, Envelope, EnvelopeOptions};
@@ -48,7 +49,11 @@ pub struct SearchOptions {
 impl Default for SearchOptions {
     /// θ_T 12.5°–32.5° every 5°, h 0.5, 0.75 and 1 m, transition radii of
     /// 15, 22.5 and 30 m (the USTPC 2 g at 17, 21 and 24 m/s), the full
-    /// approach and three quarters of it: 180 designs.
+    /// approach and three quarters of it: 180 designs when the space's top
+    /// pop is above 0 (two design pops, 0 and that pop; 90 otherwise).
+    /// `parkjump design --for-envelope` keeps these but, without
+    /// `--radius-m` or `--search-radii-m`, no radii (each transition sized
+    /// to its radial limit): 60 designs for its default space.
     fn default() -> Self {
         Self {
             takeoff_angles_rad: (0..5).map(|i| (12.5 + 5.0 * i as f64).to_radians()).collect(),
