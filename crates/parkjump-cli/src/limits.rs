@@ -325,7 +325,7 @@ fn flags_for_outcome(e: &parkjump::Error) -> &'static [&'static str] {
         E::CannotStart { .. } => {
             &["--friction", "--friction-range", "--slope-deg", "--approach-deg", "--start-speed-m-s"]
         }
-        E::RiderStops { .. } => &[
+        E::RiderStops { .. } | E::StopsBeforeLip { .. } => &[
             "--friction",
             "--friction-range",
             "--slope-deg",

@@ -67,12 +67,17 @@ pub enum Error {
         reason: String,
     },
     /// The rider came to rest on the snow before the end of the profile.
-    #[error("the rider stops at x = {x_m:.2} m ({distance_m:.2} m along the surface) before reaching the end at x = {end_x_m:.2} m; about {missing_speed_m_s:.2} m/s more speed at the start would be needed")]
+    /// The message leads with distances along the snow (from the start, and
+    /// short of the end), which mean something whatever frame the profile's
+    /// x is in; x follows in brackets.
+    #[error("the rider stops {distance_m:.2} m along the surface from the start, {short_of_end_m:.2} m (along the surface) short of the end (at x = {x_m:.2} m; the end is at x = {end_x_m:.2} m); about {missing_speed_m_s:.2} m/s more speed at the start would be needed")]
     RiderStops {
         /// Where the rider stopped, m.
         x_m: f64,
         /// Arc length travelled, m.
         distance_m: f64,
+        /// Arc length from where the rider stopped to the end, m.
+        short_of_end_m: f64,
         /// The end of the profile, m.
         end_x_m: f64,
         /// Extra starting speed that would carry the rider to the end, m/s
@@ -241,6 +246,41 @@ pub enum Error {
         x_m: f64,
         /// How far before the lip, horizontally, m.
         before_lip_m: f64,
+        /// Speed there, m/s.
+        speed_m_s: f64,
+    },
+    /// A rider sliding down an envelope's run-up stops before the lip: where,
+    /// in the reader's terms (along the snow from their start, before the
+    /// lip, which part of the run-up), not in the frame of the longest
+    /// approach modelled.
+    #[error(
+        "the rider stops {from_start_m:.2} m along the snow from their start, {before_lip_m:.2} m (along the \
+         surface) before the lip, {part}; about {missing_speed_m_s:.2} m/s more speed at the start would be needed"
+    )]
+    StopsBeforeLip {
+        /// Arc length from the rider's start to where they stop, m.
+        from_start_m: f64,
+        /// Arc length from where they stop to the lip, m.
+        before_lip_m: f64,
+        /// Which part of the run-up they stop on.
+        part: crate::envelope::jump::RunUpPart,
+        /// Extra starting speed that would carry them to the lip, m/s.
+        missing_speed_m_s: f64,
+    },
+    /// A rider sliding down an envelope's run-up leaves the snow before the
+    /// lip (where the normal force vanishes: a convex crest taken fast), so
+    /// they do not take off from the lip.
+    #[error(
+        "the rider leaves the snow {before_lip_m:.2} m (horizontally) before the lip, {from_start_m:.2} m along \
+         the snow from their start, {part}, at {speed_m_s:.2} m/s: they do not take off from the lip"
+    )]
+    LeavesSnowOnRunUp {
+        /// Horizontal distance from where they leave the snow to the lip, m.
+        before_lip_m: f64,
+        /// Arc length from their start to where they leave the snow, m.
+        from_start_m: f64,
+        /// Which part of the run-up they leave it on.
+        part: crate::envelope::jump::RunUpPart,
         /// Speed there, m/s.
         speed_m_s: f64,
     },

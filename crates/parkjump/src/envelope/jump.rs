@@ -71,7 +71,47 @@ pub struct Approach {
     pub own_length_m: f64,
 }
 
+/// A part of the run-up, where a rider who does not reach the lip on the
+/// snow stops or leaves it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RunUpPart {
+    /// Above the transition.
+    Approach,
+    /// In the transition.
+    Transition,
+    /// On the straight takeoff.
+    StraightTakeoff,
+}
+
+impl std::fmt::Display for RunUpPart {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::Approach => "on the approach",
+            Self::Transition => "in the transition",
+            Self::StraightTakeoff => "on the straight takeoff",
+        })
+    }
+}
+
+impl Window {
+    /// `base` from `x0_m` to `x1_m` (continued along its tangent before its start).
+    pub fn new(base: Arc<dyn Profile>, x0_m: f64, x1_m: f64) -> Self {
+        Self { base, x0: x0_m, x1: x1_m }
+    }
+}
+
 impl Approach {
+    /// The part of the run-up `x_m` lies on (a joint belongs to the part after it).
+    pub fn part_at(&self, x_m: f64) -> RunUpPart {
+        if x_m < self.transition_start_x_m {
+            RunUpPart::Approach
+        } else if x_m < self.straight_start_x_m {
+            RunUpPart::Transition
+        } else {
+            RunUpPart::StraightTakeoff
+        }
+    }
     /// Length of the straight takeoff (along the surface), m.
     pub fn straight_length_m(&self) -> f64 {
         self.profile.arc_length_m(self.straight_start_x_m, self.lip_m.0)

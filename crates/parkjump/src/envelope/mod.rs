@@ -102,6 +102,35 @@ mod tests {
     }
 
     #[test]
+    fn a_rider_who_stops_is_told_where_in_the_run_up_not_in_the_longest_approach_frame() {
+        // The auditor's case: μ 0.12, C_dA 0.557 m², ρ 0.9 kg/m³, a 30 m start
+        // on the paper's approach (modelled up to 150 m): the rider stops on
+        // the straight takeoff. From the start plus before the lip is the
+        // whole run-up, L + R(θ_A + θ_T) + L_TO (arc lengths to 1e-6 m).
+        let (geo, table) = paper_tabletop();
+        let jump = EnvelopeJump::tabletop(&geo, &table, 12.0, Some(150.0)).unwrap();
+        let RunUp::Approach(a) = &jump.run_up else { panic!("an approach") };
+        let c = Conditions { friction: 0.12, cda_m2: 0.557, air_density_kg_m3: 0.9, ..Conditions::default() };
+        let x0 = a.start_x_m(30.0).unwrap();
+        let e = run::slide_to_lip(a, x0, &c, &EnvelopeOptions::default().slide).unwrap_err();
+        let Error::StopsBeforeLip { from_start_m, before_lip_m, part, missing_speed_m_s } = e else { panic!("{e}") };
+        let whole = 30.0 + geo.radius_m * (geo.approach_pitch_rad + geo.takeoff_angle_rad) + geo.takeoff_length_m;
+        assert!((from_start_m + before_lip_m - whole).abs() < 1e-6, "{from_start_m} + {before_lip_m} vs {whole}");
+        assert_eq!(part, jump::RunUpPart::StraightTakeoff);
+        assert!(before_lip_m > 0.0 && before_lip_m < geo.takeoff_length_m && missing_speed_m_s > 0.0);
+        let text = e.to_string();
+        assert!(
+            text.starts_with(&format!(
+                "the rider stops {from_start_m:.2} m along the snow from their start, {before_lip_m:.2} m (along the \
+                 surface) before the lip, on the straight takeoff"
+            )),
+            "{text}"
+        );
+        // Nothing in the frame of the 150 m approach modelled.
+        assert!(!text.contains("x ="), "{text}");
+    }
+
+    #[test]
     fn constant_efh_design_passes_every_drag_free_no_pop_case() {
         // Designed for drag-free riders: every one of them lands at the design EFH.
         // A 25 m transition keeps the drag-free design rider (18.3 m/s) under 2 g.

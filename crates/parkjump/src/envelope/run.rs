@@ -4,7 +4,7 @@
 //! into counts, worst cases, ranges and maps as they come, so memory does
 //! not grow with the number of cases.
 
-use super::jump::{EnvelopeJump, RunUp};
+use super::jump::{Approach, EnvelopeJump, RunUp};
 use super::schedule::{start_schedule, StartSchedule};
 use super::space::{check_cases, Criteria, Parameter, Parameters, Space};
 use crate::conditions::Conditions;
@@ -318,11 +318,16 @@ pub(crate) fn relative_margin(c: &CriterionResult) -> f64 {
 }
 
 /// What happened at the lip for one slide (or one given speed).
-struct Takeoff {
-    speed_m_s: Option<f64>,
-    peak_g: Option<f64>,
-    straight_s: Option<f64>,
-    failure: Option<Error>,
+#[derive(Debug)]
+pub(crate) struct Takeoff {
+    /// No-pop lip speed, m/s.
+    pub(crate) speed_m_s: Option<f64>,
+    /// Peak v²/R in the transition, g.
+    pub(crate) peak_g: Option<f64>,
+    /// Straight takeoff length / lip speed, s.
+    pub(crate) straight_s: Option<f64>,
+    /// Why there is no lip speed.
+    pub(crate) failure: Option<Error>,
 }
 
 /// One case's criterion: Some((value, limit, margin)) or unmeasurable.
@@ -451,49 +456,15 @@ impl Ctx<'_> {
             RunUp::Speeds(_) => {
                 Takeoff { speed_m_s: Some(self.run_up.value(r)), peak_g: None, straight_s: None, failure: None }
             }
-            RunUp::Approach(a) => {
-                let fail = |e: Error| Takeoff { speed_m_s: None, peak_g: None, straight_s: None, failure: Some(e) };
-                let x0 = match &self.starts_x_m[r] {
-                    Ok(x) => *x,
-                    Err(e) => return fail(e.clone()),
-                };
-                let s = match slide(&a.profile, x0, 0.0, c, &self.opts.slide) {
-                    Ok(s) => s,
-                    Err(e) => return fail(e),
-                };
-                if s.end == SlideEnd::LeftSnow {
-                    return fail(Error::NoSolution {
-                        what: "approach slide",
-                        reason: format!("the rider left the snow at x = {:.2} m, before the lip", s.last.x_m),
-                    });
-                }
-                let peak = match s.peak_between(
-                    &a.profile,
-                    a.transition_start_x_m,
-                    a.straight_start_x_m,
-                    "the peak radial acceleration",
-                    |p| p.radial_accel_g,
-                ) {
-                    Ok(Some(p)) => p.radial_accel_g,
-                    Ok(None) => {
-                        return fail(Error::NoSolution {
-                            what: "approach slide",
-                            reason: format!(
-                                "the slide does not cross the transition (x = {:.2} m to {:.2} m)",
-                                a.transition_start_x_m, a.straight_start_x_m
-                            ),
-                        })
-                    }
-                    Err(e) => return fail(e),
-                };
-                let straight = a.straight_length_m() / s.end_speed_m_s();
-                Takeoff {
-                    speed_m_s: Some(s.end_speed_m_s()),
-                    peak_g: Some(peak),
-                    straight_s: Some(straight),
-                    failure: None,
-                }
-            }
+            RunUp::Approach(a) => match &self.starts_x_m[r] {
+                Ok(x0) => slide_to_lip(a, *x0, c, &self.opts.slide).unwrap_or_else(|e| Takeoff {
+                    speed_m_s: None,
+                    peak_g: None,
+                    straight_s: None,
+                    failure: Some(e),
+                }),
+                Err(e) => Takeoff { speed_m_s: None, peak_g: None, straight_s: None, failure: Some(e.clone()) },
+            },
         }
     }
 
@@ -701,6 +672,48 @@ impl Ctx<'_> {
     fn axis_count(&self, p: Parameter) -> usize {
         self.axis(p).count
     }
+}
+
+/// Slides from rest at `x0` down approach `a` to the lip: the lip speed,
+/// the transition's peak and the straight takeoff's time. A rider who
+/// stops, or leaves the snow, before the lip is an error saying where in
+/// the reader's terms ([`Error::StopsBeforeLip`], [`Error::LeavesSnowOnRunUp`]).
+pub(crate) fn slide_to_lip(a: &Approach, x0: f64, c: &Conditions, opts: &SlideOptions) -> Result<Takeoff> {
+    let s = slide(&a.profile, x0, 0.0, c, opts).map_err(|e| match e {
+        Error::RiderStops { x_m, distance_m, short_of_end_m, missing_speed_m_s, .. } => Error::StopsBeforeLip {
+            from_start_m: distance_m,
+            before_lip_m: short_of_end_m,
+            part: a.part_at(x_m),
+            missing_speed_m_s,
+        },
+        e => e,
+    })?;
+    if s.end == SlideEnd::LeftSnow {
+        return Err(Error::LeavesSnowOnRunUp {
+            before_lip_m: a.lip_m.0 - s.last.x_m,
+            from_start_m: s.last.s_m,
+            part: a.part_at(s.last.x_m),
+            speed_m_s: s.last.speed_m_s,
+        });
+    }
+    let peak = s
+        .peak_between(&a.profile, a.transition_start_x_m, a.straight_start_x_m, "the peak radial acceleration", |p| {
+            p.radial_accel_g
+        })?
+        .ok_or_else(|| Error::NoSolution {
+            what: "approach slide",
+            reason: format!(
+                "the slide does not cross the transition (x = {:.2} m to {:.2} m)",
+                a.transition_start_x_m, a.straight_start_x_m
+            ),
+        })?;
+    let v = s.end_speed_m_s();
+    Ok(Takeoff {
+        speed_m_s: Some(v),
+        peak_g: Some(peak.radial_accel_g),
+        straight_s: Some(a.straight_length_m() / v),
+        failure: None,
+    })
 }
 
 /// Runs `jump` over every case of `space` (see the module docs), calling

@@ -466,7 +466,13 @@ pub fn slide(
                     lo = mid;
                 }
             }
-            Err(Error::RiderStops { x_m, distance_m: s_m, end_x_m: b, missing_speed_m_s: hi - start_speed_m_s })
+            Err(Error::RiderStops {
+                x_m,
+                distance_m: s_m,
+                short_of_end_m: profile.arc_length_m(x_m, b),
+                end_x_m: b,
+                missing_speed_m_s: hi - start_speed_m_s,
+            })
         }
     }
 }
@@ -662,8 +668,15 @@ mod tests {
             .build()
             .unwrap();
         let e = slide(&p, 0.0, 0.0, &Conditions::default(), &SlideOptions::default()).unwrap_err();
-        let Error::RiderStops { missing_speed_m_s, x_m, .. } = e else { panic!("{e}") };
+        let Error::RiderStops { missing_speed_m_s, x_m, distance_m, short_of_end_m, .. } = e else { panic!("{e}") };
         assert!(missing_speed_m_s > 1.0 && x_m > 5.0);
+        // From the start plus short of the end is the whole surface: 5 m, the
+        // arc R·Δθ = 5 m × 40°, 30 m (arc length and slide both to 1e-6 m).
+        let whole = 5.0 + 5.0 * deg(40.0) + 30.0;
+        assert!((distance_m + short_of_end_m - whole).abs() < 1e-6, "{distance_m} + {short_of_end_m} vs {whole}");
+        assert!(e
+            .to_string()
+            .starts_with(&format!("the rider stops {distance_m:.2} m along the surface from the start")));
         // With exactly the missing speed, the rider makes it.
         assert!(slide(&p, 0.0, missing_speed_m_s + 1e-6, &Conditions::default(), &SlideOptions::default()).is_ok());
         let flat = PiecewiseBuilder::new(0.0, 0.0, -deg(1.0)).line(10.0).build().unwrap();
