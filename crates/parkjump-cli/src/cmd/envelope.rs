@@ -797,6 +797,10 @@ fn report(
     }
     println!("{title}\n{}", summary(env, secs).render());
     print!("{}", criteria_table(env).render());
+    if let Some(t) = measured_table(env) {
+        println!("\nWorst measured case of each criterion whose worst case above could not be measured");
+        print!("{}", t.render());
+    }
     if let Some(s) = &env.start_schedule {
         print_schedule(s, space);
     }
@@ -937,6 +941,36 @@ fn criteria_table(env: &Envelope) -> Table {
         ]);
     }
     t
+}
+
+/// The worst measured case of every criterion with cases that could not be
+/// measured (its worst case in [`criteria_table`] is then one of those),
+/// with how many and the commonest reason; `None` when every case was
+/// measured for every criterion.
+fn measured_table(env: &Envelope) -> Option<Table> {
+    let mut t = Table::new(&["criterion", "worst measured", "limit", "margin", "not measured", "worst measured case"]);
+    let mut any = false;
+    for c in env.criteria.iter().filter(|c| c.unmeasured_cases > 0) {
+        any = true;
+        let w = c.worst_measured.as_ref();
+        let num = |v: Option<f64>| v.map_or("-".into(), |v| format!("{v:.3} {}", c.unit));
+        let why = c.commonest_unmeasured.map_or(c.unmeasured_cases.to_string(), |u| {
+            if u.cases == c.unmeasured_cases {
+                u.reason.cases_phrase(u.cases)
+            } else {
+                format!("{}, of which {}", c.unmeasured_cases, u.reason.cases_phrase(u.cases))
+            }
+        });
+        t.row(vec![
+            c.name.name().into(),
+            num(w.and_then(|w| w.value)),
+            num(w.and_then(|w| w.limit)),
+            num(w.and_then(|w| w.margin)),
+            why,
+            w.map_or("no case measured".into(), |w| describe(&w.parameters)),
+        ]);
+    }
+    any.then_some(t)
 }
 
 /// Most worst-EFH lines a map's first chart draws (one per y value, evenly

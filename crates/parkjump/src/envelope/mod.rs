@@ -24,10 +24,10 @@ pub mod schedule;
 pub mod search;
 pub mod space;
 
-pub use jump::{Approach, EnvelopeJump, LandingWidth, RunUp};
+pub use jump::{Approach, EnvelopeJump, LandingWidth, RunUp, RunUpPart};
 pub use run::{
     case_count, run_envelope, takeoff_failures, Criterion, CriterionResult, Envelope, EnvelopeOptions, Map, MapSpec,
-    OutcomeRanges, Range, Worst,
+    OutcomeRanges, Range, Unmeasured, UnmeasuredCount, Worst,
 };
 pub use schedule::{FrictionStarts, StartBand, StartSchedule};
 pub use search::{
@@ -130,6 +130,64 @@ mod tests {
         assert!(!text.contains("x ="), "{text}");
     }
 
+    /// The auditor's space: the paper's tabletop, three frictions, starts
+    /// 30–150 m, one rider and air (Figs. 5–6).
+    fn auditors_tabletop_envelope() -> (StandardTakeoff, Envelope) {
+        let (geo, table) = paper_tabletop();
+        let mut space = Space::single(
+            Conditions { cda_m2: 0.557, air_density_kg_m3: 0.9, lift_drag_ratio: 0.0, ..Conditions::default() },
+            0.0,
+        );
+        space.conditions.friction = Axis { lo: 0.04, hi: 0.12, count: 3 };
+        space.approach_length_m = Some(Axis { lo: 30.0, hi: 150.0, count: 25 });
+        let jump = EnvelopeJump::tabletop(&geo, &table, 12.0, Some(150.0)).unwrap();
+        let env = run_envelope(&jump, &space, &Criteria::default(), &[], &EnvelopeOptions::default(), &quiet).unwrap();
+        (geo, env)
+    }
+
+    #[test]
+    fn worst_measured_cases_are_not_hidden_by_a_rider_who_stops() {
+        let (geo, env) = auditors_tabletop_envelope();
+        assert_eq!(env.cases, 75);
+        let r = env.ranges;
+        let get = |n: Criterion| env.criteria.iter().find(|c| c.name == n).unwrap();
+        for c in &env.criteria {
+            // One rider (μ 0.12, 30 m) stops on the straight takeoff: the worst
+            // case of every criterion, with no value, as before ...
+            let w = c.worst.as_ref().unwrap();
+            assert!(w.value.is_none() && w.failure.as_deref().unwrap().starts_with("the rider stops"), "{c:?}");
+            assert_eq!((w.parameters.friction, w.parameters.approach_length_m), (0.12, Some(30.0)));
+            // ... counted apart, with its reason ...
+            assert_eq!(c.unmeasured_cases, 1, "{c:?}");
+            assert_eq!(c.commonest_unmeasured, Some(UnmeasuredCount { reason: Unmeasured::StopsBeforeLip, cases: 1 }));
+            // ... and the worst of the 74 measured cases beside it.
+            let m = c.worst_measured.as_ref().unwrap();
+            assert!(m.value.is_some() && m.failure.is_none() && m.margin.is_some(), "{c:?}");
+            assert!(c.passed + c.unmeasured_cases <= env.cases);
+        }
+        // The worst measured value is the range's end on the criterion's bad side.
+        let value = |n: Criterion| get(n).worst_measured.as_ref().unwrap().value.unwrap();
+        assert_eq!(value(Criterion::ReachesLip), r.takeoff_speed_m_s.unwrap().min);
+        assert_eq!(value(Criterion::TransitionG), r.transition_g.unwrap().max);
+        assert_eq!(value(Criterion::StraightTakeoff), r.straight_takeoff_s.unwrap().min);
+        assert_eq!(value(Criterion::Efh), r.efh_m.unwrap().max);
+        // The hardest transition is the fastest rider's: the slickest snow from the highest start.
+        let tg = get(Criterion::TransitionG).worst_measured.clone().unwrap();
+        assert_eq!((tg.parameters.friction, tg.parameters.approach_length_m), (0.04, Some(150.0)));
+        // Its v²/R lies between the lip speed's (the rider slows up the
+        // transition) and the frictionless, drag-free speed from the start
+        // down to the transition's lowest point, 2gΔy/(gR) = 2Δy/R.
+        let v_lip = tg.parameters.takeoff_speed_m_s.unwrap();
+        let (ta, rr) = (geo.approach_pitch_rad, geo.radius_m);
+        let drop = 150.0 * ta.sin() + rr * (1.0 - ta.cos());
+        let g = Conditions::default().gravity_m_s2;
+        assert!(v_lip * v_lip / (g * rr) < tg.value.unwrap() && tg.value.unwrap() < 2.0 * drop / rr, "{tg:?}");
+        // Every measured case is inside the width (no sideways speed): the
+        // cases that fail it are exactly the unmeasured one.
+        let lw = get(Criterion::LandingWidth);
+        assert_eq!(lw.passed + lw.unmeasured_cases, env.cases);
+    }
+
     #[test]
     fn constant_efh_design_passes_every_drag_free_no_pop_case() {
         // Designed for drag-free riders: every one of them lands at the design EFH.
@@ -146,6 +204,11 @@ mod tests {
         let env = run_envelope(&jump, &space, &Criteria::default(), &[], &EnvelopeOptions::default(), &quiet).unwrap();
         assert_eq!(env.cases, 9);
         assert_eq!(env.pass_fraction, 1.0, "{env:#?}");
+        // Every case measured for every criterion: the worst measured case is the worst case.
+        for c in &env.criteria {
+            assert_eq!((c.unmeasured_cases, c.commonest_unmeasured), (0, None));
+            assert_eq!(c.worst_measured, c.worst);
+        }
         let efh = env.ranges.efh_m.unwrap();
         assert!((efh.max - spec.efh_m).abs() < 1e-3 && (efh.min - spec.efh_m).abs() < 1e-3, "{efh:?}");
         // The fastest rider is the design rider: the design speed and the design landing.

@@ -198,7 +198,116 @@ pub struct Worst {
     pub failure: Option<String>,
 }
 
+/// Why a case could not be measured for a criterion: the kind of the
+/// error that left it without a value (its message, with the numbers, is
+/// the worst case's `failure`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Unmeasured {
+    /// The rider stops before the lip ([`Error::StopsBeforeLip`]).
+    StopsBeforeLip,
+    /// The rider leaves the snow before the lip ([`Error::LeavesSnowOnRunUp`]).
+    LeavesSnowBeforeLip,
+    /// The rider cannot start to slide from rest ([`Error::CannotStart`]).
+    CannotStart,
+    /// The flight leaves the end of the landing ([`Error::FlewPastEnd`]).
+    FliesPastEnd,
+    /// The rider comes down short of a landing that starts past a gap or
+    /// step ([`Error::ShortOfGap`], [`Error::FallsIntoGap`], [`Error::RollsIntoGap`]).
+    ShortOfLanding,
+    /// The mass centre starts inside the landing's surface
+    /// ([`Error::StrikesEdgeAtTakeoff`]).
+    StrikesEdgeAtTakeoff,
+    /// The rider never rises above the snow ([`Error::NeverAboveSnow`],
+    /// [`Error::NeverLeavesSnow`]).
+    NeverAboveSnow,
+    /// No landing within the flight-time limit ([`Error::NoLanding`]).
+    NoLanding,
+    /// Anything else (a numerical failure, a start point off the approach).
+    Other,
+}
+
+/// Number of [`Unmeasured`] kinds.
+const UNMEASURED_KINDS: usize = 9;
+
+impl Unmeasured {
+    /// Every kind, in order (ties for the commonest go to the earlier).
+    pub const ALL: [Unmeasured; UNMEASURED_KINDS] = [
+        Self::StopsBeforeLip,
+        Self::LeavesSnowBeforeLip,
+        Self::CannotStart,
+        Self::FliesPastEnd,
+        Self::ShortOfLanding,
+        Self::StrikesEdgeAtTakeoff,
+        Self::NeverAboveSnow,
+        Self::NoLanding,
+        Self::Other,
+    ];
+    /// The kind of `e`.
+    pub fn of(e: &Error) -> Self {
+        match e {
+            Error::StopsBeforeLip { .. } | Error::RiderStops { .. } => Self::StopsBeforeLip,
+            Error::LeavesSnowOnRunUp { .. } | Error::LeavesSnowBeforeLip { .. } => Self::LeavesSnowBeforeLip,
+            Error::CannotStart { .. } => Self::CannotStart,
+            Error::FlewPastEnd { .. } => Self::FliesPastEnd,
+            Error::ShortOfGap { .. } | Error::FallsIntoGap { .. } | Error::RollsIntoGap { .. } => Self::ShortOfLanding,
+            Error::StrikesEdgeAtTakeoff { .. } => Self::StrikesEdgeAtTakeoff,
+            Error::NeverAboveSnow { .. } | Error::NeverLeavesSnow { .. } => Self::NeverAboveSnow,
+            Error::NoLanding { .. } => Self::NoLanding,
+            _ => Self::Other,
+        }
+    }
+    /// What `n` such cases do: "1 case stops before the lip", "12 cases stop before the lip".
+    pub fn cases_phrase(self, n: usize) -> String {
+        let (one, many) = match self {
+            Self::StopsBeforeLip => ("stops before the lip", "stop before the lip"),
+            Self::LeavesSnowBeforeLip => ("leaves the snow before the lip", "leave the snow before the lip"),
+            Self::CannotStart => ("cannot start to slide", "cannot start to slide"),
+            Self::FliesPastEnd => ("flies past the end of the landing", "fly past the end of the landing"),
+            Self::ShortOfLanding => {
+                ("comes down short of the landing (a gap or step)", "come down short of the landing (a gap or step)")
+            }
+            Self::StrikesEdgeAtTakeoff => {
+                ("strikes the landing's edge at takeoff", "strike the landing's edge at takeoff")
+            }
+            Self::NeverAboveSnow => ("never rises above the snow", "never rise above the snow"),
+            Self::NoLanding => {
+                ("finds no landing within the flight-time limit", "find no landing within the flight-time limit")
+            }
+            Self::Other => ("could not be computed", "could not be computed"),
+        };
+        if n == 1 {
+            format!("1 case {one}")
+        } else {
+            format!("{n} cases {many}")
+        }
+    }
+    fn index(self) -> usize {
+        Self::ALL.iter().position(|&k| k == self).unwrap_or(UNMEASURED_KINDS - 1)
+    }
+}
+
+/// How many cases could not be measured for one reason.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct UnmeasuredCount {
+    /// Why.
+    pub reason: Unmeasured,
+    /// Cases.
+    pub cases: usize,
+}
+
 /// One criterion over the whole space.
+///
+/// A case is *measured* for a criterion when it has the criterion's value:
+/// `reaches_lip` the lip speed, `transition_g` the transition's peak and
+/// `straight_takeoff` the straight's time, from a slide that reaches the lip
+/// on the snow (a rider who stops or leaves the snow before it has none,
+/// even one who stops on the straight takeoff after riding the whole
+/// transition: the envelope takes the peak only from a slide that reaches
+/// the lip, so passes, `worst` and `worst_measured` count the same cases);
+/// the landing criteria a landing on the landing surface. A case that is
+/// not measured fails the criterion. `passed` + the measured cases outside
+/// the limit + `unmeasured_cases` = the cases.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CriterionResult {
     /// Which.
@@ -209,8 +318,16 @@ pub struct CriterionResult {
     pub passed: usize,
     /// `passed` / cases.
     pub pass_fraction: f64,
-    /// The case with the least margin.
+    /// The case with the least margin (one that could not be measured, with
+    /// no value, when there is any).
     pub worst: Option<Worst>,
+    /// The measured case with the least margin (`None`: no case was measured).
+    pub worst_measured: Option<Worst>,
+    /// Cases that could not be measured for it.
+    pub unmeasured_cases: usize,
+    /// The commonest reason among them, with its count (ties: the earlier
+    /// in [`Unmeasured::ALL`]); `None` when every case was measured.
+    pub commonest_unmeasured: Option<UnmeasuredCount>,
 }
 
 /// Smallest and largest value of an outcome.
@@ -341,6 +458,19 @@ struct WorstAcc {
     failure: Option<String>,
 }
 
+impl WorstAcc {
+    /// As reported for criterion `name`.
+    fn result(&self, name: Criterion) -> Worst {
+        Worst {
+            value: self.value.map(|v| v.0),
+            limit: self.value.map(|v| v.1).filter(|_| name != Criterion::ReachesLip),
+            margin: self.value.map(|_| self.margin),
+            parameters: self.parameters,
+            failure: self.failure.clone(),
+        }
+    }
+}
+
 #[derive(Clone)]
 struct CellAcc {
     max_efh: f64,
@@ -353,6 +483,10 @@ struct Acc {
     passed: usize,
     crit_passed: [usize; 6],
     worst: [Option<WorstAcc>; 6],
+    /// The least-margin case among those with a value, per criterion.
+    worst_measured: [Option<WorstAcc>; 6],
+    /// Cases without a value, per criterion and [`Unmeasured`] kind.
+    unmeasured: [[usize; UNMEASURED_KINDS]; 6],
     ranges: [Option<Range>; 7],
     maps: Vec<Vec<CellAcc>>,
     schedule: Vec<(u32, u32)>,
@@ -360,6 +494,17 @@ struct Acc {
 
 fn widen(r: &mut Option<Range>, v: f64) {
     *r = Some(r.map_or(Range { min: v, max: v }, |r| Range { min: r.min.min(v), max: r.max.max(v) }));
+}
+
+/// `slot` becomes `w` when `w` has the least margin (ties: the earlier case),
+/// so the worst case does not depend on the order cases are folded in.
+#[cfg_attr(not(feature = "parallel"), allow(dead_code))]
+fn keep_worst(slot: &mut Option<WorstAcc>, w: Option<WorstAcc>) {
+    if let Some(w) = w {
+        if slot.as_ref().is_none_or(|s| (w.margin, w.case) < (s.margin, s.case)) {
+            *slot = Some(w);
+        }
+    }
 }
 
 #[cfg_attr(not(feature = "parallel"), allow(dead_code))]
@@ -377,6 +522,8 @@ impl Acc {
             passed: 0,
             crit_passed: [0; 6],
             worst: Default::default(),
+            worst_measured: Default::default(),
+            unmeasured: [[0; UNMEASURED_KINDS]; 6],
             ranges: [None; 7],
             maps: map_sizes.iter().map(|&n| vec![CellAcc { max_efh: f64::NEG_INFINITY, n: 0, passed: 0 }; n]).collect(),
             schedule: vec![(0, 0); schedule_size],
@@ -396,10 +543,10 @@ impl Acc {
         self.passed += o.passed;
         for i in 0..6 {
             self.crit_passed[i] += o.crit_passed[i];
-            if let Some(w) = o.worst[i].as_ref() {
-                if self.worst[i].as_ref().is_none_or(|s| (w.margin, w.case) < (s.margin, s.case)) {
-                    self.worst[i] = o.worst[i].take();
-                }
+            keep_worst(&mut self.worst[i], o.worst[i].take());
+            keep_worst(&mut self.worst_measured[i], o.worst_measured[i].take());
+            for (a, b) in self.unmeasured[i].iter_mut().zip(o.unmeasured[i]) {
+                *a += b;
             }
         }
         for i in 0..7 {
@@ -628,14 +775,21 @@ impl Ctx<'_> {
             let ok = margin >= 0.0;
             all &= ok;
             acc.crit_passed[i] += usize::from(ok);
-            if acc.worst[i].as_ref().is_none_or(|w| (margin, case) < (w.margin, w.case)) {
-                acc.worst[i] = Some(WorstAcc {
-                    margin,
-                    case,
-                    value: ch.map(|c| (c.0, c.1)),
-                    parameters: *p,
-                    failure: if ch.is_none() { failure.map(|e| e.to_string()) } else { None },
-                });
+            let worse = |w: &Option<WorstAcc>| w.as_ref().is_none_or(|w| (margin, case) < (w.margin, w.case));
+            let this = || WorstAcc {
+                margin,
+                case,
+                value: ch.map(|c| (c.0, c.1)),
+                parameters: *p,
+                failure: if ch.is_none() { failure.map(|e| e.to_string()) } else { None },
+            };
+            match ch {
+                Some(_) if worse(&acc.worst_measured[i]) => acc.worst_measured[i] = Some(this()),
+                Some(_) => {}
+                None => acc.unmeasured[i][failure.map_or(Unmeasured::Other, Unmeasured::of).index()] += 1,
+            }
+            if worse(&acc.worst[i]) {
+                acc.worst[i] = Some(this());
             }
         }
         acc.cases += 1;
@@ -926,13 +1080,13 @@ impl<'a> Ctx<'a> {
                 unit: name.unit(),
                 passed: acc.crit_passed[i],
                 pass_fraction: acc.fraction(acc.crit_passed[i]),
-                worst: acc.worst[i].as_ref().map(|w| Worst {
-                    value: w.value.map(|v| v.0),
-                    limit: w.value.map(|v| v.1).filter(|_| name != Criterion::ReachesLip),
-                    margin: w.value.map(|_| w.margin),
-                    parameters: w.parameters,
-                    failure: w.failure.clone(),
-                }),
+                worst: acc.worst[i].as_ref().map(|w| w.result(name)),
+                worst_measured: acc.worst_measured[i].as_ref().map(|w| w.result(name)),
+                unmeasured_cases: acc.unmeasured[i].iter().sum(),
+                commonest_unmeasured: (Unmeasured::ALL.iter().zip(acc.unmeasured[i]))
+                    .filter(|(_, n)| *n > 0)
+                    .min_by_key(|(_, n)| std::cmp::Reverse(*n))
+                    .map(|(&reason, cases)| UnmeasuredCount { reason, cases }),
             })
             .collect()
     }
