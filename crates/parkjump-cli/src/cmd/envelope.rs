@@ -919,6 +919,8 @@ fn summary(env: &Envelope, secs: f64) -> KeyValues {
     range(&mut kv, "EFH", r.efh_m, "m");
     range(&mut kv, "sideways landing offset", r.lateral_offset_m, "m");
     range(&mut kv, "flight time", r.flight_time_s, "s");
+    range(&mut kv, "leaves the snow, x from the lip", r.leave_x_from_lip_m, "m");
+    kv.text("leave the snow before the lip", format!("{} cases", env.left_snow_before_lip_cases));
     kv.num("computed in", secs * 1e3, 1, "ms");
     kv
 }

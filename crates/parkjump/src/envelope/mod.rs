@@ -189,6 +189,77 @@ mod tests {
     }
 
     #[test]
+    fn on_the_standard_takeoff_every_rider_who_reaches_the_lip_leaves_the_snow_there() {
+        // Straight approach, concave circular transition, straight takeoff:
+        // N/m = g cos α + v²κ ≥ g cos α > 0 everywhere (κ ≥ 0), so no rider
+        // leaves the snow before the lip; every one who reaches it takes off
+        // at x = 0 (exactly: the leave point of a slide that reaches the lip
+        // is the lip). The rider who stops has no leave point.
+        let (_, env) = auditors_tabletop_envelope();
+        assert_eq!(env.left_snow_before_lip_cases, 0);
+        assert_eq!(env.ranges.leave_x_from_lip_m, Some(Range { min: 0.0, max: 0.0 }));
+    }
+
+    #[test]
+    fn riders_fast_over_a_convex_crest_leave_the_snow_where_the_closed_form_says() {
+        // Frictionless, drag-free, from rest: a 10° slope for L m, a convex
+        // arc (R = 10 m) steepening to 40°, then a 15 m transition up to 20°
+        // and a 4 m takeoff. At the crest v0² = 2gL sin 10°; on the arc
+        // v² = v0² + 2gR(cos 10° − cos α) and N = 0 where g cos α = v²/R:
+        // cos α* = (v0²/(gR) + 2 cos 10°)/3, if α* is on the arc (≤ 40°:
+        // L ≥ 9.46 m). There x = x_crest + R(sin α* − sin 10°).
+        let (b, r, g) = (10f64.to_radians(), 10.0, 9.81);
+        let (l_max, turn) = (24.0, 30f64.to_radians());
+        let builder = PiecewiseBuilder::new(0.0, 0.0, -b).line(l_max);
+        let crest_x = builder.point_m().0;
+        let builder = builder.arc_to_angle(r, -(b + turn));
+        let ts = builder.point_m().0;
+        let builder = builder.arc_to_angle(15.0, 20f64.to_radians());
+        let ss = builder.point_m().0;
+        let builder = builder.line(4.0);
+        let lip = builder.point_m();
+        let profile: Arc<dyn crate::surfaces::Profile> = Arc::new(builder.build().unwrap());
+        let (geo, table) = paper_tabletop();
+        let mut jump = EnvelopeJump::tabletop(&geo, &table, 12.0, None).unwrap();
+        jump.run_up = RunUp::Approach(Approach {
+            profile: jump::Window::new(profile, 0.0, lip.0),
+            transition_start_x_m: ts,
+            straight_start_x_m: ss,
+            lip_m: lip,
+            own_length_m: l_max + r * turn,
+        });
+        // Starts L = 2, 4, …, 24 m above the crest (approach length L + R·30°).
+        let mut space = Space::single(Conditions { friction: 0.0, ..Conditions::drag_free() }, 0.0);
+        space.approach_length_m = Some(Axis { lo: 2.0 + r * turn, hi: l_max + r * turn, count: 12 });
+        let env = run_envelope(&jump, &space, &Criteria::default(), &[], &EnvelopeOptions::default(), &quiet).unwrap();
+        let leave_x = |l: f64| {
+            let v0_sq = 2.0 * g * l * b.sin();
+            let cos_a = (v0_sq / (g * r) + 2.0 * b.cos()) / 3.0;
+            (cos_a >= (b + turn).cos()).then(|| crest_x + r * (cos_a.acos().sin() - b.sin()) - lip.0)
+        };
+        let expected: Vec<Option<f64>> = (1..=12).map(|i| leave_x(2.0 * i as f64)).collect();
+        let leavers = expected.iter().flatten().count();
+        assert_eq!(leavers, 8, "L = 10 … 24 m leave, 2 … 8 m stay on");
+        assert_eq!(env.left_snow_before_lip_cases, leavers);
+        // The earliest leave point is the fastest rider's (L = 24 m); the
+        // riders who stay on the snow take off at the lip. The slide's
+        // N = 0 event is found to ~1e-9 s; 1e-6 m is far above that.
+        let range = env.ranges.leave_x_from_lip_m.unwrap();
+        let earliest = expected[11].unwrap();
+        assert!((range.min - earliest).abs() < 1e-6, "{} vs {earliest}", range.min);
+        assert_eq!(range.max, 0.0);
+        // They do not take off from the lip: every criterion fails them, saying where.
+        let lip_c = env.criteria.iter().find(|c| c.name == Criterion::ReachesLip).unwrap();
+        assert_eq!(lip_c.passed, 12 - leavers);
+        assert_eq!(
+            lip_c.commonest_unmeasured,
+            Some(UnmeasuredCount { reason: Unmeasured::LeavesSnowBeforeLip, cases: leavers })
+        );
+        let text = lip_c.worst.as_ref().unwrap().failure.clone().unwrap();
+        assert!(text.starts_with("the rider leaves the snow") && text.contains("on the approach"), "{text}");
+    }
+
+    #[test]
     fn constant_efh_design_passes_every_drag_free_no_pop_case() {
         // Designed for drag-free riders: every one of them lands at the design EFH.
         // A 25 m transition keeps the drag-free design rider (18.3 m/s) under 2 g.

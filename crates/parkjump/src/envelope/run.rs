@@ -356,6 +356,12 @@ pub struct OutcomeRanges {
     pub lateral_offset_m: Option<Range>,
     /// Flight time, s.
     pub flight_time_s: Option<Range>,
+    /// Where the rider leaves the snow: x from the lip, m, negative before
+    /// it (0 for every rider who reaches the lip on the snow and takes off
+    /// there; a jump given by its takeoff speeds takes off at the lip).
+    /// Over every case whose slide reaches the lip or leaves the snow
+    /// before it (not one who stops).
+    pub leave_x_from_lip_m: Option<Range>,
 }
 
 /// EFH over two parameters (the others at their worst, and marginalised).
@@ -401,6 +407,10 @@ pub struct Envelope {
     pub limits: Criteria,
     /// Outcome ranges.
     pub ranges: OutcomeRanges,
+    /// Cases whose rider leaves the snow before the lip (a convex crest of
+    /// the run-up taken fast: where the normal force vanishes); they fail
+    /// every criterion (they do not take off from the lip).
+    pub left_snow_before_lip_cases: usize,
     /// The maps asked for.
     pub maps: Vec<Map>,
     /// Start points per snow condition, when approach lengths were swept.
@@ -445,6 +455,20 @@ pub(crate) struct Takeoff {
     pub(crate) straight_s: Option<f64>,
     /// Why there is no lip speed.
     pub(crate) failure: Option<Error>,
+    /// Where the rider leaves the snow, x from the lip, m (0 at the lip,
+    /// negative before it; `None`: they stop on the snow, or no slide).
+    pub(crate) leave_x_from_lip_m: Option<f64>,
+}
+
+impl Takeoff {
+    /// No takeoff, because of `e` (with where the rider left the snow, if they did).
+    fn failed(e: Error) -> Self {
+        let leave_x_from_lip_m = match e {
+            Error::LeavesSnowOnRunUp { before_lip_m, .. } => Some(-before_lip_m),
+            _ => None,
+        };
+        Self { speed_m_s: None, peak_g: None, straight_s: None, failure: Some(e), leave_x_from_lip_m }
+    }
 }
 
 /// One case's criterion: Some((value, limit, margin)) or unmeasurable.
@@ -487,7 +511,9 @@ struct Acc {
     worst_measured: [Option<WorstAcc>; 6],
     /// Cases without a value, per criterion and [`Unmeasured`] kind.
     unmeasured: [[usize; UNMEASURED_KINDS]; 6],
-    ranges: [Option<Range>; 7],
+    /// Cases whose rider left the snow before the lip.
+    left_before_lip: usize,
+    ranges: [Option<Range>; 8],
     maps: Vec<Vec<CellAcc>>,
     schedule: Vec<(u32, u32)>,
 }
@@ -524,7 +550,8 @@ impl Acc {
             worst: Default::default(),
             worst_measured: Default::default(),
             unmeasured: [[0; UNMEASURED_KINDS]; 6],
-            ranges: [None; 7],
+            left_before_lip: 0,
+            ranges: [None; 8],
             maps: map_sizes.iter().map(|&n| vec![CellAcc { max_efh: f64::NEG_INFINITY, n: 0, passed: 0 }; n]).collect(),
             schedule: vec![(0, 0); schedule_size],
         }
@@ -541,6 +568,7 @@ impl Acc {
     fn merge(mut self, mut o: Acc) -> Acc {
         self.cases += o.cases;
         self.passed += o.passed;
+        self.left_before_lip += o.left_before_lip;
         for i in 0..6 {
             self.crit_passed[i] += o.crit_passed[i];
             keep_worst(&mut self.worst[i], o.worst[i].take());
@@ -549,7 +577,7 @@ impl Acc {
                 *a += b;
             }
         }
-        for i in 0..7 {
+        for i in 0..8 {
             merge_range(&mut self.ranges[i], o.ranges[i]);
         }
         for (a, b) in self.maps.iter_mut().zip(o.maps) {
@@ -600,17 +628,16 @@ fn idx(p: Parameter) -> usize {
 impl Ctx<'_> {
     fn takeoff(&self, c: &Conditions, r: usize) -> Takeoff {
         match &self.jump.run_up {
-            RunUp::Speeds(_) => {
-                Takeoff { speed_m_s: Some(self.run_up.value(r)), peak_g: None, straight_s: None, failure: None }
-            }
+            RunUp::Speeds(_) => Takeoff {
+                speed_m_s: Some(self.run_up.value(r)),
+                peak_g: None,
+                straight_s: None,
+                failure: None,
+                leave_x_from_lip_m: Some(0.0),
+            },
             RunUp::Approach(a) => match &self.starts_x_m[r] {
-                Ok(x0) => slide_to_lip(a, *x0, c, &self.opts.slide).unwrap_or_else(|e| Takeoff {
-                    speed_m_s: None,
-                    peak_g: None,
-                    straight_s: None,
-                    failure: Some(e),
-                }),
-                Err(e) => Takeoff { speed_m_s: None, peak_g: None, straight_s: None, failure: Some(e.clone()) },
+                Ok(x0) => slide_to_lip(a, *x0, c, &self.opts.slide).unwrap_or_else(Takeoff::failed),
+                Err(e) => Takeoff::failed(e.clone()),
             },
         }
     }
@@ -700,6 +727,10 @@ impl Ctx<'_> {
             if let Some(ch) = ch {
                 widen(r, ch.0);
             }
+        }
+        if let Some(x) = t.leave_x_from_lip_m {
+            widen(&mut acc.ranges[7], x);
+            acc.left_before_lip += usize::from(x < 0.0);
         }
         let failure = flight_err.as_ref().or(t.failure.as_ref());
         let all = self.record_criteria(&checks, failure, p, case, acc);
@@ -867,6 +898,7 @@ pub(crate) fn slide_to_lip(a: &Approach, x0: f64, c: &Conditions, opts: &SlideOp
         peak_g: Some(peak.radial_accel_g),
         straight_s: Some(a.straight_length_m() / v),
         failure: None,
+        leave_x_from_lip_m: Some(0.0),
     })
 }
 
@@ -1063,7 +1095,9 @@ impl<'a> Ctx<'a> {
                 efh_m: r[4],
                 lateral_offset_m: r[5],
                 flight_time_s: r[6],
+                leave_x_from_lip_m: r[7],
             },
+            left_snow_before_lip_cases: acc.left_before_lip,
             maps: self.maps.iter().zip(&acc.maps).map(|(m, cells)| self.map(m, cells)).collect(),
             start_schedule: schedule,
         })
