@@ -260,6 +260,39 @@ mod tests {
     }
 
     #[test]
+    fn jump_distance_is_the_chord_from_the_lip_to_the_landing_closed_form() {
+        // Drag-free, a point rider (h = 0), no pop, from a 20° lip onto the
+        // straight line y = −1 − x tan 30°: Eqs. 10–11, x = v cosθ t,
+        // y = v sinθ t − g t²/2, meet the line at the root of
+        // g t²/2 − (v sinθ + v cosθ tanθ_L) t − 1 = 0. The landing x is x_L
+        // and the jump distance the chord from the lip (0, 0) to (x_L, y_L).
+        let (tt, tl, g) = (20f64.to_radians(), 30f64.to_radians(), Conditions::drag_free().gravity_m_s2);
+        let line = PiecewiseBuilder::new(0.0, -1.0, -tl).line(80.0).build().unwrap();
+        let speeds = Axis { lo: 8.0, hi: 16.0, count: 5 };
+        let jump = EnvelopeJump::landing_only(tt, Arc::new(line), speeds, 12.0).unwrap();
+        let space = Space::single(Conditions::drag_free(), 0.0);
+        let e = run_envelope(&jump, &space, &Criteria::default(), &[], &EnvelopeOptions::default(), &quiet).unwrap();
+        let exact = |v: f64| {
+            let (vx, vy) = (v * tt.cos(), v * tt.sin());
+            let (a, b) = (0.5 * g, -(vy + vx * tl.tan()));
+            let t = (-b + (b * b + 4.0 * a).sqrt()) / (2.0 * a);
+            let x = vx * t;
+            (x, x.hypot(-1.0 - x * tl.tan()))
+        };
+        let (x_lo, d_lo) = exact(8.0);
+        let (x_hi, d_hi) = exact(16.0);
+        let (x, d) = (e.ranges.landing_x_m.unwrap(), e.ranges.jump_distance_m.unwrap());
+        // Landing points to well under a millimetre at the envelope's 1e-6 tolerances.
+        for (got, want) in [(x.min, x_lo), (x.max, x_hi), (d.min, d_lo), (d.max, d_hi)] {
+            assert!((got - want).abs() < 1e-6, "{got} vs {want}");
+        }
+        // Not the landing x under another name: the line falls away, so the chord is longer.
+        assert!(d.max - x.max > 1.0, "{d:?} vs {x:?}");
+        // Every rider leaves at the lip.
+        assert_eq!(e.ranges.leave_x_from_lip_m, Some(Range { min: 0.0, max: 0.0 }));
+    }
+
+    #[test]
     fn constant_efh_design_passes_every_drag_free_no_pop_case() {
         // Designed for drag-free riders: every one of them lands at the design EFH.
         // A 25 m transition keeps the drag-free design rider (18.3 m/s) under 2 g.

@@ -9,7 +9,7 @@ use super::schedule::{start_schedule, StartSchedule};
 use super::space::{check_cases, Criteria, Parameter, Parameters, Space};
 use crate::conditions::Conditions;
 use crate::error::{Error, Result};
-use crate::motion::flight::{land_in_valid_conditions, FlightOptions, LeaveChecks, Lip};
+use crate::motion::flight::{jump_distance_m, land_in_valid_conditions, FlightOptions, LeaveChecks, Lip};
 use crate::motion::slide::{slide, SlideEnd, SlideOptions};
 use crate::surfaces::offset::{mass_centre_at_lip_m, OffsetProfile};
 use crate::surfaces::Profile;
@@ -348,8 +348,13 @@ pub struct OutcomeRanges {
     pub transition_g: Option<Range>,
     /// Straight takeoff length over the lip speed, s.
     pub straight_takeoff_s: Option<Range>,
-    /// Jump distance: landing foot point from the lip, m.
+    /// Landing x: the landing's foot point from the lip, horizontally, m
+    /// (the paper's jump distance x_L).
     pub landing_x_m: Option<Range>,
+    /// Jump distance: the straight line from where the rider leaves the
+    /// snow (the lip) to the landing's foot point on the snow, m
+    /// ([`crate::motion::flight::jump_distance_m`]).
+    pub jump_distance_m: Option<Range>,
     /// EFH, m.
     pub efh_m: Option<Range>,
     /// Sideways landing offset, m.
@@ -513,7 +518,7 @@ struct Acc {
     unmeasured: [[usize; UNMEASURED_KINDS]; 6],
     /// Cases whose rider left the snow before the lip.
     left_before_lip: usize,
-    ranges: [Option<Range>; 8],
+    ranges: [Option<Range>; 9],
     maps: Vec<Vec<CellAcc>>,
     schedule: Vec<(u32, u32)>,
 }
@@ -551,7 +556,7 @@ impl Acc {
             worst_measured: Default::default(),
             unmeasured: [[0; UNMEASURED_KINDS]; 6],
             left_before_lip: 0,
-            ranges: [None; 8],
+            ranges: [None; 9],
             maps: map_sizes.iter().map(|&n| vec![CellAcc { max_efh: f64::NEG_INFINITY, n: 0, passed: 0 }; n]).collect(),
             schedule: vec![(0, 0); schedule_size],
         }
@@ -577,7 +582,7 @@ impl Acc {
                 *a += b;
             }
         }
-        for i in 0..8 {
+        for i in 0..9 {
             merge_range(&mut self.ranges[i], o.ranges[i]);
         }
         for (a, b) in self.maps.iter_mut().zip(o.maps) {
@@ -713,8 +718,9 @@ impl Ctx<'_> {
             Some(v) => {
                 let [reach, g, straight] = self.takeoff_checks(t, v);
                 match self.landing_checks(v, c, p, landing) {
-                    Ok((landed, flight_time_s)) => {
+                    Ok((landed, flight_time_s, jump_m)) => {
                         widen(&mut acc.ranges[6], flight_time_s);
+                        widen(&mut acc.ranges[8], jump_m);
                         let efh = landed[1].map(|e| e.0);
                         ([reach, g, straight, landed[0], landed[1], landed[2]], efh, None)
                     }
@@ -752,8 +758,8 @@ impl Ctx<'_> {
     }
 
     /// Flies the case from the lip at `v` m/s and measures the landing
-    /// criteria (landing zone, EFH, landing width), with the flight time, s.
-    /// The case's conditions are valid: [`run_envelope`] checked the space
+    /// criteria (landing zone, EFH, landing width), with the flight time, s,
+    /// and the jump distance, m. The case's conditions are valid: [`run_envelope`] checked the space
     /// ([`ConditionAxes::validate`] proves every combination valid), so no
     /// flight checks them again.
     fn landing_checks(
@@ -762,7 +768,7 @@ impl Ctx<'_> {
         c: &Conditions,
         p: &Parameters,
         (landing, lip): (&OffsetProfile<&dyn Profile>, &Lip),
-    ) -> Result<([Check; 3], f64)> {
+    ) -> Result<([Check; 3], f64, f64)> {
         let opts = if landing.gap_edge_m().is_some() { &self.gap_flight } else { &self.opts.flight };
         let l = &land_in_valid_conditions(lip, (v, p.pop_m_s, p.lateral_speed_m_s), c, landing, opts)
             .map_err(|e| landing.gap_error(e.never_above_snow_if_below(), self.jump.takeoff_angle_rad))?;
@@ -784,7 +790,9 @@ impl Ctx<'_> {
             Some((e, lim.efh_max_m, lim.efh_max_m - e)),
             Some((z, half, half - z)),
         ];
-        Ok((checks, l.t_s))
+        // Every flight leaves the snow at the lip, the lip frame's origin.
+        let jump_m = jump_distance_m((0.0, 0.0), (x, self.jump.landing.height_m(x)));
+        Ok((checks, l.t_s, jump_m))
     }
 
     /// Counts the case against every criterion that applies and keeps it as
@@ -1096,6 +1104,7 @@ impl<'a> Ctx<'a> {
                 lateral_offset_m: r[5],
                 flight_time_s: r[6],
                 leave_x_from_lip_m: r[7],
+                jump_distance_m: r[8],
             },
             left_snow_before_lip_cases: acc.left_before_lip,
             maps: self.maps.iter().zip(&acc.maps).map(|(m, cells)| self.map(m, cells)).collect(),
