@@ -915,8 +915,8 @@ fn summary(env: &Envelope, secs: f64) -> KeyValues {
     };
     range(&mut kv, "takeoff speeds", r.takeoff_speed_m_s, "m/s");
     range(&mut kv, "transition peak v²/R", r.transition_g, "g");
-    range(&mut kv, "landing x from the lip", r.landing_x_m, "m");
-    range(&mut kv, "jump distance, lip to landing", r.jump_distance_m, "m");
+    range(&mut kv, "jump distance (landing x from the lip)", r.landing_x_m, "m");
+    range(&mut kv, "straight line, lip to landing", r.lip_to_landing_m, "m");
     range(&mut kv, "EFH", r.efh_m, "m");
     range(&mut kv, "sideways landing offset", r.lateral_offset_m, "m");
     range(&mut kv, "flight time", r.flight_time_s, "s");

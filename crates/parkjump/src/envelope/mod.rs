@@ -260,12 +260,12 @@ mod tests {
     }
 
     #[test]
-    fn jump_distance_is_the_chord_from_the_lip_to_the_landing_closed_form() {
+    fn lip_to_landing_is_the_chord_from_the_lip_to_the_landing_closed_form() {
         // Drag-free, a point rider (h = 0), no pop, from a 20° lip onto the
         // straight line y = −1 − x tan 30°: Eqs. 10–11, x = v cosθ t,
         // y = v sinθ t − g t²/2, meet the line at the root of
         // g t²/2 − (v sinθ + v cosθ tanθ_L) t − 1 = 0. The landing x is x_L
-        // and the jump distance the chord from the lip (0, 0) to (x_L, y_L).
+        // and lip_to_landing the chord from the lip (0, 0) to (x_L, y_L).
         let (tt, tl, g) = (20f64.to_radians(), 30f64.to_radians(), Conditions::drag_free().gravity_m_s2);
         let line = PiecewiseBuilder::new(0.0, -1.0, -tl).line(80.0).build().unwrap();
         let speeds = Axis { lo: 8.0, hi: 16.0, count: 5 };
@@ -281,7 +281,7 @@ mod tests {
         };
         let (x_lo, d_lo) = exact(8.0);
         let (x_hi, d_hi) = exact(16.0);
-        let (x, d) = (e.ranges.landing_x_m.unwrap(), e.ranges.jump_distance_m.unwrap());
+        let (x, d) = (e.ranges.landing_x_m.unwrap(), e.ranges.lip_to_landing_m.unwrap());
         // Landing points to well under a millimetre at the envelope's 1e-6 tolerances.
         for (got, want) in [(x.min, x_lo), (x.max, x_hi), (d.min, d_lo), (d.max, d_hi)] {
             assert!((got - want).abs() < 1e-6, "{got} vs {want}");

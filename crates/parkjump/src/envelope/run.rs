@@ -9,7 +9,7 @@ use super::schedule::{start_schedule, StartSchedule};
 use super::space::{check_cases, Criteria, Parameter, Parameters, Space};
 use crate::conditions::Conditions;
 use crate::error::{Error, Result};
-use crate::motion::flight::{jump_distance_m, land_in_valid_conditions, FlightOptions, LeaveChecks, Lip};
+use crate::motion::flight::{land_in_valid_conditions, lip_to_landing_m, FlightOptions, LeaveChecks, Lip};
 use crate::motion::slide::{slide, SlideEnd, SlideOptions};
 use crate::surfaces::offset::{mass_centre_at_lip_m, OffsetProfile};
 use crate::surfaces::Profile;
@@ -351,10 +351,11 @@ pub struct OutcomeRanges {
     /// Landing x: the landing's foot point from the lip, horizontally, m
     /// (the paper's jump distance x_L).
     pub landing_x_m: Option<Range>,
-    /// Jump distance: the straight line from where the rider leaves the
-    /// snow (the lip) to the landing's foot point on the snow, m
-    /// ([`crate::motion::flight::jump_distance_m`]).
-    pub jump_distance_m: Option<Range>,
+    /// The straight line from where the rider leaves the snow (the lip) to
+    /// the landing's foot point on the snow, m
+    /// ([`crate::motion::flight::lip_to_landing_m`]; the jump distance is
+    /// the horizontal `landing_x_m`).
+    pub lip_to_landing_m: Option<Range>,
     /// EFH, m.
     pub efh_m: Option<Range>,
     /// Sideways landing offset, m.
@@ -759,7 +760,7 @@ impl Ctx<'_> {
 
     /// Flies the case from the lip at `v` m/s and measures the landing
     /// criteria (landing zone, EFH, landing width), with the flight time, s,
-    /// and the jump distance, m. The case's conditions are valid: [`run_envelope`] checked the space
+    /// and the straight line from the lip to the landing, m. The case's conditions are valid: [`run_envelope`] checked the space
     /// ([`ConditionAxes::validate`] proves every combination valid), so no
     /// flight checks them again.
     fn landing_checks(
@@ -791,7 +792,7 @@ impl Ctx<'_> {
             Some((z, half, half - z)),
         ];
         // Every flight leaves the snow at the lip, the lip frame's origin.
-        let jump_m = jump_distance_m((0.0, 0.0), (x, self.jump.landing.height_m(x)));
+        let jump_m = lip_to_landing_m((0.0, 0.0), (x, self.jump.landing.height_m(x)));
         Ok((checks, l.t_s, jump_m))
     }
 
@@ -1104,7 +1105,7 @@ impl<'a> Ctx<'a> {
                 lateral_offset_m: r[5],
                 flight_time_s: r[6],
                 leave_x_from_lip_m: r[7],
-                jump_distance_m: r[8],
+                lip_to_landing_m: r[8],
             },
             left_snow_before_lip_cases: acc.left_before_lip,
             maps: self.maps.iter().zip(&acc.maps).map(|(m, cells)| self.map(m, cells)).collect(),

@@ -290,13 +290,13 @@ impl Flight {
     }
 }
 
-/// Jump distance, m: the straight-line distance from where the rider
-/// leaves the snow, `takeoff_m` (x, y), to where they land on it,
-/// `landing_m` (the foot point on the snow), in one frame. The horizontal
-/// distance x_L of the paper (Eq. 17; `design`'s `jump_length_m`,
-/// `inversion --jump-distance-m`) is `landing_m.0 − takeoff_m.0`: from the
-/// lip, the landing x.
-pub fn jump_distance_m(takeoff_m: (f64, f64), landing_m: (f64, f64)) -> f64 {
+/// The straight-line distance flown, m: from where the rider leaves the
+/// snow, `takeoff_m` (x, y), to where they land on it, `landing_m` (the
+/// foot point on the snow), in one frame. Not the jump distance: that is
+/// the horizontal x_L of the paper (Eq. 17; `design`'s `jump_length_m`,
+/// `inversion --jump-distance-m`), `landing_m.0 − takeoff_m.0`, from the
+/// lip the landing x.
+pub fn lip_to_landing_m(takeoff_m: (f64, f64), landing_m: (f64, f64)) -> f64 {
     (landing_m.0 - takeoff_m.0).hypot(landing_m.1 - takeoff_m.1)
 }
 
