@@ -2024,6 +2024,47 @@ fn design_for_envelope_passes_its_own_envelope_or_names_what_binds() {
     fails(&["report", "design", "--json", "--for-envelope"], "--for-envelope");
 }
 
+/// The chosen design comes with the commands that rebuild it (`rebuild`) and
+/// its envelope over the space searched (`rebuild_envelope`): its design
+/// rider is the space's fastest (here ρ 0.85, not the 0.9 default), so the
+/// design's printed values alone rebuilt a slower design, which failed the
+/// envelope it was chosen on.
+#[test]
+fn design_for_envelope_prints_the_commands_that_rebuild_and_verify_it() {
+    let space = ["--frictions", "0.04:0.12:2", "--cdas-m2", "0.279:0.836:2", "--pops-m-s", "-1:1.2:2"];
+    let mut args = vec!["design", "--for-envelope", "--json", "--lateral-speeds-m-s", "0", "--search-efh-m", "1"];
+    args.extend(["--search-takeoff-deg", "12.5:17.5:2"]);
+    args.extend(space);
+    let v = json(&args);
+    let words = |key: &str| -> Vec<String> {
+        v[key]
+            .as_array()
+            .unwrap_or_else(|| panic!("{key} missing"))
+            .iter()
+            .map(|w| w.as_str().unwrap().to_string())
+            .collect()
+    };
+    let (rebuild, verify) = (words("rebuild"), words("rebuild_envelope"));
+    assert!(rebuild.contains(&"--air-density-kg-m3=0.85".to_string()), "{rebuild:?}");
+    // `design` on the rebuild is the chosen design, to the bit.
+    let mut again: Vec<&str> = rebuild.iter().map(String::as_str).collect();
+    again.push("--json");
+    let d = json(&again);
+    for k in ["design_speed_m_s", "snow_volume_m3", "jump_length_m", "transition_radius_m", "takeoff_length_m"] {
+        assert_eq!(f(&d, k), f(&v, k), "{k}");
+    }
+    // Its envelope over the space searched: the same cases, all passing.
+    let mut env = vec!["envelope"];
+    env.extend(verify.iter().map(String::as_str));
+    env.push("--json");
+    let e = json(&env);
+    assert_eq!(e["cases"], v["envelope"]["cases"]);
+    assert_eq!(f(&e, "pass_fraction"), 1.0, "{e}");
+    // Without its design rider the design is slower: the flags matter.
+    again.retain(|w| !w.starts_with("--air-density-kg-m3"));
+    assert!(f(&json(&again), "design_speed_m_s") < f(&v, "design_speed_m_s") - 0.01);
+}
+
 /// `design --for-envelope --search-radii-m` searches those radii whatever the
 /// default transition; without it, the transition sized to the radial limit.
 #[test]

@@ -509,7 +509,11 @@ fn run_for_envelope(a: &DesignArgs, rider: &RiderArgs, run: &mut Run) -> anyhow:
         a.json,
         |spec, d, run| {
             write_build_sheet(d, a, spec, run)?;
-            design_json(spec, d, &criteria::design_criteria_within(spec, d, &limits)?, &[], ft)
+            let terrain = design_inputs(&a.inputs, a.spec.as_deref())?.terrain;
+            let rebuild = rebuild_args(spec, terrain.as_deref(), &a.format, ft);
+            let mut v = design_json(spec, d, &criteria::design_criteria_within(spec, d, &limits)?, &[], ft)?;
+            v["rebuild"] = json!(rebuild);
+            Ok(v)
         },
         run,
     )
@@ -571,6 +575,91 @@ fn spec_inputs(s: &JumpSpec) -> serde_json::Value {
         Parent::Terrain(_) => v["parent"] = json!("terrain"),
     }
     v
+}
+
+/// The `parkjump design` arguments that rebuild `spec` (every field that has
+/// a flag, as `--flag=value` so that a negative value reads as one; numbers
+/// in Rust's shortest round-trip form, angles as [`input_deg`]): the search's
+/// chosen design, whose design rider (the space's thinnest air, heaviest
+/// rider and strongest tailwind) and searched values differ from the
+/// command's own flags. A terrain parent is the file and layout flags of
+/// `format`, as given.
+pub fn rebuild_args(spec: &JumpSpec, terrain: Option<&Path>, format: &ProfileFormatArgs, ft: bool) -> Vec<String> {
+    let mut out = vec!["design".to_string()];
+    let mut flag = |name: &str, value: String| out.push(format!("--{name}={value}"));
+    let pair = |(lo, hi): (f64, f64)| format!("{lo},{hi}");
+    match &spec.parent {
+        Parent::Slope { pitch_rad } => flag("slope-deg", input_deg(*pitch_rad).to_string()),
+        Parent::Terrain(_) => terrain_args(terrain, format, &mut flag),
+    }
+    match spec.start_height_above_lip_m {
+        Some(h) => flag("start-height-m", h.to_string()),
+        None => flag("approach-length-m", spec.approach_length_m.to_string()),
+    }
+    match spec.transition {
+        TransitionSpec::Circular { radius_m } => flag("radius-m", radius_m.to_string()),
+        TransitionSpec::ClothoidCircleClothoid { max_normal_accel_g } => {
+            flag("transition-max-g", max_normal_accel_g.to_string())
+        }
+        // The radius is sized to this limit: `--radial-limit-g` sets it.
+        TransitionSpec::CircularRadialLimit { max_radial_g } => flag("radial-limit-g", max_radial_g.to_string()),
+    }
+    flag("takeoff-deg", input_deg(spec.takeoff_angle_rad).to_string());
+    if let Some(l) = spec.takeoff_length_m {
+        flag("takeoff-length-m", l.to_string());
+    }
+    flag("efh-m", spec.efh_m.to_string());
+    flag("friction-range", pair(spec.friction_range));
+    flag("cda-range-m2", pair(spec.cda_range_m2));
+    flag("pop-range-m-s", pair(spec.pop_range_m_s));
+    flag("design-pop-m-s", spec.design_pop_m_s.to_string());
+    if let Some(v) = spec.design_speed_override_m_s {
+        flag("design-speed-m-s", v.to_string());
+    }
+    let r = &spec.rider;
+    flag("mass-kg", r.mass_kg.to_string());
+    flag("air-density-kg-m3", r.air_density_kg_m3.to_string());
+    flag("lift-drag-ratio", r.lift_drag_ratio.to_string());
+    flag("wind-m-s", r.wind_x_m_s.to_string());
+    flag("buildable-deg", input_deg(spec.buildable_pitch_rad).to_string());
+    flag("bucket-max-g", spec.landing_transition_max_normal_g.to_string());
+    flag("takeoff-width-m", spec.takeoff_width_m.to_string());
+    if let Some(b) = spec.space_box {
+        flag("space-x-m", b.max_x_m.to_string());
+        if let Some(d) = b.max_snow_depth_m {
+            flag("max-snow-depth-m", d.to_string());
+        }
+    }
+    if spec.landing_rule == LandingRule::BuildableLineToDesignPath {
+        out.push("--buildable-line".into());
+    }
+    if ft {
+        out.push("--units=ft".into());
+    }
+    let step = if ft { spec.station_spacing_m / M_PER_FT } else { spec.station_spacing_m };
+    out.push(format!("--station-step={step}"));
+    out
+}
+
+/// The terrain file and its layout flags of `format`, as given, for [`rebuild_args`].
+fn terrain_args(terrain: Option<&Path>, format: &ProfileFormatArgs, flag: &mut impl FnMut(&str, String)) {
+    if let Some(p) = terrain {
+        flag("terrain", p.display().to_string());
+    }
+    flag("format", format.format.clone());
+    if let Some(u) = &format.file_units {
+        flag("file-units", u.clone());
+    }
+    if let Some(r) = format.lip_row {
+        flag("lip-row", r.to_string());
+    }
+    if let Some(a) = format.azimuth_deg {
+        flag("azimuth-deg", a.to_string());
+    }
+    flag("survey-sigma-m", format.survey_sigma_m.to_string());
+    if let Some(s) = format.smoothing_m {
+        flag("smoothing-m", s.to_string());
+    }
 }
 
 /// An input angle of the spec (held in radians) back in the degrees it was

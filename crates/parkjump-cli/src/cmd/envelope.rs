@@ -1208,6 +1208,17 @@ pub fn run_for_envelope(
     }
     // The chosen design's own outputs (its build sheet) and its design keys.
     let mut v = chosen_design(&chosen.spec, &chosen.design, run)?;
+    // `envelope` + these: the chosen design's own envelope over the space searched.
+    if let Some(design) = v["rebuild"].as_array() {
+        let space_words = space_args_of(&space, &criteria);
+        let name = |w: &str| w.split('=').next().unwrap_or(w).to_string();
+        let given: Vec<String> = space_words.iter().map(|w| name(w)).collect();
+        // The design's `--radial-limit-g` (its transition's sizing) is the criteria's.
+        let mut words: Vec<Value> =
+            design.iter().filter(|w| w.as_str().is_none_or(|w| !given.contains(&name(w)))).cloned().collect();
+        words.extend(space_words.into_iter().map(Value::from));
+        v["rebuild_envelope"] = Value::from(words);
+    }
     if json {
         v["envelope"] = envelope_json(&chosen.envelope, &space)?;
         v["alternatives"] = serde_json::to_value(&s.alternatives)?;
@@ -1264,8 +1275,62 @@ pub fn run_for_envelope(
         ]);
     }
     print!("{}", t.render());
+    let line = |key: &str| {
+        let words: Vec<String> =
+            v[key].as_array().into_iter().flatten().filter_map(Value::as_str).map(shell_word).collect();
+        words.join(" ")
+    };
+    println!(
+        "\nThe chosen design (sized for the space's fastest rider), for `design` or `report design`:\nparkjump {}\n\
+         Its envelope over the space searched:\nparkjump envelope {}",
+        line("rebuild"),
+        line("rebuild_envelope")
+    );
     Ok(())
 }
+
+/// The range flags (`--frictions=LO:HI:N`, …) and criteria flags that give
+/// `space` and `criteria` again: with the design's own flags (whose single
+/// rider values would otherwise pin the ranges), its envelope over the
+/// space a search verified it on.
+fn space_args_of(space: &Space, criteria: &Criteria) -> Vec<String> {
+    let c = &space.conditions;
+    let axes = [
+        c.friction,
+        c.cda_m2,
+        c.air_density_kg_m3,
+        c.wind_x_m_s,
+        c.lift_drag_ratio,
+        c.mass_kg,
+        space.rider_height_m,
+        space.pop_m_s,
+        space.lateral_speed_m_s,
+    ];
+    let mut out: Vec<String> = SPACE_FLAGS
+        .iter()
+        .zip(axes)
+        .map(|(flag, a)| {
+            if a.count == 1 {
+                format!("--{flag}={}", a.lo)
+            } else {
+                format!("--{flag}={}:{}:{}", a.lo, a.hi, a.count)
+            }
+        })
+        .collect();
+    out.push(format!("--criterion-m={}", criteria.efh_max_m));
+    out.push(format!("--radial-limit-g={}", criteria.transition_radial_max_g));
+    out.push(format!("--straight-takeoff-s={}", criteria.straight_takeoff_min_s));
+    out
+}
+
+/// `w` as one word of a POSIX shell command line: as it is when it holds
+/// only characters no shell treats specially, else in single quotes.
+fn shell_word(w: &str) -> String {
+    let plain = |c: char| c.is_ascii_alphanumeric() || "=,._/:+-".contains(c);
+    if !w.is_empty() && w.chars().all(plain) {
+        w.to_string()
+    } else {
+        format!("'{}'", w.replace('\'', "'\\''"))
 
 #[cfg(test)]
 mod tests {
