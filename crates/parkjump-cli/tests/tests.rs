@@ -2063,6 +2063,19 @@ fn design_for_envelope_prints_the_commands_that_rebuild_and_verify_it() {
     // Without its design rider the design is slower: the flags matter.
     again.retain(|w| !w.starts_with("--air-density-kg-m3"));
     assert!(f(&json(&again), "design_speed_m_s") < f(&v, "design_speed_m_s") - 0.01);
+    // Held to an EFH no design meets, the search names the limit that would let
+    // one pass, as the flag to give; with that flag it passes.
+    let mut strict = args.clone();
+    strict.extend(["--criterion-m", "0.3"]);
+    let o = parkjump(&strict);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    let value =
+        err.split("(--criterion-m ").nth(1).and_then(|t| t.split(')').next()).unwrap_or_else(|| panic!("{err}"));
+    assert!(value.parse::<f64>().unwrap() > 0.3, "{err}");
+    let mut relaxed = args.clone();
+    relaxed.extend(["--criterion-m", value]);
+    assert_eq!(f(&json(&relaxed)["envelope"], "pass_fraction"), 1.0);
 }
 
 /// `design --for-envelope --search-radii-m` searches those radii whatever the

@@ -1197,7 +1197,7 @@ pub fn run_for_envelope(
     let secs = t0.elapsed().as_secs_f64();
     let chosen = match (&s.outcome, &s.chosen) {
         (SearchOutcome::Chosen, Some(c)) => c,
-        (SearchOutcome::NothingPasses(b), _) => bail!("{}", b.message),
+        (SearchOutcome::NothingPasses(b), _) => bail!("{}{}", b.message, relax_hint(b)),
         (SearchOutcome::Chosen, None) => bail!("the design search chose nothing"),
     };
     for e in &s.at_search_edges {
@@ -1323,6 +1323,21 @@ fn space_args_of(space: &Space, criteria: &Criteria) -> Vec<String> {
     out
 }
 
+/// The flag and value that relax a binding criterion's limit enough for
+/// [`parkjump::envelope::Binding::relaxed`]'s design to pass, rounded
+/// outwards to the thousandth (up for a largest value, down for a least).
+fn relax_hint(b: &parkjump::envelope::Binding) -> String {
+    let Some(r) = &b.relaxed else { return String::new() };
+    let (flag, at_least) = match b.name.as_str() {
+        "efh" => ("--criterion-m", false),
+        "transition_g" => ("--radial-limit-g", false),
+        "straight_takeoff" => ("--straight-takeoff-s", true),
+        _ => return String::new(),
+    };
+    let v = if at_least { (r.limit * 1e3).floor() / 1e3 } else { (r.limit * 1e3).ceil() / 1e3 };
+    format!(" ({flag} {v})")
+}
+
 /// `w` as one word of a POSIX shell command line: as it is when it holds
 /// only characters no shell treats specially, else in single quotes.
 fn shell_word(w: &str) -> String {
@@ -1331,6 +1346,8 @@ fn shell_word(w: &str) -> String {
         w.to_string()
     } else {
         format!("'{}'", w.replace('\'', "'\\''"))
+    }
+}
 
 #[cfg(test)]
 mod tests {

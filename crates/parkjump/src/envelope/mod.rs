@@ -31,7 +31,7 @@ pub use run::{
 };
 pub use schedule::{FrictionStarts, StartBand, StartSchedule};
 pub use search::{
-    candidate_count, design_for_envelope, design_for_envelope_with_progress, Binding, Candidate, DesignSearch,
+    candidate_count, design_for_envelope, design_for_envelope_with_progress, Binding, Candidate, DesignSearch, Relaxed,
     SearchEdge, SearchOptions, SearchOutcome,
 };
 pub use space::{Criteria, Parameter, Parameters, Space, DEFAULT_RIDER_HEIGHT_M};

@@ -125,8 +125,21 @@ pub struct Binding {
     /// The cheapest design that passes with the constraints (snow budget,
     /// space box) relaxed, if one exists.
     pub nearest: Option<Box<Candidate>>,
+    /// When a criterion with a limit of the user's binds (`efh`,
+    /// `transition_g`, `straight_takeoff`): the candidate that passes every
+    /// case with that limit relaxed the least, and the limit it needs.
+    pub relaxed: Option<Relaxed>,
     /// The answer in words.
     pub message: String,
+}
+
+/// The design that would pass were the binding criterion's limit relaxed.
+#[derive(Debug, Clone, Serialize)]
+pub struct Relaxed {
+    /// The limit it needs (its worst case's value), in the criterion's unit.
+    pub limit: f64,
+    /// The design.
+    pub design: Box<Candidate>,
 }
 
 /// How the search ended.
@@ -462,7 +475,7 @@ pub fn design_for_envelope_with_progress(
             // The candidate closest to passing, and its weakest criterion.
             let best = all.iter().max_by(|a, b| a.score().total_cmp(&b.score()));
             match best.and_then(|b| b.envelope.binding().map(|c| (b, c))) {
-                Some((b, c)) => criterion_binding(b, c, nearest),
+                Some((b, c)) => criterion_binding(b, c, nearest, relaxed(&all, c.name)),
                 None => unbuildable_binding(tried, closest_failure(&specs), nearest),
             }
         }
@@ -518,6 +531,34 @@ fn decimals_for(x: f64) -> usize {
     }
 }
 
+/// The candidate of `all` that passes every case once `criterion`'s limit is
+/// relaxed the least (ties: the least snow), for the criteria whose limit is
+/// the user's to set (EFH, transition g, straight takeoff). It meets every
+/// other criterion in every case and has a value for this one in each: with
+/// the limit moved to its worst case's value, every case passes.
+fn relaxed(all: &[Candidate], criterion: Criterion) -> Option<Relaxed> {
+    if !matches!(criterion, Criterion::Efh | Criterion::TransitionG | Criterion::StraightTakeoff) {
+        return None;
+    }
+    let need = |c: &Candidate| -> Option<(f64, f64)> {
+        let mut limit = None;
+        for r in &c.envelope.criteria {
+            if r.name == criterion {
+                let w = r.worst.as_ref()?;
+                let (v, l) = (w.value?, w.limit?);
+                limit = Some((v, ((v - l) / l).abs()));
+            } else if r.passed < c.envelope.cases {
+                return None;
+            }
+        }
+        limit
+    };
+    all.iter()
+        .filter_map(|c| need(c).map(|(v, rel)| (c, v, rel)))
+        .min_by(|a, b| a.2.total_cmp(&b.2).then(a.0.snow_volume_m3.total_cmp(&b.0.snow_volume_m3)))
+        .map(|(c, v, _)| Relaxed { limit: v, design: Box::new(c.clone()) })
+}
+
 /// Designs pass, but none within the snow budget (m³): `p` is the cheapest.
 fn budget_binding(p: &Candidate, budget: f64) -> Binding {
     let over = p.snow_volume_m3 - budget;
@@ -535,11 +576,18 @@ fn budget_binding(p: &Candidate, budget: f64) -> Binding {
             p.efh_m
         ),
         nearest: Some(Box::new(p.clone())),
+        relaxed: None,
     }
 }
 
-/// No design passes: `b`, the closest, misses criterion `c`.
-fn criterion_binding(b: &Candidate, c: &CriterionResult, nearest: Option<Box<Candidate>>) -> Binding {
+/// No design passes: `b`, the closest, misses criterion `c`; `relaxed`, the
+/// design that passes with `c`'s limit relaxed the least.
+fn criterion_binding(
+    b: &Candidate,
+    c: &CriterionResult,
+    nearest: Option<Box<Candidate>>,
+    relaxed: Option<Relaxed>,
+) -> Binding {
     let w = c.worst.as_ref();
     let shortfall = w.and_then(|w| w.margin).map(|m| -m);
     let how = match (w.and_then(|w| w.value), w.and_then(|w| w.limit), shortfall) {
@@ -563,13 +611,29 @@ fn criterion_binding(b: &Candidate, c: &CriterionResult, nearest: Option<Box<Can
         ),
         None => String::new(),
     };
+    let loosened = match &relaxed {
+        Some(r) => format!(
+            "; with the {} limit relaxed to {:.3} {}, takeoff {:.1}°, EFH {} m, design pop {} m/s, \
+             R {:.1} m, approach {:.1} m ({:.0} m³) passes every case",
+            c.name.name(),
+            r.limit,
+            c.name.unit(),
+            r.design.takeoff_angle_rad.to_degrees(),
+            r.design.efh_m,
+            r.design.design_pop_m_s,
+            r.design.transition_radius_m,
+            r.design.approach_length_m,
+            r.design.snow_volume_m3
+        ),
+        None => String::new(),
+    };
     Binding {
         name: c.name.name().into(),
         shortfall,
         unit: c.name.unit(),
         message: format!(
             "no design passes every case: {} binds. The closest candidate (takeoff {:.1}°, EFH {} m, \
-             design pop {} m/s, {:.0} m³) passes {:.1} % of the cases; {how}{relax}",
+             design pop {} m/s, {:.0} m³) passes {:.1} % of the cases; {how}{relax}{loosened}",
             c.name.name(),
             b.takeoff_angle_rad.to_degrees(),
             b.efh_m,
@@ -578,6 +642,7 @@ fn criterion_binding(b: &Candidate, c: &CriterionResult, nearest: Option<Box<Can
             100.0 * b.pass_fraction
         ),
         nearest,
+        relaxed,
     }
 }
 
@@ -618,6 +683,7 @@ fn unbuildable_binding(tried: usize, why: Option<String>, nearest: Option<Box<Ca
             ))
         ),
         nearest,
+        relaxed: None,
     }
 }
 
@@ -822,5 +888,31 @@ mod tests {
         assert_eq!(b.name, "efh", "{}", b.message);
         assert!(b.shortfall.unwrap() > 0.3, "{b:?}");
         assert!(b.message.contains("efh binds"), "{}", b.message);
+    }
+
+    /// When the EFH criterion binds, the design that passes with it relaxed
+    /// the least is named with the limit it needs; a search held to that
+    /// limit passes and chooses it, and one held to a hair under it fails.
+    #[test]
+    fn a_binding_criterion_names_the_design_that_passes_with_it_relaxed() {
+        let (spec, sp) = (JumpSpec::default(), space());
+        let strict = Criteria { efh_max_m: 0.3, ..Criteria::default() };
+        let s = design_for_envelope(&spec, &sp, &strict, &small_options()).unwrap();
+        let SearchOutcome::NothingPasses(b) = &s.outcome else { panic!("{:?}", s.outcome) };
+        let r = b.relaxed.as_ref().unwrap_or_else(|| panic!("{b:?}"));
+        assert_eq!(r.design.worst_efh_m, Some(r.limit));
+        assert!(b.message.contains(&format!("relaxed to {:.3} m", r.limit)), "{}", b.message);
+        let at = Criteria { efh_max_m: r.limit, ..Criteria::default() };
+        let s = design_for_envelope(&spec, &sp, &at, &small_options()).unwrap();
+        let c = s.chosen.as_ref().unwrap_or_else(|| panic!("{:?}", s.outcome));
+        assert_eq!(c.snow_volume_m3, r.design.snow_volume_m3);
+        let under = Criteria { efh_max_m: r.limit - 1e-6, ..Criteria::default() };
+        let s = design_for_envelope(&spec, &sp, &under, &small_options()).unwrap();
+        assert!(s.chosen.is_none(), "{:?}", s.chosen.map(|c| c.worst_efh_m));
+        // A budget binds: no criterion to relax.
+        let o = SearchOptions { snow_budget_m3: Some(1.0), ..small_options() };
+        let s = design_for_envelope(&spec, &sp, &Criteria::default(), &o).unwrap();
+        let SearchOutcome::NothingPasses(b) = &s.outcome else { panic!("{:?}", s.outcome) };
+        assert!(b.relaxed.is_none());
     }
 }
