@@ -112,6 +112,7 @@ pub const NOT_A_RANGED_NUMBER: &[&str] = &[
     "search_efh_m",
     "search_radii_m",
     "search_approach_fractions",
+    "search_takeoff_lengths_m",
     "map",
     "station_step",
     "lip_row",

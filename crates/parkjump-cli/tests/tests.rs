@@ -2012,6 +2012,8 @@ fn design_for_envelope_passes_its_own_envelope_or_names_what_binds() {
     // Bad grids: exit 2 naming the flag; too many designs; only with --for-envelope.
     fails(&["design", "--for-envelope", "--search-takeoff-deg", "20:90:3"], "--search-takeoff-deg");
     fails(&["design", "--for-envelope", "--search-approach-fractions", "0:1:3"], "--search-approach-fractions");
+    fails(&["design", "--for-envelope", "--search-takeoff-lengths-m", "4:80:3"], "--search-takeoff-lengths-m");
+    fails(&["design", "--search-takeoff-lengths-m", "4:8:2"], "--for-envelope");
     fails(
         &["design", "--for-envelope", "--search-efh-m", "0.5:1:100", "--search-takeoff-deg", "10:30:100"],
         "at most 2000",
@@ -2045,6 +2047,9 @@ fn design_for_envelope_prints_the_commands_that_rebuild_and_verify_it() {
             .collect()
     };
     let (rebuild, verify) = (words("rebuild"), words("rebuild_envelope"));
+    // Without --search-takeoff-lengths-m each takeoff is sized to the straight time.
+    assert!(v["search"]["takeoff_lengths_m"].is_null());
+    assert!((f(&v, "takeoff_length_m") / f(&v, "design_speed_m_s") - 0.3).abs() < 1e-6);
     assert!(rebuild.contains(&"--air-density-kg-m3=0.85".to_string()), "{rebuild:?}");
     // `design` on the rebuild is the chosen design, to the bit.
     let mut again: Vec<&str> = rebuild.iter().map(String::as_str).collect();

@@ -178,7 +178,7 @@ pub struct DesignArgs {
     #[command(flatten)]
     #[serde(flatten)]
     pub format: ProfileFormatArgs,
-    /// Search takeoff angle, design EFH, design pop, transition radius and start for the jump with the least
+    /// Search takeoff angle and length, design EFH, design pop, transition radius and start for the jump with the least
     /// snow that passes every case of the envelope (the range flags; defaults: the paper's ranges)
     #[arg(long)]
     pub for_envelope: bool,

@@ -150,6 +150,11 @@ pub struct SearchArgs {
     /// Starts searched, as fractions of the approach length (1: the top of the site) [default: 1 and 0.75]
     #[arg(long, value_name = "LO:HI:N", requires = "for_envelope")]
     pub search_approach_fractions: Option<String>,
+    /// Straight takeoff lengths searched, m [default: each candidate's takeoff sized to
+    /// --straight-takeoff-s at its design speed, the space's fastest rider's: the shortest that passes;
+    /// a longer one costs snow and slows every rider]
+    #[arg(long, value_name = "LO:HI:N", requires = "for_envelope")]
+    pub search_takeoff_lengths_m: Option<String>,
 }
 
 impl SearchArgs {
@@ -190,6 +195,12 @@ impl SearchArgs {
             APPROACH_FRACTION,
             &mut o.approach_fractions,
         )?;
+        grid(
+            &self.search_takeoff_lengths_m,
+            "search-takeoff-lengths-m",
+            ranges::TAKEOFF_LENGTH_M,
+            &mut o.takeoff_lengths_m,
+        )?;
         Ok(o)
     }
 }
@@ -213,6 +224,7 @@ fn search_flag(variable: &str) -> Option<&'static str> {
         "takeoff_deg" => "--search-takeoff-deg",
         "efh_m" => "--search-efh-m",
         "transition_radius_m" => "--search-radii-m",
+        "takeoff_length_m" => "--search-takeoff-lengths-m",
         "approach_length_m" => "--search-approach-fractions",
         _ => return None,
     })
@@ -1227,6 +1239,8 @@ pub fn run_for_envelope(
             "built": s.built,
             // The radii searched; null: the spec's own transition (`transition`) in every candidate.
             "radii_m": (!options.radii_m.is_empty()).then_some(&options.radii_m),
+            // The takeoff lengths searched; null: each candidate's sized to its straight time.
+            "takeoff_lengths_m": (!options.takeoff_lengths_m.is_empty()).then_some(&options.takeoff_lengths_m),
             "transition": if options.radii_m.is_empty() { json!(spec.transition) } else { Value::Null },
             "snow_budget_m3": options.snow_budget_m3,
             "computed_in_s": secs,
@@ -1243,6 +1257,7 @@ pub fn run_for_envelope(
         .num("design EFH", d.efh_m, 2, "m")
         .num("design pop", chosen.design_pop_m_s, 2, "m/s")
         .num("transition radius", d.transition_radius_m, 1, "m")
+        .num("takeoff length", d.takeoff_length_m, 2, "m")
         .num("approach length", d.approach_length_m, 1, "m")
         .num("design speed", d.design_speed_m_s, 2, "m/s")
         .num("jump length", d.jump_length_m, 2, "m")
@@ -1257,6 +1272,7 @@ pub fn run_for_envelope(
         "EFH (m)",
         "pop (m/s)",
         "R (m)",
+        "ramp (m)",
         "approach (m)",
         "snow (m³)",
         "jump (m)",
@@ -1268,6 +1284,7 @@ pub fn run_for_envelope(
             format!("{:.2}", c.efh_m),
             format!("{:.2}", c.design_pop_m_s),
             format!("{:.1}", c.transition_radius_m),
+            format!("{:.2}", c.takeoff_length_m),
             format!("{:.1}", c.approach_length_m),
             format!("{:.0}", c.snow_volume_m3),
             format!("{:.2}", c.jump_length_m),

@@ -40,6 +40,13 @@ pub struct SearchOptions {
     pub radii_m: Vec<f64>,
     /// Approach lengths (the start within the site), as fractions of the spec's.
     pub approach_fractions: Vec<f64>,
+    /// Straight takeoff lengths L_TO, m. Empty: the spec's own, which by
+    /// default is sized to its straight time at each candidate's design
+    /// speed, the space's fastest rider's: the shortest takeoff that meets
+    /// the straight-takeoff criterion in every case. A longer one costs snow
+    /// (the ramp, and a lip that rises with it) and slows every rider; on
+    /// the Sec. V slope 4.8 m → 14 m took 4 727 → 8 438 m³.
+    pub takeoff_lengths_m: Vec<f64>,
     /// Most snow, m³ (`None`: no budget).
     pub snow_budget_m3: Option<f64>,
     /// The envelope's numerical settings.
@@ -61,6 +68,7 @@ impl Default for SearchOptions {
             design_pops_m_s: Vec::new(),
             radii_m: vec![15.0, 22.5, 30.0],
             approach_fractions: vec![1.0, 0.75],
+            takeoff_lengths_m: Vec::new(),
             snow_budget_m3: None,
             envelope: EnvelopeOptions::default(),
         }
@@ -79,6 +87,8 @@ pub struct Candidate {
     pub design_pop_m_s: f64,
     /// Transition radius, m.
     pub transition_radius_m: f64,
+    /// Straight takeoff length, m.
+    pub takeoff_length_m: f64,
     /// Approach length, m.
     pub approach_length_m: f64,
     /// Snow, m³.
@@ -177,7 +187,7 @@ pub struct DesignSearch {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SearchEdge {
     /// The variable, with its unit: `takeoff_deg`, `efh_m`, `design_pop_m_s`,
-    /// `transition_radius_m` or `approach_length_m`.
+    /// `transition_radius_m`, `takeoff_length_m` or `approach_length_m`.
     pub variable: &'static str,
     /// The variable's unit (`deg`, `m`, `m_s`).
     pub unit: &'static str,
@@ -213,7 +223,7 @@ impl std::fmt::Display for SearchEdge {
 fn search_edges(specs: &[JumpSpec], chosen: &JumpSpec, o: &SearchOptions, spec: &JumpSpec) -> Vec<SearchEdge> {
     /// A design variable: its name, its unit, and its value in a spec.
     type Variable = (&'static str, &'static str, fn(&JumpSpec) -> f64);
-    let variables: [Variable; 5] = [
+    let variables: [Variable; 6] = [
         ("takeoff_deg", "deg", |s| s.takeoff_angle_rad.to_degrees()),
         ("efh_m", "m", |s| s.efh_m),
         ("design_pop_m_s", "m_s", |s| s.design_pop_m_s),
@@ -221,6 +231,7 @@ fn search_edges(specs: &[JumpSpec], chosen: &JumpSpec, o: &SearchOptions, spec: 
             TransitionSpec::Circular { radius_m } => radius_m,
             _ => f64::NAN,
         }),
+        ("takeoff_length_m", "m", |s| s.takeoff_length_m.unwrap_or(f64::NAN)),
         ("approach_length_m", "m", |s| s.approach_length_m),
     ];
     let mut out = Vec::new();
@@ -246,12 +257,19 @@ struct Grid {
     efhs: Vec<f64>,
     pops: Vec<f64>,
     radii: Vec<f64>,
+    /// NaN: the spec's own takeoff length.
+    lengths: Vec<f64>,
     fractions: Vec<f64>,
 }
 
 impl Grid {
     fn len(&self) -> usize {
-        self.angles.len() * self.efhs.len() * self.pops.len() * self.radii.len() * self.fractions.len()
+        self.angles.len()
+            * self.efhs.len()
+            * self.pops.len()
+            * self.radii.len()
+            * self.lengths.len()
+            * self.fractions.len()
     }
 }
 
@@ -282,11 +300,16 @@ fn grid(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<Grid> {
     for &f in &fractions {
         positive("approach fraction", f)?;
     }
-    Ok(Grid { angles, efhs, pops, radii, fractions })
+    let lengths = or(&o.takeoff_lengths_m, f64::NAN);
+    for &l in lengths.iter().filter(|l| !l.is_nan()) {
+        crate::ranges::TAKEOFF_LENGTH_M.check("takeoff length", l)?;
+    }
+    Ok(Grid { angles, efhs, pops, radii, lengths, fractions })
 }
 
 /// The number of candidate designs [`design_for_envelope`] tries for these
-/// inputs: takeoff angles × EFHs × design pops × transitions × starts.
+/// inputs: takeoff angles × EFHs × design pops × transitions × takeoff
+/// lengths × starts.
 ///
 /// # Errors
 /// As [`design_for_envelope`]'s grid: radii with a clothoid transition, a
@@ -319,7 +342,7 @@ fn candidates(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<Vec<J
     for &t in &g.angles {
         for &h in &g.efhs {
             for &p in &g.pops {
-                for &r in &g.radii {
+                for (&r, &l) in g.radii.iter().flat_map(|r| g.lengths.iter().map(move |l| (r, l))) {
                     for &f in &g.fractions {
                         out.push(JumpSpec {
                             takeoff_angle_rad: t,
@@ -330,6 +353,7 @@ fn candidates(spec: &JumpSpec, space: &Space, o: &SearchOptions) -> Result<Vec<J
                             } else {
                                 TransitionSpec::Circular { radius_m: r }
                             },
+                            takeoff_length_m: if l.is_nan() { spec.takeoff_length_m } else { Some(l) },
                             approach_length_m: spec.approach_length_m * f,
                             start_height_above_lip_m: spec.start_height_above_lip_m.map(|s| s * f),
                             friction_range: span(c.friction),
@@ -374,6 +398,7 @@ fn evaluate(
                 efh_m: d.efh_m,
                 design_pop_m_s: s.design_pop_m_s,
                 transition_radius_m: d.transition_radius_m,
+                takeoff_length_m: d.takeoff_length_m,
                 approach_length_m: d.approach_length_m,
                 snow_volume_m3: d.snow_volume_m3,
                 jump_length_m: d.jump_length_m,
@@ -711,6 +736,37 @@ mod tests {
             approach_fractions: vec![1.0],
             ..SearchOptions::default()
         }
+    }
+
+    /// Takeoff lengths given are searched: every candidate is built with one
+    /// of them, a takeoff too short for the space's fastest rider fails the
+    /// straight-takeoff criterion, and of those that pass the shortest
+    /// (least snow) is chosen. None given: each candidate's takeoff is sized
+    /// to the criterion's time, and the length is no search edge.
+    #[test]
+    fn takeoff_lengths_are_searched_and_the_shortest_passing_is_chosen() {
+        let (spec, sp) = (JumpSpec::default(), space());
+        let base = SearchOptions { takeoff_angles_rad: vec![15f64.to_radians()], efh_m: vec![1.0], ..small_options() };
+        let o = SearchOptions { takeoff_lengths_m: vec![3.0, 6.0, 9.0], ..base.clone() };
+        let specs = candidates(&spec, &sp, &o).unwrap();
+        assert_eq!((specs.len(), candidate_count(&spec, &sp, &o).unwrap()), (2 * 2 * 3, 12));
+        for l in [3.0, 6.0, 9.0] {
+            assert_eq!(specs.iter().filter(|s| s.takeoff_length_m == Some(l)).count(), 4, "{l} m");
+        }
+        let s = design_for_envelope(&spec, &sp, &Criteria::default(), &o).unwrap();
+        let c = s.chosen.as_ref().unwrap_or_else(|| panic!("{:?}", s.outcome));
+        // 3 m at a design speed of about 16 m/s is under 0.3 s: it cannot pass.
+        assert_eq!(c.takeoff_length_m, 6.0);
+        assert!(
+            s.at_search_edges.iter().all(|e| e.variable != "takeoff_length_m" || e.lowest),
+            "{:?}",
+            s.at_search_edges
+        );
+        let sized = design_for_envelope(&spec, &sp, &Criteria::default(), &base).unwrap();
+        let d = &sized.chosen.as_ref().unwrap().design;
+        let t = d.takeoff_length_m / d.design_speed_m_s;
+        assert!((t - crate::design::takeoff::TAKEOFF_TIME_S).abs() < 1e-6, "{t} s");
+        assert!(sized.at_search_edges.iter().all(|e| e.variable != "takeoff_length_m"));
     }
 
     #[test]
