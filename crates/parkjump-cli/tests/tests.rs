@@ -2051,6 +2051,7 @@ fn design_for_envelope_prints_the_commands_that_rebuild_and_verify_it() {
     assert!(v["search"]["takeoff_lengths_m"].is_null());
     assert!((f(&v, "takeoff_length_m") / f(&v, "design_speed_m_s") - 0.3).abs() < 1e-6);
     assert!(rebuild.contains(&"--air-density-kg-m3=0.85".to_string()), "{rebuild:?}");
+    assert!(rebuild.contains(&"--straight-takeoff-s=0.3".to_string()), "{rebuild:?}");
     // `design` on the rebuild is the chosen design, to the bit.
     let mut again: Vec<&str> = rebuild.iter().map(String::as_str).collect();
     again.push("--json");
@@ -2068,6 +2069,16 @@ fn design_for_envelope_prints_the_commands_that_rebuild_and_verify_it() {
     // Without its design rider the design is slower: the flags matter.
     again.retain(|w| !w.starts_with("--air-density-kg-m3"));
     assert!(f(&json(&again), "design_speed_m_s") < f(&v, "design_speed_m_s") - 0.01);
+    // A longer straight takeoff asked for: the rebuild sizes to it too.
+    let mut longer = args.clone();
+    longer.extend(["--straight-takeoff-s", "0.45"]);
+    let l = json(&longer);
+    let mut again: Vec<String> =
+        l["rebuild"].as_array().unwrap().iter().map(|w| w.as_str().unwrap().to_string()).collect();
+    assert!(again.contains(&"--straight-takeoff-s=0.45".to_string()), "{again:?}");
+    again.push("--json".into());
+    let d = json(&again.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(f(&d, "takeoff_length_m"), f(&l, "takeoff_length_m"));
     // Held to an EFH no design meets, the search names the limit that would let
     // one pass, as the flag to give; with that flag it passes.
     let mut strict = args.clone();

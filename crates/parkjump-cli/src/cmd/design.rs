@@ -605,8 +605,10 @@ pub fn rebuild_args(spec: &JumpSpec, terrain: Option<&Path>, format: &ProfileFor
         TransitionSpec::CircularRadialLimit { max_radial_g } => flag("radial-limit-g", max_radial_g.to_string()),
     }
     flag("takeoff-deg", input_deg(spec.takeoff_angle_rad).to_string());
-    if let Some(l) = spec.takeoff_length_m {
-        flag("takeoff-length-m", l.to_string());
+    match spec.takeoff_length_m {
+        Some(l) => flag("takeoff-length-m", l.to_string()),
+        // The takeoff is sized to this straight time: `--straight-takeoff-s` sets it.
+        None => flag("straight-takeoff-s", spec.straight_takeoff_s.to_string()),
     }
     flag("efh-m", spec.efh_m.to_string());
     flag("friction-range", pair(spec.friction_range));
