@@ -345,6 +345,11 @@ fn flags_for_outcome(e: &parkjump::Error) -> &'static [&'static str] {
         // highest point, whatever --lip-height-m): where the lip sits in it,
         // or the survey itself.
         E::StartsBelowSurface { .. } => &["--takeoff-x-m", "--takeoff-y-m", "--landing-profile", "--profile"],
+        // Snow above the takeoff line just past the lip: the takeoff angle,
+        // or where the lip sits in the survey.
+        E::StrikesRisingSurface { .. } => {
+            &["--takeoff-deg", "--takeoff-x-m", "--takeoff-y-m", "--landing-profile", "--profile"]
+        }
         E::BoundaryAboveRampLine { .. } => &["--end-y-m", "--end-x-m", "--takeoff-deg"],
         E::TabletopDoesNotFit { .. } => &["--deck-m", "--lip-height-m"],
         E::NoSolution { what: "EFH at the knuckle", .. } => &["--max-takeoff-speed-m-s", "--deck-m"],

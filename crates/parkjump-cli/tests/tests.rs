@@ -1601,9 +1601,16 @@ fn envelope_of_a_step_up_too_close_to_the_lip_names_the_riders_who_strike_it() {
         warnings.iter().find(|w| w.contains("strikes the landing's edge")).unwrap_or_else(|| panic!("{warnings:?}"));
     assert!(w.starts_with("a rider whose mass centre rides 0.80 m above the snow strikes the landing's edge at x = 0.30 m, y = 0.20 m"), "{w}");
     assert!(w.contains("3 of the 4 rider heights in the space (0.80, 1.00, 1.20 m)"), "{w}");
+    // The 0.6 m rider takes off (the edge is 0.61 m from the mass centre) but
+    // lands on no case either: from the lip every path, even the steepest pop
+    // (28.5° at 8 m/s), passes 0.54–0.56 m from the edge and comes down on its
+    // 0.6 m arc short of it; a rider pushing down goes into the step before
+    // ever being above the snow. (Such riders were flown under the step's
+    // edge and "landed" past it, the only cases that passed.)
     let zone = v["criteria"].as_array().unwrap().iter().find(|c| c["name"] == "landing_zone").unwrap();
-    let fraction = f(zone, "pass_fraction");
-    assert!(fraction > 0.0 && fraction <= 0.25, "{zone}");
+    assert_eq!(f(zone, "pass_fraction"), 0.0, "{zone}");
+    let why = zone["worst"]["failure"].as_str().unwrap();
+    assert!(why.contains("landing starts past a gap or step at x = 0.30 m, y = 0.20 m"), "{why}");
 }
 
 #[test]
@@ -3240,4 +3247,75 @@ fn envelope_and_design_search_check_their_output_paths_first() {
     assert_eq!(std::fs::read_to_string(&plain).unwrap(), "x\n");
     let names: Vec<_> = std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(names, ["plain.txt"]);
+}
+
+#[test]
+fn fly_into_a_survey_that_rises_steeper_than_the_takeoff_is_refused_where_it_strikes() {
+    // Surveyed through the lip and rising at 45° (then 40°) over a 2 m crest:
+    // the path from a 20° lip is under the snow from the lip on. It used to
+    // come out past the crest and "land" at x ≈ 19 m within the criterion;
+    // now every speed, with drag and without, and in --json, is refused at
+    // the lip (x = 0.000 m: the strike begins within 1e-4 m of it), naming
+    // the takeoff angle and the lip's position, and writes nothing.
+    let survey =
+        temp_file("wall-at-the-lip.csv", "x,y\n0,0\n0.2,0.2\n0.5,0.45\n1,0.6\n2,0.7\n4,0.5\n8,-1\n15,-5\n25,-11\n");
+    let dir = fresh_dir("wall-at-the-lip");
+    let csv = dir.join("path.csv");
+    for v in ["8", "12", "16"] {
+        for extra in [None, Some("--no-drag"), Some("--json")] {
+            let mut args = vec!["fly", "--speed-m-s", v, "--takeoff-deg", "20", "--landing-profile"];
+            args.extend([survey.to_str().unwrap(), "--csv", csv.to_str().unwrap()]);
+            args.extend(extra);
+            fails(&args, "wall-at-the-lip.csv: the surveyed landing rises steeper than the 20° takeoff past the lip");
+            fails(&args, "at x = 0.000 m from the lip");
+            fails(&args, "check --takeoff-deg against the surveyed slope at the lip");
+            fails(&args, "(--takeoff-x-m, --takeoff-y-m)");
+            assert!(!csv.exists(), "a refused flight wrote its path");
+        }
+    }
+    // The same survey rising at 15° instead (less than the takeoff) is flown
+    // and lands past the crest, coming down onto it from above.
+    let gentle = temp_file(
+        "gentle-at-the-lip.csv",
+        "x,y\n0,0\n0.2,0.0536\n0.5,0.134\n1,0.268\n2,0.45\n4,0.3\n8,-1\n15,-5\n25,-11\n",
+    );
+    let v = json(&[
+        "fly",
+        "--speed-m-s",
+        "12",
+        "--takeoff-deg",
+        "20",
+        "--landing-profile",
+        gentle.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(f(&v, "landing_x_m") > 4.0, "{v}");
+    // `envelope profile` flies mass centres over the survey's offset: at the
+    // kinked wall they start inside it (refused per rider height, as before);
+    // over a survey leaving the lip at 20° and curving up (y = x tan 20° +
+    // 0.15 x² − 0.1 x³, crest at x = 1.7 m) they start on it and go into it:
+    // every case fails, with the strike as its reason.
+    let curve: String = std::iter::once("x,y\n".to_string())
+        .chain((0..=48).map(|i| {
+            let x = 0.125 * f64::from(i);
+            format!("{x},{:.6}\n", x * 20f64.to_radians().tan() + 0.15 * x * x - 0.1 * x * x * x)
+        }))
+        .collect();
+    let curve = temp_file("curving-up.csv", &curve);
+    let e = json(&[
+        "envelope",
+        "profile",
+        curve.to_str().unwrap(),
+        "--takeoff-deg",
+        "20",
+        "--speeds-m-s",
+        "8:16:3",
+        "--quiet",
+        "--json",
+    ]);
+    for c in e["criteria"].as_array().unwrap() {
+        assert_eq!(c["passed"], 0, "{c}");
+        let why = c["worst"]["failure"].as_str().unwrap();
+        assert!(why.starts_with("the rider's path goes into the surface as it leaves the lip"), "{why}");
+    }
 }

@@ -226,6 +226,31 @@ pub enum Error {
         /// How far below the surface it is there, m.
         depth_m: f64,
     },
+    /// The path goes into the surface as it leaves the lip, where the surface
+    /// rises above the takeoff line (the ramp's direction at the lip): the
+    /// surface past the lip rises steeper than the takeoff, a wall or step
+    /// the rider strikes. Found at the first look after takeoff (before the
+    /// rider has been above the snow) that finds the path below the surface
+    /// there; the path went in between the lip and that look. Without this a
+    /// path flown on under the surface would come out past the rise and
+    /// "land" behind it.
+    #[error(
+        "the rider's path goes into the surface as it leaves the lip: at x = {x_m:.3} m (lip frame) the mass centre \
+         is {depth_m:.3} m below it, and the surface there is {above_takeoff_line_m:.3} m above the takeoff line \
+         (the ramp's direction at the lip): past the lip it rises steeper than the takeoff, and the rider strikes \
+         it instead of flying"
+    )]
+    StrikesRisingSurface {
+        /// Where the path is found below the surface, m (lip frame).
+        x_m: f64,
+        /// The path's height there, m (lip frame).
+        y_m: f64,
+        /// How far below the surface it is there, m.
+        depth_m: f64,
+        /// How far the surface there is above the takeoff line through the
+        /// launch point, m.
+        above_takeoff_line_m: f64,
+    },
     /// The flight starts below the landing surface.
     #[error("the flight starts {depth_m:.3} m below the landing surface at x = {x_m:.2} m")]
     StartsBelowSurface {

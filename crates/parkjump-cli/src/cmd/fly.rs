@@ -133,6 +133,32 @@ fn starts_inside_survey(path: &std::path::Path, (x0, y0): (f64, f64), depth_m: f
     )
 }
 
+/// The refusal of a flight from the lip into the surveyed landing `path`
+/// where it rises steeper than the takeoff at `takeoff_deg` past the lip
+/// ([`parkjump::Error::StrikesRisingSurface`]: at `x_m` from the lip the
+/// survey is `above_m` above the takeoff line and the path `depth_m` below
+/// it, the survey's height there `surface_y_m`). Only a survey puts snow
+/// above the takeoff line just past the lip, so what to check is the
+/// takeoff angle against it, and where the lip sits in it.
+fn strikes_survey(
+    path: &std::path::Path,
+    takeoff_deg: f64,
+    (x_m, surface_y_m): (f64, f64),
+    depth_m: f64,
+    above_m: f64,
+) -> anyhow::Error {
+    anyhow::anyhow!(
+        "{}: the surveyed landing rises steeper than the {}° takeoff past the lip: at x = {x_m:.3} m from the lip it \
+         is {above_m:.3} m above the takeoff line (rising at {:.1}° on average from the lip) and the rider's path \
+         {depth_m:.3} m inside it, so the rider strikes it there instead of flying (a landing past the rise would be \
+         behind a wall the rider has hit); check --takeoff-deg against the surveyed slope at the lip, and the lip's \
+         position in the survey (--takeoff-x-m, --takeoff-y-m)",
+        path.display(),
+        num(takeoff_deg),
+        surface_y_m.atan2(x_m).to_degrees()
+    )
+}
+
 /// The flight over a surveyed landing that starts past the lip at `edge`
 /// (x, y from the lip, m), unless it never reaches the landing because the
 /// survey is not where the lip is: a first point on or above the takeoff line
@@ -236,6 +262,11 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
     let flown = fly(&launch, &c, &surface, &opts);
     if let (Err(parkjump::Error::StartsBelowSurface { depth_m, .. }), Some(path)) = (&flown, &a.landing_profile) {
         return Err(starts_inside_survey(path, first_point, *depth_m));
+    }
+    if let (Err(parkjump::Error::StrikesRisingSurface { x_m, y_m, depth_m, above_takeoff_line_m }), Some(path)) =
+        (&flown, &a.landing_profile)
+    {
+        return Err(strikes_survey(path, a.takeoff_deg, (*x_m, y_m + depth_m), *depth_m, *above_takeoff_line_m));
     }
     let f = match (gap_edge, a.landing_profile.as_deref()) {
         (Some(edge), Some(path)) => out_of_reach(flown, edge, &launch, path)?,

@@ -994,7 +994,8 @@ impl<'a, P: Profile> StationSolver<'a, P> {
                 Shot::Landed(f) if (f.landing.x_m - x).abs() <= self.opts.landing_tol_m && !self.submerged(&f) => {
                     return Ok(f)
                 }
-                Shot::Landed(_) | Shot::Beyond => {}
+                // A path into a rising surface at the lip hits the snow upstream.
+                Shot::Landed(_) | Shot::Beyond | Shot::Failed(Error::StrikesRisingSurface { .. }) => {}
                 Shot::Failed(e) => return Err(StationIssue::FlightFailed { message: e.to_string() }),
             }
         }
@@ -1058,6 +1059,10 @@ impl<'a, P: Profile> StationSolver<'a, P> {
         match shoot(trial, start, accept, rough_slope, &shooting) {
             Ok(h) if h.miss.abs() <= tol => Ok(Solved::Exact(h.value)),
             Ok(h) => Ok(Solved::Near { flight: h.value, miss_m: h.miss, dv0_dx: h.slope.map_or(f64::NAN, f64::recip) }),
+            // The path goes into a rising surface at the lip: it hits the snow
+            // upstream of the station, as [`Self::submerged`] finds of a path
+            // that comes out again.
+            Err(Missed::Trial(Error::StrikesRisingSurface { .. })) => Err(StationIssue::ShadowedByUpstreamSurface),
             Err(Missed::Trial(e)) => Err(StationIssue::FlightFailed { message: e.to_string() }),
             Err(Missed::AtMax { .. }) => Err(self.classify_short(x, y)),
             // Even the slowest roll-off lands beyond the station.

@@ -32,6 +32,14 @@ const APEX_TIME_TOL_S: f64 = 1e-12;
 /// (≈1e-12 m at park scale) of it; 1 nm separates that from a real mistake.
 const START_DEPTH_TOL_M: f64 = 1e-9;
 
+/// How far below the snow a look before the rider has been seen above it
+/// must find the path, and how far above the takeoff line the snow there,
+/// for the flight to strike a rising surface ([`Error::StrikesRisingSurface`]),
+/// m: far above the flights' own error (atol 1e-9 m, and rounding of a
+/// launch placed on the snow), far below a survey's (centimetres); the
+/// depth is `analyze`'s own for a path below the snow after takeoff.
+const STRIKE_TOL_M: f64 = 1e-6;
+
 /// Width to which a drag-free path's closest approach to a corner's centre
 /// is found, m: the path's distance from the centre is at its least there,
 /// so a miss of 1 µm changes it by about (1e-6 m)² × the path's curvature
@@ -327,6 +335,114 @@ fn check_start((x_m, y_m): (f64, f64), surface: &impl Profile) -> Result<()> {
     Ok(())
 }
 
+/// The strike of a path not yet seen above the snow since it left the lip of
+/// `launch`, at (`x_m`, `y_m`): [`Error::StrikesRisingSurface`] when the
+/// path is there more than [`STRIKE_TOL_M`] below `surface`, and the
+/// surface more than that above the takeoff line (through the launch point
+/// at the ramp's angle). `None` otherwise, and off the surface's extent.
+///
+/// Why the takeoff line: a rider who takes off on the snow and is at once
+/// below it has gone into it. Where the snow there is below the line (it
+/// falls away round the lip, or a slow rider pops down onto snow that
+/// curves down) the rider rolls over it, which the model flies on under
+/// the snow until the path comes out above it and lands as it comes down
+/// (or is [`Error::NeverLeavesSnow`]). Where the snow rises above the line,
+/// the path cannot come out above it but past the rise: the rider has
+/// struck a wall, and a later "landing" behind it would be wrong.
+fn strike(launch: &Launch, surface: &(impl Profile + ?Sized), x_m: f64, y_m: f64) -> Option<Error> {
+    if !(x_m >= surface.x_start_m() && x_m <= surface.x_end_m()) {
+        return None;
+    }
+    let h = surface.height_m(x_m);
+    let depth_m = h - y_m;
+    if depth_m.is_nan() || depth_m <= STRIKE_TOL_M {
+        return None;
+    }
+    let above_takeoff_line_m = h - (launch.y_m + (x_m - launch.x_m) * launch.takeoff_angle_rad.tan());
+    (above_takeoff_line_m > STRIKE_TOL_M).then_some(Error::StrikesRisingSurface {
+        x_m,
+        y_m,
+        depth_m,
+        above_takeoff_line_m,
+    })
+}
+
+/// Width to which [`strike_onset`] finds where a drag-free path's strike
+/// begins, m (far below any survey's precision).
+const STRIKE_ONSET_TOL_M: f64 = 1e-9;
+
+/// Where the strike `e` of a drag-free path (height `path_y_m(x)`) at `x1`
+/// begins, found by bisection from `x0` (a look before it that found no
+/// strike) to [`STRIKE_ONSET_TOL_M`]: the strike at the first x found.
+fn strike_onset(
+    launch: &Launch,
+    surface: &(impl Profile + ?Sized),
+    path_y_m: impl Fn(f64) -> f64,
+    (x0, x1): (f64, f64),
+    e: Error,
+) -> Error {
+    let (mut lo, mut hi, mut e) = (x0, x1, e);
+    while hi - lo > STRIKE_ONSET_TOL_M {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        match strike(launch, surface, mid, path_y_m(mid)) {
+            Some(at) => (hi, e) = (mid, at),
+            None => lo = mid,
+        }
+    }
+    e
+}
+
+/// A numeric flight's watch on the snow before the rider has been seen
+/// above it: the landing (event 0) counts only after that, and a strike
+/// ([`strike`]) on the way ends the flight.
+struct Leaving<'a, P: ?Sized> {
+    launch: &'a Launch,
+    surface: &'a P,
+    /// The earliest time the rider has been seen above the snow, s (infinite
+    /// until then): the integrator's arming of the landing. The integrator
+    /// looks at a step's end before the checks inside it, so this is a time,
+    /// not a flag: a look before it is still before the rider left the snow.
+    above_from_s: f64,
+    /// The earliest strike found, and its time, s.
+    strike: Option<(f64, Error)>,
+}
+
+impl<P: Profile + ?Sized> Leaving<'_, P> {
+    /// The event functions (landing, end of the surface) at time `t` with
+    /// the rider at `s`, whose clearance is `g`, before the rider has been
+    /// seen above the snow. A rider who takes off on the snow (to rounding:
+    /// `check_start`) is not yet above it: at takeoff the clearance counts as
+    /// zero, so the landing is looked for only once the rider has been seen
+    /// above the snow, whichever way the rounding of the launch point fell.
+    /// Where the path strikes the snow ([`strike`]) the end of the surface
+    /// reads −1, elsewhere the distance to it: the integrator stops at the
+    /// first check that finds a strike, and its refinement of that crossing
+    /// finds where the strike begins, to its event tolerance; the earliest
+    /// strike seen is kept.
+    #[inline(never)]
+    fn events(&mut self, t: f64, s: &[f64; 6], g: f64, to_end_m: f64) -> [f64; 2] {
+        if t == 0.0 && g <= START_DEPTH_TOL_M {
+            return [g.min(0.0), to_end_m];
+        }
+        if g > 0.0 {
+            self.above_from_s = self.above_from_s.min(t);
+            return [g, to_end_m];
+        }
+        match strike(self.launch, self.surface, s[0], s[1]) {
+            Some(e) => {
+                if self.strike.as_ref().is_none_or(|(t0, _)| t < *t0) {
+                    self.strike = Some((t, e));
+                }
+                [g, -1.0]
+            }
+            None => [g, to_end_m],
+        }
+    }
+}
+
 /// The in-air forces per unit mass of Eq. 9 for one rider and air: gravity,
 /// drag −η|v−w|(v−w) and lift η|v−w| ρ_ld ẑ×(v−w) on the air-relative
 /// velocity (conventions: lift rotated +90° from it).
@@ -500,17 +616,26 @@ fn landing_from(
     // The clearance may be less than the height above the snow where the rider
     // is well above it (of the same sign, which is all the landing search reads
     // there); the crossing itself is refined on exact heights.
-    // A rider who takes off on the snow (to rounding: `check_start`) is not
-    // yet above it: at takeoff the clearance counts as zero, so the landing is
-    // looked for only once the rider has been seen above the snow, whichever
-    // way the rounding of the launch point fell.
+    // Before the rider has been seen above the snow, [`Leaving::events`];
+    // after, one comparison more than the clearance.
+    let mut leaving = Leaving { launch, surface, above_from_s: f64::INFINITY, strike: None };
     let events = |t: f64, s: &[f64; 6]| {
         let g = surface.clearance_m(s[0], s[1]);
-        [if t == 0.0 && g <= START_DEPTH_TOL_M { g.min(0.0) } else { g }, x_end - s[0]]
+        if t >= leaving.above_from_s {
+            [g, x_end - s[0]]
+        } else {
+            leaving.events(t, s, g, x_end - s[0])
+        }
     };
     let (corners, bends) = (surface.convex_corners(), surface.bends());
     let mut hooks = LandingHooks { surface, corners: &corners, bends: &bends, next_bend: 0, leave: opts.leave_checks };
-    match integrate_refined(rhs, 0.0, y0, opts.max_flight_time_s, &opts.ode, events, &mut hooks, on_step)? {
+    let stop = integrate_refined(rhs, 0.0, y0, opts.max_flight_time_s, &opts.ode, events, &mut hooks, on_step)?;
+    // A strike counts before the rider has been above the snow (a landing
+    // is found only after that, and ends the flight before a later strike).
+    if let Some((_, e)) = leaving.strike.filter(|(t, _)| *t < leaving.above_from_s) {
+        return Err(e);
+    }
+    match stop {
         Stop::Event { index: 0, t, y } => {
             let (p, foot_x_m) = surface.eval_with_foot(y[0]);
             Ok(Landing {
@@ -957,6 +1082,13 @@ pub fn fly_drag_free(launch: &Launch, g: f64, surface: &impl Profile, opts: &Fli
         let t = (x - x0) / v[0];
         (x - c.x_m) + (height(x) - c.y_m) * (v[1] - g * t) / v[0]
     };
+    // Before the rider is seen above the snow, a look below it may be a strike.
+    let not_struck = |armed: bool, (xa, x): (f64, f64), gap_m: f64| {
+        if armed || gap_m >= -STRIKE_TOL_M {
+            return Ok(());
+        }
+        strike(launch, surface, x, height(x)).map_or(Ok(()), |e| Err(strike_onset(launch, surface, height, (xa, x), e)))
+    };
     let corners = surface.convex_corners();
     let mut samples = CornerSamples::new(&corners, x0);
     let x_end = surface.x_end_m();
@@ -996,6 +1128,7 @@ pub fn fly_drag_free(launch: &Launch, g: f64, surface: &impl Profile, opts: &Fli
                     x_land = Some(brent(gap, xa, xs, ga, gs, LANDING_X_TOL_M)?);
                     break 'scan;
                 }
+                not_struck(armed, (xa, xs), gs)?;
                 armed |= gs > 0.0;
                 xa = xs;
                 ga = gs;
@@ -1005,6 +1138,7 @@ pub fn fly_drag_free(launch: &Launch, g: f64, surface: &impl Profile, opts: &Fli
             x_land = Some(brent(gap, xa, xb, ga, gb, LANDING_X_TOL_M)?);
             break;
         }
+        not_struck(armed, (xa, xb), gb)?;
         armed |= gb > 0.0;
         xa = xb;
         ga = gb;
@@ -1016,19 +1150,26 @@ pub fn fly_drag_free(launch: &Launch, g: f64, surface: &impl Profile, opts: &Fli
             Err(Error::FlewPastEnd { end_x_m: x_end, height_above_m: gap(x_end) })
         };
     };
+    Ok(parabola_landing(launch, v, g, surface, (x, height(x))))
+}
+
+/// The drag-free flight of `launch` (velocity `v` m/s, gravity `g` m/s²)
+/// landing on `surface` at (`x`, `y`) m, a point of its parabola.
+fn parabola_landing(launch: &Launch, v: [f64; 3], g: f64, surface: &impl Profile, (x, y): (f64, f64)) -> Flight {
+    let (x0, y0) = (launch.x_m, launch.y_m);
     let t = (x - x0) / v[0];
     let (p, foot_x_m) = surface.eval_with_foot(x);
     let landing = Landing {
         t_s: t,
         x_m: x,
-        y_m: height(x),
+        y_m: y,
         z_m: v[2] * t,
         velocity_m_s: [v[0], v[1] - g * t, v[2]],
         surface_angle_rad: p.angle_rad(),
         foot_x_m,
         gravity_m_s2: g,
     };
-    Ok(Flight { launch: *launch, landing, path: Path::Parabola { p0: [x0, y0, 0.0], v0: v, g } })
+    Flight { launch: *launch, landing, path: Path::Parabola { p0: [x0, y0, 0.0], v0: v, g } }
 }
 
 #[cfg(test)]
@@ -1676,10 +1817,12 @@ mod tests {
 
     #[test]
     fn a_rider_still_under_the_snow_at_the_time_limit_never_left_it() {
-        // Snow rising at 40° from a 20° lip: a 3 m/s path starts inside it and
-        // is still below it after 1 s. Drag-free, where the mass centre is and
-        // how deep is the parabola's (Eqs. 10–11); with drag it is shorter.
-        let wall = PiecewiseBuilder::new(0.0, 0.0, 40f64.to_radians()).line(100.0).build().unwrap();
+        // Snow going straight on from a 20° lip along the takeoff line (never
+        // above it: no strike, [`strike`]): a 3 m/s path bends below it at once
+        // and is still below it after 1 s. Drag-free, where the mass centre is
+        // and how deep is the parabola's (Eqs. 10–11): g t²/2 below its own
+        // launch tangent; with drag it is shorter.
+        let wall = PiecewiseBuilder::new(0.0, 0.0, 20f64.to_radians()).line(100.0).build().unwrap();
         let launch = Launch::from_lip(3.0, 20f64.to_radians());
         let opts = FlightOptions { max_flight_time_s: 1.0, ..FlightOptions::default() };
         let c = Conditions::drag_free();
@@ -1690,7 +1833,8 @@ mod tests {
         let (x, y) = (3.0 * co, 3.0 * s - 0.5 * c.gravity_m_s2);
         assert_eq!(limit_s, 1.0);
         assert!((x_m - x).abs() < 1e-12 && (y_m - y).abs() < 1e-12, "{x_m} {y_m}");
-        assert!((depth_m - (wall.height_m(x) - y)).abs() < 1e-12 && depth_m > 5.0, "{depth_m}");
+        assert!((depth_m - (wall.height_m(x) - y)).abs() < 1e-12, "{depth_m}");
+        assert!((depth_m - 0.5 * c.gravity_m_s2).abs() < 1e-9, "{depth_m}");
         let Err(Error::NeverLeavesSnow { x_m: xd, depth_m: dd, .. }) =
             fly(&launch, &Conditions::default(), &wall, &opts)
         else {
@@ -1700,6 +1844,105 @@ mod tests {
         // The same flight over snow that falls away is still in the air: NoLanding.
         let pit = PiecewiseBuilder::new(0.0, 0.0, (-80f64).to_radians()).line(100.0).build().unwrap();
         assert!(matches!(fly(&launch, &c, &pit, &opts), Err(Error::NoLanding { .. })));
+    }
+
+    /// The polyline through `points` (x ascending), m.
+    fn polyline(points: &[(f64, f64)]) -> crate::surfaces::Piecewise {
+        let angle = |a: (f64, f64), b: (f64, f64)| (b.1 - a.1).atan2(b.0 - a.0);
+        let mut b = PiecewiseBuilder::new(points[0].0, points[0].1, angle(points[0], points[1])).line_to_x(points[1].0);
+        for w in points[1..].windows(2) {
+            b = b.kink_to_angle(angle(w[0], w[1])).line_to_x(w[1].0);
+        }
+        b.build().unwrap()
+    }
+
+    /// A survey through the lip rising at 45°, then 39.8°, steeper than a 20°
+    /// takeoff, over a crest at x = 2 m and down: the path from the lip
+    /// starts under it and would come out past the crest.
+    const WALL: [(f64, f64); 9] = [
+        (0.0, 0.0),
+        (0.2, 0.2),
+        (0.5, 0.45),
+        (1.0, 0.6),
+        (2.0, 0.7),
+        (4.0, 0.5),
+        (8.0, -1.0),
+        (15.0, -5.0),
+        (25.0, -11.0),
+    ];
+
+    #[test]
+    fn a_path_into_snow_rising_steeper_than_the_takeoff_strikes_it_at_the_lip() {
+        // The parabola y = x tan θ − g x²/(2 v² cos²θ) leaves the lip along the
+        // 20° line and bends below it, and the first segment y = x is above
+        // that line from the lip on: the path is inside the snow from x = 0+.
+        // Each flight is refused, and the strike found where it begins: where
+        // the depth first exceeds the 1e-6 m tolerance, (1 − tan 20°) x plus
+        // the parabola's bend, at x ≈ 1.6e-6 m; drag-free to the onset's
+        // 1e-9 m bisection, with drag to the event tolerance (1e-12 s, or an
+        // envelope flight's 1e-6 s: 2.5e-5 m at 25 m/s). So within 1e-4 m
+        // of the lip in every case. The height and depth are the path's and
+        // the polyline's there, and nothing lands behind the crest.
+        let wall = polyline(&WALL);
+        let th = 20f64.to_radians();
+        let o = FlightOptions::default();
+        let envelope = crate::envelope::EnvelopeOptions::default().flight;
+        for v in [4.0, 8.0, 12.0, 16.0, 25.0] {
+            let l = Launch::from_lip(v, th);
+            for (c, opts) in
+                [(Conditions::drag_free(), &o), (Conditions::default(), &o), (Conditions::default(), &envelope)]
+            {
+                let e = land(&l, &c, &wall, opts).unwrap_err();
+                let Error::StrikesRisingSurface { x_m, y_m, depth_m, above_takeoff_line_m } = e else {
+                    panic!("{v} m/s, drag {}: {e}", c.cda_m2)
+                };
+                assert!(x_m > 1.5e-6 && x_m < 1e-4, "{v} m/s, {opts:?}, {c:?}: x {x_m}");
+                assert!(depth_m > STRIKE_TOL_M && depth_m < 1e-4, "{depth_m}");
+                let h = wall.height_m(x_m);
+                assert!(
+                    (depth_m - (h - y_m)).abs() < 1e-12 && (above_takeoff_line_m - (h - x_m * th.tan())).abs() < 1e-12
+                );
+                // On the first two segments (y = x, then 0.2 + (x − 0.2)/1.2).
+                let snow = if x_m <= 0.2 { x_m } else { 0.2 + (x_m - 0.2) / 1.2 };
+                assert!((h - snow).abs() < 1e-12, "{h} vs {snow}");
+                if c.is_drag_free() {
+                    // Eqs. 10–11 at the sample, to rounding.
+                    let path = x_m * th.tan() - c.gravity_m_s2 * x_m * x_m / (2.0 * v * v * th.cos().powi(2));
+                    // Where the depth is the tolerance: to the bisection's 1e-9 m
+                    // times the depth's rate, (1 − tan 20°) at the lip.
+                    assert!((y_m - path).abs() < 1e-12, "{x_m}, {y_m}");
+                    assert!(depth_m - STRIKE_TOL_M < 1e-9, "{depth_m}");
+                }
+                // At least the snow's rise over the takeoff line: the path is below that line.
+                assert!(depth_m >= above_takeoff_line_m && above_takeoff_line_m > 0.0, "{e}");
+                assert_eq!(fly(&l, &c, &wall, opts).unwrap_err().to_string(), e.to_string());
+            }
+        }
+    }
+
+    #[test]
+    fn snow_rising_less_steeply_than_the_takeoff_is_landed_on_as_before() {
+        // A 10° rise from a 20° lip: the path is above it at once and comes
+        // down on it where the parabola meets the line y = x tan α, at
+        // x = 2 v² cos²θ (tan θ − tan α)/g (drag-free, to the landing's 1e-12 m
+        // refinement and rounding); with drag a little shorter. The 20° line
+        // itself (snow on the takeoff line, a rider popping up off it) is
+        // landed on too.
+        let th = 20f64.to_radians();
+        let g = Conditions::drag_free().gravity_m_s2;
+        for (alpha_deg, pop) in [(10.0, 0.0), (-5.0, 0.0), (20.0, 0.5)] {
+            let alpha = f64::to_radians(alpha_deg);
+            let rise = PiecewiseBuilder::new(0.0, 0.0, alpha).line(200.0).build().unwrap();
+            for v in [3.0, 8.0, 14.0] {
+                let l = Launch::from_lip(v, th).with_pop(pop);
+                let (v1, th1) = l.with_pop_speed_angle();
+                let x = 2.0 * v1 * v1 * th1.cos().powi(2) * (th1.tan() - alpha.tan()) / g;
+                let free = fly(&l, &Conditions::drag_free(), &rise, &FlightOptions::default()).unwrap();
+                assert!((free.landing.x_m - x).abs() < 1e-9, "{alpha_deg}°, {v} m/s: {} vs {x}", free.landing.x_m);
+                let drag = fly(&l, &Conditions::default(), &rise, &FlightOptions::default()).unwrap();
+                assert!(drag.landing.x_m < x && drag.landing.x_m > 0.8 * x, "{alpha_deg}°, {v} m/s");
+            }
+        }
     }
 
     #[test]

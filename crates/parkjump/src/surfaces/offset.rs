@@ -369,8 +369,9 @@ impl<P: Profile> OffsetProfile<P> {
     /// landing within the time limit with the rider fallen into the gap
     /// ([`Self::fallen_into_gap`]) is [`Error::FallsIntoGap`]; a rider
     /// never above the snow ([`Error::NeverAboveSnow`],
-    /// [`Error::NeverLeavesSnow`]) is
-    /// [`Error::RollsIntoGap`]; a launch
+    /// [`Error::NeverLeavesSnow`]), or whose path goes into the step short of
+    /// its edge before it has been above the snow
+    /// ([`Error::StrikesRisingSurface`]), is [`Error::RollsIntoGap`]; a launch
     /// below the surface, which before the edge is the step's face or the arc
     /// round the edge, is [`Error::StrikesEdgeAtTakeoff`] (for a lip with the
     /// ramp at `takeoff_angle_rad`, as [`Self::behind_lip`] was given). Other
@@ -384,6 +385,11 @@ impl<P: Profile> OffsetProfile<P> {
                 Error::FallsIntoGap { x_m, y_m, landing_start_x_m: x0, landing_start_y_m: y0, limit_s }
             }
             Error::NeverAboveSnow { .. } | Error::NeverLeavesSnow { .. } => {
+                Error::RollsIntoGap { landing_start_x_m: x0, landing_start_y_m: y0 }
+            }
+            // Short of the edge the surface above the takeoff line is the
+            // step's face or the arc round its edge: the step the rider meets.
+            Error::StrikesRisingSurface { x_m, .. } if x_m < x0 => {
                 Error::RollsIntoGap { landing_start_x_m: x0, landing_start_y_m: y0 }
             }
             Error::StartsBelowSurface { x_m, .. } if x_m < x0 => {
