@@ -15,8 +15,8 @@ use anyhow::{anyhow, bail};
 use clap::{Args, Subcommand};
 use parkjump::design::jump::{design_jump, JumpSpec, TransitionSpec};
 use parkjump::envelope::{
-    case_count, design_for_envelope_with_progress, run_envelope, Criteria, Envelope, EnvelopeJump, EnvelopeOptions, Map,
-    MapSpec, Parameter, Parameters, SearchOptions, SearchOutcome, Space, StartSchedule,
+    case_count, design_for_envelope_with_progress, run_envelope, Criteria, Envelope, EnvelopeJump, EnvelopeOptions,
+    Map, MapSpec, Parameter, Parameters, SearchOptions, SearchOutcome, Space, StartSchedule,
 };
 use parkjump::ranges::{self, Range};
 use parkjump::surfaces::StandardTakeoff;
