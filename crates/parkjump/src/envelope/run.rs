@@ -622,6 +622,32 @@ struct Ctx<'a> {
     gap_flight: FlightOptions,
     maps: &'a [MapSpec],
     nf: usize,
+    /// The values of the axes each flight reads, computed once: a grid
+    /// value is rounded to its short decimal ([`Axis::value`]), a logarithm
+    /// and a rounding that 10⁶ flights would otherwise each repeat four times.
+    values: FlightValues,
+}
+
+/// The axis values of [`Ctx::values`], in grid order.
+struct FlightValues {
+    lift_drag_ratio: Vec<f64>,
+    rider_height_m: Vec<f64>,
+    pop_m_s: Vec<f64>,
+    lateral_speed_m_s: Vec<f64>,
+    run_up: Vec<f64>,
+}
+
+impl FlightValues {
+    fn of(space: &Space, run_up: Axis) -> Self {
+        let v = |a: Axis| a.values().collect();
+        Self {
+            lift_drag_ratio: v(space.conditions.lift_drag_ratio),
+            rider_height_m: v(space.rider_height_m),
+            pop_m_s: v(space.pop_m_s),
+            lateral_speed_m_s: v(space.lateral_speed_m_s),
+            run_up: v(run_up),
+        }
+    }
 }
 
 /// Index of every parameter for a case (`ALL` order).
@@ -635,7 +661,7 @@ impl Ctx<'_> {
     fn takeoff(&self, c: &Conditions, r: usize) -> Takeoff {
         match &self.jump.run_up {
             RunUp::Speeds(_) => Takeoff {
-                speed_m_s: Some(self.run_up.value(r)),
+                speed_m_s: Some(self.values.run_up[r]),
                 peak_g: None,
                 straight_s: None,
                 failure: None,
@@ -679,8 +705,9 @@ impl Ctx<'_> {
             ix[idx(Parameter::LateralSpeedMS)] = iz;
             ix[idx(Parameter::RiderHeightM)] = ih;
             ix[idx(Parameter::LiftDragRatio)] = il;
-            let c = Conditions { lift_drag_ratio: s.conditions.lift_drag_ratio.value(il), ..c0 };
-            let h = s.rider_height_m.value(ih);
+            let v = &self.values;
+            let c = Conditions { lift_drag_ratio: v.lift_drag_ratio[il], ..c0 };
+            let h = v.rider_height_m[ih];
             let params = Parameters {
                 friction: c.friction,
                 cda_m2: c.cda_m2,
@@ -689,12 +716,10 @@ impl Ctx<'_> {
                 lift_drag_ratio: c.lift_drag_ratio,
                 mass_kg: c.mass_kg,
                 rider_height_m: h,
-                pop_m_s: s.pop_m_s.value(ip),
-                lateral_speed_m_s: s.lateral_speed_m_s.value(iz),
+                pop_m_s: v.pop_m_s[ip],
+                lateral_speed_m_s: v.lateral_speed_m_s[iz],
                 approach_length_m: match &self.jump.run_up {
-                    RunUp::Approach(a) => {
-                        Some(if self.run_up_is_length { self.run_up.value(r) } else { a.own_length_m })
-                    }
+                    RunUp::Approach(a) => Some(if self.run_up_is_length { v.run_up[r] } else { a.own_length_m }),
                     RunUp::Speeds(_) => None,
                 },
                 takeoff_speed_m_s: t.speed_m_s,
@@ -1033,6 +1058,7 @@ impl<'a> Ctx<'a> {
         let (landings, lips) = landings_and_lips(jump, space)?;
         let gap_flight = FlightOptions { leave_checks: GAP_LEAVE_CHECKS, ..opts.flight };
         let ctx = Self {
+            values: FlightValues::of(space, run_up),
             gap_flight,
             jump,
             space,
