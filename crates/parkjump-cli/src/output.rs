@@ -363,8 +363,7 @@ impl KeyValues {
     /// Adds a row with a number printed to `decimals`, and its SI unit
     /// (shown in the display units: `m` in ft, `m/s` in mph with `--units ft`).
     pub fn num(&mut self, name: &str, value: f64, decimals: usize, unit: &str) -> &mut Self {
-        let (value, unit) = crate::units::current().quantity(value, unit);
-        self.rows.push((name.into(), format!("{value:.decimals$} {unit}").trim_end().into()));
+        self.rows.push((name.into(), crate::units::current().format(value, decimals, unit)));
         self
     }
     /// Adds an optional number ("n/a" when absent).
@@ -391,10 +390,20 @@ impl KeyValues {
     }
 }
 
+/// A cell of a [`Table`].
+pub enum Cell {
+    /// Text, its numbers scaled with its column's unit (a number rounded
+    /// in SI, then converted: for text that holds more than one number).
+    Text(String),
+    /// A number in its column's SI unit, converted and then written to its
+    /// decimals ("-" when there is none).
+    Number(Option<f64>, usize),
+}
+
 /// A table with a header row and right-aligned numeric columns.
 pub struct Table {
     header: Vec<String>,
-    rows: Vec<Vec<String>>,
+    rows: Vec<Vec<Cell>>,
 }
 
 impl Table {
@@ -402,10 +411,16 @@ impl Table {
         Self { header: header.iter().map(|s| s.to_string()).collect(), rows: Vec::new() }
     }
     pub fn row(&mut self, cells: Vec<String>) {
+        self.rows.push(cells.into_iter().map(Cell::Text).collect());
+    }
+    /// A row of cells, text or numbers (see [`Cell`]).
+    pub fn row_cells(&mut self, cells: Vec<Cell>) {
         self.rows.push(cells);
     }
-    /// Renders with aligned columns; a column whose header has `(m)` or
-    /// `(m/s)` is shown in the display units (its numbers converted).
+    /// Renders with aligned columns; a column whose header has `(m)`,
+    /// `(m/s)` or `(m³)` is shown in the display units (its numbers
+    /// converted), and so is every length and speed written with its unit in
+    /// a cell ("1.50 m"), before the columns are aligned.
     pub fn render(&self) -> String {
         let d = crate::units::current();
         let (header, factors): (Vec<String>, Vec<f64>) = self.header.iter().map(|h| d.label(h)).unzip();
@@ -415,33 +430,40 @@ impl Table {
             .map(|r| {
                 r.iter()
                     .enumerate()
-                    .map(|(i, c)| crate::units::scale_cell(c, factors.get(i).copied().unwrap_or(1.0)))
+                    .map(|(i, c)| {
+                        let k = factors.get(i).copied().unwrap_or(1.0);
+                        match c {
+                            Cell::Text(t) => d.text(&crate::units::scale_cell(t, k)),
+                            Cell::Number(Some(v), decimals) => crate::units::fixed(v * k, *decimals),
+                            Cell::Number(None, _) => "-".into(),
+                        }
+                    })
                     .collect()
             })
             .collect();
-        Table { header, rows }.render_as_is()
+        render_aligned(&header, &rows)
     }
+}
 
-    fn render_as_is(&self) -> String {
-        let n = self.header.len();
-        let mut w: Vec<usize> = self.header.iter().map(|h| h.chars().count()).collect();
-        for r in &self.rows {
-            for (i, c) in r.iter().enumerate().take(n) {
-                w[i] = w[i].max(c.chars().count());
-            }
+/// `rows` under `header`, each column right-aligned to its widest cell.
+fn render_aligned(header: &[String], rows: &[Vec<String>]) -> String {
+    let n = header.len();
+    let mut w: Vec<usize> = header.iter().map(|h| h.chars().count()).collect();
+    for r in rows {
+        for (i, c) in r.iter().enumerate().take(n) {
+            w[i] = w[i].max(c.chars().count());
         }
-        let mut s = String::new();
-        let line = |cells: &[String], s: &mut String| {
-            let parts: Vec<String> =
-                cells.iter().enumerate().map(|(i, c)| format!("{c:>width$}", width = w[i])).collect();
-            let _ = writeln!(s, "  {}", parts.join("  "));
-        };
-        line(&self.header, &mut s);
-        let rule: Vec<String> = w.iter().map(|&k| "-".repeat(k)).collect();
-        line(&rule, &mut s);
-        for r in &self.rows {
-            line(r, &mut s);
-        }
-        s
     }
+    let mut s = String::new();
+    let line = |cells: &[String], s: &mut String| {
+        let parts: Vec<String> = cells.iter().enumerate().map(|(i, c)| format!("{c:>width$}", width = w[i])).collect();
+        let _ = writeln!(s, "  {}", parts.join("  "));
+    };
+    line(header, &mut s);
+    let rule: Vec<String> = w.iter().map(|&k| "-".repeat(k)).collect();
+    line(&rule, &mut s);
+    for r in rows {
+        line(r, &mut s);
+    }
+    s
 }

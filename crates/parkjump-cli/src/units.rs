@@ -141,14 +141,23 @@ impl Display {
         }
     }
 
-    /// A value with SI unit symbol `unit` ("m", "m/s", anything else is
-    /// kept) in the display units: (value, unit).
+    /// A value with SI unit symbol `unit` ("m", "m/s", "m³" of snow;
+    /// anything else is kept) in the display units: (value, unit).
     pub fn quantity(self, value: f64, unit: &str) -> (f64, String) {
         match (self.ft, unit) {
             (true, "m") => (self.len(value), "ft".into()),
             (true, "m/s") => (self.speed(value), "mph".into()),
+            (true, "m³") => (value * M_PER_FT.powi(-3), "ft³".into()),
             _ => (value, unit.into()),
         }
+    }
+
+    /// A value with SI unit symbol `unit` written to `decimals` in the
+    /// display units, its unit after it: `1.5, 2, "m"` is "1.50 m", or
+    /// "4.92 ft" in feet (converted before it is rounded, not after).
+    pub fn format(self, value: f64, decimals: usize, unit: &str) -> String {
+        let (value, unit) = self.quantity(value, unit);
+        format!("{} {unit}", fixed(value, decimals)).trim_end().into()
     }
 
     /// A CSV column key in the display units, with the factor for its
@@ -176,6 +185,8 @@ impl Display {
         }
         if label.contains("(m/s)") {
             (label.replace("(m/s)", "(mph)"), MPH_PER_M_S)
+        } else if label.contains("(m³)") {
+            (label.replace("(m³)", "(ft³)"), M_PER_FT.powi(-3))
         } else if label.contains("(m)") {
             (label.replace("(m)", "(ft)"), 1.0 / M_PER_FT)
         } else {
@@ -313,15 +324,43 @@ pub fn scale_number(text: &str, factor: f64) -> String {
         return parkjump::ranges::readable(v * factor);
     }
     let decimals = t.split_once('.').map_or(1, |(_, d)| d.len());
-    let r = format!("{:.decimals$}", v * factor);
-    // `-0.0` reads as a sign error on a build sheet.
-    if r.trim_start_matches('-').chars().all(|ch| ch == '0' || ch == '.') {
-        r.trim_start_matches('-').to_string()
-    } else if text.starts_with('+') && v >= 0.0 {
+    let r = fixed(v * factor, decimals);
+    let zero = r.chars().all(|ch| ch == '0' || ch == '.');
+    if text.starts_with('+') && v >= 0.0 && !zero {
         format!("+{r}")
     } else {
         r
     }
+}
+
+/// `v` to `decimals`, a value that rounds to zero without its sign (`-0.0`
+/// reads as a sign error on a build sheet).
+pub fn fixed(v: f64, decimals: usize) -> String {
+    let r = format!("{v:.decimals$}");
+    if r.trim_start_matches('-').chars().all(|ch| ch == '0' || ch == '.') {
+        r.trim_start_matches('-').to_string()
+    } else {
+        r
+    }
+}
+
+/// Decimals of every EFH a figure or table writes (its cells, its lines'
+/// labels), and so of the criterion they are read against.
+pub const EFH_DECIMALS: usize = 2;
+
+/// A limit in metres as text, "1.50 m", to be read against values written
+/// to `decimals`: with that many decimals (more when the limit needs them to
+/// be exact, up to 6), so that `--units ft`, which keeps a number's
+/// decimals, shows it as precisely as those values ("4.92 ft", where "1.5 m"
+/// would read "4.9 ft" beside a cell of 4.95 that is over it).
+pub fn limit_text(limit_m: f64, decimals: usize) -> String {
+    let exact = (decimals..=6)
+        .find(|&d| {
+            let k = 10f64.powi(d as i32);
+            ((limit_m * k).round() / k - limit_m).abs() <= 1e-9 * limit_m.abs().max(1.0)
+        })
+        .unwrap_or(6.max(decimals));
+    format!("{} m", fixed(limit_m, exact))
 }
 
 /// Every number in a table cell times `factor` (a cell like `1.20 … 1.45`).
@@ -343,6 +382,21 @@ pub fn scale_cell(cell: &str, factor: f64) -> String {
         }
     }
     out
+}
+
+/// A heat-map cell's label in a unit `k` times the SI one: a label that is
+/// the cell's SI value written to some decimals is written again from the
+/// converted value, to as many ("1.50" of 1.5049 m is "4.94" ft, not the
+/// "4.92" that converting the rounded label gives); any other label has its
+/// numbers scaled.
+fn cell_label(label: &str, si: Option<f64>, k: f64) -> String {
+    if let (Some(v), Ok(shown), Some((_, d))) = (si, label.parse::<f64>(), label.split_once('.')) {
+        let decimals = d.len();
+        if d.chars().all(|c| c.is_ascii_digit()) && fixed(v, decimals) == fixed(shown, decimals) {
+            return fixed(v * k, decimals);
+        }
+    }
+    scale_cell(label, k)
 }
 
 /// The figure in the display units: an axis whose label has `(m)` is
@@ -381,8 +435,13 @@ pub fn figure_in(d: Display, mut f: Figure) -> Figure {
                 let (label, k) = d.label(&cells.label);
                 cells.label = label;
                 cells.missing_label = d.text(&cells.missing_label);
+                // Labels first, from the SI values they were written from.
+                for (labels, values) in cells.labels.iter_mut().zip(&cells.values) {
+                    for (l, v) in labels.iter_mut().zip(values.iter().chain(std::iter::repeat(&None))) {
+                        *l = cell_label(l, *v, k);
+                    }
+                }
                 cells.values.iter_mut().flatten().flatten().for_each(|v| *v *= k);
-                cells.labels.iter_mut().flatten().for_each(|l| *l = scale_cell(l, k));
                 let sc = &mut cells.scale;
                 (sc.lo, sc.level, sc.hi) = (sc.lo * k, sc.level * k, sc.hi * k);
             }
@@ -442,5 +501,45 @@ mod tests {
         assert_eq!(scale_cell("0.3048 … 0.6096", 1.0 / M_PER_FT), "1.0000 … 2.0000");
         assert_eq!(scale_cell("-", 1.0 / M_PER_FT), "-");
         assert_eq!(scale_number("-0.00", 1.0 / M_PER_FT), "0.00");
+    }
+
+    #[test]
+    fn a_limit_reads_as_precisely_as_the_values_it_is_compared_with() {
+        assert_eq!(limit_text(1.5, EFH_DECIMALS), "1.50 m");
+        assert_eq!(FT.text(&limit_text(1.5, EFH_DECIMALS)), "4.92 ft");
+        // A limit that needs more decimals keeps them.
+        assert_eq!(limit_text(1.234, 2), "1.234 m");
+        assert_eq!(limit_text(1.0, 2), "1.00 m");
+        assert_eq!(limit_text(1.0 / 3.0, 2), "0.333333 m");
+    }
+
+    #[test]
+    fn snow_volumes_convert_before_they_are_rounded() {
+        assert_eq!(FT.format(1020.45, 0, "m³"), "36037 ft³");
+        assert_eq!(FT.label("snow (m³)"), ("snow (ft³)".into(), M_PER_FT.powi(-3)));
+        assert_eq!(FT.format(-0.0001, 2, "m"), "0.00 ft");
+        assert_eq!(Display { ft: false }.format(1.5, 2, "m"), "1.50 m");
+    }
+
+    #[test]
+    fn a_heat_map_cell_label_is_written_again_from_its_value() {
+        use parkjump_plot::{Cells, ColorScale};
+        // 1.5049 m is over a 1.5 m limit: "1.50" in metres, 4.937 ft; the
+        // rounded label converted would read 4.92, the limit itself.
+        let cells = Cells {
+            xs: vec![0.0, 1.0],
+            ys: vec![0.0],
+            values: vec![vec![Some(1.5049), None]],
+            scale: ColorScale::criterion(0.0, 1.5, 2.0),
+            label: "worst EFH (m)".into(),
+            missing_label: "none".into(),
+            labels: vec![vec!["1.50".into(), "-".into()]],
+            centre_ticks: true,
+        };
+        let c = Chart::new("", "x (m)", "y (m)").with_cells(cells);
+        let f = figure_in(FT, Figure::new("t", "s", vec![c]));
+        let labels = &f.charts[0].cells.as_ref().unwrap().labels;
+        assert_eq!(labels[0], vec!["4.94".to_string(), "-".to_string()]);
+        assert_eq!(cell_label("about 1.50", Some(1.5049), 1.0 / M_PER_FT), "about 4.92");
     }
 }

@@ -3319,3 +3319,132 @@ fn fly_into_a_survey_that_rises_steeper_than_the_takeoff_is_refused_where_it_str
         assert!(why.starts_with("the rider's path goes into the surface as it leaves the lip"), "{why}");
     }
 }
+
+/// Where `text` (a command's text output with `--units ft`) writes a number
+/// in metres: a digit, a space and `m` (`1.5 m`, `8 m/s`, `1020 m³`, not the
+/// `m²` of a drag area or a `kg/m³`), or a `(m)`, `(m/s)`, `(m³)` header;
+/// the lines of the rebuild commands (`parkjump …`, flags in metres) are
+/// left out. Each hit is its line.
+fn metres_in_feet_output(text: &str) -> Vec<String> {
+    let mut hits = Vec::new();
+    for line in text.lines().filter(|l| !l.trim_start().starts_with("parkjump ")) {
+        let c: Vec<char> = line.chars().collect();
+        let number_in_m = (1..c.len().saturating_sub(1)).any(|i| {
+            c[i - 1].is_ascii_digit()
+                && c[i] == ' '
+                && c[i + 1] == 'm'
+                && c.get(i + 2).is_none_or(|&n| n == '³' || !(n.is_alphanumeric() || n == '²'))
+        });
+        if number_in_m || ["(m)", "(m/s)", "(m³)"].iter().any(|u| line.contains(u)) {
+            hits.push(line.to_string());
+        }
+    }
+    hits
+}
+
+#[test]
+fn metres_in_feet_output_finds_metres_only() {
+    for metric in ["EFH 1.50 m", "at 8 m/s", "snow 1020 m³", "x (m)", "pop (m/s)", "R 4 m, then", "x = 3 m"] {
+        assert_eq!(metres_in_feet_output(metric).len(), 1, "{metric}");
+    }
+    for fine in ["C_dA 0.557 m², ρ 0.850 kg/m³", "4.92 ft, 10 mph", "in 3 min", "parkjump design --efh-m=1 1 m"] {
+        assert!(metres_in_feet_output(fine).is_empty(), "{fine}");
+    }
+}
+
+/// The first number of the text line that starts (after spaces) with `first`.
+fn number_after(text: &str, first: &str, column: usize) -> f64 {
+    let line = text.lines().find(|l| l.trim_start().starts_with(first)).unwrap_or_else(|| panic!("{first}: {text}"));
+    let cells: Vec<&str> = line.split_whitespace().collect();
+    cells[column].trim_end_matches('*').parse().unwrap_or_else(|_| panic!("{line}"))
+}
+
+/// `--units ft`: every length and speed of the envelope commands' and
+/// `design --for-envelope`'s text is in feet and mph (the map table's
+/// values and headers too; the rebuild command lines keep their flags'
+/// metres), and a converted number is its JSON's SI value converted, not a
+/// rounded metre value converted.
+#[test]
+fn envelope_text_in_feet_has_no_metres() {
+    const FT: f64 = 1.0 / 0.3048;
+    let survey = "../../examples/survey-tabletop.csv";
+    let commands: [&[&str]; 4] = [
+        &["envelope", "tabletop", "--map", "pop_m_s,friction", "--approach-lengths-m", "30:40:3"],
+        &[
+            "envelope",
+            "design",
+            "--approach-lengths-m",
+            "30:60:4",
+            "--rider-heights-m",
+            "0.8:1:3",
+            "--map",
+            "approach_length_m,rider_height_m",
+        ],
+        &[
+            "envelope",
+            "profile",
+            survey,
+            "--takeoff-deg",
+            "20",
+            "--speeds-m-s",
+            "8:14:4",
+            "--map",
+            "takeoff_speed_m_s,friction",
+        ],
+        &["design", "--for-envelope", "--frictions", "0.04:0.12:2"],
+    ];
+    for args in commands {
+        let mut a = args.to_vec();
+        a.extend(["--units", "ft", "--quiet"]);
+        let o = parkjump(&a);
+        let text = String::from_utf8_lossy(&o.stdout).to_string();
+        assert!(o.status.success(), "{a:?}: {}", String::from_utf8_lossy(&o.stderr));
+        assert!(text.contains(" ft") && text.contains(" mph"), "{a:?}: {text}");
+        let hits = metres_in_feet_output(&text);
+        assert!(hits.is_empty(), "{a:?} writes metres with --units ft:\n{}", hits.join("\n"));
+        a.push("--json");
+        let v = json(&a);
+        if args[0] == "envelope" {
+            // The map table: headed by the parameters' labels in feet/mph, each
+            // value the JSON's in feet.
+            let m = &v["maps"][0];
+            assert!(!text.contains("pop_m_s") && !text.contains("approach_length_m \\"), "{text}");
+            assert!(text.contains("Worst EFH (ft) over "), "{text}");
+            let first_y =
+                format!("{:.3}", m["y_values"][0].as_f64().unwrap() * if args[1] == "design" { FT } else { 1.0 });
+            let (ix, cell) = m["worst_efh_m"][0]
+                .as_array()
+                .unwrap()
+                .iter()
+                .enumerate()
+                .find_map(|(i, e)| e.as_f64().map(|e| (i, e)))
+                .expect("a cell with a value");
+            let shown = number_after(&text[text.find("Worst EFH (ft) over").unwrap()..], &first_y, ix + 1);
+            assert!((shown - cell * FT).abs() <= 0.005 + 1e-9, "{a:?}: {shown} ft against {cell} m");
+        } else {
+            let alt = &v["alternatives"][0];
+            assert!(text.contains("snow (ft³)"), "{text}");
+            let row = text.lines().skip_while(|l| !l.contains("snow (ft³)")).nth(2).unwrap();
+            let cells: Vec<f64> = row.split_whitespace().map(|c| c.parse().unwrap()).collect();
+            assert!((cells[1] - f(alt, "efh_m") * FT).abs() <= 0.005 + 1e-9, "{row}");
+            assert!((cells[6] - f(alt, "snow_volume_m3") * FT.powi(3)).abs() <= 0.5 + 1e-6, "{row}");
+        }
+    }
+}
+
+/// `analyze --units ft`: the farthest survey point's coordinates are in
+/// feet, each the JSON's (SI) converted.
+#[test]
+fn analyze_writes_the_farthest_point_in_feet() {
+    let args = ["analyze", "../../examples/survey-tabletop.csv", "--takeoff-deg", "20", "--units", "ft"];
+    let o = parkjump(&args);
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout).to_string();
+    let line = text.lines().find(|l| l.contains("farthest point")).unwrap();
+    assert!(metres_in_feet_output(line).is_empty(), "{line}");
+    let mut a = args.to_vec();
+    a.push("--json");
+    let far = &json(&a)["survey"]["farthest_points"][0];
+    let want = format!("x = {:.2} ft, y = {:.3} ft", f(far, "x_m") / 0.3048, f(far, "y_m") / 0.3048);
+    assert!(line.contains(&want), "{line}: want {want}");
+}

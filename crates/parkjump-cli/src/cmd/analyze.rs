@@ -570,9 +570,19 @@ fn survey_lines(kv: &mut KeyValues, sv: &serde_json::Value) {
     );
     if let Some(far) = sv["farthest_points"].as_array().and_then(|f| f.first()) {
         let off = far["residual_m"].as_f64().map_or("–".to_string(), |r| format!("{:+.3}", -r));
+        // Each coordinate with its unit, in the display units before it is
+        // rounded (a "(x, y) m" pair was left in metres by `--units ft`).
+        let at = |v: &serde_json::Value, digits: usize| {
+            v.as_f64().map_or("–".to_string(), |x| crate::units::current().format(x, digits, "m"))
+        };
         kv.text(
             "farthest point",
-            format!("row {}: ({}, {}) m, surface {off} m from it", far["row"], n(&far["x_m"], 2), n(&far["y_m"], 3)),
+            format!(
+                "row {}: x = {}, y = {}, surface {off} m from it",
+                far["row"],
+                at(&far["x_m"], 2),
+                at(&far["y_m"], 3)
+            ),
         );
     }
     if sv["projection"].is_object() {
@@ -720,22 +730,23 @@ pub fn figure(
         p.stations.iter().map(|s| (s.x_m, s.efh_m.filter(|&e| keep(e)).unwrap_or(f64::NAN))).collect()
     };
     let crit = p.criterion_m;
+    let crit_text = crate::units::limit_text(crit, crate::units::EFH_DECIMALS);
     // The same classification as the text and the checklist.
     use parkjump::criteria::{classify_efh, EfhClass};
     let mut bottom = Chart::new("", "landing point x from the lip (m)", "equivalent fall height (m)")
         .bars(
-            format!("EFH within the {crit} m criterion"),
+            format!("EFH within the {crit_text} criterion"),
             bar(&|e| classify_efh(e, crit) == EfhClass::Within),
             Color::palette(2),
             spacing * 0.8,
         )
         .bars(
-            format!("EFH over the {crit} m criterion"),
+            format!("EFH over the {crit_text} criterion"),
             bar(&|e| classify_efh(e, crit) == EfhClass::Over),
             Color::palette(1),
             spacing * 0.8,
         )
-        .hline(crit, format!("{crit} m criterion (USTPC)"), Color::CRITERION);
+        .hline(crit, format!("{crit_text} criterion (USTPC)"), Color::CRITERION);
     // The EFH band over the plausible surfaces between the survey points.
     let band = |f: &dyn Fn(&parkjump::analysis::landing::Station) -> Option<f64>| -> Vec<(f64, f64)> {
         p.stations.iter().map(|s| (s.x_m, f(s).unwrap_or(f64::NAN))).collect()

@@ -801,13 +801,15 @@ fn criterion_words(criterion_m: f64) -> String {
     }
 }
 
-/// An EFH criterion's label in a figure: "1.5 m USTPC criterion", or "1 m criterion".
+/// An EFH criterion's label in a figure: "1.50 m USTPC criterion", or
+/// "1.00 m criterion", to the decimals of the EFHs it is read against (see
+/// [`crate::units::limit_text`]: "4.92 ft" with `--units ft`).
 pub fn criterion_label(criterion_m: f64) -> String {
-    let c = parkjump::ranges::readable(criterion_m);
+    let c = crate::units::limit_text(criterion_m, crate::units::EFH_DECIMALS);
     if criterion_m == criteria::USTPC_EFH_M {
-        format!("{c} m USTPC criterion")
+        format!("{c} USTPC criterion")
     } else {
-        format!("{c} m criterion")
+        format!("{c} criterion")
     }
 }
 
@@ -1028,7 +1030,7 @@ pub fn run_compare(a: &CompareArgs, rider: &RiderArgs, run: &mut Run) -> anyhow:
                 Color::palette(0),
             )
             .line("tabletop", c.rows.iter().map(|r| (r.x_from_lip_m, r.efh_tabletop_m)).collect(), Color::palette(3))
-            .hline(a.criterion_m, format!("{} m criterion", a.criterion_m), Color::CRITERION);
+            .hline(a.criterion_m, criterion_label(a.criterion_m), Color::CRITERION);
         // Landmarks: the tabletop's knuckle (where its EFH drops, landing side) and the design landing.
         let after_knuckle = c.rows.iter().find(|r| r.x_from_lip_m >= a.deck_m);
         // The constant-EFH jump's EFH at x (the nearest row; NaN leaves the mark out).

@@ -8,9 +8,10 @@ use crate::cmd::design::{spec_from, DesignInputs};
 use crate::cmd::fly::TabletopArgs;
 use crate::cmd::sweep::axis;
 use crate::input::ProfileFormatArgs;
-use crate::output::{KeyValues, Run, Table};
+use crate::output::{Cell, KeyValues, Run, Table};
 use crate::progress::Progress;
 use crate::rider::RiderArgs;
+use crate::units::{limit_text, EFH_DECIMALS};
 use anyhow::{anyhow, bail};
 use clap::{Args, Subcommand};
 use parkjump::design::jump::{design_jump, JumpSpec, TransitionSpec};
@@ -718,24 +719,26 @@ pub fn envelope_json(env: &Envelope, space: &Space) -> anyhow::Result<Value> {
     Ok(v)
 }
 
+/// A case's parameters in words, lengths and speeds in the display units.
 fn describe(p: &Parameters) -> String {
+    let d = crate::units::current();
     let mut s = format!(
-        "μ {:.3}, C_dA {:.3} m², ρ {:.3} kg/m³, wind {:.2} m/s, lift/drag {:.3}, {:.0} kg, height {:.2} m, pop {:.2} m/s, sideways {:.2} m/s",
+        "μ {:.3}, C_dA {:.3} m², ρ {:.3} kg/m³, wind {}, lift/drag {:.3}, {:.0} kg, height {}, pop {}, sideways {}",
         p.friction,
         p.cda_m2,
         p.air_density_kg_m3,
-        p.wind_m_s,
+        d.format(p.wind_m_s, 2, "m/s"),
         p.lift_drag_ratio,
         p.mass_kg,
-        p.rider_height_m,
-        p.pop_m_s,
-        p.lateral_speed_m_s
+        d.format(p.rider_height_m, 2, "m"),
+        d.format(p.pop_m_s, 2, "m/s"),
+        d.format(p.lateral_speed_m_s, 2, "m/s")
     );
     if let Some(l) = p.approach_length_m {
-        s += &format!(", start {l:.1} m");
+        s += &format!(", start {}", d.format(l, 1, "m"));
     }
     if let Some(v) = p.takeoff_speed_m_s {
-        s += &format!(", takeoff {v:.2} m/s");
+        s += &format!(", takeoff {}", d.format(v, 2, "m/s"));
     }
     s
 }
@@ -817,22 +820,38 @@ fn report(
         print_schedule(s, space);
     }
     for m in &env.maps {
-        println!("\nWorst EFH (m) over {} (columns) and {} (rows); * marks cells where every case passes", m.x, m.y);
-        let mut header = vec![format!("{} \\ {}", m.y, m.x)];
-        header.extend(m.x_values.iter().map(|x| format!("{x:.3}")));
-        let refs: Vec<&str> = header.iter().map(String::as_str).collect();
-        let mut t = Table::new(&refs);
-        for (iy, y) in m.y_values.iter().enumerate() {
-            let mut row = vec![format!("{y:.3}")];
-            row.extend((0..m.x_values.len()).map(|ix| {
-                let mark = if m.pass_fraction[iy][ix] == 1.0 { "*" } else { "" };
-                m.worst_efh_m[iy][ix].map_or("-".into(), |e| format!("{e:.2}{mark}"))
-            }));
-            t.row(row);
-        }
-        print!("{}", t.render());
+        print!("{}", map_table(m));
     }
     Ok(())
+}
+
+/// A map as a text table: the worst EFH of each cell, the x parameter's
+/// values across and the y parameter's down, each in the display units and
+/// named by its label ("pop (mph)"). Every number is converted here, before
+/// it is rounded; the table's own column rule converts none (its headers
+/// are values).
+fn map_table(m: &Map) -> String {
+    let d = crate::units::current();
+    let (x_label, y_label) = (d.label(&m.x.label()).0, d.label(&m.y.label()).0);
+    let value = |p: Parameter, v: f64| format!("{:.3}", d.quantity(v, p.quantity().1).0);
+    let mut header = vec![format!("{y_label} \\ {x_label}")];
+    header.extend(m.x_values.iter().map(|&x| value(m.x, x)));
+    let refs: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut t = Table::new(&refs);
+    for (iy, &y) in m.y_values.iter().enumerate() {
+        let mut row = vec![value(m.y, y)];
+        row.extend((0..m.x_values.len()).map(|ix| {
+            let mark = if m.pass_fraction[iy][ix] == 1.0 { "*" } else { "" };
+            m.worst_efh_m[iy][ix]
+                .map_or("-".into(), |e| format!("{}{mark}", crate::units::fixed(d.len(e), EFH_DECIMALS)))
+        }));
+        t.row(row);
+    }
+    format!(
+        "\nWorst EFH ({}) over {x_label} (columns) and {y_label} (rows); * marks cells where every case passes\n{}",
+        d.len_unit(),
+        t.render()
+    )
 }
 
 /// The swept approach lengths in words: "30.0 to 40.0 m, 3 lengths".
@@ -889,11 +908,11 @@ fn print_schedule(s: &StartSchedule, space: &Space) {
     }
     let mut t = Table::new(&["friction from", "to", "mark the start at (m)", "start above the lip (m)"]);
     for b in &s.bands {
-        t.row(vec![
-            format!("{:.3}", b.friction_low),
-            format!("{:.3}", b.friction_high),
-            format!("{:.1}", b.marked_approach_length_m),
-            format!("{:.2}", b.marked_start_height_above_lip_m),
+        t.row_cells(vec![
+            Cell::Number(Some(b.friction_low), 3),
+            Cell::Number(Some(b.friction_high), 3),
+            Cell::Number(Some(b.marked_approach_length_m), 1),
+            Cell::Number(Some(b.marked_start_height_above_lip_m), 2),
         ]);
     }
     let none = if s.frictions_without_start.is_empty() {
@@ -922,7 +941,9 @@ fn summary(env: &Envelope, secs: f64) -> KeyValues {
     let r = &env.ranges;
     let range = |kv: &mut KeyValues, name: &str, r: Option<parkjump::envelope::Range>, unit: &str| {
         if let Some(r) = r {
-            kv.text(name, format!("{:.2} to {:.2} {unit}", r.min, r.max));
+            // Each end converted before it is rounded.
+            let (d, lo) = (crate::units::current(), crate::units::current().quantity(r.min, unit).0);
+            kv.text(name, format!("{} to {}", crate::units::fixed(lo, 2), d.format(r.max, 2, unit)));
         }
     };
     range(&mut kv, "takeoff speeds", r.takeoff_speed_m_s, "m/s");
@@ -942,7 +963,7 @@ fn criteria_table(env: &Envelope) -> Table {
     let mut t = Table::new(&["criterion", "pass %", "worst", "limit", "margin", "worst case"]);
     for c in &env.criteria {
         let w = c.worst.as_ref();
-        let num = |v: Option<f64>| v.map_or("-".into(), |v| format!("{v:.3} {}", c.unit));
+        let num = |v: Option<f64>| v.map_or("-".into(), |v| crate::units::current().format(v, 3, c.unit));
         t.row(vec![
             c.name.name().into(),
             format!("{:.1}", 100.0 * c.pass_fraction),
@@ -968,7 +989,7 @@ fn measured_table(env: &Envelope) -> Option<Table> {
     for c in env.criteria.iter().filter(|c| c.unmeasured_cases > 0) {
         any = true;
         let w = c.worst_measured.as_ref();
-        let num = |v: Option<f64>| v.map_or("-".into(), |v| format!("{v:.3} {}", c.unit));
+        let num = |v: Option<f64>| v.map_or("-".into(), |v| crate::units::current().format(v, 3, c.unit));
         let why = c.commonest_unmeasured.map_or(c.unmeasured_cases.to_string(), |u| {
             if u.cases == c.unmeasured_cases {
                 u.reason.cases_phrase(u.cases)
@@ -1044,7 +1065,7 @@ fn map_lines(m: &Map) -> Chart {
         m.x.label(),
         "worst EFH (m)",
     )
-    .hline(m.criterion_m, format!("{} m criterion", m.criterion_m), Color::CRITERION);
+    .hline(m.criterion_m, format!("{} criterion", limit_text(m.criterion_m, EFH_DECIMALS)), Color::CRITERION);
     let rows = line_rows(m.y_values.len());
     for (j, &iy) in rows.iter().enumerate() {
         let pts: Vec<(f64, f64)> =
@@ -1088,7 +1109,7 @@ fn map_efh_plane(m: &Map) -> Chart {
         labels: m
             .worst_efh_m
             .iter()
-            .map(|r| r.iter().map(|e| e.map_or("-".into(), |e| format!("{e:.2}"))).collect())
+            .map(|r| r.iter().map(|e| e.map_or("-".into(), |e| format!("{e:.EFH_DECIMALS$}"))).collect())
             .collect(),
     };
     let contour = cells.contour(m.criterion_m);
@@ -1125,7 +1146,7 @@ fn contour_halo(contour: &[(f64, f64)]) -> Series {
 
 fn criterion_contour(m: &Map, contour: Vec<(f64, f64)>) -> Series {
     Series::new(
-        format!("worst EFH = {} m (criterion)", m.criterion_m),
+        format!("worst EFH = {} (criterion)", limit_text(m.criterion_m, EFH_DECIMALS)),
         contour,
         Style::Line { color: Color::CRITERION, width: 2.0, dash: Dash::Dashed },
     )
@@ -1278,17 +1299,18 @@ pub fn run_for_envelope(
         "jump (m)",
         "worst EFH (m)",
     ]);
+    // Numbers in SI, converted with their column before they are rounded.
     for c in &s.alternatives {
-        t.row(vec![
-            format!("{:.1}", c.takeoff_angle_rad.to_degrees()),
-            format!("{:.2}", c.efh_m),
-            format!("{:.2}", c.design_pop_m_s),
-            format!("{:.1}", c.transition_radius_m),
-            format!("{:.2}", c.takeoff_length_m),
-            format!("{:.1}", c.approach_length_m),
-            format!("{:.0}", c.snow_volume_m3),
-            format!("{:.2}", c.jump_length_m),
-            c.worst_efh_m.map_or("-".into(), |e| format!("{e:.2}")),
+        t.row_cells(vec![
+            Cell::Number(Some(c.takeoff_angle_rad.to_degrees()), 1),
+            Cell::Number(Some(c.efh_m), 2),
+            Cell::Number(Some(c.design_pop_m_s), 2),
+            Cell::Number(Some(c.transition_radius_m), 1),
+            Cell::Number(Some(c.takeoff_length_m), 2),
+            Cell::Number(Some(c.approach_length_m), 1),
+            Cell::Number(Some(c.snow_volume_m3), 0),
+            Cell::Number(Some(c.jump_length_m), 2),
+            Cell::Number(c.worst_efh_m, EFH_DECIMALS),
         ]);
     }
     print!("{}", t.render());
@@ -1411,6 +1433,25 @@ mod tests {
         let t = texts(&f.to_svg());
         assert!(t.iter().any(|s| s == "approach length (ft)") && t.iter().any(|s| s == "worst EFH (ft)"), "{t:?}");
         assert!(t.iter().any(|s| s == "98") && t.iter().any(|s| s == "3.28"), "30 m and a 1 m EFH in feet: {t:?}");
+        // The 1.5 m criterion to the cells' two decimals: 4.92 ft, not 4.9 ft.
+        assert!(t.iter().any(|s| s == "4.92 ft criterion") && t.iter().any(|s| s == "worst EFH = 4.92 ft (criterion)"));
+    }
+
+    #[test]
+    fn the_map_table_is_in_the_display_units_headed_by_labels() {
+        let mut m = map(2, 2);
+        m.x = Parameter::PopMS;
+        m.x_values = vec![-1.0, 1.2];
+        m.worst_efh_m[0][0] = Some(1.5049);
+        let t = map_table(&m);
+        assert!(t.contains("Worst EFH (m) over pop (m/s) (columns) and friction μ (rows)"), "{t}");
+        assert!(t.contains("friction μ \\ pop (m/s)") && t.contains("1.200") && t.contains("1.50*"), "{t}");
+        let _ft = crate::units::scoped(crate::units::Display { ft: true });
+        let t = map_table(&m);
+        assert!(t.contains("Worst EFH (ft) over pop (mph) (columns) and friction μ (rows)"), "{t}");
+        // Converted before rounding: 1.5049 m is 4.94 ft (not 4.92 from "1.50"), 1.2 m/s 2.684 mph.
+        assert!(t.contains("friction μ \\ pop (mph)") && t.contains("2.684") && t.contains("4.94*"), "{t}");
+        assert!(t.contains("0.040") && !t.contains("pop_m_s"), "{t}");
     }
 
     #[test]
@@ -1458,7 +1499,8 @@ mod tests {
         // The worst-EFH panel keeps its criterion contour and writes the EFH.
         let efh = map_efh_plane(&m).to_svg(800.0, 320.0);
         assert!(
-            texts(&efh).iter().any(|s| s == "worst EFH = 1.5 m (criterion)") && texts(&efh).iter().any(|s| s == "2.50")
+            texts(&efh).iter().any(|s| s == "worst EFH = 1.50 m (criterion)")
+                && texts(&efh).iter().any(|s| s == "2.50")
         );
     }
 }

@@ -366,8 +366,11 @@ fn fig9(out: &Out, ev: &mut Evaluator) -> anyhow::Result<()> {
         Series::line(format!("pop +{pop} m/s with drag: EFH {:.2} m", f.landing.efh_m()), path, Color::palette(2))
             .dashed(Dash::Dashed),
     );
-    let mut bottom =
-        Chart::new("", "no-pop takeoff speed (m/s)", "EFH (m)").hline(1.5, "1.5 m criterion", Color::CRITERION);
+    let mut bottom = Chart::new("", "no-pop takeoff speed (m/s)", "EFH (m)").hline(
+        1.5,
+        format!("{} criterion", crate::units::limit_text(1.5, crate::units::EFH_DECIMALS)),
+        Color::CRITERION,
+    );
     for (k, pop) in setups::FIG9_POPS_M_S.iter().enumerate() {
         bottom = bottom.line(
             format!("pop {pop} m/s"),
@@ -411,8 +414,11 @@ fn figs3_4(out: &Out, _ev: &mut Evaluator) -> anyhow::Result<()> {
         ),
     ];
     for (name, title, curves) in &panels {
-        let mut chart =
-            Chart::new("", "jump distance x (m)", "EFH (m)").hline(1.5, "1.5 m USTPC criterion", Color::CRITERION);
+        let mut chart = Chart::new("", "jump distance x (m)", "EFH (m)").hline(
+            1.5,
+            format!("{} USTPC criterion", crate::units::limit_text(1.5, crate::units::EFH_DECIMALS)),
+            Color::CRITERION,
+        );
         let mut header = vec!["x_m".to_string()];
         let mut cols: Vec<Vec<(f64, f64)>> = Vec::new();
         for (j, (label, t)) in curves.iter().enumerate() {
@@ -453,7 +459,7 @@ fn figs5_6(out: &Out, ev: &mut Evaluator) -> anyhow::Result<()> {
         .hline(2.0, "2 g USTPC limit", Color::CRITERION);
     let mut efh = Chart::new("(b) EFH at landing", "approach length L_A (m)", "EFH (m)").hline(
         1.5,
-        "1.5 m criterion",
+        format!("{} criterion", crate::units::limit_text(1.5, crate::units::EFH_DECIMALS)),
         Color::CRITERION,
     );
     let mut rows = Vec::new();
@@ -662,7 +668,11 @@ fn fig11(out: &Out, ev: &mut Evaluator) -> anyhow::Result<()> {
             cmp.rows.iter().map(|r| (r.x_from_lip_m, r.efh_tabletop_m)).collect(),
             Color::palette(3),
         )
-        .hline(1.5, "1.5 m criterion", Color::CRITERION);
+        .hline(
+            1.5,
+            format!("{} criterion", crate::units::limit_text(1.5, crate::units::EFH_DECIMALS)),
+            Color::CRITERION,
+        );
     out.svg(
         "fig11_constant_vs_tabletop.svg",
         &Figure::new(

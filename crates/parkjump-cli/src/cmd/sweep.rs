@@ -450,7 +450,7 @@ fn efh_map(points: &[(f64, f64, f64)], criterion_m: f64, takeoff_deg: f64) -> pa
     let mut chart = Chart::new("", "takeoff speed at the lip (m/s)", "pop (m/s)").with_cells(cells);
     if !contour.is_empty() {
         chart = chart.with(Series::new(
-            format!("EFH = {criterion_m} m (criterion)"),
+            format!("EFH = {} (criterion)", crate::units::limit_text(criterion_m, crate::units::EFH_DECIMALS)),
             contour,
             Style::Line { color: Color::CRITERION, width: 2.0, dash: Dash::Dashed },
         ));
