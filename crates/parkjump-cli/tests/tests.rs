@@ -1927,6 +1927,58 @@ fn a_map_over_an_axis_of_one_value_is_refused_and_writes_nothing() {
 }
 
 #[test]
+fn a_map_over_a_parameter_the_jump_does_not_have_is_refused_and_says_why() {
+    let dir = fresh_dir("envelope-absent-map");
+    let csv = dir.join("map.csv");
+    let c = csv.to_str().unwrap();
+    let survey = example("survey-tabletop.csv");
+    let profile = |extra: &[&str]| {
+        let mut args = vec!["envelope", "profile", &survey, "--takeoff-deg", "20", "--speeds-m-s", "8:12:3"];
+        args.extend(["--csv", c, "--quiet"]);
+        args.extend(extra.iter().copied());
+        parkjump(&args)
+    };
+    // Friction acts only before the lip, which a survey does not have: the
+    // default --frictions (five values) drew five identical columns.
+    for (map, extra) in [
+        ("friction,pop_m_s", &[][..]),
+        ("pop_m_s, friction", &[][..]),
+        // Pinned, the friction axis is one value: not the one-value refusal's
+        // "give --frictions", which this form refuses.
+        ("friction,pop_m_s", &["--friction", "0.1"][..]),
+    ] {
+        let o = profile(&[&["--map", map][..], extra].concat());
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{map}: {err}");
+        assert!(
+            err.contains(&format!("--map {map}: cannot map friction: a surveyed landing has no approach")),
+            "{err}"
+        );
+        assert!(err.contains("friction acts only on the snow before the lip"), "{err}");
+        assert!(!err.contains("give --frictions"), "{err}");
+    }
+    let o = profile(&["--map", "approach_length_m,pop_m_s"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("--map approach_length_m,pop_m_s: cannot map approach_length_m: a surveyed landing has no approach to start on"), "{err}");
+    assert!(!csv.exists(), "a refused map wrote its CSV");
+    // The survey's own run-up axis is mapped.
+    assert!(profile(&["--map", "takeoff_speed_m_s,pop_m_s"]).status.success());
+    assert!(csv.exists());
+    // A jump with an approach has no takeoff-speed axis, and no start axis unless swept.
+    fails(
+        &["envelope", "tabletop", "--map", "takeoff_speed_m_s,pop_m_s", "--quiet"],
+        "--map takeoff_speed_m_s,pop_m_s: cannot map takeoff_speed_m_s: this jump's riders slide down its approach",
+    );
+    fails(
+        &["envelope", "design", "--map", "pop_m_s,approach_length_m", "--quiet"],
+        "--map pop_m_s,approach_length_m: cannot map approach_length_m: every rider starts at the jump's own start: \
+         give --approach-lengths-m",
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
 fn design_for_envelope_passes_its_own_envelope_or_names_what_binds() {
     let mut args = vec!["design", "--for-envelope", "--frictions", "0.04:0.12:2"];
     args.extend(ONE_RIDER);

@@ -364,7 +364,8 @@ pub struct EnvelopeOutputArgs {
     /// An EFH map over two parameters, e.g. pop_m_s,friction (repeatable), each swept over two or more values
     /// (an axis of one value, such as the default --masses-kg, is refused). Names: friction, cda_m2,
     /// air_density_kg_m3, wind_m_s, lift_drag_ratio, mass_kg, rider_height_m, pop_m_s, lateral_speed_m_s,
-    /// approach_length_m, takeoff_speed_m_s
+    /// approach_length_m (with --approach-lengths-m), takeoff_speed_m_s (envelope profile, whose riders are
+    /// given at the lip: it has no friction or approach_length_m to map)
     #[arg(long, value_name = "X,Y")]
     pub map: Vec<String>,
     /// Write the maps' cells to a CSV file
@@ -378,18 +379,56 @@ pub struct EnvelopeOutputArgs {
     pub json: bool,
 }
 
+/// The map parameters a surveyed landing (`envelope profile`) does not
+/// have, and why: its riders are given at the lip, with no snow before it.
+const SURVEY_HAS_NO: &[(Parameter, &str)] = &[
+    (
+        Parameter::Friction,
+        "a surveyed landing has no approach (its riders are given at the lip by --speeds-m-s), and friction acts \
+         only on the snow before the lip, so every friction would draw the same column",
+    ),
+    (
+        Parameter::ApproachLengthM,
+        "a surveyed landing has no approach to start on; its riders' speeds at the lip are --speeds-m-s (map \
+         takeoff_speed_m_s)",
+    ),
+];
+
+/// The map parameters a jump with an approach (`envelope design`,
+/// `envelope tabletop`) does not have, and why: its riders slide to the lip.
+fn approach_has_no(space: &SpaceArgs) -> Vec<(Parameter, &'static str)> {
+    let mut no = vec![(
+        Parameter::TakeoffSpeedMS,
+        "this jump's riders slide down its approach, so their takeoff speed follows from the snow, the air and the \
+         start: map friction, or approach_length_m with --approach-lengths-m",
+    )];
+    if space.approach_lengths_m.is_none() {
+        no.push((
+            Parameter::ApproachLengthM,
+            "every rider starts at the jump's own start: give --approach-lengths-m as LO:HI:N to sweep the start",
+        ));
+    }
+    no
+}
+
 impl EnvelopeOutputArgs {
-    fn maps(&self) -> anyhow::Result<Vec<MapSpec>> {
+    /// The `--map` values parsed, each refused (named as typed, with why)
+    /// when it maps a parameter in `absent`, one this form of jump does not have.
+    fn maps(&self, absent: &[(Parameter, &str)]) -> anyhow::Result<Vec<MapSpec>> {
         self.map
             .iter()
             .map(|m| {
                 let parts: Vec<&str> = m.split(',').map(str::trim).collect();
                 let [x, y] = parts.as_slice() else { bail!("--map: '{m}' is not two parameter names X,Y") };
                 let p = |n: &str| {
-                    Parameter::from_name(n).ok_or_else(|| {
+                    let p = Parameter::from_name(n).ok_or_else(|| {
                         let names: Vec<&str> = Parameter::ALL.iter().map(|p| p.name()).collect();
                         anyhow!("--map: '{n}' is not a parameter (one of {})", names.join(", "))
-                    })
+                    })?;
+                    match absent.iter().find(|(q, _)| *q == p) {
+                        Some((_, why)) => bail!("--map {m}: cannot map {n}: {why}"),
+                        None => Ok(p),
+                    }
                 };
                 Ok(MapSpec { x: p(x)?, y: p(y)? })
             })
@@ -588,7 +627,7 @@ fn run_design(a: &EnvelopeDesignArgs, rider: &RiderArgs, run: &mut Run) -> anyho
     run.check_outputs(&[("--csv", a.out.csv.as_deref()), ("--svg", a.out.svg.as_deref())])?;
     let space = a.space.space(rider)?;
     let criteria = a.space.criteria()?;
-    let maps = a.out.maps()?;
+    let maps = a.out.maps(&approach_has_no(&a.space))?;
     // The default transition sized to the envelope's radial limit, as `design` sizes it.
     let spec = crate::cmd::design::sized_to(spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?, &criteria);
     crate::cmd::design::record_effective(&spec, &a.inputs, a.spec.as_deref(), rider, run)?;
@@ -608,7 +647,7 @@ fn run_tabletop(a: &EnvelopeTabletopArgs, rider: &RiderArgs, run: &mut Run) -> a
     run.check_outputs(&[("--csv", a.out.csv.as_deref()), ("--svg", a.out.svg.as_deref())])?;
     let space = a.space.space(rider)?;
     let criteria = a.space.criteria()?;
-    let maps = a.out.maps()?;
+    let maps = a.out.maps(&approach_has_no(&a.space))?;
     let geometry = StandardTakeoff {
         approach_pitch_rad: a.approach_deg.to_radians(),
         approach_length_m: a.approach_length_m,
@@ -641,7 +680,7 @@ fn run_profile(a: &EnvelopeProfileArgs, rider: &RiderArgs, run: &mut Run) -> any
     }
     let space = a.space.space(rider)?;
     let criteria = a.space.criteria()?;
-    let maps = a.out.maps()?;
+    let maps = a.out.maps(SURVEY_HAS_NO)?;
     let survey =
         crate::cmd::analyze::read_survey_landing(&a.file, &a.format, (a.takeoff_x_m, a.takeoff_y_m), a.takeoff_deg)?;
     let speeds = axis(&a.speeds_m_s, "speeds-m-s", ranges::SPEED_M_S)?;

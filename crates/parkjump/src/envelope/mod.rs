@@ -620,4 +620,24 @@ mod tests {
         assert!(e.to_string().contains("one cell"), "{e}");
         assert!(run(&[swept]).is_ok());
     }
+
+    #[test]
+    fn a_jump_given_by_its_takeoff_speeds_has_no_friction_or_approach_to_map() {
+        let tt = 20f64.to_radians();
+        let line = PiecewiseBuilder::new(0.0, -1.0, -30f64.to_radians()).line(80.0).build().unwrap();
+        let jump = EnvelopeJump::landing_only(tt, Arc::new(line), Axis { lo: 8.0, hi: 16.0, count: 3 }, 12.0).unwrap();
+        // The paper's space sweeps friction (5 values): still not this jump's to map.
+        let s = Space::paper();
+        assert!(s.conditions.friction.count > 1);
+        let run = |m: MapSpec| run_envelope(&jump, &s, &Criteria::default(), &[m], &EnvelopeOptions::default(), &quiet);
+        for (x, y) in [
+            (Parameter::Friction, Parameter::PopMS),
+            (Parameter::PopMS, Parameter::Friction),
+            (Parameter::ApproachLengthM, Parameter::PopMS),
+        ] {
+            let e = run(MapSpec { x, y }).unwrap_err();
+            assert_eq!(e, Error::MapNeedsTwoParameters { x: x.name(), y: y.name() });
+        }
+        assert!(run(MapSpec { x: Parameter::TakeoffSpeedMS, y: Parameter::PopMS }).is_ok());
+    }
 }

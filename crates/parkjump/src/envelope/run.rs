@@ -1079,11 +1079,16 @@ impl<'a> Ctx<'a> {
     }
 
     /// Every map's two axes are distinct parameters of this jump, each with
-    /// more than one value (a map over a fixed axis is one column or row).
+    /// more than one value (a map over a fixed axis is one column or row). A
+    /// jump given by its takeoff speeds has no snow before the lip, so no
+    /// friction axis to map (every case slides at one friction: its columns
+    /// would be one case's, repeated).
     fn check_maps(&self) -> Result<()> {
+        let speeds = matches!(self.jump.run_up, RunUp::Speeds(_));
         let ok = |p: Parameter| match p {
             Parameter::ApproachLengthM => self.run_up_is_length,
-            Parameter::TakeoffSpeedMS => matches!(self.jump.run_up, RunUp::Speeds(_)),
+            Parameter::TakeoffSpeedMS => speeds,
+            Parameter::Friction => !speeds,
             _ => true,
         };
         if let Some(m) = self.maps.iter().find(|m| m.x == m.y || !ok(m.x) || !ok(m.y)) {
