@@ -193,22 +193,57 @@ fn apply_nested(sc: Command, command: &str) -> Command {
     sc
 }
 
-/// Checks a value that does not go through the parser (a spec file's key,
-/// an element of a list flag), naming it as `what` (`--values`, `key in FILE`).
+/// A parser of one finite number, for a flag whose range depends on another
+/// (`--values`, by `--sweep`) or on the unit (`--station-step`), which the
+/// command checks: clap names the flag and the value as typed (`1e999`, not
+/// `inf`), and the message gives `limit` ("give ...").
+pub fn finite(limit: impl Into<String>) -> ValueParser {
+    let limit = limit.into();
+    ValueParser::new(move |s: &str| -> Result<f64, String> {
+        let v: f64 = s.trim().parse().map_err(|_| format!("not a number; give {limit}"))?;
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(format!("not a finite number; give {limit}"))
+        }
+    })
+}
+
+/// A number for a message where the text typed is not at hand (a spec
+/// file's value): NaN and the infinities as `nan`, `inf` and `-inf`, the
+/// spelling a user types (and TOML's), not Rust's `NaN`.
+pub fn shown(value: f64) -> String {
+    if value.is_nan() {
+        "nan".into()
+    } else if value.is_infinite() {
+        if value > 0.0 { "inf" } else { "-inf" }.into()
+    } else {
+        r::readable(value)
+    }
+}
+
+/// Checks a value that does not go through the parser (a spec file's key),
+/// naming it as `what` (`key in FILE`); see [`check_typed`] when the text
+/// the user typed is at hand.
 ///
 /// # Errors
 /// The value is not finite or outside `range`.
 pub fn check(what: &str, value: f64, range: Range) -> anyhow::Result<f64> {
+    check_typed(what, &shown(value), value, range)
+}
+
+/// Checks `value`, read from the text `typed` (an element of a list flag,
+/// `--frictions nan:0.1:3`), naming it as `what` and echoing `typed` as the
+/// user typed it: `nan`, `1e999`, `2e0`, not `NaN`, `inf`, `2`.
+///
+/// # Errors
+/// The value is not finite or outside `range`.
+pub fn check_typed(what: &str, typed: &str, value: f64, range: Range) -> anyhow::Result<f64> {
     if !value.is_finite() {
-        anyhow::bail!("{what}: {value} is not a finite number; give {}", range.describe());
+        anyhow::bail!("{what}: {typed} is not a finite number; give {}", range.describe());
     }
     if !range.contains(value) {
-        anyhow::bail!(
-            "{what}: {} is out of range: the {} must be {}",
-            r::readable(value),
-            range.quantity,
-            range.describe()
-        );
+        anyhow::bail!("{what}: {typed} is out of range: the {} must be {}", range.quantity, range.describe());
     }
     Ok(value)
 }
@@ -254,6 +289,24 @@ mod tests {
             }
         }
         assert!(files >= 8, "only {files} input-file arguments found");
+    }
+
+    #[test]
+    fn a_checked_value_is_named_as_typed() {
+        let e = |typed: &str| {
+            let v: f64 = typed.parse().unwrap();
+            check_typed("--frictions", typed, v, r::FRICTION).unwrap_err().to_string()
+        };
+        assert_eq!(e("nan"), "--frictions: nan is not a finite number; give between 0 and 1");
+        assert!(e("1e999").starts_with("--frictions: 1e999 is not a finite number"), "{}", e("1e999"));
+        assert!(e("-inf").starts_with("--frictions: -inf is not"), "{}", e("-inf"));
+        assert!(e("2e0").starts_with("--frictions: 2e0 is out of range"), "{}", e("2e0"));
+        // Without the text (a spec file's value): the spelling a user types.
+        assert_eq!(shown(f64::NAN), "nan");
+        assert_eq!(shown(f64::NEG_INFINITY), "-inf");
+        assert_eq!(shown(0.5), "0.5");
+        let e = check("mass_kg in jump.toml", f64::INFINITY, r::MASS_KG).unwrap_err().to_string();
+        assert!(e.starts_with("mass_kg in jump.toml: inf is not a finite number"), "{e}");
     }
 
     #[test]

@@ -1927,6 +1927,59 @@ fn a_map_over_an_axis_of_one_value_is_refused_and_writes_nothing() {
 }
 
 #[test]
+fn a_refused_number_is_echoed_as_typed_not_as_rust_prints_it() {
+    let fly = ["fly", "--speed-m-s", "10", "--takeoff-deg", "20"];
+    let efh = ["efh-surface", "--takeoff-deg", "20", "--end-x-m", "20", "--end-y-m", "-5"];
+    for (args, typed, flag, limit) in [
+        // Clap's parsers (one number in a range).
+        (&[&fly[..], &["--mass-kg", "nan"]].concat(), "'nan'", "--mass-kg", "between 10 and 300 kg"),
+        (&vec!["envelope", "tabletop", "--criterion-m", "nan"], "'nan'", "--criterion-m", "between 0.05 and 5 m"),
+        (&[&fly[..], &["--wind-m-s", "1e999"]].concat(), "'1e999'", "--wind-m-s", "between -60 and 60 m/s"),
+        // The range parser of LO:HI:N flags.
+        (
+            &vec!["envelope", "tabletop", "--frictions", "nan:0.1:3"],
+            "--frictions: nan is",
+            "--frictions",
+            "between 0 and 1",
+        ),
+        (&vec!["envelope", "tabletop", "--frictions", "0.04:1e999:3"], "--frictions: 1e999 is", "", "between 0 and 1"),
+        (&vec!["envelope", "tabletop", "--pops-m-s", "-inf"], "--pops-m-s: -inf is", "", "between -3 and 3 m/s"),
+        (
+            &vec!["envelope", "tabletop", "--frictions", "2e0"],
+            "--frictions: 2e0 is out of range",
+            "",
+            "between 0 and 1",
+        ),
+        (&vec!["sweep", "--takeoff-deg", "20", "--speeds-m-s", "INF"], "--speeds-m-s: INF is", "", "m/s"),
+        // Lists the command parses.
+        (
+            &[&efh[..], &["--efh-table", "0:NaN"]].concat(),
+            "h: NaN is not",
+            "--efh-table '0:NaN'",
+            "between 0.05 and 5 m",
+        ),
+        (
+            &vec!["tabletop", "--takeoff-deg", "20", "--sweep", "deck", "--values", "1,1e999"],
+            "'1e999'",
+            "--values",
+            "deck 0 to 100 m",
+        ),
+        (&vec!["design", "--station-step", "nan"], "'nan'", "--station-step", "0.05 m to 50 m"),
+    ] {
+        let o = parkjump(args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        for needle in [typed, flag, limit] {
+            assert!(err.contains(needle), "{args:?}: expected '{needle}' in: {err}");
+        }
+        // Rust's spelling of what was typed otherwise ('NaN' typed is 'NaN').
+        let typed_nan = args.iter().any(|a| a.contains("NaN"));
+        assert!(typed_nan || !err.contains("NaN"), "{args:?}: {err}");
+        assert!(!err.contains("inf is") || args.iter().any(|a| a.contains("inf")), "{args:?}: {err}");
+    }
+}
+
+#[test]
 fn a_map_over_a_parameter_the_jump_does_not_have_is_refused_and_says_why() {
     let dir = fresh_dir("envelope-absent-map");
     let csv = dir.join("map.csv");

@@ -82,7 +82,7 @@ pub struct DesignInputs {
     #[arg(long, value_name = "M")]
     pub max_snow_depth_m: Option<f64>,
     /// Build-sheet station spacing, in the --units unit [default: 1]
-    #[arg(long, value_name = "STEP")]
+    #[arg(long, value_name = "STEP", value_parser = crate::limits::finite("0.05 m to 50 m between stations, in the --units unit"))]
     pub station_step: Option<f64>,
     /// Use this design speed instead of the computed lip speed, m/s
     #[arg(long, value_name = "M_S")]
@@ -346,7 +346,7 @@ pub fn spec_from(
         if !(0.05..=50.0).contains(&m) {
             bail!(
                 "--station-step must give 0.05 m to 50 m between stations, got {} {}",
-                parkjump::ranges::readable(step),
+                crate::limits::shown(step),
                 if ft { "ft" } else { "m" }
             );
         }

@@ -92,16 +92,15 @@ pub fn run(a: &EfhSurfaceArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
         None => {
             let mut knots = Vec::new();
             for k in &a.efh_table {
-                let parsed = k
-                    .split_once(':')
-                    .and_then(|(x, h)| Some((x.trim().parse::<f64>().ok()?, h.trim().parse::<f64>().ok()?)));
-                match parsed {
-                    Some((x, h)) => {
-                        crate::limits::check(&format!("--efh-table '{k}': x"), x, KNOT_X_M)?;
-                        crate::limits::check(&format!("--efh-table '{k}': h"), h, parkjump::ranges::EFH_M)?;
+                let texts = k.split_once(':').map(|(x, h)| (x.trim(), h.trim()));
+                let parsed = texts.and_then(|(x, h)| Some((x.parse::<f64>().ok()?, h.parse::<f64>().ok()?)));
+                match (texts, parsed) {
+                    (Some((xt, ht)), Some((x, h))) => {
+                        crate::limits::check_typed(&format!("--efh-table '{k}': x"), xt, x, KNOT_X_M)?;
+                        crate::limits::check_typed(&format!("--efh-table '{k}': h"), ht, h, parkjump::ranges::EFH_M)?;
                         knots.push((x, h))
                     }
-                    None => bail!("--efh-table: '{k}' is not x:h (two numbers in metres)"),
+                    _ => bail!("--efh-table: '{k}' is not x:h (two numbers in metres)"),
                 }
             }
             EfhTarget::Table(knots)

@@ -26,7 +26,7 @@ pub fn axis(text: &str, flag: &str, range: Range) -> anyhow::Result<Axis> {
         let v = s
             .parse::<f64>()
             .map_err(|_| anyhow::anyhow!("--{flag}: '{s}' is not a number (give LO:HI:N or one value)"))?;
-        crate::limits::check(&format!("--{flag}"), v, range)
+        crate::limits::check_typed(&format!("--{flag}"), s, v, range)
     };
     match parts.as_slice() {
         [v] => Ok(Axis::fixed(num(v)?)),

@@ -27,6 +27,32 @@ pub enum SweepParam {
     Landing,
 }
 
+/// The range of `--values` for each `--sweep` (as [`sweep`] checks them).
+fn values_range(p: SweepParam) -> parkjump::ranges::Range {
+    use parkjump::ranges as r;
+    match p {
+        SweepParam::LipHeight => r::LIP_HEIGHT_M,
+        SweepParam::Deck => r::DECK_M,
+        SweepParam::Takeoff => r::TAKEOFF_DEG,
+        SweepParam::Landing => r::LANDING_DEG,
+    }
+}
+
+/// `--sweep`'s value as typed (`lip-height`).
+fn sweep_name(p: SweepParam) -> String {
+    p.to_possible_value().map_or_else(|| format!("{p:?}"), |v| v.get_name().to_string())
+}
+
+/// The ranges of `--values`, by `--sweep`, for the parser's message: which
+/// quantity is not known while parsing.
+fn values_limit() -> String {
+    let each: Vec<String> = SweepParam::value_variants()
+        .iter()
+        .map(|&p| format!("{} {}", sweep_name(p), values_range(p).bounds()))
+        .collect();
+    format!("finite values (--sweep {})", each.join(", "))
+}
+
 #[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
 pub struct TabletopCmdArgs {
@@ -47,7 +73,7 @@ pub struct TabletopCmdArgs {
     pub sweep: Option<SweepParam>,
     /// Values for --sweep, comma separated (m or degrees)
     // Without --sweep they would be ignored in silence (issue 8.1).
-    #[arg(long, value_delimiter = ',', value_name = "LIST", requires = "sweep")]
+    #[arg(long, value_delimiter = ',', value_name = "LIST", requires = "sweep", value_parser = crate::limits::finite(values_limit()))]
     pub values: Vec<f64>,
     /// Approach pitch θ_A, degrees: with --radius-m, adds the approach-length study of Sec. III.B
     #[arg(long, value_name = "DEG", requires = "radius_m")]
@@ -274,14 +300,9 @@ fn print_study(s: &ApproachStudy) {
 
 fn sweep(a: &TabletopCmdArgs, p: SweepParam, c: &parkjump::Conditions, run: &mut Run) -> anyhow::Result<()> {
     use parkjump::ranges as r;
-    let range = match p {
-        SweepParam::LipHeight => r::LIP_HEIGHT_M,
-        SweepParam::Deck => r::DECK_M,
-        SweepParam::Takeoff => r::TAKEOFF_DEG,
-        SweepParam::Landing => r::LANDING_DEG,
-    };
+    let range = values_range(p);
     for v in &a.values {
-        crate::limits::check(&format!("--values (for --sweep {})", format!("{p:?}").to_lowercase()), *v, range)?;
+        crate::limits::check(&format!("--values (for --sweep {})", sweep_name(p)), *v, range)?;
     }
     if a.values.len() > r::MAX_ROWS {
         bail!("--values: {} values, over the {}-row limit", a.values.len(), r::MAX_ROWS);
