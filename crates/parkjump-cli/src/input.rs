@@ -151,9 +151,10 @@ impl ProfileFormatArgs {
         Ok(SmoothingOptions { survey_sigma_m: s, bandwidth_m: self.smoothing_m })
     }
 
-    /// Reads `path`, shifting x,y data so that `origin_m` becomes (0, 0).
-    pub fn load(&self, path: &Path, origin_m: (f64, f64)) -> anyhow::Result<LoadedProfile> {
-        self.load_with(path, origin_m, false)
+    /// Reads `path`, given as the argument `arg` (`FILE`, `--terrain`, named
+    /// in a read error), shifting x,y data so that `origin_m` becomes (0, 0).
+    pub fn load(&self, arg: &str, path: &Path, origin_m: (f64, f64)) -> anyhow::Result<LoadedProfile> {
+        self.load_with(arg, path, origin_m, false)
     }
 
     /// As [`Self::load`]; with `lip_first`, a distance-angle survey read
@@ -164,10 +165,16 @@ impl ProfileFormatArgs {
     /// it. With `--lip-row N` (any layout) point N becomes the origin and, for
     /// distance-angle data, its reading is the ramp angle at the lip; the
     /// angle is taken as varying linearly between every pair of readings.
-    pub fn load_with(&self, path: &Path, origin_m: (f64, f64), lip_first: bool) -> anyhow::Result<LoadedProfile> {
+    pub fn load_with(
+        &self,
+        arg: &str,
+        path: &Path,
+        origin_m: (f64, f64),
+        lip_first: bool,
+    ) -> anyhow::Result<LoadedProfile> {
         let (layout, units) = self.parsed()?;
         let smoothing = self.smoothing()?;
-        let rows = parkjump_io::read_file(path, layout, units)?;
+        let rows = parkjump_io::read_file(path, layout, units).map_err(|e| read_error(arg, path, e))?;
         let n = rows.values.len();
         if let Some(lip) = self.lip_row {
             if lip == 0 || lip > n {
@@ -235,6 +242,17 @@ impl ProfileFormatArgs {
             projection,
             lip_place,
         })
+    }
+}
+
+/// A file that could not be read (or parsed into rows), named by the
+/// argument that gave it as typed (`FILE`, `--landing-profile`): the path and
+/// the OS's reason when it cannot be read, the path and the cell otherwise.
+pub fn read_error(arg: &str, path: &Path, e: parkjump_io::ReadError) -> anyhow::Error {
+    use parkjump_io::ReadError as R;
+    match e {
+        R::Io { .. } | R::NotAFile { .. } | R::TooLarge { .. } => anyhow!("{arg}: {e}"),
+        e => anyhow!("{arg} '{}': {e}", path.display()),
     }
 }
 

@@ -1927,6 +1927,35 @@ fn a_map_over_an_axis_of_one_value_is_refused_and_writes_nothing() {
 }
 
 #[test]
+fn an_unreadable_input_file_is_named_by_its_argument_the_path_and_the_reason() {
+    let dir = fresh_dir("missing-input");
+    let missing = dir.join("missing.csv");
+    let m = missing.to_str().unwrap();
+    let csv = dir.join("out.csv");
+    let reason = "No such file or directory";
+    let cases: [(Vec<&str>, &str); 6] = [
+        (vec!["envelope", "profile", m, "--takeoff-deg", "20", "--speeds-m-s", "10", "--quiet"], "FILE"),
+        (vec!["analyze", m, "--takeoff-deg", "20", "--csv", csv.to_str().unwrap()], "FILE"),
+        (vec!["fly", "--speed-m-s", "10", "--takeoff-deg", "20", "--landing-profile", m], "--landing-profile"),
+        (vec!["design", "--terrain", m], "--terrain"),
+        (vec!["design", "--spec", m], "--spec"),
+        (vec!["approach", "--profile", m], "--profile"),
+    ];
+    for (args, arg) in &cases {
+        fails(args, &format!("error: {arg}: cannot read '{m}': {reason}"));
+    }
+    assert!(!csv.exists(), "a failed read wrote its CSV");
+    // A file that reads but does not parse: the argument, the path, the cell.
+    let bad = temp_file("bad-cell.csv", "x,y\n0,0\n1,abc\n");
+    let b = bad.to_str().unwrap();
+    fails(
+        &["fly", "--speed-m-s", "10", "--takeoff-deg", "20", "--landing-profile", b],
+        &format!("--landing-profile '{b}': row 3, column 2: 'abc' is not a number"),
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
 fn a_refused_number_is_echoed_as_typed_not_as_rust_prints_it() {
     let fly = ["fly", "--speed-m-s", "10", "--takeoff-deg", "20"];
     let efh = ["efh-surface", "--takeoff-deg", "20", "--end-x-m", "20", "--end-y-m", "-5"];

@@ -306,14 +306,14 @@ pub struct SurveyLanding {
 /// (several points at x = 0) its foot is kept.
 ///
 /// # Errors
-/// The file cannot be read; no takeoff angle; fewer than 2 points after the lip.
+/// The file (the command's `FILE`, so named) cannot be read; no takeoff angle; fewer than 2 points after the lip.
 pub fn read_survey_landing(
     file: &Path,
     format: &ProfileFormatArgs,
     origin: (f64, f64),
     takeoff_deg: Option<f64>,
 ) -> anyhow::Result<SurveyLanding> {
-    let loaded = format.load_with(file, origin, true)?;
+    let loaded = format.load_with("FILE", file, origin, true)?;
     let takeoff_rad = match takeoff_deg {
         Some(d) => d.to_radians(),
         None => match loaded.lip_takeoff_rad()? {

@@ -48,7 +48,7 @@ pub struct ApproachArgs {
 pub fn run(a: &ApproachArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     let c = rider.conditions()?;
     let (profile, pitch): (Box<dyn Profile>, Option<f64>) = match (&a.profile, a.slope_deg, a.length_m) {
-        (Some(path), _, _) => (Box::new(a.format.load(path, (0.0, 0.0))?.profile), None),
+        (Some(path), _, _) => (Box::new(a.format.load("--profile", path, (0.0, 0.0))?.profile), None),
         (None, Some(deg), Some(len)) => {
             (Box::new(PiecewiseBuilder::new(0.0, 0.0, -deg.to_radians()).line(len).build()?), Some(deg.to_radians()))
         }

@@ -226,7 +226,7 @@ fn units_ft(format: &ProfileFormatArgs) -> anyhow::Result<bool> {
 /// gives two alternatives (e.g. `approach_length_m` and `start_height_m`).
 pub fn design_inputs(args: &DesignInputs, spec_file: Option<&Path>) -> anyhow::Result<DesignInputs> {
     let Some(p) = spec_file else { return Ok(args.clone()) };
-    let text = parkjump_io::read_text(p)?;
+    let text = parkjump_io::read_text(p).map_err(|e| crate::input::read_error("--spec", p, e))?;
     let (file, _) = parse_spec(&text, p)?;
     // Checked on the TOML values themselves (JSON has no NaN or infinity),
     // rider keys included.
@@ -299,7 +299,7 @@ fn plain_serde(message: &str) -> String {
 /// The file cannot be read or parsed, or a value is out of its range.
 pub fn spec_rider(rider: &RiderArgs, spec_file: Option<&Path>) -> anyhow::Result<RiderArgs> {
     let Some(p) = spec_file else { return Ok(rider.clone()) };
-    let (_, file) = parse_spec(&parkjump_io::read_text(p)?, p)?;
+    let (_, file) = parse_spec(&parkjump_io::read_text(p).map_err(|e| crate::input::read_error("--spec", p, e))?, p)?;
     if let serde_json::Value::Object(keys) = serde_json::to_value(&file)? {
         for (key, value) in keys {
             if let (Some(range), Some(v)) = (crate::limits::range_for("design", &key), value.as_f64()) {
@@ -322,7 +322,7 @@ pub fn spec_from(
     let d = JumpSpec::default();
     let ft = units_ft(format)?;
     let parent = match (&i.terrain, i.slope_deg) {
-        (Some(path), _) => Parent::Terrain(Arc::new(format.load(path, (0.0, 0.0))?.profile)),
+        (Some(path), _) => Parent::Terrain(Arc::new(format.load("--terrain", path, (0.0, 0.0))?.profile)),
         (None, Some(deg)) => Parent::Slope { pitch_rad: deg.to_radians() },
         (None, None) => d.parent.clone(),
     };

@@ -230,7 +230,7 @@ pub fn run(a: &FlyArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> 
         Some(p) => {
             run.input_file(p);
             // In metres whatever the file's --units (the flag names say so), as in `analyze`.
-            let profile = a.format.load(p, (a.takeoff_x_m, a.takeoff_y_m))?.profile;
+            let profile = a.format.load("--landing-profile", p, (a.takeoff_x_m, a.takeoff_y_m))?.profile;
             first_point = (profile.x_start_m(), profile.height_m(profile.x_start_m()));
             gap_edge = parkjump::surfaces::offset::gap_edge_of(&profile);
             match gap_edge {

@@ -66,7 +66,7 @@ pub fn run(a: &InversionArgs, _rider: &RiderArgs, run: &mut Run) -> anyhow::Resu
     let (radius, takeoff_rad) = match &a.profile {
         Some(path) => {
             run.input_file(path);
-            let loaded = a.format.load(path, (a.takeoff_x_m, 0.0))?;
+            let loaded = a.format.load("--profile", path, (a.takeoff_x_m, 0.0))?;
             let p = &loaded.profile;
             if p.x_end_m() < -1e-6 || p.x_start_m() > -0.5 {
                 bail!(

@@ -242,7 +242,7 @@ pub fn run(a: &SweepArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()
     let surface: Box<dyn Profile> = match &a.landing_profile {
         Some(p) => {
             run.input_file(p);
-            Box::new(a.format.load(p, (0.0, 0.0))?.profile)
+            Box::new(a.format.load("--landing-profile", p, (0.0, 0.0))?.profile)
         }
         None => Box::new(a.table.tabletop().profile()?),
     };
