@@ -877,6 +877,42 @@ fn efh_surface_and_compare() {
 }
 
 #[test]
+fn compare_says_which_limits_it_sized_the_shared_takeoff_to() {
+    // compare has no --radial-limit-g or --straight-takeoff-s: what it did not
+    // get by a flag it sizes to the USTPC 2 g and 0.3 s, and says so.
+    fails(&["compare", "--radial-limit-g", "1.5"], "--radial-limit-g");
+    fails(&["compare", "--straight-takeoff-s", "0.45"], "--straight-takeoff-s");
+    let c = json(&["compare", "--json"]);
+    assert_eq!(c["sized_to"]["radial_limit_g"].as_f64(), Some(2.0), "{}", c["sized_to"]);
+    assert_eq!(c["sized_to"]["straight_takeoff_s"].as_f64(), Some(0.3), "{}", c["sized_to"]);
+    let v = f(&c, "design_speed_m_s");
+    assert!((f(&c, "takeoff_length_m") - 0.3 * v).abs() < 1e-6, "{}", c["takeoff_length_m"]);
+    // The transition and takeoff `design` sizes to the USTPC limits (its defaults), and
+    // not those of other limits.
+    let d = json(&["design", "--json"]);
+    for k in ["design_speed_m_s", "transition_radius_m", "takeoff_length_m"] {
+        assert!((f(&d, k) - f(&c, k)).abs() < 1e-9, "{k}: {} vs {}", d[k], c[k]);
+    }
+    let other = json(&["design", "--radial-limit-g", "1.5", "--straight-takeoff-s", "0.45", "--json"]);
+    assert!(f(&other, "transition_radius_m") > f(&c, "transition_radius_m") + 1.0);
+    assert!(f(&other, "takeoff_length_m") > f(&c, "takeoff_length_m") + 1.0);
+    // Given by flags, nothing is sized to a limit.
+    let given = json(&["compare", "--radius-m", "20", "--takeoff-length-m", "5", "--json"]);
+    assert!(given["sized_to"]["radial_limit_g"].is_null() && given["sized_to"]["straight_takeoff_s"].is_null());
+    assert_eq!((f(&given, "transition_radius_m"), f(&given, "takeoff_length_m")), (20.0, 5.0));
+    // The table states the limits used, and the flag for another.
+    let o = parkjump(&["compare"]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success());
+    assert!(text.contains("sized to 2 g peak radial acceleration at the design speed (USTPC"), "{text}");
+    assert!(text.contains("sized to 0.3 s at the design speed (USTPC"), "{text}");
+    assert!(text.contains("give --takeoff-length-m for another"), "{text}");
+    let o = parkjump(&["compare", "--radius-m", "20"]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("radius 20.00 m (--radius-m)") && !text.contains("2 g peak"), "{text}");
+}
+
+#[test]
 fn design_bad_input_fails_fast_with_the_value() {
     fails(&["design", "--slope-deg", "15", "--approach-length-m", "40", "--takeoff-deg", "-20"], "takeoff");
     // A 5 m approach reaches a lip with a self-consistent short takeoff (issue 8.6),

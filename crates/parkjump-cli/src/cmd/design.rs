@@ -983,8 +983,17 @@ pub fn drawing(d: &JumpDesign, criterion_m: f64, omitted: &mut Vec<String>) -> F
     .with_shared_x()
 }
 
+/// `compare` takes no criteria flags but `--criterion-m`: its design is
+/// sized to the USTPC limits, and its help says so where `design`'s names
+/// `--radial-limit-g` and `--straight-takeoff-s`.
 #[derive(Debug, Args, serde::Serialize)]
 #[command(allow_negative_numbers = true)]
+#[command(mut_arg("radius_m", |a| a.help(
+    "Circular transition radius, m [default: sized from the design speed to the USTPC 2 g peak radial acceleration]"
+)))]
+#[command(mut_arg("takeoff_length_m", |a| a.help(
+    "Straight takeoff length, m [default: the USTPC 0.3 s × design speed]"
+)))]
 pub struct CompareArgs {
     #[command(flatten)]
     #[serde(flatten)]
@@ -1015,9 +1024,14 @@ pub struct CompareArgs {
 pub fn run_compare(a: &CompareArgs, rider: &RiderArgs, run: &mut Run) -> anyhow::Result<()> {
     register_inputs(&a.inputs, a.spec.as_deref(), run);
     run.check_outputs(&[("--svg", a.svg.as_deref())])?;
-    let spec = spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?;
+    // No --radial-limit-g or --straight-takeoff-s here: a transition and a
+    // takeoff the user did not give are sized to the USTPC limits (2 g,
+    // 0.3 s), as `design` sizes them by default, and the output says so.
+    let limits = criteria::Limits { efh_max_m: a.criterion_m, ..criteria::Limits::default() };
+    let spec = sized_to(spec_from(&a.inputs, a.spec.as_deref(), &a.format, rider)?, &limits);
     record_effective(&spec, &a.inputs, a.spec.as_deref(), rider, run)?;
     let d = design_jump(&spec)?;
+    let sizing = compare_sizing(&spec, &d);
     let c = compare_with_tabletop(
         &d,
         &TabletopSpec { lip_height_m: a.lip_height_m, deck_m: a.deck_m, criterion_m: a.criterion_m },
@@ -1070,11 +1084,20 @@ pub fn run_compare(a: &CompareArgs, rider: &RiderArgs, run: &mut Run) -> anyhow:
         v["tabletop_landing_deg"] = json!(c.tabletop_landing_pitch_rad.to_degrees());
         v["design_speed_m_s"] = json!(d.design_speed_m_s);
         v["jump_length_m"] = json!(d.jump_length_m);
+        v["transition_radius_m"] = json!(d.transition_radius_m);
+        v["takeoff_length_m"] = json!(d.takeoff_length_m);
+        // The limits the transition and takeoff were sized to (null: given by a flag).
+        v["sized_to"] = json!({
+            "radial_limit_g": sizing.radial_limit_g,
+            "straight_takeoff_s": sizing.straight_takeoff_s,
+        });
         run.print_json(v);
         return Ok(());
     }
     let mut kv = KeyValues::new();
     kv.num("design speed", d.design_speed_m_s, 2, "m/s")
+        .text("transition (both jumps)", sizing.transition)
+        .text("straight takeoff (both jumps)", sizing.takeoff)
         .num(
             "tabletop landing pitch (meets the design path at the ground)",
             c.tabletop_landing_pitch_rad.to_degrees(),
@@ -1099,6 +1122,53 @@ pub fn run_compare(a: &CompareArgs, rider: &RiderArgs, run: &mut Run) -> anyhow:
     }
     print!("{}", t.render());
     Ok(())
+}
+
+/// How `compare`'s transition and takeoff were sized: the limit each was
+/// sized to (`None`: given by a flag), and each in words for the table.
+/// `compare` has no `--radial-limit-g` or `--straight-takeoff-s`, so a
+/// sized one says which limit it used and the flag that replaces it.
+struct CompareSizing {
+    radial_limit_g: Option<f64>,
+    straight_takeoff_s: Option<f64>,
+    transition: String,
+    takeoff: String,
+}
+
+fn compare_sizing(spec: &JumpSpec, d: &JumpDesign) -> CompareSizing {
+    // In metres: stdout shows it in the --units unit.
+    let radius = format!("{:.2} m", d.transition_radius_m);
+    let (radial_limit_g, transition) = match spec.transition {
+        TransitionSpec::CircularRadialLimit { max_radial_g } => (
+            Some(max_radial_g),
+            format!(
+                "radius {radius}, sized to {} g peak radial acceleration at the design speed (USTPC; compare has \
+                 no --radial-limit-g: give --radius-m or --transition-max-g for another)",
+                parkjump::ranges::readable(max_radial_g)
+            ),
+        ),
+        TransitionSpec::Circular { .. } => (None, format!("radius {radius} (--radius-m)")),
+        TransitionSpec::ClothoidCircleClothoid { max_normal_accel_g } => (
+            None,
+            format!(
+                "clothoid–circle–clothoid, radius {radius}, under {} g (--transition-max-g)",
+                parkjump::ranges::readable(max_normal_accel_g)
+            ),
+        ),
+    };
+    let length = format!("{:.2} m", d.takeoff_length_m);
+    let (straight_takeoff_s, takeoff) = match spec.takeoff_length_m {
+        None => (
+            Some(spec.straight_takeoff_s),
+            format!(
+                "{length}, sized to {} s at the design speed (USTPC; compare has no --straight-takeoff-s: give \
+                 --takeoff-length-m for another)",
+                parkjump::ranges::readable(spec.straight_takeoff_s)
+            ),
+        ),
+        Some(_) => (None, format!("{length} (--takeoff-length-m)")),
+    };
+    CompareSizing { radial_limit_g, straight_takeoff_s, transition, takeoff }
 }
 
 /// The build sheet of the flags: `--station-step` (in the --units unit) along the slope from `--stake`.
