@@ -3559,7 +3559,7 @@ fn envelope_text_in_feet_has_no_metres() {
             "--speeds-m-s",
             "8:14:4",
             "--map",
-            "takeoff_speed_m_s,friction",
+            "takeoff_speed_m_s,lift_drag_ratio",
         ],
         &["design", "--for-envelope", "--frictions", "0.04:0.12:2"],
     ];

@@ -340,20 +340,13 @@ fn flag_error(e: Error) -> anyhow::Error {
         Error::OutOfRange { field, .. } | Error::NotFinite { field, .. } => *field,
         _ => return anyhow!(e),
     };
-    let flag = match field {
-        "friction" => "--frictions",
-        "cda_m2" => "--cdas-m2",
-        "air_density_kg_m3" => "--air-densities-kg-m3",
-        "wind_x_m_s" => "--winds-m-s",
-        "lift_drag_ratio" => "--lift-drag-ratios",
-        "mass_kg" => "--masses-kg",
-        "rider_height_m" => "--rider-heights-m",
-        "pop_m_s" => "--pops-m-s",
-        "lateral_speed_m_s" => "--lateral-speeds-m-s",
-        "approach_length_m" => "--approach-lengths-m",
-        "speed_m_s" => "--speeds-m-s",
-        _ => return anyhow!(e),
+    // The library's field names where they differ from the parameters'.
+    let name = match field {
+        "wind_x_m_s" => "wind_m_s",
+        "speed_m_s" => "takeoff_speed_m_s",
+        f => f,
     };
+    let Some(flag) = parameter_flag(name) else { return anyhow!(e) };
     anyhow!("{flag}: {e}")
 }
 
@@ -449,10 +442,13 @@ impl EnvelopeOutputArgs {
                 let typed = self.map.get(map).cloned().unwrap_or_else(|| format!("{x},{y}"));
                 let fixed: Vec<(&str, f64)> =
                     [(x, x_value), (y, y_value)].into_iter().filter_map(|(n, v)| Some((n, v?))).collect();
-                let axes: Vec<String> =
-                    fixed.iter().map(|(n, _)| format!("the {n} axis ({})", parameter_flag(n))).collect();
+                let axes: Vec<String> = fixed
+                    .iter()
+                    .map(|(n, _)| format!("the {n} axis ({})", parameter_flag(n).unwrap_or("its range flag")))
+                    .collect();
                 let values: Vec<String> = fixed.iter().map(|(_, v)| ranges::readable(*v)).collect();
-                let flags: Vec<&str> = fixed.iter().map(|(n, _)| parameter_flag(n)).collect();
+                let flags: Vec<&str> =
+                    fixed.iter().map(|(n, _)| parameter_flag(n).unwrap_or("its range flag")).collect();
                 let (has, shape) = match (x_value, y_value) {
                     (Some(_), Some(_)) => ("each have", "one cell"),
                     (Some(_), None) => ("has", "one column"),
@@ -471,9 +467,9 @@ impl EnvelopeOutputArgs {
     }
 }
 
-/// The flag that sweeps the map parameter `name` (a [`Parameter::name`]).
-fn parameter_flag(name: &str) -> &'static str {
-    match name {
+/// The flag that sweeps the parameter `name` (a [`Parameter::name`]).
+fn parameter_flag(name: &str) -> Option<&'static str> {
+    Some(match name {
         "friction" => "--frictions",
         "cda_m2" => "--cdas-m2",
         "air_density_kg_m3" => "--air-densities-kg-m3",
@@ -484,8 +480,9 @@ fn parameter_flag(name: &str) -> &'static str {
         "pop_m_s" => "--pops-m-s",
         "lateral_speed_m_s" => "--lateral-speeds-m-s",
         "approach_length_m" => "--approach-lengths-m",
-        _ => "--speeds-m-s",
-    }
+        "takeoff_speed_m_s" => "--speeds-m-s",
+        _ => return None,
+    })
 }
 
 #[derive(Debug, Args, serde::Serialize)]
