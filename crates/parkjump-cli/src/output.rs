@@ -467,3 +467,15 @@ fn render_aligned(header: &[String], rows: &[Vec<String>]) -> String {
     }
     s
 }
+
+/// `w` as one word of a POSIX shell command line: as it is when it holds
+/// only characters no shell treats specially, else in single quotes (a
+/// quote inside as `'\''`). The report's command line and the design
+/// search's rebuild commands.
+pub fn shell_word(w: &str) -> String {
+    if !w.is_empty() && w.chars().all(|c| c.is_ascii_alphanumeric() || "-_./:,=+@%".contains(c)) {
+        w.to_string()
+    } else {
+        format!("'{}'", w.replace('\'', r"'\''"))
+    }
+}

@@ -1352,7 +1352,7 @@ pub fn run_for_envelope(
     print!("{}", t.render());
     let line = |key: &str| {
         let words: Vec<String> =
-            v[key].as_array().into_iter().flatten().filter_map(Value::as_str).map(shell_word).collect();
+            v[key].as_array().into_iter().flatten().filter_map(Value::as_str).map(crate::output::shell_word).collect();
         words.join(" ")
     };
     println!(
@@ -1411,17 +1411,6 @@ fn relax_hint(b: &parkjump::envelope::Binding) -> String {
     };
     let v = if at_least { (r.limit * 1e3).floor() / 1e3 } else { (r.limit * 1e3).ceil() / 1e3 };
     format!(" ({flag} {v})")
-}
-
-/// `w` as one word of a POSIX shell command line: as it is when it holds
-/// only characters no shell treats specially, else in single quotes.
-fn shell_word(w: &str) -> String {
-    let plain = |c: char| c.is_ascii_alphanumeric() || "=,._/:+-".contains(c);
-    if !w.is_empty() && w.chars().all(plain) {
-        w.to_string()
-    } else {
-        format!("'{}'", w.replace('\'', "'\\''"))
-    }
 }
 
 #[cfg(test)]

@@ -228,13 +228,7 @@ fn report_date() -> String {
 /// The command line as typed, quoted where a word needs it.
 fn command_line() -> String {
     let mut words = vec!["parkjump".to_string()];
-    words.extend(std::env::args().skip(1).map(|w| {
-        if !w.is_empty() && w.chars().all(|c| c.is_ascii_alphanumeric() || "-_./:,=+@%".contains(c)) {
-            w
-        } else {
-            format!("'{}'", w.replace('\'', r"'\''"))
-        }
-    }));
+    words.extend(std::env::args().skip(1).map(|w| crate::output::shell_word(&w)));
     words.join(" ")
 }
 

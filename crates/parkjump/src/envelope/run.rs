@@ -930,7 +930,9 @@ pub(crate) fn slide_to_lip(a: &Approach, x0: f64, c: &Conditions, opts: &SlideOp
     Ok(Takeoff {
         speed_m_s: Some(v),
         peak_g: Some(peak.radial_accel_g),
-        straight_s: Some(a.straight_length_m() / v),
+        // The design's own formula (t = L / v): the envelope's straight-takeoff
+        // criterion reads the time the design sizes its takeoff by.
+        straight_s: crate::design::jump::straight_takeoff_time_s(a.straight_length_m(), v),
         failure: None,
         leave_x_from_lip_m: Some(0.0),
     })
